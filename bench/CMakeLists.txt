@@ -1,0 +1,10 @@
+# Google Benchmark binaries: one per comparison family, bench/bench_<family>.cpp.
+# Every dualq case sits beside its GLM twin in the same binary.
+find_package(benchmark REQUIRED)
+find_package(glm REQUIRED)
+file(GLOB DUALQ_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(source IN LISTS DUALQ_BENCH_SOURCES)
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE dualq::dualq dualq_warnings benchmark::benchmark glm::glm)
+endforeach()

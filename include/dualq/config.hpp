@@ -1,0 +1,71 @@
+// dualq/config.hpp — the error policy shared by every header (design.md "Error policy").
+//
+// * Fast functions state their precondition in the doc comment and check it with
+//   DUALQ_ASSERT(condition, message). It is active unless NDEBUG is defined. Define
+//   DUALQ_ASSERT yourself before including dualq to route it to your engine's assert.
+// * The default handler prints the failed condition and calls std::abort(). Tests (and
+//   engines that prefer logging) may install their own handler with
+//   dualq::set_assertion_handler(); when a handler returns, the fast function still
+//   returns a defined value (documented next to each function), never undefined behaviour.
+// * Failures that depend on data have a checked twin try_xxx() returning std::optional.
+// * No function throws; every header compiles with -fno-exceptions -fno-rtti.
+#pragma once
+
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <type_traits>
+
+namespace dualq {
+
+/// Signature of an assertion handler: the stringified condition, a message, file and line.
+using assertion_handler = void (*)(const char* condition, const char* message,
+                                   const char* file, int line);
+
+namespace detail {
+inline void default_assertion_handler(const char* condition, const char* message,
+                                      const char* file, int line) {
+  std::fprintf(stderr, "dualq: precondition failed: %s (%s) at %s:%d\n", condition, message,
+               file, line);
+  std::abort();
+}
+inline assertion_handler& current_assertion_handler() noexcept {
+  static assertion_handler handler = &default_assertion_handler;
+  return handler;
+}
+inline void assertion_failed(const char* condition, const char* message, const char* file,
+                             int line) {
+  current_assertion_handler()(condition, message, file, line);
+}
+}  // namespace detail
+
+/// Installs `handler` for failed DUALQ_ASSERTs and returns the previous one.
+/// Passing nullptr restores the default (print and abort).
+inline assertion_handler set_assertion_handler(assertion_handler handler) noexcept {
+  assertion_handler previous = detail::current_assertion_handler();
+  detail::current_assertion_handler() =
+      handler != nullptr ? handler : &detail::default_assertion_handler;
+  return previous;
+}
+
+/// Machine epsilon of T, spelled out once for tolerances.
+template <class T>
+constexpr T epsilon = std::numeric_limits<T>::epsilon();
+
+/// Default tolerance of predicates such as is_unit(): sqrt(epsilon) of the type, i.e.
+/// about 1e-8 for double and 3.5e-4 for float, loose enough for values that went
+/// through a few dozen products, tight enough to catch a forgotten normalization.
+template <class T>
+constexpr T default_tolerance = std::is_same<T, float>::value ? T(3.5e-4) : T(1.5e-8);
+
+}  // namespace dualq
+
+#ifndef DUALQ_ASSERT
+#ifdef NDEBUG
+#define DUALQ_ASSERT(condition, message) static_cast<void>(0)
+#else
+#define DUALQ_ASSERT(condition, message)                                                \
+  ((condition) ? static_cast<void>(0)                                                   \
+               : ::dualq::detail::assertion_failed(#condition, message, __FILE__, __LINE__))
+#endif
+#endif

@@ -1,0 +1,197 @@
+// dualq/dual_quaternion.hpp — dual quaternions q̂ = q0 + ε q1 (spec 1.2).
+//
+// A dual quaternion is a pair of quaternions, or a quaternion with dual-number
+// coefficients. The product is Goldman's (1.1):
+//   (p0 + ε p1)(q0 + ε q1) = p0 q0 + ε (p0 q1 + p1 q0),   ε² = 0.
+// Unit dual quaternions (|q0| = 1, q0·q1 = 0) are the rigid motions; composition reads
+// as the book writes it: (b * a) applies a first, then b.
+#pragma once
+
+#include <cmath>
+#include <optional>
+
+#include "dual_number.hpp"
+#include "elements.hpp"
+#include "quaternion.hpp"
+
+namespace dualq {
+
+/// q0 + ε q1: `real` = q0, `dual` = q1. Aggregate, trivially copyable.
+template <class T>
+struct dual_quaternion {
+  quaternion<T> real;
+  quaternion<T> dual;
+
+  /// The scalar part q0.w + ε q1.w, a dual number.
+  constexpr dual_number<T> scalar() const noexcept { return {real.w, dual.w}; }
+
+  /// The identity motion O.
+  static constexpr dual_quaternion identity() noexcept { return {quaternion<T>::identity(), quaternion<T>::zero()}; }
+  static constexpr dual_quaternion zero() noexcept { return {quaternion<T>::zero(), quaternion<T>::zero()}; }
+
+  /// The translation by t:  T_t = O + ε t/2                                    (spec 1.4.1)
+  static constexpr dual_quaternion translation(const vec3<T>& t) noexcept {
+    return {quaternion<T>::identity(), quaternion<T>::pure(T(0.5) * t)};
+  }
+  /// The rotation by `angle` about `axis` through the origin: cos(θ/2) + sin(θ/2) u, with
+  /// u = axis/|axis|                                                            (spec 1.4.1)
+  /// Precondition: axis ≠ 0 (asserted).
+  static dual_quaternion rotation(T angle, const vec3<T>& axis) noexcept {
+    return {quaternion<T>::rotation(angle, axis), quaternion<T>::zero()};
+  }
+  /// The rotation by `angle` about the line `axis` (any position; direction need not be unit):
+  ///   T_a R T_a* = cos(θ/2) + sin(θ/2)(u + ε a × u) = cos(θ/2) + sin(θ/2) L̂     (spec 1.4.2)
+  /// with L̂ = (v + ε m)/|v| the unit axis line. Precondition: axis.direction ≠ 0 (asserted).
+  static dual_quaternion rotation(T angle, const line<T>& axis) noexcept { return screw(angle, T(0), axis); }
+  /// The screw motion: rotation by `angle` about `axis` together with a translation by
+  /// `distance` along its unit direction (they commute; spec 1.4.3, Chasles):
+  ///   S = cos(θ̂/2) + sin(θ̂/2) L̂,  θ̂ = θ + ε d,  L̂ = u + ε m̂ (unit axis line)
+  ///   q0 = cos(θ/2) + sin(θ/2) u,  q1 = −(d/2) sin(θ/2) + sin(θ/2) m̂ + (d/2) cos(θ/2) u
+  /// Precondition: axis.direction ≠ 0 (asserted; yields the identity if the handler returns).
+  static dual_quaternion screw(T angle, T distance, const line<T>& axis) noexcept {
+    const T n = length(axis.direction);
+    DUALQ_ASSERT(n > T(0), "dual_quaternion::screw/rotation: axis line has zero direction");
+    if (!(n > T(0))) return identity();
+    const vec3<T> u = axis.direction / n;
+    const vec3<T> m = axis.moment / n;
+    const T c = std::cos(angle / T(2)), s = std::sin(angle / T(2));
+    const T half_d = distance / T(2);
+    return {quaternion<T>::from_parts(c, s * u),
+            quaternion<T>::from_parts(-half_d * s, s * m + (half_d * c) * u)};
+  }
+  /// The rigid motion x ↦ R x + t (rotate first, then translate):
+  ///   T_t R = R + ε (t/2) R                                                    (spec 1.4.1)
+  /// Precondition: `rotation_part` is unit.
+  static constexpr dual_quaternion from_rotation_translation(const quaternion<T>& rotation_part,
+                                                            const vec3<T>& t) noexcept {
+    return {rotation_part, quaternion<T>::pure(T(0.5) * t) * rotation_part};
+  }
+
+  constexpr dual_quaternion& operator+=(const dual_quaternion& b) noexcept { real += b.real; dual += b.dual; return *this; }
+  constexpr dual_quaternion& operator-=(const dual_quaternion& b) noexcept { real -= b.real; dual -= b.dual; return *this; }
+  constexpr dual_quaternion& operator*=(T s) noexcept { real *= s; dual *= s; return *this; }
+};
+
+using dual_quaternionf = dual_quaternion<float>;
+using dual_quaterniond = dual_quaternion<double>;
+using dualqf = dual_quaternion<float>;
+using dualqd = dual_quaternion<double>;
+
+// ---- algebra (spec 1.1, 1.2) ---------------------------------------------------------------
+template <class T> constexpr dual_quaternion<T> operator+(const dual_quaternion<T>& a, const dual_quaternion<T>& b) noexcept { return {a.real + b.real, a.dual + b.dual}; }
+template <class T> constexpr dual_quaternion<T> operator-(const dual_quaternion<T>& a, const dual_quaternion<T>& b) noexcept { return {a.real - b.real, a.dual - b.dual}; }
+template <class T> constexpr dual_quaternion<T> operator-(const dual_quaternion<T>& a) noexcept { return {-a.real, -a.dual}; }
+template <class T> constexpr dual_quaternion<T> operator*(T s, const dual_quaternion<T>& a) noexcept { return {s * a.real, s * a.dual}; }
+template <class T> constexpr dual_quaternion<T> operator*(const dual_quaternion<T>& a, T s) noexcept { return {s * a.real, s * a.dual}; }
+/// Division by a real. Precondition: s ≠ 0.
+template <class T> constexpr dual_quaternion<T> operator/(const dual_quaternion<T>& a, T s) noexcept { return {a.real / s, a.dual / s}; }
+/// (a + bε)(q0 + ε q1) = a q0 + ε (a q1 + b q0); dual numbers are central.
+template <class T>
+constexpr dual_quaternion<T> operator*(const dual_number<T>& d, const dual_quaternion<T>& q) noexcept {
+  return {d.real * q.real, d.real * q.dual + d.dual * q.real};
+}
+template <class T>
+constexpr dual_quaternion<T> operator*(const dual_quaternion<T>& q, const dual_number<T>& d) noexcept { return d * q; }
+
+/// (1.1): (p0 + ε p1)(q0 + ε q1) = p0 q0 + ε (p0 q1 + p1 q0). Applies q first, then p.
+template <class T>
+constexpr dual_quaternion<T> operator*(const dual_quaternion<T>& p, const dual_quaternion<T>& q) noexcept {
+  return {p.real * q.real, p.real * q.dual + p.dual * q.real};
+}
+template <class T> constexpr dual_quaternion<T>& operator*=(dual_quaternion<T>& a, const dual_quaternion<T>& b) noexcept { return a = a * b; }
+
+template <class T> constexpr bool operator==(const dual_quaternion<T>& a, const dual_quaternion<T>& b) noexcept { return a.real == b.real && a.dual == b.dual; }
+template <class T> constexpr bool operator!=(const dual_quaternion<T>& a, const dual_quaternion<T>& b) noexcept { return !(a == b); }
+
+// ---- the three conjugates (spec 1.2.2) -----------------------------------------------------
+/// q̂* = q0* + ε q1*: anti-automorphism, (p̂q̂)* = q̂* p̂*. Sandwiches lines; inverse of a unit q̂.
+template <class T> constexpr dual_quaternion<T> quaternion_conjugate(const dual_quaternion<T>& q) noexcept { return {conjugate(q.real), conjugate(q.dual)}; }
+/// q̂̄ = q0 − ε q1: automorphism, conj(p̂q̂) = p̂̄ q̂̄.
+template <class T> constexpr dual_quaternion<T> dual_conjugate(const dual_quaternion<T>& q) noexcept { return {q.real, -q.dual}; }
+/// q̂† = q0* − ε q1*: both at once, an anti-automorphism. Sandwiches points and planes.
+template <class T> constexpr dual_quaternion<T> combined_conjugate(const dual_quaternion<T>& q) noexcept { return {conjugate(q.real), -conjugate(q.dual)}; }
+
+// ---- dot product, norm, inverse (spec 1.2.3) -----------------------------------------------
+/// p̂ · q̂ = (p̂ q̂* + q̂ p̂*)/2 = p0·q0 + (p0·q1 + p1·q0) ε, a dual number.
+template <class T>
+constexpr dual_number<T> dot(const dual_quaternion<T>& p, const dual_quaternion<T>& q) noexcept {
+  return {dot(p.real, q.real), dot(p.real, q.dual) + dot(p.dual, q.real)};
+}
+/// |q̂|² = q̂ q̂* = |q0|² + 2 (q0·q1) ε
+template <class T>
+constexpr dual_number<T> norm_squared(const dual_quaternion<T>& q) noexcept {
+  return {dot(q.real, q.real), T(2) * dot(q.real, q.dual)};
+}
+/// |q̂| = |q0| + (q0·q1)/|q0| ε, or empty when q0 = 0.
+template <class T>
+std::optional<dual_number<T>> try_norm(const dual_quaternion<T>& q) noexcept {
+  const T n = norm(q.real);
+  if (!(n > T(0))) return std::nullopt;
+  return dual_number<T>{n, dot(q.real, q.dual) / n};
+}
+/// |q̂| = |q0| + (q0·q1)/|q0| ε. Precondition: q0 ≠ 0 (asserted; yields {0, 0} otherwise).
+template <class T>
+dual_number<T> norm(const dual_quaternion<T>& q) noexcept {
+  const auto result = try_norm(q);
+  DUALQ_ASSERT(result.has_value(), "norm(dual_quaternion): real part is zero");
+  return result ? *result : dual_number<T>{T(0), T(0)};
+}
+
+/// q̂⁻¹ = q0⁻¹ − ε q0⁻¹ q1 q0⁻¹ = q̂*/|q̂|², or empty when q0 = 0 (then every product has
+/// zero real part and no inverse exists).
+template <class T>
+constexpr std::optional<dual_quaternion<T>> try_inverse(const dual_quaternion<T>& q) noexcept {
+  const auto inverse_real = try_inverse(q.real);
+  if (!inverse_real) return std::nullopt;
+  return dual_quaternion<T>{*inverse_real, -(*inverse_real * q.dual * *inverse_real)};
+}
+/// q̂⁻¹ = q0⁻¹ − ε q0⁻¹ q1 q0⁻¹. For a unit q̂ prefer quaternion_conjugate (equal, cheaper).
+/// Precondition: q0 ≠ 0 (asserted; yields 0 if the handler returns).
+template <class T>
+constexpr dual_quaternion<T> inverse(const dual_quaternion<T>& q) noexcept {
+  const auto result = try_inverse(q);
+  DUALQ_ASSERT(result.has_value(), "inverse(dual_quaternion): real part is zero");
+  return result ? *result : dual_quaternion<T>::zero();
+}
+
+/// q̂ q̂* = 1 within `tolerance`: | |q0|² − 1 | ≤ 2 tol and |q0·q1| ≤ tol.
+template <class T>
+bool is_unit(const dual_quaternion<T>& q, T tolerance = default_tolerance<T>) noexcept {
+  return std::fabs(dot(q.real, q.real) - T(1)) <= T(2) * tolerance &&
+         std::fabs(dot(q.real, q.dual)) <= tolerance;
+}
+
+// ---- renormalization (spec 1.5.2) ----------------------------------------------------------
+/// n̂ = q̂/|q̂| = q0/|q0| + ε (q1/|q0| − q0 (q0·q1)/|q0|³), or empty when q0 = 0 (or |q0|
+/// is not finite). n̂ is unit, renormalization is idempotent, and n̂ moves points and
+/// planes exactly as q̂ does (q̂ X q̂† = |q0|² n̂ X n̂†). It is not the Euclidean-nearest
+/// unit dual quaternion of R⁸ (spec 1.5.2 correction); it is the one with the same action.
+template <class T>
+std::optional<dual_quaternion<T>> try_normalize(const dual_quaternion<T>& q) noexcept {
+  const T n2 = dot(q.real, q.real);
+  const T n = std::sqrt(n2);
+  if (!(n > T(0)) || !std::isfinite(n)) return std::nullopt;
+  const T inverse_n = T(1) / n;
+  // Orthogonalize the dual part against q0, then scale both parts by 1/|q0|.
+  const quaternion<T> dual = q.dual - (dot(q.real, q.dual) / n2) * q.real;
+  return dual_quaternion<T>{inverse_n * q.real, inverse_n * dual};
+}
+/// The renormalized q̂/|q̂| (see try_normalize). Precondition: q0 ≠ 0 (asserted; yields the
+/// identity if the handler returns).
+template <class T>
+dual_quaternion<T> normalize(const dual_quaternion<T>& q) noexcept {
+  const auto result = try_normalize(q);
+  DUALQ_ASSERT(result.has_value(), "normalize(dual_quaternion): real part is zero");
+  return result ? *result : dual_quaternion<T>::identity();
+}
+
+// ---- the parts of a rigid motion (spec 1.4.1) ----------------------------------------------
+/// The rotation q0 of the motion x ↦ R x + t represented by the unit q̂ = T_t R.
+template <class T> constexpr quaternion<T> rotation_part(const dual_quaternion<T>& q) noexcept { return q.real; }
+/// The translation t = 2 vec(q1 q0*) of the motion x ↦ R x + t. Precondition: q̂ unit.
+template <class T>
+constexpr vec3<T> translation_part(const dual_quaternion<T>& q) noexcept {
+  return T(2) * (q.dual * conjugate(q.real)).vector();
+}
+
+}  // namespace dualq

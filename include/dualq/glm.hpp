@@ -1,0 +1,68 @@
+// dualq/glm.hpp — optional interop with GLM 0.9.9.x: the only dualq header that includes GLM.
+//
+//   to_glm(x)      dualq → GLM for vec3, quaternion, mat3, mat4, dual_quaternion
+//   from_glm(x)    GLM → dualq for the same types
+//
+// Storage: glm::qua keeps (x, y, z, w) in memory but is constructed as glm::quat(w, x, y, z);
+// both libraries are column-major, so matrices copy element for element. glm::tdualquat has
+// the same real/dual split as dual_quaternion (GLM's dual part is also ½ t q0).
+#pragma once
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+#define GLM_ENABLE_EXPERIMENTAL
+#include <glm/gtx/dual_quaternion.hpp>
+
+#include "dual_quaternion.hpp"
+#include "matrix.hpp"
+
+namespace dualq {
+
+template <class T, glm::qualifier Q>
+constexpr vec3<T> from_glm(const glm::vec<3, T, Q>& v) noexcept { return {v.x, v.y, v.z}; }
+template <class T>
+constexpr glm::vec<3, T, glm::defaultp> to_glm(const vec3<T>& v) noexcept { return {v.x, v.y, v.z}; }
+
+template <class T, glm::qualifier Q>
+constexpr quaternion<T> from_glm(const glm::qua<T, Q>& q) noexcept { return {q.w, q.x, q.y, q.z}; }
+template <class T>
+constexpr glm::qua<T, glm::defaultp> to_glm(const quaternion<T>& q) noexcept { return glm::qua<T, glm::defaultp>(q.w, q.x, q.y, q.z); }
+
+template <class T, glm::qualifier Q>
+constexpr mat3<T> from_glm(const glm::mat<3, 3, T, Q>& g) noexcept {
+  mat3<T> m{};
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) m(static_cast<std::size_t>(r), static_cast<std::size_t>(c)) = g[c][r];
+  return m;
+}
+template <class T>
+constexpr glm::mat<3, 3, T, glm::defaultp> to_glm(const mat3<T>& m) noexcept {
+  glm::mat<3, 3, T, glm::defaultp> g(T(1));
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) g[c][r] = m(static_cast<std::size_t>(r), static_cast<std::size_t>(c));
+  return g;
+}
+
+template <class T, glm::qualifier Q>
+constexpr mat4<T> from_glm(const glm::mat<4, 4, T, Q>& g) noexcept {
+  mat4<T> m{};
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) m(static_cast<std::size_t>(r), static_cast<std::size_t>(c)) = g[c][r];
+  return m;
+}
+template <class T>
+constexpr glm::mat<4, 4, T, glm::defaultp> to_glm(const mat4<T>& m) noexcept {
+  glm::mat<4, 4, T, glm::defaultp> g(T(1));
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) g[c][r] = m(static_cast<std::size_t>(r), static_cast<std::size_t>(c));
+  return g;
+}
+
+template <class T, glm::qualifier Q>
+constexpr dual_quaternion<T> from_glm(const glm::tdualquat<T, Q>& q) noexcept { return {from_glm(q.real), from_glm(q.dual)}; }
+template <class T>
+constexpr glm::tdualquat<T, glm::defaultp> to_glm(const dual_quaternion<T>& q) noexcept {
+  return glm::tdualquat<T, glm::defaultp>(to_glm(q.real), to_glm(q.dual));
+}
+
+}  // namespace dualq

@@ -1,0 +1,135 @@
+// dualq/matrix.hpp — small column-major matrices in GLM's memory layout.
+//
+// mat3<T> and mat4<T> act on column vectors, like GLM: element (row, col) is stored at
+// data[col * N + row], so a mat4's 16 numbers can be memcpy'd to and from glm::mat4.
+// mat8<T> is the 8x8 real matrix of spec 1.5 (left/right multiplication by a dual
+// quaternion in the basis (q0 | q1)).
+#pragma once
+
+#include <cstddef>
+
+#include "vec3.hpp"
+
+namespace dualq {
+
+/// An N x N matrix of T, column-major (GLM layout). Aggregate, trivially copyable.
+template <class T, std::size_t N>
+struct square_matrix {
+  static_assert(std::is_floating_point<T>::value, "dualq matrices need a floating-point T");
+  T data[N * N];
+
+  static constexpr std::size_t size = N;
+
+  /// Element in row `row`, column `col`.
+  constexpr T& operator()(std::size_t row, std::size_t col) noexcept { return data[col * N + row]; }
+  constexpr const T& operator()(std::size_t row, std::size_t col) const noexcept { return data[col * N + row]; }
+
+  static constexpr square_matrix zero() noexcept {
+    square_matrix m{};
+    for (std::size_t i = 0; i < N * N; ++i) m.data[i] = T(0);
+    return m;
+  }
+  static constexpr square_matrix identity() noexcept {
+    square_matrix m = zero();
+    for (std::size_t i = 0; i < N; ++i) m(i, i) = T(1);
+    return m;
+  }
+};
+
+template <class T> using mat3 = square_matrix<T, 3>;
+template <class T> using mat4 = square_matrix<T, 4>;
+template <class T> using mat8 = square_matrix<T, 8>;
+using mat3f = mat3<float>;
+using mat3d = mat3<double>;
+using mat4f = mat4<float>;
+using mat4d = mat4<double>;
+
+/// Matrix product (A B)(i, j) = Σ_k A(i, k) B(k, j): apply B first, then A.
+template <class T, std::size_t N>
+constexpr square_matrix<T, N> operator*(const square_matrix<T, N>& a, const square_matrix<T, N>& b) noexcept {
+  square_matrix<T, N> c = square_matrix<T, N>::zero();
+  for (std::size_t j = 0; j < N; ++j)
+    for (std::size_t k = 0; k < N; ++k)
+      for (std::size_t i = 0; i < N; ++i) c(i, j) += a(i, k) * b(k, j);
+  return c;
+}
+template <class T, std::size_t N>
+constexpr square_matrix<T, N> operator+(const square_matrix<T, N>& a, const square_matrix<T, N>& b) noexcept {
+  square_matrix<T, N> c{};
+  for (std::size_t i = 0; i < N * N; ++i) c.data[i] = a.data[i] + b.data[i];
+  return c;
+}
+template <class T, std::size_t N>
+constexpr square_matrix<T, N> operator-(const square_matrix<T, N>& a, const square_matrix<T, N>& b) noexcept {
+  square_matrix<T, N> c{};
+  for (std::size_t i = 0; i < N * N; ++i) c.data[i] = a.data[i] - b.data[i];
+  return c;
+}
+template <class T, std::size_t N>
+constexpr square_matrix<T, N> operator*(T s, const square_matrix<T, N>& a) noexcept {
+  square_matrix<T, N> c{};
+  for (std::size_t i = 0; i < N * N; ++i) c.data[i] = s * a.data[i];
+  return c;
+}
+template <class T, std::size_t N>
+constexpr bool operator==(const square_matrix<T, N>& a, const square_matrix<T, N>& b) noexcept {
+  for (std::size_t i = 0; i < N * N; ++i)
+    if (a.data[i] != b.data[i]) return false;
+  return true;
+}
+template <class T, std::size_t N>
+constexpr bool operator!=(const square_matrix<T, N>& a, const square_matrix<T, N>& b) noexcept { return !(a == b); }
+
+/// Aᵀ
+template <class T, std::size_t N>
+constexpr square_matrix<T, N> transpose(const square_matrix<T, N>& a) noexcept {
+  square_matrix<T, N> t{};
+  for (std::size_t i = 0; i < N; ++i)
+    for (std::size_t j = 0; j < N; ++j) t(i, j) = a(j, i);
+  return t;
+}
+
+/// M v for a 3x3 matrix.
+template <class T>
+constexpr vec3<T> operator*(const mat3<T>& m, const vec3<T>& v) noexcept {
+  return {m(0, 0) * v.x + m(0, 1) * v.y + m(0, 2) * v.z,
+          m(1, 0) * v.x + m(1, 1) * v.y + m(1, 2) * v.z,
+          m(2, 0) * v.x + m(2, 1) * v.y + m(2, 2) * v.z};
+}
+
+/// det A by Gaussian elimination with partial pivoting (any N).
+template <class T, std::size_t N>
+constexpr T determinant(square_matrix<T, N> a) noexcept {
+  T det = T(1);
+  for (std::size_t c = 0; c < N; ++c) {
+    std::size_t pivot = c;
+    for (std::size_t r = c + 1; r < N; ++r) {
+      const T candidate = a(r, c) < T(0) ? -a(r, c) : a(r, c);
+      const T best = a(pivot, c) < T(0) ? -a(pivot, c) : a(pivot, c);
+      if (candidate > best) pivot = r;
+    }
+    if (a(pivot, c) == T(0)) return T(0);
+    if (pivot != c) {
+      for (std::size_t j = 0; j < N; ++j) { const T tmp = a(c, j); a(c, j) = a(pivot, j); a(pivot, j) = tmp; }
+      det = -det;
+    }
+    det *= a(c, c);
+    for (std::size_t r = c + 1; r < N; ++r) {
+      const T f = a(r, c) / a(c, c);
+      for (std::size_t j = c; j < N; ++j) a(r, j) -= f * a(c, j);
+    }
+  }
+  return det;
+}
+
+/// The cross-product matrix [v]×, with [v]× w = v × w.
+template <class T>
+constexpr mat3<T> cross_matrix(const vec3<T>& v) noexcept {
+  mat3<T> m = mat3<T>::zero();
+  m(0, 1) = -v.z; m(0, 2) = v.y;
+  m(1, 0) = v.z;  m(1, 2) = -v.x;
+  m(2, 0) = -v.y; m(2, 1) = v.x;
+  return m;
+}
+
+}  // namespace dualq

@@ -1,0 +1,257 @@
+// dualq/quaternion.hpp — quaternions m O + v in Goldman's notation (spec 1.2.1).
+//
+// O is the identity ("the point at the origin"); a quaternion is stored scalar first,
+// {w, x, y, z} = w O + (x, y, z). The product is Hamilton's:
+//   (m O + u)(n O + v) = (m n − u·v) O + m v + n u + u × v.
+#pragma once
+
+#include <cmath>
+#include <optional>
+
+#include "matrix.hpp"
+#include "vec3.hpp"
+
+namespace dualq {
+
+/// w O + (x, y, z): scalar first. Aggregate, trivially copyable.
+template <class T>
+struct quaternion {
+  static_assert(std::is_floating_point<T>::value, "dualq::quaternion<T> needs a floating-point T");
+  T w, x, y, z;
+
+  /// The scalar ("mass") part m of m O + v.
+  constexpr T scalar() const noexcept { return w; }
+  /// The vector part v of m O + v.
+  constexpr vec3<T> vector() const noexcept { return {x, y, z}; }
+
+  /// m O + v from its two parts.
+  static constexpr quaternion from_parts(T scalar_part, const vec3<T>& vector_part) noexcept {
+    return {scalar_part, vector_part.x, vector_part.y, vector_part.z};
+  }
+  /// The pure quaternion 0 O + v.
+  static constexpr quaternion pure(const vec3<T>& v) noexcept { return {T(0), v.x, v.y, v.z}; }
+  /// O = 1.
+  static constexpr quaternion identity() noexcept { return {T(1), T(0), T(0), T(0)}; }
+  static constexpr quaternion zero() noexcept { return {T(0), T(0), T(0), T(0)}; }
+
+  /// The rotation by `angle` (radians, right-hand rule) about `axis` through the origin:
+  ///   R = cos(θ/2) O + sin(θ/2) u,  u = axis/|axis|                            (spec 1.2.1)
+  /// Precondition: axis ≠ 0 (asserted; yields the identity if the handler returns).
+  static quaternion rotation(T angle, const vec3<T>& axis) noexcept {
+    const T n = length(axis);
+    DUALQ_ASSERT(n > T(0), "quaternion::rotation: zero axis");
+    if (!(n > T(0))) return identity();
+    const T s = std::sin(angle / T(2)) / n;
+    return {std::cos(angle / T(2)), s * axis.x, s * axis.y, s * axis.z};
+  }
+
+  constexpr quaternion& operator+=(const quaternion& b) noexcept { w += b.w; x += b.x; y += b.y; z += b.z; return *this; }
+  constexpr quaternion& operator-=(const quaternion& b) noexcept { w -= b.w; x -= b.x; y -= b.y; z -= b.z; return *this; }
+  constexpr quaternion& operator*=(T s) noexcept { w *= s; x *= s; y *= s; z *= s; return *this; }
+};
+
+using quaternionf = quaternion<float>;
+using quaterniond = quaternion<double>;
+
+// ---- algebra -------------------------------------------------------------------------------
+template <class T> constexpr quaternion<T> operator+(const quaternion<T>& a, const quaternion<T>& b) noexcept { return {a.w + b.w, a.x + b.x, a.y + b.y, a.z + b.z}; }
+template <class T> constexpr quaternion<T> operator-(const quaternion<T>& a, const quaternion<T>& b) noexcept { return {a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z}; }
+template <class T> constexpr quaternion<T> operator-(const quaternion<T>& a) noexcept { return {-a.w, -a.x, -a.y, -a.z}; }
+template <class T> constexpr quaternion<T> operator*(T s, const quaternion<T>& a) noexcept { return {s * a.w, s * a.x, s * a.y, s * a.z}; }
+template <class T> constexpr quaternion<T> operator*(const quaternion<T>& a, T s) noexcept { return {s * a.w, s * a.x, s * a.y, s * a.z}; }
+/// Division by a real. Precondition: s ≠ 0.
+template <class T> constexpr quaternion<T> operator/(const quaternion<T>& a, T s) noexcept { return {a.w / s, a.x / s, a.y / s, a.z / s}; }
+
+/// Hamilton product (spec 1.2.1): (m O + u)(n O + v) = (m n − u·v) O + m v + n u + u × v
+template <class T>
+constexpr quaternion<T> operator*(const quaternion<T>& a, const quaternion<T>& b) noexcept {
+  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
+          a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+          a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+}
+template <class T> constexpr quaternion<T>& operator*=(quaternion<T>& a, const quaternion<T>& b) noexcept { return a = a * b; }
+
+template <class T> constexpr bool operator==(const quaternion<T>& a, const quaternion<T>& b) noexcept { return a.w == b.w && a.x == b.x && a.y == b.y && a.z == b.z; }
+template <class T> constexpr bool operator!=(const quaternion<T>& a, const quaternion<T>& b) noexcept { return !(a == b); }
+
+/// q* = m O − v
+template <class T> constexpr quaternion<T> conjugate(const quaternion<T>& q) noexcept { return {q.w, -q.x, -q.y, -q.z}; }
+/// p · q = (p q* + q p*)/2 = m n + u · v
+template <class T> constexpr T dot(const quaternion<T>& p, const quaternion<T>& q) noexcept { return p.w * q.w + p.x * q.x + p.y * q.y + p.z * q.z; }
+/// |q|² = q q* = m² + |v|²
+template <class T> constexpr T norm_squared(const quaternion<T>& q) noexcept { return dot(q, q); }
+/// |q| = √(q q*)
+template <class T> T norm(const quaternion<T>& q) noexcept { return std::sqrt(dot(q, q)); }
+
+/// q⁻¹ = q*/|q|², or empty when q = 0.
+template <class T>
+constexpr std::optional<quaternion<T>> try_inverse(const quaternion<T>& q) noexcept {
+  const T n2 = norm_squared(q);
+  if (!(n2 > T(0))) return std::nullopt;
+  return conjugate(q) / n2;
+}
+/// q⁻¹ = q*/|q|². Precondition: q ≠ 0 (asserted; yields 0 if the handler returns).
+template <class T>
+constexpr quaternion<T> inverse(const quaternion<T>& q) noexcept {
+  const T n2 = norm_squared(q);
+  DUALQ_ASSERT(n2 > T(0), "inverse(quaternion): zero quaternion");
+  if (!(n2 > T(0))) return quaternion<T>::zero();
+  return conjugate(q) / n2;
+}
+
+/// q/|q|, or empty when |q| = 0 or is not finite.
+template <class T>
+std::optional<quaternion<T>> try_normalize(const quaternion<T>& q) noexcept {
+  const T n = norm(q);
+  if (!(n > T(0)) || !std::isfinite(n)) return std::nullopt;
+  return q / n;
+}
+/// q/|q|. Precondition: q ≠ 0 (asserted; yields q if the handler returns).
+template <class T>
+quaternion<T> normalize(const quaternion<T>& q) noexcept {
+  const T n = norm(q);
+  DUALQ_ASSERT(n > T(0), "normalize(quaternion): zero quaternion");
+  return n > T(0) ? q / n : q;
+}
+/// | |q| − 1 | ≤ tolerance
+template <class T>
+bool is_unit(const quaternion<T>& q, T tolerance = default_tolerance<T>) noexcept {
+  return std::fabs(norm_squared(q) - T(1)) <= T(2) * tolerance;
+}
+
+/// The rotation of v by the unit quaternion q, v ↦ q v q*, in the closed form
+///   v′ = v + 2 w × (w × v + s v),  q = s O + w                             (spec 1.4.1)
+/// Precondition: q is unit (not checked here: this is the hot path).
+template <class T>
+constexpr vec3<T> rotate(const quaternion<T>& q, const vec3<T>& v) noexcept {
+  const vec3<T> w = q.vector();
+  return v + T(2) * cross(w, cross(w, v) + q.w * v);
+}
+
+// ---- exp, log, pow, slerp (spec 1.6.1) ----------------------------------------------------
+
+/// exp(m O + v) = eᵐ (cos|v| O + sin|v| v/|v|); exact power series, stable as |v| → 0.
+template <class T>
+quaternion<T> exp(const quaternion<T>& q) noexcept {
+  const T angle = length(q.vector());
+  const T e = std::exp(q.w);
+  // sin(a)/a, with its Taylor series where the quotient loses accuracy.
+  const T sinc = angle < T(1e-4) ? T(1) - angle * angle / T(6) : std::sin(angle) / angle;
+  return quaternion<T>::from_parts(e * std::cos(angle), (e * sinc) * q.vector());
+}
+
+/// log q = log|q| O + atan2(|v|, m) v/|v|, empty when q = 0 or q is a negative real
+/// (q = −|q| O: the axis of the half-turn "by 2π" is not determined, spec Appendix A).
+template <class T>
+std::optional<quaternion<T>> try_log(const quaternion<T>& q) noexcept {
+  const T n = norm(q);
+  if (!(n > T(0)) || !std::isfinite(n)) return std::nullopt;
+  const T vector_length = length(q.vector());
+  if (vector_length == T(0) && q.w < T(0)) return std::nullopt;
+  const T angle = std::atan2(vector_length, q.w);
+  // angle / |v|, continuous as |v| → 0 with m > 0, where it tends to 1/m.
+  const T scale = vector_length > T(0) ? angle / vector_length : T(1) / q.w;
+  return quaternion<T>::from_parts(std::log(n), scale * q.vector());
+}
+/// log q = log|q| O + atan2(|v|, m) v/|v|. Precondition: q is neither 0 nor a negative
+/// real (asserted; yields 0 if the handler returns).
+template <class T>
+quaternion<T> log(const quaternion<T>& q) noexcept {
+  const auto result = try_log(q);
+  DUALQ_ASSERT(result.has_value(), "log(quaternion): zero or negative real quaternion");
+  return result ? *result : quaternion<T>::zero();
+}
+
+/// qᵗ = exp(t log q), empty where log is.
+template <class T>
+std::optional<quaternion<T>> try_pow(const quaternion<T>& q, T t) noexcept {
+  const auto l = try_log(q);
+  if (!l) return std::nullopt;
+  return exp(t * *l);
+}
+/// qᵗ = exp(t log q); for a unit q = cos(θ/2) + sin(θ/2)u it is cos(tθ/2) + sin(tθ/2)u.
+/// Precondition: as log (asserted; yields the identity if the handler returns).
+template <class T>
+quaternion<T> pow(const quaternion<T>& q, T t) noexcept {
+  const auto result = try_pow(q, t);
+  DUALQ_ASSERT(result.has_value(), "pow(quaternion): zero or negative real quaternion");
+  return result ? *result : quaternion<T>::identity();
+}
+
+/// Spherical linear interpolation of unit quaternions on the shortest arc (spec 1.6.1):
+///   slerp(p, q; t) = sin((1−t)φ)/sin φ · p + sin(tφ)/sin φ · q,  cos φ = p·q,
+/// with q replaced by −q when p·q < 0, and normalized lerp when φ < 1e-9 (sin φ/φ = 1 to
+/// double precision there). t outside [0, 1] extrapolates along the same great circle.
+/// Precondition: p, q unit.
+template <class T>
+quaternion<T> slerp(const quaternion<T>& p, quaternion<T> q, T t) noexcept {
+  if (dot(p, q) < T(0)) q = -q;
+  // φ = 2 atan2(|p − q|, |p + q|) is accurate for every φ, unlike acos(p·q) near 0.
+  const T phi = T(2) * std::atan2(norm(p - q), norm(p + q));
+  if (phi < T(1e-9)) return normalize((T(1) - t) * p + t * q);
+  const T s = std::sin(phi);
+  return (std::sin((T(1) - t) * phi) / s) * p + (std::sin(t * phi) / s) * q;
+}
+
+// ---- 3x3 rotation matrices (spec 1.2.1) ---------------------------------------------------
+
+/// The rotation matrix of a unit quaternion q = (w, x, y, z):
+///   [[1−2(y²+z²), 2(xy−wz), 2(xz+wy)], [2(xy+wz), 1−2(x²+z²), 2(yz−wx)], [2(xz−wy), 2(yz+wx), 1−2(x²+y²)]]
+/// Precondition: q unit (a non-unit q gives a non-orthogonal matrix).
+template <class T>
+constexpr mat3<T> to_mat3(const quaternion<T>& q) noexcept {
+  const T w = q.w, x = q.x, y = q.y, z = q.z;
+  mat3<T> m{};
+  m(0, 0) = T(1) - T(2) * (y * y + z * z); m(0, 1) = T(2) * (x * y - w * z);         m(0, 2) = T(2) * (x * z + w * y);
+  m(1, 0) = T(2) * (x * y + w * z);         m(1, 1) = T(1) - T(2) * (x * x + z * z); m(1, 2) = T(2) * (y * z - w * x);
+  m(2, 0) = T(2) * (x * z - w * y);         m(2, 1) = T(2) * (y * z + w * x);         m(2, 2) = T(1) - T(2) * (x * x + y * y);
+  return m;
+}
+
+/// The unit quaternion of a rotation matrix by Shepperd's method: branch on the largest of
+/// trace, R00, R11, R22 (never dividing by a small number), and return the representative
+/// with scalar part ≥ 0 (spec 1.2.1). Exact for 180° rotations.
+/// Precondition: m is a rotation matrix (use try_from_mat3 to check).
+template <class T>
+quaternion<T> from_mat3(const mat3<T>& m) noexcept {
+  const T trace = m(0, 0) + m(1, 1) + m(2, 2);
+  quaternion<T> q{};
+  if (trace >= m(0, 0) && trace >= m(1, 1) && trace >= m(2, 2)) {
+    const T r = std::sqrt(T(1) + trace);  // = 2|w|
+    const T s = T(0.5) / r;
+    q = {T(0.5) * r, (m(2, 1) - m(1, 2)) * s, (m(0, 2) - m(2, 0)) * s, (m(1, 0) - m(0, 1)) * s};
+  } else if (m(0, 0) >= m(1, 1) && m(0, 0) >= m(2, 2)) {
+    const T r = std::sqrt(T(1) + m(0, 0) - m(1, 1) - m(2, 2));  // = 2|x|
+    const T s = T(0.5) / r;
+    q = {(m(2, 1) - m(1, 2)) * s, T(0.5) * r, (m(0, 1) + m(1, 0)) * s, (m(0, 2) + m(2, 0)) * s};
+  } else if (m(1, 1) >= m(2, 2)) {
+    const T r = std::sqrt(T(1) - m(0, 0) + m(1, 1) - m(2, 2));  // = 2|y|
+    const T s = T(0.5) / r;
+    q = {(m(0, 2) - m(2, 0)) * s, (m(0, 1) + m(1, 0)) * s, T(0.5) * r, (m(1, 2) + m(2, 1)) * s};
+  } else {
+    const T r = std::sqrt(T(1) - m(0, 0) - m(1, 1) + m(2, 2));  // = 2|z|
+    const T s = T(0.5) / r;
+    q = {(m(1, 0) - m(0, 1)) * s, (m(0, 2) + m(2, 0)) * s, (m(1, 2) + m(2, 1)) * s, T(0.5) * r};
+  }
+  return q.w < T(0) ? -q : q;
+}
+
+/// True when m is a rotation within `tolerance`: |MᵀM − I|∞ ≤ tolerance and det M > 0.
+template <class T>
+bool is_rotation(const mat3<T>& m, T tolerance = default_tolerance<T>) noexcept {
+  const mat3<T> gram = transpose(m) * m;
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j)
+      if (!(std::fabs(gram(i, j) - (i == j ? T(1) : T(0))) <= tolerance)) return false;
+  return determinant(m) > T(0);
+}
+
+/// from_mat3(m), or empty when m is not a rotation within `tolerance` (see is_rotation).
+template <class T>
+std::optional<quaternion<T>> try_from_mat3(const mat3<T>& m, T tolerance = default_tolerance<T>) noexcept {
+  if (!is_rotation(m, tolerance)) return std::nullopt;
+  return normalize(from_mat3(m));
+}
+
+}  // namespace dualq

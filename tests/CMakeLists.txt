@@ -1,0 +1,50 @@
+# One executable per test file: tests/test_<header>.cpp -> target test_<header>.
+# New test files are picked up automatically (CONFIGURE_DEPENDS), so adding a header's
+# tests never needs an edit here.
+find_package(Catch2 2 REQUIRED)
+find_package(glm REQUIRED)
+include(Catch)
+
+# Catch2's main() compiled once for all test executables.
+add_library(dualq_catch_main OBJECT support/catch_main.cpp)
+target_link_libraries(dualq_catch_main PUBLIC Catch2::Catch2)
+
+file(GLOB DUALQ_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(source IN LISTS DUALQ_TEST_SOURCES)
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source} $<TARGET_OBJECTS:dualq_catch_main>)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE dualq::dualq dualq_warnings Catch2::Catch2 glm::glm)
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 300)
+endforeach()
+
+# The headers compile and run with exceptions disabled (design.md error policy).
+add_executable(no_exceptions support/no_exceptions.cpp)
+target_compile_options(no_exceptions PRIVATE -fno-exceptions -fno-rtti)
+target_link_libraries(no_exceptions PRIVATE dualq::dualq dualq_warnings)
+add_test(NAME no_exceptions COMMAND no_exceptions)
+
+# Packaging: install into the build tree, then configure and build a tiny consumer
+# with find_package(dualq CONFIG REQUIRED), and another with add_subdirectory().
+set(DUALQ_CONSUMER_PREFIX ${PROJECT_BINARY_DIR}/consumer-install)
+add_test(NAME package_install
+  COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${DUALQ_CONSUMER_PREFIX})
+add_test(NAME package_find_package
+  COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test
+          ${CMAKE_CURRENT_SOURCE_DIR}/consumer/find_package
+          ${PROJECT_BINARY_DIR}/consumer-find-package
+          --build-generator ${CMAKE_GENERATOR}
+          --build-options -DCMAKE_PREFIX_PATH=${DUALQ_CONSUMER_PREFIX}
+                          -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+          --test-command consumer)
+set_tests_properties(package_find_package PROPERTIES DEPENDS package_install
+                     FIXTURES_REQUIRED dualq_installed)
+set_tests_properties(package_install PROPERTIES FIXTURES_SETUP dualq_installed)
+add_test(NAME package_add_subdirectory
+  COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test
+          ${CMAKE_CURRENT_SOURCE_DIR}/consumer/add_subdirectory
+          ${PROJECT_BINARY_DIR}/consumer-add-subdirectory
+          --build-generator ${CMAKE_GENERATOR}
+          --build-options -DDUALQ_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                          -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+          --test-command consumer)
