@@ -8,3 +8,4 @@
 #include "quaternion.hpp"
 #include "elements.hpp"
 #include "dual_quaternion.hpp"
+#include "geometry.hpp"
