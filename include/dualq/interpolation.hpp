@@ -1,0 +1,277 @@
+// dualq/interpolation.hpp — screw linear interpolation and its tools (spec 1.6).
+//
+// A unit dual quaternion is a screw q̂ = cos(θ̂/2) + sin(θ̂/2) L̂ (θ̂ = θ + ε d, spec 1.4.3),
+// so its logarithm is the pure dual quaternion (θ̂/2) L̂ and its powers turn the same axis
+// by a fraction of the angle and slide by the same fraction of the distance:
+//   log q̂ = (θ̂/2) L̂,   q̂ᵗ = exp(t log q̂) = cos(tθ̂/2) + sin(tθ̂/2) L̂          (spec 1.6.2)
+//   ScLERP(q̂0, q̂1; t) = q̂0 (q̂0* q̂1)ᵗ                                          (spec 1.6.3)
+// ScLERP moves at constant screw velocity along the screw that takes q̂0 to q̂1; every value
+// is a unit dual quaternion. blend() is Kavan's dual quaternion linear blending (DLB).
+//
+// slerp(p, q, t) for unit quaternions (spec 1.6.1) is the one in quaternion.hpp, together
+// with exp, log and pow of quaternions; this header makes them available as well.
+// Composition reads as the book writes it: (b * a) applies a first, then b.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <initializer_list>
+#include <optional>
+
+#include "config.hpp"
+#include "dual_number.hpp"
+#include "dual_quaternion.hpp"
+#include "quaternion.hpp"
+#include "screw.hpp"
+#include "vec3.hpp"
+
+namespace dualq {
+
+namespace detail {
+
+/// Keeps a parameter out of template argument deduction, so pow(qf, 0.5) picks T = float.
+template <class T>
+struct interpolation_parameter {
+  using type = T;
+};
+template <class T>
+using interpolation_parameter_t = typename interpolation_parameter<T>::type;
+
+/// log of a q̂ taken as unit (not checked): (θ/2) u + ε ((d/2) u + (θ/2) m), spec 1.6.2.
+/// Empty for the rotation by 2π, q0 = −O (|vec q0| ≤ ε with scal q0 < 0).
+///
+/// Written without dividing by sin(θ/2) alone: with w = vec q0, u = w/|w|, t/2 = vec(q1 q0*),
+///   (θ/2) u = atan2(|w|, s) u,   (d/2) u = (u · t/2) u,
+///   (θ/2) m = ((θ/2)/sin(θ/2)) (vec q1 − (u · vec q1) u),
+/// where (θ/2)/sin(θ/2) → 1 as θ → 0, so the dual part tends to t/2 (the pure translation
+/// log ε t/2) continuously, and the huge axis moment m of a small rotation never appears.
+template <class T>
+std::optional<dual_quaternion<T>> log_of_unit(const dual_quaternion<T>& q) noexcept {
+  const T s = q.real.w;
+  const vec3<T> w = q.real.vector();
+  const T w_length = length(w);
+  const vec3<T> half_t = (q.dual * conjugate(q.real)).vector();  // t/2
+  if (!(w_length > pure_translation_threshold<T>)) {
+    if (s < T(0)) return std::nullopt;  // −O − ε t/2: a turn by 2π about an undetermined axis
+    // θ/2 = atan2(|w|, s) = |w| to rounding here, so (θ/2) u = w; log(O + ε t/2) = ε t/2.
+    return dual_quaternion<T>{quaternion<T>::pure(w), quaternion<T>::pure(half_t)};
+  }
+  const T half_angle = std::atan2(w_length, s);
+  const vec3<T> u = w / w_length;
+  const T angle_over_sine = half_angle / w_length;  // (θ/2)/sin(θ/2), in [1, π/ε]
+  const vec3<T> w1 = q.dual.vector();
+  const vec3<T> dual_vector = dot(u, half_t) * u + angle_over_sine * (w1 - dot(u, w1) * u);
+  return dual_quaternion<T>{quaternion<T>::pure(half_angle * u), quaternion<T>::pure(dual_vector)};
+}
+
+}  // namespace detail
+
+// ---- exp (spec 1.6.2) ----------------------------------------------------------------------
+
+/// The exponential Σ ξᵏ/k! of a dual quaternion ξ = a + ε b (a, b the vector parts), in
+/// closed form (spec 1.6.2). With x = |a|:
+///   a ≠ 0: θ/2 = |a|, u = a/|a|, d/2 = b·u, m = (b − (b·u)u)/|a|, exp ξ = cos(θ̂/2) + sin(θ̂/2) L̂,
+///          i.e. exp ξ = (cos x, sinc(x) a) + ε (−sinc(x) (a·b), sinc(x) b + c(x) (a·b) a)
+///          with sinc(x) = sin x / x and c(x) = (cos x − sinc x)/x²;
+///   a = 0: exp(ε b) = O + ε b exactly (the same formula at x = 0: sinc = 1, c = −1/3).
+/// Both coefficients use their Taylor series near 0, so exp is smooth and NaN-free for
+/// every finite ξ. A pure ξ gives a unit dual quaternion. A scalar part α + ε β (not needed
+/// for rigid motions) is central and factors out: exp(α + ε β + ξ) = eᵅ (1 + ε β) exp ξ.
+template <class T>
+dual_quaternion<T> exp(const dual_quaternion<T>& xi) noexcept {
+  const vec3<T> a = xi.real.vector();
+  const vec3<T> b = xi.dual.vector();
+  const T x2 = length_squared(a);
+  const T x = std::sqrt(x2);
+  const T cos_x = std::cos(x);
+  // sin x / x: the series 1 − x²/6 + x⁴/120 − … has a remainder below ε for x < 1e-4.
+  const T sinc = x < T(1e-4) ? T(1) - x2 / T(6) : std::sin(x) / x;
+  // (cos x − sinc x)/x² = Σ_{k≥1} (−1)ᵏ 2k/(2k+1)! x^{2k−2} = −1/3 + x²/30 − x⁴/840 + …;
+  // below 1e-2 three terms leave a remainder < 1e-17. Above it the quotient's rounding error
+  // (≈ ε/x²) is multiplied by (a·b) a, of size ≤ x² |b|, so it stays at the rounding level.
+  const T c = x < T(1e-2) ? T(-1) / T(3) + x2 * (T(1) / T(30) - x2 / T(840))
+                          : (cos_x - sinc) / x2;
+  const T ab = dot(a, b);
+  const dual_quaternion<T> pure_exp{quaternion<T>::from_parts(cos_x, sinc * a),
+                                    quaternion<T>::from_parts(-sinc * ab, sinc * b + (c * ab) * a)};
+  const T alpha = xi.real.w, beta = xi.dual.w;
+  if (alpha == T(0) && beta == T(0)) return pure_exp;
+  const T e = std::exp(alpha);
+  return dual_number<T>{e, e * beta} * pure_exp;
+}
+
+// ---- log (spec 1.6.2) ----------------------------------------------------------------------
+
+/// The principal logarithm of q̂ with q0 ≠ 0 (spec 1.6.2). For a unit q̂ = cos(θ̂/2) + sin(θ̂/2) L̂
+/// (screw parameters θ ∈ [0, 2π), d, L̂ = u + ε m of to_screw):
+///   log q̂ = (θ̂/2) L̂ = (θ/2) u + ε ((d/2) u + (θ/2) m),   exp(log q̂) = q̂,
+/// a pure dual quaternion; log(O + ε t/2) = ε t/2 (pure translation), log O = 0. It is
+/// computed without forming m, stable as θ → 0 (see detail::log_of_unit). A non-unit q̂
+/// factors as |q̂| n̂ with the central dual norm |q̂| = |q0| + ε (q0·q1)/|q0| (spec 1.5.2), and
+/// log q̂ = log|q̂| + log n̂ = (log|q0| + ε (q0·q1)/|q0|²) + log n̂ (rounding-size scalar parts
+/// for a unit q̂). Empty when q0 = 0 (or is not finite), and for the turn by 2π, n̂ = −O − ε t/2
+/// (|vec n0| ≤ ε, scal n0 < 0), whose axis is undetermined (spec Appendix A): negate it first.
+template <class T>
+std::optional<dual_quaternion<T>> try_log(const dual_quaternion<T>& q) noexcept {
+  const T n2 = dot(q.real, q.real);
+  if (!(n2 > T(0)) || !std::isfinite(n2)) return std::nullopt;
+  const auto normalized = try_normalize(q);
+  if (!normalized) return std::nullopt;
+  auto result = detail::log_of_unit(*normalized);
+  if (!result) return std::nullopt;
+  result->real.w += T(0.5) * std::log(n2);            // log|q0|
+  result->dual.w += dot(q.real, q.dual) / n2;          // (q0·q1)/|q0|²
+  return result;
+}
+
+/// log q̂ (see try_log). Precondition: q0 ≠ 0 and q̂ is not a turn by 2π (−O − ε t/2)
+/// (asserted; yields 0 if the handler returns).
+template <class T>
+dual_quaternion<T> log(const dual_quaternion<T>& q) noexcept {
+  const auto result = try_log(q);
+  DUALQ_ASSERT(result.has_value(), "log(dual_quaternion): real part is zero, or a turn by 2 pi (negate first)");
+  return result ? *result : dual_quaternion<T>::zero();
+}
+
+// ---- pow (spec 1.6.2) ----------------------------------------------------------------------
+
+/// q̂ᵗ = exp(t log q̂) for any real t (spec 1.6.2). For a unit q̂ with screw (θ, d, L̂):
+///   q̂ᵗ = cos(tθ̂/2) + sin(tθ̂/2) L̂ — the same axis, t θ and t d;  q̂ᵃ q̂ᵇ = q̂^{a+b};
+///   (O + ε t/2)^s = O + ε s t/2 (pure translations scale);  q̂⁰ = O exactly.
+/// t outside [0, 1] extrapolates along the same screw. Empty where try_log is: q0 = 0, and the
+/// turn by 2π −O − ε t/2, whose powers are ambiguous (spec Appendix A).
+template <class T>
+std::optional<dual_quaternion<T>> try_pow(const dual_quaternion<T>& q,
+                                          detail::interpolation_parameter_t<T> t) noexcept {
+  const auto l = try_log(q);
+  if (!l) return std::nullopt;
+  return exp(t * *l);
+}
+
+/// q̂ᵗ = exp(t log q̂) (see try_pow). Precondition: as log (asserted; yields the identity if
+/// the handler returns).
+template <class T>
+dual_quaternion<T> pow(const dual_quaternion<T>& q, detail::interpolation_parameter_t<T> t) noexcept {
+  const auto result = try_pow(q, t);
+  DUALQ_ASSERT(result.has_value(), "pow(dual_quaternion): real part is zero, or a turn by 2 pi (negate first)");
+  return result ? *result : dual_quaternion<T>::identity();
+}
+
+namespace detail {
+
+/// q̂ᵗ = exp(t log q̂) for a q̂ taken as unit (not checked). Empty where log_of_unit is.
+template <class T>
+std::optional<dual_quaternion<T>> pow_of_unit(const dual_quaternion<T>& q, T t) noexcept {
+  const auto l = log_of_unit(q);
+  if (!l) return std::nullopt;
+  return exp(t * *l);
+}
+
+/// ScLERP of two inputs taken as unit, with the shortest-path sign rule (spec 1.6.3).
+template <class T>
+dual_quaternion<T> sclerp_of_unit(const dual_quaternion<T>& a, dual_quaternion<T> b, T t) noexcept {
+  // Shortest path: scal(real(a* b)) = a0 · b0.
+  if (dot(a.real, b.real) < T(0)) b = -b;
+  // a (a* b)ᵗ = b (b* a)^{1−t}: evaluate from the nearer end, so that t = 0 gives a and t = 1
+  // gives b exactly (x⁰ = O exactly) and the rounding grows with the distance to that end.
+  // After the sign rule scal(a0* b0) = scal(b0* a0) ≥ 0, so the relative motion is never the
+  // turn by 2π and log_of_unit never fails; the fallback is only for defensive completeness.
+  if (t <= T(0.5)) {
+    const auto step = pow_of_unit(quaternion_conjugate(a) * b, t);
+    return step ? a * *step : a;
+  }
+  const auto step = pow_of_unit(quaternion_conjugate(b) * a, T(1) - t);
+  return step ? b * *step : b;
+}
+
+}  // namespace detail
+
+// ---- ScLERP (spec 1.6.3) -------------------------------------------------------------------
+
+/// Screw linear interpolation of the unit dual quaternions a and b (spec 1.6.3):
+///   ScLERP(a, b; t) = a (a* b)ᵗ = (b a*)ᵗ a,
+/// with b replaced by −b when scal(real(a* b)) = a0·b0 < 0 (shortest path; at exactly 0, a
+/// relative rotation by π, b is kept). The motion turns about the fixed screw axis of a* b at
+/// constant angular and sliding speed: equal steps in t give equal relative motions. Every value
+/// is unit; t = 0 gives a and t = 1 gives ±b exactly; t outside [0, 1] extrapolates along the
+/// same screw. Identical ends give a constant; pure relative translations interpolate the
+/// translation linearly. Equivalent matrix form: M0 · expm(t · logm(M0⁻¹ M1)).
+/// Precondition: a, b unit (asserted; if the handler returns, their renormalizations are
+/// interpolated, and a is returned when a real part is zero).
+template <class T>
+dual_quaternion<T> sclerp(const dual_quaternion<T>& a, const dual_quaternion<T>& b,
+                          detail::interpolation_parameter_t<T> t) noexcept {
+  const bool unit = is_unit(a) && is_unit(b);
+  DUALQ_ASSERT(unit, "sclerp: the end points are not unit dual quaternions");
+  if (unit) return detail::sclerp_of_unit(a, b, t);
+  const auto na = try_normalize(a);
+  const auto nb = try_normalize(b);
+  if (!na || !nb) return a;
+  return detail::sclerp_of_unit(*na, *nb, t);
+}
+
+// ---- dual quaternion linear blending (spec 1.6.3, DLB) -------------------------------------
+
+/// Dual quaternion linear blending (Kavan et al.; spec 1.6.3, 1.5.2) of `count` unit dual
+/// quaternions with real weights:
+///   blend = normalize(Σ wᵢ q̂ᵢ),  each q̂ᵢ replaced by −q̂ᵢ when q̂ᵢ.q0 · q̂₀.q0 < 0,
+/// i.e. sign-aligned to the first input, then renormalized (q̂/|q̂|, spec 1.5.2), so the result
+/// is a rigid motion. The weights need not sum to 1. Pure translations blend linearly; two
+/// screws about one axis with weights (1−t, t) give ScLERP at t = 0, ½, 1. Empty when the
+/// real part of the sum is zero (e.g. count = 0, all weights 0, or opposite rotations that
+/// cancel).
+template <class T>
+std::optional<dual_quaternion<T>> try_blend(const dual_quaternion<T>* dqs, const T* weights,
+                                            std::size_t count) noexcept {
+  dual_quaternion<T> sum = dual_quaternion<T>::zero();
+  for (std::size_t i = 0; i < count; ++i) {
+    const dual_quaternion<T>& q = dqs[i];
+    const T w = dot(q.real, dqs[0].real) < T(0) ? -weights[i] : weights[i];
+    sum += w * q;
+  }
+  return try_normalize(sum);
+}
+
+/// DLB (see try_blend). Precondition: the real part of the aligned weighted sum is not zero
+/// (asserted; yields the identity if the handler returns).
+template <class T>
+dual_quaternion<T> blend(const dual_quaternion<T>* dqs, const T* weights, std::size_t count) noexcept {
+  const auto result = try_blend(dqs, weights, count);
+  DUALQ_ASSERT(result.has_value(), "blend: the weighted sum has a zero real part");
+  return result ? *result : dual_quaternion<T>::identity();
+}
+
+/// DLB of N motions with N weights (see try_blend).
+template <class T, std::size_t N>
+std::optional<dual_quaternion<T>> try_blend(const std::array<dual_quaternion<T>, N>& dqs,
+                                            const std::array<T, N>& weights) noexcept {
+  return try_blend(dqs.data(), weights.data(), N);
+}
+/// DLB of N motions with N weights (see blend).
+template <class T, std::size_t N>
+dual_quaternion<T> blend(const std::array<dual_quaternion<T>, N>& dqs,
+                         const std::array<T, N>& weights) noexcept {
+  return blend(dqs.data(), weights.data(), N);
+}
+
+/// DLB of listed motions and weights, e.g. blend({a, b}, {0.25, 0.75}) (see try_blend).
+/// Empty also when the two lists differ in length.
+template <class T>
+std::optional<dual_quaternion<T>> try_blend(
+    std::initializer_list<dual_quaternion<T>> dqs,
+    std::initializer_list<detail::interpolation_parameter_t<T>> weights) noexcept {
+  if (dqs.size() != weights.size()) return std::nullopt;
+  return try_blend(dqs.begin(), weights.begin(), dqs.size());
+}
+/// DLB of listed motions and weights (see blend). Precondition: the lists have equal length
+/// (asserted; if the handler returns, the shorter length is used).
+template <class T>
+dual_quaternion<T> blend(std::initializer_list<dual_quaternion<T>> dqs,
+                         std::initializer_list<detail::interpolation_parameter_t<T>> weights) noexcept {
+  DUALQ_ASSERT(dqs.size() == weights.size(), "blend: as many weights as dual quaternions are needed");
+  const std::size_t count = dqs.size() < weights.size() ? dqs.size() : weights.size();
+  return blend(dqs.begin(), weights.begin(), count);
+}
+
+}  // namespace dualq
