@@ -1,0 +1,372 @@
+// dualq/batch.hpp — structure-of-arrays batches of dual quaternions for the hot loops.
+//
+// A `batch<T, N>` holds N dual quaternions component by component: all N real-part scalars
+// in one array, all N real-part x in the next, and so on (8 arrays of N). Every operation
+// is a loop over the N lanes that does exactly what the scalar function does on one dual
+// quaternion, with no branches and no lane crossing, so the compiler turns each line into
+// one vector instruction on 8 or 16 lanes (-O2/-O3; 256- or 512-bit with -march=native).
+// The code is plain portable C++: there are no intrinsics and nothing to select.
+//
+//   batch<T, N>          N dual quaternions, SoA; N = batch_lanes<T> (16 floats / 8 doubles)
+//   p * q                lane-wise product (spec 1.1), applies q first, then p
+//   normalize(q)         lane-wise renormalization restoring |q0| = 1 and q0·q1 = 0 (1.5.2)
+//   vec3_batch<T, N>     N 3-vectors / points, SoA
+//   transform_points(q, p)   lane i of q moves point i of p: R p + t (spec 1.4.1)
+//   affine_motion<T>     x ↦ R x + t as a 3x4 matrix, built once from a unit q̂
+//   transform_points(q, in, out, count)   one motion applied to many points
+//
+// Results equal the scalar functions of dual_quaternion.hpp up to rounding (the same
+// formulas, possibly contracted to fused multiply-adds); tests/test_batch.cpp states the
+// tolerances.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstring>
+#include <limits>
+
+#include "dual_quaternion.hpp"
+#include "quaternion.hpp"
+#include "vec3.hpp"
+
+namespace dualq {
+
+/// Lanes per batch: one 512-bit vector of T per component (16 floats, 8 doubles).
+template <class T>
+constexpr std::size_t batch_lanes = 64 / sizeof(T);
+
+/// N quaternions as four arrays (w, x, y, z), 64-byte aligned.
+template <class T, std::size_t N>
+struct quaternion_lanes {
+  alignas(64) T w[N];
+  alignas(64) T x[N];
+  alignas(64) T y[N];
+  alignas(64) T z[N];
+};
+
+/// N 3-vectors (or unit-mass points) as three arrays (x, y, z), 64-byte aligned.
+template <class T, std::size_t N = batch_lanes<T>>
+struct vec3_batch {
+  static_assert(std::is_floating_point<T>::value, "dualq::vec3_batch<T, N> needs a floating-point T");
+  alignas(64) T x[N];
+  alignas(64) T y[N];
+  alignas(64) T z[N];
+
+  static constexpr std::size_t lanes = N;
+
+  /// Lanes 0..N−1 from `in[0..N)`.
+  static constexpr vec3_batch load(const vec3<T>* in) noexcept {
+    vec3_batch b{};
+    for (std::size_t i = 0; i < N; ++i) { b.x[i] = in[i].x; b.y[i] = in[i].y; b.z[i] = in[i].z; }
+    return b;
+  }
+  /// Writes lanes 0..N−1 to `out[0..N)`.
+  constexpr void store(vec3<T>* out) const noexcept {
+    for (std::size_t i = 0; i < N; ++i) out[i] = {x[i], y[i], z[i]};
+  }
+  /// Lane i as a vec3. Precondition: i < N.
+  constexpr vec3<T> lane(std::size_t i) const noexcept { return {x[i], y[i], z[i]}; }
+  /// Sets lane i. Precondition: i < N.
+  constexpr void set_lane(std::size_t i, const vec3<T>& v) noexcept { x[i] = v.x; y[i] = v.y; z[i] = v.z; }
+};
+
+/// N dual quaternions q0 + ε q1 in structure-of-arrays form: `real` holds the N real parts
+/// q0, `dual` the N dual parts q1, each as four component arrays. Aggregate, trivially
+/// copyable, 64-byte aligned (8·N·sizeof(T) bytes: 512 for the default N).
+template <class T, std::size_t N = batch_lanes<T>>
+struct batch {
+  static_assert(std::is_floating_point<T>::value, "dualq::batch<T, N> needs a floating-point T");
+  static_assert(N > 0, "dualq::batch<T, N> needs at least one lane");
+  quaternion_lanes<T, N> real;
+  quaternion_lanes<T, N> dual;
+
+  static constexpr std::size_t lanes = N;
+
+  /// Every lane equal to q.
+  static constexpr batch broadcast(const dual_quaternion<T>& q) noexcept {
+    batch b{};
+    for (std::size_t i = 0; i < N; ++i) b.set_lane(i, q);
+    return b;
+  }
+  /// Every lane the identity motion O.
+  static constexpr batch identity() noexcept { return broadcast(dual_quaternion<T>::identity()); }
+  /// Lanes 0..N−1 from `in[0..N)` (array of structures → structure of arrays).
+  static constexpr batch load(const dual_quaternion<T>* in) noexcept {
+    batch b{};
+    for (std::size_t i = 0; i < N; ++i) b.set_lane(i, in[i]);
+    return b;
+  }
+  /// Writes lanes 0..N−1 to `out[0..N)`.
+  constexpr void store(dual_quaternion<T>* out) const noexcept {
+    for (std::size_t i = 0; i < N; ++i) out[i] = lane(i);
+  }
+  /// Lane i as a dual_quaternion. Precondition: i < N.
+  constexpr dual_quaternion<T> lane(std::size_t i) const noexcept {
+    return {{real.w[i], real.x[i], real.y[i], real.z[i]}, {dual.w[i], dual.x[i], dual.y[i], dual.z[i]}};
+  }
+  /// Sets lane i to q. Precondition: i < N.
+  constexpr void set_lane(std::size_t i, const dual_quaternion<T>& q) noexcept {
+    real.w[i] = q.real.w; real.x[i] = q.real.x; real.y[i] = q.real.y; real.z[i] = q.real.z;
+    dual.w[i] = q.dual.w; dual.x[i] = q.dual.x; dual.y[i] = q.dual.y; dual.z[i] = q.dual.z;
+  }
+};
+
+using batchf = batch<float>;
+using batchd = batch<double>;
+
+namespace detail {
+
+/// The eight components of a dual quaternion, each of type V: V = T for one lane, or a
+/// vector of all N lanes. The kernels below are written once for both.
+template <class V>
+struct dual_quaternion_values {
+  V real_w, real_x, real_y, real_z, dual_w, dual_x, dual_y, dual_z;
+};
+
+/// The Hamilton product (spec 1.2.1), same expression order as operator*(quaternion, quaternion).
+template <class V>
+constexpr void hamilton(const V& aw, const V& ax, const V& ay, const V& az, const V& bw, const V& bx,
+                        const V& by, const V& bz, V& w, V& x, V& y, V& z) noexcept {
+  w = aw * bw - ax * bx - ay * by - az * bz;
+  x = aw * bx + ax * bw + ay * bz - az * by;
+  y = aw * by - ax * bz + ay * bw + az * bx;
+  z = aw * bz + ax * by - ay * bx + az * bw;
+}
+
+/// p q = p0 q0 + ε (p0 q1 + p1 q0)  (spec 1.1)
+template <class V>
+constexpr dual_quaternion_values<V> product(const dual_quaternion_values<V>& p,
+                                            const dual_quaternion_values<V>& q) noexcept {
+  dual_quaternion_values<V> r{};
+  hamilton(p.real_w, p.real_x, p.real_y, p.real_z, q.real_w, q.real_x, q.real_y, q.real_z,
+           r.real_w, r.real_x, r.real_y, r.real_z);
+  V aw{}, ax{}, ay{}, az{}, bw{}, bx{}, by{}, bz{};
+  hamilton(p.real_w, p.real_x, p.real_y, p.real_z, q.dual_w, q.dual_x, q.dual_y, q.dual_z, aw, ax, ay, az);
+  hamilton(p.dual_w, p.dual_x, p.dual_y, p.dual_z, q.real_w, q.real_x, q.real_y, q.real_z, bw, bx, by, bz);
+  r.dual_w = aw + bw;
+  r.dual_x = ax + bx;
+  r.dual_y = ay + by;
+  r.dual_z = az + bz;
+  return r;
+}
+
+template <class T, std::size_t N>
+constexpr dual_quaternion_values<T> lane_values(const batch<T, N>& b, std::size_t i) noexcept {
+  return {b.real.w[i], b.real.x[i], b.real.y[i], b.real.z[i], b.dual.w[i], b.dual.x[i], b.dual.y[i], b.dual.z[i]};
+}
+template <class T, std::size_t N>
+constexpr void set_lane_values(batch<T, N>& b, std::size_t i, const dual_quaternion_values<T>& v) noexcept {
+  b.real.w[i] = v.real_w; b.real.x[i] = v.real_x; b.real.y[i] = v.real_y; b.real.z[i] = v.real_z;
+  b.dual.w[i] = v.dual_w; b.dual.x[i] = v.dual_x; b.dual.y[i] = v.dual_y; b.dual.z[i] = v.dual_z;
+}
+
+// ---- compile-time selection of the vector path -----------------------------------------
+// With GCC and Clang a batch is processed in chunks of one native SIMD register: the eight
+// components of a chunk are values of a generic vector type (__attribute__((vector_size))),
+// one register wide: 64 bytes with AVX-512F, 32 with AVX, 16 with SSE2 or NEON. Every other
+// compiler or target, and any N that is not a multiple of the register's lanes, takes the
+// portable path: the same kernel in a plain loop over the lanes (which optimizers also
+// vectorize). Define DUALQ_BATCH_PORTABLE to force the portable path everywhere.
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(DUALQ_BATCH_PORTABLE)
+#if defined(__AVX512F__)
+#define DUALQ_BATCH_VECTOR_BYTES 64
+#elif defined(__AVX__)
+#define DUALQ_BATCH_VECTOR_BYTES 32
+#elif defined(__SSE2__) || defined(__ARM_NEON)
+#define DUALQ_BATCH_VECTOR_BYTES 16
+#endif
+#endif
+
+template <class T, std::size_t N, bool = false>
+struct simd_chunk {
+  static constexpr bool available = false;
+  static constexpr std::size_t lanes = 1;
+  using type = T;
+};
+#ifdef DUALQ_BATCH_VECTOR_BYTES
+template <class T, std::size_t N>
+struct simd_chunk<T, N, true> {
+  static constexpr bool available = true;
+  static constexpr std::size_t lanes = DUALQ_BATCH_VECTOR_BYTES / sizeof(T);
+  typedef T type __attribute__((vector_size(DUALQ_BATCH_VECTOR_BYTES)));
+};
+/// The vector chunk used for batch<T, N>, when N is a multiple of the register's lanes.
+template <class T, std::size_t N>
+using chunk = simd_chunk<T, N, (DUALQ_BATCH_VECTOR_BYTES / sizeof(T) >= 2 && N % (DUALQ_BATCH_VECTOR_BYTES / sizeof(T)) == 0)>;
+#else
+template <class T, std::size_t N>
+using chunk = simd_chunk<T, N, false>;
+#endif
+
+template <class V, class T>
+inline V load_vector(const T* from) noexcept {
+  V v;
+  std::memcpy(&v, from, sizeof v);
+  return v;
+}
+template <class V, class T>
+inline void store_vector(T* to, const V& v) noexcept {
+  std::memcpy(to, &v, sizeof v);
+}
+/// The chunk of lanes [first, first + lanes of V) of b.
+template <class V, class T, std::size_t N>
+inline dual_quaternion_values<V> load_values(const batch<T, N>& b, std::size_t first) noexcept {
+  return {load_vector<V>(b.real.w + first), load_vector<V>(b.real.x + first),
+          load_vector<V>(b.real.y + first), load_vector<V>(b.real.z + first),
+          load_vector<V>(b.dual.w + first), load_vector<V>(b.dual.x + first),
+          load_vector<V>(b.dual.y + first), load_vector<V>(b.dual.z + first)};
+}
+template <class V, class T, std::size_t N>
+inline void store_values(batch<T, N>& b, std::size_t first, const dual_quaternion_values<V>& v) noexcept {
+  store_vector(b.real.w + first, v.real_w); store_vector(b.real.x + first, v.real_x);
+  store_vector(b.real.y + first, v.real_y); store_vector(b.real.z + first, v.real_z);
+  store_vector(b.dual.w + first, v.dual_w); store_vector(b.dual.x + first, v.dual_x);
+  store_vector(b.dual.y + first, v.dual_y); store_vector(b.dual.z + first, v.dual_z);
+}
+
+}  // namespace detail
+
+/// Lane-wise product (spec 1.1), written into `out`: lane i of `out` becomes p_i q_i =
+///   p0 q0 + ε (p0 q1 + p1 q0),
+/// the motion that applies q_i first, then p_i. 88 flops per lane (48 mul + 40 add), no
+/// branches, no lane crossing. `out` may be `p` or `q` (all lanes are read before any is
+/// written).
+template <class T, std::size_t N>
+inline void multiply(const batch<T, N>& p, const batch<T, N>& q, batch<T, N>& out) noexcept {
+  using chunk = detail::chunk<T, N>;
+  if constexpr (chunk::available) {
+    using V = typename chunk::type;
+    // Load every chunk's inputs before storing its outputs: `out` may alias p or q.
+    for (std::size_t first = 0; first < N; first += chunk::lanes)
+      detail::store_values(out, first, detail::product(detail::load_values<V>(p, first), detail::load_values<V>(q, first)));
+  } else {
+    batch<T, N> r;
+    for (std::size_t i = 0; i < N; ++i)
+      detail::set_lane_values(r, i, detail::product(detail::lane_values(p, i), detail::lane_values(q, i)));
+    out = r;
+  }
+}
+/// Lane-wise product p * q (see multiply): applies q first, then p, lane by lane.
+template <class T, std::size_t N>
+inline batch<T, N> operator*(const batch<T, N>& p, const batch<T, N>& q) noexcept {
+  batch<T, N> r;
+  multiply(p, q, r);
+  return r;
+}
+template <class T, std::size_t N>
+inline batch<T, N>& operator*=(batch<T, N>& p, const batch<T, N>& q) noexcept {
+  multiply(p, q, p);
+  return p;
+}
+
+/// Lane-wise renormalization (spec 1.5.2), the batch twin of normalize(dual_quaternion):
+///   n̂ = q0/|q0| + ε (q1 − (q0·q1)/|q0|² q0)/|q0|,
+/// which restores both unit conditions |q0| = 1 and q0·q1 = 0 in one pass (one square root
+/// and one division per lane; the second division is folded into 1/|q0|²).
+/// Precondition: every lane has q0 ≠ 0 and finite (asserted once for the batch; a failing
+/// lane becomes the identity if the handler returns, the other lanes are unaffected).
+template <class T, std::size_t N>
+batch<T, N> normalize(const batch<T, N>& q) noexcept {
+  batch<T, N> r{};
+  bool all_valid = true;
+  for (std::size_t i = 0; i < N; ++i) {
+    const T n2 = q.real.w[i] * q.real.w[i] + q.real.x[i] * q.real.x[i] +
+                 q.real.y[i] * q.real.y[i] + q.real.z[i] * q.real.z[i];
+    const T d = q.real.w[i] * q.dual.w[i] + q.real.x[i] * q.dual.x[i] +
+                q.real.y[i] * q.dual.y[i] + q.real.z[i] * q.dual.z[i];
+    // Valid lanes: 0 < |q0|² < ∞. The comparison is false for NaN, so NaN lanes fall back too.
+    const bool valid = n2 > T(0) && n2 <= std::numeric_limits<T>::max();
+    all_valid = all_valid && valid;
+    const T safe_n2 = valid ? n2 : T(1);
+    const T inverse_n = T(1) / std::sqrt(safe_n2);
+    const T projection = d * (inverse_n * inverse_n);  // (q0·q1)/|q0|²
+    const T real_w = valid ? q.real.w[i] : T(1), real_x = valid ? q.real.x[i] : T(0);
+    const T real_y = valid ? q.real.y[i] : T(0), real_z = valid ? q.real.z[i] : T(0);
+    const T keep = valid ? T(1) : T(0);
+    r.real.w[i] = inverse_n * real_w;
+    r.real.x[i] = inverse_n * real_x;
+    r.real.y[i] = inverse_n * real_y;
+    r.real.z[i] = inverse_n * real_z;
+    r.dual.w[i] = keep * (inverse_n * (q.dual.w[i] - projection * q.real.w[i]));
+    r.dual.x[i] = keep * (inverse_n * (q.dual.x[i] - projection * q.real.x[i]));
+    r.dual.y[i] = keep * (inverse_n * (q.dual.y[i] - projection * q.real.y[i]));
+    r.dual.z[i] = keep * (inverse_n * (q.dual.z[i] - projection * q.real.z[i]));
+  }
+  DUALQ_ASSERT(all_valid, "normalize(batch): a lane has a zero or non-finite real part");
+  return r;
+}
+
+/// Lane-wise rigid motion of points (spec 1.4.1): lane i of the result is R_i p_i + t_i,
+/// the point part of q_i (O + ε p_i) q_i†, in the closed form with q0 = (s, w) and
+/// t = 2 vec(q1 q0*):
+///   p′ = p + 2 w × (w × p + s p) + t.
+/// Precondition: every lane of q is unit (not checked: this is the hot path).
+template <class T, std::size_t N>
+constexpr vec3_batch<T, N> transform_points(const batch<T, N>& q, const vec3_batch<T, N>& p) noexcept {
+  vec3_batch<T, N> r{};
+  for (std::size_t i = 0; i < N; ++i) {
+    const T s = q.real.w[i], wx = q.real.x[i], wy = q.real.y[i], wz = q.real.z[i];
+    const T dw = q.dual.w[i], dx = q.dual.x[i], dy = q.dual.y[i], dz = q.dual.z[i];
+    // t = 2 vec(q1 q0*), q0* = (s, −w): vec = −dw w + s d − d × w.
+    const T tx = T(2) * (-dw * wx + s * dx - (dy * wz - dz * wy));
+    const T ty = T(2) * (-dw * wy + s * dy - (dz * wx - dx * wz));
+    const T tz = T(2) * (-dw * wz + s * dz - (dx * wy - dy * wx));
+    const T px = p.x[i], py = p.y[i], pz = p.z[i];
+    // u = w × p + s p
+    const T ux = wy * pz - wz * py + s * px;
+    const T uy = wz * px - wx * pz + s * py;
+    const T uz = wx * py - wy * px + s * pz;
+    r.x[i] = px + T(2) * (wy * uz - wz * uy) + tx;
+    r.y[i] = py + T(2) * (wz * ux - wx * uz) + ty;
+    r.z[i] = pz + T(2) * (wx * uy - wy * ux) + tz;
+  }
+  return r;
+}
+
+/// The rigid motion x ↦ R x + t as a 3x4 affine matrix [R | t] (R row-major here: row r is
+/// rotation[r]), built once from a unit dual quaternion with R = rot(q0) (spec 1.2.1) and
+/// t = 2 vec(q1 q0*) (spec 1.4.1). Applying it costs 9 mul + 9 add per point against 18 mul
+/// + 15 add for the closed form (spec 1.9.1), which is why many points go through it.
+template <class T>
+struct affine_motion {
+  T rotation[3][3];
+  vec3<T> translation;
+
+  /// [rot(q0) | 2 vec(q1 q0*)]. Precondition: q unit.
+  static constexpr affine_motion from(const dual_quaternion<T>& q) noexcept {
+    const mat3<T> r = to_mat3(q.real);
+    affine_motion a{};
+    for (std::size_t row = 0; row < 3; ++row)
+      for (std::size_t col = 0; col < 3; ++col) a.rotation[row][col] = r(row, col);
+    a.translation = translation_part(q);
+    return a;
+  }
+  /// R p + t.
+  constexpr vec3<T> apply(const vec3<T>& p) const noexcept {
+    return {rotation[0][0] * p.x + rotation[0][1] * p.y + rotation[0][2] * p.z + translation.x,
+            rotation[1][0] * p.x + rotation[1][1] * p.y + rotation[1][2] * p.z + translation.y,
+            rotation[2][0] * p.x + rotation[2][1] * p.y + rotation[2][2] * p.z + translation.z};
+  }
+};
+
+/// Moves `count` points by one unit dual quaternion: out[i] = R in[i] + t (spec 1.4.1),
+/// converting q once to its affine_motion and running a branch-free loop that the compiler
+/// vectorizes across points. `out` may equal `in` (in-place); other overlaps are not allowed.
+/// Precondition: q unit.
+template <class T>
+void transform_points(const dual_quaternion<T>& q, const vec3<T>* in, vec3<T>* out,
+                      std::size_t count) noexcept {
+  const affine_motion<T> a = affine_motion<T>::from(q);
+  const T r00 = a.rotation[0][0], r01 = a.rotation[0][1], r02 = a.rotation[0][2];
+  const T r10 = a.rotation[1][0], r11 = a.rotation[1][1], r12 = a.rotation[1][2];
+  const T r20 = a.rotation[2][0], r21 = a.rotation[2][1], r22 = a.rotation[2][2];
+  const T tx = a.translation.x, ty = a.translation.y, tz = a.translation.z;
+  for (std::size_t i = 0; i < count; ++i) {
+    const T x = in[i].x, y = in[i].y, z = in[i].z;
+    out[i].x = r00 * x + r01 * y + r02 * z + tx;
+    out[i].y = r10 * x + r11 * y + r12 * z + ty;
+    out[i].z = r20 * x + r21 * y + r22 * z + tz;
+  }
+}
+
+}  // namespace dualq
