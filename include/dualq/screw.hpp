@@ -73,10 +73,10 @@ screw_parameters<T> screw_of_unit(const dual_quaternion<T>& q) noexcept {
   const vec3<T> u = w / w_length;
   const T distance = dot(u, t);  // stable for every θ (unlike −2 scal(q1)/sin(θ/2))
   // m = (vec q1 − (d/2) cos(θ/2) u)/sin(θ/2). For a unit q̂ the component of vec q1 along u
-  // is exactly (d/2) cos(θ/2), so we subtract that component itself: m ⊥ u to rounding (a
-  // valid Plücker line) whatever the rounding in d, and sin(θ/2) = |vec q0|.
-  const vec3<T> w1 = q.dual.vector();
-  const vec3<T> moment = (w1 - dot(u, w1) * u) / w_length;
+  // is exactly (d/2) cos(θ/2) u, so we remove that component itself, as u × (vec q1 × u):
+  // then u·m vanishes to the rounding of m itself (a valid Plücker line) however large the
+  // part of vec q1 along u is, and whatever the rounding in d. sin(θ/2) = |vec q0|.
+  const vec3<T> moment = cross(u, cross(q.dual.vector(), u)) / w_length;
   return {angle, distance, {u, moment}};
 }
 
