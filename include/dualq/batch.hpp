@@ -24,10 +24,25 @@
 #include <cstddef>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 
 #include "dual_quaternion.hpp"
 #include "quaternion.hpp"
 #include "vec3.hpp"
+
+// Width of the vector path, chosen at compile time (see detail::simd_chunk below).
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(DUALQ_BATCH_PORTABLE)
+#if defined(__AVX512F__)
+#define DUALQ_BATCH_VECTOR_BYTES 64
+#elif defined(__AVX__)
+#define DUALQ_BATCH_VECTOR_BYTES 32
+#elif defined(__SSE2__) || defined(__ARM_NEON)
+#define DUALQ_BATCH_VECTOR_BYTES 16
+#endif
+#if defined(DUALQ_BATCH_VECTOR_BYTES) && (defined(__x86_64__) || defined(__i386__)) && defined(__SSE2__)
+#include <immintrin.h>  // only for the square roots of normalize(batch), see sqrt_vector
+#endif
+#endif
 
 namespace dualq {
 
@@ -167,15 +182,6 @@ constexpr void set_lane_values(batch<T, N>& b, std::size_t i, const dual_quatern
 // compiler or target, and any N that is not a multiple of the register's lanes, takes the
 // portable path: the same kernel in a plain loop over the lanes (which optimizers also
 // vectorize). Define DUALQ_BATCH_PORTABLE to force the portable path everywhere.
-#if (defined(__GNUC__) || defined(__clang__)) && !defined(DUALQ_BATCH_PORTABLE)
-#if defined(__AVX512F__)
-#define DUALQ_BATCH_VECTOR_BYTES 64
-#elif defined(__AVX__)
-#define DUALQ_BATCH_VECTOR_BYTES 32
-#elif defined(__SSE2__) || defined(__ARM_NEON)
-#define DUALQ_BATCH_VECTOR_BYTES 16
-#endif
-#endif
 
 template <class T, std::size_t N, bool = false>
 struct simd_chunk {
@@ -224,6 +230,59 @@ inline void store_values(batch<T, N>& b, std::size_t first, const dual_quaternio
   store_vector(b.dual.y + first, v.dual_y); store_vector(b.dual.z + first, v.dual_z);
 }
 
+/// Lane-wise square root of a chunk, correctly rounded like std::sqrt. On x86 it is one
+/// SQRTPS/SQRTPD instruction (std::sqrt itself is not vectorized by GCC or Clang unless
+/// -fno-math-errno: it must be able to set errno); elsewhere it is std::sqrt lane by lane.
+/// Precondition: every lane ≥ 0 or NaN (callers check the lanes; no errno is ever needed).
+template <class V, class T>
+inline V sqrt_vector(const V& v) noexcept {
+#if defined(DUALQ_BATCH_VECTOR_BYTES) && (defined(__x86_64__) || defined(__i386__)) && defined(__SSE2__)
+  constexpr bool single = std::is_same<T, float>::value;
+#if defined(__AVX512F__)
+  if constexpr (sizeof(V) == 64) {
+    if constexpr (single) { __m512 x; std::memcpy(&x, &v, 64); x = _mm512_mask_sqrt_ps(x, 0xFFFF, x);  /* = _mm512_sqrt_ps; avoids GCC 12 bug 105593 */ V r; std::memcpy(&r, &x, 64); return r; }
+    else { __m512d x; std::memcpy(&x, &v, 64); x = _mm512_mask_sqrt_pd(x, 0xFF, x); V r; std::memcpy(&r, &x, 64); return r; }
+  }
+#endif
+#if defined(__AVX__)
+  if constexpr (sizeof(V) == 32) {
+    if constexpr (single) { __m256 x; std::memcpy(&x, &v, 32); x = _mm256_sqrt_ps(x); V r; std::memcpy(&r, &x, 32); return r; }
+    else { __m256d x; std::memcpy(&x, &v, 32); x = _mm256_sqrt_pd(x); V r; std::memcpy(&r, &x, 32); return r; }
+  }
+#endif
+  if constexpr (sizeof(V) == 16) {
+    if constexpr (single) { __m128 x; std::memcpy(&x, &v, 16); x = _mm_sqrt_ps(x); V r; std::memcpy(&r, &x, 16); return r; }
+    else { __m128d x; std::memcpy(&x, &v, 16); x = _mm_sqrt_pd(x); V r; std::memcpy(&r, &x, 16); return r; }
+  }
+#endif
+  constexpr std::size_t lanes = sizeof(V) / sizeof(T);
+  T values[lanes];
+  std::memcpy(values, &v, sizeof v);
+  for (std::size_t i = 0; i < lanes; ++i) values[i] = std::sqrt(values[i]);
+  V r;
+  std::memcpy(&r, values, sizeof r);
+  return r;
+}
+
+/// The renormalization kernel (spec 1.5.2) given n2 = |q0|² and d = q0·q1, for V = T or a chunk:
+///   n̂ = q0/|q0| + ε (q1 − (d/|q0|²) q0)/|q0|.
+template <class V>
+inline dual_quaternion_values<V> renormalized(const dual_quaternion_values<V>& q, const V& inverse_n,
+                                              const V& d) noexcept {
+  const V projection = d * (inverse_n * inverse_n);  // (q0·q1)/|q0|²
+  return {inverse_n * q.real_w, inverse_n * q.real_x, inverse_n * q.real_y, inverse_n * q.real_z,
+          inverse_n * (q.dual_w - projection * q.real_w), inverse_n * (q.dual_x - projection * q.real_x),
+          inverse_n * (q.dual_y - projection * q.real_y), inverse_n * (q.dual_z - projection * q.real_z)};
+}
+template <class V>
+inline V real_norm_squared(const dual_quaternion_values<V>& q) noexcept {
+  return q.real_w * q.real_w + q.real_x * q.real_x + q.real_y * q.real_y + q.real_z * q.real_z;
+}
+template <class V>
+inline V real_dot_dual(const dual_quaternion_values<V>& q) noexcept {
+  return q.real_w * q.dual_w + q.real_x * q.dual_x + q.real_y * q.dual_y + q.real_z * q.dual_z;
+}
+
 }  // namespace detail
 
 /// Lane-wise product (spec 1.1), written into `out`: lane i of `out` becomes p_i q_i =
@@ -267,30 +326,35 @@ inline batch<T, N>& operator*=(batch<T, N>& p, const batch<T, N>& q) noexcept {
 /// lane becomes the identity if the handler returns, the other lanes are unaffected).
 template <class T, std::size_t N>
 batch<T, N> normalize(const batch<T, N>& q) noexcept {
-  batch<T, N> r{};
+  batch<T, N> r;
+  using chunk = detail::chunk<T, N>;
+  if constexpr (chunk::available) {
+    // Vector path for batches whose lanes are all valid (the normal case).
+    using V = typename chunk::type;
+    bool all_valid = true;
+    for (std::size_t first = 0; first < N; first += chunk::lanes) {
+      const auto v = detail::load_values<V>(q, first);
+      const V n2 = detail::real_norm_squared(v);
+      T lanes_n2[chunk::lanes];
+      detail::store_vector(lanes_n2, n2);
+      for (std::size_t i = 0; i < chunk::lanes; ++i)
+        all_valid = all_valid & (lanes_n2[i] > T(0)) & (lanes_n2[i] <= std::numeric_limits<T>::max());
+      const V inverse_n = T(1) / detail::sqrt_vector<V, T>(n2);
+      detail::store_values(r, first, detail::renormalized(v, inverse_n, detail::real_dot_dual(v)));
+    }
+    if (all_valid) return r;
+  }
+  // Portable path, and batches with an invalid lane: lane by lane, invalid lanes → identity.
   bool all_valid = true;
   for (std::size_t i = 0; i < N; ++i) {
-    const T n2 = q.real.w[i] * q.real.w[i] + q.real.x[i] * q.real.x[i] +
-                 q.real.y[i] * q.real.y[i] + q.real.z[i] * q.real.z[i];
-    const T d = q.real.w[i] * q.dual.w[i] + q.real.x[i] * q.dual.x[i] +
-                q.real.y[i] * q.dual.y[i] + q.real.z[i] * q.dual.z[i];
+    auto v = detail::lane_values(q, i);
+    const T n2 = detail::real_norm_squared(v);
     // Valid lanes: 0 < |q0|² < ∞. The comparison is false for NaN, so NaN lanes fall back too.
     const bool valid = n2 > T(0) && n2 <= std::numeric_limits<T>::max();
     all_valid = all_valid && valid;
-    const T safe_n2 = valid ? n2 : T(1);
-    const T inverse_n = T(1) / std::sqrt(safe_n2);
-    const T projection = d * (inverse_n * inverse_n);  // (q0·q1)/|q0|²
-    const T real_w = valid ? q.real.w[i] : T(1), real_x = valid ? q.real.x[i] : T(0);
-    const T real_y = valid ? q.real.y[i] : T(0), real_z = valid ? q.real.z[i] : T(0);
-    const T keep = valid ? T(1) : T(0);
-    r.real.w[i] = inverse_n * real_w;
-    r.real.x[i] = inverse_n * real_x;
-    r.real.y[i] = inverse_n * real_y;
-    r.real.z[i] = inverse_n * real_z;
-    r.dual.w[i] = keep * (inverse_n * (q.dual.w[i] - projection * q.real.w[i]));
-    r.dual.x[i] = keep * (inverse_n * (q.dual.x[i] - projection * q.real.x[i]));
-    r.dual.y[i] = keep * (inverse_n * (q.dual.y[i] - projection * q.real.y[i]));
-    r.dual.z[i] = keep * (inverse_n * (q.dual.z[i] - projection * q.real.z[i]));
+    if (!valid) v = detail::dual_quaternion_values<T>{T(1), T(0), T(0), T(0), T(0), T(0), T(0), T(0)};
+    const T inverse_n = T(1) / std::sqrt(valid ? n2 : T(1));
+    detail::set_lane_values(r, i, detail::renormalized(v, inverse_n, detail::real_dot_dual(v)));
   }
   DUALQ_ASSERT(all_valid, "normalize(batch): a lane has a zero or non-finite real part");
   return r;
