@@ -733,3 +733,24 @@ TEMPLATE_TEST_CASE("translations are shears in 8-D", "[motion][8d]", float, doub
     CHECK(close(moved, point<T>{p.weighted_position + p.mass * t, p.mass}, T(2) * tol));
   }
 }
+
+// ---- screw parameters through motion.hpp (design.md: motion.hpp exposes screw.hpp) ---------
+
+TEMPLATE_TEST_CASE("the screw axis of a motion is fixed by it, and motion.hpp exposes to_screw", "[motion][screw]", float, double) {
+  using T = TestType;
+  random_source<T> rng(71);
+  const T tol = T(256) * epsilon<T> * T(32);  // axis moments ≤ 32 recovered through a division by sin(θ/2)
+  for (int i = 0; i < random_cases; ++i) {
+    const T angle = rng.uniform(T(0.3), T(3));  // away from θ = 0, where the axis is ill-conditioned
+    const T d = rng.uniform(T(-5), T(5));
+    const line<T> axis = line<T>::from_point_direction(rng.vector(T(5)), rng.unit_vector());
+    const auto q = dual_quaternion<T>::screw(angle, d, axis);
+    // The axis line is carried onto itself (direction and moment), points of it slide by d.
+    CHECK(close(transform(q, axis), axis, tol));
+    const screw_parameters<T> s = to_screw(q);
+    CHECK(close(s.angle, angle, tol));
+    CHECK(close(s.distance, d, tol));
+    CHECK(close(s.axis, axis, tol));
+    CHECK(close(from_screw(s), q, tol));
+  }
+}

@@ -3,7 +3,8 @@
 //
 // The motions themselves are built by dual_quaternion<T>: identity(), translation(t),
 // rotation(angle, axis), rotation(angle, line), screw(angle, distance, line),
-// from_rotation_translation(r, t). This header applies them.
+// from_rotation_translation(r, t). Their screw parameters (Chasles: to_screw, from_screw,
+// screw_parameters) come from screw.hpp, included here. This header applies them.
 //
 //   element            dual quaternion   motion by q̂ (spec 1.4.1)   reflection in Π (spec 1.4.6)
 //   point (p; m)       m O + ε p         q̂ X q̂†                     −Π X* Π
@@ -31,6 +32,7 @@
 #include "geometry.hpp"
 #include "matrix.hpp"
 #include "quaternion.hpp"
+#include "screw.hpp"
 #include "vec3.hpp"
 
 namespace dualq {

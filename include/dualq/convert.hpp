@@ -1,0 +1,165 @@
+// dualq/convert.hpp — dual quaternions ↔ 4x4 matrices, and the matrices of a rigid motion on
+// planes (4x4) and on lines (6x6 Plücker) (spec 1.9.2).
+//
+//   to_mat4(q)             [[R, t], [0, 1]],  R = to_mat3(q0),  t = 2 vec(q1 q0*)
+//   from_mat4(m)           q0 = Shepperd(R) (scalar ≥ 0),  q1 = ½ t q0;  empty if m is not rigid
+//   try_from_mat4(m, tol)  the same (the checked-twin name of the error policy)
+//   to_plane_mat4(q)       M^{−T} = [[R, 0], [−tᵀ R, 1]]          acts on (N; d)
+//   to_line_mat6(q)        [[R, 0], [[t]× R, R]]                   acts on (v; m)
+//
+// Matrices are column-major and act on column vectors, like GLM (matrix.hpp): a point is
+// (p; 1), a vector (v; 0), a mass-point (m p; m), a plane (N; d) with N·x + d = 0, a line
+// (v; m) with m = p × v. Goldman's printed matrices (row vectors) are the transposes.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <optional>
+
+#include "config.hpp"
+#include "dual_quaternion.hpp"
+#include "elements.hpp"
+#include "matrix.hpp"
+#include "quaternion.hpp"
+#include "vec3.hpp"
+
+namespace dualq {
+
+/// The 4x4 matrix of the rigid motion x ↦ R x + t of a unit dual quaternion (spec 1.9.2):
+///   [[R, t], [0, 0, 0, 1]],  R = to_mat3(q0),  t = 2 vec(q1 q0*)
+/// Column-major like GLM: to_glm(to_mat4(q)) is glm::translate(t) * glm::mat4_cast(q0).
+/// q̂ and −q̂ give the same matrix.
+/// Precondition: q̂ is unit (asserted in debug builds; if the handler returns, the same
+/// formula is evaluated on the non-unit q̂, whose 3x3 block is then not orthogonal —
+/// normalize first).
+template <class T>
+mat4<T> to_mat4(const dual_quaternion<T>& q) noexcept {
+  DUALQ_ASSERT(is_unit(q), "to_mat4: the dual quaternion is not unit; normalize it first");
+  const mat3<T> r = to_mat3(q.real);
+  const vec3<T> t = translation_part(q);
+  mat4<T> m = mat4<T>::identity();
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j) m(i, j) = r(i, j);
+  m(0, 3) = t.x;
+  m(1, 3) = t.y;
+  m(2, 3) = t.z;
+  return m;
+}
+
+/// The upper-left 3x3 block of a 4x4 matrix.
+template <class T>
+constexpr mat3<T> linear_block(const mat4<T>& m) noexcept {
+  mat3<T> r{};
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j) r(i, j) = m(i, j);
+  return r;
+}
+/// The translation column (m(0,3), m(1,3), m(2,3)) of a 4x4 matrix.
+template <class T>
+constexpr vec3<T> translation_column(const mat4<T>& m) noexcept { return {m(0, 3), m(1, 3), m(2, 3)}; }
+
+/// True when m is a rigid motion [[R, t], [0, 1]] within `tolerance` (absolute, entrywise):
+///   the bottom row is (0, 0, 0, 1) (each entry within tolerance),
+///   R is a rotation: |RᵀR − I|∞ ≤ tolerance and det R > 0 (see is_rotation),
+///   t is finite.
+/// Scalings, shears, reflections (det R < 0) and projective rows fail.
+template <class T>
+bool is_rigid(const mat4<T>& m, T tolerance = default_tolerance<T>) noexcept {
+  for (std::size_t j = 0; j < 3; ++j)
+    if (!(std::fabs(m(3, j)) <= tolerance)) return false;
+  if (!(std::fabs(m(3, 3) - T(1)) <= tolerance)) return false;
+  const vec3<T> t = translation_column(m);
+  if (!std::isfinite(t.x) || !std::isfinite(t.y) || !std::isfinite(t.z)) return false;
+  return is_rotation(linear_block(m), tolerance);
+}
+
+/// The unit dual quaternion of the rigid motion m = [[R, t], [0, 1]] (spec 1.9.2):
+///   q0 = Shepperd(R) (the representative with scalar part ≥ 0, renormalized),  q1 = ½ t q0
+/// or empty when m is not rigid within `tolerance` (see is_rigid). Round trips with to_mat4
+/// are exact up to rounding and the sign of q̂, 180° rotations included.
+template <class T>
+std::optional<dual_quaternion<T>> try_from_mat4(const mat4<T>& m, T tolerance = default_tolerance<T>) noexcept {
+  if (!is_rigid(m, tolerance)) return std::nullopt;
+  const quaternion<T> r = normalize(from_mat3(linear_block(m)));
+  return dual_quaternion<T>::from_rotation_translation(r, translation_column(m));
+}
+
+/// The design.md name of try_from_mat4 (same semantics, same result): a matrix that is not
+/// a rigid motion within `tolerance` gives an empty optional. Both names exist because
+/// design.md lists `from_mat4(m) → std::optional` while the error policy names checked
+/// twins `try_…`; from_mat4 simply calls try_from_mat4, there is no unchecked variant.
+template <class T>
+std::optional<dual_quaternion<T>> from_mat4(const mat4<T>& m, T tolerance = default_tolerance<T>) noexcept {
+  return try_from_mat4(m, tolerance);
+}
+
+/// The 4x4 matrix of the unit q̂ acting on planes (N; d) (spec 1.4.1, 1.9.2):
+///   M^{−T} = [[R, 0], [−tᵀ R, 1]]   (M = to_mat4(q)),  so  (N; d) ↦ (R N; d − (R N)·t)
+/// — the same map as transform(q, plane). Precondition: q̂ unit (asserted in debug builds,
+/// as to_mat4).
+template <class T>
+mat4<T> to_plane_mat4(const dual_quaternion<T>& q) noexcept {
+  DUALQ_ASSERT(is_unit(q), "to_plane_mat4: the dual quaternion is not unit; normalize it first");
+  const mat3<T> r = to_mat3(q.real);
+  const vec3<T> t = translation_part(q);
+  mat4<T> m = mat4<T>::identity();
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j) m(i, j) = r(i, j);
+  // Bottom row −tᵀ R: entry j is −t · (column j of R).
+  for (std::size_t j = 0; j < 3; ++j) m(3, j) = -(t.x * r(0, j) + t.y * r(1, j) + t.z * r(2, j));
+  return m;
+}
+
+/// The 6x6 Plücker matrix of the unit q̂ acting on lines (v; m) (spec 1.4.1, 1.9.2):
+///   [[R, 0], [[t]× R, R]],  so  (v, m) ↦ (R v, R m + t × R v)
+/// — the same map as transform(q, line). Precondition: q̂ unit (asserted in debug builds).
+template <class T>
+square_matrix<T, 6> to_line_mat6(const dual_quaternion<T>& q) noexcept {
+  DUALQ_ASSERT(is_unit(q), "to_line_mat6: the dual quaternion is not unit; normalize it first");
+  const mat3<T> r = to_mat3(q.real);
+  const mat3<T> tr = cross_matrix(translation_part(q)) * r;
+  square_matrix<T, 6> m = square_matrix<T, 6>::zero();
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j) {
+      m(i, j) = r(i, j);
+      m(i + 3, j) = tr(i, j);
+      m(i + 3, j + 3) = r(i, j);
+    }
+  return m;
+}
+
+// ---- matrices applied to element coordinates --------------------------------------------
+// Plain matrix × coordinate-column products. Which matrix to use is the caller's choice:
+// to_mat4 (or any 4x4 map of mass-points, e.g. a perspective) for points, to_plane_mat4
+// for planes, to_line_mat6 for lines.
+
+/// M (p; m): a 4x4 matrix applied to the homogeneous column of a mass-point. The result is
+/// homogeneous too (never divided by its mass).
+template <class T>
+constexpr point<T> operator*(const mat4<T>& m, const point<T>& x) noexcept {
+  const vec3<T>& p = x.weighted_position;
+  return {{m(0, 0) * p.x + m(0, 1) * p.y + m(0, 2) * p.z + m(0, 3) * x.mass,
+           m(1, 0) * p.x + m(1, 1) * p.y + m(1, 2) * p.z + m(1, 3) * x.mass,
+           m(2, 0) * p.x + m(2, 1) * p.y + m(2, 2) * p.z + m(2, 3) * x.mass},
+          m(3, 0) * p.x + m(3, 1) * p.y + m(3, 2) * p.z + m(3, 3) * x.mass};
+}
+/// M (N; d): a 4x4 matrix applied to the coordinate column of a plane (use to_plane_mat4).
+template <class T>
+constexpr plane<T> operator*(const mat4<T>& m, const plane<T>& x) noexcept {
+  const vec3<T>& n = x.normal;
+  return {{m(0, 0) * n.x + m(0, 1) * n.y + m(0, 2) * n.z + m(0, 3) * x.offset,
+           m(1, 0) * n.x + m(1, 1) * n.y + m(1, 2) * n.z + m(1, 3) * x.offset,
+           m(2, 0) * n.x + m(2, 1) * n.y + m(2, 2) * n.z + m(2, 3) * x.offset},
+          m(3, 0) * n.x + m(3, 1) * n.y + m(3, 2) * n.z + m(3, 3) * x.offset};
+}
+/// M (v; m): a 6x6 matrix applied to the Plücker column of a line (use to_line_mat6).
+template <class T>
+constexpr line<T> operator*(const square_matrix<T, 6>& m, const line<T>& x) noexcept {
+  const T in[6] = {x.direction.x, x.direction.y, x.direction.z, x.moment.x, x.moment.y, x.moment.z};
+  T out[6] = {};
+  for (std::size_t j = 0; j < 6; ++j)
+    for (std::size_t i = 0; i < 6; ++i) out[i] += m(i, j) * in[j];
+  return {{out[0], out[1], out[2]}, {out[3], out[4], out[5]}};
+}
+
+}  // namespace dualq

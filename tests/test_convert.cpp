@@ -1,0 +1,289 @@
+// Tests of dualq/convert.hpp (spec 1.9.2): dual quaternion ↔ 4x4 matrix against matrices
+// built by GLM (glm::translate, glm::rotate, glm::mat4_cast), round trips up to sign with
+// 180° rotations, rejection of non-rigid matrices, the plane (M^{−T}) and 6x6 Plücker line
+// matrices, and agreement with GLM's own dual quaternion conversions.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstddef>
+#include <limits>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <dualq/convert.hpp>
+#include <dualq/glm.hpp>  // defines GLM_ENABLE_EXPERIMENTAL and includes gtx/dual_quaternion.hpp
+#include <dualq/motion.hpp>
+
+// GLM 0.9.9.8's mat3x4_cast calls length2() without including the header that declares it.
+#include <glm/gtx/norm.hpp>
+
+#include "support/approx.hpp"
+#include "support/assertion_probe.hpp"
+#include "support/glm_reference.hpp"
+#include "support/random.hpp"
+
+using namespace dualq;
+using namespace dualq::test;
+
+namespace {
+template <class T>
+using glm_mat3x4 = glm::mat<3, 4, T, glm::defaultp>;
+
+/// A random rigid motion and its GLM matrix translate(t) · mat4_cast(angleAxis(θ, u)).
+template <class T>
+std::pair<dual_quaternion<T>, glm_mat4<T>> random_rigid(random_source<T>& rng, T angle) {
+  const vec3<T> u = rng.unit_vector();
+  const vec3<T> t = rng.vector(T(5));
+  return {dual_quaternion<T>::from_rotation_translation(quaternion<T>::rotation(angle, u), t),
+          glm_rigid(glm::angleAxis(angle, to_glm(u)), t)};
+}
+}  // namespace
+
+TEMPLATE_TEST_CASE("to_mat4 is the GLM matrix of the motion", "[convert][glm]", float, double) {
+  using T = TestType;
+  random_source<T> rng(101);
+  const T tol = T(32) * epsilon<T> * T(8);  // entries ≤ 8.7 (translations ≤ 5√3), a dozen roundings
+  for (int i = 0; i < random_cases; ++i) {
+    const auto [q, m] = random_rigid(rng, rng.angle());
+    const mat4<T> ours = to_mat4(q);
+    CHECK(close(ours, from_glm(m), tol));
+    CHECK(close(to_mat4(-q), ours, tol));  // ±q̂ is the same motion
+    // Bottom row exactly (0, 0, 0, 1).
+    CHECK(ours(3, 0) == T(0));
+    CHECK(ours(3, 1) == T(0));
+    CHECK(ours(3, 2) == T(0));
+    CHECK(ours(3, 3) == T(1));
+    // The matrix moves points and vectors like transform().
+    const point<T> p = point<T>::with_mass(rng.vector(T(5)), rng.uniform(T(-2), T(2)));
+    CHECK(close(ours * p, transform(q, p), T(2) * T(32) * epsilon<T> * T(16)));  // values ≤ 32
+  }
+  SECTION("screws and rotations about lines built by GLM") {
+    for (int i = 0; i < random_cases; ++i) {
+      const T angle = rng.angle();
+      const T d = rng.uniform(T(-5), T(5));
+      const vec3<T> a = rng.vector(T(5));
+      const vec3<T> u = rng.unit_vector();
+      const auto q = dual_quaternion<T>::screw(angle, d, line<T>::from_point_direction(a, u));
+      CHECK(close(to_mat4(q), from_glm(glm_screw(angle, d, a, u)), T(64) * epsilon<T> * T(32)));  // entries ≤ 32
+    }
+  }
+  SECTION("a non-unit dual quaternion asserts") {
+    assertion_probe probe;
+    static_cast<void>(to_mat4(T(2) * dual_quaternion<T>::identity()));
+    static_cast<void>(to_plane_mat4(T(2) * dual_quaternion<T>::identity()));
+    static_cast<void>(to_line_mat6(T(2) * dual_quaternion<T>::identity()));
+    CHECK(probe.failures() == assertion_probe::expected(3));
+  }
+}
+
+TEMPLATE_TEST_CASE("the columns of to_mat4 are the images of the basis vectors and of O (spec 1.9.2)", "[convert]", float, double) {
+  using T = TestType;
+  random_source<T> rng(103);
+  const T tol = T(32) * epsilon<T> * T(8);  // entries ≤ 8.7
+  for (int i = 0; i < random_cases; ++i) {
+    const dual_quaternion<T> q = rng.rigid_motion();
+    const mat4<T> m = to_mat4(q);
+    const point<T> images[4] = {transform(q, point<T>::at_infinity(vec3<T>::unit_x())),
+                                transform(q, point<T>::at_infinity(vec3<T>::unit_y())),
+                                transform(q, point<T>::at_infinity(vec3<T>::unit_z())),
+                                transform(q, point<T>::at(vec3<T>::zero()))};
+    for (std::size_t c = 0; c < 4; ++c) {
+      CHECK(close(m(0, c), images[c].weighted_position.x, tol));
+      CHECK(close(m(1, c), images[c].weighted_position.y, tol));
+      CHECK(close(m(2, c), images[c].weighted_position.z, tol));
+      CHECK(close(m(3, c), images[c].mass, tol));
+    }
+  }
+}
+
+TEMPLATE_TEST_CASE("from_mat4 and to_mat4 round trip up to sign, 180 degree rotations included", "[convert]", float, double) {
+  using T = TestType;
+  random_source<T> rng(107);
+  const T tol = T(64) * epsilon<T> * T(8);  // components ≤ 4.4 (½ t), Shepperd + products
+
+  SECTION("random motions") {
+    for (int i = 0; i < random_cases; ++i) {
+      const auto [q, m] = random_rigid(rng, rng.angle());
+      const auto back = from_mat4(from_glm(m));
+      REQUIRE(back.has_value());
+      CHECK(close_up_to_sign(*back, q, tol));
+      CHECK(back->real.w >= T(0));  // Shepperd's representative
+      CHECK(is_unit(*back, T(16) * epsilon<T>));
+      CHECK(close(to_mat4(*back), from_glm(m), tol));
+    }
+  }
+  SECTION("half turns about random axes and about the coordinate axes") {
+    for (int i = 0; i < random_cases; ++i) {
+      const auto [q, m] = random_rigid(rng, test::pi<T>);
+      const auto back = try_from_mat4(from_glm(m));
+      REQUIRE(back.has_value());
+      CHECK(close_up_to_sign(*back, q, tol));
+      CHECK(close(to_mat4(*back), from_glm(m), tol));
+    }
+    // Exact half turns: diag(1, −1, −1) etc. and a translation.
+    const vec3<T> t{T(1), T(-2), T(3)};
+    const vec3<T> axes[3] = {vec3<T>::unit_x(), vec3<T>::unit_y(), vec3<T>::unit_z()};
+    for (const vec3<T>& axis : axes) {
+      mat4<T> m = mat4<T>::identity();
+      for (std::size_t k = 0; k < 3; ++k) {
+        const T component = k == 0 ? axis.x : (k == 1 ? axis.y : axis.z);
+        m(k, k) = component == T(1) ? T(1) : T(-1);
+      }
+      m(0, 3) = t.x; m(1, 3) = t.y; m(2, 3) = t.z;
+      const auto back = from_mat4(m);
+      REQUIRE(back.has_value());
+      const auto expected = dual_quaternion<T>::from_rotation_translation(quaternion<T>::pure(axis), t);
+      CHECK(close_up_to_sign(*back, expected, T(4) * epsilon<T>));  // exact up to a rounding
+      CHECK(close(to_mat4(*back), m, T(8) * epsilon<T>));
+    }
+  }
+  SECTION("near-half turns and tiny rotations stay accurate") {
+    for (int i = 0; i < random_cases; ++i) {
+      const T angle = (i % 2 == 0) ? test::pi<T> - rng.uniform(T(0), T(1e-3)) : rng.uniform(T(-1e-4), T(1e-4));
+      const auto [q, m] = random_rigid(rng, angle);
+      const auto back = from_mat4(from_glm(m));
+      REQUIRE(back.has_value());
+      CHECK(close_up_to_sign(*back, q, tol));
+    }
+  }
+  SECTION("the identity") {
+    const auto back = from_mat4(mat4<T>::identity());
+    REQUIRE(back.has_value());
+    CHECK(*back == dual_quaternion<T>::identity());
+  }
+  SECTION("from_mat4 and try_from_mat4 agree") {
+    for (int i = 0; i < 100; ++i) {
+      const auto [q, m] = random_rigid(rng, rng.angle());
+      const mat4<T> ours = from_glm(m);
+      CHECK(*from_mat4(ours) == *try_from_mat4(ours));
+      CHECK(from_mat4(ours, T(1e-3)).has_value() == try_from_mat4(ours, T(1e-3)).has_value());
+    }
+  }
+}
+
+TEMPLATE_TEST_CASE("matrices that are not rigid motions are rejected", "[convert][degenerate]", float, double) {
+  using T = TestType;
+  random_source<T> rng(109);
+  const T tol = default_tolerance<T>;
+  for (int i = 0; i < 100; ++i) {
+    const auto [q, rigid] = random_rigid(rng, rng.angle());
+    REQUIRE(try_from_mat4(from_glm(rigid)).has_value());
+    const glm_vec3<T> t = to_glm(rng.vector(T(5)));
+    // Uniform and non-uniform scalings (GLM builds them).
+    CHECK_FALSE(try_from_mat4(from_glm(rigid * glm::scale(glm_mat4<T>(T(1)), glm_vec3<T>(T(1.01))))).has_value());
+    CHECK_FALSE(try_from_mat4(from_glm(glm::scale(rigid, glm_vec3<T>(T(1), T(2), T(1))))).has_value());
+    // A shear.
+    glm_mat4<T> shear(T(1));
+    shear[1][0] = T(0.2);
+    CHECK_FALSE(try_from_mat4(from_glm(rigid * shear)).has_value());
+    // Reflections: det < 0, although orthonormal.
+    CHECK_FALSE(try_from_mat4(from_glm(rigid * glm::scale(glm_mat4<T>(T(1)), glm_vec3<T>(T(-1), T(1), T(1))))).has_value());
+    const vec3<T> n = rng.unit_vector();
+    CHECK_FALSE(try_from_mat4(from_glm(glm_reflection(n, T(1)))).has_value());
+    // Projective bottom rows.
+    mat4<T> projective = from_glm(rigid);
+    projective(3, 2) = T(0.1);
+    CHECK_FALSE(try_from_mat4(projective).has_value());
+    mat4<T> weighted = from_glm(rigid);
+    weighted(3, 3) = T(2);
+    CHECK_FALSE(try_from_mat4(weighted).has_value());
+    CHECK_FALSE(try_from_mat4(from_glm(glm::perspective(T(1), T(1.5), T(0.1), T(10)) * rigid)).has_value());
+    // Just outside the tolerance fails, inside it passes.
+    // Stretching the first column by 1 + s changes the Gram entry (0, 0) by ≈ 2s.
+    const mat4<T> base = from_glm(glm::translate(rigid, t));
+    mat4<T> outside = base, inside = base;
+    for (std::size_t r = 0; r < 3; ++r) {
+      outside(r, 0) *= T(1) + T(2) * tol;  // |RᵀR − I| ≈ 4 tol
+      inside(r, 0) *= T(1) + tol / T(4);   // |RᵀR − I| ≈ tol/2
+    }
+    CHECK_FALSE(is_rigid(outside));
+    CHECK_FALSE(try_from_mat4(outside).has_value());
+    CHECK(is_rigid(inside));
+    CHECK(try_from_mat4(outside, T(8) * tol).has_value());  // a looser stated tolerance accepts it
+    const auto accepted = try_from_mat4(inside);
+    REQUIRE(accepted.has_value());
+    CHECK(is_unit(*accepted, T(16) * epsilon<T>));  // renormalized Shepperd result
+  }
+  SECTION("non-finite entries") {
+    mat4<T> m = mat4<T>::identity();
+    m(0, 3) = std::numeric_limits<T>::infinity();
+    CHECK_FALSE(try_from_mat4(m).has_value());
+    m(0, 3) = std::numeric_limits<T>::quiet_NaN();
+    CHECK_FALSE(try_from_mat4(m).has_value());
+    m = mat4<T>::identity();
+    m(1, 1) = std::numeric_limits<T>::quiet_NaN();
+    CHECK_FALSE(try_from_mat4(m).has_value());
+    m = mat4<T>::identity();
+    m(3, 0) = std::numeric_limits<T>::quiet_NaN();
+    CHECK_FALSE(from_mat4(m).has_value());
+  }
+  SECTION("the zero matrix") {
+    CHECK_FALSE(from_mat4(mat4<T>::zero()).has_value());
+  }
+}
+
+TEMPLATE_TEST_CASE("the plane matrix is M^-T and the line matrix is the 6x6 Pluecker matrix", "[convert][glm]", float, double) {
+  using T = TestType;
+  random_source<T> rng(113);
+  const T tol = T(64) * epsilon<T> * T(32);  // entries ≤ 8.7, GLM's inverse adds roundings; values ≤ 32
+  for (int i = 0; i < random_cases; ++i) {
+    const auto [q, m] = random_rigid(rng, rng.angle());
+    const mat4<T> plane_matrix = to_plane_mat4(q);
+    CHECK(close(plane_matrix, from_glm(glm_plane_matrix(m)), tol));
+    const plane<T> pl = rng.any_plane();
+    CHECK(close(plane_matrix * pl, transform(q, pl), tol));
+    CHECK(close(plane_matrix * pl, glm_apply(m, pl), tol));
+
+    const square_matrix<T, 6> line_matrix = to_line_mat6(q);
+    const line<T> l = rng.any_line();
+    CHECK(close(line_matrix * l, transform(q, l), tol));
+    CHECK(close(line_matrix * l, glm_apply(m, l), tol));
+    // Structure [[R, 0], [[t]× R, R]]: upper-right block zero, diagonal blocks equal.
+    for (std::size_t r = 0; r < 3; ++r)
+      for (std::size_t c = 0; c < 3; ++c) {
+        CHECK(line_matrix(r, c + 3) == T(0));
+        CHECK(line_matrix(r, c) == line_matrix(r + 3, c + 3));
+      }
+    // M^{−T} M^{T} = I: the plane matrix is the inverse transpose of to_mat4.
+    CHECK(close(plane_matrix * transpose(to_mat4(q)), mat4<T>::identity(), tol));
+  }
+}
+
+// ---- GLM's own dual quaternion conversions (glm/gtx/dual_quaternion.hpp) --------------------
+// GLM's mat3x4_cast returns glm::mat<3, 4>: 3 columns of 4 rows, whose column c is ROW c of
+// the affine matrix [R | t] — the transpose of the 3x4 matrix one would write. So
+// glm::mat3x4_cast(q)[c][r] == to_mat4(q)(c, r) for c < 3, r < 4, and dualquat_cast expects
+// the same transposed layout.
+
+TEMPLATE_TEST_CASE("agreement with GLM's dualquat conversions (mat3x4_cast is transposed)", "[convert][glm]", float, double) {
+  using T = TestType;
+  random_source<T> rng(127);
+  const T tol = T(64) * epsilon<T> * T(8);  // entries ≤ 8.7
+  for (int i = 0; i < random_cases; ++i) {
+    const dual_quaternion<T> q = rng.rigid_motion();
+    const mat4<T> ours = to_mat4(q);
+    const glm_mat3x4<T> theirs = glm::mat3x4_cast(to_glm(q));
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r < 4; ++r)
+        CHECK(close(theirs[c][r], ours(static_cast<std::size_t>(c), static_cast<std::size_t>(r)), tol));
+    // dualquat_cast of the transposed 3x4 layout is from_mat4, up to sign.
+    glm_mat3x4<T> layout{};
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r < 4; ++r) layout[c][r] = ours(static_cast<std::size_t>(c), static_cast<std::size_t>(r));
+    const auto from_glm_cast = from_glm(glm::dualquat_cast(layout));
+    CHECK(close_up_to_sign(from_glm_cast, *from_mat4(ours), tol));
+    CHECK(close_up_to_sign(from_glm_cast, q, tol));
+    // GLM's dualquat(rotation, translation) constructor is from_rotation_translation.
+    const vec3<T> t = rng.vector(T(5));
+    const quaternion<T> r = rng.unit_quaternion();
+    CHECK(close(from_glm(glm::tdualquat<T, glm::defaultp>(to_glm(r), to_glm(t))),
+                dual_quaternion<T>::from_rotation_translation(r, t), tol));
+    // GLM's dualquat * vec3 moves points like transform().
+    const vec3<T> p = rng.vector(T(5));
+    CHECK(close(from_glm(to_glm(q) * to_glm(p)), transform(q, point<T>::at(p)).weighted_position, T(2) * tol));
+    // mat2x4_cast stores (x, y, z, w) columns; dualquat_cast(mat2x4) inverts it exactly.
+    CHECK(from_glm(glm::dualquat_cast(glm::mat2x4_cast(to_glm(q)))) == q);
+    // GLM's inverse of a unit dual quaternion is the quaternion conjugate.
+    CHECK(close(from_glm(glm::inverse(to_glm(q))), quaternion_conjugate(q), tol));
+  }
+}
