@@ -1,0 +1,595 @@
+// dualq/clifford/plane_model.hpp — the plane model Cl(3,0,1) (spec Part II ch. 2):
+// planes are vectors, lines are bivectors, points are trivectors, and every rigid motion,
+// reflection and perspective is a product in one algebra.
+//
+//   metric      e0² = 0, e1² = e2² = e3² = 1                                 (spec II 2.1)
+//   plane       (N; d)  ↦  N1e1 + N2e2 + N3e3 + d e0                         (spec II 2.2)
+//   point       (p; m)  ↦  m e123 − p1e023 + p2e013 − p3e012                  (spec II 2.2)
+//   line        (v, m)  ↦  v1e23 + v2e31 + v3e12 + m1e01 + m2e02 + m3e03       (spec II 2.3)
+//   motion      X ↦ R X R̃ for every grade, R = φ(q̂)                           (spec II 3)
+//   meet ∧, join P ∨ Q = D(D(P) ∧ D(Q)) = P & Q                              (spec II 2.3–2.4)
+//
+// Storage is the engine's bitmask order; e31 = −e13 (so a line's e13 coefficient is −v2).
+// The generic layer works on clifford::pga<T> (16 coefficients); the typed layer (the
+// dualq::point / plane / line element types and plane_model::motor) has closed forms for
+// the hot operations, each tested against the generic layer.
+//
+// Composition reads right to left as the book writes it: sandwich(b * a, X) applies a
+// first, then b; the same holds for reflector(b) * reflector(a) and motor products.
+#pragma once
+
+#include <cmath>
+#include <optional>
+
+#include "../config.hpp"
+#include "../dual_quaternion.hpp"
+#include "../elements.hpp"
+#include "../quaternion.hpp"
+#include "../vec3.hpp"
+#include "algebra.hpp"
+
+namespace dualq::plane_model {
+
+/// A multivector of Cl(3,0,1) with coefficients T.
+template <class T> using multivector = clifford::pga<T>;
+
+namespace blade = clifford::blade4;
+
+// =========================================================================================
+// The isomorphisms with dual quaternions (spec II 2.1–2.3)
+// =========================================================================================
+
+/// φ: dual quaternions → the even subalgebra, an algebra isomorphism    (spec II 2.1)
+///   O ↦ 1, i, j, k ↦ −e23, −e31, −e12, ε ↦ −e0123, εi, εj, εk ↦ −e01, −e02, −e03.
+/// φ(p̂q̂) = φ(p̂)φ(q̂); q̂* ↦ reverse, q̂̄ ↦ (e0 ↦ −e0), q̂† ↦ both.
+template <class T>
+constexpr multivector<T> from_dual_quaternion(const dual_quaternion<T>& q) noexcept {
+  multivector<T> r;
+  r[blade::scalar] = q.real.w;
+  r[blade::e23] = -q.real.x;
+  r[blade::e13] = q.real.y;  // −e31 = +e13
+  r[blade::e12] = -q.real.z;
+  r[blade::e0123] = -q.dual.w;
+  r[blade::e01] = -q.dual.x;
+  r[blade::e02] = -q.dual.y;
+  r[blade::e03] = -q.dual.z;
+  return r;
+}
+
+/// φ⁻¹ on the even part of X (odd coefficients are ignored)               (spec II 2.1)
+template <class T>
+constexpr dual_quaternion<T> to_dual_quaternion(const multivector<T>& x) noexcept {
+  return {{x[blade::scalar], -x[blade::e23], x[blade::e13], -x[blade::e12]},
+          {-x[blade::e0123], -x[blade::e01], -x[blade::e02], -x[blade::e03]}};
+}
+
+/// ψ(X) = φ(X) e123: dual-quaternion points, vectors and planes → odd elements. Equivariant:
+/// φ(q̂) ψ(X) φ(q̂)~ = ψ(q̂ X q̂†)                                            (spec II 2.2)
+template <class T>
+constexpr multivector<T> odd_from_dual_quaternion(const dual_quaternion<T>& x) noexcept {
+  return from_dual_quaternion(x) * multivector<T>::blade(blade::e123);
+}
+
+/// ψ⁻¹(X) = φ⁻¹(X e123⁻¹), e123⁻¹ = −e123 (even coefficients of X are ignored) (spec II 2.2)
+template <class T>
+constexpr dual_quaternion<T> odd_to_dual_quaternion(const multivector<T>& x) noexcept {
+  return to_dual_quaternion(clifford::odd_part(x) * multivector<T>::blade(blade::e123, T(-1)));
+}
+
+/// λ(L) = −φ(L): dual-quaternion lines v + εm → bivectors. Equivariant:
+/// φ(q̂) λ(L) φ(q̂)~ = λ(q̂ L q̂*)                                             (spec II 2.3)
+template <class T>
+constexpr multivector<T> line_from_dual_quaternion(const dual_quaternion<T>& l) noexcept {
+  return -from_dual_quaternion(l);
+}
+
+/// λ⁻¹(B) = φ⁻¹(−B)                                                          (spec II 2.3)
+template <class T>
+constexpr dual_quaternion<T> line_to_dual_quaternion(const multivector<T>& b) noexcept {
+  return to_dual_quaternion(-b);
+}
+
+/// The automorphism e0 ↦ −e0, the image of the dual conjugate q̂̄         (spec II 2.1)
+template <class T>
+constexpr multivector<T> flip_e0(const multivector<T>& x) noexcept { return clifford::flip_basis_vector(x, 0); }
+
+// =========================================================================================
+// Elements (spec II 2.2–2.3)
+// =========================================================================================
+
+/// The plane N·x + d = 0 as the vector N1e1 + N2e2 + N3e3 + d e0          (spec II 2.2)
+template <class T>
+constexpr multivector<T> plane(const vec3<T>& normal, T offset) noexcept {
+  multivector<T> r;
+  r[blade::e0] = offset;
+  r[blade::e1] = normal.x;
+  r[blade::e2] = normal.y;
+  r[blade::e3] = normal.z;
+  return r;
+}
+
+/// The point p (mass 1): e123 − p1e023 + p2e013 − p3e012                  (spec II 2.2)
+template <class T>
+constexpr multivector<T> point(const vec3<T>& position) noexcept {
+  multivector<T> r;
+  r[blade::e123] = T(1);
+  r[blade::e023] = -position.x;
+  r[blade::e013] = position.y;
+  r[blade::e012] = -position.z;
+  return r;
+}
+
+/// The vector (direction, point at infinity) v: −v1e023 + v2e013 − v3e012, no e123 part
+/// (spec II 2.2)
+template <class T>
+constexpr multivector<T> vector(const vec3<T>& v) noexcept {
+  multivector<T> r = point(v);
+  r[blade::e123] = T(0);
+  return r;
+}
+
+/// The line with direction v and moment m (Plücker, m = p × v):
+/// v1e23 + v2e31 + v3e12 + m1e01 + m2e02 + m3e03                           (spec II 2.3)
+template <class T>
+constexpr multivector<T> line(const vec3<T>& direction, const vec3<T>& moment) noexcept {
+  multivector<T> r;
+  r[blade::e23] = direction.x;
+  r[blade::e13] = -direction.y;  // v2 e31 = −v2 e13
+  r[blade::e12] = direction.z;
+  r[blade::e01] = moment.x;
+  r[blade::e02] = moment.y;
+  r[blade::e03] = moment.z;
+  return r;
+}
+
+/// The mass-point (p; m) as m e123 − p1e023 + p2e013 − p3e012 (p the weighted position).
+template <class T>
+constexpr multivector<T> embed(const dualq::point<T>& x) noexcept {
+  multivector<T> r = vector(x.weighted_position);
+  r[blade::e123] = x.mass;
+  return r;
+}
+/// The vector v (a point at infinity).
+template <class T> constexpr multivector<T> embed(const vec3<T>& v) noexcept { return vector(v); }
+/// The plane (N; d).
+template <class T> constexpr multivector<T> embed(const dualq::plane<T>& a) noexcept { return plane(a.normal, a.offset); }
+/// The line (v, m).
+template <class T> constexpr multivector<T> embed(const dualq::line<T>& l) noexcept { return line(l.direction, l.moment); }
+
+/// The grade-3 part read as a mass-point (p; m): m = X_e123, p = (−X_e023, X_e013, −X_e012).
+template <class T>
+constexpr dualq::point<T> extract_point(const multivector<T>& x) noexcept {
+  return {{-x[blade::e023], x[blade::e013], -x[blade::e012]}, x[blade::e123]};
+}
+/// The grade-3 weighted position (−X_e023, X_e013, −X_e012) (the vector of a direction).
+template <class T>
+constexpr vec3<T> extract_vector(const multivector<T>& x) noexcept { return extract_point(x).weighted_position; }
+/// The grade-1 part read as the plane (N; d) = ((X_e1, X_e2, X_e3); X_e0).
+template <class T>
+constexpr dualq::plane<T> extract_plane(const multivector<T>& x) noexcept {
+  return {{x[blade::e1], x[blade::e2], x[blade::e3]}, x[blade::e0]};
+}
+/// The grade-2 part read as the line (v, m) = ((X_e23, X_e31, X_e12), (X_e01, X_e02, X_e03)).
+template <class T>
+constexpr dualq::line<T> extract_line(const multivector<T>& x) noexcept {
+  return {{x[blade::e23], -x[blade::e13], x[blade::e12]}, {x[blade::e01], x[blade::e02], x[blade::e03]}};
+}
+
+// =========================================================================================
+// Meet, join, incidence, distances (spec II 2.2–2.4)
+// =========================================================================================
+
+/// The Goldman duality D of spec II 2.4 (e0↔e123, e1↔e032, e2↔e013, e3↔e021, e01↔e23,
+/// e02↔e31, e03↔e12, 1↔−e0123): points ↔ planes, (v, m) ↔ (m, v) on lines. An involution.
+template <class T> constexpr multivector<T> dual(const multivector<T>& x) noexcept { return clifford::dual(x); }
+
+/// The meet (intersection) a ∧ b: two planes give their line, a line and a plane give their
+/// point, three planes a ∧ b ∧ c their point                             (spec II 2.2–2.3)
+template <class T> constexpr multivector<T> meet(const multivector<T>& a, const multivector<T>& b) noexcept { return a ^ b; }
+
+/// The join P ∨ Q = D(D(P) ∧ D(Q)): two points give the line P → Q (v = q − p, m = p × q),
+/// a point and a line give their plane. Equals the regressive product P & Q (spec II 2.4)
+template <class T>
+constexpr multivector<T> join(const multivector<T>& p, const multivector<T>& q) noexcept {
+  return clifford::dual(clifford::dual(p) ^ clifford::dual(q));
+}
+
+/// a ∧ P = (N·p + d m) e0123 for a plane a and a point P: the e0123 coefficient (spec II 2.2)
+template <class T>
+constexpr T incidence(const multivector<T>& a, const multivector<T>& p) noexcept { return (a ^ p)[blade::e0123]; }
+
+/// Whether the point P lies on the plane a: |(a ∧ P)_e0123| ≤ tol         (spec II 2.2)
+template <class T>
+bool point_on_plane(const multivector<T>& p, const multivector<T>& a, T tol = default_tolerance<T>) noexcept {
+  return std::fabs(incidence(a, p)) <= tol;
+}
+
+namespace detail {
+template <class T>
+T max_abs_coefficient(const multivector<T>& x) noexcept {
+  T m = T(0);
+  for (const T& c : x.coefficients) m = std::fmax(m, std::fabs(c));
+  return m;
+}
+}  // namespace detail
+
+/// Whether the line L lies in the plane a: L ∧ a = ψ(L ∩ a) = 0 (every coefficient ≤ tol)
+/// (spec II 2.3)
+template <class T>
+bool line_in_plane(const multivector<T>& l, const multivector<T>& a, T tol = default_tolerance<T>) noexcept {
+  return detail::max_abs_coefficient(l ^ a) <= tol;
+}
+
+/// Whether the point P lies on the line L: D(P) ∧ D(L) = 0 (every coefficient ≤ tol)
+/// (spec II 2.3)
+template <class T>
+bool point_on_line(const multivector<T>& p, const multivector<T>& l, T tol = default_tolerance<T>) noexcept {
+  return detail::max_abs_coefficient(clifford::dual(p) ^ clifford::dual(l)) <= tol;
+}
+
+/// L1 ∧ L2 = (v1·m2 + v2·m1) e0123 (the reciprocal product): the e0123 coefficient (spec II 2.3)
+template <class T>
+constexpr T reciprocal_product(const multivector<T>& l1, const multivector<T>& l2) noexcept { return (l1 ^ l2)[blade::e0123]; }
+
+/// Whether two lines are coplanar: |L1 ∧ L2| ≤ tol                            (spec II 2.3)
+template <class T>
+bool lines_coplanar(const multivector<T>& l1, const multivector<T>& l2, T tol = default_tolerance<T>) noexcept {
+  return std::fabs(reciprocal_product(l1, l2)) <= tol;
+}
+
+/// Whether a bivector B is a line: B ∧ B = 2(v·m) e0123 = 0 (|coefficient| ≤ tol)  (spec II 2.3)
+template <class T>
+bool is_line(const multivector<T>& b, T tol = default_tolerance<T>) noexcept {
+  return std::fabs((b ^ b)[blade::e0123]) <= tol;
+}
+
+/// Signed distance from the point P (mass m ≠ 0) to the plane a (N ≠ 0):
+/// (a ∧ P)_e0123 / (|N| m) = (N·p/m + d)/|N|. Empty when N = 0 or m = 0.  (spec II 2.3)
+template <class T>
+std::optional<T> try_signed_distance(const multivector<T>& a, const multivector<T>& p) noexcept {
+  const T n = length(extract_plane(a).normal), m = p[blade::e123];
+  if (!(n > T(0)) || m == T(0)) return std::nullopt;
+  return incidence(a, p) / (n * m);
+}
+/// Signed distance point–plane (see try_signed_distance). Precondition: N ≠ 0, m ≠ 0
+/// (asserted; yields 0 if the handler returns).
+template <class T>
+T signed_distance(const multivector<T>& a, const multivector<T>& p) noexcept {
+  const std::optional<T> r = try_signed_distance(a, p);
+  DUALQ_ASSERT(r.has_value(), "plane_model::signed_distance: zero plane normal or point mass");
+  return r ? *r : T(0);
+}
+
+/// Distance between two points (masses m1, m2 ≠ 0): |v| of P ∨ Q divided by |m1 m2|.
+/// Empty when a mass is 0.                                                  (spec II 2.3)
+template <class T>
+std::optional<T> try_distance_point_point(const multivector<T>& p, const multivector<T>& q) noexcept {
+  const T mp = p[blade::e123], mq = q[blade::e123];
+  if (mp == T(0) || mq == T(0)) return std::nullopt;
+  return length(extract_line(join(p, q)).direction) / std::fabs(mp * mq);
+}
+/// Distance point–point (see try_). Precondition: masses ≠ 0 (asserted; 0 if the handler returns).
+template <class T>
+T distance_point_point(const multivector<T>& p, const multivector<T>& q) noexcept {
+  const std::optional<T> r = try_distance_point_point(p, q);
+  DUALQ_ASSERT(r.has_value(), "plane_model::distance_point_point: point of mass 0");
+  return r ? *r : T(0);
+}
+
+/// Distance from the point P (mass m ≠ 0) to the line L (v ≠ 0): |normal(P ∨ L)| / (|v| |m|).
+/// Empty when m = 0 or v = 0 (a line at infinity).                          (spec II 2.3)
+template <class T>
+std::optional<T> try_distance_point_line(const multivector<T>& p, const multivector<T>& l) noexcept {
+  const T m = p[blade::e123], v = length(extract_line(l).direction);
+  if (m == T(0) || !(v > T(0))) return std::nullopt;
+  return length(extract_plane(join(p, l)).normal) / (v * std::fabs(m));
+}
+/// Distance point–line (see try_). Precondition: m ≠ 0, v ≠ 0 (asserted; 0 if the handler returns).
+template <class T>
+T distance_point_line(const multivector<T>& p, const multivector<T>& l) noexcept {
+  const std::optional<T> r = try_distance_point_line(p, l);
+  DUALQ_ASSERT(r.has_value(), "plane_model::distance_point_line: point of mass 0 or line at infinity");
+  return r ? *r : T(0);
+}
+
+/// a · b = N1 · N2 for planes: the cosine of the dihedral angle for unit normals (spec II 2.3)
+template <class T>
+constexpr T plane_dot(const multivector<T>& a, const multivector<T>& b) noexcept { return (a | b)[blade::scalar]; }
+
+// =========================================================================================
+// Rotors, motors, reflectors (spec II 3)
+// =========================================================================================
+
+/// X ↦ R X R̃, the action of a rotor or motor on every grade                  (spec II 3)
+template <class T>
+constexpr multivector<T> apply(const multivector<T>& r, const multivector<T>& x) noexcept { return clifford::sandwich(r, x); }
+
+/// The translator by t: φ(O + εt/2) = 1 − ½(t1e01 + t2e02 + t3e03) = 1 − e0 t/2. Moves
+/// points by +t                                                               (spec II 3)
+template <class T>
+constexpr multivector<T> translator(const vec3<T>& t) noexcept {
+  return from_dual_quaternion(dual_quaternion<T>::translation(t));
+}
+
+/// The rotor by `angle` about `axis` through O (axis ≠ 0, normalized here):
+/// cos(θ/2) − sin(θ/2)(u1e23 + u2e31 + u3e12) = φ(cos(θ/2) + sin(θ/2)u)     (spec II 3)
+/// Precondition: axis ≠ 0 (asserted; the identity if the handler returns).
+template <class T>
+multivector<T> rotor(T angle, const vec3<T>& axis) noexcept {
+  const std::optional<vec3<T>> u = try_normalize(axis);
+  DUALQ_ASSERT(u.has_value(), "plane_model::rotor: zero axis");
+  if (!u) return multivector<T>::scalar(T(1));
+  const T c = std::cos(angle / T(2)), s = std::sin(angle / T(2));
+  return multivector<T>::scalar(c) - s * line(*u, vec3<T>::zero());
+}
+
+/// The rotor by `angle` about the line `axis` (direction ≠ 0, any length):
+/// exp(−(θ/2) λ(L̂)) = cos(θ/2) − sin(θ/2) λ(L̂), L̂ = (v, m)/|v|             (spec II 3)
+/// Precondition: axis.direction ≠ 0 (asserted; the identity if the handler returns).
+template <class T>
+multivector<T> rotor(T angle, const dualq::line<T>& axis) noexcept {
+  const T n = length(axis.direction);
+  DUALQ_ASSERT(n > T(0), "plane_model::rotor: axis line has zero direction");
+  if (!(n > T(0))) return multivector<T>::scalar(T(1));
+  const T c = std::cos(angle / T(2)), s = std::sin(angle / T(2));
+  return multivector<T>::scalar(c) - (s / n) * line(axis.direction, axis.moment);
+}
+
+/// The motor of the screw motion: rotation by `angle` about `axis` and translation by
+/// `distance` along its unit direction: φ(cos(θ̂/2) + sin(θ̂/2) L̂), θ̂ = θ + εd  (spec II 3, 1.4.3)
+/// Precondition: axis.direction ≠ 0 (asserted; the identity if the handler returns).
+template <class T>
+multivector<T> motor(T angle, T distance, const dualq::line<T>& axis) noexcept {
+  return from_dual_quaternion(dual_quaternion<T>::screw(angle, distance, axis));
+}
+
+/// The reflector of the plane a: a/|N| (a unit plane). Empty when N = 0 (the plane at
+/// infinity is no mirror)                                                      (spec II 3)
+template <class T>
+std::optional<multivector<T>> try_reflector(const multivector<T>& a) noexcept {
+  const T n = length(extract_plane(a).normal);
+  if (!(n > T(0)) || !std::isfinite(n)) return std::nullopt;
+  return (T(1) / n) * clifford::grade<1>(a);
+}
+/// The reflector a/|N| of the plane a. Precondition: N ≠ 0 (asserted; returns a unchanged).
+template <class T>
+multivector<T> reflector(const multivector<T>& a) noexcept {
+  const std::optional<multivector<T>> r = try_reflector(a);
+  DUALQ_ASSERT(r.has_value(), "plane_model::reflector: plane with zero normal");
+  return r ? *r : a;
+}
+/// The reflector of the plane (N; d).
+template <class T>
+multivector<T> reflector(const dualq::plane<T>& a) noexcept { return reflector(plane_model::embed(a)); }
+
+/// The mirror image of X in the plane a (normalized here), with the sign table of spec II 3
+/// that keeps the DQ orientations:
+///   grade 1 (plane) −aXa,  grade 2 (line) −aXa,  grade 3 (point) +aXa;
+/// grade 0 is kept (+aXa) and grade 4 −aXa keeps e0123 (a choice; no geometry lives there).
+/// Composition: reflect in a, then in b is the rotor b a (acting by sandwich).
+/// Precondition: N ≠ 0 (asserted; X unchanged if the handler returns).
+template <class T>
+multivector<T> reflect(const multivector<T>& a, const multivector<T>& x) noexcept {
+  const std::optional<multivector<T>> r = try_reflector(a);
+  DUALQ_ASSERT(r.has_value(), "plane_model::reflect: plane with zero normal");
+  if (!r) return x;
+  const multivector<T> image = *r * x * *r;
+  multivector<T> out;
+  for (unsigned i = 0; i < multivector<T>::blade_count; ++i) {
+    const int k = multivector<T>::grade_of(i);
+    out[i] = (k == 0 || k == 3) ? image[i] : -image[i];
+  }
+  return out;
+}
+
+/// Orthogonal projection of the point P onto the plane a (normalized here): (P + aPa)/2.
+/// Keeps the mass. Precondition: N ≠ 0 (asserted; P unchanged)               (spec II 3)
+template <class T>
+multivector<T> orthogonal_projection(const multivector<T>& a, const multivector<T>& p) noexcept {
+  const std::optional<multivector<T>> r = try_reflector(a);
+  DUALQ_ASSERT(r.has_value(), "plane_model::orthogonal_projection: plane with zero normal");
+  if (!r) return p;
+  return T(0.5) * (p + *r * p * *r);
+}
+
+// =========================================================================================
+// Perspective and pseudo-perspective (spec II 3, spec 1.7)
+// =========================================================================================
+
+/// Pseudo-perspective from the eye E onto the plane S through Q with normal N (normalized
+/// here), on any element X (points in practice):
+///   Pseudo(X) = T_F D(T_{N/h} D(T̃_F X T_F) T̃_{N/h}) T̃_F,
+///   h = (E − Q)·N (eye height, ≠ 0), F = E − hN (the foot of the eye on S).
+/// On mass-points it is the matrix M_pseudo/h of spec 1.7.4: fixes S, sends E to infinity.
+/// Empty when h = 0 (eye on S) or N = 0.
+template <class T>
+std::optional<multivector<T>> try_pseudo_perspective(const vec3<T>& eye, const vec3<T>& through,
+                                                     const vec3<T>& normal, const multivector<T>& x) noexcept {
+  const std::optional<vec3<T>> n = try_normalize(normal);
+  if (!n) return std::nullopt;
+  const T h = dot(eye - through, *n);
+  if (h == T(0) || !std::isfinite(h)) return std::nullopt;
+  const vec3<T> foot = eye - h * *n;
+  const multivector<T> to_foot = translator(foot), shear = translator((T(1) / h) * *n);
+  const multivector<T> y = clifford::reverse(to_foot) * x * to_foot;  // translate by −F
+  const multivector<T> z = clifford::dual(clifford::sandwich(shear, clifford::dual(y)));
+  return apply(to_foot, z);
+}
+/// Pseudo-perspective (see try_pseudo_perspective). Precondition: h ≠ 0, N ≠ 0 (asserted;
+/// X unchanged if the handler returns).
+template <class T>
+multivector<T> pseudo_perspective(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal,
+                                  const multivector<T>& x) noexcept {
+  const std::optional<multivector<T>> r = try_pseudo_perspective(eye, through, normal, x);
+  DUALQ_ASSERT(r.has_value(), "plane_model::pseudo_perspective: eye on the plane or zero normal");
+  return r ? *r : x;
+}
+
+/// Perspective projection of the point P from E onto S: the orthogonal projection onto S
+/// of Pseudo(P), (Y + sYs)/2 with s = N·e − (N·Q)e0 unit. On mass-points it is M_persp/h of
+/// spec 1.7.3; a point on the plane through E parallel to S gets mass 0 (a vanishing
+/// direction, not divided), and P = E gives 0. Empty when h = 0 or N = 0.
+template <class T>
+std::optional<multivector<T>> try_perspective(const vec3<T>& eye, const vec3<T>& through,
+                                              const vec3<T>& normal, const multivector<T>& p) noexcept {
+  const std::optional<multivector<T>> y = try_pseudo_perspective(eye, through, normal, p);
+  if (!y) return std::nullopt;
+  const vec3<T> n = normalize(normal);
+  const multivector<T> s = plane(n, -dot(n, through));
+  return T(0.5) * (*y + s * *y * s);
+}
+/// Perspective (see try_perspective). Precondition: h ≠ 0, N ≠ 0 (asserted; P unchanged).
+template <class T>
+multivector<T> perspective(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal,
+                           const multivector<T>& p) noexcept {
+  const std::optional<multivector<T>> r = try_perspective(eye, through, normal, p);
+  DUALQ_ASSERT(r.has_value(), "plane_model::perspective: eye on the plane or zero normal");
+  return r ? *r : p;
+}
+
+// =========================================================================================
+// Typed fast paths: grade-specific values and closed forms (spec II 5–6 trade-off)
+// =========================================================================================
+// Planes, points and lines use dualq's element types (plane<T>, point<T>, line<T>), whose
+// fields are exactly the plane-model coefficients listed at the top of this file. A motor
+// (even element) has its own type. Each closed form below equals the generic sandwich or
+// wedge on the embedded values (tests/test_plane_model.cpp) and costs a fraction of it.
+
+/// An even element s + b1e23 + b2e31 + b3e12 + t1e01 + t2e02 + t3e03 + p e0123 of Cl(3,0,1):
+/// a motor when it is φ of a unit dual quaternion (s, b, t, p need not be normalized).
+template <class T>
+struct motor_value {
+  T scalar = T(1);                           ///< coefficient of 1
+  vec3<T> bivector = vec3<T>::zero();        ///< coefficients of e23, e31, e12
+  vec3<T> ideal = vec3<T>::zero();           ///< coefficients of e01, e02, e03
+  T pseudoscalar = T(0);                     ///< coefficient of e0123
+
+  static constexpr motor_value identity() noexcept { return {}; }
+  /// The even part of X.
+  static constexpr motor_value from_multivector(const multivector<T>& x) noexcept {
+    return {x[blade::scalar], {x[blade::e23], -x[blade::e13], x[blade::e12]},
+            {x[blade::e01], x[blade::e02], x[blade::e03]}, x[blade::e0123]};
+  }
+  /// φ(q̂) (spec II 2.1): s = q0.w, b = −vec q0, t = −vec q1, p = −q1.w.
+  static constexpr motor_value from_dual_quaternion(const dual_quaternion<T>& q) noexcept {
+    return {q.real.w, -q.real.vector(), -q.dual.vector(), -q.dual.w};
+  }
+  constexpr multivector<T> to_multivector() const noexcept {
+    multivector<T> r;
+    r[blade::scalar] = scalar;
+    r[blade::e23] = bivector.x;
+    r[blade::e13] = -bivector.y;
+    r[blade::e12] = bivector.z;
+    r[blade::e01] = ideal.x;
+    r[blade::e02] = ideal.y;
+    r[blade::e03] = ideal.z;
+    r[blade::e0123] = pseudoscalar;
+    return r;
+  }
+  /// φ⁻¹ (spec II 2.1).
+  constexpr dual_quaternion<T> to_dual_quaternion() const noexcept {
+    return {quaternion<T>::from_parts(scalar, -bivector), quaternion<T>::from_parts(-pseudoscalar, -ideal)};
+  }
+};
+
+namespace detail {
+// q0 = (s, w), pure v: q0 v q0* = (s² − w·w) v + 2 (w·v) w + 2 s (w × v)
+template <class T>
+constexpr vec3<T> conjugate_pure(T s, const vec3<T>& w, const vec3<T>& v) noexcept {
+  return (s * s - dot(w, w)) * v + (T(2) * dot(w, v)) * w + (T(2) * s) * cross(w, v);
+}
+}  // namespace detail
+
+/// The product a b of two even elements, the motor that applies b first, then a: the
+/// closed form of the geometric product on the 8 even coefficients, equal to
+/// φ(φ⁻¹(a) φ⁻¹(b)) (the DQ product, about 48 multiplications; spec II 2.1).
+template <class T>
+constexpr motor_value<T> operator*(const motor_value<T>& a, const motor_value<T>& b) noexcept {
+  // With q0 = (s, −B), q1 = (−p, −t):  (a0 + εa1)(b0 + εb1) = a0b0 + ε(a0b1 + a1b0).
+  // Real: (sa sb − Ba·Bb) − (sa Bb + sb Ba) + Ba×Bb  (as −B)  ⇒  B' = sa Bb + sb Ba − Ba×Bb.
+  const T s = a.scalar * b.scalar - dot(a.bivector, b.bivector);
+  const vec3<T> bv = a.scalar * b.bivector + b.scalar * a.bivector - cross(a.bivector, b.bivector);
+  // Dual: a0 b1 + a1 b0 with a0 = (sa, −Ba), b1 = (−pb, −tb), a1 = (−pa, −ta), b0 = (sb, −Bb).
+  //   scalar: −sa pb − Ba·tb − pa sb − ta·Bb            ⇒  p' = sa pb + pa sb + Ba·tb + ta·Bb
+  //   vector: −sa tb + pb Ba + Ba×tb + pa Bb − sb ta + ta×Bb  ⇒  t' = −(that)
+  const T p = a.scalar * b.pseudoscalar + a.pseudoscalar * b.scalar + dot(a.bivector, b.ideal) + dot(a.ideal, b.bivector);
+  const vec3<T> t = a.scalar * b.ideal + b.scalar * a.ideal - b.pseudoscalar * a.bivector - a.pseudoscalar * b.bivector -
+                    cross(a.bivector, b.ideal) - cross(a.ideal, b.bivector);
+  return {s, bv, t, p};
+}
+
+template <class T>
+constexpr bool operator==(const motor_value<T>& a, const motor_value<T>& b) noexcept {
+  return a.scalar == b.scalar && a.bivector == b.bivector && a.ideal == b.ideal && a.pseudoscalar == b.pseudoscalar;
+}
+template <class T>
+constexpr bool operator!=(const motor_value<T>& a, const motor_value<T>& b) noexcept { return !(a == b); }
+
+/// Reverse M̃ of an even element: the bivector parts change sign (φ of q̂*).
+template <class T>
+constexpr motor_value<T> reverse(const motor_value<T>& m) noexcept { return {m.scalar, -m.bivector, -m.ideal, m.pseudoscalar}; }
+
+/// M P M̃ for a mass-point (p; m) in closed form (any even M, not only unit ones): with
+/// q̂ = φ⁻¹(M) = (s, w) + ε(a, b),  m' = m|q0|²,  p' = q0 p q0* + 2m vec(q1 q0*),
+/// vec(q1 q0*) = s b − a w − b × w                                        (spec II 2.2, 3)
+template <class T>
+constexpr dualq::point<T> apply(const motor_value<T>& motor, const dualq::point<T>& x) noexcept {
+  const T s = motor.scalar, a = -motor.pseudoscalar;
+  const vec3<T> w = -motor.bivector, b = -motor.ideal;
+  const vec3<T> moved = detail::conjugate_pure(s, w, x.weighted_position);
+  const vec3<T> shift = s * b - a * w - cross(b, w);
+  return {moved + (T(2) * x.mass) * shift, x.mass * (s * s + dot(w, w))};
+}
+/// M v M̃ for a vector (direction): the rotation part only (mass 0).
+template <class T>
+constexpr vec3<T> apply(const motor_value<T>& motor, const vec3<T>& v) noexcept {
+  return detail::conjugate_pure(motor.scalar, -motor.bivector, v);
+}
+/// M a M̃ for a plane (N; d) in closed form: N' = q0 N q0*, d' = d|q0|² + 2 scal(q1 N q0*),
+/// scal(q1 N q0*) = −s b·N + a w·N + (b × N)·w                            (spec II 2.2, 3)
+template <class T>
+constexpr dualq::plane<T> apply(const motor_value<T>& motor, const dualq::plane<T>& x) noexcept {
+  const T s = motor.scalar, a = -motor.pseudoscalar;
+  const vec3<T> w = -motor.bivector, b = -motor.ideal;
+  const vec3<T>& n = x.normal;
+  return {detail::conjugate_pure(s, w, n),
+          x.offset * (s * s + dot(w, w)) + T(2) * (-s * dot(b, n) + a * dot(w, n) + dot(cross(b, n), w))};
+}
+/// M L M̃ for a line (v, m) in closed form: v' = q0 v q0*, m' = q0 m q0* + 2 vec(q1 v q0*),
+/// with (c, u) = q1 v = (−b·v, a v + b × v):  vec(q1 v q0*) = −c w + s u − u × w  (spec II 2.3, 3)
+template <class T>
+constexpr dualq::line<T> apply(const motor_value<T>& motor, const dualq::line<T>& x) noexcept {
+  const T s = motor.scalar, a = -motor.pseudoscalar;
+  const vec3<T> w = -motor.bivector, b = -motor.ideal;
+  const T c = -dot(b, x.direction);
+  const vec3<T> u = a * x.direction + cross(b, x.direction);
+  return {detail::conjugate_pure(s, w, x.direction),
+          detail::conjugate_pure(s, w, x.moment) + T(2) * (s * u - c * w - cross(u, w))};
+}
+
+/// a ∧ b for two planes: the line (N1 × N2, d1 N2 − d2 N1)                 (spec II 2.3, 1.3.3)
+template <class T>
+constexpr dualq::line<T> meet(const dualq::plane<T>& a, const dualq::plane<T>& b) noexcept {
+  return {cross(a.normal, b.normal), a.offset * b.normal - b.offset * a.normal};
+}
+/// L ∧ a for a line and a plane: the mass-point ((N·v); N × m − d v); mass 0 when L ∥ a,
+/// all zero when L lies in a                                                (spec II 2.3, 1.3.3)
+template <class T>
+constexpr dualq::point<T> meet(const dualq::line<T>& l, const dualq::plane<T>& a) noexcept {
+  return {cross(a.normal, l.moment) - a.offset * l.direction, dot(a.normal, l.direction)};
+}
+/// a ∧ b ∧ c for three planes: mass det[N1 N2 N3], weighted position
+/// −(d1 N2×N3 + d2 N3×N1 + d3 N1×N2)                                         (spec II 2.2, 1.3.3)
+template <class T>
+constexpr dualq::point<T> meet(const dualq::plane<T>& a, const dualq::plane<T>& b, const dualq::plane<T>& c) noexcept {
+  return {-(a.offset * cross(b.normal, c.normal) + b.offset * cross(c.normal, a.normal) + c.offset * cross(a.normal, b.normal)),
+          dot(a.normal, cross(b.normal, c.normal))};
+}
+/// P ∨ Q for two mass-points (p; m1), (q; m2): the line (m1 q − m2 p, p × q), i.e. p → q for
+/// unit masses                                                                (spec II 2.4)
+template <class T>
+constexpr dualq::line<T> join(const dualq::point<T>& p, const dualq::point<T>& q) noexcept {
+  return {p.mass * q.weighted_position - q.mass * p.weighted_position, cross(p.weighted_position, q.weighted_position)};
+}
+
+}  // namespace dualq::plane_model
