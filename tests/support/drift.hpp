@@ -93,12 +93,16 @@ struct result {
   std::array<series, 4> dq_float, dq_double, glm_float, glm_double;
 };
 
-/// Log-spaced sample steps 1, 2, 5, 10, 20, 50, … ≤ steps, always ending at `steps`.
-inline std::vector<long> sample_steps(long steps) {
+/// Log-spaced sample steps 1, 2, 5, 10, 20, 50, … ≤ steps (with `fine`: 1, 1.5, 2, 3, 4, 5, 7
+/// per decade, for the plot), always ending at `steps`.
+inline std::vector<long> sample_steps(long steps, bool fine = false) {
   std::vector<long> out;
+  const std::vector<long> tenths = fine ? std::vector<long>{10, 15, 20, 30, 40, 50, 70} : std::vector<long>{10, 20, 50};
   for (long decade = 1; decade <= steps; decade *= 10)
-    for (long m : {1L, 2L, 5L})
-      if (m * decade <= steps) out.push_back(m * decade);
+    for (long m : tenths) {
+      const long s = m * decade / 10;
+      if (s <= steps && (out.empty() || out.back() != s)) out.push_back(s);
+    }
   if (out.empty() || out.back() != steps) out.push_back(steps);
   return out;
 }
@@ -207,7 +211,8 @@ struct glm_chain {
 };
 
 /// Runs the experiment for `steps` random steps from `seed`.
-inline result run(long steps, std::uint64_t seed = 20240601) {
+/// With `fine`, samples 7 times per decade instead of 3 (for the plot).
+inline result run(long steps, bool fine = false, std::uint64_t seed = 20240601) {
   random_source<double> rng(seed);
   dual_quaternion<reference_t> reference = dual_quaternion<reference_t>::identity();
   std::array<dq_chain<float>, 4> dqf;
@@ -218,7 +223,7 @@ inline result run(long steps, std::uint64_t seed = 20240601) {
     dqf[i].period = dqd[i].period = gf[i].period = gd[i].period = periods[i];
     dqf[i].history.period = dqd[i].history.period = gf[i].history.period = gd[i].history.period = periods[i];
   }
-  const std::vector<long> when = sample_steps(steps);
+  const std::vector<long> when = sample_steps(steps, fine);
   std::size_t next_sample = 0;
   for (long index = 1; index <= steps; ++index) {
     // The exact step, in long double: a rotation by a small angle about a random axis, then
