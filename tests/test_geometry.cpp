@@ -145,6 +145,7 @@ TEMPLATE_TEST_CASE("affine position of mass-points; points at infinity stay homo
   // Tolerance on the mass, and overflow to infinity, also give empty.
   CHECK_FALSE(try_affine(point<T>{{T(1), T(1), T(1)}, T(1e-3)}, T(1e-2)).has_value());
   CHECK(try_affine(point<T>{{T(1), T(1), T(1)}, T(1e-3)}, T(1e-4)).has_value());
+  CHECK_FALSE(try_affine(point<T>{{T(1), T(1), T(1)}, T(-0.5)}, T(0.5)).has_value());  // |m| ≤ tolerance is empty
   const T huge = std::numeric_limits<T>::max();
   CHECK_FALSE(try_affine(point<T>{{huge, T(0), T(0)}, T(0.5)}).has_value());  // 2·max = inf
 }
@@ -810,4 +811,24 @@ TEMPLATE_TEST_CASE("join of two points = D(line of the planes D P1, D P2)", "[ge
       CHECK(close(l, line<T>{w * affine_line.direction, w * affine_line.moment}, 64 * eps<T> * T(400)));  // |p/m| ≤ 35
     }
   }
+}
+
+// The example of docs/geometry.md, with its stated values.
+TEST_CASE("docs/geometry.md example", "[geometry][docs]") {
+  const plane<double> floor{{0, 0, 1}, 0}, wall{{1, 0, 0}, -2};
+  const line<double> corner = intersect(floor, wall);  // the line x = 2, z = 0
+  CHECK(corner == line<double>::from_point_direction({2, 0, 0}, {0, 1, 0}));
+  const point<double> p = point<double>::at({0, 3, 1});
+  const plane<double> through = join(corner, p);
+  CHECK(on(p, through));
+  CHECK(on(corner, through));
+  CHECK(distance(p, floor) == 1.0);
+  CHECK(close(distance(p, corner), std::sqrt(5.0), 4 * eps<double>));
+  const line<double> ray = join(p, point<double>::at({4, 3, -1}));
+  const point<double> hit = intersect(ray, floor);
+  const auto x = try_affine(hit);
+  REQUIRE(x.has_value());
+  CHECK(*x == vec3<double>{2, 3, 0});
+  const dual_number<double> angle = dual_angle(corner, ray);  // the ray meets the corner: d = 0
+  CHECK(close(angle, dual_number<double>{pi<double> / 2, 0}, 4 * eps<double>));
 }
