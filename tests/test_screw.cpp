@@ -254,6 +254,23 @@ TEMPLATE_TEST_CASE("screws with θ near 0 and near 2π: no NaN, exact round trip
   CHECK(close(from_screw(s), tiny, T(16) * epsilon<T>));
 }
 
+TEMPLATE_TEST_CASE("a small relative rotation computed as a product: d stays stable", "[screw][edge]", float, double) {
+  using T = TestType;
+  // q = A* (A S) = S up to absolute rounding ε |t_A| in every component. d = u·t is stable;
+  // the equal −2 scal(q1)/sin(θ/2) would carry ε |t_A| / sin(θ/2) (spec 1.4.3).
+  dualq::test::random_source<T> rng(1407);
+  const line<T> axis = line<T>::from_point_direction({T(0.5), T(-1), T(0.25)}, normalize(vec3<T>{T(2), T(1), T(-1)}));
+  const T angle = std::is_same<T, float>::value ? T(1e-3) : T(1e-6);
+  const dual_quaternion<T> small = dual_quaternion<T>::screw(angle, T(0.5), axis);
+  for (int i = 0; i < 100; ++i) {
+    const dual_quaternion<T> big = rng.rigid_motion(50);
+    const dual_quaternion<T> q = quaternion_conjugate(big) * (big * small);
+    const screw_parameters<T> s = to_screw(q);
+    // ε |t_A| ≤ 90 ε absolute in q1, times the lever |a| ≤ 1.2 of the small axis for u·t.
+    CHECK(close(s.distance, T(0.5), T(64) * epsilon<T> * T(90)));
+  }
+}
+
 TEMPLATE_TEST_CASE("a tiny rotation about a far axis keeps its huge but exact moment", "[screw][edge]", float, double) {
   using T = TestType;
   // θ = 1e-3 about a line at distance 1e3 from O: the translation t ≈ θ·1e3 ≈ 1 is mostly
@@ -286,6 +303,8 @@ TEMPLATE_TEST_CASE("try_to_screw is empty exactly on non-unit input; to_screw as
     const screw_parameters<T> expected = to_screw(q);
     CHECK(close(s.angle, expected.angle, T(16) * epsilon<T>));
     CHECK(close(s.axis.direction, expected.axis.direction, T(16) * epsilon<T>));
+    CHECK(close(s.distance, expected.distance, T(16) * epsilon<T> * T(6)));  // |d| ≤ 5.2
+    CHECK(close(s.axis.moment, expected.axis.moment, T(64) * epsilon<T> * T(6)));
   }
   {
     dualq::test::assertion_probe probe;
