@@ -34,6 +34,7 @@
 // Namespace: dualq::clifford (the coefficient ring of the Clifford engine).
 #pragma once
 
+#include <iosfwd>
 #include <optional>
 #include <type_traits>
 
@@ -310,6 +311,26 @@ constexpr laurent<T, Lo, Hi> inverse(const laurent<T, Lo, Hi>& x) noexcept {
   const auto r = try_inverse(x);
   DUALQ_ASSERT(r.has_value(), "inverse(laurent): zero or infinitesimal value has no determined inverse");
   return r ? *r : laurent<T, Lo, Hi>{};
+}
+
+/// Writes the nonzero terms in ascending exponent, e.g. "1 eps^-1 + 2 + 0.5 eps"; "0" for
+/// zero; a value that lost terms below the window ends with " [terms lost below eps^Lo]".
+/// Declared with <iosfwd> only: the caller includes <ostream>.
+template <class CharT, class Traits, class T, int Lo, int Hi>
+std::basic_ostream<CharT, Traits>& operator<<(std::basic_ostream<CharT, Traits>& os, const laurent<T, Lo, Hi>& x) {
+  bool first = true;
+  for (int k = Lo; k <= Hi; ++k) {
+    const T c = x.coefficient(k);
+    if (c == T(0)) continue;
+    if (!first) os << " + ";
+    os << c;
+    if (k == 1) os << " eps";
+    else if (k != 0) os << " eps^" << k;
+    first = false;
+  }
+  if (first) os << '0';
+  if (x.lost_terms_below_window()) os << " [terms lost below eps^" << Lo << ']';
+  return os;
 }
 
 }  // namespace dualq::clifford

@@ -1,0 +1,601 @@
+// dualq/clifford/point_model.hpp — the point model of Clifford algebra: e0² = 1/ε
+// (spec Part II ch. 3).
+//
+// Points and vectors are the basic (grade-1) elements: the point p is e0 + p, the vector v
+// is v1e1 + v2e2 + v3e3. Lines are joins of two points (grade 2), planes joins of three
+// points or of a point and two vectors (grade 3). Rotors act on every grade by the sandwich
+// X ↦ R X R̃, versors reflect. The price: e0 squares to the infinite 1/ε, ε an infinitesimal,
+// so coefficients are Laurent polynomials in ε and results are read off as standard parts
+// (ε → 0) — Goldman's "infinitesimals must be discarded at the end".
+//
+// ε-bookkeeping (spec ch. 3 "ε-bookkeeping: the representation for the library"). Give the
+// term c εᵏ on a blade B the number g = k − f, f = 1 iff e0 ∈ B; then g(AB) = g(A) + g(B) +
+// f_A f_B. Geometric elements (plain coefficients) have g ∈ {−1, 0}; rotors and versors have
+// g ≥ 0 (every e0-blade carries ε). Hence in a sandwich, a wedge or the duality D no
+// infinitesimal term ever comes back into the standard part, terms of order ≥ 2 in a rotor
+// never matter, and the library can use:
+//   * multivector<T>  = clifford::multivector<laurent<T, −1, 1>, metric>: the generic
+//     multivector with exponent window [−1, +1] (every builder below returns it);
+//   * geometric elements with plain coefficients: the standard part of a multivector (only
+//     ε⁰ coefficients, see standard_part), or the library's own point/line/plane/vec3;
+//   * rotors and versors with coefficients c0 + c1 ε (they occupy exponents 0 and 1 of the
+//     same window; products of rotors never leave [0, 1]); modulo ε² a rotor IS a dual
+//     quaternion (to_dual_quaternion / from_dual_quaternion), the compact storage.
+// Products are truncated above ε¹ (exact for standard parts); an ε⁻² term (the product of two
+// infinite quantities, e.g. (P P)(P P)) is reported by laurent's error policy, and a
+// standard part requested while an ε⁻¹ survives (e.g. P P = 1/ε + |p|²) is reported as an
+// infinite quantity: asserted by standard_part, an empty optional from try_standard_part.
+//
+// Blades are bitmasks (clifford::blade4): e13 = e1e3, so the spec's e31 is −e13.
+// Composition reads as the book writes it: sandwich(b * a, x) applies a first, then b.
+#pragma once
+
+#include <cmath>
+#include <initializer_list>
+#include <optional>
+
+#include "../dual_quaternion.hpp"
+#include "../elements.hpp"
+#include "../quaternion.hpp"
+#include "../vec3.hpp"
+#include "algebra.hpp"
+#include "laurent.hpp"
+
+namespace dualq::point_model {
+
+/// The point-model metric (spec II 3 §1): e0² = 1/ε, e1² = e2² = e3² = 1; bit i ↔ e_i.
+/// `square<S>` needs a Scalar that holds ε⁻¹: clifford::laurent<T, Lo, Hi> with Lo ≤ −1.
+struct metric {
+  static constexpr int dimension = 4;
+  static constexpr int first_index = 0;
+  static constexpr bool squares_to_zero(int) noexcept { return false; }
+  template <class S>
+  static constexpr S square(int bit) noexcept { return bit == 0 ? S::inverse_epsilon() : S(1); }
+};
+
+/// The coefficient ring: Laurent polynomials c₋₁ε⁻¹ + c₀ + c₁ε, truncated above ε¹.
+template <class T> using scalar = clifford::laurent<T, -1, 1>;
+/// The generic point-model multivector (16 blades, window [−1, +1]).
+template <class T> using multivector = clifford::multivector<scalar<T>, metric>;
+
+namespace blade = clifford::blade4;
+using clifford::standard_part;
+using clifford::try_standard_part;
+
+/// The infinitesimal ε as a coefficient.
+template <class T> constexpr scalar<T> infinitesimal() noexcept { return scalar<T>::epsilon(); }
+
+// ---- standard parts (spec II 3 "ε-bookkeeping") ---------------------------------------------
+/// The standard part of every coefficient (ε → 0: infinitesimal terms dropped), or empty when
+/// an infinite part survives: some ε⁻¹ coefficient with magnitude > tolerance (or a term
+/// lost below the window). E.g. P P = 1/ε + |p|² for a point P is infinite; (P − Q)² is finite.
+template <class T>
+constexpr std::optional<multivector<T>> try_standard_part(const multivector<T>& x, T tolerance = T(0)) noexcept {
+  multivector<T> r;
+  for (unsigned i = 0; i < multivector<T>::blade_count; ++i) {
+    const auto s = x.coefficients[i].try_standard_part(tolerance);
+    if (!s) return std::nullopt;
+    r.coefficients[i] = scalar<T>(*s);
+  }
+  return r;
+}
+/// The standard part of every coefficient (ε → 0). Precondition: no infinite part survives
+/// (asserted; if the handler returns, the infinite parts are dropped as well).
+template <class T>
+constexpr multivector<T> standard_part(const multivector<T>& x) noexcept {
+  const auto r = try_standard_part(x);
+  DUALQ_ASSERT(r.has_value(), "point_model::standard_part: an infinite part (a power of 1/epsilon) survives");
+  if (r) return *r;
+  multivector<T> fallback;
+  for (unsigned i = 0; i < multivector<T>::blade_count; ++i) fallback.coefficients[i] = scalar<T>(x.coefficients[i].coefficient(0));
+  return fallback;
+}
+/// Whether no coefficient has an infinite part (see try_standard_part).
+template <class T>
+constexpr bool is_finite(const multivector<T>& x, T tolerance = T(0)) noexcept {
+  for (unsigned i = 0; i < multivector<T>::blade_count; ++i)
+    if (!x.coefficients[i].is_finite(tolerance)) return false;
+  return true;
+}
+
+namespace detail {
+// The standard part of one coefficient (asserted finite by the caller's contract).
+template <class T> constexpr T st(const scalar<T>& c) noexcept { return c.coefficient(0); }
+template <class T> constexpr T st(const multivector<T>& x, unsigned mask) noexcept { return x[mask].coefficient(0); }
+template <class T> constexpr void set(multivector<T>& x, unsigned mask, T value) noexcept { x[mask] = scalar<T>(value); }
+}  // namespace detail
+
+// ---- geometric elements (spec II 3 §2) --------------------------------------------------------
+/// The point p: e0 + p = e0 + p1e1 + p2e2 + p3e3 = χ_odd(O + ε p).
+template <class T>
+constexpr multivector<T> point(const vec3<T>& p) noexcept {
+  multivector<T> r;
+  detail::set(r, blade::e0, T(1));
+  detail::set(r, blade::e1, p.x);
+  detail::set(r, blade::e2, p.y);
+  detail::set(r, blade::e3, p.z);
+  return r;
+}
+/// The mass-point (p; m): m e0 + p (p the weighted position), χ_odd(m O + ε p); m = 0 is the
+/// vector p (a point at infinity).
+template <class T>
+constexpr multivector<T> point(const dualq::point<T>& x) noexcept {
+  multivector<T> r = point(x.weighted_position);
+  detail::set(r, blade::e0, x.mass);
+  return r;
+}
+/// The vector v = v1e1 + v2e2 + v3e3 (no e0 part) = χ_odd(ε v).
+template <class T>
+constexpr multivector<T> vector(const vec3<T>& v) noexcept {
+  return point(dualq::point<T>{v, T(0)});
+}
+/// The line with direction v and moment m (Plücker):
+///   e0∧v + I3 m = v1e01 + v2e02 + v3e03 + m1e23 + m2e31 + m3e12     (spec II 3 §2)
+/// It is P ∧ Q for the points p, q with v = q − p, m = p × q.
+template <class T>
+constexpr multivector<T> line(const vec3<T>& direction, const vec3<T>& moment) noexcept {
+  multivector<T> r;
+  detail::set(r, blade::e01, direction.x);
+  detail::set(r, blade::e02, direction.y);
+  detail::set(r, blade::e03, direction.z);
+  detail::set(r, blade::e23, moment.x);
+  detail::set(r, blade::e13, -moment.y);  // m2 e31 = −m2 e13
+  detail::set(r, blade::e12, moment.z);
+  return r;
+}
+/// The line (v, m) of the library: line(v, m).
+template <class T>
+constexpr multivector<T> line(const dualq::line<T>& l) noexcept { return line(l.direction, l.moment); }
+/// The plane N·x + d = 0:
+///   pm_plane(N, d) = d e123 − e0123 N = d e123 − N1e023 + N2e013 − N3e012 = χ_odd(N + εd)
+/// (spec II 3 §2): the plane model's point pattern, roles of points and planes exchanged.
+template <class T>
+constexpr multivector<T> plane(const vec3<T>& normal, T offset) noexcept {
+  multivector<T> r;
+  detail::set(r, blade::e123, offset);
+  detail::set(r, blade::e023, -normal.x);
+  detail::set(r, blade::e013, normal.y);
+  detail::set(r, blade::e012, -normal.z);
+  return r;
+}
+/// The plane (N; d) of the library: plane(N, d).
+template <class T>
+constexpr multivector<T> plane(const dualq::plane<T>& p) noexcept { return plane(p.normal, p.offset); }
+
+/// The mass-point (p; m) read from the grade-1 standard part: m = e0-coefficient, p = (e1, e2, e3).
+/// Precondition: those coefficients are finite (asserted by standard_part semantics: ε⁻¹
+/// parts are reported).
+template <class T>
+constexpr dualq::point<T> to_point(const multivector<T>& x) noexcept {
+  DUALQ_ASSERT(x[blade::e0].is_finite() && x[blade::e1].is_finite() && x[blade::e2].is_finite() && x[blade::e3].is_finite(),
+               "point_model::to_point: an infinite part survives");
+  return {{detail::st(x, blade::e1), detail::st(x, blade::e2), detail::st(x, blade::e3)}, detail::st(x, blade::e0)};
+}
+/// The vector (e1, e2, e3) of the grade-1 standard part (the e0 part is ignored).
+template <class T>
+constexpr vec3<T> to_vector(const multivector<T>& x) noexcept { return to_point(x).weighted_position; }
+/// The line (v, m): v = (e01, e02, e03), m = (e23, e31, e12) of the standard part.
+/// Precondition: finite coefficients (asserted).
+template <class T>
+constexpr dualq::line<T> to_line(const multivector<T>& x) noexcept {
+  DUALQ_ASSERT(x[blade::e01].is_finite() && x[blade::e02].is_finite() && x[blade::e03].is_finite() &&
+                   x[blade::e23].is_finite() && x[blade::e13].is_finite() && x[blade::e12].is_finite(),
+               "point_model::to_line: an infinite part survives");
+  return {{detail::st(x, blade::e01), detail::st(x, blade::e02), detail::st(x, blade::e03)},
+          {detail::st(x, blade::e23), -detail::st(x, blade::e13), detail::st(x, blade::e12)}};
+}
+/// The plane (N; d): d = e123, N = (−e023, e013, −e012) of the standard part.
+/// Precondition: finite coefficients (asserted).
+template <class T>
+constexpr dualq::plane<T> to_plane(const multivector<T>& x) noexcept {
+  DUALQ_ASSERT(x[blade::e123].is_finite() && x[blade::e023].is_finite() && x[blade::e013].is_finite() && x[blade::e012].is_finite(),
+               "point_model::to_plane: an infinite part survives");
+  return {{-detail::st(x, blade::e023), detail::st(x, blade::e013), -detail::st(x, blade::e012)}, detail::st(x, blade::e123)};
+}
+
+// ---- joins and meets (spec II 3 §2) ------------------------------------------------------------
+/// The line through P then Q: P ∧ Q = e0∧v + I3 m, v = q − p, m = p × q (unit masses).
+template <class T>
+constexpr multivector<T> join(const multivector<T>& a, const multivector<T>& b) noexcept { return a ^ b; }
+/// The plane through three points, or through a point and two vectors, or through a line and
+/// a point: a ∧ b ∧ c. Sign (spec II 3 §2): P∧Q∧R = −pm_plane(N, −N·p), N = (q − p)×(r − p),
+/// and P∧u∧w = −pm_plane(u×w, −(u×w)·p); likewise P∧L = −pm_plane(plane through L and P).
+template <class T>
+constexpr multivector<T> join(const multivector<T>& a, const multivector<T>& b, const multivector<T>& c) noexcept { return a ^ b ^ c; }
+/// The meet by the combinatorial duality D (same table as the plane model, exact, no ε):
+///   meet(A, B) = D(D(A) ∧ D(B)).
+/// Two planes give their line (N1 × N2, d1N2 − d2N1); a line and a plane give their point.
+template <class T>
+constexpr multivector<T> meet(const multivector<T>& a, const multivector<T>& b) noexcept { return dual(dual(a) ^ dual(b)); }
+/// Three planes meet in the point D(D(Π1) ∧ D(Π2) ∧ D(Π3)) (the DQ meet_three_planes).
+template <class T>
+constexpr multivector<T> meet(const multivector<T>& a, const multivector<T>& b, const multivector<T>& c) noexcept {
+  return dual(dual(a) ^ dual(b) ^ dual(c));
+}
+
+// ---- incidence and distances (spec II 3 §2) ------------------------------------------------------
+/// P ∧ Π = (N·p + d) m e0123 for the mass-point (p; m) and the plane (N; d): the e0123
+/// coefficient of the standard part. Zero iff P lies on Π; for unit N and m = 1, the signed
+/// distance. Precondition: finite (asserted).
+template <class T>
+constexpr T incidence(const multivector<T>& point_x, const multivector<T>& plane_x) noexcept {
+  return standard_part((point_x ^ plane_x)[blade::e0123]);
+}
+/// L1 ∧ L2 = (v1·m2 + v2·m1) e0123: the reciprocal product, zero iff the lines are coplanar.
+template <class T>
+constexpr T reciprocal_product(const multivector<T>& l1, const multivector<T>& l2) noexcept {
+  return standard_part((l1 ^ l2)[blade::e0123]);
+}
+/// Signed distance from the point P (mass ≠ 0) to the plane Π:
+///   (P ∧ Π)_{e0123} / (m |N|). Precondition: m ≠ 0, N ≠ 0 (asserted; yields 0).
+template <class T>
+T distance_point_plane(const multivector<T>& point_x, const multivector<T>& plane_x) noexcept {
+  const T m = detail::st(point_x, blade::e0);
+  const T n = length(to_plane(plane_x).normal);
+  DUALQ_ASSERT(m != T(0) && n > T(0), "point_model::distance_point_plane: point at infinity or plane with zero normal");
+  if (!(m != T(0) && n > T(0))) return T(0);
+  return incidence(point_x, plane_x) / (m * n);
+}
+/// Distance between two unit-mass points: (P − Q)² = |p − q|² is finite because e0
+/// cancels (spec II 3 §2); the distance is √st((P − Q)²). Precondition: equal masses 1
+/// (otherwise e0 survives and (P − Q)² is infinite: asserted, yields the √ of the finite part).
+template <class T>
+T distance_point_point(const multivector<T>& p, const multivector<T>& q) noexcept {
+  const multivector<T> d = p - q;
+  const scalar<T> s = (d * d)[blade::scalar];
+  DUALQ_ASSERT(s.is_finite(), "point_model::distance_point_point: masses differ, (P - Q)^2 is infinite");
+  return std::sqrt(std::fmax(T(0), s.coefficient(0)));
+}
+/// Distance from the unit-mass point X to the line L = (v, m): the e0-part of X ∧ L is
+/// I4 (m − x × v) (the e023, e013, e012 coefficients), so the distance is |e0-part|/|v|.
+/// Precondition: v ≠ 0 (asserted; yields 0).
+template <class T>
+T distance_point_line(const multivector<T>& point_x, const multivector<T>& line_x) noexcept {
+  const multivector<T> w = point_x ^ line_x;
+  const vec3<T> e0_part{standard_part(w[blade::e023]), standard_part(w[blade::e013]), standard_part(w[blade::e012])};
+  const T n = length(to_line(line_x).direction);
+  DUALQ_ASSERT(n > T(0), "point_model::distance_point_line: line at infinity (zero direction)");
+  if (!(n > T(0))) return T(0);
+  return length(e0_part) / n;
+}
+/// Whether the point lies on the plane: |P ∧ Π| ≤ tolerance·m|N| (distance ≤ tolerance).
+template <class T>
+bool on_plane(const multivector<T>& point_x, const multivector<T>& plane_x, T tolerance = default_tolerance<T>) noexcept {
+  const T m = std::fabs(detail::st(point_x, blade::e0));
+  return std::fabs(incidence(point_x, plane_x)) <= tolerance * std::fmax(m, T(1)) * std::fmax(length(to_plane(plane_x).normal), T(1));
+}
+/// Whether the point lies on the line: P ∧ L = 0 (all four grade-3 standard coefficients
+/// within tolerance·max(1, |m|)·max(1, |L|)).
+template <class T>
+bool on_line(const multivector<T>& point_x, const multivector<T>& line_x, T tolerance = default_tolerance<T>) noexcept {
+  const multivector<T> w = point_x ^ line_x;
+  const dualq::line<T> l = to_line(line_x);
+  const T scale = std::fmax(T(1), std::fabs(detail::st(point_x, blade::e0))) *
+                  std::fmax(T(1), std::fmax(length(l.direction), length(l.moment))) *
+                  std::fmax(T(1), length(to_vector(point_x)));
+  for (unsigned mask : {blade::e012, blade::e013, blade::e023, blade::e123})
+    if (std::fabs(standard_part(w[mask])) > tolerance * scale) return false;
+  return true;
+}
+/// Whether the line lies in the plane: D(L) ∧ D(Π) = 0 (spec II 3 §2 duality; the meet is
+/// the zero point).
+template <class T>
+bool line_in_plane(const multivector<T>& line_x, const multivector<T>& plane_x, T tolerance = default_tolerance<T>) noexcept {
+  const multivector<T> w = dual(line_x) ^ dual(plane_x);
+  const dualq::line<T> l = to_line(line_x);
+  const dualq::plane<T> p = to_plane(plane_x);
+  const T scale = std::fmax(T(1), std::fmax(length(l.direction), length(l.moment))) *
+                  std::fmax(T(1), std::fmax(length(p.normal), std::fabs(p.offset)));
+  for (unsigned mask : {blade::e012, blade::e013, blade::e023, blade::e123})
+    if (std::fabs(standard_part(w[mask])) > tolerance * scale) return false;
+  return true;
+}
+
+// ---- rotors and the map χ from dual quaternions (spec II 3 §1, §3) -------------------------------
+/// χ(q̂): as the plane model's φ but with ε_DQ ↦ −ε e0123 (spec II 3 §1):
+///   O ↦ 1, i, j, k ↦ −e23, −e31 (= e13), −e12, ε ↦ −ε e0123, so ε v ↦ −ε e0∧v.
+/// A homomorphism only modulo ε: χ(p̂q̂) − χ(p̂)χ(q̂) has only positive powers of ε; χ(ε)² = ε.
+/// Coefficients are c0 + c1 ε: a rotor of the point model.
+template <class T>
+constexpr multivector<T> from_dual_quaternion(const dual_quaternion<T>& q) noexcept {
+  const scalar<T> e = infinitesimal<T>();
+  multivector<T> r;
+  detail::set(r, blade::scalar, q.real.w);
+  detail::set(r, blade::e23, -q.real.x);
+  detail::set(r, blade::e13, q.real.y);
+  detail::set(r, blade::e12, -q.real.z);
+  r[blade::e0123] = -q.dual.w * e;
+  r[blade::e01] = -q.dual.x * e;
+  r[blade::e02] = -q.dual.y * e;
+  r[blade::e03] = -q.dual.z * e;
+  return r;
+}
+/// χ⁻¹ modulo ε: the dual quaternion of the rotor R (exact modulo ε: it reads the ε⁰
+/// coefficients of 1, e23, e31, e12 and the ε¹ coefficients of e01, e02, e03, e0123 — the part
+/// of R with g = 0, which is all that reaches any standard part; the other ε¹ terms, e.g. the
+/// ε|t|²/4 of T T̃, are dropped). Empty unless R is a rotor in that sense: even, every e0-blade
+/// coefficient free of ε⁰ and ε⁻¹ terms, every other coefficient free of ε⁻¹ terms (within
+/// `tolerance`).
+template <class T>
+constexpr std::optional<dual_quaternion<T>> try_to_dual_quaternion(const multivector<T>& r, T tolerance = T(0)) noexcept {
+  for (unsigned i = 0; i < multivector<T>::blade_count; ++i) {
+    const scalar<T>& c = r.coefficients[i];
+    if (!c.is_finite(tolerance)) return std::nullopt;
+    const bool odd = (clifford::detail::popcount(i) & 1) != 0;
+    const bool has_e0 = (i & blade::e0) != 0u;
+    const T c0 = c.coefficient(0), c1 = c.coefficient(1);
+    if (odd && !((c0 < T(0) ? -c0 : c0) <= tolerance && (c1 < T(0) ? -c1 : c1) <= tolerance)) return std::nullopt;
+    if (has_e0 && !((c0 < T(0) ? -c0 : c0) <= tolerance)) return std::nullopt;
+  }
+  return dual_quaternion<T>{
+      {detail::st(r, blade::scalar), -detail::st(r, blade::e23), detail::st(r, blade::e13), -detail::st(r, blade::e12)},
+      {-r[blade::e0123].coefficient(1), -r[blade::e01].coefficient(1), -r[blade::e02].coefficient(1), -r[blade::e03].coefficient(1)}};
+}
+/// χ⁻¹ modulo ε (see try_to_dual_quaternion). Precondition: R is a rotor (asserted; if the
+/// handler returns, the same coefficients are read regardless).
+template <class T>
+constexpr dual_quaternion<T> to_dual_quaternion(const multivector<T>& r) noexcept {
+  const auto q = try_to_dual_quaternion(r);
+  DUALQ_ASSERT(q.has_value(), "point_model::to_dual_quaternion: not a rotor (odd part, eps^0 on an e0-blade, or an infinite part)");
+  if (q) return *q;
+  return {{r[blade::scalar].coefficient(0), -r[blade::e23].coefficient(0), r[blade::e13].coefficient(0), -r[blade::e12].coefficient(0)},
+          {-r[blade::e0123].coefficient(1), -r[blade::e01].coefficient(1), -r[blade::e02].coefficient(1), -r[blade::e03].coefficient(1)}};
+}
+
+/// The translator by t: T = χ(O + εt/2) = 1 + (ε/2) t e0 = 1 − (ε/2)(t1e01 + t2e02 + t3e03)
+/// (spec II 3 §3). It moves points by +t and fixes vectors (standard part).
+template <class T>
+constexpr multivector<T> translator(const vec3<T>& t) noexcept {
+  return from_dual_quaternion(dual_quaternion<T>::translation(t));
+}
+/// The rotor by `angle` about `axis` through O: cos(θ/2) − sin(θ/2) I3 u
+///   = cos(θ/2) − sin(θ/2)(u1e23 + u2e31 + u3e12),  u = axis/|axis|     (spec II 3 §3)
+/// Precondition: axis ≠ 0 (asserted by quaternion::rotation).
+template <class T>
+multivector<T> rotor(T angle, const vec3<T>& axis) noexcept {
+  return from_dual_quaternion(dual_quaternion<T>::rotation(angle, axis));
+}
+/// The rotor by `angle` about the line `axis`: χ(cos(θ/2) + sin(θ/2) L̂) (spec 1.4.2, II 3 §3).
+/// Precondition: axis.direction ≠ 0 (asserted).
+template <class T>
+multivector<T> rotor(T angle, const dualq::line<T>& axis) noexcept {
+  return from_dual_quaternion(dual_quaternion<T>::rotation(angle, axis));
+}
+/// The general motion χ(q̂) of a unit dual quaternion q̂ (spec II 3 §3): acts on every grade
+/// by X ↦ R X R̃ (standard part), as q̂ X q̂† on points and planes and q̂ L q̂* on lines.
+template <class T>
+constexpr multivector<T> motor(const dual_quaternion<T>& q) noexcept { return from_dual_quaternion(q); }
+/// The screw motion χ(cos(θ̂/2) + sin(θ̂/2) L̂), θ̂ = angle + ε distance (spec 1.4.3).
+/// Precondition: axis.direction ≠ 0 (asserted).
+template <class T>
+multivector<T> motor(T angle, T distance, const dualq::line<T>& axis) noexcept {
+  return from_dual_quaternion(dual_quaternion<T>::screw(angle, distance, axis));
+}
+
+// ---- reflections (spec II 3 §3) -------------------------------------------------------------------
+/// The reflection versor of the plane N·x + d = 0, normalized: V = N̂ + ε d̂ e0 with
+/// N̂ = N/|N|, d̂ = d/|N| (spec II 3 §3, metric dual of the plane: pm_plane · I4⁻¹).
+/// V² = 1 + ε d̂², so V⁻¹ = V in the standard part. Empty when N = 0 or not finite.
+template <class T>
+std::optional<multivector<T>> try_reflector(const dualq::plane<T>& p) noexcept {
+  const auto n = try_normalize(p.normal);
+  if (!n) return std::nullopt;
+  const T offset = p.offset / length(p.normal);
+  multivector<T> r;
+  detail::set(r, blade::e1, n->x);
+  detail::set(r, blade::e2, n->y);
+  detail::set(r, blade::e3, n->z);
+  r[blade::e0] = offset * infinitesimal<T>();
+  return r;
+}
+/// The reflection versor N̂ + ε d̂ e0 of the plane (see try_reflector). Precondition: N ≠ 0
+/// (asserted; if the handler returns, yields the scalar 1).
+template <class T>
+multivector<T> reflector(const dualq::plane<T>& p) noexcept {
+  const auto r = try_reflector(p);
+  DUALQ_ASSERT(r.has_value(), "point_model::reflector: plane normal is zero");
+  return r ? *r : multivector<T>::scalar(scalar<T>(T(1)));
+}
+/// The reflection versor of N·x + d = 0 (see reflector(plane)).
+template <class T>
+multivector<T> reflector(const vec3<T>& normal, T offset) noexcept { return reflector(dualq::plane<T>{normal, offset}); }
+
+/// The mirror image of X in the plane of the versor V (spec II 3 §3 sign table):
+///   grade 1 (points, vectors): −V X V;  grade 2 (lines): +V X V;  grade 3 (planes): +V X V;
+///   grades 0 and 4: +V X V.
+/// Returns the standard part (exact by the ε-bookkeeping). Keeps the DQ orientations: mass
+/// kept, line direction and plane normal mirrored. Precondition: X finite (asserted).
+template <class T>
+constexpr multivector<T> reflect(const multivector<T>& v, const multivector<T>& x) noexcept {
+  const multivector<T> odd_points = clifford::grade(x, 1);
+  const multivector<T> rest = x - odd_points;
+  return standard_part(v * rest * v - v * odd_points * v);
+}
+/// Orthogonal projection of the point P onto the plane of V: (P − V P V)/2 (standard part).
+template <class T>
+constexpr multivector<T> orthogonal_projection(const multivector<T>& v, const multivector<T>& p) noexcept {
+  return standard_part((p - v * p * v) * scalar<T>(T(0.5)));
+}
+
+// ---- fast paths: motors on elements in closed form (spec II 3 §3, spec 1.4.1) ---------------------
+/// st(R X R̃) for a unit motor R = χ(q̂) with the infinitesimals eliminated: with q̂ = T_t R_q
+/// (rotation R_q, translation t = 2 vec(q1 q0*)), grade by grade
+///   grade 1, m e0 + p:       m e0 + (R_q p + m t)
+///   grade 2, (v, m):         (R_q v, R_q m + t × R_q v)
+///   grade 3, (N; d):         (R_q N; d − (R_q N)·t)
+///   grades 0, 4:             unchanged.
+/// It equals standard_part(sandwich(R, X)) (tested). Reads only the standard part of X and
+/// the dual quaternion of R. Preconditions: R is a unit rotor (asserted), X is finite.
+template <class T>
+multivector<T> transform(const multivector<T>& motor_r, const multivector<T>& x) noexcept {
+  const dual_quaternion<T> q = to_dual_quaternion(motor_r);
+  DUALQ_ASSERT(is_unit(q), "point_model::transform: the motor is not unit");
+  const quaternion<T>& rot = q.real;
+  const vec3<T> t = translation_part(q);
+  multivector<T> r;
+  detail::set(r, blade::scalar, detail::st(x, blade::scalar));
+  detail::set(r, blade::e0123, detail::st(x, blade::e0123));
+  // grade 1
+  const T m = detail::st(x, blade::e0);
+  const vec3<T> p = rotate(rot, vec3<T>{detail::st(x, blade::e1), detail::st(x, blade::e2), detail::st(x, blade::e3)}) + m * t;
+  detail::set(r, blade::e0, m);
+  detail::set(r, blade::e1, p.x);
+  detail::set(r, blade::e2, p.y);
+  detail::set(r, blade::e3, p.z);
+  // grade 2
+  const vec3<T> v = rotate(rot, vec3<T>{detail::st(x, blade::e01), detail::st(x, blade::e02), detail::st(x, blade::e03)});
+  const vec3<T> mo = rotate(rot, vec3<T>{detail::st(x, blade::e23), -detail::st(x, blade::e13), detail::st(x, blade::e12)}) + cross(t, v);
+  detail::set(r, blade::e01, v.x);
+  detail::set(r, blade::e02, v.y);
+  detail::set(r, blade::e03, v.z);
+  detail::set(r, blade::e23, mo.x);
+  detail::set(r, blade::e13, -mo.y);
+  detail::set(r, blade::e12, mo.z);
+  // grade 3
+  const vec3<T> n = rotate(rot, vec3<T>{-detail::st(x, blade::e023), detail::st(x, blade::e013), -detail::st(x, blade::e012)});
+  const T d = detail::st(x, blade::e123) - dot(n, t);
+  detail::set(r, blade::e123, d);
+  detail::set(r, blade::e023, -n.x);
+  detail::set(r, blade::e013, n.y);
+  detail::set(r, blade::e012, -n.z);
+  return r;
+}
+/// The mass-point moved by the unit motor R: st(R P R̃) = (R_q p + m t; m) (closed form).
+template <class T>
+dualq::point<T> transform(const multivector<T>& motor_r, const dualq::point<T>& x) noexcept {
+  const dual_quaternion<T> q = to_dual_quaternion(motor_r);
+  DUALQ_ASSERT(is_unit(q), "point_model::transform: the motor is not unit");
+  return {rotate(q.real, x.weighted_position) + x.mass * translation_part(q), x.mass};
+}
+/// The vector turned by the unit motor R: st(R v R̃) = R_q v (translations fix vectors).
+template <class T>
+vec3<T> transform(const multivector<T>& motor_r, const vec3<T>& v) noexcept {
+  const dual_quaternion<T> q = to_dual_quaternion(motor_r);
+  DUALQ_ASSERT(is_unit(q), "point_model::transform: the motor is not unit");
+  return rotate(q.real, v);
+}
+/// The line moved by the unit motor R: st(R L R̃) = (R_q v, R_q m + t × R_q v).
+template <class T>
+dualq::line<T> transform(const multivector<T>& motor_r, const dualq::line<T>& l) noexcept {
+  const dual_quaternion<T> q = to_dual_quaternion(motor_r);
+  DUALQ_ASSERT(is_unit(q), "point_model::transform: the motor is not unit");
+  const vec3<T> t = translation_part(q);
+  const vec3<T> v = rotate(q.real, l.direction);
+  return {v, rotate(q.real, l.moment) + cross(t, v)};
+}
+/// The plane moved by the unit motor R: st(R Π R̃) = (R_q N; d − (R_q N)·t).
+template <class T>
+dualq::plane<T> transform(const multivector<T>& motor_r, const dualq::plane<T>& p) noexcept {
+  const dual_quaternion<T> q = to_dual_quaternion(motor_r);
+  DUALQ_ASSERT(is_unit(q), "point_model::transform: the motor is not unit");
+  const vec3<T> n = rotate(q.real, p.normal);
+  return {n, p.offset - dot(n, translation_part(q))};
+}
+
+// ---- perspective and pseudo-perspective (spec II 3 §3, spec 1.7) ----------------------------------
+namespace detail {
+template <class T>
+struct perspective_setup {
+  vec3<T> normal;  // unit N
+  T offset;        // d/|N|
+  T height;        // h = (E − Q)·N = E·N + d
+  vec3<T> foot;    // F = E − h N
+};
+template <class T>
+std::optional<perspective_setup<T>> try_setup(const vec3<T>& eye, const dualq::plane<T>& s) noexcept {
+  const auto n = try_normalize(s.normal);
+  if (!n) return std::nullopt;
+  const T d = s.offset / length(s.normal);
+  const T h = dot(eye, *n) + d;
+  if (!(std::fabs(h) > T(0)) || !std::isfinite(h)) return std::nullopt;
+  return perspective_setup<T>{*n, d, h, eye - h * *n};
+}
+}  // namespace detail
+
+/// The pseudo-perspective for the eye E and the perspective plane S (spec II 3 §3, 1.7.4):
+///   Pseudo(X) = T_F D(T_{N/h} D(T̃_F X T_F) T̃_{N/h}) T̃_F
+/// with point-model translators, the combinatorial D, unit N, h = (E − Q)·N and the foot
+/// F = E − hN. Each step keeps the standard part (exact, spec N10d). On points it is the
+/// 4x4 matrix M_pseudo/h: fixes S pointwise, sends E to infinity. Empty when h = 0 (eye on S)
+/// or S has a zero normal.
+template <class T>
+std::optional<multivector<T>> try_pseudo_perspective(const vec3<T>& eye, const dualq::plane<T>& s, const multivector<T>& x) noexcept {
+  const auto setup = detail::try_setup(eye, s);
+  if (!setup) return std::nullopt;
+  multivector<T> y = standard_part(sandwich(translator(-setup->foot), x));
+  y = dual(standard_part(sandwich(translator(setup->normal / setup->height), dual(y))));
+  return standard_part(sandwich(translator(setup->foot), y));
+}
+/// The pseudo-perspective (see try_pseudo_perspective). Precondition: the eye is not on S and
+/// S has a normal (asserted; if the handler returns, yields X's standard part).
+template <class T>
+multivector<T> pseudo_perspective(const vec3<T>& eye, const dualq::plane<T>& s, const multivector<T>& x) noexcept {
+  const auto r = try_pseudo_perspective(eye, s, x);
+  DUALQ_ASSERT(r.has_value(), "point_model::pseudo_perspective: the eye lies on the perspective plane");
+  return r ? *r : standard_part(x);
+}
+/// The perspective projection from E onto S (spec II 3 §3, 1.7.3): the orthogonal projection
+/// onto S of the pseudo-perspective, (Y − V Y V)/2 with Y = Pseudo(P) and V = reflector(S).
+/// On points: (hP − bE)/(h − b); a point on the vanishing plane gives mass 0 (a direction),
+/// P = E gives zero. Empty when h = 0 or S has a zero normal.
+template <class T>
+std::optional<multivector<T>> try_perspective(const vec3<T>& eye, const dualq::plane<T>& s, const multivector<T>& x) noexcept {
+  const auto y = try_pseudo_perspective(eye, s, x);
+  if (!y) return std::nullopt;
+  return orthogonal_projection(reflector(s), *y);
+}
+/// The perspective projection (see try_perspective). Precondition: the eye is not on S
+/// (asserted; if the handler returns, yields X's standard part).
+template <class T>
+multivector<T> perspective(const vec3<T>& eye, const dualq::plane<T>& s, const multivector<T>& x) noexcept {
+  const auto r = try_perspective(eye, s, x);
+  DUALQ_ASSERT(r.has_value(), "point_model::perspective: the eye lies on the perspective plane");
+  return r ? *r : standard_part(x);
+}
+
+// ---- maps to and from the plane model (spec II 3 §4–6) ---------------------------------------------
+/// A geometric element of the point model as the same element of the plane model Cl(3,0,1):
+/// the combinatorial D, blade by blade (spec II 3 §4–6: the multiplication tables are the same
+/// with points and planes exchanged). e0 + p ↦ e123 − p1e023 + p2e013 − p3e012 (the PGA
+/// point), d e123 − e0123 N ↦ N·e + d e0 (the PGA plane), and the line (v, m) ↦ the PGA line
+/// v·(e23, e31, e12) + m·(e01, e02, e03). Precondition: X finite (asserted).
+template <class T>
+constexpr clifford::pga<T> element_to_plane_model(const multivector<T>& x) noexcept {
+  const multivector<T> d = standard_part(dual(x));
+  clifford::pga<T> r;
+  for (unsigned i = 0; i < multivector<T>::blade_count; ++i) r.coefficients[i] = d.coefficients[i].coefficient(0);
+  return r;
+}
+/// The inverse of element_to_plane_model (D is an involution).
+template <class T>
+constexpr multivector<T> element_from_plane_model(const clifford::pga<T>& x) noexcept {
+  multivector<T> r;
+  for (unsigned i = 0; i < multivector<T>::blade_count; ++i) r.coefficients[i] = scalar<T>(x.coefficients[i]);
+  return dual(r);
+}
+/// A point-model rotor as the plane-model rotor of the same motion, through the dual
+/// quaternion: φ(χ⁻¹(R)), with φ: O ↦ 1, i, j, k ↦ −e23, −e31, −e12, ε ↦ −e0123 (spec II 2.1).
+/// It is R with the ε of its e0-blades removed. Precondition: R is a rotor (asserted).
+template <class T>
+constexpr clifford::pga<T> motor_to_plane_model(const multivector<T>& r) noexcept {
+  const dual_quaternion<T> q = to_dual_quaternion(r);
+  clifford::pga<T> m;
+  m[blade::scalar] = q.real.w;
+  m[blade::e23] = -q.real.x;
+  m[blade::e13] = q.real.y;
+  m[blade::e12] = -q.real.z;
+  m[blade::e0123] = -q.dual.w;
+  m[blade::e01] = -q.dual.x;
+  m[blade::e02] = -q.dual.y;
+  m[blade::e03] = -q.dual.z;
+  return m;
+}
+/// A plane-model rotor (even multivector) as the point-model rotor χ(φ⁻¹(M)); odd parts of M
+/// are ignored.
+template <class T>
+constexpr multivector<T> motor_from_plane_model(const clifford::pga<T>& m) noexcept {
+  return from_dual_quaternion(dual_quaternion<T>{{m[blade::scalar], -m[blade::e23], m[blade::e13], -m[blade::e12]},
+                                                 {-m[blade::e0123], -m[blade::e01], -m[blade::e02], -m[blade::e03]}});
+}
+
+}  // namespace dualq::point_model
