@@ -1,0 +1,365 @@
+// bench/report.cpp — turns Google Benchmark CSV output into the dualq ÷ GLM ratio report.
+//
+//   bench_report [--md FILE] [--svg FILE] [--machine TEXT] [--compiler TEXT] [--flags TEXT]
+//                [--command TEXT] [--repetitions N] results.csv...
+//
+// Reads the CSV that the bench_* binaries print with --benchmark_format=csv (with
+// repetitions and --benchmark_report_aggregates_only=true), keeps the *_median rows, and
+// converts items_per_second into ns per item (an item is one product, point, blend, ...).
+// Case names are "<family>/<type>/<side>_<variant>" (bench/support.hpp); every dualq_* row is
+// divided by every glm_* row (and the copy_bound row) of the same family and type, since
+// only ratios measured in one binary and one run count. Prints the tables to stdout, and
+// writes docs/benchmarks.md and an SVG bar chart of the target ratios when asked to.
+// Exit status: 0 when every case ran (targets may be missed: that is reported, not an
+// error), 1 when a case failed its correctness check or the input could not be read.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct row {
+  std::string family, type, variant;  // "compose_1024", "float", "dualq_batch"
+  double ns_per_item = NAN;
+  double cv = NAN;  // coefficient of variation of the repetitions (from the *_cv row)
+  std::string error;
+};
+
+/// Splits one CSV line, honouring double quotes.
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (c == '"') {
+      if (quoted && i + 1 < line.size() && line[i + 1] == '"') { fields.back() += '"'; ++i; }
+      else quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  return fields;
+}
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+/// "a/b/c" → {a, b, c}
+std::vector<std::string> split_name(const std::string& name) {
+  std::vector<std::string> parts;
+  std::stringstream in(name);
+  for (std::string part; std::getline(in, part, '/');) parts.push_back(part);
+  return parts;
+}
+
+struct results {
+  std::vector<row> rows;  // in input order
+  row* find(const std::string& family, const std::string& type, const std::string& variant) {
+    for (auto& r : rows)
+      if (r.family == family && r.type == type && r.variant == variant) return &r;
+    return nullptr;
+  }
+  row& get(const std::string& family, const std::string& type, const std::string& variant) {
+    if (row* r = find(family, type, variant)) return *r;
+    row r;
+    r.family = family;
+    r.type = type;
+    r.variant = variant;
+    rows.push_back(r);
+    return rows.back();
+  }
+};
+
+bool read_csv(const std::string& path, results& out) {
+  std::ifstream in(path);
+  if (!in) { std::cerr << "bench_report: cannot read " << path << "\n"; return false; }
+  std::string line;
+  std::vector<std::string> header;
+  while (std::getline(in, line)) {
+    if (line.rfind("name,", 0) == 0) { header = split_csv(line); continue; }
+    if (header.empty() || line.empty()) continue;
+    const auto fields = split_csv(line);
+    auto column = [&](const std::string& key) -> std::string {
+      for (std::size_t i = 0; i < header.size() && i < fields.size(); ++i)
+        if (header[i] == key) return fields[i];
+      return "";
+    };
+    std::string name = column("name");
+    std::string kind;
+    for (const char* suffix : {"_median", "_mean", "_stddev", "_cv"})
+      if (ends_with(name, suffix)) { kind = suffix; name.resize(name.size() - kind.size()); break; }
+    const auto parts = split_name(name);
+    if (parts.size() != 3) continue;
+    row& r = out.get(parts[0], parts[1], parts[2]);
+    if (column("error_occurred") == "true") { r.error = column("error_message"); continue; }
+    if (kind == "_median" || kind.empty()) {
+      const double rate = std::atof(column("items_per_second").c_str());
+      if (rate > 0) r.ns_per_item = 1e9 / rate;
+    } else if (kind == "_cv") {
+      r.cv = std::atof(column("items_per_second").c_str());  // the CV of the rate, as a fraction
+    }
+  }
+  return true;
+}
+
+bool is_baseline(const std::string& variant) { return variant.rfind("glm_", 0) == 0 || variant == "copy_bound"; }
+bool is_dualq(const std::string& variant) { return variant.rfind("dualq_", 0) == 0; }
+
+std::string format(const char* fmt, double value) {
+  if (!std::isfinite(value)) return "–";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, fmt, value);
+  return buffer;
+}
+
+/// One target of issue 7: ratio(dualq variant ÷ baseline) ≤ bound, for float and double.
+struct target {
+  const char* family;
+  const char* dualq;
+  const char* baseline;
+  double bound;
+  const char* what;
+  const char* why;  // the analysis printed next to a miss
+};
+
+const std::vector<target>& targets() {
+  static const std::vector<target> list = {
+      {"compose_1024", "dualq_batch", "glm_mat4", 0.45, "batch composition vs GLM mat4*mat4",
+       "88 flops per product against 112, and the batch runs one SIMD instruction per flop for a whole "
+       "register of lanes; a miss means the batch was not vectorized at full width (check -march)."},
+      {"compose_1024", "dualq_batch", "glm_dualquat", 0.5, "batch composition vs GLM dualquat*dualquat",
+       "GLM's product is the same 88 flops on 4-wide quaternions with shuffles; the batch needs none. A miss "
+       "points at the register width (AVX2: 8 floats / 4 doubles per instruction) or at load/store ports."},
+      {"chain_16", "dualq_scalar", "glm_mat4", 0.7, "dependent 16-chain vs GLM mat4 chain",
+       "A chain is latency-bound, not flop-bound. Each dual-part component of p q is a sum of 8 products: "
+       "operator* (dual_quaternion.hpp) accumulates it as two 4-term FMA chains plus an add, about 5 "
+       "FMA latencies (~20 cycles), where a mat4 column needs 4 (mul + 3 FMA, ~16 cycles). Pairwise "
+       "summation would bring the dual part to mul, FMA, add, add (~16 cycles) and the real part to ~12."},
+      {"apply_4096", "dualq_batch", "glm_affine3x4", 1.0, "points in cache vs GLM affine 3x4",
+       "transform_points converts the motion once to the same 3x4 form: 9 mul + 9 add per point on both "
+       "sides, so the ratio sits at ~1 and a miss is the cost of the stride-3 shuffles or noise."},
+      {"apply_1M", "dualq_batch", "copy_bound", 1.1, "1 M points vs the streaming bound (copy loop)",
+       "At 24 MiB (float) of traffic per pass the loop is memory-bound; a miss beyond 10 % means the "
+       "arithmetic no longer hides under the memory traffic."},
+      {"sclerp_256", "dualq_sclerp", "glm_matrix_route", 0.5, "ScLERP vs the matrix route",
+       "Both routes are dominated by libm calls, which GCC and Clang do not vectorize. sclerp "
+       "(interpolation.hpp) computes a* b (88 flops), log (sqrt, atan2, a division), exp (sqrt, sin, cos, "
+       "divisions) and a second product; the matrix route spends 2 quat_cast (2 sqrt, 2 divisions), slerp "
+       "(acos, 3 sin, a division) and mat4_cast. A closed-form power (one sqrt, one atan2, one sincos) "
+       "is the way to the target; see docs/benchmarks.md."},
+      {"normalize_1024", "dualq_scalar", "glm_normalize", 1.2, "normalize (both conditions) vs glm::normalize",
+       "dualq restores |q0| = 1 and q0·q1 = 0 (one sqrt, two divisions, ~30 flops); GLM restores only the "
+       "first (one sqrt, 8 divisions)."},
+      {"normalize_1024", "dualq_batch", "glm_normalize", 1.2, "batch normalize (both conditions) vs glm::normalize",
+       "The batch computes the square roots with one vector instruction per register of lanes."},
+  };
+  return list;
+}
+
+struct options {
+  std::string md, svg, machine, compiler, flags, command;
+  int repetitions = 0;
+  std::vector<std::string> inputs;
+};
+
+/// The markdown tables: every row with its ratios, then the targets.
+std::string tables(results& res, bool& any_error) {
+  std::ostringstream out;
+  out << "| family | type | case | ns/item | cv | ratios (dualq ÷ baseline) |\n";
+  out << "| --- | --- | --- | ---: | ---: | --- |\n";
+  for (const auto& r : res.rows) {
+    std::string ratios;
+    if (is_dualq(r.variant))
+      for (const auto& b : res.rows)
+        if (b.family == r.family && b.type == r.type && is_baseline(b.variant) && std::isfinite(b.ns_per_item)) {
+          if (!ratios.empty()) ratios += ", ";
+          ratios += format("%.2f", r.ns_per_item / b.ns_per_item) + " × " + b.variant;
+        }
+    if (!r.error.empty()) { ratios = "**FAILED: " + r.error + "**"; any_error = true; }
+    out << "| " << r.family << " | " << r.type << " | " << r.variant << " | " << format("%.3f", r.ns_per_item)
+        << " | " << format("%.1f%%", 100 * r.cv) << " | " << ratios << " |\n";
+  }
+  return out.str();
+}
+
+struct target_result {
+  const target* t;
+  std::string type;
+  double ratio;
+};
+
+std::vector<target_result> evaluate(results& res) {
+  std::vector<target_result> out;
+  for (const auto& t : targets())
+    for (const char* type : {"float", "double"}) {
+      const row* d = res.find(t.family, type, t.dualq);
+      const row* b = res.find(t.family, type, t.baseline);
+      const double ratio = d && b && d->error.empty() && b->error.empty() ? d->ns_per_item / b->ns_per_item : NAN;
+      out.push_back({&t, type, ratio});
+    }
+  return out;
+}
+
+std::string target_table(const std::vector<target_result>& results) {
+  std::ostringstream out;
+  out << "| target | type | dualq ÷ baseline | bound | verdict |\n| --- | --- | ---: | ---: | --- |\n";
+  for (const auto& r : results) {
+    std::string verdict;
+    if (!std::isfinite(r.ratio)) verdict = "not measured";
+    else if (r.ratio <= r.t->bound) verdict = "met";
+    else verdict = "missed by " + format("%.0f%%", 100 * (r.ratio / r.t->bound - 1));
+    out << "| " << r.t->what << " (`" << r.t->family << "`: `" << r.t->dualq << "` ÷ `" << r.t->baseline << "`) | "
+        << r.type << " | " << format("%.2f", r.ratio) << " | ≤ " << format("%.2f", r.t->bound) << " | " << verdict << " |\n";
+  }
+  return out.str();
+}
+
+std::string misses(const std::vector<target_result>& results) {
+  std::ostringstream out;
+  const target* last = nullptr;
+  for (const auto& r : results) {
+    if (!(std::isfinite(r.ratio) && r.ratio > r.t->bound) || r.t == last) continue;
+    last = r.t;
+    out << "- **" << r.t->what << "** (" << r.type << (r.type == "float" ? " and possibly double" : "")
+        << ": " << format("%.2f", r.ratio) << " against ≤ " << format("%.2f", r.t->bound) << "). " << r.t->why << "\n";
+  }
+  return out.str().empty() ? "Every target was met in this run.\n" : out.str();
+}
+
+/// A horizontal bar chart of the target ratios with each bound marked.
+std::string svg_chart(const std::vector<target_result>& results) {
+  const double left = 430, width = 380, bar = 16, gap = 6, top = 40;
+  double max_ratio = 1.5;
+  for (const auto& r : results)
+    if (std::isfinite(r.ratio)) max_ratio = std::max(max_ratio, r.ratio * 1.05);
+  max_ratio = std::min(max_ratio, 4.0);
+  const double height = top + results.size() * (bar + gap) + 40;
+  auto x_of = [&](double ratio) { return left + width * std::min(ratio, max_ratio) / max_ratio; };
+  std::ostringstream out;
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << left + width + 70 << "\" height=\"" << height
+      << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
+  out << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  out << "<text x=\"10\" y=\"22\" font-size=\"15\" font-weight=\"bold\">dualq ÷ baseline (median ns per item; "
+         "shorter is faster; | marks the target)</text>\n";
+  for (double tick = 0; tick <= max_ratio + 1e-9; tick += 0.5) {
+    out << "<line x1=\"" << x_of(tick) << "\" y1=\"" << top - 6 << "\" x2=\"" << x_of(tick) << "\" y2=\""
+        << height - 30 << "\" stroke=\"#ddd\"/>\n";
+    out << "<text x=\"" << x_of(tick) << "\" y=\"" << height - 14 << "\" text-anchor=\"middle\">" << format("%.1f", tick)
+        << "</text>\n";
+  }
+  out << "<line x1=\"" << x_of(1) << "\" y1=\"" << top - 6 << "\" x2=\"" << x_of(1) << "\" y2=\"" << height - 30
+      << "\" stroke=\"#888\" stroke-dasharray=\"4 3\"/>\n";
+  double y = top;
+  for (const auto& r : results) {
+    const bool met = std::isfinite(r.ratio) && r.ratio <= r.t->bound;
+    out << "<text x=\"" << left - 8 << "\" y=\"" << y + bar - 4 << "\" text-anchor=\"end\">" << r.t->family << " "
+        << r.t->dualq << " ÷ " << r.t->baseline << " (" << r.type << ")</text>\n";
+    if (std::isfinite(r.ratio)) {
+      out << "<rect x=\"" << left << "\" y=\"" << y << "\" width=\"" << x_of(r.ratio) - left << "\" height=\"" << bar
+          << "\" fill=\"" << (met ? "#3a7d44" : "#c0392b") << "\"/>\n";
+      out << "<text x=\"" << x_of(r.ratio) + 4 << "\" y=\"" << y + bar - 4 << "\">" << format("%.2f", r.ratio) << "</text>\n";
+    }
+    out << "<line x1=\"" << x_of(r.t->bound) << "\" y1=\"" << y - 2 << "\" x2=\"" << x_of(r.t->bound) << "\" y2=\""
+        << y + bar + 2 << "\" stroke=\"black\" stroke-width=\"2\"/>\n";
+    y += bar + gap;
+  }
+  out << "</svg>\n";
+  return out.str();
+}
+
+bool write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  if (!out) { std::cerr << "bench_report: cannot write " << path << "\n"; return false; }
+  out << text;
+  return bool(out);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  options opt;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&](std::string& into) {
+      if (i + 1 >= argc) { std::cerr << "bench_report: " << arg << " needs a value\n"; std::exit(1); }
+      into = argv[++i];
+    };
+    if (arg == "--md") value(opt.md);
+    else if (arg == "--svg") value(opt.svg);
+    else if (arg == "--machine") value(opt.machine);
+    else if (arg == "--compiler") value(opt.compiler);
+    else if (arg == "--flags") value(opt.flags);
+    else if (arg == "--command") value(opt.command);
+    else if (arg == "--repetitions") { std::string n; value(n); opt.repetitions = std::atoi(n.c_str()); }
+    else opt.inputs.push_back(arg);
+  }
+  if (opt.inputs.empty()) {
+    std::cerr << "usage: bench_report [--md FILE] [--svg FILE] [--machine TEXT] [--compiler TEXT] [--flags TEXT] "
+                 "[--command TEXT] [--repetitions N] results.csv...\n";
+    return 1;
+  }
+  results res;
+  for (const auto& path : opt.inputs)
+    if (!read_csv(path, res)) return 1;
+  bool any_error = false;
+  const std::string all = tables(res, any_error);
+  const auto evaluated = evaluate(res);
+  const std::string goals = target_table(evaluated);
+  std::cout << "Targets (issue 7):\n\n" << goals << "\nAll cases:\n\n" << all;
+
+  if (!opt.svg.empty() && !write_file(opt.svg, svg_chart(evaluated))) return 1;
+  if (!opt.md.empty()) {
+    std::ostringstream md;
+    md << "# Benchmarks: dualq against GLM\n\n"
+       << "<!-- Generated by bench/report (bench/report.cpp); edit those, not this file. -->\n\n"
+       << "Every dualq case runs beside its GLM twin in the same binary and the same run, and each case first "
+          "checks that it computes the same motions, points or interpolations as its twin (a mismatch is an "
+          "error row, never a number). Times are the **median over repetitions of CPU time per item** (one "
+          "product, point, normalization, interpolation or blend); only the ratios mean anything across "
+          "machines, since absolute times move with compiler and flags by up to 5×.\n\n"
+       << "- Machine: " << (opt.machine.empty() ? "not recorded" : opt.machine) << "\n"
+       << "- Compiler: " << (opt.compiler.empty() ? "not recorded" : opt.compiler) << "\n"
+       << "- Flags: `" << (opt.flags.empty() ? "not recorded" : opt.flags) << "`\n"
+       << "- GLM: Debian libglm-dev 0.9.9.8, default configuration (no GLM_FORCE_INTRINSICS)\n"
+       << "- Google Benchmark 1.7.1; repetitions: " << (opt.repetitions > 0 ? std::to_string(opt.repetitions) : "?") << "\n";
+    if (!opt.command.empty()) md << "- Produced by: `" << opt.command << "`\n";
+    md << "\n![dualq ÷ baseline ratios](images/benchmark-ratios.svg)\n\n"
+       << "## Targets (issue 7)\n\n" << goals << "\n"
+       << "## Where a target is missed, and why\n\n" << misses(evaluated) << "\n"
+       << "## The families\n\n"
+       << "- `compose_1024`: 1024 independent products `out[i] = a[i] * b[i]` of random rigid motions. "
+          "`glm_mat4`, `glm_dualquat`: GLM's types; `dualq_scalar`: `dual_quaternion * dual_quaternion` on an "
+          "array of structures; `dualq_batch`: `batch * batch` (include/dualq/batch.hpp, structure of arrays, "
+          "16 floats or 8 doubles per batch).\n"
+       << "- `chain_16`: one dependent chain `acc = q[15] * (… (q[0] * start))` per iteration: latency, since "
+          "each product waits for the previous one.\n"
+       << "- `apply_4096` (in cache) and `apply_1M` (streamed): one motion applied to many points. "
+          "`glm_affine3x4`: `glm::mat4x3 * vec4(p, 1)`; `glm_mat4`; `glm_dualquat`: `dualquat * vec3`; "
+          "`dualq_closed_form`: `rotate(q0, p) + t` per point (spec 1.4.1); `dualq_batch`: "
+          "`transform_points(q, in, out, n)` (one conversion to a 3x4, then a vectorized loop); `dualq_soa`: "
+          "`transform_points(batch, vec3_batch)` on points stored as structure of arrays (different layout "
+          "from the GLM side, shown for reference); `copy_bound`: a plain copy loop over the same arrays.\n"
+       << "- `normalize_1024`: renormalizing 1024 drifted dual quaternions; `glm_normalize` restores |q0| = 1 "
+          "only, dualq restores |q0| = 1 and q0·q1 = 0 (spec 1.5.2).\n"
+       << "- `sclerp_256`: 256 interpolations including the spec 1.6 edge cases (identical ends, b = −a, pure "
+          "translations, a relative half turn, a relative turn of 1e-6 rad, t = 0, 1); every output is checked "
+          "finite. `glm_matrix_route`: decompose the mat4 ends (quat_cast + translation column), slerp + lerp, "
+          "recompose (mat4_cast).\n"
+       << "- `blend2_256`, `blend4_256`: DLB of 2 or 4 motions. `glm_dualquat`: Σ wᵢ qᵢ sign-aligned, then "
+          "glm::normalize; `glm_mat4_lbs`: linear blend skinning Σ wᵢ Mᵢ (not rigid; the usual matrix route).\n\n"
+       << "## All cases\n\n" << all;
+    if (!write_file(opt.md, md.str())) return 1;
+  }
+  if (any_error) std::cerr << "bench_report: some cases FAILED their correctness check (see the table)\n";
+  return any_error ? 1 : 0;
+}
