@@ -248,6 +248,7 @@ class perspective {
 
   static perspective make_or_fallback(kind k, const vec3<T>& eye, const plane<T>& screen, const char* message) noexcept {
     const std::optional<perspective> made = make(k, eye, screen, T(0));
+    static_cast<void>(message);  // unused when DUALQ_ASSERT is compiled out (NDEBUG)
     DUALQ_ASSERT(made.has_value(), message);
     if (made) return *made;
     // Fallback: an eye at height 1 above the foot of the given eye (or above O) on the
