@@ -1,0 +1,192 @@
+// tests/test_batch.cpp — batch.hpp: every lane equals the scalar function of
+// dual_quaternion.hpp / quaternion.hpp, and independent GLM 4x4 matrices.
+#include <catch2/catch.hpp>
+
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <dualq/batch.hpp>
+#include <dualq/glm.hpp>
+
+#include "support/approx.hpp"
+#include "support/assertion_probe.hpp"
+#include "support/random.hpp"
+
+using namespace dualq;
+using dualq::test::close;
+using dualq::test::random_cases;
+using dualq::test::random_source;
+
+namespace {
+template <class T>
+glm::mat<4, 4, T, glm::defaultp> glm_matrix(const dual_quaternion<T>& q) {
+  glm::mat<4, 4, T, glm::defaultp> m = glm::mat4_cast(to_glm(q.real));
+  const vec3<T> t = translation_part(q);
+  m[3] = glm::vec<4, T, glm::defaultp>(t.x, t.y, t.z, T(1));
+  return m;
+}
+template <class T>
+vec3<T> glm_apply(const dual_quaternion<T>& q, const vec3<T>& p) {
+  const auto r = glm_matrix(q) * glm::vec<4, T, glm::defaultp>(p.x, p.y, p.z, T(1));
+  return {r.x, r.y, r.z};
+}
+/// Fills a batch of N lanes with random rigid motions, keeping the scalars.
+template <class T, std::size_t N>
+batch<T, N> random_batch(random_source<T>& rng, std::vector<dual_quaternion<T>>& lanes) {
+  lanes.resize(N);
+  for (auto& q : lanes) q = rng.rigid_motion(T(5));
+  return batch<T, N>::load(lanes.data());
+}
+}  // namespace
+
+TEMPLATE_TEST_CASE("batch: load, store, lane, broadcast round trip exactly", "[batch]", float, double) {
+  using T = TestType;
+  random_source<T> rng(101);
+  std::vector<dual_quaternion<T>> lanes;
+  const auto b = random_batch<T, batch_lanes<T>>(rng, lanes);
+  std::vector<dual_quaternion<T>> out(batch_lanes<T>);
+  b.store(out.data());
+  for (std::size_t i = 0; i < batch_lanes<T>; ++i) {
+    CHECK(out[i] == lanes[i]);
+    CHECK(b.lane(i) == lanes[i]);
+  }
+  const auto same = batch<T>::broadcast(lanes[3]);
+  for (std::size_t i = 0; i < batch_lanes<T>; ++i) CHECK(same.lane(i) == lanes[3]);
+  CHECK(batch<T>::identity().lane(5) == dual_quaternion<T>::identity());
+  CHECK(batch_lanes<T> * sizeof(T) == 64);  // one 512-bit register per component
+}
+
+TEMPLATE_TEST_CASE("batch: product equals the scalar product lane by lane, and GLM matrices", "[batch]", float, double) {
+  using T = TestType;
+  random_source<T> rng(102);
+  // Same formula, possibly contracted to FMAs differently: a few roundings of values ≤ ~10.
+  const T tol = 32 * epsilon<T> * 10;
+  // The composite motion against GLM 4x4 products: entries ≤ ~20, a dozen roundings each side.
+  const T glm_tol = 64 * epsilon<T> * 20;
+  for (int round = 0; round < random_cases / int(batch_lanes<T>) + 1; ++round) {
+    std::vector<dual_quaternion<T>> a, b;
+    const auto pa = random_batch<T, batch_lanes<T>>(rng, a);
+    const auto pb = random_batch<T, batch_lanes<T>>(rng, b);
+    const auto product = pa * pb;
+    for (std::size_t i = 0; i < batch_lanes<T>; ++i) {
+      CHECK(close(product.lane(i), a[i] * b[i], tol));
+      const vec3<T> p = rng.vector(T(5));
+      // (a b) applies b first, then a.
+      CHECK(close(rotate(product.lane(i).real, p) + translation_part(product.lane(i)),
+                  glm_apply(a[i], glm_apply(b[i], p)), glm_tol));
+    }
+  }
+}
+
+TEMPLATE_TEST_CASE("batch: multiply and *= may alias their inputs", "[batch]", float, double) {
+  using T = TestType;
+  random_source<T> rng(103);
+  std::vector<dual_quaternion<T>> a, b;
+  auto pa = random_batch<T, batch_lanes<T>>(rng, a);
+  auto pb = random_batch<T, batch_lanes<T>>(rng, b);
+  const auto expected = pa * pb;
+  auto left = pa;
+  left *= pb;
+  auto right = pb;
+  multiply(pa, right, right);
+  for (std::size_t i = 0; i < batch_lanes<T>; ++i) {
+    CHECK(left.lane(i) == expected.lane(i));
+    CHECK(right.lane(i) == expected.lane(i));
+  }
+}
+
+TEMPLATE_TEST_CASE("batch: lane counts that are not a register multiple take the portable path", "[batch]", float, double) {
+  using T = TestType;
+  random_source<T> rng(104);
+  std::vector<dual_quaternion<T>> a, b;
+  const auto pa = random_batch<T, 3>(rng, a);
+  const auto pb = random_batch<T, 3>(rng, b);
+  const auto product = pa * pb;
+  const T tol = 32 * epsilon<T> * 10;  // as above
+  for (std::size_t i = 0; i < 3; ++i) CHECK(close(product.lane(i), a[i] * b[i], tol));
+  std::vector<dual_quaternion<T>> c, d;
+  const auto pc = random_batch<T, 32>(rng, c);  // two or more chunks
+  const auto pd = random_batch<T, 32>(rng, d);
+  const auto product32 = pc * pd;
+  for (std::size_t i = 0; i < 32; ++i) CHECK(close(product32.lane(i), c[i] * d[i], tol));
+}
+
+TEMPLATE_TEST_CASE("batch: normalize restores both unit conditions and equals the scalar normalize", "[batch]", float, double) {
+  using T = TestType;
+  random_source<T> rng(105);
+  // Scalar and batch differ only in how 1/|q0|² is rounded: a few roundings of values ≤ ~10.
+  const T tol = 32 * epsilon<T> * 10;
+  for (int round = 0; round < random_cases / int(batch_lanes<T>) + 1; ++round) {
+    std::vector<dual_quaternion<T>> drifted(batch_lanes<T>);
+    for (auto& q : drifted) q = T(rng.uniform(T(0.5), T(2))) * rng.rigid_motion(T(5)) + T(1e-2) * rng.any_dual_quaternion();
+    const auto n = normalize(batch<T>::load(drifted.data()));
+    for (std::size_t i = 0; i < batch_lanes<T>; ++i) {
+      const auto q = n.lane(i);
+      CHECK(close(q, normalize(drifted[i]), tol));
+      // |q0|² = 1 and q0·q1 = 0 to a few roundings (values ≤ ~10).
+      CHECK(std::fabs(dot(q.real, q.real) - T(1)) <= 8 * epsilon<T>);
+      CHECK(std::fabs(dot(q.real, q.dual)) <= 16 * epsilon<T> * 10);
+    }
+  }
+}
+
+TEMPLATE_TEST_CASE("batch: normalize of a lane with zero real part asserts and yields the identity there", "[batch]", float, double) {
+  using T = TestType;
+  random_source<T> rng(106);
+  std::vector<dual_quaternion<T>> lanes(batch_lanes<T>);
+  for (auto& q : lanes) q = rng.rigid_motion(T(5));
+  lanes[2] = {quaternion<T>::zero(), {T(1), T(2), T(3), T(4)}};  // q0 = 0: no normalization
+  lanes[7].real.x = std::numeric_limits<T>::quiet_NaN();          // non-finite
+  test::assertion_probe probe;
+  const auto n = normalize(batch<T>::load(lanes.data()));
+  CHECK(probe.failures() == test::assertion_probe::expected(1));
+  CHECK(n.lane(2) == dual_quaternion<T>::identity());
+  CHECK(n.lane(7) == dual_quaternion<T>::identity());
+  const T tol = 32 * epsilon<T> * 10;  // as above
+  for (std::size_t i : {std::size_t(0), std::size_t(1), std::size_t(3), std::size_t(5)})
+    CHECK(close(n.lane(i), normalize(lanes[i]), tol));
+}
+
+TEMPLATE_TEST_CASE("batch: transform_points equals the point sandwich and GLM", "[batch]", float, double) {
+  using T = TestType;
+  random_source<T> rng(107);
+  // Points ≤ 5√3 moved by |t| ≤ 5√3: values ≤ ~20, a dozen roundings each side.
+  const T tol = 64 * epsilon<T> * 20;
+  for (int round = 0; round < random_cases / int(batch_lanes<T>) + 1; ++round) {
+    std::vector<dual_quaternion<T>> q;
+    const auto motions = random_batch<T, batch_lanes<T>>(rng, q);
+    vec3_batch<T> points{};
+    for (std::size_t i = 0; i < batch_lanes<T>; ++i) points.set_lane(i, rng.vector(T(5)));
+    const auto moved = transform_points(motions, points);
+    for (std::size_t i = 0; i < batch_lanes<T>; ++i) {
+      const vec3<T> p = points.lane(i);
+      CHECK(close(moved.lane(i), glm_apply(q[i], p), tol));
+      // The sandwich q (O + ε p) q† (spec 1.4.1), written out with the library's products.
+      const dual_quaternion<T> x{quaternion<T>::identity(), quaternion<T>::pure(p)};
+      const auto y = q[i] * x * combined_conjugate(q[i]);
+      CHECK(close(moved.lane(i), y.dual.vector() / y.real.w, tol));
+    }
+  }
+}
+
+TEMPLATE_TEST_CASE("transform_points(q, in, out, n): one motion, many points, in place too", "[batch]", float, double) {
+  using T = TestType;
+  random_source<T> rng(108);
+  const T tol = 64 * epsilon<T> * 20;  // as above
+  for (std::size_t count : {std::size_t(0), std::size_t(1), std::size_t(7), std::size_t(1000)}) {
+    const auto q = rng.rigid_motion(T(5));
+    std::vector<vec3<T>> in(count), out(count);
+    for (auto& p : in) p = rng.vector(T(5));
+    transform_points(q, in.data(), out.data(), count);
+    for (std::size_t i = 0; i < count; ++i) CHECK(close(out[i], glm_apply(q, in[i]), tol));
+    std::vector<vec3<T>> same = in;
+    transform_points(q, same.data(), same.data(), count);
+    CHECK(same == out);
+  }
+  const auto q = rng.rigid_motion(T(5));
+  const auto a = affine_motion<T>::from(q);
+  const vec3<T> p = rng.vector(T(5));
+  CHECK(close(a.apply(p), glm_apply(q, p), tol));
+  CHECK(close(a.translation, translation_part(q), tol));
+}
