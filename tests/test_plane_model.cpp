@@ -312,6 +312,8 @@ TEMPLATE_TEST_CASE("motions: translators, rotors, motors agree with dual quatern
     CHECK(close(position(pm::extract_point(pm::apply(s, pm::embed(x)))), apply_glm(screw, position(x)), tol));
     CHECK(close(pm::extract_plane(pm::apply(s, pm::embed(a))), apply_glm(screw, a), tol));
     CHECK(close_mv(s, pm::from_dual_quaternion(dual_quaternion<T>::screw(angle, distance, axis_line)), T(0)));
+    // the rotor about a line is φ of the DQ rotation about that line (spec 1.4.2)
+    CHECK(close_mv(pm::rotor(angle, axis_line), pm::from_dual_quaternion(dual_quaternion<T>::rotation(angle, axis_line)), tol));
     // the rotor formula cos(θ/2) − sin(θ/2)(u1e23 + u2e31 + u3e12)
     CHECK(close_mv(pm::rotor(angle, axis), pm::from_dual_quaternion(dual_quaternion<T>::rotation(angle, axis)), 4 * epsilon<T>));
     // composition: b * a applies a first
