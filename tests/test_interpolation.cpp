@@ -84,8 +84,9 @@ TEMPLATE_TEST_CASE("sclerp moves points like M0 · screw(tθ, td) from the matri
     const dual_quaternion<T> q = sclerp(a, b, t);
     REQUIRE(all_finite(q));
     CHECK(unit_within(q, T(64) * epsilon<T> * T(10)));  // every value unit: a few products of values ≤ 10
-    // Inputs rounded to T, one log/exp and three products on translations ≤ 20 (|t| ≤ 1.5).
-    const T tol = T(256) * epsilon<T> * T(20);
+    // Inputs rounded to T, one log/exp and three products on translations ≤ 20 (|t| ≤ 1.5);
+    // the double reference divides by sin θ ≥ 0.01. Measured worst: 194 ε (float), 413 ε (double).
+    const T tol = T(64) * epsilon<T> * T(20);
     for (int k = 0; k < 3; ++k) {
       const vec3<T> p = rng.vector(5);
       const vec3<T> want = dualq::test::from_dvec3<T>(dualq::test::apply(expected, dualq::test::to_dvec3(p)));
