@@ -9,7 +9,8 @@
 //   x ↦ q0 x q0*  fixes span{O,u} and rotates span{v,w} by θ (the rotation of R³).
 // A dual quaternion is an 8-vector (x0 | x1) = x0 + ε x1, and R⁸ splits into the four mutually
 // orthogonal planes span{O,u}, span{v,w}, ε span{O,u}, ε span{v,w}, invariant under
-// L8(R) = [[L(q0), 0], [0, L(q0)]] (and R8(R), and the sandwiches of R).
+// L8(R) = [[L(q0), 0], [0, L(q0)]] (and R8(R), and the sandwiches of R). The 8x8 matrices
+// themselves (left_matrix, right_matrix, isometry8, line_isometry8) live in motion.hpp.
 // A translation T_t = O + ε t/2 is a shear of R⁸: L8(T_t) = [[I, 0], [L(t/2), I]], so
 // L8(T_t) − I ≠ 0 (t ≠ 0) and (L8(T_t) − I)² = 0; on points m O + ε p ↦ m O + ε (p + m t).
 // A unit q̂ = T_t R is a rotation of the four planes followed by this shear:
@@ -25,6 +26,7 @@
 #include "config.hpp"
 #include "dual_quaternion.hpp"
 #include "matrix.hpp"
+#include "motion.hpp"
 #include "quaternion.hpp"
 #include "vec3.hpp"
 
@@ -119,46 +121,21 @@ constexpr std::array<T, 4> sandwich_angles(const rotation_frame<T>& frame) noexc
   return {T(0), frame.angle, T(0), frame.angle};
 }
 
-namespace detail {
-/// L(q) (x ↦ q x) for a pure quaternion q = (0, a, b, c) (spec 1.2.1).
-template <class T>
-constexpr void visualization_add_pure_left(mat8<T>& m, const vec3<T>& a, T scale) noexcept {
-  // rows 4..7 (dual part), columns 0..3 (real part): scale · L(pure a)
-  const T x = scale * a.x, y = scale * a.y, z = scale * a.z;
-  m(4, 1) += -x; m(4, 2) += -y; m(4, 3) += -z;
-  m(5, 0) += x;  m(5, 2) += -z; m(5, 3) += y;
-  m(6, 0) += y;  m(6, 1) += z;  m(6, 3) += -x;
-  m(7, 0) += z;  m(7, 1) += -y; m(7, 2) += x;
-}
-/// R(q) (x ↦ x q) for a pure quaternion q = (0, a, b, c) (spec 1.2.1).
-template <class T>
-constexpr void visualization_add_pure_right(mat8<T>& m, const vec3<T>& a, T scale) noexcept {
-  const T x = scale * a.x, y = scale * a.y, z = scale * a.z;
-  m(4, 1) += -x; m(4, 2) += -y; m(4, 3) += -z;
-  m(5, 0) += x;  m(5, 2) += z;  m(5, 3) += -y;
-  m(6, 0) += y;  m(6, 1) += -z; m(6, 3) += x;
-  m(7, 0) += z;  m(7, 1) += y;  m(7, 2) += -x;
-}
-}  // namespace detail
-
-/// L8(T_t), the 8x8 matrix of x̂ ↦ T_t x̂ with T_t = O + ε t/2 (spec 1.8): the shear
+/// L8(T_t) = left_matrix(T_t) (motion.hpp), the 8x8 matrix of x̂ ↦ T_t x̂ with T_t = O + ε t/2
+/// (spec 1.8): the shear
 ///   [[I, 0], [L(t/2), I]],  (x0 | x1) ↦ (x0 | x1 + (t/2) x0).
 /// M − I ≠ 0 for t ≠ 0 and (M − I)² = 0.
 template <class T>
 constexpr mat8<T> translation_left_shear(const vec3<T>& t) noexcept {
-  mat8<T> m = mat8<T>::identity();
-  detail::visualization_add_pure_left(m, t, T(0.5));
-  return m;
+  return left_matrix(dual_quaternion<T>::translation(t));
 }
-/// The 8x8 matrix of the point/plane sandwich X ↦ T_t X T_t† (spec 1.8): the shear
+/// isometry8(T_t) (motion.hpp), the 8x8 matrix of the point/plane sandwich X ↦ T_t X T_t†
+/// (spec 1.8): the shear
 ///   [[I, 0], [L(t/2) + R(t/2), I]],  (x0 | x1) ↦ (x0 | x1 + (t x0 + x0 t)/2),
 /// with (t x0 + x0 t)/2 = (−t·vec x0, (scal x0) t); so m O + ε p ↦ m O + ε (p + m t).
 template <class T>
 constexpr mat8<T> translation_sandwich_shear(const vec3<T>& t) noexcept {
-  mat8<T> m = mat8<T>::identity();
-  detail::visualization_add_pure_left(m, t, T(0.5));
-  detail::visualization_add_pure_right(m, t, T(0.5));
-  return m;
+  return isometry8(dual_quaternion<T>::translation(t));
 }
 
 /// Everything spec 1.8 draws for a unit dual quaternion q̂ = T_t R:
