@@ -13,6 +13,7 @@
 #include <optional>
 
 #include <dualq/clifford/io.hpp>
+#include <dualq/clifford/plane_model.hpp>
 #include <dualq/clifford/point_model.hpp>
 #include <dualq/geometry.hpp>
 
@@ -160,13 +161,13 @@ TEMPLATE_TEST_CASE("point model: points, vectors, planes, lines and joins (N03)"
     // P ∧ Q is the Plücker line (q − p, p × q).
     const mv<T> lpq = pm::join(pm::point(p), pm::point(q));
     CHECK(is_plain(lpq));
-    CHECK(close(pm::to_line(lpq), line<T>::through(p, q), tol));
-    CHECK(close(pm::to_line(lpq), join(point<T>::at(p), point<T>::at(q)), tol));
+    CHECK(close(pm::extract_line(lpq), line<T>::through(p, q), tol));
+    CHECK(close(pm::extract_line(lpq), join(point<T>::at(p), point<T>::at(q)), tol));
     // P ∧ Q ∧ R = −pm_plane(N, −N·p), N = (q − p) × (r − p).
     const vec3<T> normal = cross(q - p, r - p);
     const mv<T> ppp = pm::join(pm::point(p), pm::point(q), pm::point(r));
     CHECK(close_standard(ppp, -pm::plane(normal, -dot(normal, p)), 8 * tol));
-    CHECK(close(pm::to_plane(-ppp), join(point<T>::at(p), point<T>::at(q), point<T>::at(r)), 8 * tol));
+    CHECK(close(pm::extract_plane(-ppp), join(point<T>::at(p), point<T>::at(q), point<T>::at(r)), 8 * tol));
     // the plane contains the three points
     CHECK(std::fabs(dot(normal, r) - dot(normal, p)) <= 16 * tol);
     // P ∧ u ∧ w = −pm_plane(u × w, −(u × w)·p)
@@ -174,7 +175,7 @@ TEMPLATE_TEST_CASE("point model: points, vectors, planes, lines and joins (N03)"
     CHECK(close_standard(pm::join(pm::point(p), pm::vector(u), pm::vector(w)), -pm::plane(nw, -dot(nw, p)), 4 * tol));
     // P ∧ L = −pm_plane(plane through L and P)
     const line<T> l = rng.any_line();
-    CHECK(close(pm::to_plane(-(pm::point(p) ^ pm::line(l))), join(l, point<T>::at(p)), 4 * tol));
+    CHECK(close(pm::extract_plane(-(pm::point(p) ^ pm::line(l))), join(l, point<T>::at(p)), 4 * tol));
   }
 }
 
@@ -184,12 +185,12 @@ TEMPLATE_TEST_CASE("point model: meets by the combinatorial duality (N07)", "[po
   for (int n = 0; n < random_cases; ++n) {
     const plane<T> a = rng.any_plane(), b = rng.any_plane(), c = rng.any_plane();
     // two planes: (N1 × N2, d1 N2 − d2 N1)
-    const line<T> l = pm::to_line(pm::meet(pm::plane(a), pm::plane(b)));
+    const line<T> l = pm::extract_line(pm::meet(pm::plane(a), pm::plane(b)));
     const T tol = 64 * epsilon<T>;  // two-term products of values ≤ 5
     CHECK(close(l.direction, cross(a.normal, b.normal), tol));
     CHECK(close(l.moment, a.offset * b.normal - b.offset * a.normal, 2 * tol));
     // three planes: the point solving the 3x3 system (Cramer's rule), as a mass-point
-    const point<T> x = pm::to_point(pm::meet(pm::plane(a), pm::plane(b), pm::plane(c)));
+    const point<T> x = pm::extract_point(pm::meet(pm::plane(a), pm::plane(b), pm::plane(c)));
     const T det = dot(a.normal, cross(b.normal, c.normal));
     if (std::fabs(det) > T(0.1)) {  // well-conditioned configurations only: the reference divides by det
       const vec3<T> cramer = (-a.offset * cross(b.normal, c.normal) - b.offset * cross(c.normal, a.normal) - c.offset * cross(a.normal, b.normal)) / det;
@@ -201,7 +202,7 @@ TEMPLATE_TEST_CASE("point model: meets by the combinatorial duality (N07)", "[po
     }
     // line and plane: the point of the line on the plane
     const line<T> k = rng.any_line();
-    const point<T> y = pm::to_point(pm::meet(pm::line(k), pm::plane(c)));
+    const point<T> y = pm::extract_point(pm::meet(pm::line(k), pm::plane(c)));
     if (std::fabs(dot(c.normal, k.direction)) > T(0.1)) {
       const vec3<T> on_line = cross(k.direction, k.moment) / length_squared(k.direction);  // closest to O
       const T s = -(dot(c.normal, on_line) + c.offset) / dot(c.normal, k.direction);
@@ -211,9 +212,9 @@ TEMPLATE_TEST_CASE("point model: meets by the combinatorial duality (N07)", "[po
   }
   // D on lines swaps v and m; D on a point is the plane p·x + 1 = 0.
   const vec3<T> v{1, 2, 3}, m{-4, 5, 0.5};
-  CHECK(pm::to_line(dual(pm::line(v, m))) == line<T>{m, v});
+  CHECK(pm::extract_line(dual(pm::line(v, m))) == line<T>{m, v});
   const vec3<T> p{0.5, -1, 2};
-  CHECK(pm::to_plane(dual(pm::point(p))) == plane<T>{p, T(1)});
+  CHECK(pm::extract_plane(dual(pm::point(p))) == plane<T>{p, T(1)});
 }
 
 TEMPLATE_TEST_CASE("point model: incidence and distances (N06)", "[point_model]", float, double) {
@@ -224,16 +225,16 @@ TEMPLATE_TEST_CASE("point model: incidence and distances (N06)", "[point_model]"
     const vec3<T> p = rng.vector(T(5)), x = rng.vector(T(5));
     const T tol = 256 * epsilon<T>;  // sums of products of values ≤ 5
     // P ∧ Π = (N·p + d) e0123
-    CHECK(close(pm::incidence(pm::point(p), pm::plane(pl)), dot(pl.normal, p) + pl.offset, tol));
-    CHECK(close(pm::distance_point_plane(pm::point(p), pm::plane(pl)), distance(point<T>::at(p), pl), tol));
+    CHECK(close(pm::incidence(pm::plane(pl), pm::point(p)), dot(pl.normal, p) + pl.offset, tol));
+    CHECK(close(pm::signed_distance(pm::plane(pl), pm::point(p)), distance(point<T>::at(p), pl), tol));
     const T m = rng.uniform(T(0.5), T(2));
-    CHECK(close(pm::distance_point_plane(pm::point(point<T>::with_mass(p, m)), pm::plane(pl)), distance(point<T>::at(p), pl), 4 * tol));
+    CHECK(close(pm::signed_distance(pm::plane(pl), pm::point(point<T>::with_mass(p, m))), distance(point<T>::at(p), pl), 4 * tol));
     // point on the line / off the line
     const vec3<T> dir = rng.unit_vector();
     const line<T> l = line<T>::from_point_direction(p, dir);
-    CHECK(pm::on_line(pm::point(p + T(0.8) * dir), pm::line(l)));
+    CHECK(pm::point_on_line(pm::point(p + T(0.8) * dir), pm::line(l)));
     const T off = distance(point<T>::at(x), l);
-    if (off > T(0.01)) CHECK(!pm::on_line(pm::point(x), pm::line(l)));
+    if (off > T(0.01)) CHECK(!pm::point_on_line(pm::point(x), pm::line(l)));
     // distance point–line from the e0-part of X ∧ L
     CHECK(close(pm::distance_point_line(pm::point(x), pm::line(l)), off, 4 * tol));
     // point–point from (P − Q)² = |p − q|²
@@ -247,11 +248,20 @@ TEMPLATE_TEST_CASE("point model: incidence and distances (N06)", "[point_model]"
     }
     if (std::fabs(dot(pl.normal, dir)) > T(0.01)) CHECK(!pm::line_in_plane(pm::line(l), pm::plane(pl)));
     // on_plane
-    CHECK(pm::on_plane(pm::point(foot), pm::plane(pl)));
-    if (std::fabs(dot(pl.normal, x) + pl.offset) > T(0.01)) CHECK(!pm::on_plane(pm::point(x), pm::plane(pl)));
+    CHECK(pm::point_on_plane(pm::point(foot), pm::plane(pl)));
+    if (std::fabs(dot(pl.normal, x) + pl.offset) > T(0.01)) CHECK(!pm::point_on_plane(pm::point(x), pm::plane(pl)));
     // L1 ∧ L2 = (v1·m2 + v2·m1) e0123
     const line<T> la = rng.any_line(), lb = rng.any_line();
     CHECK(close(pm::reciprocal_product(pm::line(la), pm::line(lb)), reciprocal_product(la, lb), 4 * tol));
+    if (std::fabs(reciprocal_product(la, lb)) > T(0.01)) CHECK(!pm::lines_coplanar(pm::line(la), pm::line(lb)));
+    CHECK(pm::lines_coplanar(pm::line(line<T>::through(p, x)), pm::line(line<T>::through(p, foot)), 16 * tol));  // meet at p
+    // B ∧ B = 2 (v·m) e0123: a line, and a bivector that is not one
+    CHECK(pm::is_line(pm::line(la), 4 * tol));
+    CHECK(!pm::is_line(pm::line(la.direction, la.direction), 4 * tol));  // v·m = |v|² = 1
+    // the plane-model name embed() and the distances of mass-points
+    CHECK(pm::embed(point<T>::with_mass(p, m)) == pm::point(point<T>::with_mass(p, m)));
+    CHECK(close(pm::distance_point_point(pm::point(point<T>::with_mass(p, m)), pm::point(point<T>::with_mass(x, m))), length(p - x), 16 * tol));
+    CHECK(close(pm::distance_point_line(pm::point(point<T>::with_mass(x, m)), pm::line(l)), off, 16 * tol));
   }
 }
 
@@ -300,17 +310,17 @@ TEMPLATE_TEST_CASE("point model: translators, rotors and motions vs GLM and dual
     CHECK(tr == mv<T>::scalar(pm::scalar<T>(T(1))) + (T(0.5) * pm::infinitesimal<T>()) * t_e0);
     const T tol = 512 * epsilon<T>;  // a 16x16-blade sandwich of values ≤ 5: results ≤ 15
     const mv<T> moved = sandwich(tr, pm::point(p));
-    CHECK(close(position(pm::to_point(pm::standard_part(moved))), position(glm_apply(glm_translation(t), point<T>::at(p))), tol));
+    CHECK(close(position(pm::extract_point(pm::standard_part(moved))), position(glm_apply(glm_translation(t), point<T>::at(p))), tol));
     CHECK(close_standard(sandwich(tr, pm::vector(v)), pm::vector(v), tol));  // vectors are fixed
     // rotor about O vs glm::rotate
     const T angle = rng.angle();
     const vec3<T> axis = rng.unit_vector();
     const mv<T> ro = pm::rotor(angle, axis);
-    CHECK(close(pm::to_point(pm::standard_part(sandwich(ro, pm::point(p)))), glm_apply(glm_rotation(angle, axis), point<T>::at(p)), tol));
+    CHECK(close(pm::extract_point(pm::standard_part(sandwich(ro, pm::point(p)))), glm_apply(glm_rotation(angle, axis), point<T>::at(p)), tol));
     // rotor about a line vs GLM
     const vec3<T> a = rng.vector(T(3));
     const glm_mat4<T> about = glm_rotation_about_line(angle, a, axis);
-    CHECK(close(pm::to_point(pm::standard_part(sandwich(pm::rotor(angle, line<T>::from_point_direction(a, axis)), pm::point(p)))),
+    CHECK(close(pm::extract_point(pm::standard_part(sandwich(pm::rotor(angle, line<T>::from_point_direction(a, axis)), pm::point(p)))),
                 glm_apply(about, point<T>::at(p)), 2 * tol));
     // general motion χ(q̂): every element against GLM and against the DQ sandwiches
     const dual_quaternion<T> q = rng.rigid_motion();
@@ -320,25 +330,25 @@ TEMPLATE_TEST_CASE("point model: translators, rotors and motions vs GLM and dual
     const line<T> l = rng.any_line();
     const plane<T> pl = rng.any_plane();
     const T wtol = 4 * tol;  // masses ≤ 2 and moments ≤ 10 scale the values
-    CHECK(close(pm::to_point(pm::standard_part(sandwich(mo, pm::point(mp)))), glm_apply(g, mp), wtol));
-    CHECK(close(pm::to_point(pm::standard_part(sandwich(mo, pm::point(mp)))), dq_apply(q, mp), wtol));
-    CHECK(close(pm::to_vector(pm::standard_part(sandwich(mo, pm::vector(v)))), glm_apply(g, v), tol));
-    CHECK(close(pm::to_line(pm::standard_part(sandwich(mo, pm::line(l)))), glm_apply(g, l), wtol));
-    CHECK(close(pm::to_line(pm::standard_part(sandwich(mo, pm::line(l)))), dq_apply(q, l), wtol));
-    CHECK(close(pm::to_plane(pm::standard_part(sandwich(mo, pm::plane(pl)))), glm_apply(g, pl), wtol));
-    CHECK(close(pm::to_plane(pm::standard_part(sandwich(mo, pm::plane(pl)))), dq_apply(q, pl), wtol));
+    CHECK(close(pm::extract_point(pm::standard_part(sandwich(mo, pm::point(mp)))), glm_apply(g, mp), wtol));
+    CHECK(close(pm::extract_point(pm::standard_part(sandwich(mo, pm::point(mp)))), dq_apply(q, mp), wtol));
+    CHECK(close(pm::extract_vector(pm::standard_part(sandwich(mo, pm::vector(v)))), glm_apply(g, v), tol));
+    CHECK(close(pm::extract_line(pm::standard_part(sandwich(mo, pm::line(l)))), glm_apply(g, l), wtol));
+    CHECK(close(pm::extract_line(pm::standard_part(sandwich(mo, pm::line(l)))), dq_apply(q, l), wtol));
+    CHECK(close(pm::extract_plane(pm::standard_part(sandwich(mo, pm::plane(pl)))), glm_apply(g, pl), wtol));
+    CHECK(close(pm::extract_plane(pm::standard_part(sandwich(mo, pm::plane(pl)))), dq_apply(q, pl), wtol));
     // joins are equivariant: the moved line through the moved points
     const vec3<T> p2 = rng.vector(T(5));
     const mv<T> joined = pm::standard_part(sandwich(mo, pm::join(pm::point(p), pm::point(p2))));
-    CHECK(close(pm::to_line(joined), line<T>::through(position(glm_apply(g, point<T>::at(p))), position(glm_apply(g, point<T>::at(p2)))), 4 * wtol));
+    CHECK(close(pm::extract_line(joined), line<T>::through(position(glm_apply(g, point<T>::at(p))), position(glm_apply(g, point<T>::at(p2)))), 4 * wtol));
     // screw motor vs GLM
     const T distance_along = rng.uniform(T(-3), T(3));
     const mv<T> sc = pm::motor(angle, distance_along, line<T>::from_point_direction(a, axis));
-    CHECK(close(pm::to_point(pm::standard_part(sandwich(sc, pm::point(p)))), glm_apply(glm_screw(angle, distance_along, a, axis), point<T>::at(p)), 2 * tol));
+    CHECK(close(pm::extract_point(pm::standard_part(sandwich(sc, pm::point(p)))), glm_apply(glm_screw(angle, distance_along, a, axis), point<T>::at(p)), 2 * tol));
     // composition: sandwich(b * a, x) applies a first, then b
     const dual_quaternion<T> q2 = rng.rigid_motion();
     const mv<T> both = pm::motor(q2) * mo;
-    CHECK(close(pm::to_point(pm::standard_part(sandwich(both, pm::point(p)))), glm_apply(glm_of(q2) * g, point<T>::at(p)), 4 * wtol));
+    CHECK(close(pm::extract_point(pm::standard_part(sandwich(both, pm::point(p)))), glm_apply(glm_of(q2) * g, point<T>::at(p)), 4 * wtol));
   }
 }
 
@@ -353,22 +363,23 @@ TEMPLATE_TEST_CASE("point model: fast paths equal the generic ε computation", "
     const line<T> l = rng.any_line();
     const plane<T> pl = rng.any_plane();
     const T tol = 2048 * epsilon<T>;  // generic sandwich vs closed form, values ≤ 30
-    CHECK(close(pm::transform(mo, x), pm::to_point(pm::standard_part(sandwich(mo, pm::point(x)))), tol));
-    CHECK(close(pm::transform(mo, v), pm::to_vector(pm::standard_part(sandwich(mo, pm::vector(v)))), tol));
-    CHECK(close(pm::transform(mo, l), pm::to_line(pm::standard_part(sandwich(mo, pm::line(l)))), tol));
-    CHECK(close(pm::transform(mo, pl), pm::to_plane(pm::standard_part(sandwich(mo, pm::plane(pl)))), tol));
+    CHECK(close(pm::apply(mo, x), pm::extract_point(pm::standard_part(sandwich(mo, pm::point(x)))), tol));
+    CHECK(close(pm::apply(mo, v), pm::extract_vector(pm::standard_part(sandwich(mo, pm::vector(v)))), tol));
+    CHECK(close(pm::apply(mo, l), pm::extract_line(pm::standard_part(sandwich(mo, pm::line(l)))), tol));
+    CHECK(close(pm::apply(mo, pl), pm::extract_plane(pm::standard_part(sandwich(mo, pm::plane(pl)))), tol));
     // on a general multivector of all grades (plain coefficients)
     mv<T> any;
     for (unsigned i = 0; i < 16; ++i) any[i] = pm::scalar<T>(rng.uniform(T(-3), T(3)));
     const mv<T> fast = pm::transform(mo, any);
     CHECK(is_plain(fast));
     CHECK(close_standard(fast, pm::standard_part(sandwich(mo, any)), tol));
+    CHECK(pm::apply(mo, any) == pm::standard_part(sandwich(mo, any)));
     // and against GLM (independent)
-    CHECK(close(pm::transform(mo, x), glm_apply(glm_of(q), x), tol));
+    CHECK(close(pm::apply(mo, x), glm_apply(glm_of(q), x), tol));
   }
   {
     assertion_probe probe;
-    pm::transform(pm::motor(T(2) * dual_quaternion<T>::identity()), point<T>::at({1, 2, 3}));
+    pm::apply(pm::motor(T(2) * dual_quaternion<T>::identity()), point<T>::at({1, 2, 3}));
     CHECK(probe.failures() == assertion_probe::expected(1));  // non-unit motor
   }
 }
@@ -380,6 +391,7 @@ TEMPLATE_TEST_CASE("point model: reflections with the versor N + ε d e0 (N08)",
     const plane<T> mirror = {rng.vector(T(2)), rng.uniform(T(-3), T(3))};  // not unit: reflector normalizes
     if (length(mirror.normal) < T(0.1)) continue;
     const mv<T> v = pm::reflector(mirror);
+    CHECK(v == pm::reflector(pm::plane(mirror)));
     const T d = mirror.offset / length(mirror.normal);
     // V² = 1 + ε d²
     const mv<T> vv = v * v;
@@ -392,19 +404,19 @@ TEMPLATE_TEST_CASE("point model: reflections with the versor N + ε d e0 (N08)",
     const line<T> l = rng.any_line();
     const plane<T> pl = rng.any_plane();
     const T rtol = 8 * tol;  // offsets up to 30 after the reflection
-    CHECK(close(pm::to_point(pm::reflect(v, pm::point(x))), glm_apply(g, x), rtol));
-    CHECK(close(pm::to_vector(pm::reflect(v, pm::vector(w))), glm_apply(g, w), rtol));
-    CHECK(close(pm::to_line(pm::reflect(v, pm::line(l))), glm_apply(g, l), rtol));
-    CHECK(close(pm::to_plane(pm::reflect(v, pm::plane(pl))), glm_apply(g, pl), rtol));
+    CHECK(close(pm::extract_point(pm::reflect(v, pm::point(x))), glm_apply(g, x), rtol));
+    CHECK(close(pm::extract_vector(pm::reflect(v, pm::vector(w))), glm_apply(g, w), rtol));
+    CHECK(close(pm::extract_line(pm::reflect(v, pm::line(l))), glm_apply(g, l), rtol));
+    CHECK(close(pm::extract_plane(pm::reflect(v, pm::plane(pl))), glm_apply(g, pl), rtol));
     // the DQ twin: −Π X* Π for points and planes, Π L̄ Π̄ for lines (unit Π)
     const dual_quaternion<T> unit_pi = embed(plane<T>{mirror.normal / length(mirror.normal), d});
     const point<T> dq_x = extract_point(-(unit_pi * quaternion_conjugate(embed(x)) * unit_pi));
-    CHECK(close(pm::to_point(pm::reflect(v, pm::point(x))), dq_x, rtol));
+    CHECK(close(pm::extract_point(pm::reflect(v, pm::point(x))), dq_x, rtol));
     const line<T> dq_l = extract_line(unit_pi * dual_conjugate(embed(l)) * dual_conjugate(unit_pi));
-    CHECK(close(pm::to_line(pm::reflect(v, pm::line(l))), dq_l, rtol));
+    CHECK(close(pm::extract_line(pm::reflect(v, pm::line(l))), dq_l, rtol));
     // reflection is an involution; projection lands on the mirror
-    CHECK(close(pm::to_point(pm::reflect(v, pm::reflect(v, pm::point(x)))), x, 4 * rtol));
-    const point<T> proj = pm::to_point(pm::orthogonal_projection(v, pm::point(x)));
+    CHECK(close(pm::extract_point(pm::reflect(v, pm::reflect(v, pm::point(x)))), x, 4 * rtol));
+    const point<T> proj = pm::extract_point(pm::orthogonal_projection(v, pm::point(x)));
     CHECK(std::fabs(dot(mirror.normal, position(proj)) + mirror.offset) <= 4 * rtol);
   }
   CHECK(!pm::try_reflector(plane<T>{vec3<T>::zero(), T(1)}).has_value());
@@ -432,13 +444,16 @@ TEMPLATE_TEST_CASE("point model: pseudo-perspective and perspective (N09)", "[po
     // closed forms of spec 1.7.4 / 1.7.3, written directly
     const vec3<T> pseudo_expected = (h * p - b * foot) / (h - b);
     const vec3<T> ray_hit = eye + ((-s.offset - dot(eye, nrm)) / dot(p - eye, nrm)) * (p - eye);
-    const point<T> y = pm::to_point(pm::pseudo_perspective(eye, s, pm::point(p)));
-    const point<T> z = pm::to_point(pm::perspective(eye, s, pm::point(p)));
+    const point<T> y = pm::extract_point(pm::pseudo_perspective(eye, s, pm::point(p)));
+    const point<T> z = pm::extract_point(pm::perspective(eye, s, pm::point(p)));
     const T tol = 8192 * epsilon<T>;  // three sandwiches and two dualities, division by h − b ≥ 0.2
     CHECK(close(position(y), pseudo_expected, tol));
     CHECK(close(position(z), ray_hit, tol));
     // DQ construction gives exactly M_pseudo/h: the mass is (h − b)/h
     CHECK(close(y.mass, (h - b) / h, tol));
+    // the plane-model signature (eye, point Q on S, normal N)
+    const vec3<T> through = -s.offset * nrm;
+    CHECK(close(pm::extract_point(pm::perspective(eye, through, nrm, pm::point(p))), z, tol));
   }
   // h = 0: the eye on the plane
   const plane<T> s{{0, 0, 1}, T(0)};
@@ -452,10 +467,10 @@ TEMPLATE_TEST_CASE("point model: pseudo-perspective and perspective (N09)", "[po
   }
   // P on the plane through E parallel to S: a direction (mass 0), never a division
   const vec3<T> eye{0, 0, 2};
-  const point<T> vanishing = pm::to_point(pm::perspective(eye, s, pm::point(vec3<T>{1, 0, 2})));
+  const point<T> vanishing = pm::extract_point(pm::perspective(eye, s, pm::point(vec3<T>{1, 0, 2})));
   CHECK(vanishing.mass == T(0));
   // P = E: the zero element
-  const point<T> at_eye = pm::to_point(pm::perspective(eye, s, pm::point(eye)));
+  const point<T> at_eye = pm::extract_point(pm::perspective(eye, s, pm::point(eye)));
   CHECK(at_eye.mass == T(0));
   CHECK(at_eye.weighted_position == vec3<T>::zero());
 }
@@ -526,7 +541,7 @@ TEMPLATE_TEST_CASE("point model: ε-bookkeeping is exact (N10)", "[point_model]"
   }
   const too_narrow moved0 = sandwich(tr0, p0);
   CHECK(moved0[b4::e1].coefficient(0) == T(0));  // the origin did not move: translation lost
-  CHECK(pm::to_point(pm::standard_part(sandwich(tr, origin))).weighted_position == t);  // the [−1, 1] window keeps it
+  CHECK(pm::extract_point(pm::standard_part(sandwich(tr, origin))).weighted_position == t);  // the [−1, 1] window keeps it
 }
 
 TEST_CASE("point model: a genuine Cl(4,0) with e0 = f0/√ε converges to the standard part at rate O(ε) (N05)", "[point_model]") {
@@ -598,6 +613,11 @@ TEMPLATE_TEST_CASE("point model: maps to and from the plane model", "[point_mode
     line_pga[b4::e01] = l.moment.x; line_pga[b4::e02] = l.moment.y; line_pga[b4::e03] = l.moment.z;
     CHECK(pm::element_to_plane_model(pm::line(l)) == line_pga);
     CHECK(pm::element_from_plane_model(point_pga) == pm::point(p));
+    // and the plane model's own builders (plane_model.hpp)
+    CHECK(pm::element_to_plane_model(pm::point(p)) == plane_model::point(p));
+    CHECK(pm::element_to_plane_model(pm::plane(pl)) == plane_model::embed(pl));
+    CHECK(pm::element_to_plane_model(pm::line(l)) == plane_model::embed(l));
+    CHECK(pm::element_to_plane_model(pm::vector(p)) == plane_model::vector(p));
     // motors: φ(q) explicit (spec II 2.1), and the two models move elements the same way
     const dual_quaternion<T> q = rng.rigid_motion();
     const pga phi_q = pm::motor_to_plane_model(pm::motor(q));
@@ -639,10 +659,19 @@ TEMPLATE_TEST_CASE("point model: degenerate inputs and checked twins", "[point_m
   const mv<T> tt = pm::translator(t) * clifford::reverse(pm::translator(t));
   CHECK(tt[b4::scalar].coefficient(1) == length_squared(t) / T(4));
   CHECK(pm::to_dual_quaternion(tt) == dual_quaternion<T>::identity());
-  // distances at infinity
+  // distances at infinity, unequal masses: the checked twins are empty exactly there
+  CHECK(!pm::try_signed_distance(pm::plane(plane<T>{{0, 0, 1}, T(0)}), pm::vector(vec3<T>{1, 0, 0})).has_value());
+  CHECK(!pm::try_signed_distance(pm::plane(vec3<T>::zero(), T(1)), pm::point(vec3<T>{1, 0, 0})).has_value());
+  CHECK(pm::try_signed_distance(pm::plane(plane<T>{{0, 0, 1}, T(0)}), pm::point(vec3<T>{1, 0, 3})) == T(3));
+  CHECK(!pm::try_distance_point_point(pm::point(vec3<T>{1, 0, 0}), pm::point(point<T>::with_mass({0, 0, 0}, T(2)))).has_value());
+  CHECK(!pm::try_distance_point_point(pm::vector(vec3<T>{1, 0, 0}), pm::vector(vec3<T>{0, 0, 0})).has_value());
+  CHECK(pm::try_distance_point_point(pm::point(vec3<T>{3, 0, 0}), pm::point(vec3<T>{0, 4, 0})) == T(5));
+  CHECK(!pm::try_distance_point_line(pm::vector(vec3<T>{1, 0, 0}), pm::line(vec3<T>{0, 0, 1}, vec3<T>::zero())).has_value());
+  CHECK(!pm::try_distance_point_line(pm::point(vec3<T>{1, 0, 0}), pm::line(vec3<T>::zero(), vec3<T>{0, 0, 1})).has_value());
+  CHECK(pm::try_distance_point_line(pm::point(vec3<T>{1, 0, 0}), pm::line(vec3<T>{0, 0, 1}, vec3<T>::zero())) == T(1));
   {
     assertion_probe probe;
-    CHECK(pm::distance_point_plane(pm::vector(vec3<T>{1, 0, 0}), pm::plane(plane<T>{{0, 0, 1}, T(0)})) == T(0));
+    CHECK(pm::signed_distance(pm::plane(plane<T>{{0, 0, 1}, T(0)}), pm::vector(vec3<T>{1, 0, 0})) == T(0));
     CHECK(pm::distance_point_line(pm::point(vec3<T>{1, 0, 0}), pm::line(vec3<T>::zero(), vec3<T>{0, 0, 1})) == T(0));
     CHECK(probe.failures() == assertion_probe::expected(2));
   }

@@ -40,6 +40,7 @@
 #include "../vec3.hpp"
 #include "algebra.hpp"
 #include "laurent.hpp"
+#include "plane_model.hpp"
 
 namespace dualq::point_model {
 
@@ -162,34 +163,41 @@ constexpr multivector<T> plane(const vec3<T>& normal, T offset) noexcept {
 template <class T>
 constexpr multivector<T> plane(const dualq::plane<T>& p) noexcept { return plane(p.normal, p.offset); }
 
+/// The library's elements in the point model (the names of the plane model): the mass-point,
+/// vector, plane and line builders above.
+template <class T> constexpr multivector<T> embed(const dualq::point<T>& x) noexcept { return point(x); }
+template <class T> constexpr multivector<T> embed(const vec3<T>& v) noexcept { return vector(v); }
+template <class T> constexpr multivector<T> embed(const dualq::plane<T>& p) noexcept { return plane(p); }
+template <class T> constexpr multivector<T> embed(const dualq::line<T>& l) noexcept { return line(l); }
+
 /// The mass-point (p; m) read from the grade-1 standard part: m = e0-coefficient, p = (e1, e2, e3).
 /// Precondition: those coefficients are finite (asserted by standard_part semantics: ε⁻¹
 /// parts are reported).
 template <class T>
-constexpr dualq::point<T> to_point(const multivector<T>& x) noexcept {
+constexpr dualq::point<T> extract_point(const multivector<T>& x) noexcept {
   DUALQ_ASSERT(x[blade::e0].is_finite() && x[blade::e1].is_finite() && x[blade::e2].is_finite() && x[blade::e3].is_finite(),
-               "point_model::to_point: an infinite part survives");
+               "point_model::extract_point: an infinite part survives");
   return {{detail::st(x, blade::e1), detail::st(x, blade::e2), detail::st(x, blade::e3)}, detail::st(x, blade::e0)};
 }
 /// The vector (e1, e2, e3) of the grade-1 standard part (the e0 part is ignored).
 template <class T>
-constexpr vec3<T> to_vector(const multivector<T>& x) noexcept { return to_point(x).weighted_position; }
+constexpr vec3<T> extract_vector(const multivector<T>& x) noexcept { return extract_point(x).weighted_position; }
 /// The line (v, m): v = (e01, e02, e03), m = (e23, e31, e12) of the standard part.
 /// Precondition: finite coefficients (asserted).
 template <class T>
-constexpr dualq::line<T> to_line(const multivector<T>& x) noexcept {
+constexpr dualq::line<T> extract_line(const multivector<T>& x) noexcept {
   DUALQ_ASSERT(x[blade::e01].is_finite() && x[blade::e02].is_finite() && x[blade::e03].is_finite() &&
                    x[blade::e23].is_finite() && x[blade::e13].is_finite() && x[blade::e12].is_finite(),
-               "point_model::to_line: an infinite part survives");
+               "point_model::extract_line: an infinite part survives");
   return {{detail::st(x, blade::e01), detail::st(x, blade::e02), detail::st(x, blade::e03)},
           {detail::st(x, blade::e23), -detail::st(x, blade::e13), detail::st(x, blade::e12)}};
 }
 /// The plane (N; d): d = e123, N = (−e023, e013, −e012) of the standard part.
 /// Precondition: finite coefficients (asserted).
 template <class T>
-constexpr dualq::plane<T> to_plane(const multivector<T>& x) noexcept {
+constexpr dualq::plane<T> extract_plane(const multivector<T>& x) noexcept {
   DUALQ_ASSERT(x[blade::e123].is_finite() && x[blade::e023].is_finite() && x[blade::e013].is_finite() && x[blade::e012].is_finite(),
-               "point_model::to_plane: an infinite part survives");
+               "point_model::extract_plane: an infinite part survives");
   return {{-detail::st(x, blade::e023), detail::st(x, blade::e013), -detail::st(x, blade::e012)}, detail::st(x, blade::e123)};
 }
 
@@ -214,11 +222,16 @@ constexpr multivector<T> meet(const multivector<T>& a, const multivector<T>& b, 
 }
 
 // ---- incidence and distances (spec II 3 §2) ------------------------------------------------------
-/// P ∧ Π = (N·p + d) m e0123 for the mass-point (p; m) and the plane (N; d): the e0123
-/// coefficient of the standard part. Zero iff P lies on Π; for unit N and m = 1, the signed
-/// distance. Precondition: finite (asserted).
+// Argument order as in the plane model (plane_model.hpp): incidence and signed_distance take
+// the plane first, the predicates the element that lies in the other first.
+
+/// The incidence number of the plane Π = (N; d) and the mass-point P = (p; m):
+///   P ∧ Π = (N·p + d) m e0123 → returns its e0123 coefficient (N·p + d) m.
+/// Zero iff P lies on Π; for unit N and m = 1 the signed distance. (In the point model
+/// Π ∧ P = −P ∧ Π; the value returned is that of P ∧ Π, the same number as the plane model's
+/// incidence(a, P).) Precondition: finite (asserted).
 template <class T>
-constexpr T incidence(const multivector<T>& point_x, const multivector<T>& plane_x) noexcept {
+constexpr T incidence(const multivector<T>& plane_x, const multivector<T>& point_x) noexcept {
   return standard_part((point_x ^ plane_x)[blade::e0123]);
 }
 /// L1 ∧ L2 = (v1·m2 + v2·m1) e0123: the reciprocal product, zero iff the lines are coplanar.
@@ -226,68 +239,103 @@ template <class T>
 constexpr T reciprocal_product(const multivector<T>& l1, const multivector<T>& l2) noexcept {
   return standard_part((l1 ^ l2)[blade::e0123]);
 }
-/// Signed distance from the point P (mass ≠ 0) to the plane Π:
-///   (P ∧ Π)_{e0123} / (m |N|). Precondition: m ≠ 0, N ≠ 0 (asserted; yields 0).
+/// Whether two lines are coplanar: |L1 ∧ L2| ≤ tol (spec II 3 §2).
 template <class T>
-T distance_point_plane(const multivector<T>& point_x, const multivector<T>& plane_x) noexcept {
-  const T m = detail::st(point_x, blade::e0);
-  const T n = length(to_plane(plane_x).normal);
-  DUALQ_ASSERT(m != T(0) && n > T(0), "point_model::distance_point_plane: point at infinity or plane with zero normal");
-  if (!(m != T(0) && n > T(0))) return T(0);
-  return incidence(point_x, plane_x) / (m * n);
+bool lines_coplanar(const multivector<T>& l1, const multivector<T>& l2, T tol = default_tolerance<T>) noexcept {
+  return std::fabs(reciprocal_product(l1, l2)) <= tol;
 }
-/// Distance between two unit-mass points: (P − Q)² = |p − q|² is finite because e0
-/// cancels (spec II 3 §2); the distance is √st((P − Q)²). Precondition: equal masses 1
-/// (otherwise e0 survives and (P − Q)² is infinite: asserted, yields the √ of the finite part).
+/// Whether a bivector B is a line: B ∧ B = 2(v·m) e0123 = 0 (|coefficient| ≤ tol).
+template <class T>
+bool is_line(const multivector<T>& b, T tol = default_tolerance<T>) noexcept {
+  return std::fabs(standard_part((b ^ b)[blade::e0123])) <= tol;
+}
+/// Signed distance from the point P (mass m ≠ 0) to the plane Π (N ≠ 0):
+///   (P ∧ Π)_{e0123} / (m |N|) = (N·p/m + d)/|N|. Empty when m = 0 or N = 0.
+template <class T>
+std::optional<T> try_signed_distance(const multivector<T>& plane_x, const multivector<T>& point_x) noexcept {
+  const T m = detail::st(point_x, blade::e0);
+  const T n = length(extract_plane(plane_x).normal);
+  if (m == T(0) || !(n > T(0))) return std::nullopt;
+  return incidence(plane_x, point_x) / (m * n);
+}
+/// Signed distance point–plane (see try_signed_distance). Precondition: m ≠ 0, N ≠ 0
+/// (asserted; yields 0 if the handler returns).
+template <class T>
+T signed_distance(const multivector<T>& plane_x, const multivector<T>& point_x) noexcept {
+  const std::optional<T> r = try_signed_distance(plane_x, point_x);
+  DUALQ_ASSERT(r.has_value(), "point_model::signed_distance: point at infinity or plane with zero normal");
+  return r ? *r : T(0);
+}
+/// Distance between two points of equal mass m ≠ 0: (P − Q)² = m²|p − q|² is finite because
+/// e0 cancels (spec II 3 §2), distance = √st((P − Q)²)/|m|. Empty when the masses differ
+/// (then e0 survives in P − Q and (P − Q)² = (m1 − m2)²/ε + … is infinite) or are 0.
+template <class T>
+std::optional<T> try_distance_point_point(const multivector<T>& p, const multivector<T>& q) noexcept {
+  const T m = detail::st(p, blade::e0);
+  if (m == T(0)) return std::nullopt;
+  const multivector<T> d = p - q;
+  const std::optional<T> s = (d * d)[blade::scalar].try_standard_part();
+  if (!s) return std::nullopt;
+  return std::sqrt(std::fmax(T(0), *s)) / std::fabs(m);
+}
+/// Distance point–point (see try_distance_point_point). Precondition: equal masses ≠ 0
+/// (asserted; yields 0 if the handler returns).
 template <class T>
 T distance_point_point(const multivector<T>& p, const multivector<T>& q) noexcept {
-  const multivector<T> d = p - q;
-  const scalar<T> s = (d * d)[blade::scalar];
-  DUALQ_ASSERT(s.is_finite(), "point_model::distance_point_point: masses differ, (P - Q)^2 is infinite");
-  return std::sqrt(std::fmax(T(0), s.coefficient(0)));
+  const std::optional<T> r = try_distance_point_point(p, q);
+  DUALQ_ASSERT(r.has_value(), "point_model::distance_point_point: masses differ or are zero, (P - Q)^2 is infinite");
+  return r ? *r : T(0);
 }
-/// Distance from the unit-mass point X to the line L = (v, m): the e0-part of X ∧ L is
-/// I4 (m − x × v) (the e023, e013, e012 coefficients), so the distance is |e0-part|/|v|.
-/// Precondition: v ≠ 0 (asserted; yields 0).
+/// Distance from the point X (mass m ≠ 0) to the line L = (v, m_L), v ≠ 0: the e0-part of
+/// X ∧ L is I4 (m m_L − x × v) (the e023, e013, e012 coefficients), so the distance is
+/// |e0-part| / (|m| |v|). Empty when m = 0 or v = 0 (a line at infinity).
 template <class T>
-T distance_point_line(const multivector<T>& point_x, const multivector<T>& line_x) noexcept {
+std::optional<T> try_distance_point_line(const multivector<T>& point_x, const multivector<T>& line_x) noexcept {
+  const T m = detail::st(point_x, blade::e0);
+  const T n = length(extract_line(line_x).direction);
+  if (m == T(0) || !(n > T(0))) return std::nullopt;
   const multivector<T> w = point_x ^ line_x;
   const vec3<T> e0_part{standard_part(w[blade::e023]), standard_part(w[blade::e013]), standard_part(w[blade::e012])};
-  const T n = length(to_line(line_x).direction);
-  DUALQ_ASSERT(n > T(0), "point_model::distance_point_line: line at infinity (zero direction)");
-  if (!(n > T(0))) return T(0);
-  return length(e0_part) / n;
+  return length(e0_part) / (n * std::fabs(m));
 }
-/// Whether the point lies on the plane: |P ∧ Π| ≤ tolerance·m|N| (distance ≤ tolerance).
+/// Distance point–line (see try_distance_point_line). Precondition: m ≠ 0, v ≠ 0 (asserted;
+/// yields 0 if the handler returns).
 template <class T>
-bool on_plane(const multivector<T>& point_x, const multivector<T>& plane_x, T tolerance = default_tolerance<T>) noexcept {
+T distance_point_line(const multivector<T>& point_x, const multivector<T>& line_x) noexcept {
+  const std::optional<T> r = try_distance_point_line(point_x, line_x);
+  DUALQ_ASSERT(r.has_value(), "point_model::distance_point_line: point at infinity or line at infinity (zero direction)");
+  return r ? *r : T(0);
+}
+/// Whether the point lies on the plane: |P ∧ Π| ≤ tol·max(1, |m|)·max(1, |N|).
+template <class T>
+bool point_on_plane(const multivector<T>& point_x, const multivector<T>& plane_x, T tol = default_tolerance<T>) noexcept {
   const T m = std::fabs(detail::st(point_x, blade::e0));
-  return std::fabs(incidence(point_x, plane_x)) <= tolerance * std::fmax(m, T(1)) * std::fmax(length(to_plane(plane_x).normal), T(1));
+  return std::fabs(incidence(plane_x, point_x)) <= tol * std::fmax(m, T(1)) * std::fmax(length(extract_plane(plane_x).normal), T(1));
 }
-/// Whether the point lies on the line: P ∧ L = 0 (all four grade-3 standard coefficients
-/// within tolerance·max(1, |m|)·max(1, |L|)).
+/// Whether the point lies on the line: P ∧ L = 0 (spec II 3 §2), all four grade-3 standard
+/// coefficients within tol·max(1, |m|)·max(1, |v|, |m_L|)·max(1, |p|).
 template <class T>
-bool on_line(const multivector<T>& point_x, const multivector<T>& line_x, T tolerance = default_tolerance<T>) noexcept {
+bool point_on_line(const multivector<T>& point_x, const multivector<T>& line_x, T tol = default_tolerance<T>) noexcept {
   const multivector<T> w = point_x ^ line_x;
-  const dualq::line<T> l = to_line(line_x);
+  const dualq::line<T> l = extract_line(line_x);
   const T scale = std::fmax(T(1), std::fabs(detail::st(point_x, blade::e0))) *
                   std::fmax(T(1), std::fmax(length(l.direction), length(l.moment))) *
-                  std::fmax(T(1), length(to_vector(point_x)));
+                  std::fmax(T(1), length(extract_vector(point_x)));
   for (unsigned mask : {blade::e012, blade::e013, blade::e023, blade::e123})
-    if (std::fabs(standard_part(w[mask])) > tolerance * scale) return false;
+    if (std::fabs(standard_part(w[mask])) > tol * scale) return false;
   return true;
 }
-/// Whether the line lies in the plane: D(L) ∧ D(Π) = 0 (spec II 3 §2 duality; the meet is
-/// the zero point).
+/// Whether the line lies in the plane: D(L) ∧ D(Π) = 0 (spec II 3 §2; their meet is the
+/// zero point), within tol times the sizes of L and Π.
 template <class T>
-bool line_in_plane(const multivector<T>& line_x, const multivector<T>& plane_x, T tolerance = default_tolerance<T>) noexcept {
+bool line_in_plane(const multivector<T>& line_x, const multivector<T>& plane_x, T tol = default_tolerance<T>) noexcept {
   const multivector<T> w = dual(line_x) ^ dual(plane_x);
-  const dualq::line<T> l = to_line(line_x);
-  const dualq::plane<T> p = to_plane(plane_x);
+  const dualq::line<T> l = extract_line(line_x);
+  const dualq::plane<T> p = extract_plane(plane_x);
   const T scale = std::fmax(T(1), std::fmax(length(l.direction), length(l.moment))) *
                   std::fmax(T(1), std::fmax(length(p.normal), std::fabs(p.offset)));
   for (unsigned mask : {blade::e012, blade::e013, blade::e023, blade::e123})
-    if (std::fabs(standard_part(w[mask])) > tolerance * scale) return false;
+    if (std::fabs(standard_part(w[mask])) > tol * scale) return false;
   return true;
 }
 
@@ -399,6 +447,10 @@ multivector<T> reflector(const dualq::plane<T>& p) noexcept {
 /// The reflection versor of N·x + d = 0 (see reflector(plane)).
 template <class T>
 multivector<T> reflector(const vec3<T>& normal, T offset) noexcept { return reflector(dualq::plane<T>{normal, offset}); }
+/// The reflection versor of the point-model plane Π = d e123 − e0123 N (its metric dual
+/// Π I4⁻¹, normalized). Precondition: N ≠ 0 (asserted; yields 1).
+template <class T>
+multivector<T> reflector(const multivector<T>& plane_x) noexcept { return reflector(extract_plane(plane_x)); }
 
 /// The mirror image of X in the plane of the versor V (spec II 3 §3 sign table):
 ///   grade 1 (points, vectors): −V X V;  grade 2 (lines): +V X V;  grade 3 (planes): +V X V;
@@ -429,7 +481,7 @@ constexpr multivector<T> orthogonal_projection(const multivector<T>& v, const mu
 template <class T>
 multivector<T> transform(const multivector<T>& motor_r, const multivector<T>& x) noexcept {
   const dual_quaternion<T> q = to_dual_quaternion(motor_r);
-  DUALQ_ASSERT(is_unit(q), "point_model::transform: the motor is not unit");
+  DUALQ_ASSERT(is_unit(q), "point_model::apply/transform: the motor is not unit");
   const quaternion<T>& rot = q.real;
   const vec3<T> t = translation_part(q);
   multivector<T> r;
@@ -460,34 +512,44 @@ multivector<T> transform(const multivector<T>& motor_r, const multivector<T>& x)
   detail::set(r, blade::e012, -n.z);
   return r;
 }
+/// The geometric action of the rotor or motor R on X: the standard part of the sandwich,
+///   apply(R, X) = st(R X R̃),
+/// computed generically in the ε-window [−1, 1] (the book's formula; transform() is the
+/// closed form). Precondition: the result is finite (asserted), true for geometric X and
+/// rotors R (spec II 3 "ε-bookkeeping"). clifford::sandwich(R, X) keeps the ε terms.
+template <class T>
+constexpr multivector<T> apply(const multivector<T>& r, const multivector<T>& x) noexcept {
+  return standard_part(sandwich(r, x));
+}
+
 /// The mass-point moved by the unit motor R: st(R P R̃) = (R_q p + m t; m) (closed form).
 template <class T>
-dualq::point<T> transform(const multivector<T>& motor_r, const dualq::point<T>& x) noexcept {
+dualq::point<T> apply(const multivector<T>& motor_r, const dualq::point<T>& x) noexcept {
   const dual_quaternion<T> q = to_dual_quaternion(motor_r);
-  DUALQ_ASSERT(is_unit(q), "point_model::transform: the motor is not unit");
+  DUALQ_ASSERT(is_unit(q), "point_model::apply/transform: the motor is not unit");
   return {rotate(q.real, x.weighted_position) + x.mass * translation_part(q), x.mass};
 }
 /// The vector turned by the unit motor R: st(R v R̃) = R_q v (translations fix vectors).
 template <class T>
-vec3<T> transform(const multivector<T>& motor_r, const vec3<T>& v) noexcept {
+vec3<T> apply(const multivector<T>& motor_r, const vec3<T>& v) noexcept {
   const dual_quaternion<T> q = to_dual_quaternion(motor_r);
-  DUALQ_ASSERT(is_unit(q), "point_model::transform: the motor is not unit");
+  DUALQ_ASSERT(is_unit(q), "point_model::apply/transform: the motor is not unit");
   return rotate(q.real, v);
 }
 /// The line moved by the unit motor R: st(R L R̃) = (R_q v, R_q m + t × R_q v).
 template <class T>
-dualq::line<T> transform(const multivector<T>& motor_r, const dualq::line<T>& l) noexcept {
+dualq::line<T> apply(const multivector<T>& motor_r, const dualq::line<T>& l) noexcept {
   const dual_quaternion<T> q = to_dual_quaternion(motor_r);
-  DUALQ_ASSERT(is_unit(q), "point_model::transform: the motor is not unit");
+  DUALQ_ASSERT(is_unit(q), "point_model::apply/transform: the motor is not unit");
   const vec3<T> t = translation_part(q);
   const vec3<T> v = rotate(q.real, l.direction);
   return {v, rotate(q.real, l.moment) + cross(t, v)};
 }
 /// The plane moved by the unit motor R: st(R Π R̃) = (R_q N; d − (R_q N)·t).
 template <class T>
-dualq::plane<T> transform(const multivector<T>& motor_r, const dualq::plane<T>& p) noexcept {
+dualq::plane<T> apply(const multivector<T>& motor_r, const dualq::plane<T>& p) noexcept {
   const dual_quaternion<T> q = to_dual_quaternion(motor_r);
-  DUALQ_ASSERT(is_unit(q), "point_model::transform: the motor is not unit");
+  DUALQ_ASSERT(is_unit(q), "point_model::apply/transform: the motor is not unit");
   const vec3<T> n = rotate(q.real, p.normal);
   return {n, p.offset - dot(n, translation_part(q))};
 }
@@ -553,6 +615,25 @@ multivector<T> perspective(const vec3<T>& eye, const dualq::plane<T>& s, const m
   return r ? *r : standard_part(x);
 }
 
+/// The same with the plane S given by a point `through` on it and its normal (the signature of
+/// plane_model::try_pseudo_perspective): S = (N; −N·Q).
+template <class T>
+std::optional<multivector<T>> try_pseudo_perspective(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal, const multivector<T>& x) noexcept {
+  return try_pseudo_perspective(eye, dualq::plane<T>::from_point_normal(through, normal), x);
+}
+template <class T>
+multivector<T> pseudo_perspective(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal, const multivector<T>& x) noexcept {
+  return pseudo_perspective(eye, dualq::plane<T>::from_point_normal(through, normal), x);
+}
+template <class T>
+std::optional<multivector<T>> try_perspective(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal, const multivector<T>& x) noexcept {
+  return try_perspective(eye, dualq::plane<T>::from_point_normal(through, normal), x);
+}
+template <class T>
+multivector<T> perspective(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal, const multivector<T>& x) noexcept {
+  return perspective(eye, dualq::plane<T>::from_point_normal(through, normal), x);
+}
+
 // ---- maps to and from the plane model (spec II 3 §4–6) ---------------------------------------------
 /// A geometric element of the point model as the same element of the plane model Cl(3,0,1):
 /// the combinatorial D, blade by blade (spec II 3 §4–6: the multiplication tables are the same
@@ -574,28 +655,18 @@ constexpr multivector<T> element_from_plane_model(const clifford::pga<T>& x) noe
   return dual(r);
 }
 /// A point-model rotor as the plane-model rotor of the same motion, through the dual
-/// quaternion: φ(χ⁻¹(R)), with φ: O ↦ 1, i, j, k ↦ −e23, −e31, −e12, ε ↦ −e0123 (spec II 2.1).
-/// It is R with the ε of its e0-blades removed. Precondition: R is a rotor (asserted).
+/// quaternion: φ(χ⁻¹(R)) = plane_model::from_dual_quaternion(to_dual_quaternion(R)), with
+/// φ: O ↦ 1, i, j, k ↦ −e23, −e31, −e12, ε ↦ −e0123 (spec II 2.1). It is R with the ε of its
+/// e0-blades removed. Precondition: R is a rotor (asserted).
 template <class T>
 constexpr clifford::pga<T> motor_to_plane_model(const multivector<T>& r) noexcept {
-  const dual_quaternion<T> q = to_dual_quaternion(r);
-  clifford::pga<T> m;
-  m[blade::scalar] = q.real.w;
-  m[blade::e23] = -q.real.x;
-  m[blade::e13] = q.real.y;
-  m[blade::e12] = -q.real.z;
-  m[blade::e0123] = -q.dual.w;
-  m[blade::e01] = -q.dual.x;
-  m[blade::e02] = -q.dual.y;
-  m[blade::e03] = -q.dual.z;
-  return m;
+  return plane_model::from_dual_quaternion(to_dual_quaternion(r));
 }
 /// A plane-model rotor (even multivector) as the point-model rotor χ(φ⁻¹(M)); odd parts of M
 /// are ignored.
 template <class T>
 constexpr multivector<T> motor_from_plane_model(const clifford::pga<T>& m) noexcept {
-  return from_dual_quaternion(dual_quaternion<T>{{m[blade::scalar], -m[blade::e23], m[blade::e13], -m[blade::e12]},
-                                                 {-m[blade::e0123], -m[blade::e01], -m[blade::e02], -m[blade::e03]}});
+  return from_dual_quaternion(plane_model::to_dual_quaternion(m));
 }
 
 }  // namespace dualq::point_model
