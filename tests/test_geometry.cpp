@@ -124,7 +124,8 @@ TEMPLATE_TEST_CASE("affine position of mass-points; points at infinity stay homo
   random_source<T> rng(1301);
   for (int i = 0; i < random_cases; ++i) {
     const vec3<T> p = rng.vector(T(5));
-    const T m = (rng.unit_interval() < T(0.5) ? T(-1) : T(1)) * rng.uniform(T(0.25), T(4));
+    const T sign = rng.unit_interval() < T(0.5) ? T(-1) : T(1);  // draws sequenced: same inputs on every compiler
+    const T m = sign * rng.uniform(T(0.25), T(4));
     const point<T> x = point<T>::with_mass(p, m);
     const T tol = 4 * eps<T> * max_abs(p);  // one rounding in m·p, one in the division
     CHECK(close(affine(x), p, tol));
@@ -201,7 +202,7 @@ TEMPLATE_TEST_CASE("dot products: P.Pi = (N.p + d m) eps, Pi1.Pi2 = N1.N2", "[ge
     // Unit normals: the real dot is the cosine of the dihedral angle.
     const vec3<T> u1 = rng.unit_vector(), u2 = rng.unit_vector();
     const T cosine = dot(embed(plane<T>{u1, a.offset}), embed(plane<T>{u2, b.offset})).real;
-    CHECK(close(cosine, T(std::cos(std::atan2(wnorm(wcross(wide(u1), wide(u2))), wdot(wide(u1), wide(u2))))), 16 * eps<T>));
+    CHECK(close(cosine, T(std::cos(std::atan2(wnorm(wcross(wide(u1), wide(u2))), wdot(wide(u1), wide(u2))))), 16 * eps<T>));  // cosine of unit vectors: a few roundings of O(1) values
   }
 }
 
@@ -262,8 +263,8 @@ TEMPLATE_TEST_CASE("plane through three points", "[geometry][plane][join]", floa
     const ld size = wnorm(e1) * wnorm(e2);
     // N = (q − p) × (r − p): compare with the long double cross product.
     CHECK(close(wide(pl.normal).x, normal.x, 16 * eps<T> * size));  // two roundings of the edges, two of the products
-    CHECK(close(wide(pl.normal).y, normal.y, 16 * eps<T> * size));
-    CHECK(close(wide(pl.normal).z, normal.z, 16 * eps<T> * size));
+    CHECK(close(wide(pl.normal).y, normal.y, 16 * eps<T> * size));  // as for x
+    CHECK(close(wide(pl.normal).z, normal.z, 16 * eps<T> * size));  // as for x
     // The three points lie on the plane: N·x + d = 0 evaluated in long double.
     for (const vec3<T>& x : {p, q, r})
       CHECK(std::fabs(wdot(wide(pl.normal), wide(x)) + pl.offset) <= 64 * eps<T> * size * T(9));  // |x| ≤ 9
@@ -314,25 +315,25 @@ TEMPLATE_TEST_CASE("plane through a line and a point", "[geometry][plane][join]"
     // Spec 1.3.2: N = m + v × p, d = −m·p; the plane holds a, b, x (long double residuals).
     const ld size = wnorm(wide(b) - wide(a)) * T(10);  // |N| ≲ |v|·(|x| + |a|)
     for (const vec3<T>& y : {a, b, x, a + T(0.37) * (b - a)})
-      CHECK(std::fabs(wdot(wide(pl.normal), wide(y)) + pl.offset) <= 64 * eps<T> * size * T(10));
+      CHECK(std::fabs(wdot(wide(pl.normal), wide(y)) + pl.offset) <= 64 * eps<T> * size * T(10));  // |N||y| ≲ |v|·10·10: residual of a dozen rounded products
     // Its normal is parallel to (b − a) × (x − a), same orientation as the 3-point join a, b, x.
     const plane<T> three = join(point<T>::at(a), point<T>::at(b), point<T>::at(x));
     const wide_vec c = wcross(wide(pl.normal), wide(three.normal));
-    CHECK(wnorm(c) <= 64 * eps<T> * wnorm(wide(pl.normal)) * wnorm(wide(three.normal)) * T(50));
+    CHECK(wnorm(c) <= 64 * eps<T> * wnorm(wide(pl.normal)) * wnorm(wide(three.normal)) * T(50));  // parallel normals: roundings relative to both sizes, conditioned by the 50 of |a|·|b − a|
     CHECK(dot(pl.normal, three.normal) >= T(0));
     // A mass-point gives the same plane scaled by its mass.
     const T w = rng.uniform(T(0.5), T(2));
-    CHECK(close(join(l, point<T>::with_mass(x, w)), plane<T>{w * pl.normal, w * pl.offset}, 64 * eps<T> * T(200)));
+    CHECK(close(join(l, point<T>::with_mass(x, w)), plane<T>{w * pl.normal, w * pl.offset}, 64 * eps<T> * T(200)));  // mass scaling: one more rounding on terms of size |w|·|m| ≲ 200
     // A point at infinity u: the plane through L parallel to u.
     const vec3<T> u = rng.unit_vector();
     const plane<T> parallel = join(l, point<T>::at_infinity(u));
-    CHECK(std::fabs(dot(parallel.normal, u)) <= 16 * eps<T> * T(10));
-    CHECK(std::fabs(wdot(wide(parallel.normal), wide(a)) + parallel.offset) <= 64 * eps<T> * T(100));
+    CHECK(std::fabs(dot(parallel.normal, u)) <= 16 * eps<T> * T(10));  // N = v × u: N·u vanishes to the roundings of |v| ≤ 10
+    CHECK(std::fabs(wdot(wide(parallel.normal), wide(a)) + parallel.offset) <= 64 * eps<T> * T(100));  // plane holds a: terms |N||a| ≲ 10·9
     // Degenerate: the point on the line gives N ≈ 0, d ≈ 0; try_join is empty.
     const vec3<T> y = a + rng.uniform(T(-2), T(2)) * (b - a);
     const plane<T> none = join(l, point<T>::at(y));
     CHECK(finite(none));
-    CHECK(length(none.normal) <= 32 * eps<T> * T(200));
+    CHECK(length(none.normal) <= 32 * eps<T> * T(200));  // point on line: cancellation of terms of size ≲ 200 (|m|, |v||y|)
     CHECK_FALSE(try_join(l, point<T>::at(y)).has_value());
     CHECK_FALSE(try_join(point<T>::at(y), l).has_value());
     CHECK_FALSE(try_join(l, point<T>::at_infinity(b - a)).has_value());  // its own direction
@@ -361,8 +362,8 @@ TEMPLATE_TEST_CASE("line through two points; point on line; point-line distance"
     // Plücker: v = q − p, m = p × q, and m = y × v for both points (long double).
     CHECK(l == line<T>::through(p, q));
     const ld size = T(50);  // |p||q|, |p||v| ≤ 75 · 10 / 1.5
-    CHECK(wnorm(wcross(wide(p), wide(l.direction)) - wide(l.moment)) <= 16 * eps<T> * size * 2);
-    CHECK(wnorm(wcross(wide(q), wide(l.direction)) - wide(l.moment)) <= 16 * eps<T> * size * 2);
+    CHECK(wnorm(wcross(wide(p), wide(l.direction)) - wide(l.moment)) <= 16 * eps<T> * size * 2);  // m = p × v: roundings of terms |p||v|, |p||q| ≤ 150
+    CHECK(wnorm(wcross(wide(q), wide(l.direction)) - wide(l.moment)) <= 16 * eps<T> * size * 2);  // as for p
     CHECK(std::fabs(dot(l.direction, l.moment)) <= 16 * eps<T> * size * 10);  // v·m = 0
     // on(): points of the line, and points off it by more than the tolerance.
     const T s = rng.uniform(T(-2), T(2));
@@ -389,7 +390,7 @@ TEMPLATE_TEST_CASE("line through two points; point on line; point-line distance"
     const point<T> c = closest_point_to_origin(l);
     CHECK(c.mass == T(1));
     const wide_vec expected = wide(p) - (wdot(wide(p), v) / wdot(v, v)) * v;
-    const ld ctol = 32 * eps<T> * T(50) / std::fmax(v_length, ld(1e-3));
+    const ld ctol = 32 * eps<T> * T(50) / std::fmax(v_length, ld(1e-3));  // v × m of size ≲ |v|·50, over |v|²
     CHECK(wnorm(wide(c.weighted_position) - expected) <= ctol);
     CHECK(close(length(c.weighted_position), T(golden_distance(wide(p), v, {0, 0, 0}, ld(-1000), ld(1000))), T(ctol)));
     // Points at infinity: on the line iff parallel to it.
@@ -426,12 +427,13 @@ TEMPLATE_TEST_CASE("unit lines: L/|v|, L^2 = -1; lines at infinity cannot be nor
   using T = TestType;
   random_source<T> rng(1332);
   for (int i = 0; i < random_cases; ++i) {
-    const line<T> l = line<T>::through(rng.vector(T(5)), rng.vector(T(5)));
+    const vec3<T> a = rng.vector(T(5)), b = rng.vector(T(5));
+    const line<T> l = line<T>::through(a, b);
     const line<T> u = unit_line(l);
-    CHECK(close(length(u.direction), T(1), 4 * eps<T>));
+    CHECK(close(length(u.direction), T(1), 4 * eps<T>));  // one rounding in the division, one in the length
     const ld inverse_length = 1 / wnorm(wide(l.direction));
     CHECK(close(u.moment, vec3<T>{T(l.moment.x * inverse_length), T(l.moment.y * inverse_length), T(l.moment.z * inverse_length)},
-                4 * eps<T> * T(50)));
+                4 * eps<T> * T(50)));  // one rounding per component of m (|m| ≤ 50)
     // L̂² = −1 with the dual-quaternion product (spec 1.3.3).
     const dual_quaternion<T> square = embed(u) * embed(u);
     CHECK(close(square, -dual_quaternion<T>::identity(), 16 * eps<T> * T(50)));  // v̂·m̂ ≈ 0 up to |m̂| ≤ 50 roundings
@@ -453,7 +455,10 @@ TEMPLATE_TEST_CASE("dual angle theta + eps d: sign convention against the 2x2 cl
   int commutator_checks = 0;
   for (int i = 0; i < random_cases; ++i) {
     const vec3<T> p1 = rng.vector(T(5)), p2 = rng.vector(T(5));
-    const vec3<T> v1 = rng.uniform(T(0.5), T(2)) * rng.unit_vector(), v2 = rng.uniform(T(0.5), T(2)) * rng.unit_vector();
+    const T k1 = rng.uniform(T(0.5), T(2));
+    const vec3<T> v1 = k1 * rng.unit_vector();
+    const T k2 = rng.uniform(T(0.5), T(2));
+    const vec3<T> v2 = k2 * rng.unit_vector();
     const line<T> l1 = line<T>::from_point_direction(p1, v1), l2 = line<T>::from_point_direction(p2, v2);
     const closest_pair c = closest_points(wide(p1), wide(v1), wide(p2), wide(v2));
     const wide_vec n_raw = wcross(wide(v1), wide(v2));
@@ -474,8 +479,8 @@ TEMPLATE_TEST_CASE("dual angle theta + eps d: sign convention against the 2x2 cl
     // Unit lines: L̂1·L̂2 = cos(θ + ε d) = cos θ − d sin θ ε (dual-quaternion dot product).
     const line<T> u1 = unit_line(l1), u2 = unit_line(l2);
     const dual_number<T> cosine = dot(embed(u1), embed(u2));
-    CHECK(close(cosine, cos(dual_number<T>{T(theta_true), T(d_true)}), T(64 * eps<T> * T(20) / sine)));
-    CHECK(close(reciprocal_product(u1, u2), T(-d_true * std::sin(theta_true)), 64 * eps<T> * T(20)));
+    CHECK(close(cosine, cos(dual_number<T>{T(theta_true), T(d_true)}), T(64 * eps<T> * T(20) / sine)));  // ε part: −d sin θ, with d's conditioning 1/sin θ
+    CHECK(close(reciprocal_product(u1, u2), T(-d_true * std::sin(theta_true)), 64 * eps<T> * T(20)));  // recip of the unit lines: products of size ≤ 20
     // (L̂1 L̂2 − L̂2 L̂1)/2 = sin(θ̂) N̂, N̂ the unit common perpendicular through the foot on L1.
     // Only on well-conditioned pairs: the feet solve a system of condition 1/sin²θ.
     if (sine > ld(0.2)) {
@@ -488,7 +493,7 @@ TEMPLATE_TEST_CASE("dual angle theta + eps d: sign convention against the 2x2 cl
     }
     // Coplanar lines (through the foot c1): reciprocal product 0 (relative), θ̂ has d = 0.
     const line<T> meeting = line<T>::from_point_direction({T(c.c1.x), T(c.c1.y), T(c.c1.z)}, rng.unit_vector());
-    CHECK(std::fabs(reciprocal_product(l1, meeting)) <= T(64 * eps<T> * T(50) / sine));
+    CHECK(std::fabs(reciprocal_product(l1, meeting)) <= T(64 * eps<T> * T(50) / sine));  // coplanar: cancellation of terms ≤ 50, relative to the rounding of c1 (1/sin θ)
   }
   CHECK(commutator_checks > random_cases / 2);
 }
@@ -508,7 +513,7 @@ TEMPLATE_TEST_CASE("parallel lines: no dual angle, distance from a point of L2 t
       const line<T> l2 = line<T>::from_point_direction(p + offset + rng.uniform(T(-3), T(3)) * v, k * v);
       CHECK_FALSE(try_dual_angle(l1, l2).has_value());
       CHECK(close(distance(l1, l2), gap, 64 * eps<T> * T(20)));  // coordinates ≤ 20 rounded a few times
-      CHECK(close(distance(l2, l1), gap, 64 * eps<T> * T(20)));
+      CHECK(close(distance(l2, l1), gap, 64 * eps<T> * T(20)));  // as for distance(l1, l2)
       CHECK(std::fabs(reciprocal_product(l1, l2)) <= 64 * eps<T> * T(40));  // coplanar
     }
     // Rounded parallel direction (3v): within the default tolerance, still parallel.
@@ -522,7 +527,7 @@ TEMPLATE_TEST_CASE("parallel lines: no dual angle, distance from a point of L2 t
   {
     assertion_probe probe;
     CHECK(dual_angle(x_axis, shifted) == dual_number<T>{T(0), T(2)});
-    CHECK(close(dual_angle(x_axis, reversed), dual_number<T>{pi<T>, T(3)}, 4 * eps<T> * T(4)));
+    CHECK(close(dual_angle(x_axis, reversed), dual_number<T>{pi<T>, T(3)}, 4 * eps<T> * T(4)));  // π rounded, distance from exact integers
     CHECK(dual_angle(x_axis, at_infinity) == dual_number<T>{T(0), T(0)});
     CHECK(probe.failures() == assertion_probe::expected(3));
   }
@@ -538,7 +543,7 @@ TEMPLATE_TEST_CASE("parallel lines: no dual angle, distance from a point of L2 t
   // n = x × y = z, so d = +2; swapping the lines flips n and keeps d = +2.
   const line<T> above = line<T>::from_point_direction({T(0), T(0), T(2)}, vec3<T>::unit_y());
   const dual_number<T> exact = dual_angle(x_axis, above);
-  CHECK(close(exact.real, pi<T> / 2, 2 * eps<T>));
+  CHECK(close(exact.real, pi<T> / 2, 2 * eps<T>));  // atan2(1, 0): π/2 correctly rounded
   CHECK(exact.dual == T(2));
   CHECK(dual_angle(above, x_axis).dual == T(2));
   const line<T> below = line<T>::from_point_direction({T(0), T(0), T(-2)}, vec3<T>::unit_y());
@@ -561,7 +566,7 @@ TEMPLATE_TEST_CASE("distances and dual angles are invariant under rigid motions"
     const T sine = length(cross(l1.direction, l2.direction));
     if (sine > T(1e-2)) {
       const dual_number<T> before = dual_angle(l1, l2), after = dual_angle(motion(l1), motion(l2));
-      CHECK(close(after.real, before.real, T(16) * eps<T> / sine));
+      CHECK(close(after.real, before.real, T(16) * eps<T> / sine));  // θ: atan2 of rotated vectors, conditioned by 1/sin θ
       CHECK(close(after.dual, before.dual, T(2) * tol * T(2) / sine));  // moments of size 18 over |v1 × v2|
       CHECK(close(distance(motion(l1), motion(l2)), distance(l1, l2), T(2) * tol * T(2) / sine));
     }
@@ -582,7 +587,7 @@ TEMPLATE_TEST_CASE("line in plane: on(line, plane)", "[geometry][line][plane]", 
     const vec3<T> along = cross(n, rng.unit_vector());
     if (length(along) < T(0.1)) continue;
     const line<T> inside = line<T>::from_point_direction(foot, along);
-    const T tol = T(1000) * eps<T> * T(10);
+    const T tol = T(1000) * eps<T> * T(10);  // a band far above the roundoff of coordinates ≤ 10
     CHECK(on(inside, p, tol));
     CHECK_FALSE(on(line<T>::from_point_direction(foot + T(4) * tol * n, along), p, tol));  // parallel, off by 4 tol
     CHECK(on(line<T>::from_point_direction(foot + T(0.25) * tol * n, along), p, tol));
@@ -622,14 +627,14 @@ TEMPLATE_TEST_CASE("line of two planes = vector part of Pi1 conj(Pi2); it lies o
     for (const ld s : {ld(0), ld(1.5)}) {
       const wide_vec x = x0 + s * v;
       const ld size = (wnorm(x) + 1) * wnorm(v) * 4;
-      CHECK(wnorm(wcross(x, wide(l.direction)) - wide(l.moment)) <= 64 * eps<T> * size);
+      CHECK(wnorm(wcross(x, wide(l.direction)) - wide(l.moment)) <= 64 * eps<T> * size);  // Plücker residual: |x||v| products rounded in the library's outputs
     }
     const point<T> foot = closest_point_to_origin(l);
-    CHECK(close(wide(foot.weighted_position).x, x0.x, 64 * eps<T> * T(40) / wnorm(v)));
-    CHECK(close(wide(foot.weighted_position).y, x0.y, 64 * eps<T> * T(40) / wnorm(v)));
-    CHECK(close(wide(foot.weighted_position).z, x0.z, 64 * eps<T> * T(40) / wnorm(v)));
-    CHECK(on(l, a, T(64 * eps<T> * T(40) / wnorm(v))));
-    CHECK(on(l, b, T(64 * eps<T> * T(40) / wnorm(v))));
+    CHECK(close(wide(foot.weighted_position).x, x0.x, 64 * eps<T> * T(40) / wnorm(v)));  // x0 = v × m/|v|²: moments of size ≤ 40, divided by |v|
+    CHECK(close(wide(foot.weighted_position).y, x0.y, 64 * eps<T> * T(40) / wnorm(v)));  // as for x
+    CHECK(close(wide(foot.weighted_position).z, x0.z, 64 * eps<T> * T(40) / wnorm(v)));  // as for x
+    CHECK(on(l, a, T(64 * eps<T> * T(40) / wnorm(v))));  // the same bound as a distance
+    CHECK(on(l, b, T(64 * eps<T> * T(40) / wnorm(v))));  // the same bound as a distance
   }
   // Parallel planes: a line at infinity (v = 0, m ∥ N); coincident planes: all zero.
   const plane<T> p{{T(1), T(2), T(2)}, T(3)};
@@ -653,15 +658,15 @@ TEMPLATE_TEST_CASE("line-plane meet (N.v) O + eps (N x m - d v)", "[geometry][in
     // Reference: p + s v with s = −(N·p + d)/(N·v), long double. Compared homogeneously,
     // x̃ = w x_ref, so that the tolerance does not blow up when N·v is small.
     const ld nv = wdot(wide(pl.normal), wide(v));
-    CHECK(close(x.mass, T(nv), 8 * eps<T> * T(4)));
+    CHECK(close(x.mass, T(nv), 8 * eps<T> * T(4)));  // N·v: three products of size ≤ 4
     if (std::fabs(nv) < ld(1e-3)) continue;
     const ld s = -(wdot(wide(pl.normal), wide(p)) + pl.offset) / nv;
     const wide_vec reference = wide(p) + s * wide(v);
     const ld size = wnorm(wide(v)) * (wnorm(wide(p)) + std::fabs(ld(pl.offset)) + wnorm(reference));
-    CHECK(wnorm(wide(x.weighted_position) - ld(x.mass) * reference) <= 32 * eps<T> * size);
+    CHECK(wnorm(wide(x.weighted_position) - ld(x.mass) * reference) <= 32 * eps<T> * size);  // homogeneous: roundings of N × m, d v and (N·v) x_ref
     // It lies on the plane and on the line (plain vec3 arithmetic, homogeneous).
-    CHECK(std::fabs(wdot(wide(pl.normal), wide(x.weighted_position)) + pl.offset * ld(x.mass)) <= 32 * eps<T> * size);
-    CHECK(wnorm(wcross(wide(x.weighted_position), wide(l.direction)) - ld(x.mass) * wide(l.moment)) <= 64 * eps<T> * size * T(4));
+    CHECK(std::fabs(wdot(wide(pl.normal), wide(x.weighted_position)) + pl.offset * ld(x.mass)) <= 32 * eps<T> * size);  // as above
+    CHECK(wnorm(wcross(wide(x.weighted_position), wide(l.direction)) - ld(x.mass) * wide(l.moment)) <= 64 * eps<T> * size * T(4));  // as above, times |v| ≤ 4
   }
   // Line ∥ plane (exact): mass 0, the direction of the line; line in the plane: all zero.
   const plane<T> z3{{T(0), T(0), T(1)}, T(-3)};
@@ -682,7 +687,7 @@ TEMPLATE_TEST_CASE("line-plane meet (N.v) O + eps (N x m - d v)", "[geometry][in
     const vec3<T> along = cross(pl.normal, r2.unit_vector());
     const point<T> x = intersect(line<T>::from_point_direction(r2.vector(T(5)), along), pl);
     CHECK(finite(x));
-    CHECK(std::fabs(x.mass) <= 8 * eps<T>);
+    CHECK(std::fabs(x.mass) <= 8 * eps<T>);  // N·(N × u): cancels to a few roundings of unit values
   }
 }
 
@@ -699,12 +704,12 @@ TEMPLATE_TEST_CASE("meet of three planes: mass det[N1 N2 N3]", "[geometry][inter
     // Lies on all three planes (homogeneous residual N·x̃ + d w, plain arithmetic).
     const ld size = wnorm(wide(x.weighted_position)) + 5;
     for (const plane<T>& p : {a, b, c})
-      CHECK(std::fabs(wdot(wide(p.normal), wide(x.weighted_position)) + p.offset * ld(x.mass)) <= 32 * eps<T> * size);
+      CHECK(std::fabs(wdot(wide(p.normal), wide(x.weighted_position)) + p.offset * ld(x.mass)) <= 32 * eps<T> * size);  // terms d_i N_j × N_k and N_i·x̃ rounded
     // Against Gaussian elimination on [N1; N2; N3] x = −d.
     if (std::fabs(det) < ld(0.05)) continue;
     ++well_conditioned;
     const wide_vec reference = solve3(wide(a.normal), wide(b.normal), wide(c.normal), {-ld(a.offset), -ld(b.offset), -ld(c.offset)});
-    CHECK(wnorm(wide(x.weighted_position) - ld(x.mass) * reference) <= 32 * eps<T> * (5 + wnorm(reference)));
+    CHECK(wnorm(wide(x.weighted_position) - ld(x.mass) * reference) <= 32 * eps<T> * (5 + wnorm(reference)));  // the same terms, with the reference solution of size |reference|
     const vec3<T> y = affine(x);
     CHECK(on(point<T>::at(y), a, T(64 * eps<T> * T(5) / std::fabs(det))));  // |x| ≤ 15/|det|
   }
@@ -746,19 +751,19 @@ TEMPLATE_TEST_CASE("duality swaps points and planes, (v, m) <-> (m, v), preserve
     CHECK(dual_of(dual_of(p)) == p);
     CHECK(dual_of(dual_of(l)) == l);
     // D(Π)·D(P) = P·Π (dual-quaternion dot products).
-    CHECK(close(dot(embed(dual_of(p)), embed(dual_of(x))), dot(embed(x), embed(p)), 4 * eps<T> * T(40)));
+    CHECK(close(dot(embed(dual_of(p)), embed(dual_of(x))), dot(embed(x), embed(p)), 4 * eps<T> * T(40)));  // same products summed in another order, size ≤ 40
     // The polar plane of O + ε q is q·x + 1 = 0.
     const vec3<T> q = rng.vector(T(5));
     CHECK(dual_of(point<T>::at(q)) == plane<T>{q, T(1)});
     // Incidence predicates: y on Π ⟺ D(Π) on D(y); y on L ⟺ D(L) in D(y).
     const vec3<T> n = rng.unit_vector();
     const plane<T> through = plane<T>::from_point_normal(q, n);
-    CHECK(on(point<T>::at(q), through, 64 * eps<T> * T(10)));
-    CHECK(on(dual_of(through), dual_of(point<T>::at(q)), 64 * eps<T> * T(10)));
+    CHECK(on(point<T>::at(q), through, 64 * eps<T> * T(10)));  // plane built through q: roundings of |n||q| ≤ 10
+    CHECK(on(dual_of(through), dual_of(point<T>::at(q)), 64 * eps<T> * T(10)));  // the same residual, dualized
     CHECK_FALSE(on(dual_of(plane<T>{n, through.offset + T(1)}), dual_of(point<T>::at(q)), T(0.01)));
     const vec3<T> y = affine(closest_point_to_origin(l)) + rng.uniform(T(-3), T(3)) * l.direction;
-    CHECK(on(point<T>::at(y), l, 64 * eps<T> * T(10)));
-    CHECK(on(dual_of(l), dual_of(point<T>::at(y)), 64 * eps<T> * T(10)));
+    CHECK(on(point<T>::at(y), l, 64 * eps<T> * T(10)));  // y on l: roundings of |y||v| ≤ 10
+    CHECK(on(dual_of(l), dual_of(point<T>::at(y)), 64 * eps<T> * T(10)));  // the same residual, dualized
     const vec3<T> away = y + T(0.5) * cross(l.direction, rng.unit_vector());
     // The meet of D(L) and D(y) is exactly the point-line residual (y × v − m; y·m): zero iff
     // y is on L. (The predicates' tolerances do not carry over: the polarity maps a point at
@@ -772,8 +777,8 @@ TEMPLATE_TEST_CASE("duality swaps points and planes, (v, m) <-> (m, v), preserve
     // D commutes with a rotation about O (vector forms, spec 1.3.4) ...
     rigid<T> rotation = rigid<T>::random(rng);
     rotation.t = vec3<T>::zero();
-    CHECK(close(dual_of(rotation(x)), rotation(dual_of(x)), 8 * eps<T> * T(10)));
-    CHECK(close(dual_of(rotation(l)), rotation(dual_of(l)), 8 * eps<T> * T(10)));
+    CHECK(close(dual_of(rotation(x)), rotation(dual_of(x)), 8 * eps<T> * T(10)));  // rotation of a vector ≤ 10, one matrix product
+    CHECK(close(dual_of(rotation(l)), rotation(dual_of(l)), 8 * eps<T> * T(10)));  // as for points
     // ... and not with a translation (the origin of perspective).
     rigid<T> shift{glm::mat<3, 3, T, glm::defaultp>(T(1)), rng.unit_vector()};
     CHECK_FALSE(close(dual_of(shift(point<T>::at(q))), shift(dual_of(point<T>::at(q))), T(0.1)));
@@ -799,8 +804,8 @@ TEMPLATE_TEST_CASE("join of two points = D(line of the planes D P1, D P2)", "[ge
     const dual_quaternion<T> pa = dual_of(embed(a)), pb = dual_of(embed(b));
     const dual_quaternion<T> meet = T(0.5) * (pa * dual_conjugate(pb) - pb * dual_conjugate(pa));
     CHECK(close(extract_line(dual_of(meet)), l, 8 * eps<T> * T(80)));  // products of size ≤ 25·3
-    CHECK(close(meet.real.w, T(0), 8 * eps<T> * T(80)));
-    CHECK(close(meet.dual.w, T(0), 8 * eps<T> * T(80)));
+    CHECK(close(meet.real.w, T(0), 8 * eps<T> * T(80)));  // scalar parts cancel: products ≤ 80
+    CHECK(close(meet.dual.w, T(0), 8 * eps<T> * T(80)));  // as for the real part
     // Unit masses: Plücker line p → q.
     const vec3<T> p = rng.vector(T(5)), q = rng.vector(T(5));
     CHECK(join(point<T>::at(p), point<T>::at(q)) == line<T>{q - p, cross(p, q)});
@@ -831,4 +836,29 @@ TEST_CASE("docs/geometry.md example", "[geometry][docs]") {
   CHECK(*x == vec3<double>{2, 3, 0});
   const dual_number<double> angle = dual_angle(corner, ray);  // the ray meets the corner: d = 0
   CHECK(close(angle, dual_number<double>{pi<double> / 2, 0}, 4 * eps<double>));
+}
+
+// Fixed values printed by the Python reference (/work/shared/spec/reference/refmath.py:
+// line_dual_angle, dist_lines, meet_line_plane, plane_line_point, meet_three_planes,
+// dist_point_line, plane_point_signed_dist) for the inputs below.
+TEMPLATE_TEST_CASE("values from the Python reference", "[geometry][reference]", float, double) {
+  using T = TestType;
+  const T tol = 64 * eps<T> * T(10);  // inputs like 0.3 are rounded to T; values of size ≤ 10
+  const line<T> l1 = line<T>::from_point_direction({T(1), T(2), T(3)}, {T(0.3), T(-0.5), T(0.8)});
+  const line<T> l2 = line<T>::from_point_direction({T(-2), T(0.5), T(1)}, {T(0.9), T(0.1), T(-0.4)});
+  const dual_number<T> angle = dual_angle(l1, l2);
+  CHECK(close(angle.real, T(1.6730150584308112), tol));
+  CHECK(close(angle.dual, T(-2.6464670560556534), tol));
+  CHECK(close(distance(l1, l2), T(2.6464670560556534), tol));
+  const plane<T> pl{{T(0.2), T(-0.7), T(0.4)}, T(1.3)};
+  CHECK(close(intersect(l1, pl), point<T>{{T(0.34), T(2.11), T(1.15)}, T(0.73)}, tol));
+  const point<T> x = point<T>::at({T(0.5), T(-1), T(2)});
+  CHECK(close(join(l1, x), plane<T>{{T(2.9), T(-0.1), T(-1.15)}, T(0.75)}, tol));
+  CHECK(close(intersect(pl, plane<T>{{T(1), T(0.5), T(-0.25)}, T(-2)}, plane<T>{{T(-0.3), T(0.6), T(0.9)}, T(0.75)}),
+              point<T>{{T(0.97875), T(1.335), T(-1.395)}, T(0.9975)}, tol));
+  CHECK(close(distance(x, l1), T(3.1529869220490347), tol));
+  CHECK(close(distance(x, pl), T(3.4911897394873073), tol));
+  // Three planes, two of them parallel (refmath: mass 0, position (40, −15, −5)).
+  CHECK(intersect(plane<T>{{T(1), T(2), T(2)}, T(1)}, plane<T>{{T(2), T(4), T(4)}, T(-3)}, plane<T>{{T(0), T(1), T(-3)}, T(2)}) ==
+        point<T>{{T(40), T(-15), T(-5)}, T(0)});
 }

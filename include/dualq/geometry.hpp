@@ -355,12 +355,12 @@ constexpr T reciprocal_product(const line<T>& a, const line<T>& b) noexcept {
 namespace detail {
 /// Whether two nonzero directions are parallel within `tolerance` on the sine of their angle.
 template <class T>
-bool directions_parallel(const vec3<T>& a, const vec3<T>& b, T tolerance) noexcept {
+bool geometry_directions_parallel(const vec3<T>& a, const vec3<T>& b, T tolerance) noexcept {
   return length(cross(a, b)) <= tolerance * length(a) * length(b);
 }
 /// Distance between parallel lines: from the point of b nearest O to the line a. v ≠ 0 for both.
 template <class T>
-T parallel_line_distance(const line<T>& a, const line<T>& b) noexcept {
+T geometry_parallel_line_distance(const line<T>& a, const line<T>& b) noexcept {
   const vec3<T> c = cross(b.direction, b.moment) / length_squared(b.direction);
   return length(cross(c, a.direction) - a.moment) / length(a.direction);
 }
@@ -397,7 +397,7 @@ dual_number<T> dual_angle(const line<T>& a, const line<T>& b) noexcept {
   if (result) return *result;
   if (!(length(a.direction) > T(0)) || !(length(b.direction) > T(0))) return {T(0), T(0)};
   return {std::atan2(length(cross(a.direction, b.direction)), dot(a.direction, b.direction)),
-          detail::parallel_line_distance(a, b)};
+          detail::geometry_parallel_line_distance(a, b)};
 }
 
 /// Distance between two lines, or empty when a direction is zero (a line at infinity):
@@ -408,8 +408,8 @@ dual_number<T> dual_angle(const line<T>& a, const line<T>& b) noexcept {
 template <class T>
 std::optional<T> try_distance(const line<T>& a, const line<T>& b) noexcept {
   if (!(length(a.direction) > T(0)) || !(length(b.direction) > T(0))) return std::nullopt;
-  if (detail::directions_parallel(a.direction, b.direction, default_tolerance<T>))
-    return detail::parallel_line_distance(a, b);
+  if (detail::geometry_directions_parallel(a.direction, b.direction, default_tolerance<T>))
+    return detail::geometry_parallel_line_distance(a, b);
   return std::fabs(reciprocal_product(a, b)) / length(cross(a.direction, b.direction));
 }
 /// Distance between two lines: |v1·m2 + v2·m1|/|v1 × v2|, or for parallel lines the distance
