@@ -24,6 +24,21 @@ target_compile_options(no_exceptions PRIVATE -fno-exceptions -fno-rtti)
 target_link_libraries(no_exceptions PRIVATE dualq::dualq dualq_warnings)
 add_test(NAME no_exceptions COMMAND no_exceptions)
 
+# The whole library under other standards and flags: each builds tests/support/all_headers.cpp
+# and runs it (design.md: -std=c++17 and -std=c++20, -O0 and -O2 -ffast-math, no exceptions).
+function(dualq_flag_variant name standard)
+  add_executable(${name} support/all_headers.cpp)
+  set_target_properties(${name} PROPERTIES CXX_STANDARD ${standard} CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+  target_compile_options(${name} PRIVATE ${ARGN})
+  target_link_libraries(${name} PRIVATE dualq::dualq dualq_warnings glm::glm)
+  add_test(NAME build_variant:${name} COMMAND ${name})
+endfunction()
+dualq_flag_variant(all_headers_cxx17 17)
+dualq_flag_variant(all_headers_cxx20 20)
+dualq_flag_variant(all_headers_O0 17 -O0)
+dualq_flag_variant(all_headers_fast_math 17 -O2 -ffast-math)
+dualq_flag_variant(all_headers_no_exceptions 17 -fno-exceptions -fno-rtti)
+
 # Packaging: install into the build tree, then configure and build a tiny consumer
 # with find_package(dualq CONFIG REQUIRED), and another with add_subdirectory().
 set(DUALQ_CONSUMER_PREFIX ${PROJECT_BINARY_DIR}/consumer-install)

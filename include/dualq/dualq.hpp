@@ -1,4 +1,5 @@
-// dualq/dualq.hpp — the umbrella header: everything except the optional glm.hpp and io.hpp.
+// dualq/dualq.hpp — the umbrella header: everything except the optional glm.hpp (which
+// includes GLM) and io.hpp (which includes <ostream>).
 #pragma once
 
 #include "config.hpp"
@@ -9,3 +10,14 @@
 #include "elements.hpp"
 #include "dual_quaternion.hpp"
 #include "geometry.hpp"
+#include "screw.hpp"
+#include "motion.hpp"
+#include "interpolation.hpp"
+#include "perspective.hpp"
+#include "visualization.hpp"
+#include "convert.hpp"
+#include "batch.hpp"
+#include "clifford/algebra.hpp"
+#include "clifford/laurent.hpp"
+#include "clifford/plane_model.hpp"
+#include "clifford/point_model.hpp"

@@ -11,6 +11,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 #define GLM_ENABLE_EXPERIMENTAL
+#include <glm/gtx/norm.hpp>  // glm::mat3x4_cast uses length2 without including it (GLM 0.9.9.8)
 #include <glm/gtx/dual_quaternion.hpp>
 
 #include "dual_quaternion.hpp"

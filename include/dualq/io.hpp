@@ -7,6 +7,8 @@
 //   dual_quat   [w; x, y, z] + ε[w; x, y, z]
 //   point       point(p; m)    plane plane(N; d)    line line(v | m)
 //   matrices    one row per line
+//   screw       screw(θ = a, d = b, axis line(v | m))
+//   multivector the non-zero terms, e.g. 2 - 1.5 e023 + 0.5 e0123   (clifford/io.hpp)
 #pragma once
 
 #include <ostream>
@@ -16,7 +18,9 @@
 #include "elements.hpp"
 #include "matrix.hpp"
 #include "quaternion.hpp"
+#include "screw.hpp"
 #include "vec3.hpp"
+#include "clifford/io.hpp"
 
 namespace dualq {
 
@@ -27,6 +31,7 @@ template <class T> std::ostream& operator<<(std::ostream& os, const dual_quatern
 template <class T> std::ostream& operator<<(std::ostream& os, const point<T>& p) { return os << "point(" << p.weighted_position << "; " << p.mass << ')'; }
 template <class T> std::ostream& operator<<(std::ostream& os, const plane<T>& p) { return os << "plane(" << p.normal << "; " << p.offset << ')'; }
 template <class T> std::ostream& operator<<(std::ostream& os, const line<T>& l) { return os << "line(" << l.direction << " | " << l.moment << ')'; }
+template <class T> std::ostream& operator<<(std::ostream& os, const screw_parameters<T>& s) { return os << "screw(θ = " << s.angle << ", d = " << s.distance << ", axis " << s.axis << ')'; }
 template <class T, std::size_t N>
 std::ostream& operator<<(std::ostream& os, const square_matrix<T, N>& m) {
   for (std::size_t r = 0; r < N; ++r) {
