@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include <dualq/glm.hpp>
 #include <dualq/interpolation.hpp>
@@ -19,6 +20,7 @@
 using namespace dualq;
 using dualq::test::close;
 using dualq::test::pi;
+using dualq::test::scaled;
 
 namespace {
 template <class T>
@@ -209,6 +211,34 @@ TEMPLATE_TEST_CASE("exp(log q) == q and log(exp ξ) == ξ for |a| < π (spec 1.6
   const dual_quaternion<T> expected_log = log(n) + dual_quaternion<T>{{std::log(T(2.5)), 0, 0, 0}, {T(0.75) / T(2.5), 0, 0, 0}};
   CHECK(close(log(scaled), expected_log, T(64) * epsilon<T> * T(10)));
   CHECK(close(exp(log(scaled)), scaled, T(64) * epsilon<T> * T(20)));
+}
+
+TEMPLATE_TEST_CASE("log of real parts whose |q0|² under- or overflows: scaled by a power of two", "[interpolation][log][edge]", float, double) {
+  using T = TestType;
+  const dual_quaternion<T> unit = dual_quaternion<T>::from_rotation_translation(
+      quaternion<T>::rotation(T(0.7), {T(1), T(2), T(-1)}), {T(0.5), T(-1), T(2)});
+  const dual_quaternion<T> unit_log = log(unit);
+  // |q0| from the subnormal range to beyond √max, where dot(q0, q0) would be 0 or ∞.
+  const T denormal = std::numeric_limits<T>::denorm_min() * T(1024);
+  for (const T scale : {denormal, T(1e-30), T(1e-20), T(1e-3), T(1e20), T(1e30)}) {
+    CAPTURE(scale);
+    const dual_quaternion<T> q = scale * unit;
+    const auto l = try_log(q);
+    REQUIRE(l.has_value());
+    REQUIRE(all_finite(*l));
+    // log(s q̂) = log s + log q̂ for a real s > 0. The denormal keeps ~43 (float: 13) bits,
+    // so its direction and ratio q1/q0 carry that precision.
+    const T bits_tol = std::fpclassify(scale) == FP_SUBNORMAL ? T(1e-3) : T(64) * epsilon<T>;
+    CHECK(close(l->real.w, std::log(scale), std::fmax(bits_tol, scaled(T(8) * epsilon<T>, std::log(scale)))));  // |s q0| to bits_tol
+    CHECK(close(l->real.vector(), unit_log.real.vector(), bits_tol));
+    CHECK(close(l->dual.vector(), unit_log.dual.vector(), T(8) * bits_tol));
+    CHECK(std::fabs(l->dual.w) <= T(8) * bits_tol);
+  }
+  // Not representable: a translation of 1e30 / 1e-30 (dual part beyond the range) is empty.
+  const dual_quaternion<T> runaway{{std::numeric_limits<T>::min(), T(0), T(0), T(0)}, {T(0), std::numeric_limits<T>::max(), T(0), T(0)}};
+  CHECK_FALSE(try_log(runaway).has_value());
+  const dual_quaternion<T> infinite{{std::numeric_limits<T>::infinity(), T(0), T(0), T(0)}, {}};
+  CHECK_FALSE(try_log(infinite).has_value());
 }
 
 TEMPLATE_TEST_CASE("pow: q^a q^b = q^(a+b), the screw form cos(tθ̂/2) + sin(tθ̂/2) L̂ (spec 1.6.2)", "[interpolation][pow]", float, double) {

@@ -155,6 +155,11 @@ TEMPLATE_TEST_CASE("the dual-angle form cos(θ̂/2) + sin(θ̂/2) L̂ (spec 1.4.
     // A non-unit direction is normalized together with the moment: L̂ = (v + ε m)/|v|.
     const line<T> scaled_axis{T(3) * axis.direction, T(3) * axis.moment};
     CHECK(close(from_screw(dual_angle, scaled_axis), from_screw(s), tol));
+    // Also when |v|² would underflow or overflow (|v| = 1e-25 or 1e25, both types).
+    const line<T> tiny_axis{T(1e-25) * axis.direction, T(1e-25) * axis.moment};
+    const line<T> huge_axis{T(1e25) * axis.direction, T(1e25) * axis.moment};
+    CHECK(close(from_screw(dual_angle, tiny_axis), from_screw(s), tol));
+    CHECK(close(from_screw(dual_angle, huge_axis), from_screw(s), tol));
     // screw_dual_angle reads θ̂ back (θ in [0, 2π) for the representative given).
     const dual_quaternion<T> q = from_screw(s);
     const dual_number<T> back = screw_dual_angle(q);

@@ -110,18 +110,35 @@ dual_quaternion<T> exp(const dual_quaternion<T>& xi) noexcept {
 /// computed without forming m, stable as θ → 0 (see detail::log_of_unit). A non-unit q̂
 /// factors as |q̂| n̂ with the central dual norm |q̂| = |q0| + ε (q0·q1)/|q0| (spec 1.5.2), and
 /// log q̂ = log|q̂| + log n̂ = (log|q0| + ε (q0·q1)/|q0|²) + log n̂ (rounding-size scalar parts
-/// for a unit q̂). Empty when q0 = 0 (or is not finite), and for the turn by 2π, n̂ = −O − ε t/2
-/// (|vec n0| ≤ ε, scal n0 < 0), whose axis is undetermined (spec Appendix A): negate it first.
+/// for a unit q̂). A q̂ whose |q0|² would under- or overflow is first scaled by an exact power
+/// of two (log 2ᵏ = k log 2 is added back), so every finite q0 ≠ 0, denormal ones included,
+/// has its log. Empty when q0 = 0 or is not finite, for the turn by 2π, n̂ = −O − ε t/2
+/// (|vec n0| ≤ ε, scal n0 < 0), whose axis is undetermined (spec Appendix A: negate it first),
+/// and when the result is not representable (a dual part beyond the range of T).
 template <class T>
 std::optional<dual_quaternion<T>> try_log(const dual_quaternion<T>& q) noexcept {
-  const T n2 = dot(q.real, q.real);
-  if (!(n2 > T(0)) || !std::isfinite(n2)) return std::nullopt;
-  const auto normalized = try_normalize(q);
+  const T largest = std::fmax(std::fmax(std::fabs(q.real.w), std::fabs(q.real.x)),
+                              std::fmax(std::fabs(q.real.y), std::fabs(q.real.z)));
+  if (!(largest > T(0)) || !std::isfinite(largest)) return std::nullopt;
+  // Squares of components in [2⁻³⁰, 2³⁰] are normal numbers in float and double.
+  const int exponent = std::ilogb(largest);
+  const int shift = (exponent < -30 || exponent > 30) ? exponent : 0;
+  const auto scale = [shift](const quaternion<T>& x) {
+    return quaternion<T>{std::scalbn(x.w, -shift), std::scalbn(x.x, -shift),
+                         std::scalbn(x.y, -shift), std::scalbn(x.z, -shift)};
+  };
+  const dual_quaternion<T> scaled = shift == 0 ? q : dual_quaternion<T>{scale(q.real), scale(q.dual)};
+  const T n2 = dot(scaled.real, scaled.real);
+  const auto normalized = try_normalize(scaled);
   if (!normalized) return std::nullopt;
   auto result = detail::log_of_unit(*normalized);
   if (!result) return std::nullopt;
-  result->real.w += T(0.5) * std::log(n2);            // log|q0|
-  result->dual.w += dot(q.real, q.dual) / n2;          // (q0·q1)/|q0|²
+  const T log2 = T(0.693147180559945309417232121458176568L);
+  result->real.w += T(0.5) * std::log(n2) + T(shift) * log2;  // log|q0|
+  result->dual.w += dot(scaled.real, scaled.dual) / n2;        // (q0·q1)/|q0|²
+  for (const T x : {result->real.x, result->real.y, result->real.z, result->real.w,
+                    result->dual.x, result->dual.y, result->dual.z, result->dual.w})
+    if (!std::isfinite(x)) return std::nullopt;
   return result;
 }
 

@@ -134,11 +134,14 @@ dual_number<T> screw_dual_angle(const dual_quaternion<T>& q) noexcept {
 /// identity).
 template <class T>
 dual_quaternion<T> from_screw(const dual_number<T>& dual_angle, const line<T>& axis) noexcept {
-  const T n = length(axis.direction);
-  DUALQ_ASSERT(n > T(0), "from_screw: axis line has zero direction");
-  if (!(n > T(0))) return dual_quaternion<T>::identity();
-  const dual_quaternion<T> unit_axis{quaternion<T>::pure(axis.direction / n),
-                                     quaternion<T>::pure(axis.moment / n)};
+  // |v| through the largest component first, so that tiny or huge directions (whose |v|²
+  // would under- or overflow) still normalize exactly.
+  const T largest = max_abs(axis.direction);
+  DUALQ_ASSERT(largest > T(0), "from_screw: axis line has zero direction");
+  if (!(largest > T(0))) return dual_quaternion<T>::identity();
+  const vec3<T> v = axis.direction / largest, m = axis.moment / largest;
+  const T n = length(v);
+  const dual_quaternion<T> unit_axis{quaternion<T>::pure(v / n), quaternion<T>::pure(m / n)};
   const dual_number<T> half = dual_angle * T(0.5);
   const dual_number<T> c = cos(half);
   const dual_quaternion<T> scalar_part{{c.real, T(0), T(0), T(0)}, {c.dual, T(0), T(0), T(0)}};
