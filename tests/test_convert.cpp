@@ -54,7 +54,9 @@ TEMPLATE_TEST_CASE("to_mat4 is the GLM matrix of the motion", "[convert][glm]", 
     CHECK(ours(3, 2) == T(0));
     CHECK(ours(3, 3) == T(1));
     // The matrix moves points and vectors like transform().
-    const point<T> p = point<T>::with_mass(rng.vector(T(5)), rng.uniform(T(-2), T(2)));
+    const vec3<T> p_position = rng.vector(T(5));  // own statements: argument order is unspecified
+    const T p_mass = rng.uniform(T(-2), T(2));
+    const point<T> p = point<T>::with_mass(p_position, p_mass);
     CHECK(close(ours * p, transform(q, p), T(2) * T(32) * epsilon<T> * T(16)));  // values ≤ 32
   }
   SECTION("screws and rotations about lines built by GLM") {

@@ -19,12 +19,14 @@ TEMPLATE_TEST_CASE("to_glm and from_glm round trip exactly", "[glm]", float, dou
   for (int i = 0; i < random_cases; ++i) {
     const vec3<T> v = rng.vector(T(5));
     CHECK(from_glm(to_glm(v)) == v);
-    const glm::vec<3, T, glm::defaultp> gv(rng.uniform(T(-5), T(5)), rng.uniform(T(-5), T(5)), rng.uniform(T(-5), T(5)));
+    const vec3<T> drawn = rng.vector(T(5));  // braced draws: evaluation order is fixed
+    const glm::vec<3, T, glm::defaultp> gv(drawn.x, drawn.y, drawn.z);
     CHECK(to_glm(from_glm(gv)) == gv);
 
     const quaternion<T> q = rng.any_quaternion(T(2));
     CHECK(from_glm(to_glm(q)) == q);
-    const glm::qua<T, glm::defaultp> gq(rng.uniform(T(-1), T(1)), rng.uniform(T(-1), T(1)), rng.uniform(T(-1), T(1)), rng.uniform(T(-1), T(1)));
+    const quaternion<T> drawn_q = rng.any_quaternion(T(1));
+    const glm::qua<T, glm::defaultp> gq(drawn_q.w, drawn_q.x, drawn_q.y, drawn_q.z);
     CHECK(to_glm(from_glm(gq)) == gq);
 
     mat3<T> m3{};

@@ -30,7 +30,9 @@ template <class T>
 void check_against_matrix(const dual_quaternion<T>& q, const glm_mat4<T>& m, random_source<T>& rng, T tol) {
   const point<T> p = rng.any_point();
   CHECK(close(transform(q, p), glm_apply(m, p), tol));
-  const point<T> weighted = point<T>::with_mass(rng.vector(T(5)), rng.uniform(T(-2), T(2)));
+  const vec3<T> weighted_position = rng.vector(T(5));  // own statements: argument order is unspecified
+  const T weighted_mass = rng.uniform(T(-2), T(2));
+  const point<T> weighted = point<T>::with_mass(weighted_position, weighted_mass);
   CHECK(close(transform(q, weighted), glm_apply(m, weighted), T(2) * tol));  // mass ≤ 2 scales the values
   const point<T> direction = point<T>::at_infinity(rng.vector(T(5)));
   CHECK(close(transform(q, direction), glm_apply(m, direction), tol));
@@ -191,7 +193,9 @@ TEMPLATE_TEST_CASE("closed forms equal their sandwiches for every dual quaternio
   const T tol = T(64) * epsilon<T> * T(512);
   for (int i = 0; i < random_cases; ++i) {
     const dual_quaternion<T> q = rng.any_dual_quaternion(T(2));
-    const point<T> p = point<T>::with_mass(rng.vector(T(5)), rng.uniform(T(-2), T(2)));
+    const vec3<T> p_position = rng.vector(T(5));  // own statements: argument order is unspecified
+    const T p_mass = rng.uniform(T(-2), T(2));
+    const point<T> p = point<T>::with_mass(p_position, p_mass);
     CHECK(close(transform(q, p), transform_by_sandwich(q, p), tol));
     const point<T> direction = point<T>::at_infinity(rng.vector(T(5)));
     CHECK(close(transform(q, direction), transform_by_sandwich(q, direction), tol));
@@ -276,7 +280,8 @@ TEMPLATE_TEST_CASE("lines need a unit dual quaternion (spec 1.5.2)", "[motion][d
   }
   SECTION("a unit dual quaternion does not assert") {
     assertion_probe probe;
-    static_cast<void>(transform(rng.rigid_motion(), rng.any_line()));
+    const dual_quaternion<T> motion_for_line = rng.rigid_motion();
+    static_cast<void>(transform(motion_for_line, rng.any_line()));
     CHECK(probe.failures() == 0);
   }
 }
@@ -461,7 +466,9 @@ TEMPLATE_TEST_CASE("reflections match the Householder matrix and their sandwiche
     const plane<T> mirror{n, d};
     const glm_mat4<T> h = glm_reflection(n, d);
 
-    const point<T> p = point<T>::with_mass(rng.vector(T(5)), rng.uniform(T(-2), T(2)));
+    const vec3<T> p_position = rng.vector(T(5));  // own statements: argument order is unspecified
+    const T p_mass = rng.uniform(T(-2), T(2));
+    const point<T> p = point<T>::with_mass(p_position, p_mass);
     CHECK(close(reflect(mirror, p), glm_apply(h, p), T(2) * tol));  // mass ≤ 2
     CHECK(close(reflect_by_sandwich(mirror, p), reflect(mirror, p), T(2) * tol));
     CHECK(reflect(mirror, p).mass == p.mass);  // mass kept exactly
@@ -728,7 +735,9 @@ TEMPLATE_TEST_CASE("translations are shears in 8-D", "[motion][8d]", float, doub
       CHECK(close(shear * shear, mat8<T>::zero(), tol));
     }
     // On mass-points: m O + ε p ↦ m O + ε (p + m t).
-    const point<T> p = point<T>::with_mass(rng.vector(T(5)), rng.uniform(T(-2), T(2)));
+    const vec3<T> p_position = rng.vector(T(5));  // own statements: argument order is unspecified
+    const T p_mass = rng.uniform(T(-2), T(2));
+    const point<T> p = point<T>::with_mass(p_position, p_mass);
     const point<T> moved = extract_point(isometry8(translation) * embed(p));
     CHECK(close(moved, point<T>{p.weighted_position + p.mass * t, p.mass}, T(2) * tol));
   }

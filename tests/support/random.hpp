@@ -44,7 +44,13 @@ class random_source {
   /// A quaternion with components uniform in [−range, range) (not unit).
   quaternion<T> any_quaternion(T range = T(1)) { return {uniform(-range, range), uniform(-range, range), uniform(-range, range), uniform(-range, range)}; }
   /// A unit quaternion: a rotation by a uniform angle about a uniform axis.
-  quaternion<T> unit_quaternion() { return quaternion<T>::rotation(angle(), unit_vector()); }
+  quaternion<T> unit_quaternion() {
+    // Separate statements: the order of evaluation of function arguments is unspecified,
+    // and g++ and clang++ would otherwise draw different inputs from the same seed.
+    const T a = angle();
+    const vec3<T> axis = unit_vector();
+    return quaternion<T>::rotation(a, axis);
+  }
   /// An arbitrary (not unit) dual quaternion.
   dual_quaternion<T> any_dual_quaternion(T range = T(1)) { return {any_quaternion(range), any_quaternion(range)}; }
   /// A random rigid motion: rotation about a random axis through the origin, then a
@@ -58,7 +64,11 @@ class random_source {
   /// A random oriented plane with unit normal and offset in [−range, range).
   plane<T> any_plane(T range = T(5)) { return {unit_vector(), uniform(-range, range)}; }
   /// A random line with unit direction through a point with coordinates in [−range, range).
-  line<T> any_line(T range = T(5)) { return line<T>::from_point_direction(vector(range), unit_vector()); }
+  line<T> any_line(T range = T(5)) {
+    const vec3<T> through = vector(range);
+    const vec3<T> direction = unit_vector();
+    return line<T>::from_point_direction(through, direction);
+  }
 
  private:
   std::mt19937_64 engine_;
