@@ -10,7 +10,10 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <initializer_list>
 #include <optional>
+#include <type_traits>
+#include <utility>
 
 #include <dualq/clifford/io.hpp>
 #include <dualq/clifford/plane_model.hpp>
@@ -675,4 +678,36 @@ TEMPLATE_TEST_CASE("point model: degenerate inputs and checked twins", "[point_m
     CHECK(pm::distance_point_line(pm::point(vec3<T>{1, 0, 0}), pm::line(vec3<T>::zero(), vec3<T>{0, 0, 1})) == T(0));
     CHECK(probe.failures() == assertion_probe::expected(2));
   }
+}
+
+TEMPLATE_TEST_CASE("point model: fixed values from the Python reference (refmath.py pm_*)", "[point_model]", float, double) {
+  using T = TestType;
+  // Produced by reference/refmath.py (chi, pm_apply, pm_reflect, pm_pseudo_perspective,
+  // pm_meet_planes) on the inputs below; coefficients by bitmask blade (e13 = e1e3).
+  const T tol = std::is_same<T, float>::value ? T(2e-5) : T(1e-13);  // 15-digit reference; float: values ≤ 19 at ~1e-6 relative
+  auto check_blades = [tol](const mv<T>& x, std::initializer_list<std::pair<unsigned, double>> expected) {
+    mv<T> e;
+    for (const auto& [mask, value] : expected) e[mask] = pm::scalar<T>(static_cast<T>(value));
+    CHECK(close_standard(x, e, tol));
+  };
+  const dual_quaternion<T> q = dual_quaternion<T>::from_rotation_translation(
+      quaternion<T>::rotation(T(0.9), vec3<T>{1, -2, 0.5}), vec3<T>{0.4, -1.2, 2.0});
+  CHECK(close(q, dual_quaternion<T>{{T(0.9004471), T(0.18983452), T(-0.37966904), T(0.09491726)},
+                                     {T(-0.36068559), T(0.50280811), T(-0.36941719), T(0.93841401)}}, T(1e-7)));  // printed to 8 digits
+  const mv<T> r = pm::motor(q);
+  const mv<T> p = pm::point(vec3<T>{1, 2, -0.5}), qq = pm::point(vec3<T>{-0.3, 0.7, 1.1}), rr = pm::point(vec3<T>{2, -1, 0.25});
+  const mv<T> l = p ^ qq, pl = p ^ qq ^ rr;
+  check_blades(pm::apply(r, p), {{b4::e0, 1.0}, {b4::e1, 0.787368520057266}, {b4::e2, 0.853574724136104}, {b4::e3, 2.939561856429883}});
+  check_blades(pm::apply(r, l), {{b4::e01, -1.528510268538475}, {b4::e02, -1.880016739263284}, {b4::e12, -0.175568266869689},
+                                 {b4::e03, -0.263046419976186}, {b4::e13, 4.286036012154086}, {b4::e23, 5.301895720821872}});
+  check_blades(pm::apply(r, pl), {{b4::e012, 6.773959283195741}, {b4::e013, -0.292952382099411}, {b4::e023, -1.526074877399049}, {b4::e123, 18.96094575691257}});
+  check_blades(pl, {{b4::e012, 5.2}, {b4::e013, -2.575}, {b4::e023, 3.825}, {b4::e123, 6.375}});
+  const mv<T> v = pm::reflector(vec3<T>{0.3, 0.4, -1.0}, T(0.6) * length(vec3<T>{0.3, 0.4, -1.0}));  // refmath: unit N, d = 0.6
+  check_blades(pm::reflect(v, p), {{b4::e0, 1.0}, {b4::e1, -0.08999378875997}, {b4::e2, 0.54667494832004}, {b4::e3, 3.133312629199899}});
+  check_blades(pm::reflect(v, l), {{b4::e01, -0.0952}, {b4::e02, 0.3064}, {b4::e12, 0.024469358204013}, {b4::e03, -2.416}, {b4::e13, 0.515716355943917}, {b4::e23, -2.280813664728067}});
+  check_blades(pm::reflect(v, pl), {{b4::e012, 0.364}, {b4::e013, -4.5094}, {b4::e023, 5.2758}, {b4::e123, 3.130912578243304}});
+  check_blades(pm::pseudo_perspective(vec3<T>{0.5, 0.2, 3.0}, vec3<T>{0, 0, -1}, vec3<T>{0.1, 0.2, 1.0}, p),
+               {{b4::e0, 0.755501222493888}, {b4::e1, 0.972988706485039}, {b4::e2, 2.141576434974969}, {b4::e3, -0.281115380137385}});
+  check_blades(pm::meet(pm::plane(vec3<T>{1, 2, -1}, T(0.5)), pm::plane(vec3<T>{0, -1, 3}, T(-2))),
+               {{b4::e01, 5.0}, {b4::e02, -3.0}, {b4::e12, -0.5}, {b4::e03, -1.0}, {b4::e13, -3.5}, {b4::e23, 2.0}});
 }
