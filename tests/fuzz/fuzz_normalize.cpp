@@ -1,0 +1,89 @@
+// tests/fuzz/fuzz_normalize.cpp — try_normalize of dual quaternions, quaternions, vectors and
+// lines (spec 1.5.2, 1.3.3). Invariants: no UB; a non-empty result is finite, unit and
+// idempotent, and moves points exactly as the input does (q̂ X q̂† = |q0|² n̂ X n̂†); empty only
+// for a zero or non-finite real part, or where |q0|² leaves the normal range (finding F1).
+#include <dualq/geometry.hpp>
+#include <dualq/motion.hpp>
+
+#include "fuzz_support.hpp"
+
+namespace {
+
+template <class T>
+void check(dualq::fuzz::byte_reader& in) {
+  using namespace dualq;
+  using namespace dualq::fuzz;
+  const T eps = epsilon<T>;
+  const bool raw = in.choice(4) == 0;
+  // Exponents keep dot(q0, q1) ≤ 4·10^(2e+2) representable: ≤ 16 (float), ≤ 150 (double).
+  const int range = sizeof(T) == 4 ? 16 : 150;
+  dual_quaternion<T> q;
+  if (raw) {
+    q = {in.raw_quaternion<T>(), in.raw_quaternion<T>()};
+  } else {
+    const int e = -range + static_cast<int>(in.choice(static_cast<unsigned>(2 * range + 1)));
+    q = {in.any_quaternion<T>(e, e), in.any_quaternion<T>(e - 2, e + 2)};
+  }
+  const auto n = try_normalize(q);
+  const bool input_finite = fuzz::finite(q);
+  if (!n) {
+    FUZZ_CHECK(!input_finite || !squared_norm_in_range(q.real), "empty for a usable real part");
+  } else {
+    // Raw finite inputs may have a true result that overflows (q1/|q0| > max); bounded inputs not.
+    FUZZ_CHECK(fuzz::finite(*n) || raw, "non-finite result for bounded input");
+    if (input_finite && fuzz::finite(*n) && squared_norm_in_range(q.real)) {
+      // dual' = q1 − (q0·q1/|q0|²) q0 and the dot with q0: ≈ 4γ₄ relative to the INPUT
+      // |q1|/|q0| (one projection pass: when q1 is nearly parallel to q0 the output's dual part
+      // is much smaller than that — reliability note F8), so ≤ 32 ε (1 + |q1|/|q0|).
+      const T n0 = std::abs(std::sqrt(dot(n->real, n->real)) - T(1));
+      const T orthogonality = std::fabs(dot(n->real, n->dual));
+      const T input_ratio = std::sqrt(dot(q.dual, q.dual)) / std::sqrt(dot(q.real, q.real));
+      FUZZ_CHECK(n0 <= T(8) * eps && orthogonality <= T(32) * eps * (T(1) + input_ratio), "not unit: %g, %g",
+                 static_cast<double>(n0), static_cast<double>(orthogonality));
+      const dual_quaternion<T> again = normalize(*n);
+      const T scale = T(1) + std::sqrt(dot(n->dual, n->dual));
+      // Idempotent to the level of n̂'s own unit defect (above).
+      FUZZ_CHECK(max_difference(again, *n) <= T(64) * eps * (scale + input_ratio), "not idempotent");
+      // Same action on a point, projectively: compare affine images relative to their size.
+      const point<T> x = point<T>::at({T(0.5), T(-1), T(2)});
+      const point<T> a = transform(q, x);
+      const point<T> b = transform(*n, x);
+      if (a.mass != T(0) && std::isfinite(a.mass) && fuzz::finite(a.weighted_position)) {
+        const vec3<T> pa = a.weighted_position / a.mass, pb = b.weighted_position / b.mass;
+        // vec(q1 q0*) rounds at ε |q1||q0|, i.e. ε |q1|/|q0| in the affine point (F8 again).
+        const T size = T(1) + max_abs(pb) + T(2) * input_ratio;
+        if (fuzz::finite(pa))
+          FUZZ_CHECK(max_abs(pa - pb) <= T(256) * eps * size, "action changed by %g", static_cast<double>(max_abs(pa - pb)));
+      }
+    }
+  }
+  // Quaternions, vectors and lines: unit or empty, never NaN from finite input.
+  // Unit results are judged where |x|² is a normal number (below it, finding F1/F3).
+  if (const auto u = try_normalize(q.real)) {
+    if (input_finite && squared_norm_in_range(q.real)) FUZZ_CHECK(std::fabs(norm(*u) - T(1)) <= T(4) * eps, "quaternion not unit");
+  } else {
+    FUZZ_CHECK(!input_finite || !squared_norm_in_range(q.real), "quaternion empty for a usable input");
+  }
+  const vec3<T> v = q.dual.vector();
+  if (const auto u = try_normalize(v)) {
+    if (input_finite && length_squared(v) >= std::numeric_limits<T>::min() / eps) FUZZ_CHECK(std::fabs(length(*u) - T(1)) <= T(4) * eps, "vector not unit");
+  }
+  const line<T> l{q.real.vector(), q.dual.vector()};
+  if (const auto u = try_normalize(l)) {
+    if (input_finite) {
+      FUZZ_CHECK(fuzz::finite(u->direction), "line direction not finite");
+      // F3: a subnormal |v|² makes the result non-unit; only judge normal |v|².
+      if (length_squared(l.direction) >= std::numeric_limits<T>::min() / eps)
+        FUZZ_CHECK(std::fabs(length(u->direction) - T(1)) <= T(4) * eps, "line not unit");
+    }
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  dualq::fuzz::byte_reader in(data, size);
+  if (in.flag()) check<double>(in);
+  else check<float>(in);
+  return 0;
+}
