@@ -11,6 +11,8 @@
 // * No function throws; every header compiles with -fno-exceptions -fno-rtti.
 #pragma once
 
+#include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
@@ -47,6 +49,43 @@ inline assertion_handler set_assertion_handler(assertion_handler handler) noexce
       handler != nullptr ? handler : &detail::default_assertion_handler;
   return previous;
 }
+
+namespace detail {
+/// True when x (a sum of squares) is a normal, finite number: then √x is accurate and the
+/// fast path of a norm is exact to rounding. False for 0, subnormals, ∞ and NaN, where the
+/// norm is recomputed on rescaled components (see scaled_norm).
+template <class T>
+constexpr bool is_normal_square(T x) noexcept {
+  return x >= std::numeric_limits<T>::min() && x <= std::numeric_limits<T>::max();
+}
+/// The power of two 2^k nearest above max|c| (k from frexp), or 0 when every c is 0, or the
+/// non-finite value when one is ∞/NaN. Dividing by it is exact, so rescaling loses nothing.
+template <class T, std::size_t N>
+T power_of_two_scale(const T (&components)[N]) noexcept {
+  T largest = T(0);
+  for (const T c : components) {
+    const T a = c < T(0) ? -c : c;
+    if (!(a <= largest)) largest = a;  // also propagates NaN
+  }
+  if (largest == T(0) || !(largest <= std::numeric_limits<T>::max())) return largest;
+  int exponent = 0;
+  static_cast<void>(std::frexp(largest, &exponent));
+  return std::ldexp(T(1), exponent);
+}
+/// √(Σ cᵢ²) without overflow or underflow of the squares (like std::hypot): rescales by
+/// an exact power of two. Used by every norm when the fast Σ cᵢ² is not a normal number.
+template <class T, std::size_t N>
+T scaled_norm(const T (&components)[N]) noexcept {
+  const T scale = power_of_two_scale(components);
+  if (scale == T(0) || !(scale <= std::numeric_limits<T>::max())) return scale < T(0) ? -scale : scale;
+  T sum = T(0);
+  for (const T c : components) {
+    const T scaled = c / scale;
+    sum += scaled * scaled;
+  }
+  return scale * std::sqrt(sum);
+}
+}  // namespace detail
 
 /// Machine epsilon of T, spelled out once for tolerances.
 template <class T>

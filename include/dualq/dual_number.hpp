@@ -60,14 +60,14 @@ template <class T> constexpr dual_number<T> conjugate(const dual_number<T>& a) n
 template <class T>
 constexpr std::optional<dual_number<T>> try_inverse(const dual_number<T>& a) noexcept {
   if (a.real == T(0)) return std::nullopt;
-  return dual_number<T>{T(1) / a.real, -a.dual / (a.real * a.real)};
+  return dual_number<T>{T(1) / a.real, -(a.dual / a.real) / a.real};  // never forms a², which may underflow
 }
 /// 1/(a + bε) = 1/a − (b/a²) ε. Precondition: a ≠ 0 (asserted; yields {0, 0} if the handler returns).
 template <class T>
 constexpr dual_number<T> inverse(const dual_number<T>& a) noexcept {
   DUALQ_ASSERT(a.real != T(0), "inverse(dual_number): real part is zero");
   if (a.real == T(0)) return {T(0), T(0)};
-  return {T(1) / a.real, -a.dual / (a.real * a.real)};
+  return {T(1) / a.real, -(a.dual / a.real) / a.real};
 }
 /// (a + bε)/(x + yε) = (a + bε)·(1/(x + yε)). Precondition: x ≠ 0.
 template <class T> constexpr dual_number<T> operator/(const dual_number<T>& a, const dual_number<T>& b) noexcept { return a * inverse(b); }
@@ -142,18 +142,24 @@ dual_number<T> acos(const dual_number<T>& x) noexcept {
 /// atan2(y0 + y1ε, x0 + x1ε) = atan2(y0, x0) + (x0 y1 − y0 x1)/(x0² + y0²) ε, empty when (x0, y0) = 0.
 template <class T>
 std::optional<dual_number<T>> try_atan2(const dual_number<T>& y, const dual_number<T>& x) noexcept {
+  if (x.real == T(0) && y.real == T(0)) return std::nullopt;
   const T r2 = x.real * x.real + y.real * y.real;
-  if (!(r2 > T(0))) return std::nullopt;
-  return dual_number<T>{std::atan2(y.real, x.real), (x.real * y.dual - y.real * x.dual) / r2};
+  if (detail::is_normal_square(r2))
+    return dual_number<T>{std::atan2(y.real, x.real), (x.real * y.dual - y.real * x.dual) / r2};
+  // x0² + y0² under- or overflows: ((x0/r) y1 − (y0/r) x1)/r with r = hypot(x0, y0).
+  const T r = std::hypot(x.real, y.real);
+  if (!std::isfinite(r)) return std::nullopt;
+  const T derivative = ((x.real / r) * y.dual - (y.real / r) * x.dual) / r;
+  if (!std::isfinite(derivative)) return std::nullopt;
+  return dual_number<T>{std::atan2(y.real, x.real), derivative};
 }
 /// atan2(y0 + y1ε, x0 + x1ε) = atan2(y0, x0) + (x0 y1 − y0 x1)/(x0² + y0²) ε.
 /// Precondition: (x0, y0) ≠ 0 (asserted; yields {0, 0} otherwise).
 template <class T>
 dual_number<T> atan2(const dual_number<T>& y, const dual_number<T>& x) noexcept {
-  const T r2 = x.real * x.real + y.real * y.real;
-  DUALQ_ASSERT(r2 > T(0), "atan2(dual_number): both real parts are zero");
-  if (!(r2 > T(0))) return {T(0), T(0)};
-  return {std::atan2(y.real, x.real), (x.real * y.dual - y.real * x.dual) / r2};
+  const auto result = try_atan2(y, x);
+  DUALQ_ASSERT(result.has_value(), "atan2(dual_number): both real parts are zero");
+  return result ? *result : dual_number<T>{T(0), T(0)};
 }
 
 namespace detail {

@@ -122,12 +122,34 @@ template <class T>
 constexpr dual_number<T> norm_squared(const dual_quaternion<T>& q) noexcept {
   return {dot(q.real, q.real), T(2) * dot(q.real, q.dual)};
 }
-/// |q̂| = |q0| + (q0·q1)/|q0| ε, or empty when q0 = 0.
+namespace detail {
+template <class T> bool is_finite(const quaternion<T>& q) noexcept { return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z); }
+template <class T> bool is_finite(const dual_quaternion<T>& q) noexcept { return is_finite(q.real) && is_finite(q.dual); }
+/// The exact power of two nearest above max|q0ᵢ| (0 for q0 = 0, non-finite for a non-finite q0).
+template <class T>
+T real_part_scale(const dual_quaternion<T>& q) noexcept {
+  const T components[4] = {q.real.w, q.real.x, q.real.y, q.real.z};
+  return power_of_two_scale(components);
+}
+template <class T> bool is_usable_scale(T scale) noexcept { return scale > T(0) && scale <= std::numeric_limits<T>::max(); }
+}  // namespace detail
+
+/// |q̂| = |q0| + (q0·q1)/|q0| ε, or empty when q0 = 0 (or q0 is not finite, or the result
+/// is not representable). Where |q0|² under- or overflows, q̂ is rescaled by a power of two.
 template <class T>
 std::optional<dual_number<T>> try_norm(const dual_quaternion<T>& q) noexcept {
-  const T n = norm(q.real);
-  if (!(n > T(0))) return std::nullopt;
-  return dual_number<T>{n, dot(q.real, q.dual) / n};
+  const T n2 = dot(q.real, q.real);
+  if (detail::is_normal_square(n2)) {
+    const T n = std::sqrt(n2);
+    return dual_number<T>{n, dot(q.real, q.dual) / n};
+  }
+  const T scale = detail::real_part_scale(q);
+  if (!detail::is_usable_scale(scale)) return std::nullopt;
+  const quaternion<T> unit_sized = q.real / scale;
+  const T n = std::sqrt(dot(unit_sized, unit_sized));  // |q0| / scale
+  const dual_number<T> result{scale * n, dot(unit_sized, q.dual) / n};
+  if (!std::isfinite(result.real) || !std::isfinite(result.dual)) return std::nullopt;
+  return result;
 }
 /// |q̂| = |q0| + (q0·q1)/|q0| ε. Precondition: q0 ≠ 0 (asserted; yields {0, 0} otherwise).
 template <class T>
@@ -143,7 +165,10 @@ template <class T>
 constexpr std::optional<dual_quaternion<T>> try_inverse(const dual_quaternion<T>& q) noexcept {
   const auto inverse_real = try_inverse(q.real);
   if (!inverse_real) return std::nullopt;
-  return dual_quaternion<T>{*inverse_real, -(*inverse_real * q.dual * *inverse_real)};
+  const dual_quaternion<T> result{*inverse_real, -(*inverse_real * q.dual * *inverse_real)};
+  // Only a q0 with a non-normal |q0|² can make the inverse overflow: check it there.
+  if (!detail::is_normal_square(norm_squared(q.real)) && !detail::is_finite(result)) return std::nullopt;
+  return result;
 }
 /// q̂⁻¹ = q0⁻¹ − ε q0⁻¹ q1 q0⁻¹. For a unit q̂ prefer quaternion_conjugate (equal, cheaper).
 /// Precondition: q0 ≠ 0 (asserted; yields 0 if the handler returns).
@@ -154,11 +179,16 @@ constexpr dual_quaternion<T> inverse(const dual_quaternion<T>& q) noexcept {
   return result ? *result : dual_quaternion<T>::zero();
 }
 
-/// q̂ q̂* = 1 within `tolerance`: | |q0|² − 1 | ≤ 2 tol and |q0·q1| ≤ tol.
+/// q̂ q̂* = 1 within `tolerance`: | |q0|² − 1 | ≤ 2 tol and |q0·q1| ≤ tol · max(1, |q1|).
+/// The second condition scales with the dual part: a motion with translation t has
+/// |q1| = |t|/2, and rounding leaves q0·q1 ≈ ε |q1|, so an absolute bound would reject
+/// correctly rounded motions with large translations.
 template <class T>
 bool is_unit(const dual_quaternion<T>& q, T tolerance = default_tolerance<T>) noexcept {
+  const T orthogonality = dot(q.real, q.dual);
+  const T dual_size_squared = std::fmax(T(1), dot(q.dual, q.dual));
   return std::fabs(dot(q.real, q.real) - T(1)) <= T(2) * tolerance &&
-         std::fabs(dot(q.real, q.dual)) <= tolerance;
+         orthogonality * orthogonality <= tolerance * tolerance * dual_size_squared;
 }
 
 // ---- renormalization (spec 1.5.2) ----------------------------------------------------------
@@ -168,13 +198,21 @@ bool is_unit(const dual_quaternion<T>& q, T tolerance = default_tolerance<T>) no
 /// unit dual quaternion of R⁸ (spec 1.5.2 correction); it is the one with the same action.
 template <class T>
 std::optional<dual_quaternion<T>> try_normalize(const dual_quaternion<T>& q) noexcept {
+  const auto normalize_unit_sized = [](const dual_quaternion<T>& x, T n2) {
+    const T inverse_n = T(1) / std::sqrt(n2);
+    // Orthogonalize the dual part against q0, then scale both parts by 1/|q0|.
+    const quaternion<T> dual = x.dual - (dot(x.real, x.dual) / n2) * x.real;
+    return dual_quaternion<T>{inverse_n * x.real, inverse_n * dual};
+  };
   const T n2 = dot(q.real, q.real);
-  const T n = std::sqrt(n2);
-  if (!(n > T(0)) || !std::isfinite(n)) return std::nullopt;
-  const T inverse_n = T(1) / n;
-  // Orthogonalize the dual part against q0, then scale both parts by 1/|q0|.
-  const quaternion<T> dual = q.dual - (dot(q.real, q.dual) / n2) * q.real;
-  return dual_quaternion<T>{inverse_n * q.real, inverse_n * dual};
+  if (detail::is_normal_square(n2)) return normalize_unit_sized(q, n2);
+  // |q0|² under- or overflows: n̂ is scale-invariant, so divide by an exact power of two first.
+  const T scale = detail::real_part_scale(q);
+  if (!detail::is_usable_scale(scale)) return std::nullopt;
+  const dual_quaternion<T> unit_sized = q / scale;
+  const dual_quaternion<T> result = normalize_unit_sized(unit_sized, dot(unit_sized.real, unit_sized.real));
+  if (!detail::is_finite(result)) return std::nullopt;  // a dual part too large to represent
+  return result;
 }
 /// The renormalized q̂/|q̂| (see try_normalize). Precondition: q0 ≠ 0 (asserted; yields the
 /// identity if the handler returns).

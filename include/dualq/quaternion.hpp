@@ -81,38 +81,68 @@ template <class T> constexpr quaternion<T> conjugate(const quaternion<T>& q) noe
 template <class T> constexpr T dot(const quaternion<T>& p, const quaternion<T>& q) noexcept { return p.w * q.w + p.x * q.x + p.y * q.y + p.z * q.z; }
 /// |q|² = q q* = m² + |v|²
 template <class T> constexpr T norm_squared(const quaternion<T>& q) noexcept { return dot(q, q); }
-/// |q| = √(q q*)
-template <class T> T norm(const quaternion<T>& q) noexcept { return std::sqrt(dot(q, q)); }
+/// |q| = √(q q*), without overflow or underflow of the squares (rescaled by a power of two
+/// when q·q is not a normal number, so |q| = 1e-30 or 1e30 in float is exact to rounding).
+template <class T>
+T norm(const quaternion<T>& q) noexcept {
+  const T n2 = dot(q, q);
+  if (detail::is_normal_square(n2)) return std::sqrt(n2);
+  const T components[4] = {q.w, q.x, q.y, q.z};
+  return detail::scaled_norm(components);
+}
 
-/// q⁻¹ = q*/|q|², or empty when q = 0.
+namespace detail {
+/// q*/|q|² through q = s q′ with s an exact power of two: q⁻¹ = q′*/(s |q′|²). Empty for
+/// q = 0, a non-finite q, or an inverse that is not representable.
+template <class T>
+std::optional<quaternion<T>> rescaled_inverse(const quaternion<T>& q) noexcept {
+  const T components[4] = {q.w, q.x, q.y, q.z};
+  const T scale = power_of_two_scale(components);
+  if (!(scale > T(0)) || !(scale <= std::numeric_limits<T>::max())) return std::nullopt;
+  const quaternion<T> unit_sized = q / scale;
+  const quaternion<T> result = conjugate(unit_sized) / (scale * dot(unit_sized, unit_sized));
+  if (!std::isfinite(result.w) || !std::isfinite(result.x) || !std::isfinite(result.y) || !std::isfinite(result.z))
+    return std::nullopt;
+  return result;
+}
+}  // namespace detail
+
+/// q⁻¹ = q*/|q|², or empty when q = 0 (or the inverse is not representable). Where |q|²
+/// under- or overflows, it is computed on rescaled components.
 template <class T>
 constexpr std::optional<quaternion<T>> try_inverse(const quaternion<T>& q) noexcept {
   const T n2 = norm_squared(q);
-  if (!(n2 > T(0))) return std::nullopt;
-  return conjugate(q) / n2;
+  if (detail::is_normal_square(n2)) return conjugate(q) / n2;
+  return detail::rescaled_inverse(q);
 }
 /// q⁻¹ = q*/|q|². Precondition: q ≠ 0 (asserted; yields 0 if the handler returns).
 template <class T>
 constexpr quaternion<T> inverse(const quaternion<T>& q) noexcept {
   const T n2 = norm_squared(q);
-  DUALQ_ASSERT(n2 > T(0), "inverse(quaternion): zero quaternion");
-  if (!(n2 > T(0))) return quaternion<T>::zero();
-  return conjugate(q) / n2;
+  if (detail::is_normal_square(n2)) return conjugate(q) / n2;
+  const auto result = detail::rescaled_inverse(q);
+  DUALQ_ASSERT(result.has_value(), "inverse(quaternion): zero quaternion");
+  return result ? *result : quaternion<T>::zero();
 }
 
-/// q/|q|, or empty when |q| = 0 or is not finite.
+/// q/|q|, or empty when |q| = 0 or q is not finite. Exact to rounding for every finite
+/// q ≠ 0, including subnormal and huge components (rescaled by a power of two first).
 template <class T>
 std::optional<quaternion<T>> try_normalize(const quaternion<T>& q) noexcept {
-  const T n = norm(q);
-  if (!(n > T(0)) || !std::isfinite(n)) return std::nullopt;
-  return q / n;
+  const T n2 = dot(q, q);
+  if (detail::is_normal_square(n2)) return q / std::sqrt(n2);
+  const T components[4] = {q.w, q.x, q.y, q.z};
+  const T scale = detail::power_of_two_scale(components);
+  if (!(scale > T(0)) || !(scale <= std::numeric_limits<T>::max())) return std::nullopt;
+  const quaternion<T> unit_sized = q / scale;
+  return unit_sized / std::sqrt(dot(unit_sized, unit_sized));
 }
-/// q/|q|. Precondition: q ≠ 0 (asserted; yields q if the handler returns).
+/// q/|q|. Precondition: q ≠ 0 and finite (asserted; yields q if the handler returns).
 template <class T>
 quaternion<T> normalize(const quaternion<T>& q) noexcept {
-  const T n = norm(q);
-  DUALQ_ASSERT(n > T(0), "normalize(quaternion): zero quaternion");
-  return n > T(0) ? q / n : q;
+  const auto result = try_normalize(q);
+  DUALQ_ASSERT(result.has_value(), "normalize(quaternion): zero quaternion");
+  return result ? *result : q;
 }
 /// | |q| − 1 | ≤ tolerance
 template <class T>

@@ -48,23 +48,35 @@ constexpr vec3<T> cross(const vec3<T>& a, const vec3<T>& b) noexcept {
 
 /// |a|² = a · a
 template <class T> constexpr T length_squared(const vec3<T>& a) noexcept { return dot(a, a); }
-/// |a| = √(a · a)
-template <class T> T length(const vec3<T>& a) noexcept { return std::sqrt(dot(a, a)); }
-
-/// a / |a|, or empty when |a| = 0 (or is not finite).
+/// |a| = √(a · a), without overflow or underflow of the squares: when a·a is not a normal
+/// number the components are rescaled by a power of two first (like std::hypot).
 template <class T>
-std::optional<vec3<T>> try_normalize(const vec3<T>& a) noexcept {
-  const T n = length(a);
-  if (!(n > T(0)) || !std::isfinite(n)) return std::nullopt;
-  return a / n;
+T length(const vec3<T>& a) noexcept {
+  const T n2 = dot(a, a);
+  if (detail::is_normal_square(n2)) return std::sqrt(n2);
+  const T components[3] = {a.x, a.y, a.z};
+  return detail::scaled_norm(components);
 }
 
-/// a / |a|. Precondition: a ≠ 0 (asserted); if the assertion handler returns, yields a.
+/// a / |a|, or empty when a = 0 or a is not finite. Exact to rounding for every finite
+/// a ≠ 0, including subnormal and huge components (rescaled by a power of two first).
+template <class T>
+std::optional<vec3<T>> try_normalize(const vec3<T>& a) noexcept {
+  const T n2 = dot(a, a);
+  if (detail::is_normal_square(n2)) return a / std::sqrt(n2);
+  const T components[3] = {a.x, a.y, a.z};
+  const T scale = detail::power_of_two_scale(components);
+  if (!(scale > T(0)) || !(scale <= std::numeric_limits<T>::max())) return std::nullopt;
+  const vec3<T> unit_sized = a / scale;
+  return unit_sized / std::sqrt(dot(unit_sized, unit_sized));
+}
+
+/// a / |a|. Precondition: a ≠ 0 and finite (asserted; if the handler returns, yields a).
 template <class T>
 vec3<T> normalize(const vec3<T>& a) noexcept {
-  const T n = length(a);
-  DUALQ_ASSERT(n > T(0), "normalize(vec3): zero vector");
-  return n > T(0) ? a / n : a;
+  const auto result = try_normalize(a);
+  DUALQ_ASSERT(result.has_value(), "normalize(vec3): zero vector");
+  return result ? *result : a;
 }
 
 /// Largest absolute component, the ∞-norm: used by tolerances that scale with the input.
