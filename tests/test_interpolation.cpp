@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include <dualq/glm.hpp>
 #include <dualq/interpolation.hpp>
@@ -470,4 +471,25 @@ TEMPLATE_TEST_CASE("quaternion slerp (from quaternion.hpp, via interpolation.hpp
     const dual_quaternion<T> a{p, quaternion<T>::zero()}, b{q, quaternion<T>::zero()};
     CHECK(close(sclerp(a, b, t).real, slerp(p, q, t), tol));
   }
+}
+
+TEMPLATE_TEST_CASE("blend takes any contiguous range: std::vector, std::array, C arrays", "[interpolation][blend]", float, double) {
+  using T = TestType;
+  dualq::test::random_source<T> rng(1607);
+  for (int i = 0; i < 100; ++i) {
+    const std::vector<dual_quaternion<T>> motions{rng.rigid_motion(), rng.rigid_motion(), rng.rigid_motion()};
+    const std::vector<T> weights{T(0.2), T(0.3), T(0.5)};
+    const dual_quaternion<T> by_pointer = blend(motions.data(), weights.data(), motions.size());
+    CHECK(blend(motions, weights) == by_pointer);  // the same computation, bit for bit
+    const std::array<dual_quaternion<T>, 3> motion_array{motions[0], motions[1], motions[2]};
+    const T weight_array[3] = {T(0.2), T(0.3), T(0.5)};
+    CHECK(blend(motion_array, weight_array) == by_pointer);
+    CHECK(*try_blend(motions, weights) == by_pointer);
+  }
+  const std::vector<dual_quaternion<T>> two{dual_quaternion<T>::identity(), dual_quaternion<T>::identity()};
+  const std::vector<T> three{T(1), T(1), T(1)};
+  CHECK_FALSE(try_blend(two, three).has_value());
+  dualq::test::assertion_probe probe;
+  CHECK(blend(two, three) == dual_quaternion<T>::identity());  // uses the shorter size
+  CHECK(probe.failures() == dualq::test::assertion_probe::expected(1));
 }

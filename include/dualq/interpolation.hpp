@@ -17,6 +17,9 @@
 #include <cmath>
 #include <cstddef>
 #include <initializer_list>
+#include <iterator>
+#include <type_traits>
+#include <utility>
 #include <optional>
 
 #include "config.hpp"
@@ -259,17 +262,30 @@ dual_quaternion<T> blend(const dual_quaternion<T>* dqs, const T* weights, std::s
   return result ? *result : dual_quaternion<T>::identity();
 }
 
-/// DLB of N motions with N weights (see try_blend).
-template <class T, std::size_t N>
-std::optional<dual_quaternion<T>> try_blend(const std::array<dual_quaternion<T>, N>& dqs,
-                                            const std::array<T, N>& weights) noexcept {
-  return try_blend(dqs.data(), weights.data(), N);
+namespace detail {
+template <class Q> struct dual_quaternion_scalar {};
+template <class T> struct dual_quaternion_scalar<dual_quaternion<T>> { using type = T; };
+/// The element type of a contiguous range (std::vector, std::array, a C array, a span).
+template <class Range>
+using contiguous_element_t = std::remove_cv_t<std::remove_pointer_t<decltype(std::data(std::declval<const Range&>()))>>;
+}  // namespace detail
+
+/// DLB of a contiguous range of motions (std::vector, std::array, C array, span) with a range
+/// of as many weights (see try_blend). Empty also when the two sizes differ.
+template <class DualQuaternions, class Weights,
+          class T = typename detail::dual_quaternion_scalar<detail::contiguous_element_t<DualQuaternions>>::type>
+std::optional<dual_quaternion<T>> try_blend(const DualQuaternions& dqs, const Weights& weights) noexcept {
+  if (std::size(dqs) != std::size(weights)) return std::nullopt;
+  return try_blend(std::data(dqs), std::data(weights), std::size(dqs));
 }
-/// DLB of N motions with N weights (see blend).
-template <class T, std::size_t N>
-dual_quaternion<T> blend(const std::array<dual_quaternion<T>, N>& dqs,
-                         const std::array<T, N>& weights) noexcept {
-  return blend(dqs.data(), weights.data(), N);
+/// DLB of a contiguous range of motions with a range of weights (see blend). Precondition:
+/// equal sizes (asserted; if the handler returns, the shorter size is used).
+template <class DualQuaternions, class Weights,
+          class T = typename detail::dual_quaternion_scalar<detail::contiguous_element_t<DualQuaternions>>::type>
+dual_quaternion<T> blend(const DualQuaternions& dqs, const Weights& weights) noexcept {
+  DUALQ_ASSERT(std::size(dqs) == std::size(weights), "blend: as many weights as dual quaternions are needed");
+  const std::size_t count = std::size(dqs) < std::size(weights) ? std::size(dqs) : std::size(weights);
+  return blend(std::data(dqs), std::data(weights), count);
 }
 
 /// DLB of listed motions and weights, e.g. blend({a, b}, {0.25, 0.75}) (see try_blend).
