@@ -141,10 +141,11 @@ const std::vector<target>& targets() {
        "GLM's product is the same 88 flops on 4-wide quaternions with shuffles; the batch needs none. A miss "
        "points at the register width (AVX2: 8 floats / 4 doubles per instruction) or at load/store ports."},
       {"chain_16", "dualq_scalar", "glm_mat4", 0.7, "dependent 16-chain vs GLM mat4 chain",
-       "A chain is latency-bound, not flop-bound. Each dual-part component of p q is a sum of 8 products: "
-       "operator* (dual_quaternion.hpp) accumulates it as two 4-term FMA chains plus an add, about 5 "
-       "FMA latencies (~20 cycles), where a mat4 column needs 4 (mul + 3 FMA, ~16 cycles). Pairwise "
-       "summation would bring the dual part to mul, FMA, add, add (~16 cycles) and the real part to ~12."},
+       "A chain is latency-bound, not flop-bound: each dual-part component of p q is a sum of 8 products "
+       "and each real-part component a sum of 4, accumulated left to right by operator* "
+       "(dual_quaternion.hpp), so one product costs about 5 dependent FMA latencies against 4 for a "
+       "mat4 column. GLM's double mat4 is well scheduled by GCC; its float mat4 is not, which is why "
+       "float meets the target and double does not. The batch does not help a single chain."},
       {"apply_4096", "dualq_batch", "glm_affine3x4", 1.0, "points in cache vs GLM affine 3x4",
        "transform_points converts the motion once to the same 3x4 form: 9 mul + 9 add per point on both "
        "sides, so the ratio sits at ~1 and a miss is the cost of the stride-3 shuffles or noise."},

@@ -2,10 +2,13 @@
 //
 // A `batch<T, N>` holds N dual quaternions component by component: all N real-part scalars
 // in one array, all N real-part x in the next, and so on (8 arrays of N). Every operation
-// is a loop over the N lanes that does exactly what the scalar function does on one dual
-// quaternion, with no branches and no lane crossing, so the compiler turns each line into
-// one vector instruction on 8 or 16 lanes (-O2/-O3; 256- or 512-bit with -march=native).
-// The code is plain portable C++: there are no intrinsics and nothing to select.
+// does to each lane exactly what the scalar function does to one dual quaternion, with no
+// branches and no lane crossing, so each arithmetic operation becomes one vector instruction
+// for a whole register of lanes. With GCC and Clang the lanes are processed in chunks of one
+// native register (generic vector types, width chosen at compile time from the target
+// macros: 64 bytes with AVX-512F, 32 with AVX, 16 with SSE2/NEON); everywhere else, or with
+// -DDUALQ_BATCH_PORTABLE, the same kernels run as a plain loop over the lanes. The only
+// intrinsics are the square roots of normalize(batch) on x86 (see detail::sqrt_vector).
 //
 //   batch<T, N>          N dual quaternions, SoA; N = batch_lanes<T> (16 floats / 8 doubles)
 //   p * q                lane-wise product (spec 1.1), applies q first, then p
