@@ -261,6 +261,8 @@ row("mot_screw_point", rm.point_coords(rm.act_point(S, rm.dq_point(x_pt))), "tra
 row("mot_screw_vector", rm.qv(rm.act_point(S, rm.dq_vector(x_vec)).q1), "transform(screw, vec v)")
 row("mot_screw_plane", pl(rm.act_point(S, Pi1)), "transform(screw, plane1)")
 row("mot_screw_line", ln(rm.act_line(S, L1)), "transform(screw, line12)")
+row("mot_compose_point", rm.point_coords(rm.act_point(S * rm.dq_translation(t0), rm.dq_point(x_pt))),
+    "transform(screw * translation(t0), x): the translation first")
 row("mot_screw_mat", [Rm, tS], "R (row-major), t of the screw")
 # screw parameters (Chasles)
 th_s, d_s, u_s, m_s = rm.screw_params(S)
