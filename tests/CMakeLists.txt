@@ -63,3 +63,14 @@ add_test(NAME package_add_subdirectory
           --build-options -DDUALQ_SOURCE_DIR=${PROJECT_SOURCE_DIR}
                           -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
           --test-command consumer)
+
+# Fuzzers (clang only, -DDUALQ_BUILD_FUZZERS=ON): tests/fuzz/CMakeLists.txt defines the option,
+# the fuzz_* targets and one CTest test each, labelled "fuzz" (issue 9).
+add_subdirectory(fuzz)
+
+# The drift report program (10⁶ steps, issue 9): prints the tables of docs/reliability.md and
+# rewrites docs/images/drift.svg. Not a test; run it by hand:
+#   cmake --build <dir> --target drift_report && <dir>/tests/drift_report 1000000 docs/images/drift.svg
+add_executable(drift_report support/drift_report.cpp)
+target_include_directories(drift_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(drift_report PRIVATE dualq::dualq dualq_warnings glm::glm)

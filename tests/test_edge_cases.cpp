@@ -6,9 +6,10 @@
 // must be empty exactly where the spec says; fast paths must never return NaN or Inf for inputs
 // inside their stated domain.
 //
-// Tests tagged [!mayfail][finding] record a robustness defect found here and reported in
-// /work/notes/reliability-findings.md (the owner fixes the header; the test then passes and the
-// tag should be dropped). They run and report, but do not fail the suite.
+// Tests tagged [finding] record a robustness defect found by this file (F1–F4 in
+// docs/reliability.md): under/overflowing sums of squares, a² in the dual-number inverse, tiny
+// line directions, is_unit with large translations. They are fixed and now guard against
+// regressions.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -232,7 +233,7 @@ TEST_CASE("double: real parts of norm 1e-30 and 1e30 normalize, invert and have 
   }
 }
 
-TEST_CASE("float: real parts of norm 1e-30 and 1e30 (|q0|² under/overflows)", "[edge][scale][finding][!mayfail]") {
+TEST_CASE("float: real parts of norm 1e-30 and 1e30 (|q0|² under/overflows)", "[edge][scale][finding]") {
   // Finding F1 (reliability-findings.md): try_normalize / try_inverse / try_log / try_norm form
   // |q0|² directly, so in float a q0 of norm 1e-30 (|q0|² = 1e-60 → 0) is reported empty and a
   // q0 of norm 1e30 (|q0|² → inf) is empty for try_normalize/try_log and gives the ZERO
@@ -293,7 +294,7 @@ TEMPLATE_TEST_CASE("denormal and zero real parts", "[edge][denormal]", float, do
   CHECK(all_finite(*try_log(r)));
 }
 
-TEST_CASE("denormal real part in float and double: normalize is not empty", "[edge][denormal][finding][!mayfail]") {
+TEST_CASE("denormal real part in float and double: normalize is not empty", "[edge][denormal][finding]") {
   // Finding F1 again: q0 = (denormal, 0, 0, 0) is a nonzero real part whose normalization is
   // exactly O, but |q0|² underflows to 0 and every checked twin reports empty.
   const dual_quaternion<float> f{{1e-40f, 0, 0, 0}, {0, 0, 0, 0}};
@@ -332,7 +333,7 @@ TEMPLATE_TEST_CASE("dual numbers at the edges of their domains", "[edge][dual_nu
   CHECK(close(inverse(small) * small, dual_number<T>{T(1), T(0)}, T(4) * epsilon<T>));
 }
 
-TEMPLATE_TEST_CASE("dual number inverse/atan2 of tiny real parts (a² underflows)", "[edge][dual_number][finding][!mayfail]", float, double) {
+TEMPLATE_TEST_CASE("dual number inverse/atan2 of tiny real parts (a² underflows)", "[edge][dual_number][finding]", float, double) {
   // Finding F2: try_inverse(a + bε) computes −b/(a·a). For |a| below √min (1e-19 in float,
   // 1e-154 in double) a·a underflows to 0 and the dual part is ±inf (or NaN = 0/0 when b = 0)
   // although −b/a² is representable; −(b/a)/a is exact. try_atan2 forms x0² + y0² and is
@@ -375,7 +376,7 @@ TEMPLATE_TEST_CASE("lines with small directions normalize to unit lines", "[edge
   CHECK(probe.failures() == assertion_probe::expected(2));
 }
 
-TEMPLATE_TEST_CASE("lines with a direction of size 1e-20 and 1e-30", "[edge][line][finding][!mayfail]", float, double) {
+TEMPLATE_TEST_CASE("lines with a direction of size 1e-20 and 1e-30", "[edge][line][finding]", float, double) {
   // Finding F3: length() squares the direction. In float |v| = 1e-20 gives a subnormal |v|² and
   // try_unit_line returns a direction with | |u| − 1 | ≈ 2.6e-6 (22 ε); |v| = 1e-30 gives |v|² = 0:
   // try_unit_line is empty and dual_quaternion::screw / rotation(angle, line) ASSERT "zero
@@ -519,7 +520,7 @@ TEMPLATE_TEST_CASE("fast paths are finite on random inputs inside their domains,
   }
 }
 
-TEMPLATE_TEST_CASE("unit dual quaternions with large translations pass is_unit", "[edge][finite][finding][!mayfail]", float, double) {
+TEMPLATE_TEST_CASE("unit dual quaternions with large translations pass is_unit", "[edge][finite][finding]", float, double) {
   // Finding F4: is_unit(q) tests |q0·q1| ≤ tolerance with an ABSOLUTE tolerance, but q1 = t q0/2
   // grows with the translation, and so does the rounding of q0·q1 (≈ ε |t|). A correctly
   // rounded rigid motion with |t| ≈ 1e5 (float) or 1e9 (double) fails is_unit (measured: 53% of

@@ -74,13 +74,15 @@ constexpr dual_quaternion<T> perspective_orthogonal_projection(const dual_quater
 
 /// The eye height h = N·E + d (unit N) is indistinguishable from 0: |h| is within the
 /// rounding noise of coordinates of the scene's size, 64 ε (|E|∞ + |d|), or at most
-/// `min_height`, or not finite. (An eye computed to lie on S, e.g. the foot Q + (E − Q)
+/// `min_height`, or not finite, or so small that 1/h overflows (a scene of subnormal size).
+/// (An eye computed to lie on S, e.g. the foot Q + (E − Q)
 /// projected, carries rounding errors of up to ~40 ε (|E|∞ + |d|) in h, measured on 10⁵
 /// random scenes; the factor 64 covers them.)
 template <class T>
 bool perspective_height_is_degenerate(T height, T eye_size, T offset, T min_height) noexcept {
   const T noise = T(64) * epsilon<T> * (eye_size + std::fabs(offset));
-  return !(std::fabs(height) > noise) || !(std::fabs(height) > min_height) || !std::isfinite(height);
+  return !(std::fabs(height) > noise) || !(std::fabs(height) > min_height) || !std::isfinite(height) ||
+         !std::isfinite(T(1) / height);
 }
 
 template <class T>

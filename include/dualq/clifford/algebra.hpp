@@ -63,10 +63,10 @@ constexpr int reorder_sign(unsigned a, unsigned b) noexcept {
   int swaps = 0;
   a >>= 1u;
   while (a != 0u) { swaps += popcount(a & b); a >>= 1u; }
-  return (swaps & 1) ? -1 : 1;
+  return (swaps & 1) != 0 ? -1 : 1;
 }
 /// (−1)^{k(k−1)/2}: the sign that reverse() puts on a grade-k blade.
-constexpr int reverse_sign(int k) noexcept { return ((k * (k - 1) / 2) & 1) ? -1 : 1; }
+constexpr int reverse_sign(int k) noexcept { return ((k * (k - 1) / 2) & 1) != 0 ? -1 : 1; }
 
 template <int N>
 struct blade_tables {
@@ -193,7 +193,7 @@ struct multivector {
   static constexpr Scalar metric_factor(unsigned mask) noexcept {
     Scalar f = Scalar(1);
     for (int i = 0; i < dimension; ++i)
-      if ((mask >> static_cast<unsigned>(i)) & 1u) f = f * Metric::template square<Scalar>(i);
+      if (((mask >> static_cast<unsigned>(i)) & 1u) != 0u) f = f * Metric::template square<Scalar>(i);
     return f;
   }
   /// Bitmask of the basis vectors with e_i² = 0 (known at compile time).
