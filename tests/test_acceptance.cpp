@@ -779,3 +779,250 @@ TEMPLATE_TEST_CASE("1.9 to_mat4 and from_mat4 (std::optional, empty when not rig
   CHECK_FALSE(dualq::from_mat4(mirror).has_value());
   CHECK(probe.failures() == 0);
 }
+
+// =====================================================================================
+// Part II ch 1 — the Clifford engine: * ^ | &, reverse, involute, grade<k>, dual, sandwich
+// =====================================================================================
+namespace {
+template <class MV, class T> bool near_mv(const MV& x, const double* e, T tol) {
+  static_assert(MV::blade_count == 16, "tables hold 16 coefficients");
+  for (unsigned i = 0; i < 16; ++i)
+    if (!near(T(x[i]), e[i], tol)) return false;
+  return true;
+}
+/// Two multivectors of the same algebra, coefficient by coefficient.
+template <class MV, class T> bool same_mv(const MV& a, const MV& b, T tol) {
+  for (unsigned i = 0; i < MV::blade_count; ++i)
+    if (!(std::fabs(double(a[i]) - double(b[i])) <= double(tol))) return false;
+  return true;
+}
+/// The standard part (ε⁰ coefficient) of a point-model multivector against 16 coefficients,
+/// and optionally the ε¹ coefficients.
+template <class MV, class T> bool near_laurent(const MV& x, int power, const double* e, T tol) {
+  for (unsigned i = 0; i < 16; ++i)
+    if (!near(T(x[i].coefficient(power)), e[i], tol)) return false;
+  return true;
+}
+}  // namespace
+
+TEMPLATE_TEST_CASE("II.1 Cl(3,0): u^v^w = det e123, *(u^v) = u x v, uv = u.v + u^v, grade signs", "[acceptance][II.1]", float, double) {
+  using T = TestType;
+  using MV = dualq::clifford::multivector<T, dualq::clifford::euclidean3_metric>;
+  const T tol = tolerance<T>(64 * 8);  // a few roundings of values ≤ 8
+  const auto vec = [](const double* a) {
+    MV v;
+    v[1u] = T(a[0]); v[2u] = T(a[1]); v[4u] = T(a[2]);  // e1, e2, e3 are bits 0, 1, 2
+    return v;
+  };
+  const MV u = vec(ev::cl3_vectors), v = vec(ev::cl3_vectors + 3), w = vec(ev::cl3_vectors + 6);
+  CHECK(near(T((u ^ v ^ w)[7u]), ev::cl3_det[0], tol));
+  const MV cross = dualq::clifford::dual(u ^ v);
+  CHECK(near(T(cross[1u]), ev::cl3_cross[0], tol));
+  CHECK(near(T(cross[2u]), ev::cl3_cross[1], tol));
+  CHECK(near(T(cross[4u]), ev::cl3_cross[2], tol));
+  CHECK(same_mv(dualq::clifford::undual(cross), u ^ v, tol));
+  const MV uv = u * v;
+  const double dot_uv = ev::cl3_vectors[0] * ev::cl3_vectors[3] + ev::cl3_vectors[1] * ev::cl3_vectors[4] + ev::cl3_vectors[2] * ev::cl3_vectors[5];
+  CHECK(near(T(uv[0u]), dot_uv, tol));
+  CHECK(near(T((u | v)[0u]), dot_uv, tol));
+  const MV wedge = u ^ v;
+  for (unsigned i : {3u, 5u, 6u}) CHECK(near(T(uv[i]), double(wedge[i]), tol));
+  // grade signs on 1 + 2 e1 + ... + 8 e123: reverse (−1)^{k(k−1)/2}, involute (−1)^k
+  MV all;
+  for (unsigned i = 0; i < 8; ++i) all[i] = T(i + 1);
+  const MV r = dualq::clifford::reverse(all), inv = dualq::clifford::involute(all), cc = dualq::clifford::clifford_conjugate(all);
+  for (unsigned i = 0; i < 8; ++i) {
+    const int k = MV::grade_of(i);
+    const T rs = ((k * (k - 1) / 2) % 2) ? T(-1) : T(1), is = (k % 2) ? T(-1) : T(1);
+    CHECK(r[i] == rs * T(i + 1));
+    CHECK(inv[i] == is * T(i + 1));
+    CHECK(cc[i] == rs * is * T(i + 1));
+  }
+  const MV g2 = dualq::clifford::grade<2>(all);
+  for (unsigned i = 0; i < 8; ++i) CHECK(g2[i] == (MV::grade_of(i) == 2 ? T(i + 1) : T(0)));
+  // quaternion subalgebra m − I v: the map is multiplicative
+  const auto quat = [](const double* q) {
+    MV x;
+    x[0u] = T(q[0]); x[6u] = -T(q[1]); x[5u] = T(q[2]); x[3u] = -T(q[3]);  // i, j, k ↦ −e23, −e31 (= e13), −e12
+    return x;
+  };
+  CHECK(same_mv(quat(ev::quat_p) * quat(ev::quat_q), quat(ev::quat_pq), tol));
+  // sandwich(r, x) = r x r~ rotates a vector like the quaternion rotation
+  const MV rot = quat(ev::quat_rotation + 4);
+  const MV image = dualq::clifford::sandwich(rot, vec(ev::quat_rotate));
+  CHECK(near(T(image[1u]), ev::quat_rotate[3], tol));
+  CHECK(near(T(image[2u]), ev::quat_rotate[4], tol));
+  CHECK(near(T(image[4u]), ev::quat_rotate[5], tol));
+}
+
+// =====================================================================================
+// Part II ch 2 — the plane model Cl(3,0,1)
+// =====================================================================================
+TEMPLATE_TEST_CASE("II.2 plane model: coefficient patterns of plane, point, line, translator, rotor, motor", "[acceptance][II.2]", float, double) {
+  using T = TestType;
+  namespace pm = dualq::plane_model;
+  using DQ = dualq::dual_quaternion<T>;
+  const T tol = tolerance<T>(64 * 8);  // a few roundings of values ≤ 4
+  CHECK(near_mv(pm::plane(V3<T>(ev::geo_planes), T(ev::geo_planes[3])), ev::pga_plane1, T(0)));
+  CHECK(near_mv(pm::embed(PL<T>(ev::geo_planes)), ev::pga_plane1, T(0)));
+  CHECK(near_mv(pm::point(V3<T>(ev::mot_inputs)), ev::pga_point_x, T(0)));
+  CHECK(near_mv(pm::embed(dualq::point<T>{V3<T>(ev::mot_inputs)}), ev::pga_point_x, T(0)));
+  CHECK(near_mv(pm::line(V3<T>(ev::geo_line12), V3<T>(ev::geo_line12 + 3)), ev::pga_line12, T(0)));
+  CHECK(near_mv(pm::translator(V3<T>(ev::mot_translation)), ev::pga_translator, T(0)));  // 1 − e0 t/2
+  CHECK(near_mv(pm::rotor(T(ev::mot_rotation[0]), V3<T>(ev::mot_rotation + 1)), ev::pga_rotor, tol));
+  const DQ s = DQ8<T>(ev::mot_screw + 2);
+  CHECK(near_mv(pm::from_dual_quaternion(s), ev::pga_motor_screw, T(0)));
+  CHECK(near_mv(pm::motor(T(ev::mot_screw[0]), T(ev::mot_screw[1]), LN<T>(ev::mot_axis_line)), ev::pga_motor_screw, tol));
+  // φ: the table of spec II 2.1, an algebra isomorphism; quaternion conjugate ↔ reverse
+  const DQ p = DQ8<T>(ev::dq_p), q = DQ8<T>(ev::dq_q);
+  CHECK(near_mv(pm::from_dual_quaternion(p), ev::pga_phi_P, T(0)));
+  CHECK(near(pm::to_dual_quaternion(pm::from_dual_quaternion(p)), ev::dq_p, T(0)));
+  CHECK(same_mv(pm::from_dual_quaternion(p * q), pm::from_dual_quaternion(p) * pm::from_dual_quaternion(q), tol));
+  CHECK(near_mv(dualq::clifford::reverse(pm::from_dual_quaternion(p)), ev::pga_reverse_phiP, T(0)));
+  CHECK(same_mv(pm::from_dual_quaternion(dualq::quaternion_conjugate(p)), dualq::clifford::reverse(pm::from_dual_quaternion(p)), T(0)));
+}
+
+TEMPLATE_TEST_CASE("II.2 plane model: one sandwich for every grade, wedge meets, regressive join, duality", "[acceptance][II.2]", float, double) {
+  using T = TestType;
+  namespace pm = dualq::plane_model;
+  using MV = pm::multivector<T>;
+  const T tol = tolerance<T>(64 * 16);  // a few dozen roundings of values ≤ 8
+  const MV motor = pm::from_dual_quaternion(DQ8<T>(ev::mot_screw + 2));
+  const MV x = pm::point(V3<T>(ev::mot_inputs));
+  const MV a = pm::plane(V3<T>(ev::geo_planes), T(ev::geo_planes[3]));
+  const MV b = pm::plane(V3<T>(ev::geo_planes + 4), T(ev::geo_planes[7]));
+  const MV c = pm::plane(V3<T>(ev::geo_planes + 8), T(ev::geo_planes[11]));
+  const MV l = pm::line(V3<T>(ev::geo_line12), V3<T>(ev::geo_line12 + 3));
+  CHECK(near_mv(dualq::clifford::sandwich(motor, x), ev::pga_apply_point, tol));
+  CHECK(near_mv(dualq::clifford::sandwich(motor, a), ev::pga_apply_plane, tol));
+  CHECK(near_mv(dualq::clifford::sandwich(motor, l), ev::pga_apply_line, tol));
+  // the sandwich agrees with the DQ transform
+  const dualq::point<T> moved = pm::extract_point(dualq::clifford::sandwich(motor, x));
+  CHECK(near_affine(moved, ev::mot_screw_point, tol));
+  // translator moves points by +t
+  const dualq::point<T> shifted = pm::extract_point(dualq::clifford::sandwich(pm::translator(V3<T>(ev::mot_translation)), x));
+  double plus_t[3];
+  for (int i = 0; i < 3; ++i) plus_t[i] = ev::mot_inputs[i] + ev::mot_translation[i];
+  CHECK(near_affine(shifted, plus_t, tol));
+  // meets by ∧, join by & (= regressive product, same sign as D(D∧D))
+  CHECK(near_mv(a ^ b, ev::pga_meet_planes, tol));
+  CHECK(near_mv(a ^ b ^ c, ev::pga_meet_three, tol));
+  CHECK(near_mv(a ^ pm::point(V3<T>(ev::geo_points)), ev::pga_incidence, tol));
+  const MV p1 = pm::point(V3<T>(ev::geo_points)), p2 = pm::point(V3<T>(ev::geo_points + 3));
+  CHECK(near_mv(p1 & p2, ev::pga_join, tol));
+  CHECK(near_mv(pm::join(p1, p2), ev::pga_join, tol));
+  CHECK(near_mv(dualq::clifford::dual(dualq::clifford::dual(p1) ^ dualq::clifford::dual(p2)), ev::pga_join, tol));
+  CHECK(near(pm::extract_line(p1 & p2), ev::geo_line12, tol));
+  // duality table of spec II 2.4
+  CHECK(near_mv(dualq::clifford::dual(x), ev::pga_dual_point, T(0)));
+  CHECK(near_mv(dualq::clifford::dual(l), ev::pga_dual_line, T(0)));
+  CHECK(near_mv(dualq::clifford::dual(MV::scalar(T(1))), ev::pga_dual_scalar, T(0)));
+  CHECK(near_mv(pm::dual(x), ev::pga_dual_point, T(0)));
+  CHECK(same_mv(dualq::clifford::dual(dualq::clifford::dual(l)), l, T(0)));  // an involution
+  // products of two planes
+  CHECK(near_mv(a * b, ev::pga_geometric_planes, tol));
+  CHECK(near_mv(a | b, ev::pga_inner_planes, tol));
+}
+
+TEMPLATE_TEST_CASE("II.2 plane model reflections: -aXa planes, -aXa lines, +aXa points; b a composes", "[acceptance][II.2]", float, double) {
+  using T = TestType;
+  namespace pm = dualq::plane_model;
+  using MV = pm::multivector<T>;
+  const T tol = tolerance<T>(64 * 8);  // a few roundings of values ≤ 4
+  const MV a = pm::plane(V3<T>(ev::geo_planes + 4), T(ev::geo_planes[7]));  // unit normal
+  CHECK(near_mv(pm::reflect(a, pm::plane(V3<T>(ev::geo_planes), T(ev::geo_planes[3]))), ev::pga_reflect_plane, tol));
+  CHECK(near_mv(pm::reflect(a, pm::line(V3<T>(ev::geo_line12), V3<T>(ev::geo_line12 + 3))), ev::pga_reflect_line, tol));
+  CHECK(near_mv(pm::reflect(a, pm::point(V3<T>(ev::mot_inputs))), ev::pga_reflect_point, tol));
+  // agree with the DQ reflection
+  CHECK(near_affine(pm::extract_point(pm::reflect(a, pm::point(V3<T>(ev::mot_inputs)))), ev::refl_point, tol));
+  CHECK(near(pm::extract_line(pm::reflect(a, pm::line(V3<T>(ev::geo_line12), V3<T>(ev::geo_line12 + 3)))), ev::refl_line, tol));
+  CHECK(near(pm::extract_plane(pm::reflect(a, pm::plane(V3<T>(ev::geo_planes), T(ev::geo_planes[3])))), ev::refl_plane, tol));
+  // reflect in a1 then a: the rotor a a1 acting by sandwich
+  const MV a1 = pm::plane(V3<T>(ev::geo_planes), T(ev::geo_planes[3]));
+  const MV x = pm::point(V3<T>(ev::mot_inputs));
+  CHECK(same_mv(pm::reflect(a, pm::reflect(a1, x)), dualq::clifford::sandwich(a * a1, x), tol));
+  CHECK(near_affine(pm::extract_point(dualq::clifford::sandwich(a * a1, x)), ev::refl_two_point, tol));
+  // the reflector of a plane is the plane itself (unit normal)
+  CHECK(same_mv(pm::reflector(PL<T>(ev::geo_planes + 4)), a, tol));
+}
+
+// =====================================================================================
+// Part II ch 3 — the point model e0² = 1/ε
+// =====================================================================================
+TEMPLATE_TEST_CASE("II.3 point model: point e0 + p, plane d e123 - e0123 N, line, joins, translator 1 + (eps/2) t e0", "[acceptance][II.3]", float, double) {
+  using T = TestType;
+  namespace ptm = dualq::point_model;
+  using MV = ptm::multivector<T>;
+  const T tol = tolerance<T>(64 * 8);  // a few roundings of values ≤ 8
+  const MV x = ptm::point(V3<T>(ev::mot_inputs));
+  CHECK(near_laurent(x, 0, ev::pm_point_x, T(0)));
+  CHECK(near_laurent(ptm::point(dualq::point<T>{V3<T>(ev::mot_inputs) * T(2), T(2)}), 0, ev::pm_masspoint, T(0)));
+  CHECK(near_laurent(ptm::plane(V3<T>(ev::geo_planes), T(ev::geo_planes[3])), 0, ev::pm_plane1, T(0)));
+  CHECK(near_laurent(ptm::line(V3<T>(ev::geo_line12), V3<T>(ev::geo_line12 + 3)), 0, ev::pm_line12, T(0)));
+  const MV p1 = ptm::point(V3<T>(ev::geo_points)), p2 = ptm::point(V3<T>(ev::geo_points + 3)), p3 = ptm::point(V3<T>(ev::geo_points + 6));
+  CHECK(near_laurent(p1 ^ p2, 0, ev::pm_join2, tol));
+  CHECK(near_laurent(p1 ^ p2 ^ p3, 0, ev::pm_join3, tol));
+  CHECK(near_laurent(ptm::join(p1, p2), 0, ev::pm_join2, tol));
+  CHECK(near(ptm::extract_line(p1 ^ p2), ev::geo_line12, tol));
+  const MV tr = ptm::translator(V3<T>(ev::mot_translation));
+  CHECK(near_laurent(tr, 0, ev::pm_translator, T(0)));
+  CHECK(near_laurent(tr, 1, ev::pm_translator + 16, T(0)));
+  for (unsigned i = 0; i < 16; ++i) CHECK(tr[i].coefficient(-1) == T(0));  // a rotor has no 1/ε part
+  const MV v = ptm::reflector(PL<T>(ev::geo_planes + 4));  // N + ε d e0
+  CHECK(near_laurent(v, 0, ev::pm_reflector, T(0)));
+  CHECK(near_laurent(v, 1, ev::pm_reflector + 16, T(0)));
+  CHECK(near_laurent(dualq::clifford::dual(x), 0, ev::pm_dual_point, T(0)));  // finding: no point_model::dual (plane_model::dual exists)
+  CHECK(near_laurent(ptm::meet(ptm::plane(V3<T>(ev::geo_planes), T(ev::geo_planes[3])),
+                               ptm::plane(V3<T>(ev::geo_planes + 4), T(ev::geo_planes[7]))), 0, ev::pm_meet_planes, tol));
+}
+
+TEMPLATE_TEST_CASE("II.3 point model: motors and reflections (-VXV points, +VXV lines and planes), standard part", "[acceptance][II.3]", float, double) {
+  using T = TestType;
+  namespace ptm = dualq::point_model;
+  using MV = ptm::multivector<T>;
+  const T tol = tolerance<T>(64 * 16);  // a few dozen roundings of values ≤ 8
+  assertion_probe probe;
+  const MV motor = ptm::from_dual_quaternion(DQ8<T>(ev::mot_screw + 2));
+  const MV x = ptm::point(V3<T>(ev::mot_inputs));
+  const MV a = ptm::plane(V3<T>(ev::geo_planes), T(ev::geo_planes[3]));
+  const MV l = ptm::line(V3<T>(ev::geo_line12), V3<T>(ev::geo_line12 + 3));
+  CHECK(near_laurent(ptm::standard_part(dualq::clifford::sandwich(motor, x)), 0, ev::pm_motor_point, tol));
+  CHECK(near_laurent(ptm::standard_part(dualq::clifford::sandwich(motor, a)), 0, ev::pm_motor_plane, tol));
+  CHECK(near_laurent(ptm::standard_part(dualq::clifford::sandwich(motor, l)), 0, ev::pm_motor_line, tol));
+  CHECK(near_laurent(ptm::apply(motor, x), 0, ev::pm_motor_point, tol));
+  CHECK(near_affine(ptm::extract_point(ptm::apply(motor, x)), ev::mot_screw_point, tol));
+  // the translator fixes vectors
+  const MV tr = ptm::translator(V3<T>(ev::mot_translation));
+  CHECK(near_laurent(ptm::apply(tr, ptm::vector(V3<T>(ev::mot_inputs + 3))), 0, ev::pm_translate_vector, tol));
+  const MV v = ptm::reflector(PL<T>(ev::geo_planes + 4));
+  CHECK(near_laurent(ptm::reflect(v, x), 0, ev::pm_reflect_point, tol));
+  CHECK(near_laurent(ptm::reflect(v, l), 0, ev::pm_reflect_line, tol));
+  CHECK(near_laurent(ptm::reflect(v, a), 0, ev::pm_reflect_plane, tol));
+  CHECK(near_affine(ptm::extract_point(ptm::reflect(v, x)), ev::refl_point, tol));
+  CHECK(near(ptm::extract_line(ptm::reflect(v, l)), ev::refl_line, tol));
+  CHECK(near(ptm::extract_plane(ptm::reflect(v, a)), ev::refl_plane, tol));
+  CHECK(probe.failures() == 0);
+}
+
+TEMPLATE_TEST_CASE("II.3 point model: standard_part reports a surviving infinite part", "[acceptance][II.3][appendix-A]", float, double) {
+  using T = TestType;
+  namespace ptm = dualq::point_model;
+  using MV = ptm::multivector<T>;
+  const T tol = tolerance<T>(64 * 8);  // a few roundings of values ≤ 8
+  const MV p = ptm::point(V3<T>(ev::geo_points)), q = ptm::point(V3<T>(ev::geo_points + 3));
+  const MV pp = p * p;  // 1/ε + |p|²
+  CHECK(near(pp[0u].coefficient(-1), ev::pm_point_square[0], tol));
+  CHECK(near(pp[0u].coefficient(0), ev::pm_point_square[1], tol));
+  CHECK_FALSE(ptm::try_standard_part(pp).has_value());
+  CHECK_FALSE(ptm::is_finite(pp));
+  {
+    assertion_probe probe;
+    const MV s = ptm::standard_part(pp);
+    CHECK(probe.failures() == assertion_probe::expected(1));
+    CHECK(std::isfinite(double(s[0u].coefficient(0))));
+  }
+  const MV d = p - q;
+  const std::optional<MV> dd = ptm::try_standard_part(d * d);  // (P − Q)² = |p − q|², finite
+  REQUIRE(dd.has_value());
+  CHECK(near_laurent(*dd, 0, ev::pm_diff_square, tol));
+}
