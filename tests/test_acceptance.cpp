@@ -12,6 +12,10 @@
 #include <vector>
 
 #include <dualq/dualq.hpp>
+#include <dualq/glm.hpp>
+#include <dualq/io.hpp>  // finding A1: design.md says the umbrella holds everything except glm.hpp, but it omits io.hpp
+#include <glm/gtc/matrix_transform.hpp>
+#include <sstream>
 
 #include "acceptance/expected_values.hpp"
 #include "support/assertion_probe.hpp"
@@ -1176,4 +1180,98 @@ TEMPLATE_TEST_CASE("edge: collinear points have no plane; a mass-0 point has no 
   const dualq::vec3<T> v = dualq::affine(at_infinity);
   CHECK(probe.failures() == assertion_probe::expected(1));
   CHECK((std::isfinite(double(v.x)) && std::isfinite(double(v.y)) && std::isfinite(double(v.z))));
+}
+
+// =====================================================================================
+// GLM interop, operator<<, remaining design.md names
+// =====================================================================================
+TEMPLATE_TEST_CASE("glm.hpp: to_glm / from_glm and the same action as glm matrices", "[acceptance][glm]", float, double) {
+  using T = TestType;
+  using DQ = dualq::dual_quaternion<T>;
+  const T tol = tolerance<T>(64 * 16);  // a few dozen roundings of values ≤ 8
+  const DQ s = DQ8<T>(ev::mot_screw + 2);
+  const auto gm = dualq::to_glm(dualq::to_mat4(s));
+  const auto gp = gm * glm::vec<4, T>(T(ev::mot_inputs[0]), T(ev::mot_inputs[1]), T(ev::mot_inputs[2]), T(1));
+  CHECK(near(T(gp.x), ev::mot_screw_point[0], tol));
+  CHECK(near(T(gp.y), ev::mot_screw_point[1], tol));
+  CHECK(near(T(gp.z), ev::mot_screw_point[2], tol));
+  CHECK(near(T(gp.w), 1.0, tol));
+  // glm::rotate / translate build the same motion as rotation / translation
+  const T angle = T(ev::mot_rotation[0]);
+  const glm::vec<3, T> axis(T(ev::mot_rotation[1]), T(ev::mot_rotation[2]), T(ev::mot_rotation[3]));
+  const auto ref = glm::translate(glm::mat<4, 4, T>(T(1)), glm::vec<3, T>(T(1), T(-2), T(0.5))) * glm::rotate(glm::mat<4, 4, T>(T(1)), angle, axis);
+  const DQ q = DQ::translation(dualq::vec3<T>{T(1), T(-2), T(0.5)}) * DQ::rotation(angle, V3<T>(ev::mot_rotation + 1));
+  const dualq::mat4<T> back = dualq::from_glm(ref);
+  double glm_entries[16];
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) glm_entries[4 * r + c] = double(back(r, c));
+  CHECK(near_matrix(dualq::to_mat4(q), glm_entries, 4, tol));
+  CHECK(T(ref[3][0]) == back(0, 3));  // GLM column 3 = translation = m(0..2, 3)
+  const auto gq = dualq::to_glm(s);
+  CHECK(near(dualq::from_glm(gq), ev::mot_screw + 2, T(0)));
+  CHECK(near(dualq::from_glm(dualq::to_glm(s.real)), ev::mot_screw + 2, T(0)));
+  CHECK(near(dualq::from_glm(dualq::to_glm(V3<T>(ev::mot_inputs))), ev::mot_inputs, T(0)));
+}
+
+TEMPLATE_TEST_CASE("io.hpp: operator<< prints every value type", "[acceptance][io]", float, double) {
+  using T = TestType;
+  std::ostringstream out;
+  out << V3<T>(ev::mot_inputs) << dualq::dual_number<T>{T(1), T(2)} << Q4<T>(ev::quat_p) << DQ8<T>(ev::dq_p)
+      << dualq::point<T>{V3<T>(ev::mot_inputs)} << PL<T>(ev::geo_planes) << LN<T>(ev::geo_line12)
+      << dualq::to_screw(DQ8<T>(ev::mot_screw + 2)) << dualq::to_mat4(DQ8<T>(ev::mot_screw + 2))
+      << dualq::plane_model::point(V3<T>(ev::mot_inputs)) << dualq::point_model::point(V3<T>(ev::mot_inputs));
+  CHECK(out.str().size() > 50);
+}
+
+TEMPLATE_TEST_CASE("point model has the plane model's names: rotor, motor, to/from_dual_quaternion", "[acceptance][II.3]", float, double) {
+  using T = TestType;
+  namespace ptm = dualq::point_model;
+  namespace plm = dualq::plane_model;
+  using DQ = dualq::dual_quaternion<T>;
+  const T tol = tolerance<T>(64 * 16);  // a few dozen roundings of values ≤ 8
+  const DQ s = DQ8<T>(ev::mot_screw + 2);
+  CHECK(near(ptm::to_dual_quaternion(ptm::from_dual_quaternion(s)), ev::mot_screw + 2, T(0)));
+  CHECK(near(ptm::to_dual_quaternion(ptm::motor(T(ev::mot_screw[0]), T(ev::mot_screw[1]), LN<T>(ev::mot_axis_line))), ev::mot_screw + 2, tol));
+  CHECK(near(ptm::to_dual_quaternion(ptm::rotor(T(ev::mot_rotation[0]), V3<T>(ev::mot_rotation + 1))), ev::mot_rotation + 4, tol));
+  CHECK(near(ptm::to_dual_quaternion(ptm::rotor(T(ev::mot_rotation[0]), LN<T>(ev::mot_axis_line))), ev::mot_rotation_line, tol));
+  CHECK(near(plm::to_dual_quaternion(plm::rotor(T(ev::mot_rotation[0]), LN<T>(ev::mot_axis_line))), ev::mot_rotation_line, tol));
+  CHECK(near(ptm::to_dual_quaternion(ptm::translator(V3<T>(ev::mot_translation))), ev::mot_translation + 3, T(0)));
+  // from_screw of a user-built screw_parameters aggregate
+  const dualq::screw_parameters<T> sp{T(ev::mot_screw[0]), T(ev::mot_screw[1]), LN<T>(ev::mot_axis_line)};
+  CHECK(near(dualq::from_screw(sp), ev::mot_screw + 2, tol));
+}
+
+TEMPLATE_TEST_CASE("more spec statements: mass-point distances, translation blending, wedge incidences", "[acceptance][1.3][1.6][II.2][II.3]", float, double) {
+  using T = TestType;
+  using DQ = dualq::dual_quaternion<T>;
+  const T tol = tolerance<T>(64 * 16);  // a few dozen roundings of values ≤ 8
+  assertion_probe probe;
+  // 1.3.2: for a mass-point divide by m as well
+  const dualq::point<T> heavy{V3<T>(ev::geo_points) * T(2), T(2)};
+  CHECK(near(dualq::distance(heavy, PL<T>(ev::geo_planes)), ev::geo_signed_dist_p1_plane1[0], tol));
+  CHECK(near(dualq::distance(heavy, dualq::point<T>{V3<T>(ev::geo_points + 3)}), ev::geo_dist_pp[0], tol));
+  // 1.6.3: pure translations blend linearly
+  const std::vector<DQ> translations{DQ::translation(dualq::vec3<T>{T(1), T(0), T(2)}), DQ::translation(dualq::vec3<T>{T(-3), T(4), T(0)})};
+  const std::vector<T> w{T(0.25), T(0.75)};
+  const double blended[8] = {1, 0, 0, 0, 0, 0.5 * (0.25 * 1 + 0.75 * -3), 0.5 * (0.75 * 4), 0.5 * (0.25 * 2)};
+  CHECK(near(dualq::blend(translations, w), blended, tol));
+  // II 2.2: a ∧ P = (N·p + d) e0123, P ∧ a the negative; II 2.3: L1 ∧ L2 = (v1·m2 + v2·m1) e0123
+  namespace plm = dualq::plane_model;
+  const auto a = plm::plane(V3<T>(ev::geo_planes), T(ev::geo_planes[3]));
+  const auto P = plm::point(V3<T>(ev::geo_points));
+  CHECK(near(T((a ^ P)[15u]), ev::geo_signed_dist_p1_plane1[0], tol));
+  CHECK(near(T((P ^ a)[15u]), -ev::geo_signed_dist_p1_plane1[0], tol));
+  const auto l1 = plm::line(V3<T>(ev::geo_line12), V3<T>(ev::geo_line12 + 3));
+  const auto l2 = plm::line(V3<T>(ev::geo_line2), V3<T>(ev::geo_line2 + 3));
+  CHECK(near(T((l1 ^ l2)[15u]), ev::geo_dist_lines[1], tol));
+  CHECK(near(T((l1 ^ l1)[15u]), 0.0, tol));  // B ∧ B = 2 (v·m) e0123 = 0 for a line
+  // II 3.2: P ∧ Π = (N·p + d) e0123 and L1 ∧ L2 = (v1·m2 + v2·m1) e0123 in the point model
+  namespace ptm = dualq::point_model;
+  const auto Pp = ptm::point(V3<T>(ev::geo_points));
+  const auto ap = ptm::plane(V3<T>(ev::geo_planes), T(ev::geo_planes[3]));
+  CHECK(near(T((Pp ^ ap)[15u].coefficient(0)), ev::geo_signed_dist_p1_plane1[0], tol));
+  const auto m1 = ptm::line(V3<T>(ev::geo_line12), V3<T>(ev::geo_line12 + 3));
+  const auto m2 = ptm::line(V3<T>(ev::geo_line2), V3<T>(ev::geo_line2 + 3));
+  CHECK(near(T((m1 ^ m2)[15u].coefficient(0)), ev::geo_dist_lines[1], tol));
+  CHECK(probe.failures() == 0);
 }
