@@ -1198,7 +1198,7 @@ TEMPLATE_TEST_CASE("glm.hpp: to_glm / from_glm and the same action as glm matric
   CHECK(near(T(gp.w), 1.0, tol));
   // glm::rotate / translate build the same motion as rotation / translation
   const T angle = T(ev::mot_rotation[0]);
-  const glm::vec<3, T> axis(T(ev::mot_rotation[1]), T(ev::mot_rotation[2]), T(ev::mot_rotation[3]));
+  const glm::vec<3, T> axis{T(ev::mot_rotation[1]), T(ev::mot_rotation[2]), T(ev::mot_rotation[3])};
   const auto ref = glm::translate(glm::mat<4, 4, T>(T(1)), glm::vec<3, T>(T(1), T(-2), T(0.5))) * glm::rotate(glm::mat<4, 4, T>(T(1)), angle, axis);
   const DQ q = DQ::translation(dualq::vec3<T>{T(1), T(-2), T(0.5)}) * DQ::rotation(angle, V3<T>(ev::mot_rotation + 1));
   const dualq::mat4<T> back = dualq::from_glm(ref);
