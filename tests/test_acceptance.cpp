@@ -1275,3 +1275,43 @@ TEMPLATE_TEST_CASE("more spec statements: mass-point distances, translation blen
   CHECK(near(T((m1 ^ m2)[15u].coefficient(0)), ev::geo_dist_lines[1], tol));
   CHECK(probe.failures() == 0);
 }
+
+// =====================================================================================
+// The spec's "throw" list: each fast path asserts, each checked twin is empty
+// =====================================================================================
+TEMPLATE_TEST_CASE("spec 'throw' cases assert in the fast path and return finite fallbacks", "[acceptance][appendix-A]", float, double) {
+  using T = TestType;
+  using DQ = dualq::dual_quaternion<T>;
+  using D = dualq::dual_number<T>;
+  const dualq::line<T> at_infinity{dualq::vec3<T>{T(0), T(0), T(0)}, dualq::vec3<T>{T(1), T(0), T(0)}};
+  const DQ pure_dual{dualq::quaternion<T>{T(0), T(0), T(0), T(0)}, dualq::quaternion<T>{T(0), T(1), T(0), T(0)}};
+  const DQ minus_translation = -DQ::translation(dualq::vec3<T>{T(1), T(2), T(3)});
+  const auto expect_one = [](auto&& call) {
+    assertion_probe probe;
+    const auto r = call();
+    CHECK(probe.failures() == assertion_probe::expected(1));
+    return r;
+  };
+  CHECK(finite(expect_one([] { return dualq::inverse(dualq::quaternion<T>{T(0), T(0), T(0), T(0)}); })));  // 1.2.1 |q| = 0
+  CHECK(finite(expect_one([] { return dualq::acos(D{T(1.5), T(1)}); })));                                  // |a| ≥ 1
+  CHECK(finite(expect_one([] { return dualq::pow(D{T(-2), T(1)}, T(0.5)); })));                           // a ≤ 0, r not integer
+  CHECK(finite(expect_one([&] { return dualq::log(pure_dual); })));                                         // q0 = 0
+  CHECK(finite(expect_one([&] { return dualq::pow(pure_dual, T(0.5)); })));
+  CHECK(finite(expect_one([&] { return dualq::log(minus_translation); })));                                 // q0 = −O
+  CHECK(finite(expect_one([&] { return dualq::pow(minus_translation, T(0.5)); })));
+  CHECK(finite(expect_one([&] { return dualq::distance(dualq::point<T>{dualq::vec3<T>{T(1), T(2), T(3)}}, at_infinity); })));  // v = 0
+  CHECK(finite(expect_one([&] { return dualq::dual_angle(at_infinity, LN<T>(ev::geo_line12)); })));
+  CHECK_FALSE(dualq::try_distance(dualq::point<T>{dualq::vec3<T>{T(1), T(2), T(3)}}, at_infinity).has_value());
+  CHECK_FALSE(dualq::try_pow(pure_dual, T(0.5)).has_value());
+  const dualq::line<T> unit_back = expect_one([&] { return dualq::normalize(at_infinity); });
+  CHECK((finite(unit_back.direction.x) && finite(unit_back.moment.x)));
+}
+
+TEMPLATE_TEST_CASE("finding B1: join of three collinear points must be reported (spec 1.3.2 'throw')", "[acceptance][1.3][appendix-A][!mayfail]", float, double) {
+  using T = TestType;
+  const dualq::point<T> a{dualq::vec3<T>{T(0), T(0), T(0)}}, b{dualq::vec3<T>{T(1), T(1), T(1)}}, c{dualq::vec3<T>{T(2), T(2), T(2)}};
+  assertion_probe probe;
+  const dualq::plane<T> p = dualq::join(a, b, c);  // N = 0: spec 1.3.2 "the points are collinear: throw"
+  CHECK(probe.failures() == assertion_probe::expected(1));
+  CHECK(finite(p.offset));
+}
