@@ -1207,6 +1207,13 @@ TEMPLATE_TEST_CASE("glm.hpp: to_glm / from_glm and the same action as glm matric
     for (int c = 0; c < 4; ++c) glm_entries[4 * r + c] = double(back(r, c));
   CHECK(near_matrix(dualq::to_mat4(q), glm_entries, 4, tol));
   CHECK(T(ref[3][0]) == back(0, 3));  // GLM column 3 = translation = m(0..2, 3)
+  // a rigid matrix built by GLM in T (float rounding included) is accepted by from_mat4
+  const std::optional<DQ> from_glm_matrix = dualq::from_mat4(back);
+  REQUIRE(from_glm_matrix.has_value());
+  const DQ diff = *from_glm_matrix * dualq::quaternion_conjugate(q);  // ±identity when equal
+  CHECK(near(std::fabs(diff.real.w), 1.0, tol));
+  const double zero4[4] = {0, 0, 0, 0};
+  CHECK(near(diff.dual, zero4, tol));
   const auto gq = dualq::to_glm(s);
   CHECK(near(dualq::from_glm(gq), ev::mot_screw + 2, T(0)));
   CHECK(near(dualq::from_glm(dualq::to_glm(s.real)), ev::mot_screw + 2, T(0)));
