@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 
 #include <dualq/glm.hpp>
 #include <dualq/screw.hpp>
@@ -345,4 +346,16 @@ TEST_CASE("to_screw matches the Python reference screw_params", "[screw][referen
   CHECK(close(r.distance, 0.7, tol));
   CHECK(close(r.axis.direction, -s.axis.direction, tol));
   CHECK(close(r.axis.moment, -s.axis.moment, tol));
+}
+
+TEMPLATE_TEST_CASE("to_screw of a pure translation by a subnormal vector: the axis is exactly unit", "[screw][degenerate]", float, double) {
+  using T = TestType;
+  // Found by fuzz_screw: q̂ = −O + ε t/2 with t = (2, 2, 0) · denorm_min. u = t/|t| computed
+  // from an inexact subnormal |t| was 6 % off unit; try_normalize rescales by 2^k first.
+  const T tiny = std::numeric_limits<T>::denorm_min();
+  const dual_quaternion<T> q{{T(-1), T(0), T(0), T(0)}, {T(0), -tiny, -tiny, T(0)}};
+  const screw_parameters<T> s = to_screw(q);
+  CHECK(std::fabs(length(s.axis.direction) - T(1)) <= 2 * epsilon<T>);  // one normalization
+  CHECK(close(s.axis.direction, vec3<T>{T(1), T(1), T(0)} / std::sqrt(T(2)), 2 * epsilon<T>));
+  CHECK(s.axis.moment == vec3<T>::zero());
 }

@@ -65,9 +65,10 @@ screw_parameters<T> screw_of_unit(const dual_quaternion<T>& q) noexcept {
   if (!(w_length > pure_translation_threshold<T>)) {
     // Pure translation q̂ = ±(O + ε t/2): θ = 0 (or 2π for −O), the axis through O along t.
     const T angle = s >= T(0) ? T(0) : full_turn;
-    const T t_length = length(t);
-    if (!(t_length > T(0))) return {angle, T(0), {vec3<T>::unit_z(), vec3<T>::zero()}};
-    return {angle, t_length, {t / t_length, vec3<T>::zero()}};
+    // try_normalize rescales first, so a subnormal t still gives an exactly unit direction.
+    const std::optional<vec3<T>> direction = try_normalize(t);
+    if (!direction) return {angle, T(0), {vec3<T>::unit_z(), vec3<T>::zero()}};
+    return {angle, length(t), {*direction, vec3<T>::zero()}};
   }
   const T angle = T(2) * std::atan2(w_length, s);  // ∈ (0, 2π)
   const vec3<T> u = w / w_length;
