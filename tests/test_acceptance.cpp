@@ -1314,7 +1314,7 @@ TEMPLATE_TEST_CASE("spec 'throw' cases assert in the fast path and return finite
   CHECK((finite(unit_back.direction.x) && finite(unit_back.moment.x)));
 }
 
-TEMPLATE_TEST_CASE("finding B1: join of three collinear points must be reported (spec 1.3.2 'throw')", "[acceptance][1.3][appendix-A][!mayfail]", float, double) {
+TEMPLATE_TEST_CASE("finding B1: join of three collinear points must be reported (spec 1.3.2 'throw')", "[acceptance][1.3][appendix-A]", float, double) {
   using T = TestType;
   const dualq::point<T> a{dualq::vec3<T>{T(0), T(0), T(0)}}, b{dualq::vec3<T>{T(1), T(1), T(1)}}, c{dualq::vec3<T>{T(2), T(2), T(2)}};
   assertion_probe probe;

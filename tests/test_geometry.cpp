@@ -280,6 +280,7 @@ TEMPLATE_TEST_CASE("plane through three points", "[geometry][plane][join]", floa
     // Collinear points, rounded: r = p + s(q − p). The fast join gives N ≈ 0; try_join is empty.
     const T s = rng.uniform(T(-2), T(2));
     const vec3<T> on_line = p + s * (q - p);
+    assertion_probe probe;  // rounding may make the result exactly zero: the asserted case
     const plane<T> flat = join(point<T>::at(p), point<T>::at(q), point<T>::at(on_line));
     CHECK(finite(flat));
     CHECK(length(flat.normal) <= 16 * eps<T> * T(100));  // rounding of on_line, ≤ 10·10
@@ -287,7 +288,11 @@ TEMPLATE_TEST_CASE("plane through three points", "[geometry][plane][join]", floa
   }
   // Exactly collinear points (small integers): N = 0 and d = 0 exactly, never NaN.
   const point<T> a = point<T>::at({T(1), T(2), T(3)}), b = point<T>::at({T(2), T(3), T(4)}), c = point<T>::at({T(4), T(5), T(6)});
-  CHECK(join(a, b, c) == plane<T>{vec3<T>::zero(), T(0)});
+  {
+    assertion_probe probe;  // exactly collinear: the fast join asserts (spec 1.3.2 "throw")
+    CHECK(join(a, b, c) == plane<T>{vec3<T>::zero(), T(0)});
+    CHECK(probe.failures() == assertion_probe::expected(1));
+  }
   CHECK_FALSE(try_join(a, b, c).has_value());
   CHECK_FALSE(try_join(a, a, c).has_value());  // two coincident points
   // Three points at infinity in independent directions: the plane at infinity (N = 0, d = −det).
@@ -331,6 +336,7 @@ TEMPLATE_TEST_CASE("plane through a line and a point", "[geometry][plane][join]"
     CHECK(std::fabs(wdot(wide(parallel.normal), wide(a)) + parallel.offset) <= 64 * eps<T> * T(100));  // plane holds a: terms |N||a| ≲ 10·9
     // Degenerate: the point on the line gives N ≈ 0, d ≈ 0; try_join is empty.
     const vec3<T> y = a + rng.uniform(T(-2), T(2)) * (b - a);
+    assertion_probe probe;  // rounding may make the result exactly zero: the asserted case
     const plane<T> none = join(l, point<T>::at(y));
     CHECK(finite(none));
     CHECK(length(none.normal) <= 32 * eps<T> * T(200));  // point on line: cancellation of terms of size ≲ 200 (|m|, |v||y|)
@@ -346,7 +352,9 @@ TEMPLATE_TEST_CASE("plane through a line and a point", "[geometry][plane][join]"
   CHECK(xz.normal.x == T(0));
   CHECK(xz.normal.z == T(0));
   CHECK(xz.normal.y != T(0));
+  assertion_probe probe;  // a point exactly on the line: the fast join asserts
   CHECK(join(axis, point<T>::at({T(1), T(0), T(7)})) == plane<T>{vec3<T>::zero(), T(0)});
+  CHECK(probe.failures() == assertion_probe::expected(1));
 }
 
 // =============================================================================================

@@ -153,15 +153,11 @@ template <class T> std::optional<T> try_distance(const plane<T>& p, const point<
 /// The same signed distance as distance(x, p), arguments in the other order.
 template <class T> T distance(const plane<T>& p, const point<T>& x) noexcept { return distance(x, p); }
 
-/// The plane through three mass-points, oriented by the right-hand rule p → q → r (spec 1.3.2).
-/// For unit masses:  N = (q − p) × (r − p),  d = −N·p.
-/// In general (masses w1, w2, w3), the homogeneous cofactor form of the same plane:
-///   N = w1 (q × r) + w2 (r × p) + w3 (p × q),  d = −det[p q r]
-/// (equal masses w use N = w (q − p) × (r − p), d = −((q − p) × (r − p))·p, the same value
-/// computed without cancellation far from the origin). Never divides: collinear points give
-/// N = 0 and d = 0 (no unique plane); three points at infinity give the plane at infinity.
+// The unchecked joins shared by join (which asserts on an exactly degenerate result) and
+// try_join (which reports a nearly degenerate one).
+namespace detail {
 template <class T>
-constexpr plane<T> join(const point<T>& a, const point<T>& b, const point<T>& c) noexcept {
+constexpr plane<T> plane_through_points(const point<T>& a, const point<T>& b, const point<T>& c) noexcept {
   const vec3<T>& p = a.weighted_position;
   const vec3<T>& q = b.weighted_position;
   const vec3<T>& r = c.weighted_position;
@@ -171,13 +167,39 @@ constexpr plane<T> join(const point<T>& a, const point<T>& b, const point<T>& c)
   }
   return {a.mass * cross(q, r) + b.mass * cross(r, p) + c.mass * cross(p, q), -dot(p, cross(q, r))};
 }
+template <class T>
+constexpr plane<T> plane_through_line_point(const line<T>& l, const point<T>& x) noexcept {
+  return {x.mass * l.moment + cross(l.direction, x.weighted_position), -dot(l.moment, x.weighted_position)};
+}
+template <class T>
+constexpr line<T> line_through_points(const point<T>& a, const point<T>& b) noexcept {
+  return {a.mass * b.weighted_position - b.mass * a.weighted_position, cross(a.weighted_position, b.weighted_position)};
+}
+}  // namespace detail
+
+/// The plane through three mass-points, oriented by the right-hand rule p → q → r (spec 1.3.2).
+/// For unit masses:  N = (q − p) × (r − p),  d = −N·p.
+/// In general (masses w1, w2, w3), the homogeneous cofactor form of the same plane:
+///   N = w1 (q × r) + w2 (r × p) + w3 (p × q),  d = −det[p q r]
+/// (equal masses w use N = w (q − p) × (r − p), d = −((q − p) × (r − p))·p, the same value
+/// computed without cancellation far from the origin). Never divides: collinear points give
+/// N = 0 and d = 0 (no unique plane); three points at infinity give the plane at infinity.
+/// Precondition: the points are not collinear (spec 1.3.2 "throw"): an exactly zero result is
+/// asserted and returned as the homogeneous answer; try_join detects near-collinear points.
+template <class T>
+constexpr plane<T> join(const point<T>& a, const point<T>& b, const point<T>& c) noexcept {
+  const plane<T> result = detail::plane_through_points(a, b, c);
+  DUALQ_ASSERT(!(result.normal == vec3<T>::zero() && result.offset == T(0)),
+               "join(point, point, point): collinear points span no plane (use try_join)");
+  return result;
+}
 /// The plane through three points (see join(a, b, c)), or empty when the points are collinear
 /// (or two coincide): N and d vanish within `tolerance` times the size of the products that
 /// cancel in them (the sine of the angle at the points, for equal masses).        (spec 1.3.2)
 template <class T>
 std::optional<plane<T>> try_join(const point<T>& a, const point<T>& b, const point<T>& c,
                                  detail::geometry_scalar_t<T> tolerance = default_tolerance<T>) noexcept {
-  const plane<T> result = join(a, b, c);
+  const plane<T> result = detail::plane_through_points(a, b, c);
   const vec3<T>& p = a.weighted_position;
   const vec3<T>& q = b.weighted_position;
   const vec3<T>& r = c.weighted_position;
@@ -199,10 +221,14 @@ std::optional<plane<T>> try_join(const point<T>& a, const point<T>& b, const poi
 /// The plane through the line L = (v, m) and the mass-point (p; w):
 ///   N = w m + v × p,  d = −m·p                     (for w = 1: N = m + v × p, spec 1.3.2 / 1.3.3)
 /// A point at infinity (w = 0) gives the plane through L parallel to the direction p. Never
-/// divides: p on L gives N = 0, d = 0 (no unique plane).
+/// divides: p on L gives N = 0, d = 0 (no unique plane). Precondition: p is not on L (an
+/// exactly zero result is asserted and returned; try_join detects points near L).
 template <class T>
 constexpr plane<T> join(const line<T>& l, const point<T>& x) noexcept {
-  return {x.mass * l.moment + cross(l.direction, x.weighted_position), -dot(l.moment, x.weighted_position)};
+  const plane<T> result = detail::plane_through_line_point(l, x);
+  DUALQ_ASSERT(!(result.normal == vec3<T>::zero() && result.offset == T(0)),
+               "join(line, point): the point lies on the line (use try_join)");
+  return result;
 }
 /// The same plane as join(l, x), arguments in the other order.
 template <class T> constexpr plane<T> join(const point<T>& x, const line<T>& l) noexcept { return join(l, x); }
@@ -211,7 +237,7 @@ template <class T> constexpr plane<T> join(const point<T>& x, const line<T>& l) 
 template <class T>
 std::optional<plane<T>> try_join(const line<T>& l, const point<T>& x,
                                  detail::geometry_scalar_t<T> tolerance = default_tolerance<T>) noexcept {
-  const plane<T> result = join(l, x);
+  const plane<T> result = detail::plane_through_line_point(l, x);
   const T p = length(x.weighted_position);
   const T m = length(l.moment);
   if (length(result.normal) <= tolerance * (std::fabs(x.mass) * m + length(l.direction) * p) &&
@@ -230,17 +256,22 @@ std::optional<plane<T>> try_join(const point<T>& x, const line<T>& l,
 /// The line through the mass-points (p; w1) then (q; w2), in Plücker coordinates:
 ///   v = w1 q − w2 p,  m = p × q                                  (unit masses: v = q − p)
 /// It is D(intersect(D P, D Q)), the join by duality (spec 1.3.4). Two points at infinity give
-/// their line at infinity (v = 0); coincident points give the all-zero (v, m) (no line).
+/// their line at infinity (v = 0); coincident points give the all-zero (v, m), which is not a
+/// line (spec Appendix A). Precondition: the points differ (an exactly zero result is asserted
+/// and returned; try_join detects nearly coincident points).
 template <class T>
 constexpr line<T> join(const point<T>& a, const point<T>& b) noexcept {
-  return {a.mass * b.weighted_position - b.mass * a.weighted_position, cross(a.weighted_position, b.weighted_position)};
+  const line<T> result = detail::line_through_points(a, b);
+  DUALQ_ASSERT(!(result.direction == vec3<T>::zero() && result.moment == vec3<T>::zero()),
+               "join(point, point): coincident points span no line (use try_join)");
+  return result;
 }
 /// The line through two points (see join(a, b)), or empty when they coincide: v and m vanish
 /// within `tolerance` times the size of their terms.                             (spec 1.3.3)
 template <class T>
 std::optional<line<T>> try_join(const point<T>& a, const point<T>& b,
                                 detail::geometry_scalar_t<T> tolerance = default_tolerance<T>) noexcept {
-  const line<T> result = join(a, b);
+  const line<T> result = detail::line_through_points(a, b);
   const T p = length(a.weighted_position);
   const T q = length(b.weighted_position);
   if (length(result.direction) <= tolerance * (std::fabs(a.mass) * q + std::fabs(b.mass) * p) &&
