@@ -545,3 +545,29 @@ TEST_CASE("plane model printing", "[plane_model][io]") {
   os << pm::point(vec3<double>{1, 2, 3});
   CHECK(os.str() == "-3 e012 + 2 e013 - 1 e023 + 1 e123");
 }
+
+TEMPLATE_TEST_CASE("plane model builders take dualq's element types, and motor takes a dual quaternion", "[plane_model][names]", float, double) {
+  using T = TestType;
+  random_source<T> rng(2611);
+  for (int i = 0; i < 100; ++i) {
+    const dualq::plane<T> a = rng.any_plane();
+    const dualq::line<T> l = rng.any_line();
+    const vec3<T> p = rng.vector(T(5));
+    const T mass = rng.uniform(T(0.5), T(2));
+    // The coefficient patterns of spec II §5–6, written out independently of embed().
+    const mv<T> plane_x = pm::plane(a);
+    CHECK(plane_x[bl::e0] == a.offset);
+    CHECK(plane_x[bl::e1] == a.normal.x);
+    CHECK(plane_x[bl::e2] == a.normal.y);
+    CHECK(plane_x[bl::e3] == a.normal.z);
+    const mv<T> point_x = pm::point(dualq::point<T>::with_mass(p, mass));
+    CHECK(point_x[bl::e123] == mass);
+    CHECK(point_x[bl::e023] == -mass * p.x);
+    CHECK(point_x[bl::e013] == mass * p.y);
+    CHECK(point_x[bl::e012] == -mass * p.z);
+    CHECK(pm::point(dualq::point<T>::at(p)) == pm::point(p));
+    CHECK(pm::line(l) == pm::line(l.direction, l.moment));
+    const dual_quaternion<T> q = rng.rigid_motion();
+    CHECK(pm::motor(q) == pm::from_dual_quaternion(q));
+  }
+}

@@ -711,3 +711,17 @@ TEMPLATE_TEST_CASE("point model: fixed values from the Python reference (refmath
   check_blades(pm::meet(pm::plane(vec3<T>{1, 2, -1}, T(0.5)), pm::plane(vec3<T>{0, -1, 3}, T(-2))),
                {{b4::e01, 5.0}, {b4::e02, -3.0}, {b4::e12, -0.5}, {b4::e03, -1.0}, {b4::e13, -3.5}, {b4::e23, 2.0}});
 }
+
+TEMPLATE_TEST_CASE("point_model::dual is the combinatorial duality D of the plane model", "[point_model][names]", float, double) {
+  using T = TestType;
+  random_source<T> rng(2612);
+  for (int i = 0; i < 100; ++i) {
+    const vec3<T> p = rng.vector(T(5));
+    // D(e0 + p) = e123 − e0123 p: the plane p·x + 1 = 0 (spec II ch. 3 §2).
+    const mv<T> d = pm::dual(pm::point(p));
+    CHECK(pm::extract_plane(d).normal == p);
+    CHECK(pm::extract_plane(d).offset == T(1));
+    CHECK(pm::dual(pm::dual(pm::point(p))) == pm::point(p));  // an involution
+    CHECK(pm::dual(pm::point(p)) == clifford::dual(pm::point(p)));
+  }
+}

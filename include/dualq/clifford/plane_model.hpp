@@ -156,6 +156,12 @@ template <class T> constexpr multivector<T> embed(const dualq::plane<T>& a) noex
 /// The line (v, m).
 template <class T> constexpr multivector<T> embed(const dualq::line<T>& l) noexcept { return line(l.direction, l.moment); }
 
+/// The builders for dualq's element types (the same names as point_model): the mass-point
+/// (p; m), the plane (N; d), the line (v, m) — equal to embed(x).
+template <class T> constexpr multivector<T> point(const dualq::point<T>& x) noexcept { return plane_model::embed(x); }
+template <class T> constexpr multivector<T> plane(const dualq::plane<T>& a) noexcept { return plane_model::embed(a); }
+template <class T> constexpr multivector<T> line(const dualq::line<T>& l) noexcept { return plane_model::embed(l); }
+
 /// The grade-3 part read as a mass-point (p; m): m = X_e123, p = (−X_e023, X_e013, −X_e012).
 template <class T>
 constexpr dualq::point<T> extract_point(const multivector<T>& x) noexcept {
@@ -342,6 +348,10 @@ template <class T>
 multivector<T> motor(T angle, T distance, const dualq::line<T>& axis) noexcept {
   return from_dual_quaternion(dual_quaternion<T>::screw(angle, distance, axis));
 }
+/// The motor of a rigid motion given as a dual quaternion: φ(q̂) (spec II 2.1), the same as
+/// from_dual_quaternion (and as point_model::motor).
+template <class T>
+constexpr multivector<T> motor(const dual_quaternion<T>& q) noexcept { return from_dual_quaternion(q); }
 
 /// The reflector of the plane a: a/|N| (a unit plane). Empty when N = 0 (the plane at
 /// infinity is no mirror)                                                      (spec II 3)

@@ -201,6 +201,11 @@ constexpr dualq::plane<T> extract_plane(const multivector<T>& x) noexcept {
   return {{-detail::st(x, blade::e023), detail::st(x, blade::e013), -detail::st(x, blade::e012)}, detail::st(x, blade::e123)};
 }
 
+/// The combinatorial duality D of spec II ch. 3 §2: the same blade table as the plane model,
+/// exact (no ε). D(e0 + p) = e123 − e0123 p, the plane p·x + 1 = 0; on lines v ↔ m.
+template <class T>
+constexpr multivector<T> dual(const multivector<T>& x) noexcept { return clifford::dual(x); }
+
 // ---- joins and meets (spec II 3 §2) ------------------------------------------------------------
 /// The line through P then Q: P ∧ Q = e0∧v + I3 m, v = q − p, m = p × q (unit masses).
 template <class T>
