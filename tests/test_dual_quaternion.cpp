@@ -227,3 +227,16 @@ TEST_CASE("dual quaternion algebra is constexpr and the type trivially copyable"
   static_assert(sizeof(dual_quaternion<float>) == 8 * sizeof(float), "8 floats, no padding");
   CHECK(true);
 }
+
+TEST_CASE("scalar arguments convert to the element type (float with double or int literals)", "[dual_quaternion][scalars]") {
+  // The scalar of an operator or a parameter t is not deduced: 0.5 and 2 convert to float.
+  const vec3<float> v = 2 * vec3<float>{1, 2, 3};
+  CHECK(v == vec3<float>{2, 4, 6});
+  const dual_quaternion<float> half = 0.5 * dual_quaternion<float>::identity();
+  CHECK(half.real.w == 0.5f);
+  CHECK((dual_number<float>{1, 1} + 1) == dual_number<float>{2, 1});
+  CHECK(pow(dual_number<double>{2, 1}, 3) == dual_number<double>{8, 12});  // 3·2²·1 = 12
+  const quaternion<float> q = quaternion<float>::rotation(1.0f, vec3<float>::unit_z());
+  CHECK(slerp(quaternion<float>::identity(), q, 0.5) == slerp(quaternion<float>::identity(), q, 0.5f));
+  CHECK(pow(q, 2) == pow(q, 2.0f));
+}

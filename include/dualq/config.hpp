@@ -51,6 +51,11 @@ inline assertion_handler set_assertion_handler(assertion_handler handler) noexce
 }
 
 namespace detail {
+/// T, in a position that takes no part in template argument deduction: a scalar argument
+/// then converts to the element type (2 * v, pow(q, 0.5) and slerp(p, q, 1) work for float).
+template <class T> struct type_identity { using type = T; };
+template <class T> using non_deduced_t = typename type_identity<T>::type;
+
 /// True when x (a sum of squares) is a normal, finite number: then √x is accurate and the
 /// fast path of a norm is exact to rounding. False for 0, subnormals, ∞ and NaN, where the
 /// norm is recomputed on rescaled components (see scaled_norm).

@@ -34,14 +34,14 @@ template <class T> constexpr dual_number<T> operator-(const dual_number<T>& a, c
 template <class T> constexpr dual_number<T> operator-(const dual_number<T>& a) noexcept { return {-a.real, -a.dual}; }
 /// (a + bε)(x + yε) = ax + (ay + bx)ε
 template <class T> constexpr dual_number<T> operator*(const dual_number<T>& a, const dual_number<T>& b) noexcept { return {a.real * b.real, a.real * b.dual + a.dual * b.real}; }
-template <class T> constexpr dual_number<T> operator+(const dual_number<T>& a, T s) noexcept { return {a.real + s, a.dual}; }
-template <class T> constexpr dual_number<T> operator+(T s, const dual_number<T>& a) noexcept { return {s + a.real, a.dual}; }
-template <class T> constexpr dual_number<T> operator-(const dual_number<T>& a, T s) noexcept { return {a.real - s, a.dual}; }
-template <class T> constexpr dual_number<T> operator-(T s, const dual_number<T>& a) noexcept { return {s - a.real, -a.dual}; }
-template <class T> constexpr dual_number<T> operator*(const dual_number<T>& a, T s) noexcept { return {a.real * s, a.dual * s}; }
-template <class T> constexpr dual_number<T> operator*(T s, const dual_number<T>& a) noexcept { return {s * a.real, s * a.dual}; }
+template <class T> constexpr dual_number<T> operator+(const dual_number<T>& a, detail::non_deduced_t<T> s) noexcept { return {a.real + s, a.dual}; }
+template <class T> constexpr dual_number<T> operator+(detail::non_deduced_t<T> s, const dual_number<T>& a) noexcept { return {s + a.real, a.dual}; }
+template <class T> constexpr dual_number<T> operator-(const dual_number<T>& a, detail::non_deduced_t<T> s) noexcept { return {a.real - s, a.dual}; }
+template <class T> constexpr dual_number<T> operator-(detail::non_deduced_t<T> s, const dual_number<T>& a) noexcept { return {s - a.real, -a.dual}; }
+template <class T> constexpr dual_number<T> operator*(const dual_number<T>& a, detail::non_deduced_t<T> s) noexcept { return {a.real * s, a.dual * s}; }
+template <class T> constexpr dual_number<T> operator*(detail::non_deduced_t<T> s, const dual_number<T>& a) noexcept { return {s * a.real, s * a.dual}; }
 /// Division by a real. Precondition: s ≠ 0.
-template <class T> constexpr dual_number<T> operator/(const dual_number<T>& a, T s) noexcept { return {a.real / s, a.dual / s}; }
+template <class T> constexpr dual_number<T> operator/(const dual_number<T>& a, detail::non_deduced_t<T> s) noexcept { return {a.real / s, a.dual / s}; }
 
 /// Exact equality of both parts.
 template <class T> constexpr bool operator==(const dual_number<T>& a, const dual_number<T>& b) noexcept { return a.real == b.real && a.dual == b.dual; }
@@ -72,7 +72,7 @@ constexpr dual_number<T> inverse(const dual_number<T>& a) noexcept {
 /// (a + bε)/(x + yε) = (a + bε)·(1/(x + yε)). Precondition: x ≠ 0.
 template <class T> constexpr dual_number<T> operator/(const dual_number<T>& a, const dual_number<T>& b) noexcept { return a * inverse(b); }
 /// s/(x + yε). Precondition: x ≠ 0.
-template <class T> constexpr dual_number<T> operator/(T s, const dual_number<T>& b) noexcept { return s * inverse(b); }
+template <class T> constexpr dual_number<T> operator/(detail::non_deduced_t<T> s, const dual_number<T>& b) noexcept { return s * inverse(b); }
 
 // ---- functions: f(a + bε) = f(a) + b f′(a) ε (spec 1.1 table) ---------------------------
 
@@ -169,7 +169,7 @@ template <class T> bool is_integer(T r) noexcept { return std::isfinite(r) && st
 /// (a + bε)^r = aʳ + r a^{r−1} b ε for a real exponent r. Empty when a ≤ 0 and r is not an
 /// integer, or a = 0 and r < 1 (the derivative r a^{r−1} is infinite or undefined there).
 template <class T>
-std::optional<dual_number<T>> try_pow(const dual_number<T>& x, T r) noexcept {
+std::optional<dual_number<T>> try_pow(const dual_number<T>& x, detail::non_deduced_t<T> r) noexcept {
   if (x.real > T(0) || (detail::is_integer(r) && (x.real != T(0) || r >= T(1)))) {
     const T derivative = (r == T(0)) ? T(0) : r * std::pow(x.real, r - T(1));
     return dual_number<T>{std::pow(x.real, r), x.dual * derivative};
@@ -179,7 +179,7 @@ std::optional<dual_number<T>> try_pow(const dual_number<T>& x, T r) noexcept {
 }
 /// (a + bε)^r = aʳ + r a^{r−1} b ε. Precondition: a > 0, or r an integer (r ≥ 1 when a = 0).
 template <class T>
-dual_number<T> pow(const dual_number<T>& x, T r) noexcept {
+dual_number<T> pow(const dual_number<T>& x, detail::non_deduced_t<T> r) noexcept {
   const auto result = try_pow(x, r);
   DUALQ_ASSERT(result.has_value(), "pow(dual_number, r): base outside the domain of the exponent");
   return result ? *result : dual_number<T>{T(0), T(0)};

@@ -81,10 +81,10 @@ using dualqd = dual_quaternion<double>;
 template <class T> constexpr dual_quaternion<T> operator+(const dual_quaternion<T>& a, const dual_quaternion<T>& b) noexcept { return {a.real + b.real, a.dual + b.dual}; }
 template <class T> constexpr dual_quaternion<T> operator-(const dual_quaternion<T>& a, const dual_quaternion<T>& b) noexcept { return {a.real - b.real, a.dual - b.dual}; }
 template <class T> constexpr dual_quaternion<T> operator-(const dual_quaternion<T>& a) noexcept { return {-a.real, -a.dual}; }
-template <class T> constexpr dual_quaternion<T> operator*(T s, const dual_quaternion<T>& a) noexcept { return {s * a.real, s * a.dual}; }
-template <class T> constexpr dual_quaternion<T> operator*(const dual_quaternion<T>& a, T s) noexcept { return {s * a.real, s * a.dual}; }
+template <class T> constexpr dual_quaternion<T> operator*(detail::non_deduced_t<T> s, const dual_quaternion<T>& a) noexcept { return {s * a.real, s * a.dual}; }
+template <class T> constexpr dual_quaternion<T> operator*(const dual_quaternion<T>& a, detail::non_deduced_t<T> s) noexcept { return {s * a.real, s * a.dual}; }
 /// Division by a real. Precondition: s ≠ 0.
-template <class T> constexpr dual_quaternion<T> operator/(const dual_quaternion<T>& a, T s) noexcept { return {a.real / s, a.dual / s}; }
+template <class T> constexpr dual_quaternion<T> operator/(const dual_quaternion<T>& a, detail::non_deduced_t<T> s) noexcept { return {a.real / s, a.dual / s}; }
 /// (a + bε)(q0 + ε q1) = a q0 + ε (a q1 + b q0); dual numbers are central.
 template <class T>
 constexpr dual_quaternion<T> operator*(const dual_number<T>& d, const dual_quaternion<T>& q) noexcept {

@@ -180,12 +180,31 @@ dual_quaternion<T> pow(const dual_quaternion<T>& q, detail::interpolation_parame
 
 namespace detail {
 
-/// q̂ᵗ = exp(t log q̂) for a q̂ taken as unit (not checked). Empty where log_of_unit is.
+/// q̂ᵗ for a q̂ taken as unit (not checked) with scal q0 ≥ 0 — the relative motion of ScLERP
+/// after the sign rule — in closed form, equal to exp(t log q̂) (spec 1.6.2) but with one
+/// atan2 and one sin/cos pair and no logarithm or exponential built. With q0 = (s, w),
+/// q1 = (s1, w1), r = |w|, φ = θ/2 = atan2(r, s), u = w/r, d/2 = u·(t/2) = s (u·w1) − s1 r:
+///   q̂ᵗ = (cos tφ, sin tφ · u) + ε (−sin tφ · t d/2,  (sin tφ / r)(w1 − (u·w1) u) + cos tφ · t (d/2) u)
+/// i.e. cos(tθ̂/2) + sin(tθ̂/2) L̂ with the moment written as (w1 − (u·w1)u)/r, never divided by
+/// sin(θ/2) alone: sin(tφ)/r = sinc(tφ) · t · φ/r, and φ/r → 1/s as r → 0, so pure translations
+/// (r = 0) give O + ε t·(t/2) exactly and small rotations stay accurate.
 template <class T>
-std::optional<dual_quaternion<T>> pow_of_unit(const dual_quaternion<T>& q, T t) noexcept {
-  const auto l = log_of_unit(q);
-  if (!l) return std::nullopt;
-  return exp(t * *l);
+dual_quaternion<T> pow_of_unit_near(const dual_quaternion<T>& q, T t) noexcept {
+  const T s = q.real.w, s1 = q.dual.w;
+  const vec3<T> w = q.real.vector(), w1 = q.dual.vector();
+  const T r = length(w);
+  const T phi = std::atan2(r, s);
+  const T x = t * phi;
+  const T cos_x = std::cos(x), sin_x = std::sin(x);
+  // φ/r = atan(r/s)/r = (1/s)(1 − (r/s)²/3 + …): the series has a remainder below ε for r < 1e-4.
+  const T phi_over_r = r < T(1e-4) ? (T(1) - (r * r) / (T(3) * s * s)) / s : phi / r;
+  const T sinc_x = std::fabs(x) < T(1e-4) ? T(1) - x * x / T(6) : sin_x / x;
+  const T sin_x_over_r = sinc_x * t * phi_over_r;
+  const vec3<T> u = r > T(0) ? w / r : vec3<T>::unit_z();  // any unit u when r = 0: it cancels
+  const T u_w1 = dot(u, w1);
+  const T t_half_d = t * (s * u_w1 - s1 * r);
+  return {quaternion<T>::from_parts(cos_x, sin_x * u),
+          quaternion<T>::from_parts(-sin_x * t_half_d, sin_x_over_r * (w1 - u_w1 * u) + (cos_x * t_half_d) * u)};
 }
 
 /// ScLERP of two inputs taken as unit, with the shortest-path sign rule (spec 1.6.3).
@@ -196,13 +215,9 @@ dual_quaternion<T> sclerp_of_unit(const dual_quaternion<T>& a, dual_quaternion<T
   // a (a* b)ᵗ = b (b* a)^{1−t}: evaluate from the nearer end, so that t = 0 gives a and t = 1
   // gives b exactly (x⁰ = O exactly) and the rounding grows with the distance to that end.
   // After the sign rule scal(a0* b0) = scal(b0* a0) ≥ 0, so the relative motion is never the
-  // turn by 2π and log_of_unit never fails; the fallback is only for defensive completeness.
-  if (t <= T(0.5)) {
-    const auto step = pow_of_unit(quaternion_conjugate(a) * b, t);
-    return step ? a * *step : a;
-  }
-  const auto step = pow_of_unit(quaternion_conjugate(b) * a, T(1) - t);
-  return step ? b * *step : b;
+  // turn by 2π: the closed-form power of a motion with scal q0 ≥ 0 applies.
+  if (t <= T(0.5)) return a * pow_of_unit_near(quaternion_conjugate(a) * b, t);
+  return b * pow_of_unit_near(quaternion_conjugate(b) * a, T(1) - t);
 }
 
 }  // namespace detail

@@ -66,7 +66,7 @@ constexpr square_matrix<T, N> operator-(const square_matrix<T, N>& a, const squa
   return c;
 }
 template <class T, std::size_t N>
-constexpr square_matrix<T, N> operator*(T s, const square_matrix<T, N>& a) noexcept {
+constexpr square_matrix<T, N> operator*(detail::non_deduced_t<T> s, const square_matrix<T, N>& a) noexcept {
   square_matrix<T, N> c{};
   for (std::size_t i = 0; i < N * N; ++i) c.data[i] = s * a.data[i];
   return c;

@@ -57,18 +57,20 @@ using quaterniond = quaternion<double>;
 template <class T> constexpr quaternion<T> operator+(const quaternion<T>& a, const quaternion<T>& b) noexcept { return {a.w + b.w, a.x + b.x, a.y + b.y, a.z + b.z}; }
 template <class T> constexpr quaternion<T> operator-(const quaternion<T>& a, const quaternion<T>& b) noexcept { return {a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z}; }
 template <class T> constexpr quaternion<T> operator-(const quaternion<T>& a) noexcept { return {-a.w, -a.x, -a.y, -a.z}; }
-template <class T> constexpr quaternion<T> operator*(T s, const quaternion<T>& a) noexcept { return {s * a.w, s * a.x, s * a.y, s * a.z}; }
-template <class T> constexpr quaternion<T> operator*(const quaternion<T>& a, T s) noexcept { return {s * a.w, s * a.x, s * a.y, s * a.z}; }
+template <class T> constexpr quaternion<T> operator*(detail::non_deduced_t<T> s, const quaternion<T>& a) noexcept { return {s * a.w, s * a.x, s * a.y, s * a.z}; }
+template <class T> constexpr quaternion<T> operator*(const quaternion<T>& a, detail::non_deduced_t<T> s) noexcept { return {s * a.w, s * a.x, s * a.y, s * a.z}; }
 /// Division by a real. Precondition: s ≠ 0.
-template <class T> constexpr quaternion<T> operator/(const quaternion<T>& a, T s) noexcept { return {a.w / s, a.x / s, a.y / s, a.z / s}; }
+template <class T> constexpr quaternion<T> operator/(const quaternion<T>& a, detail::non_deduced_t<T> s) noexcept { return {a.w / s, a.x / s, a.y / s, a.z / s}; }
 
 /// Hamilton product (spec 1.2.1): (m O + u)(n O + v) = (m n − u·v) O + m v + n u + u × v
+/// Each component is summed as two pairs, (p + q) + (r + s), so that a chain of dependent
+/// products waits for two multiply-adds and one add per step instead of four in a row.
 template <class T>
 constexpr quaternion<T> operator*(const quaternion<T>& a, const quaternion<T>& b) noexcept {
-  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
-          a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
-          a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+  return {(a.w * b.w - a.x * b.x) - (a.y * b.y + a.z * b.z),
+          (a.w * b.x + a.x * b.w) + (a.y * b.z - a.z * b.y),
+          (a.w * b.y - a.x * b.z) + (a.y * b.w + a.z * b.x),
+          (a.w * b.z + a.x * b.y) + (a.z * b.w - a.y * b.x)};
 }
 template <class T> constexpr quaternion<T>& operator*=(quaternion<T>& a, const quaternion<T>& b) noexcept { return a = a * b; }
 
@@ -195,7 +197,7 @@ quaternion<T> log(const quaternion<T>& q) noexcept {
 
 /// qᵗ = exp(t log q), empty where log is.
 template <class T>
-std::optional<quaternion<T>> try_pow(const quaternion<T>& q, T t) noexcept {
+std::optional<quaternion<T>> try_pow(const quaternion<T>& q, detail::non_deduced_t<T> t) noexcept {
   const auto l = try_log(q);
   if (!l) return std::nullopt;
   return exp(t * *l);
@@ -203,7 +205,7 @@ std::optional<quaternion<T>> try_pow(const quaternion<T>& q, T t) noexcept {
 /// qᵗ = exp(t log q); for a unit q = cos(θ/2) + sin(θ/2)u it is cos(tθ/2) + sin(tθ/2)u.
 /// Precondition: as log (asserted; yields the identity if the handler returns).
 template <class T>
-quaternion<T> pow(const quaternion<T>& q, T t) noexcept {
+quaternion<T> pow(const quaternion<T>& q, detail::non_deduced_t<T> t) noexcept {
   const auto result = try_pow(q, t);
   DUALQ_ASSERT(result.has_value(), "pow(quaternion): zero or negative real quaternion");
   return result ? *result : quaternion<T>::identity();
@@ -215,7 +217,7 @@ quaternion<T> pow(const quaternion<T>& q, T t) noexcept {
 /// double precision there). t outside [0, 1] extrapolates along the same great circle.
 /// Precondition: p, q unit.
 template <class T>
-quaternion<T> slerp(const quaternion<T>& p, quaternion<T> q, T t) noexcept {
+quaternion<T> slerp(const quaternion<T>& p, quaternion<T> q, detail::non_deduced_t<T> t) noexcept {
   if (dot(p, q) < T(0)) q = -q;
   // φ = 2 atan2(|p − q|, |p + q|) is accurate for every φ, unlike acos(p·q) near 0.
   const T phi = T(2) * std::atan2(norm(p - q), norm(p + q));

@@ -30,10 +30,10 @@ using vec3d = vec3<double>;
 template <class T> constexpr vec3<T> operator+(const vec3<T>& a, const vec3<T>& b) noexcept { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 template <class T> constexpr vec3<T> operator-(const vec3<T>& a, const vec3<T>& b) noexcept { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 template <class T> constexpr vec3<T> operator-(const vec3<T>& a) noexcept { return {-a.x, -a.y, -a.z}; }
-template <class T> constexpr vec3<T> operator*(T s, const vec3<T>& a) noexcept { return {s * a.x, s * a.y, s * a.z}; }
-template <class T> constexpr vec3<T> operator*(const vec3<T>& a, T s) noexcept { return {s * a.x, s * a.y, s * a.z}; }
+template <class T> constexpr vec3<T> operator*(detail::non_deduced_t<T> s, const vec3<T>& a) noexcept { return {s * a.x, s * a.y, s * a.z}; }
+template <class T> constexpr vec3<T> operator*(const vec3<T>& a, detail::non_deduced_t<T> s) noexcept { return {s * a.x, s * a.y, s * a.z}; }
 /// Division by a scalar. Precondition: s ≠ 0 (IEEE division otherwise; no check in this hot path).
-template <class T> constexpr vec3<T> operator/(const vec3<T>& a, T s) noexcept { return {a.x / s, a.y / s, a.z / s}; }
+template <class T> constexpr vec3<T> operator/(const vec3<T>& a, detail::non_deduced_t<T> s) noexcept { return {a.x / s, a.y / s, a.z / s}; }
 template <class T> constexpr bool operator==(const vec3<T>& a, const vec3<T>& b) noexcept { return a.x == b.x && a.y == b.y && a.z == b.z; }
 template <class T> constexpr bool operator!=(const vec3<T>& a, const vec3<T>& b) noexcept { return !(a == b); }
 
