@@ -1,5 +1,5 @@
 // dualq/dualq.hpp — the umbrella header: everything except the optional glm.hpp (which
-// includes GLM) and io.hpp (which includes <ostream>).
+// includes GLM) and the opt-in batch.hpp (SIMD batches).
 #pragma once
 
 #include "config.hpp"
@@ -16,8 +16,8 @@
 #include "perspective.hpp"
 #include "visualization.hpp"
 #include "convert.hpp"
-#include "batch.hpp"
 #include "clifford/algebra.hpp"
 #include "clifford/laurent.hpp"
 #include "clifford/plane_model.hpp"
 #include "clifford/point_model.hpp"
+#include "io.hpp"

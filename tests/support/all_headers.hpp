@@ -8,7 +8,9 @@
 
 #include <type_traits>
 
+#include <dualq/batch.hpp>
 #include <dualq/dualq.hpp>
+#include <dualq/glm.hpp>
 #include <dualq/io.hpp>
 #include <dualq/clifford/io.hpp>
 
