@@ -141,11 +141,13 @@ const std::vector<target>& targets() {
        "GLM's product is the same 88 flops on 4-wide quaternions with shuffles; the batch needs none. A miss "
        "points at the register width (AVX2: 8 floats / 4 doubles per instruction) or at load/store ports."},
       {"chain_16", "dualq_scalar", "glm_mat4", 0.7, "dependent 16-chain vs GLM mat4 chain",
-       "A chain is latency-bound, not flop-bound: each dual-part component of p q is a sum of 8 products "
-       "and each real-part component a sum of 4, accumulated left to right by operator* "
-       "(dual_quaternion.hpp), so one product costs about 5 dependent FMA latencies against 4 for a "
-       "mat4 column. GLM's double mat4 is well scheduled by GCC; its float mat4 is not, which is why "
-       "float meets the target and double does not. The batch does not help a single chain."},
+       "A chain is latency-bound, not flop-bound. operator* (quaternion.hpp) sums each Hamilton component "
+       "in pairs, (ab + cd) + (ef + gh), so the real part of a product waits for one multiply, one "
+       "multiply-add and one add; the dual part p0 q1 + p1 q0 adds one more add, and the next product "
+       "needs both parts: about 4 dependent FP latencies per product, the same as a mat4 column. GLM's "
+       "double mat4 is well scheduled by GCC (its float mat4 is not, which is why float meets the "
+       "target); reaching 0.7 would need fewer dependent steps than the algebra has. The batch does "
+       "not help a single chain."},
       {"apply_4096", "dualq_batch", "glm_affine3x4", 1.0, "points in cache vs GLM affine 3x4",
        "transform_points converts the motion once to the same 3x4 form: 9 mul + 9 add per point on both "
        "sides, so the ratio sits at ~1 and a miss is the cost of the stride-3 shuffles or noise."},
@@ -154,10 +156,12 @@ const std::vector<target>& targets() {
        "arithmetic no longer hides under the memory traffic."},
       {"sclerp_256", "dualq_sclerp", "glm_matrix_route", 0.5, "ScLERP vs the matrix route",
        "Both routes are dominated by libm calls, which GCC and Clang do not vectorize. sclerp "
-       "(interpolation.hpp) computes a* b (88 flops), log (sqrt, atan2, a division), exp (sqrt, sin, cos, "
-       "divisions) and a second product; the matrix route spends 2 quat_cast (2 sqrt, 2 divisions), slerp "
-       "(acos, 3 sin, a division) and mat4_cast. A closed-form power (one sqrt, one atan2, one sincos) "
-       "is the way to the target; see docs/benchmarks.md."},
+       "(interpolation.hpp) computes a* b, the closed-form power cos(tθ̂/2) + sin(tθ̂/2) L̂ (one sqrt, "
+       "one atan2, one sin/cos pair) and a second product; the matrix route spends 2 quat_cast "
+       "(2 sqrt), slerp (acos, 3 sin) and mat4_cast, and interpolates the translation linearly "
+       "(not along the screw). glibc's atan2f alone costs about 26 ns here against 12 ns for acosf and "
+       "11 ns for a sin/cos pair, and two is_unit checks of the ends another ~14 ns; reaching 0.5 "
+       "needs polynomial atan2/sincos kernels of our own, which dualq does not ship."},
       {"normalize_1024", "dualq_scalar", "glm_normalize", 1.2, "normalize (both conditions) vs glm::normalize",
        "dualq restores |q0| = 1 and q0·q1 = 0 (one sqrt, two divisions, ~30 flops); GLM restores only the "
        "first (one sqrt, 8 divisions)."},

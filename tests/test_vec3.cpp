@@ -66,3 +66,18 @@ TEMPLATE_TEST_CASE("matrices: column-major products and determinants, as GLM", "
   CHECK(determinant(mat8<T>::identity()) == T(1));
   CHECK(determinant(mat3<T>::zero()) == T(0));
 }
+
+TEMPLATE_TEST_CASE("vec3 components by index", "[vec3]", float, double) {
+  using T = TestType;
+  vec3<T> v{T(1), T(2), T(3)};
+  CHECK(v[0] == T(1));
+  CHECK(v[1] == T(2));
+  CHECK(v[2] == T(3));
+  v[1] = T(7);
+  CHECK(v.y == T(7));
+  constexpr vec3<double> c{4, 5, 6};
+  static_assert(c[2] == 6, "constexpr index");
+  dualq::test::assertion_probe probe;
+  CHECK(v[3] == T(3));  // out of range: asserted, yields z
+  CHECK(probe.failures() == dualq::test::assertion_probe::expected(1));
+}

@@ -259,11 +259,14 @@ dual_quaternion<T> sclerp(const dual_quaternion<T>& a, const dual_quaternion<T>&
 template <class T>
 std::optional<dual_quaternion<T>> try_blend(const dual_quaternion<T>* dqs, const T* weights,
                                             std::size_t count) noexcept {
-  dual_quaternion<T> sum = dual_quaternion<T>::zero();
-  for (std::size_t i = 0; i < count; ++i) {
+  if (count == 0) return std::nullopt;
+  const quaternion<T> reference = dqs[0].real;
+  dual_quaternion<T> sum = weights[0] * dqs[0];
+  for (std::size_t i = 1; i < count; ++i) {
     const dual_quaternion<T>& q = dqs[i];
-    const T w = dot(q.real, dqs[0].real) < T(0) ? -weights[i] : weights[i];
-    sum += w * q;
+    const T w = dot(q.real, reference) < T(0) ? -weights[i] : weights[i];
+    sum.real += w * q.real;
+    sum.dual += w * q.dual;
   }
   return try_normalize(sum);
 }
@@ -290,6 +293,8 @@ using contiguous_element_t = std::remove_cv_t<std::remove_pointer_t<decltype(std
 template <class DualQuaternions, class Weights,
           class T = typename detail::dual_quaternion_scalar<detail::contiguous_element_t<DualQuaternions>>::type>
 std::optional<dual_quaternion<T>> try_blend(const DualQuaternions& dqs, const Weights& weights) noexcept {
+  static_assert(std::is_same<detail::contiguous_element_t<Weights>, T>::value,
+                "blend: the weights must have the scalar type of the dual quaternions");
   if (std::size(dqs) != std::size(weights)) return std::nullopt;
   return try_blend(std::data(dqs), std::data(weights), std::size(dqs));
 }
@@ -298,6 +303,8 @@ std::optional<dual_quaternion<T>> try_blend(const DualQuaternions& dqs, const We
 template <class DualQuaternions, class Weights,
           class T = typename detail::dual_quaternion_scalar<detail::contiguous_element_t<DualQuaternions>>::type>
 dual_quaternion<T> blend(const DualQuaternions& dqs, const Weights& weights) noexcept {
+  static_assert(std::is_same<detail::contiguous_element_t<Weights>, T>::value,
+                "blend: the weights must have the scalar type of the dual quaternions");
   DUALQ_ASSERT(std::size(dqs) == std::size(weights), "blend: as many weights as dual quaternions are needed");
   const std::size_t count = std::size(dqs) < std::size(weights) ? std::size(dqs) : std::size(weights);
   return blend(std::data(dqs), std::data(weights), count);

@@ -122,6 +122,14 @@ constexpr T determinant(square_matrix<T, N> a) noexcept {
   return det;
 }
 
+/// det A of a 3x3 matrix in closed form: the triple product col0 · (col1 × col2).
+template <class T>
+constexpr T determinant(const mat3<T>& a) noexcept {
+  return a(0, 0) * (a(1, 1) * a(2, 2) - a(2, 1) * a(1, 2)) -
+         a(1, 0) * (a(0, 1) * a(2, 2) - a(2, 1) * a(0, 2)) +
+         a(2, 0) * (a(0, 1) * a(1, 2) - a(1, 1) * a(0, 2));
+}
+
 /// The cross-product matrix [v]×, with [v]× w = v × w.
 template <class T>
 constexpr mat3<T> cross_matrix(const vec3<T>& v) noexcept {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <optional>
 
 #include "config.hpp"
@@ -18,6 +19,16 @@ struct vec3 {
   static constexpr vec3 unit_x() noexcept { return {T(1), T(0), T(0)}; }
   static constexpr vec3 unit_y() noexcept { return {T(0), T(1), T(0)}; }
   static constexpr vec3 unit_z() noexcept { return {T(0), T(0), T(1)}; }
+
+  /// Component i (0 → x, 1 → y, 2 → z). Precondition: i < 3 (asserted; yields z otherwise).
+  constexpr T& operator[](std::size_t i) noexcept {
+    DUALQ_ASSERT(i < 3, "vec3::operator[]: index out of range");
+    return i == 0 ? x : (i == 1 ? y : z);
+  }
+  constexpr const T& operator[](std::size_t i) const noexcept {
+    DUALQ_ASSERT(i < 3, "vec3::operator[]: index out of range");
+    return i == 0 ? x : (i == 1 ? y : z);
+  }
 
   constexpr vec3& operator+=(const vec3& b) noexcept { x += b.x; y += b.y; z += b.z; return *this; }
   constexpr vec3& operator-=(const vec3& b) noexcept { x -= b.x; y -= b.y; z -= b.z; return *this; }
