@@ -5,6 +5,8 @@
 // ε, and hand-computed series (1/(1 + d²ε) = 1 − d²ε + d⁴ε² − …).
 #include <catch2/catch.hpp>
 
+#include <type_traits>
+
 #include <cmath>
 #include <map>
 
@@ -310,4 +312,12 @@ TEMPLATE_TEST_CASE("laurent: truncated inverse", "[laurent]", float, double) {
     CHECK(probe.failures() == assertion_probe::expected(1));
     CHECK(z.is_zero());
   }
+}
+
+TEST_CASE("laurent is also reachable as dualq::laurent (design.md)", "[laurent][names]") {
+  static_assert(std::is_same<dualq::laurent<double, -1, 1>, dualq::clifford::laurent<double, -1, 1>>::value,
+                "one type, two spellings");
+  const dualq::laurent<double, -1, 1> x = dualq::laurent<double, -1, 1>::epsilon();
+  CHECK(x.coefficient(1) == 1.0);
+  CHECK(x.coefficient(0) == 0.0);
 }

@@ -81,3 +81,17 @@ TEMPLATE_TEST_CASE("vec3 components by index", "[vec3]", float, double) {
   CHECK(v[3] == T(3));  // out of range: asserted, yields z
   CHECK(probe.failures() == dualq::test::assertion_probe::expected(1));
 }
+
+TEMPLATE_TEST_CASE("matrices index columns like GLM: m[col][row] == m(row, col)", "[matrix]", float, double) {
+  using T = TestType;
+  mat4<T> m{};
+  for (std::size_t i = 0; i < 16; ++i) m.data[i] = T(i);
+  const auto g = to_glm(m);
+  for (std::size_t c = 0; c < 4; ++c)
+    for (std::size_t r = 0; r < 4; ++r) {
+      CHECK(m[c][r] == m(r, c));
+      CHECK(m[c][r] == g[static_cast<int>(c)][static_cast<int>(r)]);
+    }
+  m[3][0] = T(-7);
+  CHECK(m(0, 3) == T(-7));
+}

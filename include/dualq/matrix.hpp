@@ -24,6 +24,10 @@ struct square_matrix {
   constexpr T& operator()(std::size_t row, std::size_t col) noexcept { return data[col * N + row]; }
   constexpr const T& operator()(std::size_t row, std::size_t col) const noexcept { return data[col * N + row]; }
 
+  /// Column `col` as N contiguous numbers, so that m[col][row] reads like GLM's m[col][row].
+  constexpr T* operator[](std::size_t col) noexcept { return data + col * N; }
+  constexpr const T* operator[](std::size_t col) const noexcept { return data + col * N; }
+
   static constexpr square_matrix zero() noexcept {
     square_matrix m{};
     for (std::size_t i = 0; i < N * N; ++i) m.data[i] = T(0);
