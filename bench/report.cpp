@@ -141,13 +141,12 @@ const std::vector<target>& targets() {
        "GLM's product is the same 88 flops on 4-wide quaternions with shuffles; the batch needs none. A miss "
        "points at the register width (AVX2: 8 floats / 4 doubles per instruction) or at load/store ports."},
       {"chain_16", "dualq_scalar", "glm_mat4", 0.7, "dependent 16-chain vs GLM mat4 chain",
-       "A chain is latency-bound, not flop-bound. operator* (quaternion.hpp) sums each Hamilton component "
-       "in pairs, (ab + cd) + (ef + gh), so the real part of a product waits for one multiply, one "
-       "multiply-add and one add; the dual part p0 q1 + p1 q0 adds one more add, and the next product "
-       "needs both parts: about 4 dependent FP latencies per product, the same as a mat4 column. GLM's "
-       "double mat4 is well scheduled by GCC (its float mat4 is not, which is why float meets the "
-       "target); reaching 0.7 would need fewer dependent steps than the algebra has. The batch does "
-       "not help a single chain."},
+       "A chain is latency-bound, not flop-bound: each Hamilton component is a 4-term sum (a multiply "
+       "and three dependent multiply-adds) and the dual part p0 q1 + p1 q0 adds one more add, so a "
+       "product costs about 5 dependent FP latencies against 4 for a mat4 column. Summing in pairs "
+       "was measured: 3 % faster with g++ and 3x slower with clang 14 (its SLP vectorizer), so the "
+       "product keeps the left-to-right sums. GLM's double mat4 is well scheduled by GCC (its float "
+       "mat4 is not, which is why float meets the target). The batch does not help a single chain."},
       {"apply_4096", "dualq_batch", "glm_affine3x4", 1.0, "points in cache vs GLM affine 3x4",
        "transform_points converts the motion once to the same 3x4 form: 9 mul + 9 add per point on both "
        "sides, so the ratio sits at ~1 and a miss is the cost of the stride-3 shuffles or noise."},

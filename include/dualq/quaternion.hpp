@@ -63,14 +63,12 @@ template <class T> constexpr quaternion<T> operator*(const quaternion<T>& a, det
 template <class T> constexpr quaternion<T> operator/(const quaternion<T>& a, detail::non_deduced_t<T> s) noexcept { return {a.w / s, a.x / s, a.y / s, a.z / s}; }
 
 /// Hamilton product (spec 1.2.1): (m O + u)(n O + v) = (m n − u·v) O + m v + n u + u × v
-/// Each component is summed as two pairs, (p + q) + (r + s), so that a chain of dependent
-/// products waits for two multiply-adds and one add per step instead of four in a row.
 template <class T>
 constexpr quaternion<T> operator*(const quaternion<T>& a, const quaternion<T>& b) noexcept {
-  return {(a.w * b.w - a.x * b.x) - (a.y * b.y + a.z * b.z),
-          (a.w * b.x + a.x * b.w) + (a.y * b.z - a.z * b.y),
-          (a.w * b.y - a.x * b.z) + (a.y * b.w + a.z * b.x),
-          (a.w * b.z + a.x * b.y) + (a.z * b.w - a.y * b.x)};
+  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
+          a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+          a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
 }
 template <class T> constexpr quaternion<T>& operator*=(quaternion<T>& a, const quaternion<T>& b) noexcept { return a = a * b; }
 
