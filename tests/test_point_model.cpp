@@ -19,6 +19,7 @@
 #include <dualq/clifford/plane_model.hpp>
 #include <dualq/clifford/point_model.hpp>
 #include <dualq/geometry.hpp>
+#include <dualq/motion.hpp>
 
 #include "support/approx.hpp"
 #include "support/assertion_probe.hpp"
@@ -723,5 +724,48 @@ TEMPLATE_TEST_CASE("point_model::dual is the combinatorial duality D of the plan
     CHECK(pm::extract_plane(d).offset == T(1));
     CHECK(pm::dual(pm::dual(pm::point(p))) == pm::point(p));  // an involution
     CHECK(pm::dual(pm::point(p)) == clifford::dual(pm::point(p)));
+  }
+}
+
+namespace {
+template <class T>
+pm::rotor_multivector<T> to_rotor_window(const mv<T>& x) {
+  pm::rotor_multivector<T> r;
+  for (unsigned i = 0; i < 16; ++i) r[i] = pm::rotor_scalar<T>(x[i]);  // asserts if an ε⁻¹ term exists
+  return r;
+}
+}  // namespace
+
+TEMPLATE_TEST_CASE("rotors in the narrow window c0 + c1 ε: products and sandwiches are exact", "[point_model][epsilon]", float, double) {
+  using T = TestType;
+  random_source<T> rng(2613);
+  // Rounding only: the narrow and the wide computation add the same products in the same order.
+  const T tol = 64 * epsilon<T> * T(50);  // values ≲ 50 (translations ≤ 5, products of three)
+  for (int i = 0; i < 200; ++i) {
+    const dual_quaternion<T> q1 = rng.rigid_motion(), q2 = rng.rigid_motion();
+    const mv<T> r1 = pm::from_dual_quaternion(q1), r2 = pm::from_dual_quaternion(q2);
+    // Rotor · rotor in [0, 1] equals the wide product [−1, +1] term by term (ε⁰ and ε¹).
+    const pm::rotor_multivector<T> narrow_product = to_rotor_window(r1) * to_rotor_window(r2);
+    const mv<T> wide_product = r1 * r2;
+    for (unsigned b = 0; b < 16; ++b) {
+      CHECK_FALSE(narrow_product[b].lost_terms_below_window());
+      CHECK(wide_product[b].coefficient(-1) == T(0));
+      CHECK(close(narrow_product[b].coefficient(0), wide_product[b].coefficient(0), tol));
+      CHECK(close(narrow_product[b].coefficient(1), wide_product[b].coefficient(1), tol));
+    }
+    // A point moved by a sandwich in the narrow window has the standard part of the DQ motion.
+    const vec3<T> p = rng.vector(T(5));
+    const pm::rotor_multivector<T> rotor = to_rotor_window(r1);
+    const pm::rotor_multivector<T> moved = rotor * to_rotor_window(pm::point(p)) * clifford::reverse(rotor);
+    const mv<T> wide_moved = r1 * pm::point(p) * clifford::reverse(r1);
+    for (unsigned b = 0; b < 16; ++b) {
+      CHECK_FALSE(moved[b].lost_terms_below_window());
+      CHECK(close(moved[b].coefficient(0), wide_moved[b].coefficient(0), tol));
+    }
+    const point<T> expected = transform(q1, point<T>::at(p));  // R p + t (spec 1.4.1)
+    CHECK(close(moved[b4::e0].coefficient(0), expected.mass, tol));
+    CHECK(close(moved[b4::e1].coefficient(0), expected.weighted_position.x, tol));
+    CHECK(close(moved[b4::e2].coefficient(0), expected.weighted_position.y, tol));
+    CHECK(close(moved[b4::e3].coefficient(0), expected.weighted_position.z, tol));
   }
 }

@@ -65,6 +65,13 @@ constexpr int reorder_sign(unsigned a, unsigned b) noexcept {
   while (a != 0u) { swaps += popcount(a & b); a >>= 1u; }
   return (swaps & 1) != 0 ? -1 : 1;
 }
+/// Whether Metric supplies contracted_product<S>(common, a, b) (see multivector::product).
+template <class Metric, class S, class = void>
+struct has_contracted_product : std::false_type {};
+template <class Metric, class S>
+struct has_contracted_product<
+    Metric, S, std::void_t<decltype(Metric::template contracted_product<S>(0u, std::declval<const S&>(), std::declval<const S&>()))>>
+    : std::true_type {};
 /// (−1)^{k(k−1)/2}: the sign that reverse() puts on a grade-k blade.
 constexpr int reverse_sign(int k) noexcept { return ((k * (k - 1) / 2) & 1) != 0 ? -1 : 1; }
 
@@ -207,21 +214,39 @@ struct multivector {
   /// The bilinear product Σ_{a,b : keep(a,b)} A_a B_b e_a e_b. `keep` selects blade pairs
   /// (a constexpr predicate on the two bitmasks); pairs whose common basis vectors include
   /// a null one are skipped, as are the zero sign entries of the table (there are none).
+  /// A Metric may provide `template <class S> static constexpr S contracted_product(unsigned
+  /// common, const S& a, const S& b)` = a b Π_{i ∈ common} g_i computed its own way (the point
+  /// model shifts ε exponents instead of multiplying by 1/ε, so narrow windows work); without
+  /// it the metric factor multiplies a first.
   template <class Keep>
   static constexpr multivector product(const multivector& a, const multivector& b, Keep keep) noexcept {
     constexpr unsigned nulls = null_mask();
-    std::array<Scalar, blade_count> g = filled(Scalar(0), std::make_index_sequence<blade_count>{});
-    for (unsigned m = 0; m < blade_count; ++m) g[m] = ((m & nulls) != 0u) ? Scalar(0) : metric_factor(m);
     multivector r;
-    for (unsigned i = 0; i < blade_count; ++i) {
-      for (unsigned j = 0; j < blade_count; ++j) {
-        const unsigned common = i & j;
-        if ((common & nulls) != 0u || !keep(i, j)) continue;
-        const Scalar term = common == 0u ? a.coefficients[i] * b.coefficients[j]
-                                         : (g[common] * a.coefficients[i]) * b.coefficients[j];
-        Scalar& out = r.coefficients[i ^ j];
-        if (detail::blade_tables<dimension>::sign[i][j] > 0) out = out + term;
-        else out = out - term;
+    if constexpr (detail::has_contracted_product<Metric, Scalar>::value) {
+      for (unsigned i = 0; i < blade_count; ++i) {
+        for (unsigned j = 0; j < blade_count; ++j) {
+          const unsigned common = i & j;
+          if ((common & nulls) != 0u || !keep(i, j)) continue;
+          const Scalar term = common == 0u ? a.coefficients[i] * b.coefficients[j]
+                                           : Metric::template contracted_product<Scalar>(common, a.coefficients[i], b.coefficients[j]);
+          Scalar& out = r.coefficients[i ^ j];
+          if (detail::blade_tables<dimension>::sign[i][j] > 0) out = out + term;
+          else out = out - term;
+        }
+      }
+    } else {
+      std::array<Scalar, blade_count> g = filled(Scalar(0), std::make_index_sequence<blade_count>{});
+      for (unsigned m = 0; m < blade_count; ++m) g[m] = ((m & nulls) != 0u) ? Scalar(0) : metric_factor(m);
+      for (unsigned i = 0; i < blade_count; ++i) {
+        for (unsigned j = 0; j < blade_count; ++j) {
+          const unsigned common = i & j;
+          if ((common & nulls) != 0u || !keep(i, j)) continue;
+          const Scalar term = common == 0u ? a.coefficients[i] * b.coefficients[j]
+                                           : (g[common] * a.coefficients[i]) * b.coefficients[j];
+          Scalar& out = r.coefficients[i ^ j];
+          if (detail::blade_tables<dimension>::sign[i][j] > 0) out = out + term;
+          else out = out - term;
+        }
       }
     }
     return r;

@@ -222,6 +222,19 @@ class laurent {
   }
   friend constexpr bool operator!=(const laurent& a, const laurent& b) noexcept { return !(a == b); }
 
+  /// a·b·ε^shift, with the whole product formed before it is shifted and truncated: so a term
+  /// that a plain product would truncate above ε^Hi is kept when the shift brings it back into
+  /// the window. The point model contracts e0² = 1/ε this way (shift −1), which makes rotors
+  /// work in the narrow window [0, 1] (spec II 3, ε-bookkeeping). Precondition: as for `*`,
+  /// no nonzero term below ε^Lo (asserted; if the handler returns, it is dropped and flagged).
+  friend constexpr laurent multiply_shifted(const laurent& a, const laurent& b, int shift) noexcept {
+    bool lost = false;
+    laurent r = multiply(a, b, lost, shift);
+    DUALQ_ASSERT(!lost || a.lost_ || b.lost_,
+                 "laurent shifted product: a nonzero term falls below the exponent window");
+    return r;
+  }
+
   /// The checked product: a·b, or empty when a nonzero term falls below ε^Lo (or an
   /// operand already lost terms).
   friend constexpr std::optional<laurent> try_multiply(const laurent& a, const laurent& b) noexcept {
@@ -234,13 +247,13 @@ class laurent {
  private:
   // All 2·size − 1 exponents 2Lo … 2Hi are accumulated before the below-window sums are
   // tested, so that terms which cancel exactly are not reported.
-  static constexpr laurent multiply(const laurent& a, const laurent& b, bool& lost) noexcept {
+  static constexpr laurent multiply(const laurent& a, const laurent& b, bool& lost, int shift = 0) noexcept {
     T sum[2 * size - 1] = {};
     for (int i = 0; i < size; ++i)
       for (int j = 0; j < size; ++j) sum[i + j] += a.c_[i] * b.c_[j];
     laurent r;
     for (int s = 0; s < 2 * size - 1; ++s) {
-      const int k = s + 2 * Lo;
+      const int k = s + 2 * Lo + shift;
       if (k < Lo) {
         lost = lost || sum[s] != T(0);
       } else if (k <= Hi) {

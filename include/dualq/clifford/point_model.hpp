@@ -52,12 +52,24 @@ struct metric {
   static constexpr bool squares_to_zero(int) noexcept { return false; }
   template <class S>
   static constexpr S square(int bit) noexcept { return bit == 0 ? S::inverse_epsilon() : S(1); }
+  /// a b Π_{i ∈ common} e_i²: a contraction over e0 divides by ε, done as an exponent shift
+  /// of the whole product (clifford::multiply_shifted), so it is exact in every window —
+  /// including the rotor window [0, 1] of the spec's ε-bookkeeping, which cannot hold 1/ε.
+  template <class S>
+  static constexpr S contracted_product(unsigned common, const S& a, const S& b) noexcept {
+    return (common & 1u) != 0u ? multiply_shifted(a, b, -1) : a * b;
+  }
 };
 
 /// The coefficient ring: Laurent polynomials c₋₁ε⁻¹ + c₀ + c₁ε, truncated above ε¹.
 template <class T> using scalar = clifford::laurent<T, -1, 1>;
 /// The generic point-model multivector (16 blades, window [−1, +1]).
 template <class T> using multivector = clifford::multivector<scalar<T>, metric>;
+/// Rotors and versors in the spec's narrow window: coefficients c0 + c1 ε, products truncated
+/// above ε¹ (spec II 3, ε-bookkeeping: exact for rotor products and single sandwiches; the
+/// geometric elements of a sandwich may share it, their e0 terms meet the rotor's ε).
+template <class T> using rotor_scalar = clifford::laurent<T, 0, 1>;
+template <class T> using rotor_multivector = clifford::multivector<rotor_scalar<T>, metric>;
 
 namespace blade = clifford::blade4;
 using clifford::standard_part;
