@@ -8,6 +8,9 @@
 //     static constexpr int first_index;                // name of bit 0: e0 (0) or e1 (1)
 //     static constexpr bool squares_to_zero(int bit);  // compile-time: e_bit² = 0 (skipped)
 //     template <class S> static constexpr S square(int bit);  // e_bit² as a Scalar
+//     optional: template <class S> static constexpr S contracted_product(unsigned common,
+//               const S& a, const S& b);  // a b Π_{i∈common} e_i², when the Scalar cannot
+//               hold e_i² itself (the point model's narrow rotor window cannot hold 1/ε)
 //   multivector<Scalar, Metric>  (alias clifford::multivector)
 //     blade_count = 2ⁿ; coefficients[mask] is the coefficient of the basis blade `mask`
 //     (bit i ↔ e_{first_index+i}, indices ascending: mask 0b1010 = e1e3 = e13 in Cl(3,0,1))
