@@ -11,7 +11,6 @@ endforeach()
 
 # bench/report: bench_report parses the CSV of the bench_* binaries (driven by the POSIX
 # shell wrapper bench/report) into docs/benchmarks.md and docs/images/benchmark-ratios.svg.
-# Owned by the benchmark engineer (issue 7).
 add_executable(bench_report report.cpp)
 target_link_libraries(bench_report PRIVATE dualq_warnings)
 target_compile_features(bench_report PRIVATE cxx_std_17)

@@ -4,7 +4,8 @@
 // read those two documents would call the library. Every expected number comes from the Python
 // reference (tests/acceptance/generate_expected.py -> tests/acceptance/expected_values.hpp).
 // Where the library disagrees with the spec the check is kept and the TEST_CASE is tagged
-// [!mayfail] with the finding's id (see /work/notes/acceptance-findings.md).
+// [!mayfail] with the finding's id. (The one finding, B1 — join of collinear points did not
+// assert — is fixed; its test now runs as a normal check.)
 #include <catch2/catch.hpp>
 
 #include <cmath>

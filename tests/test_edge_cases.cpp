@@ -234,7 +234,7 @@ TEST_CASE("double: real parts of norm 1e-30 and 1e30 normalize, invert and have 
 }
 
 TEST_CASE("float: real parts of norm 1e-30 and 1e30 (|q0|² under/overflows)", "[edge][scale][finding]") {
-  // Finding F1 (reliability-findings.md): try_normalize / try_inverse / try_log / try_norm form
+  // Finding F1 (docs/reliability.md): try_normalize / try_inverse / try_log / try_norm form
   // |q0|² directly, so in float a q0 of norm 1e-30 (|q0|² = 1e-60 → 0) is reported empty and a
   // q0 of norm 1e30 (|q0|² → inf) is empty for try_normalize/try_log and gives the ZERO
   // quaternion from try_inverse. Both are valid inputs (q0 ≠ 0, finite, results representable).
