@@ -536,3 +536,24 @@ TEMPLATE_TEST_CASE("unit dual quaternions with large translations pass is_unit",
     if (!is_unit(rng.rigid_motion(range))) ++rejected;
   CHECK(rejected == 0);
 }
+
+TEMPLATE_TEST_CASE("components near the largest finite value and subnormal line directions normalize exactly", "[edge][scale][finding]", float, double) {
+  using T = TestType;
+  // Found by fuzz_normalize: the rescaling power of two was rounded up to 2^128 (float) and
+  // overflowed for components ≥ 2^127; it is now the power of two just below max|c|.
+  const T huge = std::numeric_limits<T>::max() / T(2);
+  const auto q = try_normalize(quaternion<T>{-huge, T(0), T(0), T(0)});
+  REQUIRE(q.has_value());
+  CHECK(*q == quaternion<T>{T(-1), T(0), T(0), T(0)});
+  const auto dq = try_normalize(dual_quaternion<T>{{-huge, T(0), T(0), T(0)}, quaternion<T>::zero()});
+  REQUIRE(dq.has_value());
+  CHECK(dq->real == quaternion<T>{T(-1), T(0), T(0), T(0)});
+  CHECK(close(length(*try_normalize(vec3<T>{huge, huge, T(0)})), T(1), 2 * epsilon<T>));
+  // A line whose direction is subnormal: the unit line is exactly unit (rescaled first).
+  const T tiny = std::numeric_limits<T>::denorm_min();
+  const auto l = try_unit_line(line<T>{{T(3) * tiny, T(4) * tiny, T(0)}, vec3<T>::zero()});
+  REQUIRE(l.has_value());
+  CHECK(close(l->direction, vec3<T>{T(0.6), T(0.8), T(0)}, 2 * epsilon<T>));
+  // The moment of a unit line must be representable: m/|v| overflowing gives empty.
+  CHECK_FALSE(try_unit_line(line<T>{{tiny, T(0), T(0)}, {T(0), huge, T(0)}}).has_value());
+}

@@ -63,8 +63,9 @@ template <class T>
 constexpr bool is_normal_square(T x) noexcept {
   return x >= std::numeric_limits<T>::min() && x <= std::numeric_limits<T>::max();
 }
-/// The power of two 2^k nearest above max|c| (k from frexp), or 0 when every c is 0, or the
-/// non-finite value when one is ∞/NaN. Dividing by it is exact, so rescaling loses nothing.
+/// The power of two 2^k with 2^k ≤ max|c| < 2^(k+1) (k from frexp; it never overflows, even
+/// for max|c| near the largest finite value), or 0 when every c is 0, or the non-finite value
+/// when one is ∞/NaN. Dividing by it is exact, and leaves components of size < 2.
 template <class T, std::size_t N>
 T power_of_two_scale(const T (&components)[N]) noexcept {
   T largest = T(0);
@@ -75,7 +76,7 @@ T power_of_two_scale(const T (&components)[N]) noexcept {
   if (largest == T(0) || !(largest <= std::numeric_limits<T>::max())) return largest;
   int exponent = 0;
   static_cast<void>(std::frexp(largest, &exponent));
-  return std::ldexp(T(1), exponent);
+  return std::ldexp(T(1), exponent - 1);
 }
 /// √(Σ cᵢ²) without overflow or underflow of the squares (like std::hypot): rescales by
 /// an exact power of two. Used by every norm when the fast Σ cᵢ² is not a normal number.

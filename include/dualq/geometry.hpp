@@ -24,6 +24,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "dual_quaternion.hpp"
@@ -359,9 +360,17 @@ point<T> closest_point_to_origin(const line<T>& l) noexcept {
 /// infinity cannot be normalized) or |v| is not finite.                          (spec 1.3.3)
 template <class T>
 std::optional<line<T>> try_unit_line(const line<T>& l) noexcept {
-  const T v = length(l.direction);
-  if (!(v > T(0)) || !std::isfinite(v)) return std::nullopt;
-  return line<T>{l.direction / v, l.moment / v};
+  // Divide by an exact power of two near |v| first, so that a subnormal or huge direction
+  // still gives |v̂| = 1 to rounding; empty also when the moment m/|v| is not representable.
+  const T components[3] = {l.direction.x, l.direction.y, l.direction.z};
+  const T scale = detail::power_of_two_scale(components);
+  if (!(scale > T(0)) || !(scale <= std::numeric_limits<T>::max())) return std::nullopt;
+  const vec3<T> v = l.direction / scale, m = l.moment / scale;
+  const T n = length(v);
+  const line<T> result{v / n, m / n};
+  if (!std::isfinite(result.moment.x) || !std::isfinite(result.moment.y) || !std::isfinite(result.moment.z))
+    return std::nullopt;
+  return result;
 }
 /// The unit line L/|v| = (v/|v|, m/|v|): same line, |v| = 1, L̂² = −1.         (spec 1.3.3)
 /// Precondition: v ≠ 0 (asserted; yields the line unchanged if the handler returns).
