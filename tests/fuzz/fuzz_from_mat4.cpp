@@ -21,9 +21,9 @@ void check(dualq::fuzz::byte_reader& in) {
   if (in.choice(4) == 0) {
     for (T& v : m.data) v = in.raw<T>();  // any bits, NaN and Inf included
   } else {
-    // Translations up to 1e3 (float) / 1e6 (double): beyond, is_unit rejects valid motions
-    // (finding F4) and to_mat4 would assert on a correct result.
-    const int top = sizeof(T) == 4 ? 3 : 6;
+    // Translations up to 1e6 (float) / 1e12 (double): is_unit is relative to |q1| (finding F4
+    // fixed), so large translations are valid motions.
+    const int top = sizeof(T) == 4 ? 6 : 12;
     source = dual_quaternion<T>::from_rotation_translation(in.rotation<T>(), in.vector<T>(-6, top));
     m = to_mat4(source);
     const unsigned kind = in.choice(4);

@@ -14,7 +14,7 @@ void check(dualq::fuzz::byte_reader& in) {
   using namespace dualq;
   using namespace dualq::fuzz;
   const T eps = epsilon<T>;
-  const int top = sizeof(T) == 4 ? 3 : 6;  // translations ≤ 1e3 / 1e6 (finding F4 beyond)
+  const int top = sizeof(T) == 4 ? 6 : 12;  // translations ≤ 1e6 / 1e12 (is_unit is relative to |q1|: finding F4 fixed)
   if (in.choice(8) == 0) {
     // Raw bits: only "no UB, empty or finite for finite input".
     const dual_quaternion<T> raw{in.raw_quaternion<T>(), in.raw_quaternion<T>()};

@@ -20,7 +20,7 @@ void check(dualq::fuzz::byte_reader& in) {
     FUZZ_CHECK(s.has_value() == is_unit(raw), "try_to_screw emptiness disagrees with is_unit");
     return;
   }
-  const int top = sizeof(T) == 4 ? 3 : 6;  // translations ≤ 1e3 / 1e6 (finding F4 beyond)
+  const int top = sizeof(T) == 4 ? 6 : 12;  // translations ≤ 1e6 / 1e12 (is_unit is relative to |q1|: finding F4 fixed)
   quaternion<T> r = in.rotation<T>();
   if (in.choice(4) == 0) r = quaternion<T>::rotation(in.value<T>(-12, -2), {T(-1), T(2), T(0.5)});
   const dual_quaternion<T> q = dual_quaternion<T>::from_rotation_translation(r, in.vector<T>(-6, top));

@@ -128,13 +128,13 @@ T difference_up_to_sign(const dual_quaternion<T>& a, const dual_quaternion<T>& b
   return std::fmin(max_difference(a, b), max_difference(a, -b));
 }
 
-/// Whether |q|² (as the library forms it) is finite and at least min/ε, so that no summand
-/// lost precision to underflow: the range in which the checked twins are non-empty and exact
-/// (reliability finding F1: outside it they may be empty, or inexact, for q ≠ 0).
+/// Whether q is finite and nonzero: the whole domain in which the checked twins must be
+/// non-empty and exact to rounding, subnormal and huge components included (finding F1 is
+/// fixed: norms rescale by a power of two when |q|² is not a normal number).
 template <class T>
 bool squared_norm_in_range(const quaternion<T>& q) {
-  const T n2 = dot(q, q);
-  return std::isfinite(n2) && n2 >= std::numeric_limits<T>::min() / std::numeric_limits<T>::epsilon();
+  const bool finite = std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
+  return finite && !(q.w == T(0) && q.x == T(0) && q.y == T(0) && q.z == T(0));
 }
 
 /// | |q0| − 1 | and |q0·q1|/(1 + |q1|): the two unit conditions, scale-free in the dual part.
