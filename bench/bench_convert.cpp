@@ -123,11 +123,5 @@ void register_all() {
 }  // namespace dualq::bench
 
 int main(int argc, char** argv) {
-  dualq::bench::register_all<float>();
-  dualq::bench::register_all<double>();
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return dualq::bench::run_benchmarks(argc, argv, dualq::bench::register_all<float>, dualq::bench::register_all<double>);
 }

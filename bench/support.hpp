@@ -131,4 +131,17 @@ void escape(V& v) {
   benchmark::ClobberMemory();
 }
 
+/// The main() of every benchmark binary: registers the float and the double cases (float
+/// first, so the report lists them in that order), then runs Google Benchmark.
+template <class RegisterFloat, class RegisterDouble>
+int run_benchmarks(int argc, char** argv, RegisterFloat register_float, RegisterDouble register_double) {
+  register_float();
+  register_double();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
+
 }  // namespace dualq::bench
