@@ -870,3 +870,26 @@ TEMPLATE_TEST_CASE("values from the Python reference", "[geometry][reference]", 
   CHECK(intersect(plane<T>{{T(1), T(2), T(2)}, T(1)}, plane<T>{{T(2), T(4), T(4)}, T(-3)}, plane<T>{{T(0), T(1), T(-3)}, T(2)}) ==
         point<T>{{T(40), T(-15), T(-5)}, T(0)});
 }
+
+TEMPLATE_TEST_CASE("normalize(plane): unit normal, same plane, also for subnormal and huge normals", "[geometry][plane]", float, double) {
+  using T = TestType;
+  random_source<T> rng(1399);
+  for (int i = 0; i < random_cases; ++i) {
+    const plane<T> p{rng.vector(T(5)), rng.uniform(T(-5), T(5))};
+    if (length(p.normal) < T(0.1)) continue;
+    const plane<T> u = normalize(p);
+    CHECK(std::fabs(length(u.normal) - T(1)) <= 4 * eps<T>);  // one normalization
+    // The same points: a point on p (the foot of O) is on u, and u's orientation is p's.
+    const vec3<T> on_p = (-p.offset / length_squared(p.normal)) * p.normal;
+    CHECK(std::fabs(dot(u.normal, on_p) + u.offset) <= 64 * eps<T> * T(10));  // |N̂||x| ≲ 50
+    CHECK(dot(u.normal, p.normal) > T(0));
+  }
+  const T tiny = std::numeric_limits<T>::denorm_min(), huge = std::numeric_limits<T>::max() / T(2);
+  CHECK(close(normalize(plane<T>{{T(3) * tiny, T(4) * tiny, T(0)}, T(0)}).normal, vec3<T>{T(0.6), T(0.8), T(0)}, 2 * eps<T>));
+  CHECK(close(normalize(plane<T>{{huge, T(0), T(0)}, -huge}), plane<T>{{T(1), T(0), T(0)}, T(-1)}, 2 * eps<T>));
+  CHECK_FALSE(try_normalize(plane<T>::at_infinity()).has_value());
+  CHECK_FALSE(try_normalize(plane<T>{{tiny, T(0), T(0)}, huge}).has_value());  // d/|N| overflows
+  assertion_probe probe;
+  CHECK(normalize(plane<T>::at_infinity()) == plane<T>::at_infinity());
+  CHECK(probe.failures() == assertion_probe::expected(1));
+}

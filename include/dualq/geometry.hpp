@@ -380,6 +380,31 @@ line<T> unit_line(const line<T>& l) noexcept {
   DUALQ_ASSERT(result.has_value(), "unit_line: line at infinity (v = 0) cannot be normalized");
   return result ? *result : l;
 }
+/// The plane with a unit normal, (N; d)/|N| — the same plane, oriented the same way, so that
+/// (N·p + d) is the signed distance (spec 1.3.2) and reflections may use it (spec 1.4.6:
+/// "normalize Π first"). Rescaled by a power of two first, so a subnormal or huge normal
+/// still gives |N̂| = 1 to rounding. Empty when N = 0 (e.g. the plane at infinity εO), when
+/// an input is not finite, or when d/|N| is not representable.
+template <class T>
+std::optional<plane<T>> try_normalize(const plane<T>& p) noexcept {
+  const T components[3] = {p.normal.x, p.normal.y, p.normal.z};
+  const T scale = detail::power_of_two_scale(components);
+  if (!(scale > T(0)) || !(scale <= std::numeric_limits<T>::max()) || !std::isfinite(p.offset)) return std::nullopt;
+  const vec3<T> n = p.normal / scale;
+  const T length_of_n = length(n);
+  const plane<T> result{n / length_of_n, (p.offset / scale) / length_of_n};
+  if (!std::isfinite(result.offset)) return std::nullopt;
+  return result;
+}
+/// The plane with a unit normal (see try_normalize). Precondition: N ≠ 0 and finite input
+/// (asserted; yields the plane unchanged if the handler returns).
+template <class T>
+plane<T> normalize(const plane<T>& p) noexcept {
+  const auto result = try_normalize(p);
+  DUALQ_ASSERT(result.has_value(), "normalize(plane): zero or non-finite normal");
+  return result ? *result : p;
+}
+
 /// The unit line L/|v|, the same as unit_line(l) (the library-wide name).
 template <class T> std::optional<line<T>> try_normalize(const line<T>& l) noexcept { return try_unit_line(l); }
 /// The unit line L/|v|, the same as unit_line(l). Precondition: v ≠ 0 (asserted).

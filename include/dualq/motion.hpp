@@ -57,13 +57,6 @@ constexpr mat3<T> conjugation_matrix(const quaternion<T>& q) noexcept {
   m(2, 0) = T(2) * (x * z - w * y); m(2, 1) = T(2) * (y * z + w * x); m(2, 2) = ww - xx - yy + zz;
   return m;
 }
-/// The plane scaled to a unit normal, or empty when the normal is zero or not finite.
-template <class T>
-std::optional<plane<T>> unit_plane(const plane<T>& p) noexcept {
-  const T n = length(p.normal);
-  if (!(n > T(0)) || !std::isfinite(n) || !std::isfinite(p.offset)) return std::nullopt;
-  return plane<T>{p.normal / n, p.offset / n};
-}
 }  // namespace detail
 
 // ---- applying a motion: closed forms (spec 1.4.1, 1.4.4, 1.4.5) ----------------------------
@@ -231,7 +224,7 @@ void transform(const dual_quaternion<T>& q, const InputRange& points_in, OutputR
 /// or empty when Π has a zero (or non-finite) normal.
 template <class T>
 std::optional<point<T>> try_reflect(const plane<T>& mirror, const point<T>& x) noexcept {
-  const auto u = detail::unit_plane(mirror);
+  const auto u = try_normalize(mirror);
   if (!u) return std::nullopt;
   return point<T>{x.weighted_position - (T(2) * (dot(u->normal, x.weighted_position) + u->offset * x.mass)) * u->normal,
                   x.mass};
@@ -240,7 +233,7 @@ std::optional<point<T>> try_reflect(const plane<T>& mirror, const point<T>& x) n
 /// empty when Π has a zero normal. Only the orientation of Π matters, not its offset.
 template <class T>
 std::optional<vec3<T>> try_reflect(const plane<T>& mirror, const vec3<T>& v) noexcept {
-  const auto u = detail::unit_plane(mirror);
+  const auto u = try_normalize(mirror);
   if (!u) return std::nullopt;
   return v - (T(2) * dot(u->normal, v)) * u->normal;
 }
@@ -250,7 +243,7 @@ std::optional<vec3<T>> try_reflect(const plane<T>& mirror, const vec3<T>& v) noe
 /// zero normal.
 template <class T>
 std::optional<plane<T>> try_reflect(const plane<T>& mirror, const plane<T>& x) noexcept {
-  const auto u = detail::unit_plane(mirror);
+  const auto u = try_normalize(mirror);
   if (!u) return std::nullopt;
   const T c = T(2) * dot(u->normal, x.normal);
   return plane<T>{x.normal - c * u->normal, x.offset - c * u->offset};
@@ -261,7 +254,7 @@ std::optional<plane<T>> try_reflect(const plane<T>& mirror, const plane<T>& x) n
 /// zero normal.
 template <class T>
 std::optional<line<T>> try_reflect(const plane<T>& mirror, const line<T>& x) noexcept {
-  const auto u = detail::unit_plane(mirror);
+  const auto u = try_normalize(mirror);
   if (!u) return std::nullopt;
   const vec3<T>& n = u->normal;
   const vec3<T> direction = x.direction - (T(2) * dot(n, x.direction)) * n;
@@ -286,7 +279,7 @@ Element reflect(const plane<T>& mirror, const Element& x) noexcept {
 /// Precondition: mirror.normal ≠ 0 (asserted; if the handler returns, x is returned unchanged).
 template <class T>
 point<T> reflect_by_sandwich(const plane<T>& mirror, const point<T>& x) noexcept {
-  const auto u = detail::unit_plane(mirror);
+  const auto u = try_normalize(mirror);
   DUALQ_ASSERT(u.has_value(), "reflect_by_sandwich: the mirror plane has a zero normal");
   if (!u) return x;
   const dual_quaternion<T> p = embed(*u);
@@ -294,7 +287,7 @@ point<T> reflect_by_sandwich(const plane<T>& mirror, const point<T>& x) noexcept
 }
 template <class T>
 vec3<T> reflect_by_sandwich(const plane<T>& mirror, const vec3<T>& x) noexcept {
-  const auto u = detail::unit_plane(mirror);
+  const auto u = try_normalize(mirror);
   DUALQ_ASSERT(u.has_value(), "reflect_by_sandwich: the mirror plane has a zero normal");
   if (!u) return x;
   const dual_quaternion<T> p = embed(*u);
@@ -302,7 +295,7 @@ vec3<T> reflect_by_sandwich(const plane<T>& mirror, const vec3<T>& x) noexcept {
 }
 template <class T>
 plane<T> reflect_by_sandwich(const plane<T>& mirror, const plane<T>& x) noexcept {
-  const auto u = detail::unit_plane(mirror);
+  const auto u = try_normalize(mirror);
   DUALQ_ASSERT(u.has_value(), "reflect_by_sandwich: the mirror plane has a zero normal");
   if (!u) return x;
   const dual_quaternion<T> p = embed(*u);
@@ -310,7 +303,7 @@ plane<T> reflect_by_sandwich(const plane<T>& mirror, const plane<T>& x) noexcept
 }
 template <class T>
 line<T> reflect_by_sandwich(const plane<T>& mirror, const line<T>& x) noexcept {
-  const auto u = detail::unit_plane(mirror);
+  const auto u = try_normalize(mirror);
   DUALQ_ASSERT(u.has_value(), "reflect_by_sandwich: the mirror plane has a zero normal");
   if (!u) return x;
   const dual_quaternion<T> p = embed(*u);
@@ -326,8 +319,8 @@ line<T> reflect_by_sandwich(const plane<T>& mirror, const line<T>& x) noexcept {
 template <class T>
 std::optional<dual_quaternion<T>> try_reflection_composition(const plane<T>& first,
                                                              const plane<T>& second) noexcept {
-  const auto u1 = detail::unit_plane(first);
-  const auto u2 = detail::unit_plane(second);
+  const auto u1 = try_normalize(first);
+  const auto u2 = try_normalize(second);
   if (!u1 || !u2) return std::nullopt;
   return embed(*u2) * quaternion_conjugate(embed(*u1));
 }

@@ -238,11 +238,10 @@ class perspective {
         inverse_height_(T(1) / height), foot_(eye - height * normal) {}
 
   static std::optional<perspective> make(kind k, const vec3<T>& eye, const plane<T>& screen, T min_height) noexcept {
-    const T n = length(screen.normal);
-    if (!(n > T(0)) || !std::isfinite(n) || !std::isfinite(screen.offset) || !std::isfinite(length(eye)))
-      return std::nullopt;
-    const vec3<T> normal = screen.normal / n;
-    const T offset = screen.offset / n;
+    const std::optional<plane<T>> unit_screen = try_normalize(screen);
+    if (!unit_screen || !std::isfinite(length(eye))) return std::nullopt;
+    const vec3<T> normal = unit_screen->normal;
+    const T offset = unit_screen->offset;
     const T height = dot(normal, eye) + offset;
     if (detail::perspective_height_is_degenerate(height, abs_max(eye), offset, min_height)) return std::nullopt;
     return perspective(k, eye, normal, offset, height);
@@ -255,10 +254,9 @@ class perspective {
     if (made) return *made;
     // Fallback: an eye at height 1 above the foot of the given eye (or above O) on the
     // normalized plane — a defined, finite map. A zero normal falls back to the plane z = 0.
-    const T n = length(screen.normal);
-    const bool usable = n > T(0) && std::isfinite(n) && std::isfinite(screen.offset);
-    const vec3<T> normal = usable ? screen.normal / n : vec3<T>::unit_z();
-    const T offset = usable ? screen.offset / n : T(0);
+    const std::optional<plane<T>> unit_screen = try_normalize(screen);
+    const vec3<T> normal = unit_screen ? unit_screen->normal : vec3<T>::unit_z();
+    const T offset = unit_screen ? unit_screen->offset : T(0);
     const vec3<T> finite_eye = std::isfinite(length(eye)) ? eye : vec3<T>::zero();
     const vec3<T> foot = finite_eye - (dot(normal, finite_eye) + offset) * normal;
     return perspective(k, foot + normal, normal, offset, T(1));

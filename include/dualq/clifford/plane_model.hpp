@@ -24,6 +24,7 @@
 #include "../config.hpp"
 #include "../dual_quaternion.hpp"
 #include "../elements.hpp"
+#include "../geometry.hpp"
 #include "../quaternion.hpp"
 #include "../vec3.hpp"
 #include "algebra.hpp"
@@ -357,9 +358,9 @@ constexpr multivector<T> motor(const dual_quaternion<T>& q) noexcept { return fr
 /// infinity is no mirror)                                                      (spec II 3)
 template <class T>
 std::optional<multivector<T>> try_reflector(const multivector<T>& a) noexcept {
-  const T n = length(extract_plane(a).normal);
-  if (!(n > T(0)) || !std::isfinite(n)) return std::nullopt;
-  return (T(1) / n) * clifford::grade<1>(a);
+  const std::optional<dualq::plane<T>> unit = dualq::try_normalize(extract_plane(a));
+  if (!unit) return std::nullopt;
+  return plane_model::embed(*unit);
 }
 /// The reflector a/|N| of the plane a. Precondition: N ≠ 0 (asserted; returns a unchanged).
 template <class T>

@@ -443,14 +443,13 @@ multivector<T> motor(T angle, T distance, const dualq::line<T>& axis) noexcept {
 /// V² = 1 + ε d̂², so V⁻¹ = V in the standard part. Empty when N = 0 or not finite.
 template <class T>
 std::optional<multivector<T>> try_reflector(const dualq::plane<T>& p) noexcept {
-  const auto n = try_normalize(p.normal);
-  if (!n) return std::nullopt;
-  const T offset = p.offset / length(p.normal);
+  const std::optional<dualq::plane<T>> unit = dualq::try_normalize(p);
+  if (!unit) return std::nullopt;
   multivector<T> r;
-  detail::set(r, blade::e1, n->x);
-  detail::set(r, blade::e2, n->y);
-  detail::set(r, blade::e3, n->z);
-  r[blade::e0] = offset * infinitesimal<T>();
+  detail::set(r, blade::e1, unit->normal.x);
+  detail::set(r, blade::e2, unit->normal.y);
+  detail::set(r, blade::e3, unit->normal.z);
+  r[blade::e0] = unit->offset * infinitesimal<T>();
   return r;
 }
 /// The reflection versor N̂ + ε d̂ e0 of the plane (see try_reflector). Precondition: N ≠ 0
