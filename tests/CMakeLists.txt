@@ -53,7 +53,7 @@ add_test(NAME package_find_package
                           -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
           --test-command consumer)
 set_tests_properties(package_find_package PROPERTIES DEPENDS package_install
-                     FIXTURES_REQUIRED dualq_installed)
+                     FIXTURES_REQUIRED "dualq_installed;dualq_consumers_clean")
 set_tests_properties(package_install PROPERTIES FIXTURES_SETUP dualq_installed)
 add_test(NAME package_add_subdirectory
   COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test
@@ -63,6 +63,13 @@ add_test(NAME package_add_subdirectory
           --build-options -DDUALQ_SOURCE_DIR=${PROJECT_SOURCE_DIR}
                           -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
           --test-command consumer)
+# Each run configures the consumers from scratch: a cache left by an earlier configuration
+# (another compiler path) would otherwise make ctest --build-and-test fail.
+add_test(NAME package_clean
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${PROJECT_BINARY_DIR}/consumer-find-package
+          ${PROJECT_BINARY_DIR}/consumer-add-subdirectory)
+set_tests_properties(package_clean PROPERTIES FIXTURES_SETUP dualq_consumers_clean)
+set_tests_properties(package_add_subdirectory PROPERTIES FIXTURES_REQUIRED dualq_consumers_clean)
 
 # Fuzzers (clang only, -DDUALQ_BUILD_FUZZERS=ON): tests/fuzz/CMakeLists.txt defines the option,
 # the fuzz_* targets and one CTest test each, labelled "fuzz" (issue 9).
