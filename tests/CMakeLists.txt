@@ -15,7 +15,9 @@ foreach(source IN LISTS DUALQ_TEST_SOURCES)
   add_executable(${name} ${source} $<TARGET_OBJECTS:dualq_catch_main>)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE dualq::dualq dualq_warnings Catch2::Catch2 glm::glm)
-  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 300)
+  # --warn NoTests: a CTest test whose filter matches no test case fails instead of passing.
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" EXTRA_ARGS --warn NoTests
+                       PROPERTIES TIMEOUT 300)
 endforeach()
 
 # The headers compile and run with exceptions disabled (design.md error policy).

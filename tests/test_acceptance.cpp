@@ -333,7 +333,7 @@ TEMPLATE_TEST_CASE("1.3 meets and joins: two planes, line and plane, three plane
   CHECK(probe.failures() == 0);
 }
 
-TEMPLATE_TEST_CASE("1.3 degenerate meets have mass 0 or vanish; they never divide (Appendix A)", "[acceptance][1.3][appendix-A]", float, double) {
+TEMPLATE_TEST_CASE("1.3 degenerate meets have mass 0 or vanish, they never divide (Appendix A)", "[acceptance][1.3][appendix-A]", float, double) {
   using T = TestType;
   const T tol = tolerance<T>(64 * 8);  // a few roundings of values ≤ 8
   assertion_probe probe;
@@ -466,7 +466,7 @@ TEMPLATE_TEST_CASE("1.4.3 Chasles degenerate cases: pure translation, identity, 
   CHECK(probe.failures() == 0);
 }
 
-TEMPLATE_TEST_CASE("1.4.6 reflections: -Pi X* Pi on points, vectors, planes; Pi Lbar Pibar on lines", "[acceptance][1.4]", float, double) {
+TEMPLATE_TEST_CASE("1.4.6 reflections: -Pi X* Pi on points, vectors, planes, Pi Lbar Pibar on lines", "[acceptance][1.4]", float, double) {
   using T = TestType;
   using DQ = dualq::dual_quaternion<T>;
   const T tol = tolerance<T>(64 * 8);  // a few roundings of values ≤ 4
@@ -718,7 +718,7 @@ TEMPLATE_TEST_CASE("1.7 perspective degenerate cases: vanishing plane, P = E, ey
 // =====================================================================================
 // spec 1.8 — invariant planes in 8-D; translations are shears
 // =====================================================================================
-TEMPLATE_TEST_CASE("1.8 L8(R) rotates span{O,u} and span{v,w} by theta/2; L8(T) - I squares to 0", "[acceptance][1.8]", float, double) {
+TEMPLATE_TEST_CASE("1.8 L8(R) rotates span{O,u} and span{v,w} by theta/2, L8(T) - I squares to 0", "[acceptance][1.8]", float, double) {
   using T = TestType;
   using DQ = dualq::dual_quaternion<T>;
   const T tol = tolerance<T>(64 * 4);  // a dozen roundings of values ≤ 2
@@ -929,7 +929,7 @@ TEMPLATE_TEST_CASE("II.2 plane model: one sandwich for every grade, wedge meets,
   CHECK(near_mv(a | b, ev::pga_inner_planes, tol));
 }
 
-TEMPLATE_TEST_CASE("II.2 plane model reflections: -aXa planes, -aXa lines, +aXa points; b a composes", "[acceptance][II.2]", float, double) {
+TEMPLATE_TEST_CASE("II.2 plane model reflections: -aXa planes, -aXa lines, +aXa points, b a composes", "[acceptance][II.2]", float, double) {
   using T = TestType;
   namespace pm = dualq::plane_model;
   using MV = pm::multivector<T>;
@@ -1171,7 +1171,7 @@ TEMPLATE_TEST_CASE("1.7.1 quaternion form: rotor q = cos + sin N, x -> q x q, ge
   CHECK(probe.failures() == 0);
 }
 
-TEMPLATE_TEST_CASE("edge: collinear points have no plane; a mass-0 point has no affine position", "[acceptance][1.3][appendix-A][edge]", float, double) {
+TEMPLATE_TEST_CASE("edge: collinear points have no plane, a mass-0 point has no affine position", "[acceptance][1.3][appendix-A][edge]", float, double) {
   using T = TestType;
   const dualq::point<T> a{dualq::vec3<T>{T(0), T(0), T(0)}}, b{dualq::vec3<T>{T(1), T(1), T(1)}}, c{dualq::vec3<T>{T(2), T(2), T(2)}};
   CHECK_FALSE(dualq::try_join(a, b, c).has_value());

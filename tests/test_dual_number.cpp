@@ -193,3 +193,19 @@ TEST_CASE("dual_number arithmetic is constexpr", "[dual_number][constexpr]") {
   static_assert(std::is_trivially_copyable<dual_number<float>>::value, "trivially copyable");
   CHECK(product.real == 10);
 }
+
+TEMPLATE_TEST_CASE("acos fallback below -1 clamps to the finite value pi + 0 eps",
+                   "[dual_number][error]", float, double) {
+  // acos's precondition is |a| < 1; outside it acos clamps a to [−1, 1] and returns a zero dual
+  // part: acos({−2, 1}) = {π, 0} and acos({2, 1}) = {0, 0}, finite, never NaN.
+  using T = TestType;
+  dualq::test::assertion_probe probe;
+  const dual_number<T> below = acos(dual_number<T>{T(-2), T(1)});
+  const dual_number<T> above = acos(dual_number<T>{T(2), T(1)});
+  CHECK(probe.failures() == dualq::test::assertion_probe::expected(2));
+  CHECK(below.real == std::acos(T(-1)));
+  CHECK(below.dual == T(0));
+  CHECK(above.real == T(0));
+  CHECK(above.dual == T(0));
+  CHECK_FALSE(try_acos(dual_number<T>{T(-2), T(1)}).has_value());
+}

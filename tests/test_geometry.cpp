@@ -119,7 +119,7 @@ template <class T> constexpr T eps = epsilon<T>;
 // 1.3.1 points
 // =============================================================================================
 
-TEMPLATE_TEST_CASE("affine position of mass-points; points at infinity stay homogeneous", "[geometry][point]", float, double) {
+TEMPLATE_TEST_CASE("affine position of mass-points, points at infinity stay homogeneous", "[geometry][point]", float, double) {
   using T = TestType;
   random_source<T> rng(1301);
   for (int i = 0; i < random_cases; ++i) {
@@ -151,7 +151,7 @@ TEMPLATE_TEST_CASE("affine position of mass-points; points at infinity stay homo
   CHECK_FALSE(try_affine(point<T>{{huge, T(0), T(0)}, T(0.5)}).has_value());  // 2·max = inf
 }
 
-TEMPLATE_TEST_CASE("point-point distance; P* Q = O + eps (q - p)", "[geometry][point]", float, double) {
+TEMPLATE_TEST_CASE("point-point distance, P* Q = O + eps (q - p)", "[geometry][point]", float, double) {
   using T = TestType;
   random_source<T> rng(1302);
   for (int i = 0; i < random_cases; ++i) {
@@ -361,7 +361,7 @@ TEMPLATE_TEST_CASE("plane through a line and a point", "[geometry][plane][join]"
 // 1.3.3 lines
 // =============================================================================================
 
-TEMPLATE_TEST_CASE("line through two points; point on line; point-line distance", "[geometry][line]", float, double) {
+TEMPLATE_TEST_CASE("line through two points, point on line, point-line distance", "[geometry][line]", float, double) {
   using T = TestType;
   random_source<T> rng(1331);
   for (int i = 0; i < random_cases; ++i) {
@@ -408,7 +408,11 @@ TEMPLATE_TEST_CASE("line through two points; point on line; point-line distance"
   // Degenerate joins: coincident points give all-zero (v, m); two directions give their line
   // at infinity; try_join is empty only in the first case.
   const point<T> a = point<T>::at({T(1), T(2), T(3)});
-  CHECK(join(a, a) == line<T>{vec3<T>::zero(), vec3<T>::zero()});
+  {
+    assertion_probe degenerate;  // join asserts on coincident points, then returns the zero line
+    CHECK(join(a, a) == line<T>{vec3<T>::zero(), vec3<T>::zero()});
+    CHECK(degenerate.failures() == assertion_probe::expected(1));
+  }
   CHECK_FALSE(try_join(a, a).has_value());
   CHECK_FALSE(try_join(a, point<T>::with_mass({T(1), T(2), T(3)}, T(2))).has_value());  // same point, other mass
   const line<T> at_infinity = join(point<T>::at_infinity(vec3<T>::unit_x()), point<T>::at_infinity(vec3<T>::unit_y()));
@@ -431,7 +435,7 @@ TEMPLATE_TEST_CASE("line through two points; point on line; point-line distance"
   CHECK(probe.failures() == assertion_probe::expected(2));
 }
 
-TEMPLATE_TEST_CASE("unit lines: L/|v|, L^2 = -1; lines at infinity cannot be normalized", "[geometry][line]", float, double) {
+TEMPLATE_TEST_CASE("unit lines: L/|v|, L^2 = -1, lines at infinity cannot be normalized", "[geometry][line]", float, double) {
   using T = TestType;
   random_source<T> rng(1332);
   for (int i = 0; i < random_cases; ++i) {
@@ -613,7 +617,7 @@ TEMPLATE_TEST_CASE("line in plane: on(line, plane)", "[geometry][line][plane]", 
 // 1.3.3 dual Plücker coordinates: intersections
 // =============================================================================================
 
-TEMPLATE_TEST_CASE("line of two planes = vector part of Pi1 conj(Pi2); it lies on both planes", "[geometry][intersect]", float, double) {
+TEMPLATE_TEST_CASE("line of two planes = vector part of Pi1 conj(Pi2), it lies on both planes", "[geometry][intersect]", float, double) {
   using T = TestType;
   random_source<T> rng(1337);
   for (int i = 0; i < random_cases; ++i) {
@@ -892,4 +896,21 @@ TEMPLATE_TEST_CASE("normalize(plane): unit normal, same plane, also for subnorma
   assertion_probe probe;
   CHECK(normalize(plane<T>::at_infinity()) == plane<T>::at_infinity());
   CHECK(probe.failures() == assertion_probe::expected(1));
+}
+
+TEMPLATE_TEST_CASE("point-line distance of a negative-mass point equals the unit-mass distance",
+                   "[geometry][line]", float, double) {
+  // Direct geometry: the x axis and the point (0, 4, 0) are 4 apart. A mass-point (m p; m) is
+  // the same affine point for every m ≠ 0, so with m = −1 and m = −2.5 the distance is still 4
+  // and non-negative (|p × v − m w|/(|m||v|), the absolute value of the mass).
+  using T = TestType;
+  const line<T> x_axis = line<T>::through({T(0), T(0), T(0)}, {T(1), T(0), T(0)});
+  for (const T mass : {T(1), T(-1), T(-2.5), T(0.125), T(-1024)}) {
+    const point<T> p = point<T>::with_mass({T(0), T(4), T(0)}, mass);
+    const auto d = try_distance(p, x_axis);
+    REQUIRE(d.has_value());
+    CHECK(*d == T(4));
+    CHECK(distance(p, x_axis) == T(4));
+    CHECK(distance(x_axis, p) == T(4));
+  }
 }

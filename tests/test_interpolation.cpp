@@ -349,7 +349,7 @@ TEMPLATE_TEST_CASE("sclerp edge cases of spec 1.6: no NaN anywhere", "[interpola
   }
 }
 
-TEMPLATE_TEST_CASE("try_log / try_pow are empty exactly for q0 = 0 and the turn by 2π; log, pow, sclerp assert", "[interpolation][error]", float, double) {
+TEMPLATE_TEST_CASE("try_log / try_pow are empty exactly for q0 = 0 and the turn by 2π, log, pow, sclerp assert", "[interpolation][error]", float, double) {
   using T = TestType;
   dualq::test::random_source<T> rng(1607);
   const dual_quaternion<T> q = rng.rigid_motion(3);
@@ -437,7 +437,7 @@ TEMPLATE_TEST_CASE("blend (DLB): rigid, sign-aligned, equal to sclerp about one 
   CHECK(close(rotations.real, expected, T(8) * epsilon<T>));
 }
 
-TEMPLATE_TEST_CASE("try_blend is empty exactly when the weighted sum has zero real part; blend asserts", "[interpolation][blend][error]", float, double) {
+TEMPLATE_TEST_CASE("try_blend is empty exactly when the weighted sum has zero real part, blend asserts", "[interpolation][blend][error]", float, double) {
   using T = TestType;
   dualq::test::random_source<T> rng(1609);
   const dual_quaternion<T> a = rng.rigid_motion(3), b = rng.rigid_motion(3);

@@ -359,7 +359,7 @@ TEMPLATE_TEST_CASE("inverse motions undo and q and -q are the same motion", "[mo
 
 // ---- incidence is preserved (spec 1.4.4, 1.4.5) -------------------------------------------------
 
-TEMPLATE_TEST_CASE("moved planes contain moved points; moved lines contain moved points", "[motion][incidence]", float, double) {
+TEMPLATE_TEST_CASE("moved planes contain moved points, moved lines contain moved points", "[motion][incidence]", float, double) {
   using T = TestType;
   random_source<T> rng(31);
   const T tol = T(64) * epsilon<T> * T(64);  // values ≤ 64 (points ≤ 20 times |v| ≤ 3)
@@ -590,7 +590,7 @@ TEMPLATE_TEST_CASE("two reflections compose to the rigid motion q = P2 P1*", "[m
   }
 }
 
-TEMPLATE_TEST_CASE("intersecting mirrors rotate by twice the dihedral angle; parallel mirrors translate", "[motion][reflection]", float, double) {
+TEMPLATE_TEST_CASE("intersecting mirrors rotate by twice the dihedral angle, parallel mirrors translate", "[motion][reflection]", float, double) {
   using T = TestType;
   random_source<T> rng(53);
   const T tol = T(256) * epsilon<T> * T(16);  // values ≤ 16; atan2 and the axis line add roundings

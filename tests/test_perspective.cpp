@@ -417,7 +417,7 @@ TEMPLATE_TEST_CASE("glm::frustum and glm::perspective are pseudo-perspectives up
 
 // ---- degenerate cases (spec Appendix A) ---------------------------------------------------
 
-TEMPLATE_TEST_CASE("perspective: eye on the screen (h = 0) is rejected; the fast builders assert",
+TEMPLATE_TEST_CASE("perspective: eye on the screen (h = 0) is rejected, the fast builders assert",
                    "[perspective][degenerate]", float, double) {
   using T = TestType;
   random_source<T> rng(0xde6);
@@ -457,7 +457,7 @@ TEMPLATE_TEST_CASE("perspective: eye on the screen (h = 0) is rejected; the fast
   CHECK(std::isfinite(image.mass));
 }
 
-TEMPLATE_TEST_CASE("perspective: a point on the vanishing plane maps to a direction; the eye has no image",
+TEMPLATE_TEST_CASE("perspective: a point on the vanishing plane maps to a direction, the eye has no image",
                    "[perspective][degenerate]", float, double) {
   using T = TestType;
   random_source<T> rng(0x7a);
@@ -504,7 +504,7 @@ TEMPLATE_TEST_CASE("perspective: a point on the vanishing plane maps to a direct
   CHECK(zero_image.mass == T(0));
 }
 
-TEST_CASE("perspective: an eye 1e-12 from the screen is accepted in double and exact; float rejects it",
+TEST_CASE("perspective: an eye 1e-12 from the screen is accepted in double and exact, float rejects it",
           "[perspective][degenerate]") {
   random_source<double> rng(0x1e12);
   for (int i = 0; i < random_cases; ++i) {
@@ -555,4 +555,23 @@ TEMPLATE_TEST_CASE("quaternion_perspective: angles outside (0, pi) and zero norm
   const quaternion_perspective<T> fallback = quaternion_perspective<T>::canonical(T(0), vec3<T>{0, 0, 1});
   CHECK(probe.failures() == dualq::test::assertion_probe::expected(1));
   CHECK(fallback.angle() == Approx(pi / 2));
+}
+
+TEMPLATE_TEST_CASE("perspective: an eye 32 eps above the screen is rounding noise and is rejected",
+                   "[perspective][degenerate]", float, double) {
+  // The rule: |h| ≤ 64 ε (|E|∞ + |d|) is "on the screen". An eye 32 ε·|E|∞ above z = 0 lies
+  // inside that band and must be rejected; one 256 ε·|E|∞ above lies outside and is accepted.
+  // Direct geometry: the screen is z = 0 (normal (0,0,1), offset 0), so h is the eye's z.
+  using T = TestType;
+  const T e = std::numeric_limits<T>::epsilon();
+  const plane<T> screen{{0, 0, 1}, 0};
+  for (const T size : {T(1), T(1000), T(1) / T(64)}) {
+    const vec3<T> low{size, -size / 2, 32 * e * size};
+    CHECK_FALSE(perspective<T>::try_projection(low, screen).has_value());
+    CHECK_FALSE(perspective<T>::try_pseudo(low, screen).has_value());
+    CHECK_FALSE(quaternion_perspective<T>::try_general(low, screen).has_value());
+    const vec3<T> high{size, -size / 2, 256 * e * size};
+    CHECK(perspective<T>::try_projection(high, screen).has_value());
+    CHECK(perspective<T>::try_pseudo(high, screen).has_value());
+  }
 }

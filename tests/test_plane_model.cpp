@@ -97,7 +97,7 @@ template <class T> vec3<T> cramer(const vec3<T>& r0, const vec3<T>& r1, const ve
 }  // namespace
 
 // =========================================================================================
-TEMPLATE_TEST_CASE("φ is an algebra isomorphism; conjugates ↔ reverse / e0 flip", "[plane_model][phi]", float, double) {
+TEMPLATE_TEST_CASE("φ is an algebra isomorphism, conjugates ↔ reverse / e0 flip", "[plane_model][phi]", float, double) {
   using T = TestType;
   random_source<T> rng(11);
   const T tol = 64 * epsilon<T>;  // DQ product: 3 Hamilton products of values ≤ 1

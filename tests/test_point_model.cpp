@@ -126,7 +126,7 @@ TEMPLATE_TEST_CASE("point model: algebra e0² = 1/ε, I4² = 1/ε, χ(ε)² = ε
   CHECK((chi_eps * chi_eps) == mv<T>::scalar(pm::infinitesimal<T>()));
 }
 
-TEMPLATE_TEST_CASE("point model: χ is a homomorphism modulo ε; to/from dual quaternions (N02)", "[point_model]", float, double) {
+TEMPLATE_TEST_CASE("point model: χ is a homomorphism modulo ε, to/from dual quaternions (N02)", "[point_model]", float, double) {
   using T = TestType;
   random_source<T> rng(0x9e3779b9);
   const T tol = 64 * epsilon<T>;  // one DQ product of O(1) values on each side, ~16 roundings

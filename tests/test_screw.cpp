@@ -290,7 +290,7 @@ TEMPLATE_TEST_CASE("a tiny rotation about a far axis keeps its huge but exact mo
   CHECK(close(s.distance, T(0.25), T(64) * epsilon<T>));
 }
 
-TEMPLATE_TEST_CASE("try_to_screw is empty exactly on non-unit input; to_screw asserts", "[screw][error]", float, double) {
+TEMPLATE_TEST_CASE("try_to_screw is empty exactly on non-unit input, to_screw asserts", "[screw][error]", float, double) {
   using T = TestType;
   dualq::test::random_source<T> rng(1406);
   const dual_quaternion<T> q = rng.rigid_motion(3);

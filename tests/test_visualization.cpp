@@ -189,7 +189,7 @@ TEMPLATE_TEST_CASE("a unit dual quaternion: rotation of the four planes followed
   }
 }
 
-TEMPLATE_TEST_CASE("translations are shears of 8-D: M - I nonzero with square zero; points move by m t",
+TEMPLATE_TEST_CASE("translations are shears of 8-D: M - I nonzero with square zero, points move by m t",
                    "[visualization][1.8]", float, double) {
   using T = TestType;
   random_source<T> rng(0x5ea7);
