@@ -11,7 +11,7 @@
 //     design (linear against along the screw), so rotations and the ends are compared, and
 //     every output must be finite.
 //   blend2_256, blend4_256/<T>/*   256 blends of 2 or 4 motions with random weights
-//     glm_dualquat       DLB with GLM: Σ wᵢ qᵢ (sign-aligned to the first), glm::normalize
+//     glm_dualquat       DLB with GLM: Σ wᵢ qᵢ (sign-aligned to the largest weight), glm::normalize
 //     glm_mat4_lbs       linear blend skinning Σ wᵢ Mᵢ on glm::mat4 (not rigid; the usual
 //                        matrix route, checked against the same sum of dualq's matrices)
 //     dualq_blend        blend(std::array<dual_quaternion, N>, std::array<T, N>) (DLB, 1.6.3)
@@ -179,8 +179,12 @@ template <class T> constexpr double blend_tolerance = tolerance<T>(64, 10);
 
 template <class T, std::size_t N>
 glm_dualquat<T> glm_dlb(const std::array<glm_dualquat<T>, N>& q, const std::array<T, N>& w) {
-  glm_dualquat<T> sum = q[0] * w[0];
-  for (std::size_t k = 1; k < N; ++k) sum = sum + q[k] * (glm::dot(q[k].real, q[0].real) < T(0) ? -w[k] : w[k]);
+  // Sign-aligned to the dominant influence (largest weight, the first of equal ones), as dualq.
+  std::size_t d = 0;
+  for (std::size_t k = 1; k < N; ++k) if (std::fabs(w[k]) > std::fabs(w[d])) d = k;
+  glm_dualquat<T> sum = q[d] * w[d];
+  for (std::size_t k = 0; k < N; ++k)
+    if (k != d) sum = sum + q[k] * (glm::dot(q[k].real, q[d].real) < T(0) ? -w[k] : w[k]);
   return glm::normalize(sum);
 }
 template <class T, std::size_t N>

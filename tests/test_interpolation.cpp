@@ -404,8 +404,9 @@ TEMPLATE_TEST_CASE("blend (DLB): rigid, sign-aligned, equal to sclerp about one 
     const vec3<T> p = rng.vector(5), r = rng.vector(5);
     const T distance = length(p - r);
     CHECK(close(length(dualq::test::move_point(q, p) - dualq::test::move_point(q, r)), distance, T(64) * epsilon<T> * T(20)));
-    // Sign alignment: the representative of b does not matter.
-    CHECK(close(q, blend({a, -b}, {T(1) - t, t}), T(16) * epsilon<T> * T(10)));
+    // Sign alignment: the representative of b does not matter (the result is the same motion;
+    // its sign follows the dominant influence, so it may flip with b's when t > ½).
+    CHECK(dualq::test::close_up_to_sign(q, blend({a, -b}, {T(1) - t, t}), T(16) * epsilon<T> * T(10)));
     // The array and pointer overloads agree.
     const std::array<dual_quaternion<T>, 2> dqs{a, b};
     const std::array<T, 2> weights{T(1) - t, t};
@@ -421,7 +422,8 @@ TEMPLATE_TEST_CASE("blend (DLB): rigid, sign-aligned, equal to sclerp about one 
     const T tol = T(64) * epsilon<T> * T(10) * T(20);  // values ≤ 10; ÷ |sum| ≥ 0.05
     for (const T s : {T(0), T(0.5), T(1)}) {
       CAPTURE(s);
-      CHECK(close(blend({sa, sb}, {T(1) - s, s}), sclerp(sa, sb, s), tol));
+      // Up to sign: sclerp ends at b aligned to a, blend at s = 1 at b itself (the dominant input).
+      CHECK(dualq::test::close_up_to_sign(blend({sa, sb}, {T(1) - s, s}), sclerp(sa, sb, s), tol));
     }
   }
   // Pure translations blend linearly, with weights that need not sum to 1.
@@ -429,10 +431,11 @@ TEMPLATE_TEST_CASE("blend (DLB): rigid, sign-aligned, equal to sclerp about one 
   const std::array<dual_quaternion<T>, 3> translations{dual_quaternion<T>::translation(v0), dual_quaternion<T>::translation(v1), dual_quaternion<T>::translation(v2)};
   const std::array<T, 3> weights{T(0.5), T(1), T(2.5)};
   CHECK(close(blend(translations, weights), dual_quaternion<T>::translation((T(0.5) * v0 + T(1) * v1 + T(2.5) * v2) / T(4)), T(16) * epsilon<T> * T(4)));
-  // Rotations about O: the normalized weighted quaternion sum (Kavan's QLB), sign-aligned.
+  // Rotations about O: the normalized weighted quaternion sum (Kavan's QLB), sign-aligned to the
+  // dominant input −r1 (weight 0.75).
   const quaternion<T> r0 = rng.unit_quaternion(), r1 = rng.unit_quaternion();
-  const quaternion<T> r1_aligned = dot(r0, r1) < T(0) ? -r1 : r1;
-  const quaternion<T> expected = normalize(T(0.25) * r0 + T(0.75) * r1_aligned);
+  const quaternion<T> r0_aligned = dot(r0, -r1) < T(0) ? -r0 : r0;
+  const quaternion<T> expected = normalize(T(0.25) * r0_aligned + T(0.75) * -r1);
   const dual_quaternion<T> rotations = blend({dual_quaternion<T>{r0, quaternion<T>::zero()}, dual_quaternion<T>{-r1, quaternion<T>::zero()}}, {T(0.25), T(0.75)});
   CHECK(close(rotations.real, expected, T(8) * epsilon<T>));
 }

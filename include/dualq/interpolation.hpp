@@ -248,21 +248,43 @@ dual_quaternion<T> sclerp(const dual_quaternion<T>& a, const dual_quaternion<T>&
 
 // ---- dual quaternion linear blending (spec 1.6.3, DLB) -------------------------------------
 
-/// Dual quaternion linear blending (Kavan et al.; spec 1.6.3, 1.5.2) of `count` unit dual
-/// quaternions with real weights:
-///   blend = normalize(Σ wᵢ q̂ᵢ),  each q̂ᵢ replaced by −q̂ᵢ when q̂ᵢ.q0 · q̂₀.q0 < 0,
-/// i.e. sign-aligned to the first input, then renormalized (q̂/|q̂|, spec 1.5.2), so the result
-/// is a rigid motion. The weights need not sum to 1. Pure translations blend linearly; two
-/// screws about one axis with weights (1−t, t) give ScLERP at t = 0, ½, 1. Empty when the
-/// real part of the sum is zero (e.g. count = 0, all weights 0, or opposite rotations that
-/// cancel).
+namespace detail {
+/// The index of the dominant influence of a blend: the largest |weight|, the first of equal
+/// ones; `count` when every weight is zero (or NaN). Blends align signs to this input, so a
+/// zero-weight slot (skinning data pads with them) never decides the hemisphere.
+template <class T>
+std::size_t dominant_influence(const T* weights, std::size_t count) noexcept {
+  std::size_t dominant = count;
+  T largest = T(0);
+  for (std::size_t i = 0; i < count; ++i) {
+    const T magnitude = std::fabs(weights[i]);
+    if (magnitude > largest) {
+      largest = magnitude;
+      dominant = i;
+    }
+  }
+  return dominant;
+}
+}  // namespace detail
+
+/// Dual quaternion linear blending (Kavan et al.; Goldman, §1.6.3, §1.5.2) of `count` unit
+/// dual quaternions with real weights:
+///   blend = normalize(Σ wᵢ q̂ᵢ),  each q̂ᵢ replaced by −q̂ᵢ when q̂ᵢ.q0 · q̂ₖ.q0 < 0,
+/// i.e. sign-aligned to the dominant influence q̂ₖ (the largest |wᵢ|, the first of equal ones),
+/// then renormalized (q̂/|q̂|, §1.5.2), so the result is a rigid motion. Inputs of weight 0 are
+/// ignored entirely: they neither choose the signs nor enter the sum. The weights need not sum
+/// to 1. Pure translations blend linearly; two screws about one axis with weights (1−t, t)
+/// give ScLERP at t = 0, ½, 1. Empty when the real part of the sum is zero (e.g. count = 0,
+/// all weights 0, or opposite rotations that cancel).
 template <class T>
 std::optional<dual_quaternion<T>> try_blend(const dual_quaternion<T>* dqs, const T* weights,
                                             std::size_t count) noexcept {
-  if (count == 0) return std::nullopt;
-  const quaternion<T> reference = dqs[0].real;
-  dual_quaternion<T> sum = weights[0] * dqs[0];
-  for (std::size_t i = 1; i < count; ++i) {
+  const std::size_t dominant = detail::dominant_influence(weights, count);
+  if (dominant == count) return std::nullopt;
+  const quaternion<T> reference = dqs[dominant].real;
+  dual_quaternion<T> sum = dual_quaternion<T>::zero();
+  for (std::size_t i = 0; i < count; ++i) {
+    if (weights[i] == T(0)) continue;
     const dual_quaternion<T>& q = dqs[i];
     const T w = dot(q.real, reference) < T(0) ? -weights[i] : weights[i];
     sum.real += w * q.real;
