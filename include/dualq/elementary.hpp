@@ -1,0 +1,328 @@
+// dualq/elementary.hpp — dualq's own sin/cos and atan2 kernels (polynomial, branch-free),
+// for one scalar or for every lane of a generic vector (the chunks of batch.hpp).
+//
+// The interpolation functions (sclerp, pow, exp, log of interpolation.hpp and batch.hpp) spend
+// most of their time in one atan2 and one sin/cos pair; glibc's atan2f alone costs more than
+// the two dual quaternion products around it, and no compiler vectorizes libm calls. These
+// kernels are the textbook method (Cody & Waite, "Software Manual for the Elementary
+// Functions", 1980; Muller, "Elementary Functions", ch. 11), written once for a value type V
+// that is either the scalar T or a GCC/Clang vector of T:
+//
+//   sincos(x):  k = nearest integer to x·2/π, r = x − k·π/2 with π/2 split into parts whose
+//               products with k are exact (Cody–Waite; |r| ≤ π/4), then
+//               sin r = r + r³ S(r²),  cos r = 1 − r²/2 + r⁴ C(r²),
+//               and the quadrant k mod 4 swaps and negates them. |x| above the reduction
+//               limit (and ±∞, NaN) is handed to std::sin/std::cos, lane by lane.
+//   atan2(y, x): a = min(|x|, |y|), b = max(|x|, |y|); when a > tan(π/8) b the ratio is
+//               reduced once more with atan(a/b) = π/4 + atan((a − b)/(a + b)), so one
+//               division gives z with |z| ≤ tan(π/8) and atan z = z + z³ A(z²); the octant
+//               (which of |x|, |y| is larger, the sign of x, the reduction) adds k·π/4 with
+//               k ∈ {0, …, 4} (π/4 split in two so that k·π/4 is exact), and the sign of y
+//               is copied. Every IEEE special case of std::atan2 (±0, ±∞, NaN) is reproduced.
+//
+// S, C and A are Chebyshev (near-minimax) fits of (sin r − r)/r³, (cos r − 1 + r²/2)/r⁴ and
+// (atan z − z)/z³ in u = r² (resp. z²) on [0, (π/4)²] (resp. [0, tan²(π/8)]), computed with
+// mpmath at 50 digits (tests/support/fit_elementary.py) and rounded to T. Degrees: float
+// S 3, C 3, A 5 coefficients; double S 6, C 6, A 11.
+//
+// Accuracy (tests/test_elementary.cpp measures it against long double; docs/elementary.md
+// has the tables): float sin/cos ≤ 2 ulp and atan2 ≤ 2 ulp, double sin/cos ≤ 2 ulp and
+// atan2 ≤ 2 ulp, over the whole domain (beyond the reduction limit the error is libm's).
+//
+// Define DUALQ_USE_LIBM before including dualq to route sincos/atan2 through <cmath>
+// instead (for comparison); the kernels stay available as kernel_sincos/kernel_atan2.
+// -ffast-math may reassociate the Cody–Waite reduction; the figures hold without it.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstring>
+#include <limits>
+#include <type_traits>
+#include <utility>
+
+namespace dualq {
+namespace detail {
+
+// ---- lanes: scalar T or a GCC/Clang vector of T ------------------------------------------
+
+template <class V, bool = std::is_floating_point<V>::value>
+struct lanes_of {
+  using scalar = V;
+  using mask = bool;
+  static constexpr bool is_vector = false;
+  static constexpr std::size_t count = 1;
+};
+template <class V>
+struct lanes_of<V, false> {
+  using scalar = std::remove_cv_t<std::remove_reference_t<decltype(std::declval<V&>()[0])>>;
+  /// The integer vector of a lane-wise comparison (-1 = true, 0 = false), one lane per lane.
+  using mask = decltype(std::declval<V>() < std::declval<V>());
+  static constexpr bool is_vector = true;
+  static constexpr std::size_t count = sizeof(V) / sizeof(scalar);
+};
+template <class V> using scalar_of = typename lanes_of<V>::scalar;
+
+template <class To, class From>
+inline To bit_cast_value(const From& from) noexcept {
+  static_assert(sizeof(To) == sizeof(From), "bit_cast_value: sizes differ");
+  To to;
+  std::memcpy(&to, &from, sizeof to);
+  return to;
+}
+
+/// m ? a : b, lane by lane (m a bool for scalars, a comparison mask for vectors).
+template <class V, class M>
+constexpr V select(const M& m, const V& a, const V& b) noexcept {
+  if constexpr (lanes_of<V>::is_vector) {
+    using I = typename lanes_of<V>::mask;
+    return bit_cast_value<V>((bit_cast_value<I>(a) & m) | (bit_cast_value<I>(b) & ~m));
+  } else {
+    return m ? a : b;
+  }
+}
+/// Lane-wise sign bit (true for −0 and negative NaNs too).
+template <class V>
+inline typename lanes_of<V>::mask sign_bit(const V& v) noexcept {
+  if constexpr (lanes_of<V>::is_vector) {
+    using I = typename lanes_of<V>::mask;
+    return bit_cast_value<I>(v) < 0;
+  } else {
+    return std::signbit(v);
+  }
+}
+/// Lane-wise |v| (clears the sign bit).
+template <class V>
+inline V abs_value(const V& v) noexcept {
+  if constexpr (lanes_of<V>::is_vector) {
+    using I = typename lanes_of<V>::mask;
+    return bit_cast_value<V>(bit_cast_value<I>(v) & ~bit_cast_value<I>(-V{}));
+  } else {
+    return std::fabs(v);
+  }
+}
+/// True when any lane of m is set.
+template <class M>
+constexpr bool any_lane(const M& m) noexcept {
+  if constexpr (std::is_same<M, bool>::value) {
+    return m;
+  } else {
+    bool any = false;
+    for (std::size_t i = 0; i < sizeof(M) / sizeof(m[0]); ++i) any = any | (m[i] != 0);
+    return any;
+  }
+}
+
+/// c[0] + u (c[1] + u (… + u c[N−1])), Horner's scheme.
+template <class V, class T, std::size_t N>
+constexpr V horner(const V& u, const T (&c)[N]) noexcept {
+  V p = V{} + c[N - 1];
+  for (std::size_t i = N - 1; i-- > 0;) p = p * u + c[i];
+  return p;
+}
+
+// ---- constants (tests/support/fit_elementary.py) -------------------------------------------
+
+template <class T> struct elementary_constants;
+template <>
+struct elementary_constants<float> {
+  static constexpr float two_over_pi = 0.636619747f;
+  /// π/2 = Σ parts to 60 bits; the first three have 12 significant bits, so k·part is exact
+  /// for |k| < 2¹² (and the differences x − k·part telescope without rounding).
+  static constexpr float half_pi[4] = {1.57080078125f, -4.45358455e-06f, -8.70613803e-10f, 6.22337197e-14f};
+  /// Larger |x| go to std::sin/std::cos: beyond it 60 bits of π/2 no longer give ≤ 1 ulp at
+  /// the zeros of sin and cos.
+  static constexpr float reduction_limit = 512.0f;
+  static constexpr float sin_poly[3] = {-0.166666642f, 0.00833274797f, -0.000195878907f};
+  static constexpr float cos_poly[3] = {0.0416666642f, -0.00138883025f, 2.45479423e-05f};
+  static constexpr float atan_poly[5] = {-0.333333313f, 0.199995399f, -0.142639562f, 0.107437313f, -0.0645192787f};
+  static constexpr float tan_pi_8 = 0.414213568f;
+  /// π/4 = quarter_pi_hi + quarter_pi_lo, the first with 21 bits so that k·quarter_pi_hi is
+  /// exact for k ≤ 4.
+  static constexpr float quarter_pi_hi = 0.785398006f;
+  static constexpr float quarter_pi_lo = 1.56958237e-07f;
+};
+template <>
+struct elementary_constants<double> {
+  static constexpr double two_over_pi = 0.63661977236758138;
+  /// π/2 = Σ parts to 119 bits (the first two with 33 bits: k·part exact for |k| < 2²⁰).
+  static constexpr double half_pi[3] = {1.5707963267341256, 6.077100506303966e-11, 2.0222662487959506e-21};
+  static constexpr double reduction_limit = 1024.0;
+  static constexpr double sin_poly[6] = {-0.16666666666666666, 0.008333333333330948, -0.00019841269836758574,
+                                         2.7557316102552439e-06, -2.5051131845003624e-08, 1.5918129294866608e-10};
+  static constexpr double cos_poly[6] = {0.041666666666666664, -0.0013888888888887398, 2.4801587298765689e-05,
+                                         -2.7557317271729793e-07, 2.0876146268403199e-09, -1.1382632425521717e-11};
+  static constexpr double atan_poly[11] = {-0.33333333333333331, 0.19999999999995521, -0.14285714284666542,
+                                           0.11111111015256361, -0.090909045781239026, 0.076921831908260865,
+                                           -0.066645114473819475, 0.0585814891280221, -0.050854497379402598,
+                                           0.039231658295587189, -0.01917688711906226};
+  static constexpr double tan_pi_8 = 0.41421356237309503;
+  static constexpr double quarter_pi_hi = 0.78539816339744828;  // 3 trailing zero bits
+  static constexpr double quarter_pi_lo = 3.061616997868383e-17;
+};
+
+// ---- sin and cos ---------------------------------------------------------------------------
+
+template <class V>
+struct sin_cos_values {
+  V sin, cos;
+};
+
+/// sin x and cos x by dualq's kernel (see the header comment; ≤ 2 ulp, measured by
+/// tests/test_elementary.cpp). V is T or a vector of T; |x| beyond the reduction limit, ±∞
+/// and NaN lanes are computed by std::sin/std::cos. sin(±0) = ±0, cos(±0) = 1. Usable in
+/// constant expressions for a scalar |x| ≤ the reduction limit.
+/// sin r and cos r for |r| ≤ π/4 (a little more is harmless): the two polynomials.
+template <class V>
+constexpr sin_cos_values<V> sincos_reduced(const V& r) noexcept {
+  using T = scalar_of<V>;
+  using C = elementary_constants<T>;
+  const V r2 = r * r;
+  return {r + (r * r2) * horner(r2, C::sin_poly), (T(1) - T(0.5) * r2) + (r2 * r2) * horner(r2, C::cos_poly)};
+}
+/// r = x − k·π/2 (Cody–Waite: exact products k·part, telescoping differences).
+template <class V>
+constexpr V reduce_half_pi(const V& x, const V& k) noexcept {
+  using C = elementary_constants<scalar_of<V>>;
+  V r = x;
+  for (const auto part : C::half_pi) r = r - k * part;
+  return r;
+}
+/// round(x·2/π), half away from zero (no rounding-mode or fast-math tricks).
+template <class V>
+constexpr V quadrant_rounding(const V& x) noexcept {
+  using T = scalar_of<V>;
+  const V scaled = x * elementary_constants<T>::two_over_pi;
+  return scaled + select(scaled < T(0), V{} - T(0.5), V{} + T(0.5));
+}
+
+/// sin x and cos x by dualq's kernel (see the header comment; the error bounds are measured
+/// by tests/test_elementary.cpp). V is T or a vector of T; |x| beyond the reduction limit,
+/// ±∞ and NaN lanes are computed by std::sin/std::cos. sin(±0) = ±0, cos(±0) = 1. Usable in
+/// constant expressions for a scalar |x| ≤ the reduction limit.
+template <class V>
+constexpr sin_cos_values<V> kernel_sincos(const V& x) noexcept {
+  using T = scalar_of<V>;
+  using C = elementary_constants<T>;
+#if defined(__GNUC__) || defined(__clang__)
+  if constexpr (lanes_of<V>::is_vector) {
+    using I = typename lanes_of<V>::mask;
+    const I big = ~(abs_value(x) <= C::reduction_limit);  // also NaN lanes
+    const V safe_x = select(big, V{}, x);
+    const I quadrant = __builtin_convertvector(quadrant_rounding(safe_x), I);  // truncates
+    const sin_cos_values<V> sc = sincos_reduced(reduce_half_pi(safe_x, __builtin_convertvector(quadrant, V)));
+    const I odd = (quadrant & 1) != 0;
+    const I sin_negative = (quadrant & 2) != 0;
+    const I cos_negative = ((quadrant + 1) & 2) != 0;
+    const V sin_r = select(odd, sc.cos, sc.sin), cos_r = select(odd, sc.sin, sc.cos);
+    // x = ±0 returns x itself: the reduction may turn −0 into +0.
+    sin_cos_values<V> out{select(x == T(0), x, select(sin_negative, -sin_r, sin_r)),
+                          select(cos_negative, -cos_r, cos_r)};
+    if (any_lane(big)) {
+      for (std::size_t i = 0; i < lanes_of<V>::count; ++i)
+        if (big[i] != 0) {
+          out.sin[i] = std::sin(x[i]);
+          out.cos[i] = std::cos(x[i]);
+        }
+    }
+    return out;
+  } else
+#endif
+  {
+    if (!((x < T(0) ? -x : x) <= C::reduction_limit)) return {std::sin(x), std::cos(x)};
+    const long long k = static_cast<long long>(quadrant_rounding(x));  // truncates; |k| ≤ 652
+    const sin_cos_values<T> sc = sincos_reduced(reduce_half_pi(x, static_cast<T>(k)));
+    const unsigned quadrant = static_cast<unsigned>(k & 3);
+    const T sin_r = (quadrant & 1u) != 0 ? sc.cos : sc.sin, cos_r = (quadrant & 1u) != 0 ? sc.sin : sc.cos;
+    // x = ±0 returns x itself: the reduction may turn −0 into +0.
+    return {x == T(0) ? x : (quadrant & 2u) != 0 ? -sin_r : sin_r, ((quadrant + 1u) & 2u) != 0 ? -cos_r : cos_r};
+  }
+}
+
+// ---- atan2 -----------------------------------------------------------------------------------
+
+/// atan2(y, x) ∈ [−π, π] by dualq's kernel (see the header comment; ≤ 2 ulp, measured by
+/// tests/test_elementary.cpp), with the special values of std::atan2: atan2(±0, +0) = ±0,
+/// atan2(±0, −0) = ±π, atan2(±y, ±0) = ±π/2, atan2(±∞, +∞) = ±π/4, atan2(±∞, −∞) = ±3π/4,
+/// NaN in, NaN out. V is T or a vector of T; branch-free.
+template <class V>
+inline V kernel_atan2(const V& y, const V& x) noexcept {
+  using T = scalar_of<V>;
+  using C = elementary_constants<T>;
+  const V ax = abs_value(x), ay = abs_value(y);
+  const auto swap = ay > ax;
+  V a = select(swap, ax, ay);  // min(|x|, |y|)
+  V b = select(swap, ay, ax);  // max(|x|, |y|)
+  const auto both_infinite = a == std::numeric_limits<T>::infinity();
+  a = select(both_infinite, V{} + T(1), a);
+  b = select(both_infinite, V{} + T(1), b);
+  // Rescale both by an exact power of two (the ratio is kept): a + b must not overflow, and
+  // tan(π/8)·b must not lose bits as a subnormal (the reduction test would fail).
+  const auto huge = b > std::numeric_limits<T>::max() / T(4);
+  a = select(huge, T(0.25) * a, a);
+  b = select(huge, T(0.25) * b, b);
+  constexpr T up = T(1ull << std::numeric_limits<T>::digits);
+  const auto tiny = b < std::numeric_limits<T>::min() * up;
+  a = select(tiny, up * a, a);
+  b = select(tiny, up * b, b);
+  const auto reduce = a > C::tan_pi_8 * b;
+  const V numerator = select(reduce, a - b, a);
+  const V denominator = select(reduce, a + b, b);
+  // 0/0 (x = y = 0) and 0/b give z = 0; a NaN numerator stays NaN.
+  const V z = select(numerator == T(0), V{}, numerator / denominator);
+  const V z2 = z * z;
+  const V atan_z = z + (z * z2) * horner(z2, C::atan_poly);
+  // angle = k π/4 + σ atan z: reduce → k = 1; swap → π/2 − angle; x < 0 → π − angle.
+  const auto negative_x = sign_bit(x);
+  V k = select(reduce, V{} + T(1), V{});
+  k = select(swap, T(2) - k, k);
+  k = select(negative_x, T(4) - k, k);
+  const auto flip = swap ^ negative_x;
+  const V signed_atan = select(flip, -atan_z, atan_z);
+  const V angle = k * C::quarter_pi_hi + (signed_atan + k * C::quarter_pi_lo);
+  const V result = select(sign_bit(y), -angle, angle);
+  const auto nan = (x != x) | (y != y);
+  return select(nan, x + y, result);
+}
+
+// ---- the switch: kernels or libm -----------------------------------------------------------
+
+/// sin x and cos x as the library uses them: kernel_sincos, or std::sin/std::cos lane by lane
+/// when DUALQ_USE_LIBM is defined.
+template <class V>
+inline sin_cos_values<V> sincos(const V& x) noexcept {
+#ifdef DUALQ_USE_LIBM
+  if constexpr (lanes_of<V>::is_vector) {
+    sin_cos_values<V> out{};
+    for (std::size_t i = 0; i < lanes_of<V>::count; ++i) {
+      out.sin[i] = std::sin(x[i]);
+      out.cos[i] = std::cos(x[i]);
+    }
+    return out;
+  } else {
+    return {std::sin(x), std::cos(x)};
+  }
+#else
+  return kernel_sincos(x);
+#endif
+}
+
+/// atan2(y, x) as the library uses it: kernel_atan2, or std::atan2 lane by lane when
+/// DUALQ_USE_LIBM is defined.
+template <class V>
+inline V atan2(const V& y, const V& x) noexcept {
+#ifdef DUALQ_USE_LIBM
+  if constexpr (lanes_of<V>::is_vector) {
+    V out{};
+    for (std::size_t i = 0; i < lanes_of<V>::count; ++i) out[i] = std::atan2(y[i], x[i]);
+    return out;
+  } else {
+    return std::atan2(y, x);
+  }
+#else
+  return kernel_atan2(y, x);
+#endif
+}
+
+}  // namespace detail
+}  // namespace dualq
