@@ -53,8 +53,8 @@ double ulp_error(T got, long double reference) {
 
 template <class T> struct bounds;
 // Measured maxima rounded up; see docs/elementary.md.
-template <> struct bounds<float> { static constexpr double sincos = 2.5, atan2 = 2.5; };
-template <> struct bounds<double> { static constexpr double sincos = 2.0, atan2 = 2.5; };
+template <> struct bounds<float> { static constexpr double sincos = 2.5, atan2 = 2.0; };
+template <> struct bounds<double> { static constexpr double sincos = 2.0, atan2 = 2.0; };
 
 template <class T>
 T from_bits(std::uint64_t bits) {

@@ -13,17 +13,17 @@
 //               sin r = r + r³ S(r²),  cos r = 1 − r²/2 + r⁴ C(r²),
 //               and the quadrant k mod 4 swaps and negates them. |x| above the reduction
 //               limit (and ±∞, NaN) is handed to std::sin/std::cos, lane by lane.
-//   atan2(y, x): a = min(|x|, |y|), b = max(|x|, |y|); when a > tan(π/8) b the ratio is
-//               reduced once more with atan(a/b) = π/4 + atan((a − b)/(a + b)), so one
-//               division gives z with |z| ≤ tan(π/8) and atan z = z + z³ A(z²); the octant
+//   atan2(y, x): a = min(|x|, |y|), b = max(|x|, |y|); when a ≥ b/2 the ratio is reduced
+//               once more with atan(a/b) = π/4 + atan((a − b)/(a + b)) (a − b exact), so one
+//               division gives z ∈ [−1/3, 1/2] and atan z = z + z³ A(z²); the octant
 //               (which of |x|, |y| is larger, the sign of x, the reduction) adds k·π/4 with
 //               k ∈ {0, …, 4} (π/4 split in two so that k·π/4 is exact), and the sign of y
 //               is copied. Every IEEE special case of std::atan2 (±0, ±∞, NaN) is reproduced.
 //
 // S, C and A are Chebyshev (near-minimax) fits of (sin r − r)/r³, (cos r − 1 + r²/2)/r⁴ and
-// (atan z − z)/z³ in u = r² (resp. z²) on [0, (π/4)²] (resp. [0, tan²(π/8)]), computed with
+// (atan z − z)/z³ in u = r² (resp. z²) on [0, (π/4)²] (resp. [0, 1/4]), computed with
 // mpmath at 50 digits (tests/support/fit_elementary.py) and rounded to T. Degrees: float
-// S 3, C 3, A 5 coefficients; double S 6, C 6, A 11.
+// S 3, C 3, A 6 coefficients; double S 6, C 6, A 12.
 //
 // Accuracy (tests/test_elementary.cpp measures it against long double; docs/elementary.md
 // has the tables): float sin/cos ≤ 2 ulp and atan2 ≤ 2 ulp, double sin/cos ≤ 2 ulp and
@@ -135,8 +135,7 @@ struct elementary_constants<float> {
   static constexpr float reduction_limit = 512.0f;
   static constexpr float sin_poly[3] = {-0.166666642f, 0.00833274797f, -0.000195878907f};
   static constexpr float cos_poly[3] = {0.0416666642f, -0.00138883025f, 2.45479423e-05f};
-  static constexpr float atan_poly[5] = {-0.333333313f, 0.199995399f, -0.142639562f, 0.107437313f, -0.0645192787f};
-  static constexpr float tan_pi_8 = 0.414213568f;
+  static constexpr float atan_poly[6] = {-0.333333343f, 0.199998751f, -0.142798007f, 0.110068806f, -0.0823550597f, 0.0422568582f};
   /// π/4 = quarter_pi_hi + quarter_pi_lo, the first with 21 bits so that k·quarter_pi_hi is
   /// exact for k ≤ 4.
   static constexpr float quarter_pi_hi = 0.785398006f;
@@ -152,11 +151,10 @@ struct elementary_constants<double> {
                                          2.7557316102552439e-06, -2.5051131845003624e-08, 1.5918129294866608e-10};
   static constexpr double cos_poly[6] = {0.041666666666666664, -0.0013888888888887398, 2.4801587298765689e-05,
                                          -2.7557317271729793e-07, 2.0876146268403199e-09, -1.1382632425521717e-11};
-  static constexpr double atan_poly[11] = {-0.33333333333333331, 0.19999999999995521, -0.14285714284666542,
-                                           0.11111111015256361, -0.090909045781239026, 0.076921831908260865,
-                                           -0.066645114473819475, 0.0585814891280221, -0.050854497379402598,
-                                           0.039231658295587189, -0.01917688711906226};
-  static constexpr double tan_pi_8 = 0.41421356237309503;
+  static constexpr double atan_poly[12] = {-0.33333333333333326, 0.19999999999991599, -0.14285714284106285,
+                                           0.11111110990139533, -0.090909043703113479, 0.076921984512579408,
+                                           -0.066650528567940126, 0.058664967492257074, -0.051575162255529723,
+                                           0.042835787055734223, -0.028953521232526251, 0.011152908092096216};
   static constexpr double quarter_pi_hi = 0.78539816339744828;  // 3 trailing zero bits
   static constexpr double quarter_pi_lo = 3.061616997868383e-17;
 };
@@ -257,7 +255,7 @@ inline V kernel_atan2(const V& y, const V& x) noexcept {
   a = select(both_infinite, V{} + T(1), a);
   b = select(both_infinite, V{} + T(1), b);
   // Rescale both by an exact power of two (the ratio is kept): a + b must not overflow, and
-  // tan(π/8)·b must not lose bits as a subnormal (the reduction test would fail).
+  // b/2 must not lose a bit as a subnormal (the reduction test would fail).
   const auto huge = b > std::numeric_limits<T>::max() / T(4);
   a = select(huge, T(0.25) * a, a);
   b = select(huge, T(0.25) * b, b);
@@ -265,7 +263,8 @@ inline V kernel_atan2(const V& y, const V& x) noexcept {
   const auto tiny = b < std::numeric_limits<T>::min() * up;
   a = select(tiny, up * a, a);
   b = select(tiny, up * b, b);
-  const auto reduce = a > C::tan_pi_8 * b;
+  // a ≥ b/2: atan(a/b) = π/4 + atan((a − b)/(a + b)), with a − b exact (Sterbenz).
+  const auto reduce = (a >= T(0.5) * b) & (a > T(0));
   const V numerator = select(reduce, a - b, a);
   const V denominator = select(reduce, a + b, b);
   // 0/0 (x = y = 0) and 0/b give z = 0; a NaN numerator stays NaN.

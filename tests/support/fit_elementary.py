@@ -12,7 +12,7 @@ def cQ(u):
     if u == 0: return mp.mpf(1)/24
     s = mp.sqrt(u); return (mp.cos(s)-1+u/2)/(u*u)
 # atan z = z + z^3 A(z^2), |z| <= tan(pi/8)
-t8 = mp.tan(mp.pi/8)
+t8 = mp.mpf(1)/2  # the reduction makes |z| <= 1/2
 def aA(u):
     if u == 0: return mp.mpf(-1)/3
     s = mp.sqrt(u); return (mp.atan(s)-s)/(u*s)
@@ -25,7 +25,7 @@ for name, f, b in [("sin", sP, pi4**2), ("cos", cQ, pi4**2), ("atan", aA, t8**2)
 print("----")
 import struct
 def f32(x): return struct.unpack('f', struct.pack('f', float(x)))[0]
-for name, f, b, nf, nd in [("sin", sP, pi4**2, 3, 6), ("cos", cQ, pi4**2, 3, 6), ("atan", aA, t8**2, 5, 11)]:
+for name, f, b, nf, nd in [("sin", sP, pi4**2, 3, 6), ("cos", cQ, pi4**2, 3, 6), ("atan", aA, t8**2, 6, 12)]:
     pf, _ = fit(f, 0, b, nf); pd, _ = fit(f, 0, b, nd)
     print(name, "float", ", ".join("%.9gf" % f32(c) for c in pf))
     print(name, "double", ", ".join("%.17g" % float(c) for c in pd))
