@@ -282,6 +282,10 @@ inline V real_norm_squared(const dual_quaternion_values<V>& q) noexcept {
   return q.real_w * q.real_w + q.real_x * q.real_x + q.real_y * q.real_y + q.real_z * q.real_z;
 }
 template <class V>
+inline V dual_norm_squared(const dual_quaternion_values<V>& q) noexcept {
+  return q.dual_w * q.dual_w + q.dual_x * q.dual_x + q.dual_y * q.dual_y + q.dual_z * q.dual_z;
+}
+template <class V>
 inline V real_dot_dual(const dual_quaternion_values<V>& q) noexcept {
   return q.real_w * q.dual_w + q.real_x * q.dual_x + q.real_y * q.dual_y + q.real_z * q.dual_z;
 }
@@ -321,43 +325,51 @@ inline batch<T, N>& operator*=(batch<T, N>& p, const batch<T, N>& q) noexcept {
   return p;
 }
 
-/// Lane-wise renormalization (spec 1.5.2), the batch twin of normalize(dual_quaternion):
+/// Lane-wise renormalization (Goldman, §1.5.2), the batch twin of normalize(dual_quaternion):
 ///   n̂ = q0/|q0| + ε (q1 − (q0·q1)/|q0|² q0)/|q0|,
 /// which restores both unit conditions |q0| = 1 and q0·q1 = 0 in one pass (one square root
-/// and one division per lane; the second division is folded into 1/|q0|²).
-/// Precondition: every lane has q0 ≠ 0 and finite (asserted once for the batch; a failing
+/// and one division per lane; the second division is folded into 1/|q0|²). Lanes that fail
+/// the scalar fast path's range check (detail::is_comfortable: tiny, huge or non-finite
+/// parts) are renormalized one by one on exactly rescaled parts, as the scalar
+/// try_normalize does, so every lane equals the scalar normalize up to rounding.
+/// Precondition: every lane has q0 ≠ 0 and is finite (asserted once for the batch; a failing
 /// lane becomes the identity if the handler returns, the other lanes are unaffected).
 template <class T, std::size_t N>
 batch<T, N> normalize(const batch<T, N>& q) noexcept {
   batch<T, N> r;
   using chunk = detail::chunk<T, N>;
   if constexpr (chunk::available) {
-    // Vector path for batches whose lanes are all valid (the normal case).
+    // Vector path for batches whose lanes all pass the range check (the normal case).
     using V = typename chunk::type;
-    bool all_valid = true;
+    constexpr T limit = detail::comfortable_square_limit<T>();
+    // detail::is_comfortable lane-wise, as a vector mask (all bits set where it holds).
+    using mask = decltype(V{} < V{});
+    mask comfortable = V{} == V{};
     for (std::size_t first = 0; first < N; first += chunk::lanes) {
       const auto v = detail::load_values<V>(q, first);
       const V n2 = detail::real_norm_squared(v);
-      T lanes_n2[chunk::lanes];
-      detail::store_vector(lanes_n2, n2);
-      for (std::size_t i = 0; i < chunk::lanes; ++i)
-        all_valid = all_valid & (lanes_n2[i] > T(0)) & (lanes_n2[i] <= std::numeric_limits<T>::max());
+      const V d2 = detail::dual_norm_squared(v);
+      comfortable &= (n2 >= T(1) / limit) & (n2 <= limit) & (d2 <= limit);
       const V inverse_n = T(1) / detail::sqrt_vector<V, T>(n2);
       detail::store_values(r, first, detail::renormalized(v, inverse_n, detail::real_dot_dual(v)));
     }
-    if (all_valid) return r;
+    bool all_comfortable = true;
+    for (std::size_t i = 0; i < chunk::lanes; ++i) all_comfortable = all_comfortable && comfortable[i] != 0;
+    if (all_comfortable) return r;
   }
-  // Portable path, and batches with an invalid lane: lane by lane, invalid lanes → identity.
+  // Portable path, and batches with a lane outside the range: lane by lane; the lanes outside
+  // take the scalar rescaled path, lanes without a renormalization become the identity.
   bool all_valid = true;
   for (std::size_t i = 0; i < N; ++i) {
-    auto v = detail::lane_values(q, i);
+    const auto v = detail::lane_values(q, i);
     const T n2 = detail::real_norm_squared(v);
-    // Valid lanes: 0 < |q0|² < ∞. The comparison is false for NaN, so NaN lanes fall back too.
-    const bool valid = n2 > T(0) && n2 <= std::numeric_limits<T>::max();
-    all_valid = all_valid && valid;
-    if (!valid) v = detail::dual_quaternion_values<T>{T(1), T(0), T(0), T(0), T(0), T(0), T(0), T(0)};
-    const T inverse_n = T(1) / std::sqrt(valid ? n2 : T(1));
-    detail::set_lane_values(r, i, detail::renormalized(v, inverse_n, detail::real_dot_dual(v)));
+    if (detail::is_comfortable(n2, detail::dual_norm_squared(v))) {
+      detail::set_lane_values(r, i, detail::renormalized(v, T(1) / std::sqrt(n2), detail::real_dot_dual(v)));
+      continue;
+    }
+    const auto rescaled = detail::rescaled_normalize(q.lane(i));
+    all_valid = all_valid && rescaled.has_value();
+    r.set_lane(i, rescaled ? *rescaled : dual_quaternion<T>::identity());
   }
   DUALQ_ASSERT(all_valid, "normalize(batch): a lane has a zero or non-finite real part");
   return r;

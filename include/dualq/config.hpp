@@ -63,6 +63,24 @@ template <class T>
 constexpr bool is_normal_square(T x) noexcept {
   return x >= std::numeric_limits<T>::min() && x <= std::numeric_limits<T>::max();
 }
+/// 2^(e/2) for the largest binary exponent e of T (2^64 in float, 2^512 in double): sums of
+/// squares up to it have square roots whose products and quotients stay far inside the range.
+template <class T>
+constexpr T comfortable_square_limit() noexcept {
+  T x = T(1);
+  for (int k = 0; k < std::numeric_limits<T>::max_exponent / 2; ++k) x *= T(2);
+  return x;
+}
+/// The cheap range check of the fast paths of dual quaternion norms, inverses and
+/// renormalizations: |q0|² = n2 in [2^(−e/2), 2^(e/2)] and |q1|² = d2 ≤ 2^(e/2). Then
+/// |q0| and |q1| lie within 2^(±e/4), so q0·q1, |q1|/|q0| and |q1|/|q0|² are all finite
+/// and the direct formulas are exact to rounding. False for NaN and ∞ as well, so the
+/// rescaled path decides those cases.
+template <class T>
+constexpr bool is_comfortable(T n2, T d2) noexcept {
+  constexpr T limit = comfortable_square_limit<T>();
+  return n2 >= T(1) / limit && n2 <= limit && d2 <= limit;
+}
 /// The power of two 2^k with 2^k ≤ max|c| < 2^(k+1) (k from frexp; it never overflows, even
 /// for max|c| near the largest finite value), or 0 when every c is 0, or the non-finite value
 /// when one is ∞/NaN. Dividing by it is exact, and leaves components of size < 2.
@@ -104,6 +122,14 @@ template <class T>
 constexpr T default_tolerance = std::is_same<T, float>::value ? T(3.5e-4) : T(1.5e-8);
 
 }  // namespace dualq
+
+/// Marks the out-of-line slow path of a checked function (rescaling, rare inputs): kept out of
+/// the caller's fast path so that it does not cost registers or code size there.
+#if defined(__GNUC__) || defined(__clang__)
+#define DUALQ_SLOW_PATH [[gnu::cold, gnu::noinline]]
+#else
+#define DUALQ_SLOW_PATH
+#endif
 
 #ifndef DUALQ_ASSERT
 #ifdef NDEBUG

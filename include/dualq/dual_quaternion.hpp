@@ -132,22 +132,67 @@ T real_part_scale(const dual_quaternion<T>& q) noexcept {
   return power_of_two_scale(components);
 }
 template <class T> bool is_usable_scale(T scale) noexcept { return scale > T(0) && scale <= std::numeric_limits<T>::max(); }
+/// 2ᵏ q, exact (std::scalbn per component; over- and underflows only if the result does).
+template <class T>
+quaternion<T> scaled_by_power_of_two(const quaternion<T>& q, int k) noexcept {
+  return {std::scalbn(q.w, k), std::scalbn(q.x, k), std::scalbn(q.y, k), std::scalbn(q.z, k)};
+}
+/// q̂ = 2ʲ q0′ + ε 2ᵏ q1′ with max|q0′ᵢ| and max|q1′ᵢ| in [1, 2) (q1′ = 0 and k = 0 when
+/// q1 = 0): the exactly rescaled parts from which the slow paths of the norm, the inverse and
+/// the renormalization compute, and then scale back by 2^(k−j), 2^(k−2j), … in one step, so
+/// an intermediate never over- or underflows unless the result itself does. `valid` is false
+/// when q0 = 0 or q̂ is not finite.
+template <class T>
+struct rescaled_parts {
+  quaternion<T> real, dual;
+  int real_exponent, dual_exponent;
+  bool valid;
+};
+template <class T>
+rescaled_parts<T> rescale(const dual_quaternion<T>& q) noexcept {
+  const T dual_components[4] = {q.dual.w, q.dual.x, q.dual.y, q.dual.z};
+  const T real_scale = real_part_scale(q), dual_scale = power_of_two_scale(dual_components);
+  if (!is_usable_scale(real_scale) || !(dual_scale <= std::numeric_limits<T>::max()))
+    return {quaternion<T>::zero(), quaternion<T>::zero(), 0, 0, false};
+  const int j = std::ilogb(real_scale), k = dual_scale > T(0) ? std::ilogb(dual_scale) : 0;
+  return {scaled_by_power_of_two(q.real, -j), scaled_by_power_of_two(q.dual, -k), j, k, true};
+}
+/// The renormalization kernel n̂ = q0/|q0| + ε (q1 − (q0·q1)/|q0|² q0)/|q0| given n2 = |q0|²:
+/// orthogonalize the dual part against q0, then scale both parts by 1/|q0|.
+template <class T>
+dual_quaternion<T> renormalized(const dual_quaternion<T>& q, T n2) noexcept {
+  const T inverse_n = T(1) / std::sqrt(n2);
+  const quaternion<T> dual = q.dual - (dot(q.real, q.dual) / n2) * q.real;
+  return {inverse_n * q.real, inverse_n * dual};
+}
+/// q̂/|q̂| from the rescaled parts: n̂ = n0′ + ε 2^(k−j) n1′ with n0′ + ε n1′ the
+/// renormalization of q0′ + ε q1′. Empty when q0 = 0, q̂ is not finite, or the dual part is
+/// beyond the range of T. The slow path of try_normalize and of normalize(batch).
+template <class T>
+DUALQ_SLOW_PATH std::optional<dual_quaternion<T>> rescaled_normalize(const dual_quaternion<T>& q) noexcept {
+  const rescaled_parts<T> r = rescale(q);
+  if (!r.valid) return std::nullopt;
+  const dual_quaternion<T> unit_sized = renormalized(dual_quaternion<T>{r.real, r.dual}, dot(r.real, r.real));
+  const dual_quaternion<T> result{unit_sized.real, scaled_by_power_of_two(unit_sized.dual, r.dual_exponent - r.real_exponent)};
+  if (!is_finite(result)) return std::nullopt;
+  return result;
+}
 }  // namespace detail
 
-/// |q̂| = |q0| + (q0·q1)/|q0| ε, or empty when q0 = 0 (or q0 is not finite, or the result
-/// is not representable). Where |q0|² under- or overflows, q̂ is rescaled by a power of two.
+/// |q̂| = |q0| + (q0·q1)/|q0| ε, or empty when q0 = 0 (or q̂ is not finite, or the result
+/// is not representable). Outside the comfortable range (see detail::is_comfortable) it is
+/// computed on exactly rescaled parts: |q̂| = 2ʲ |q0′| + ε 2ᵏ (q0′·q1′)/|q0′|.
 template <class T>
 std::optional<dual_number<T>> try_norm(const dual_quaternion<T>& q) noexcept {
   const T n2 = dot(q.real, q.real);
-  if (detail::is_normal_square(n2)) {
+  if (detail::is_comfortable(n2, dot(q.dual, q.dual))) {
     const T n = std::sqrt(n2);
     return dual_number<T>{n, dot(q.real, q.dual) / n};
   }
-  const T scale = detail::real_part_scale(q);
-  if (!detail::is_usable_scale(scale)) return std::nullopt;
-  const quaternion<T> unit_sized = q.real / scale;
-  const T n = std::sqrt(dot(unit_sized, unit_sized));  // |q0| / scale
-  const dual_number<T> result{scale * n, dot(unit_sized, q.dual) / n};
+  const detail::rescaled_parts<T> r = detail::rescale(q);
+  if (!r.valid) return std::nullopt;
+  const T n = std::sqrt(dot(r.real, r.real));  // |q0′|
+  const dual_number<T> result{std::scalbn(n, r.real_exponent), std::scalbn(dot(r.real, r.dual) / n, r.dual_exponent)};
   if (!std::isfinite(result.real) || !std::isfinite(result.dual)) return std::nullopt;
   return result;
 }
@@ -160,14 +205,23 @@ dual_number<T> norm(const dual_quaternion<T>& q) noexcept {
 }
 
 /// q̂⁻¹ = q0⁻¹ − ε q0⁻¹ q1 q0⁻¹ = q̂*/|q̂|², or empty when q0 = 0 (then every product has
-/// zero real part and no inverse exists).
+/// zero real part and no inverse exists), q̂ is not finite, or the inverse is not
+/// representable. Outside the comfortable range (see detail::is_comfortable) it is computed
+/// on exactly rescaled parts: q̂⁻¹ = 2⁻ʲ q0′⁻¹ − ε 2^(k−2j) q0′⁻¹ q1′ q0′⁻¹.
 template <class T>
 constexpr std::optional<dual_quaternion<T>> try_inverse(const dual_quaternion<T>& q) noexcept {
-  const auto inverse_real = try_inverse(q.real);
-  if (!inverse_real) return std::nullopt;
-  const dual_quaternion<T> result{*inverse_real, -(*inverse_real * q.dual * *inverse_real)};
-  // Only a q0 with a non-normal |q0|² can make the inverse overflow: check it there.
-  if (!detail::is_normal_square(norm_squared(q.real)) && !detail::is_finite(result)) return std::nullopt;
+  const T n2 = norm_squared(q.real);
+  if (detail::is_comfortable(n2, norm_squared(q.dual))) {
+    const quaternion<T> inverse_real = conjugate(q.real) / n2;
+    return dual_quaternion<T>{inverse_real, -(inverse_real * q.dual * inverse_real)};
+  }
+  const detail::rescaled_parts<T> r = detail::rescale(q);
+  if (!r.valid) return std::nullopt;
+  const quaternion<T> inverse_real = conjugate(r.real) / norm_squared(r.real);  // q0′⁻¹
+  const dual_quaternion<T> result{
+      detail::scaled_by_power_of_two(inverse_real, -r.real_exponent),
+      detail::scaled_by_power_of_two(-(inverse_real * r.dual * inverse_real), r.dual_exponent - 2 * r.real_exponent)};
+  if (!detail::is_finite(result)) return std::nullopt;
   return result;
 }
 /// q̂⁻¹ = q0⁻¹ − ε q0⁻¹ q1 q0⁻¹. For a unit q̂ prefer quaternion_conjugate (equal, cheaper).
@@ -182,40 +236,35 @@ constexpr dual_quaternion<T> inverse(const dual_quaternion<T>& q) noexcept {
 /// q̂ q̂* = 1 within `tolerance`: | |q0|² − 1 | ≤ 2 tol and |q0·q1| ≤ tol · max(1, |q1|).
 /// The second condition scales with the dual part: a motion with translation t has
 /// |q1| = |t|/2, and rounding leaves q0·q1 ≈ ε |q1|, so an absolute bound would reject
-/// correctly rounded motions with large translations.
+/// correctly rounded motions with large translations. It compares squares only where they
+/// cannot overflow (|q1|² ≤ 2^(e/2)); beyond, |q1| is the rescaled norm.
 template <class T>
 bool is_unit(const dual_quaternion<T>& q, T tolerance = default_tolerance<T>) noexcept {
+  if (!(std::fabs(dot(q.real, q.real) - T(1)) <= T(2) * tolerance)) return false;
   const T orthogonality = dot(q.real, q.dual);
-  const T dual_size_squared = std::fmax(T(1), dot(q.dual, q.dual));
-  return std::fabs(dot(q.real, q.real) - T(1)) <= T(2) * tolerance &&
-         orthogonality * orthogonality <= tolerance * tolerance * dual_size_squared;
+  const T dual_size_squared = dot(q.dual, q.dual);
+  if (dual_size_squared <= detail::comfortable_square_limit<T>())
+    return orthogonality * orthogonality <= tolerance * tolerance * std::fmax(T(1), dual_size_squared);
+  return std::fabs(orthogonality) <= tolerance * norm(q.dual);
 }
 
 // ---- renormalization (spec 1.5.2) ----------------------------------------------------------
-/// n̂ = q̂/|q̂| = q0/|q0| + ε (q1/|q0| − q0 (q0·q1)/|q0|³), or empty when q0 = 0 (or |q0|
-/// is not finite). n̂ is unit, renormalization is idempotent, and n̂ moves points and
-/// planes exactly as q̂ does (q̂ X q̂† = |q0|² n̂ X n̂†). It is not the Euclidean-nearest
-/// unit dual quaternion of R⁸ (spec 1.5.2 correction); it is the one with the same action.
+/// n̂ = q̂/|q̂| = q0/|q0| + ε (q1/|q0| − q0 (q0·q1)/|q0|³), or empty when q0 = 0, q̂ is not
+/// finite, or n̂ is not representable (a dual part |q1|/|q0| beyond the range of T). n̂ is
+/// unit, renormalization is idempotent, and n̂ moves points and planes exactly as q̂ does
+/// (q̂ X q̂† = |q0|² n̂ X n̂†). It is not the Euclidean-nearest unit dual quaternion of R⁸
+/// (Goldman, §1.5.2); it is the one with the same action. Fast path: the direct formula,
+/// taken when |q0|² and |q1|² pass one cheap range check (detail::is_comfortable); every
+/// other finite q̂ with q0 ≠ 0 is renormalized on exactly rescaled parts
+/// (detail::rescaled_normalize), so the result is exact to rounding wherever it exists.
 template <class T>
 std::optional<dual_quaternion<T>> try_normalize(const dual_quaternion<T>& q) noexcept {
-  const auto normalize_unit_sized = [](const dual_quaternion<T>& x, T n2) {
-    const T inverse_n = T(1) / std::sqrt(n2);
-    // Orthogonalize the dual part against q0, then scale both parts by 1/|q0|.
-    const quaternion<T> dual = x.dual - (dot(x.real, x.dual) / n2) * x.real;
-    return dual_quaternion<T>{inverse_n * x.real, inverse_n * dual};
-  };
   const T n2 = dot(q.real, q.real);
-  if (detail::is_normal_square(n2)) return normalize_unit_sized(q, n2);
-  // |q0|² under- or overflows: n̂ is scale-invariant, so divide by an exact power of two first.
-  const T scale = detail::real_part_scale(q);
-  if (!detail::is_usable_scale(scale)) return std::nullopt;
-  const dual_quaternion<T> unit_sized = q / scale;
-  const dual_quaternion<T> result = normalize_unit_sized(unit_sized, dot(unit_sized.real, unit_sized.real));
-  if (!detail::is_finite(result)) return std::nullopt;  // a dual part too large to represent
-  return result;
+  if (detail::is_comfortable(n2, dot(q.dual, q.dual))) return detail::renormalized(q, n2);
+  return detail::rescaled_normalize(q);
 }
-/// The renormalized q̂/|q̂| (see try_normalize). Precondition: q0 ≠ 0 (asserted; yields the
-/// identity if the handler returns).
+/// The renormalized q̂/|q̂| (see try_normalize). Precondition: q0 ≠ 0, q̂ finite (asserted;
+/// yields the identity if the handler returns).
 template <class T>
 dual_quaternion<T> normalize(const dual_quaternion<T>& q) noexcept {
   const auto result = try_normalize(q);
