@@ -158,3 +158,128 @@ TEMPLATE_TEST_CASE("try_inverse is empty where the inverse overflows", "[extreme
   CHECK(inside->real == quaternion<T>{T(2), T(0), T(0), T(0)});
   CHECK(inside->dual == quaternion<T>{-maximum<T> / T(4), T(0), T(0), T(0)});
 }
+
+TEMPLATE_TEST_CASE("exp is NaN-free for large finite arguments", "[extremes][exp]", float, double) {
+  using T = TestType;
+  const bool single = std::is_same<T, float>::value;
+  // ξ = (0, x, 0, 0) + ε 0 with x² beyond the range: exp ξ = (cos x, sin x, 0, 0), computed
+  // here with <cmath> on the same x.
+  const T x = single ? T(2e19) : T(2e154);
+  const dual_quaternion<T> xi{{T(0), x, T(0), T(0)}, quaternion<T>::zero()};
+  const dual_quaternion<T> e = exp(xi);
+  CHECK(finite(e));
+  CHECK(close(e, dual_quaternion<T>{{std::cos(x), std::sin(x), T(0), T(0)}, quaternion<T>::zero()}, T(4) * epsilon<T>));
+  // With a dual part b along the axis the motion slides by 2 b: exp(ξ + ε (0, b, 0, 0)) =
+  // (cos x, sin x, 0, 0) + ε b (−sin x, cos x, 0, 0)  (Goldman, §1.6.2: θ̂/2 = x + ε b).
+  const T b = T(3);
+  const dual_quaternion<T> slid = exp(dual_quaternion<T>{{T(0), x, T(0), T(0)}, {T(0), b, T(0), T(0)}});
+  CHECK(close(slid, dual_quaternion<T>{{std::cos(x), std::sin(x), T(0), T(0)}, {-b * std::sin(x), b * std::cos(x), T(0), T(0)}}, T(16) * epsilon<T>));
+  // The quaternion exp of the same vector: (cos x, sin x, 0, 0).
+  CHECK(close(exp(quaternion<T>{T(0), x, T(0), T(0)}), quaternion<T>{std::cos(x), std::sin(x), T(0), T(0)}, T(4) * epsilon<T>));
+  // A scalar part whose eᵅ overflows: components that are zero stay zero (never ∞ · 0 = NaN);
+  // those that are representable are computed (eᵅ cos x with cos x tiny); none is NaN.
+  const T alpha = single ? T(100) : T(1000);
+  const dual_quaternion<T> scaled = exp(dual_quaternion<T>{{alpha, T(0), T(0), T(0)}, {T(0), T(0), T(0), T(0)}});
+  for (const T c : {scaled.real.x, scaled.real.y, scaled.real.z, scaled.dual.w, scaled.dual.x, scaled.dual.y, scaled.dual.z})
+    CHECK(c == T(0));
+  CHECK(scaled.real.w == std::numeric_limits<T>::infinity());
+  const quaternion<T> q = exp(quaternion<T>{alpha, T(0), T(0), T(0)});
+  CHECK(q == quaternion<T>{std::numeric_limits<T>::infinity(), T(0), T(0), T(0)});
+  // eᵅ overflows but eᵅ cos x does not: α = 100 (float) / 720 (double), x = π/2 rounded to T
+  // (cos x ≈ −4.4e-8 in float, 6.1e-17 in double). Expected: e^(α/2) (e^(α/2) cos x), whose
+  // factors are both representable.
+  const T big_alpha = single ? T(100) : T(720);
+  const T angle = T(1.57079632679489661923);
+  const quaternion<T> reduced = exp(quaternion<T>{big_alpha, angle, T(0), T(0)});
+  const T expected_w = std::exp(big_alpha / T(2)) * (std::exp(big_alpha / T(2)) * std::cos(angle));
+  CHECK(std::isfinite(reduced.w));
+  CHECK(close(reduced.w, expected_w, T(64) * epsilon<T> * std::fabs(expected_w)));  // eᵅ to a few ε (argument reduction)
+  CHECK(reduced.x == std::numeric_limits<T>::infinity());  // eᵅ sin x: beyond the range
+}
+
+TEMPLATE_TEST_CASE("try_pow is empty where the power overflows", "[extremes][exp]", float, double) {
+  using T = TestType;
+  // 2^1100 is beyond double (and float): the power is not representable.
+  const auto q = try_pow(quaternion<T>{T(2), T(0), T(0), T(0)}, T(1100));
+  if (q) CHECK(finite(*q));
+  CHECK_FALSE(q.has_value());
+  const auto d = try_pow(dual_quaternion<T>{{T(2), T(0), T(0), T(0)}, quaternion<T>::zero()}, T(1100));
+  if (d) CHECK(finite(*d));
+  CHECK_FALSE(d.has_value());
+  // Inside the range it is exact to rounding: 2^10 = 1024.
+  CHECK(close(*try_pow(quaternion<T>{T(2), T(0), T(0), T(0)}, T(10)), quaternion<T>{T(1024), T(0), T(0), T(0)}, T(64) * epsilon<T> * T(1024)));
+}
+
+TEMPLATE_TEST_CASE("quaternion try_log of subnormal vector and scalar parts", "[extremes][log]", float, double) {
+  using T = TestType;
+  // −O + (dm, 0, 0): |q| = 1, angle atan2(dm, −1) = π about x: log = (0, π, 0, 0).
+  const auto l = try_log(quaternion<T>{T(-1), denorm<T>, T(0), T(0)});
+  REQUIRE(l.has_value());
+  CHECK(close(*l, quaternion<T>{T(0), T(3.14159265358979323846), T(0), T(0)}, T(4) * epsilon<T>));
+  // dm O: a positive real, log = (log dm, 0, 0, 0).
+  const auto small = try_log(quaternion<T>{denorm<T>, T(0), T(0), T(0)});
+  REQUIRE(small.has_value());
+  CHECK(close(*small, quaternion<T>{std::log(denorm<T>), T(0), T(0), T(0)}, T(4) * epsilon<T> * T(1000)));
+  // try_pow inherits both: (−O + (dm, 0, 0))^½ = (cos π/2, sin π/2, 0, 0) = (0, 1, 0, 0).
+  const auto root = try_pow(quaternion<T>{T(-1), denorm<T>, T(0), T(0)}, T(0.5));
+  REQUIRE(root.has_value());
+  CHECK(close(*root, quaternion<T>{T(0), T(1), T(0), T(0)}, T(8) * epsilon<T>));
+  const auto power = try_pow(quaternion<T>{denorm<T>, T(0), T(0), T(0)}, T(0));
+  REQUIRE(power.has_value());
+  CHECK(*power == quaternion<T>::identity());
+}
+
+TEMPLATE_TEST_CASE("rotation about a subnormal axis", "[extremes][rotation]", float, double) {
+  using T = TestType;
+  // The axis (dm, 0, 0) is x: R = (cos ½, sin ½, 0, 0).
+  const vec3<T> axis{denorm<T>, T(0), T(0)};
+  const quaternion<T> expected{std::cos(T(0.5)), std::sin(T(0.5)), T(0), T(0)};
+  CHECK(close(quaternion<T>::rotation(T(1), axis), expected, T(2) * epsilon<T>));
+  CHECK(close(dual_quaternion<T>::rotation(T(1), axis).real, expected, T(2) * epsilon<T>));
+  const line<T> through_origin{axis, vec3<T>::zero()};
+  CHECK(close(plane_model::to_dual_quaternion(plane_model::rotor(T(1), through_origin)),
+              dual_quaternion<T>{expected, quaternion<T>::zero()}, T(2) * epsilon<T>));
+  CHECK(close(plane_model::to_dual_quaternion(plane_model::rotor(T(1), axis)),
+              dual_quaternion<T>{expected, quaternion<T>::zero()}, T(2) * epsilon<T>));
+}
+
+TEMPLATE_TEST_CASE("slerp of equal ends for huge and NaN parameters", "[extremes][slerp]", float, double) {
+  using T = TestType;
+  const quaternion<T> p = normalize(quaternion<T>{T(0.5), T(-0.2), T(0.7), T(0.1)});
+  assertion_probe probe;
+  // slerp(p, p; t) = p for every t: the arc has length 0.
+  for (const T t : {T(2e7), T(1e6), T(1e15), T(1e16), T(-3e9), T(0.5)}) {
+    CAPTURE(t);
+    CHECK(close(slerp(p, p, t), p, T(2) * epsilon<T>));
+  }
+  CHECK(probe.failures() == 0);
+  // t = NaN: no assertion (the result is not a number, as t).
+  static_cast<void>(slerp(p, p, quiet_nan<T>));
+  CHECK(probe.failures() == 0);
+}
+
+TEMPLATE_TEST_CASE("dual number and laurent try_inverse are empty where 1/a overflows", "[extremes][consistency]", float, double) {
+  using T = TestType;
+  // 1/dm overflows, as for the quaternion twin (which is empty).
+  CHECK_FALSE(try_inverse(quaternion<T>{denorm<T>, T(0), T(0), T(0)}).has_value());
+  CHECK_FALSE(try_inverse(dual_number<T>{denorm<T>, T(0)}).has_value());
+  CHECK_FALSE(try_inverse(dual_number<T>{T(1e-30), maximum<T>}).has_value());  // −b/a² overflows
+  CHECK_FALSE(try_inverse(clifford::laurent<T, -1, 1>(denorm<T>)).has_value());
+  // Representable inverses stay: 1/(2 + 4ε) = ½ − ε.
+  CHECK(*try_inverse(dual_number<T>{T(2), T(4)}) == dual_number<T>{T(0.5), T(-1)});
+  const auto l = try_inverse(clifford::laurent<T, -1, 1>(T(4)));
+  REQUIRE(l.has_value());
+  CHECK(l->coefficient(0) == T(0.25));
+}
+
+TEMPLATE_TEST_CASE("dual atan2 with a large representable derivative", "[extremes][consistency]", float, double) {
+  using T = TestType;
+  // atan2(1 + y1 ε, 1 + x1 ε) = π/4 + (y1 − x1)/2 ε; y1 = −x1 = max/1.5 gives max/1.5.
+  const T y1 = maximum<T> / T(1.5);
+  const auto a = try_atan2(dual_number<T>{T(1), y1}, dual_number<T>{T(1), -y1});
+  REQUIRE(a.has_value());
+  CHECK(close(a->real, T(0.785398163397448309616), epsilon<T>));
+  CHECK(close(a->dual, y1, T(4) * epsilon<T> * y1));
+  // Beyond the range the derivative is not representable: empty.
+  CHECK_FALSE(try_atan2(dual_number<T>{T(1e-20), maximum<T>}, dual_number<T>{T(1e-20), -maximum<T>}).has_value());
+}

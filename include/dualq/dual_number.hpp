@@ -56,11 +56,14 @@ template <class T> constexpr bool operator>=(const dual_number<T>& a, const dual
 /// The dual conjugate a − b ε.
 template <class T> constexpr dual_number<T> conjugate(const dual_number<T>& a) noexcept { return {a.real, -a.dual}; }
 
-/// 1/(a + bε) = 1/a − (b/a²) ε, or empty when a = 0 (bε is a zero divisor).
+/// 1/(a + bε) = 1/a − (b/a²) ε, or empty when a = 0 (bε is a zero divisor) or the inverse
+/// is not representable (1/a or b/a² beyond the range of T, as for a = denorm_min).
 template <class T>
 constexpr std::optional<dual_number<T>> try_inverse(const dual_number<T>& a) noexcept {
   if (a.real == T(0)) return std::nullopt;
-  return dual_number<T>{T(1) / a.real, -(a.dual / a.real) / a.real};  // never forms a², which may underflow
+  const dual_number<T> r{T(1) / a.real, -(a.dual / a.real) / a.real};  // never forms a², which may underflow
+  if (!detail::is_finite_value(r.real) || !detail::is_finite_value(r.dual)) return std::nullopt;
+  return r;
 }
 /// 1/(a + bε) = 1/a − (b/a²) ε. Precondition: a ≠ 0 (asserted; yields {0, 0} if the handler returns).
 template <class T>
@@ -139,17 +142,27 @@ dual_number<T> acos(const dual_number<T>& x) noexcept {
   if (!(std::fabs(x.real) < T(1))) return {std::acos(std::fmax(T(-1), std::fmin(T(1), x.real))), T(0)};
   return {std::acos(x.real), -x.dual / std::sqrt(T(1) - x.real * x.real)};
 }
-/// atan2(y0 + y1ε, x0 + x1ε) = atan2(y0, x0) + (x0 y1 − y0 x1)/(x0² + y0²) ε, empty when (x0, y0) = 0.
+/// atan2(y0 + y1ε, x0 + x1ε) = atan2(y0, x0) + (x0 y1 − y0 x1)/(x0² + y0²) ε, empty when
+/// (x0, y0) = 0 or the derivative is not representable; rescaled where the direct formula
+/// would over- or underflow.
 template <class T>
 std::optional<dual_number<T>> try_atan2(const dual_number<T>& y, const dual_number<T>& x) noexcept {
   if (x.real == T(0) && y.real == T(0)) return std::nullopt;
   const T r2 = x.real * x.real + y.real * y.real;
-  if (detail::is_normal_square(r2))
-    return dual_number<T>{std::atan2(y.real, x.real), (x.real * y.dual - y.real * x.dual) / r2};
-  // x0² + y0² under- or overflows: ((x0/r) y1 − (y0/r) x1)/r with r = hypot(x0, y0).
+  if (detail::is_normal_square(r2)) {
+    const T derivative = (x.real * y.dual - y.real * x.dual) / r2;
+    if (std::isfinite(derivative)) return dual_number<T>{std::atan2(y.real, x.real), derivative};
+  }
+  // x0² + y0² or the numerator under- or overflows: with r = hypot(x0, y0) = 2ᵐ r′ and
+  // (x1, y1) = 2ᵏ (x1′, y1′) (exact powers of two), the derivative is
+  // 2^(k−m) ((x0/r) y1′ − (y0/r) x1′)/r′, whose factors are all of size ≤ 2.
   const T r = std::hypot(x.real, y.real);
-  if (!std::isfinite(r)) return std::nullopt;
-  const T derivative = ((x.real / r) * y.dual - (y.real / r) * x.dual) / r;
+  const T duals[2] = {x.dual, y.dual};
+  const T dual_scale = detail::power_of_two_scale(duals);
+  if (!std::isfinite(r) || !(dual_scale <= std::numeric_limits<T>::max())) return std::nullopt;
+  const int m = std::ilogb(r), k = dual_scale > T(0) ? std::ilogb(dual_scale) : 0;
+  const T reduced = ((x.real / r) * std::scalbn(y.dual, -k) - (y.real / r) * std::scalbn(x.dual, -k)) / std::scalbn(r, -m);
+  const T derivative = std::scalbn(reduced, k - m);
   if (!std::isfinite(derivative)) return std::nullopt;
   return dual_number<T>{std::atan2(y.real, x.real), derivative};
 }

@@ -78,30 +78,46 @@ std::optional<dual_quaternion<T>> log_of_unit(const dual_quaternion<T>& q) noexc
 ///          i.e. exp ξ = (cos x, sinc(x) a) + ε (−sinc(x) (a·b), sinc(x) b + c(x) (a·b) a)
 ///          with sinc(x) = sin x / x and c(x) = (cos x − sinc x)/x²;
 ///   a = 0: exp(ε b) = O + ε b exactly (the same formula at x = 0: sinc = 1, c = −1/3).
-/// Both coefficients use their Taylor series near 0, so exp is smooth and NaN-free for
-/// every finite ξ. A pure ξ gives a unit dual quaternion. A scalar part α + ε β (not needed
-/// for rigid motions) is central and factors out: exp(α + ε β + ξ) = eᵅ (1 + ε β) exp ξ.
+/// Both coefficients use their Taylor series near 0, so exp is smooth; away from 0 it is
+/// evaluated with u = a/|a| as (cos x, sin x · u) + ε (−sin x (u·b), (sin x/x) b + (cos x −
+/// sinc x)(u·b) u), so neither |a|² nor a·b is formed and exp is NaN-free for every finite ξ
+/// (|a| is the rescaled length). A pure ξ gives a unit dual quaternion. A scalar part α + ε β
+/// (not needed for rigid motions) is central and factors out: exp(α + ε β + ξ) =
+/// eᵅ (1 + ε β) exp ξ, with eᵅ applied per component without overflowing on its own
+/// (detail::exp_factor): a component is ±∞ only where its exact value is beyond the range.
 template <class T>
 dual_quaternion<T> exp(const dual_quaternion<T>& xi) noexcept {
   const vec3<T> a = xi.real.vector();
   const vec3<T> b = xi.dual.vector();
-  const T x2 = length_squared(a);
-  const T x = std::sqrt(x2);
+  const T x = length(a);
   const T cos_x = std::cos(x);
-  // sin x / x: the series 1 − x²/6 + x⁴/120 − … has a remainder below ε for x < 1e-4.
-  const T sinc = x < T(1e-4) ? T(1) - x2 / T(6) : std::sin(x) / x;
-  // (cos x − sinc x)/x² = Σ_{k≥1} (−1)ᵏ 2k/(2k+1)! x^{2k−2} = −1/3 + x²/30 − x⁴/840 + …;
-  // below 1e-2 three terms leave a remainder < 1e-17. Above it the quotient's rounding error
-  // (≈ ε/x²) is multiplied by (a·b) a, of size ≤ x² |b|, so it stays at the rounding level.
-  const T c = x < T(1e-2) ? T(-1) / T(3) + x2 * (T(1) / T(30) - x2 / T(840))
-                          : (cos_x - sinc) / x2;
-  const T ab = dot(a, b);
-  const dual_quaternion<T> pure_exp{quaternion<T>::from_parts(cos_x, sinc * a),
-                                    quaternion<T>::from_parts(-sinc * ab, sinc * b + (c * ab) * a)};
+  dual_quaternion<T> pure_exp{};
+  if (x < T(1e-2)) {
+    const T x2 = x * x;
+    // sin x / x: the series 1 − x²/6 + x⁴/120 − … has a remainder below ε for x < 1e-4.
+    const T sinc = x < T(1e-4) ? T(1) - x2 / T(6) : std::sin(x) / x;
+    // (cos x − sinc x)/x² = Σ_{k≥1} (−1)ᵏ 2k/(2k+1)! x^{2k−2} = −1/3 + x²/30 − x⁴/840 + …;
+    // below 1e-2 three terms leave a remainder < 1e-17.
+    const T c = T(-1) / T(3) + x2 * (T(1) / T(30) - x2 / T(840));
+    const T ab = dot(a, b);
+    pure_exp = {quaternion<T>::from_parts(cos_x, sinc * a),
+                quaternion<T>::from_parts(-sinc * ab, sinc * b + (c * ab) * a)};
+  } else {
+    // The same formula with a = x u: sinc · a = sin x · u, sinc (a·b) = sin x (u·b),
+    // c (a·b) a = (cos x − sinc x)(u·b) u. The rounding error of cos x − sinc x (≈ ε) is
+    // multiplied by (u·b) u, of size ≤ |b|, so it stays at the rounding level.
+    const T sin_x = std::sin(x);
+    const vec3<T> u = a / x;
+    const T ub = dot(u, b);
+    pure_exp = {quaternion<T>::from_parts(cos_x, sin_x * u),
+                quaternion<T>::from_parts(-sin_x * ub, (sin_x / x) * b + ((cos_x - sin_x / x) * ub) * u)};
+  }
   const T alpha = xi.real.w, beta = xi.dual.w;
   if (alpha == T(0) && beta == T(0)) return pure_exp;
-  const T e = std::exp(alpha);
-  return dual_number<T>{e, e * beta} * pure_exp;
+  const detail::exp_factor<T> e(alpha);
+  const quaternion<T> p0 = pure_exp.real, p1 = pure_exp.dual + beta * pure_exp.real;
+  return {{e.times(p0.w), e.times(p0.x), e.times(p0.y), e.times(p0.z)},
+          {e.times(p1.w), e.times(p1.x), e.times(p1.y), e.times(p1.z)}};
 }
 
 // ---- log (spec 1.6.2) ----------------------------------------------------------------------
@@ -160,13 +176,16 @@ dual_quaternion<T> log(const dual_quaternion<T>& q) noexcept {
 ///   q̂ᵗ = cos(tθ̂/2) + sin(tθ̂/2) L̂ — the same axis, t θ and t d;  q̂ᵃ q̂ᵇ = q̂^{a+b};
 ///   (O + ε t/2)^s = O + ε s t/2 (pure translations scale);  q̂⁰ = O exactly.
 /// t outside [0, 1] extrapolates along the same screw. Empty where try_log is: q0 = 0, and the
-/// turn by 2π −O − ε t/2, whose powers are ambiguous (spec Appendix A).
+/// turn by 2π −O − ε t/2, whose powers are ambiguous (spec Appendix A); empty also where q̂ᵗ
+/// is not representable (|q0|ᵗ beyond the range of T, or t not finite).
 template <class T>
 std::optional<dual_quaternion<T>> try_pow(const dual_quaternion<T>& q,
                                           detail::interpolation_parameter_t<T> t) noexcept {
   const auto l = try_log(q);
   if (!l) return std::nullopt;
-  return exp(t * *l);
+  const dual_quaternion<T> result = exp(t * *l);
+  if (!detail::is_finite(result)) return std::nullopt;  // |q̂|ᵗ beyond the range, or t not finite
+  return result;
 }
 
 /// q̂ᵗ = exp(t log q̂) (see try_pow). Precondition: as log (asserted; yields the identity if

@@ -41,8 +41,9 @@ struct quaternion {
     const T n = length(axis);
     DUALQ_ASSERT(n > T(0), "quaternion::rotation: zero axis");
     if (!(n > T(0))) return identity();
-    const T s = std::sin(angle / T(2)) / n;
-    return {std::cos(angle / T(2)), s * axis.x, s * axis.y, s * axis.z};
+    const vec3<T> u = axis / n;  // |uᵢ| ≤ 1 even for a subnormal axis, where sin/n would overflow
+    const T s = std::sin(angle / T(2));
+    return {std::cos(angle / T(2)), s * u.x, s * u.y, s * u.z};
   }
 
   constexpr quaternion& operator+=(const quaternion& b) noexcept { w += b.w; x += b.x; y += b.y; z += b.z; return *this; }
@@ -162,13 +163,16 @@ constexpr vec3<T> rotate(const quaternion<T>& q, const vec3<T>& v) noexcept {
 // ---- exp, log, pow, slerp (spec 1.6.1) ----------------------------------------------------
 
 /// exp(m O + v) = eᵐ (cos|v| O + sin|v| v/|v|); exact power series, stable as |v| → 0.
+/// NaN-free for every finite q: |v| is the rescaled length (no overflow of |v|²), and eᵐ
+/// multiplies each component without overflowing on its own (detail::exp_factor), so a
+/// component is ±∞ only where its exact value is beyond the range of T.
 template <class T>
 quaternion<T> exp(const quaternion<T>& q) noexcept {
   const T angle = length(q.vector());
-  const T e = std::exp(q.w);
+  const detail::exp_factor<T> e(q.w);
   // sin(a)/a, with its Taylor series where the quotient loses accuracy.
   const T sinc = angle < T(1e-4) ? T(1) - angle * angle / T(6) : std::sin(angle) / angle;
-  return quaternion<T>::from_parts(e * std::cos(angle), (e * sinc) * q.vector());
+  return {e.times(std::cos(angle)), e.times(sinc * q.x), e.times(sinc * q.y), e.times(sinc * q.z)};
 }
 
 /// log q = log|q| O + atan2(|v|, m) v/|v|, empty when q = 0 or q is a negative real
@@ -180,9 +184,10 @@ std::optional<quaternion<T>> try_log(const quaternion<T>& q) noexcept {
   const T vector_length = length(q.vector());
   if (vector_length == T(0) && q.w < T(0)) return std::nullopt;
   const T angle = std::atan2(vector_length, q.w);
-  // angle / |v|, continuous as |v| → 0 with m > 0, where it tends to 1/m.
-  const T scale = vector_length > T(0) ? angle / vector_length : T(1) / q.w;
-  return quaternion<T>::from_parts(std::log(n), scale * q.vector());
+  // angle · v/|v| (|vᵢ/|v|| ≤ 1, so a subnormal |v| cannot overflow it), and 0 for v = 0,
+  // continuous as |v| → 0 with m > 0.
+  const vec3<T> vector_part = vector_length > T(0) ? angle * (q.vector() / vector_length) : vec3<T>::zero();
+  return quaternion<T>::from_parts(std::log(n), vector_part);
 }
 /// log q = log|q| O + atan2(|v|, m) v/|v|. Precondition: q is neither 0 nor a negative
 /// real (asserted; yields 0 if the handler returns).
@@ -193,12 +198,16 @@ quaternion<T> log(const quaternion<T>& q) noexcept {
   return result ? *result : quaternion<T>::zero();
 }
 
-/// qᵗ = exp(t log q), empty where log is.
+/// qᵗ = exp(t log q), empty where log is and where qᵗ is not representable (|q|ᵗ beyond the
+/// range of T, or t not finite).
 template <class T>
 std::optional<quaternion<T>> try_pow(const quaternion<T>& q, detail::non_deduced_t<T> t) noexcept {
   const auto l = try_log(q);
   if (!l) return std::nullopt;
-  return exp(t * *l);
+  const quaternion<T> result = exp(t * *l);
+  if (!std::isfinite(result.w) || !std::isfinite(result.x) || !std::isfinite(result.y) || !std::isfinite(result.z))
+    return std::nullopt;
+  return result;
 }
 /// qᵗ = exp(t log q); for a unit q = cos(θ/2) + sin(θ/2)u it is cos(tθ/2) + sin(tθ/2)u.
 /// Precondition: as log (asserted; yields the identity if the handler returns).
@@ -211,15 +220,22 @@ quaternion<T> pow(const quaternion<T>& q, detail::non_deduced_t<T> t) noexcept {
 
 /// Spherical linear interpolation of unit quaternions on the shortest arc (spec 1.6.1):
 ///   slerp(p, q; t) = sin((1−t)φ)/sin φ · p + sin(tφ)/sin φ · q,  cos φ = p·q,
-/// with q replaced by −q when p·q < 0, and normalized lerp when φ < 1e-9 (sin φ/φ = 1 to
-/// double precision there). t outside [0, 1] extrapolates along the same great circle.
-/// Precondition: p, q unit.
+/// with q replaced by −q when p·q < 0, and the normalized lerp p + t (q − p) when φ < 1e-9
+/// (sin φ/φ = 1 to double precision there; written so that slerp(p, p; t) = p exactly for
+/// every t, where (1 − t) p + t p would cancel catastrophically for large t). t outside
+/// [0, 1] extrapolates along the same great circle; a NaN t gives NaN components (no
+/// assertion). Precondition: p, q unit.
 template <class T>
 quaternion<T> slerp(const quaternion<T>& p, quaternion<T> q, detail::non_deduced_t<T> t) noexcept {
   if (dot(p, q) < T(0)) q = -q;
   // φ = 2 atan2(|p − q|, |p + q|) is accurate for every φ, unlike acos(p·q) near 0.
   const T phi = T(2) * std::atan2(norm(p - q), norm(p + q));
-  if (phi < T(1e-9)) return normalize((T(1) - t) * p + t * q);
+  if (phi < T(1e-9)) {
+    // |p + t (q − p)| ≥ 1 for unit p, q and every real t: only a non-finite t makes it fail.
+    const quaternion<T> lerp = p + t * (q - p);
+    const auto unit = try_normalize(lerp);
+    return unit ? *unit : lerp;
+  }
   const T s = std::sin(phi);
   return (std::sin((T(1) - t) * phi) / s) * p + (std::sin(t * phi) / s) * q;
 }

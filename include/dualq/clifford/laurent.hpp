@@ -298,7 +298,8 @@ constexpr std::optional<laurent<T, Lo2, Hi2>> try_window_cast(const laurent<T, L
 ///   b_0 = 1/a_0,  b_j = −(Σ_{i=1}^{j} a_i b_{j−i}) / a_0,
 /// and its coefficients up to ε^Hi need those of x up to ε^{Hi+2v}. So it exists exactly
 /// when x ≠ 0, v ≤ 0 (x is finite-nonzero in standard part, or infinite) and nothing was
-/// lost; an infinitesimal x (v > 0) has an infinite inverse whose terms are unknown.
+/// lost; an infinitesimal x (v > 0) has an infinite inverse whose terms are unknown. Empty
+/// also when a coefficient of the inverse is not representable (1/a_0 for a_0 = denorm_min).
 /// Example: 1/(1 + d²ε) = 1 − d²ε + d⁴ε² − … (the reflection versor, spec ch. 3 §3).
 template <class T, int Lo, int Hi>
 constexpr std::optional<laurent<T, Lo, Hi>> try_inverse(const laurent<T, Lo, Hi>& x) noexcept {
@@ -313,6 +314,7 @@ constexpr std::optional<laurent<T, Lo, Hi>> try_inverse(const laurent<T, Lo, Hi>
     T s = (j == 0) ? T(1) : T(0);
     for (int i = 1; i <= j; ++i) s -= x.coefficient(v + i) * b[j - i];
     b[j] = s / a0;
+    if (!dualq::detail::is_finite_value(b[j])) return std::nullopt;  // e.g. 1/denorm_min
     r.set_coefficient(j - v, b[j]);
   }
   return r;

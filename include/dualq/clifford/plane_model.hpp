@@ -333,13 +333,11 @@ multivector<T> rotor(T angle, const vec3<T>& axis) noexcept {
 /// The rotor by `angle` about the line `axis` (direction ≠ 0, any length):
 /// exp(−(θ/2) λ(L̂)) = cos(θ/2) − sin(θ/2) λ(L̂), L̂ = (v, m)/|v|             (spec II 3)
 /// Precondition: axis.direction ≠ 0 (asserted; the identity if the handler returns).
+/// (It is the image of dual_quaternion::rotation(angle, axis), which divides the line by |v|
+/// before scaling, so a subnormal direction cannot overflow sin(θ/2)/|v|.)
 template <class T>
 multivector<T> rotor(T angle, const dualq::line<T>& axis) noexcept {
-  const T n = length(axis.direction);
-  DUALQ_ASSERT(n > T(0), "plane_model::rotor: axis line has zero direction");
-  if (!(n > T(0))) return multivector<T>::scalar(T(1));
-  const T c = std::cos(angle / T(2)), s = std::sin(angle / T(2));
-  return multivector<T>::scalar(c) - (s / n) * line(axis.direction, axis.moment);
+  return from_dual_quaternion(dual_quaternion<T>::rotation(angle, axis));
 }
 
 /// The motor of the screw motion: rotation by `angle` about `axis` and translation by
