@@ -283,3 +283,43 @@ TEMPLATE_TEST_CASE("dual atan2 with a large representable derivative", "[extreme
   // Beyond the range the derivative is not representable: empty.
   CHECK_FALSE(try_atan2(dual_number<T>{T(1e-20), maximum<T>}, dual_number<T>{T(1e-20), -maximum<T>}).has_value());
 }
+
+TEMPLATE_TEST_CASE("lines with tiny directions", "[extremes][geometry]", float, double) {
+  using T = TestType;
+  const T d = std::is_same<T, float>::value ? T(1e-23) : T(1e-170);  // |v|² underflows
+  // L1: the x axis; L2: parallel to it through (0, 1, 0), moment (0, 1, 0) × (d, 0, 0) = (0, 0, −d);
+  // L3: through (0, 0, 2) along y, moment (0, 0, 2) × (0, d, 0) = (−2d, 0, 0). Direct geometry:
+  // dist(L1, L2) = 1, dist(L1, L3) = 2, L1 ⟂ L3 with dual angle π/2 + 2 ε (L3 lies at +2 along
+  // n = v1 × v3 ∝ z); the point of L2 nearest O is (0, 1, 0).
+  const line<T> l1{{d, T(0), T(0)}, vec3<T>::zero()};
+  const line<T> l2{{d, T(0), T(0)}, {T(0), T(0), -d}};
+  const line<T> l3{{T(0), d, T(0)}, {T(-2) * d, T(0), T(0)}};
+  const T tol = T(8) * epsilon<T>;  // a few roundings of values of size ≤ 2
+  const auto parallel = try_distance(l1, l2);
+  REQUIRE(parallel.has_value());
+  CHECK(close(*parallel, T(1), tol));
+  const auto skew = try_distance(l1, l3);
+  REQUIRE(skew.has_value());
+  CHECK(close(*skew, T(2), tol));
+  const auto nearest = try_closest_point_to_origin(l2);
+  REQUIRE(nearest.has_value());
+  CHECK(close(*nearest, point<T>::at({T(0), T(1), T(0)}), tol));
+  const auto angle = try_dual_angle(l1, l3);
+  REQUIRE(angle.has_value());
+  CHECK(close(*angle, dual_number<T>{T(1.57079632679489661923), T(2)}, tol));
+  CHECK_FALSE(try_dual_angle(l1, l2).has_value());  // parallel: not defined
+}
+
+TEMPLATE_TEST_CASE("distances with subnormal normals and directions", "[extremes][geometry]", float, double) {
+  using T = TestType;
+  const T dm = denorm<T>;
+  // The plane x + y + z = 0 with normal (3dm, 3dm, 3dm): the point (1, 1, 1) is at 3/√3 = √3.
+  const auto to_plane = try_distance(point<T>::at({T(1), T(1), T(1)}), plane<T>{{T(3) * dm, T(3) * dm, T(3) * dm}, T(0)});
+  REQUIRE(to_plane.has_value());
+  CHECK(close(*to_plane, std::sqrt(T(3)), T(4) * epsilon<T>));
+  // The line through O along (dm, dm, 2dm) ∥ (1, 1, 2): the point (1, 0, 0) is at
+  // |(1, 0, 0) × (1, 1, 2)|/|(1, 1, 2)| = |(0, −2, 1)|/√6 = √(5/6).
+  const auto to_line = try_distance(point<T>::at({T(1), T(0), T(0)}), line<T>{{dm, dm, T(2) * dm}, vec3<T>::zero()});
+  REQUIRE(to_line.has_value());
+  CHECK(close(*to_line, std::sqrt(T(5) / T(6)), T(4) * epsilon<T>));
+}

@@ -134,11 +134,15 @@ bool on(const point<T>& x, const plane<T>& p, detail::geometry_scalar_t<T> toler
 /// Signed distance from the mass-point (p; m) to the plane (N; d), positive on the side N
 /// points to:  (N·p + d m)/(|N| m), the ε part of P·Π over |N| m, or empty when |N| = 0 (the
 /// plane at infinity or no plane) or m = 0 (a point at infinity).                 (spec 1.3.2)
+/// Computed on the unit plane (N̂; d̂) = (N; d)/|N| (try_normalize, rescaled), so a subnormal
+/// or huge normal loses nothing: (N̂·p + d̂ m)/m.
 template <class T>
 std::optional<T> try_distance(const point<T>& x, const plane<T>& p) noexcept {
-  const T normal_length = length(p.normal);
-  if (!(normal_length > T(0)) || x.mass == T(0)) return std::nullopt;
-  return (dot(p.normal, x.weighted_position) + p.offset * x.mass) / (normal_length * x.mass);
+  const auto unit = try_normalize(p);
+  if (!unit || x.mass == T(0)) return std::nullopt;
+  const T result = (dot(unit->normal, x.weighted_position) + unit->offset * x.mass) / x.mass;
+  if (!std::isfinite(result)) return std::nullopt;
+  return result;
 }
 /// Signed distance (N·p + d m)/(|N| m) from the mass-point (p; m) to the plane (N; d); for a
 /// unit mass (N·p + d)/|N|, positive on the side the normal points to.            (spec 1.3.2)
@@ -317,11 +321,15 @@ bool on(const line<T>& l, const plane<T>& p, detail::geometry_scalar_t<T> tolera
 /// Distance from the mass-point (p; w) to the line (v, m):  |p × v − w m|/(|w||v|), i.e.
 /// |p × v − m|/|v| for a unit mass, or empty when v = 0 (a line at infinity) or w = 0 (a point
 /// at infinity).                                                                 (spec 1.3.3)
+/// Computed on the unit line (v̂, m̂) = (v, m)/|v| (try_unit_line, rescaled), so a subnormal
+/// or huge direction loses nothing: |p × v̂ − w m̂|/|w|.
 template <class T>
 std::optional<T> try_distance(const point<T>& x, const line<T>& l) noexcept {
-  const T v = length(l.direction);
-  if (!(v > T(0)) || x.mass == T(0)) return std::nullopt;
-  return length(cross(x.weighted_position, l.direction) - x.mass * l.moment) / (std::fabs(x.mass) * v);
+  const auto unit = try_unit_line(l);
+  if (!unit || x.mass == T(0)) return std::nullopt;
+  const T result = length(cross(x.weighted_position, unit->direction) - x.mass * unit->moment) / std::fabs(x.mass);
+  if (!std::isfinite(result)) return std::nullopt;
+  return result;
 }
 /// Distance |p × v − w m|/(|w||v|) from the mass-point (p; w) to the line (v, m). (spec 1.3.3)
 /// Precondition: v ≠ 0 and w ≠ 0 (asserted; yields 0 if the handler returns).
@@ -337,12 +345,13 @@ template <class T> std::optional<T> try_distance(const line<T>& l, const point<T
 template <class T> T distance(const line<T>& l, const point<T>& x) noexcept { return distance(x, l); }
 
 /// The point of the line (v, m) nearest the origin, v × m/|v|² (unit mass), or empty when
-/// v = 0 (a line at infinity).                                                    (spec 1.3.3)
+/// v = 0 (a line at infinity) or the point is not representable. Computed on the unit line
+/// (try_unit_line, rescaled) as v̂ × m̂, so |v|² never under- or overflows.         (spec 1.3.3)
 template <class T>
 std::optional<point<T>> try_closest_point_to_origin(const line<T>& l) noexcept {
-  const T v2 = length_squared(l.direction);
-  if (!(v2 > T(0))) return std::nullopt;
-  const vec3<T> position = cross(l.direction, l.moment) / v2;
+  const auto unit = try_unit_line(l);
+  if (!unit) return std::nullopt;
+  const vec3<T> position = cross(unit->direction, unit->moment);
   if (!detail::geometry_finite(position)) return std::nullopt;
   return point<T>::at(position);
 }
@@ -439,15 +448,18 @@ T geometry_parallel_line_distance(const line<T>& a, const line<T>& b) noexcept {
 ///       n = v1 × v2/|v1 × v2| (the foot on L2 minus the foot on L1, dotted with n).
 /// (spec 1.3.3; near-parallel lines are cut off at the tolerance because d is ill-conditioned
 /// there: its relative error is ε/sin θ.)
+/// Computed on the unit lines (try_unit_line, rescaled), so tiny or huge directions lose
+/// nothing: θ = atan2(|v̂1 × v̂2|, v̂1·v̂2), d = −(v̂1·m̂2 + v̂2·m̂1)/|v̂1 × v̂2|.
 template <class T>
 std::optional<dual_number<T>> try_dual_angle(const line<T>& a, const line<T>& b,
                                              detail::geometry_scalar_t<T> tolerance = default_tolerance<T>) noexcept {
-  const vec3<T> normal = cross(a.direction, b.direction);
-  const T sine_scale = length(normal);
-  const T va = length(a.direction);
-  const T vb = length(b.direction);
-  if (!(va > T(0)) || !(vb > T(0)) || sine_scale <= tolerance * va * vb) return std::nullopt;
-  return dual_number<T>{std::atan2(sine_scale, dot(a.direction, b.direction)), -reciprocal_product(a, b) / sine_scale};
+  const auto ua = try_unit_line(a), ub = try_unit_line(b);
+  if (!ua || !ub) return std::nullopt;
+  const T sine = length(cross(ua->direction, ub->direction));
+  if (!(sine > tolerance)) return std::nullopt;
+  const dual_number<T> result{std::atan2(sine, dot(ua->direction, ub->direction)), -reciprocal_product(*ua, *ub) / sine};
+  if (!std::isfinite(result.dual)) return std::nullopt;
+  return result;
 }
 /// The dual angle θ̂ = θ + ε d of two lines: L̂1·L̂2 = cos(θ + ε d) = cos θ − d sin θ ε, with
 /// θ = ∠(v1, v2) ∈ [0, π] and d = −(v1·m2 + v2·m1)/|v1 × v2| the signed distance from L1 to
@@ -469,13 +481,18 @@ dual_number<T> dual_angle(const line<T>& a, const line<T>& b) noexcept {
 ///   |v1·m2 + v2·m1|/|v1 × v2|                            for skew or meeting lines,
 ///   |c2 × v1 − m1|/|v1|, c2 = v2 × m2/|v2|²               for parallel lines,
 /// the parallel branch taken when |v1 × v2| ≤ default_tolerance·|v1||v2| (the same cut as
-/// dual_angle; there both formulas agree to O(√ε·size)).                           (spec 1.3.3)
+/// dual_angle; there both formulas agree to O(√ε·size)). Computed on the unit lines
+/// (try_unit_line, rescaled), so tiny or huge directions lose nothing; empty also when a
+/// unit line or the distance is not representable.                               (spec 1.3.3)
 template <class T>
 std::optional<T> try_distance(const line<T>& a, const line<T>& b) noexcept {
-  if (!(length(a.direction) > T(0)) || !(length(b.direction) > T(0))) return std::nullopt;
-  if (detail::geometry_directions_parallel(a.direction, b.direction, default_tolerance<T>))
-    return detail::geometry_parallel_line_distance(a, b);
-  return std::fabs(reciprocal_product(a, b)) / length(cross(a.direction, b.direction));
+  const auto ua = try_unit_line(a), ub = try_unit_line(b);
+  if (!ua || !ub) return std::nullopt;
+  const T result = detail::geometry_directions_parallel(ua->direction, ub->direction, default_tolerance<T>)
+                       ? detail::geometry_parallel_line_distance(*ua, *ub)
+                       : std::fabs(reciprocal_product(*ua, *ub)) / length(cross(ua->direction, ub->direction));
+  if (!std::isfinite(result)) return std::nullopt;
+  return result;
 }
 /// Distance between two lines: |v1·m2 + v2·m1|/|v1 × v2|, or for parallel lines the distance
 /// from a point of L2 to L1 (see try_distance(line, line)).                      (spec 1.3.3)
