@@ -323,3 +323,46 @@ TEMPLATE_TEST_CASE("distances with subnormal normals and directions", "[extremes
   REQUIRE(to_line.has_value());
   CHECK(close(*to_line, std::sqrt(T(5) / T(6)), T(4) * epsilon<T>));
 }
+
+TEMPLATE_TEST_CASE("point-model checked twins never assert on infinite parts", "[extremes][point_model]", float, double) {
+  using T = TestType;
+  namespace pm = dualq::point_model;
+  const pm::multivector<T> p = pm::point(vec3<T>{T(1), T(2), T(3)});
+  pm::multivector<T> l = pm::line(vec3<T>{T(1), T(0), T(0)}, vec3<T>{T(0), T(0), T(0)});
+  l[clifford::blade4::e01].set_coefficient(-1, T(1));  // a 1/ε part: not a finite line
+  assertion_probe probe;
+  CHECK_FALSE(pm::try_distance_point_line(p, l).has_value());
+  // P·P = e0² + … carries a 1/ε part (the point metric): not a finite element.
+  const vec3<T> eye{T(0), T(0), T(5)};
+  const dualq::plane<T> screen{vec3<T>::unit_z(), T(0)};
+  CHECK_FALSE(pm::try_pseudo_perspective(eye, screen, p * p).has_value());
+  CHECK(probe.failures() == 0);
+  // A finite point is still mapped: the point (1, 2, 3) of unit mass, eye height 5.
+  CHECK(pm::try_pseudo_perspective(eye, screen, p).has_value());
+  // The unit-direction line along x through O: the point (1, 2, 3) is at √(2² + 3²) = √13.
+  const auto d = pm::try_distance_point_line(p, pm::line(vec3<T>{denorm<T>, T(0), T(0)}, vec3<T>::zero()));
+  REQUIRE(d.has_value());
+  CHECK(close(*d, std::sqrt(T(13)), T(4) * epsilon<T> * T(4)));
+}
+
+TEMPLATE_TEST_CASE("model pseudo-perspectives reject what perspective rejects", "[extremes][perspective]", float, double) {
+  using T = TestType;
+  namespace pm = dualq::point_model;
+  namespace gm = dualq::plane_model;
+  // The eye at a subnormal height above z = 0: 1/h overflows, perspective<T> rejects it.
+  const vec3<T> eye{T(0), T(0), denorm<T>};
+  const vec3<T> through = vec3<T>::zero(), normal = vec3<T>::unit_z();
+  CHECK_FALSE(dualq::perspective<T>::try_pseudo(eye, through, normal).has_value());
+  assertion_probe probe;
+  CHECK_FALSE(pm::try_pseudo_perspective(eye, through, normal, pm::point(vec3<T>{T(1), T(2), T(3)})).has_value());
+  CHECK_FALSE(gm::try_pseudo_perspective(eye, through, normal, gm::point(vec3<T>{T(1), T(2), T(3)})).has_value());
+  // Coordinates whose squares overflow: the point model is empty, never NaN, never asserting.
+  const T huge = std::is_same<T, float>::value ? T(1.8e19) : T(1.3e154);
+  const vec3<T> far_eye{T(0), T(0), T(5)};
+  const auto far = pm::try_pseudo_perspective(far_eye, through, normal, pm::point(vec3<T>{huge, huge, huge}));
+  if (far) {
+    for (const auto& c : far->coefficients)
+      for (int k = c.lowest; k <= c.highest; ++k) CHECK(std::isfinite(c.coefficient(k)));
+  }
+  CHECK(probe.failures() == 0);
+}

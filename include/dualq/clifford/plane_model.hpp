@@ -25,6 +25,7 @@
 #include "../dual_quaternion.hpp"
 #include "../elements.hpp"
 #include "../geometry.hpp"
+#include "../perspective.hpp"
 #include "../quaternion.hpp"
 #include "../vec3.hpp"
 #include "algebra.hpp"
@@ -410,19 +411,24 @@ multivector<T> orthogonal_projection(const multivector<T>& a, const multivector<
 ///   Pseudo(X) = T_F D(T_{N/h} D(T̃_F X T_F) T̃_{N/h}) T̃_F,
 ///   h = (E − Q)·N (eye height, ≠ 0), F = E − hN (the foot of the eye on S).
 /// On mass-points it is the matrix M_pseudo/h of spec 1.7.4: fixes S, sends E to infinity.
-/// Empty when h = 0 (eye on S) or N = 0.
+/// Empty exactly when dualq::perspective<T>::try_pseudo is (h = 0 to working precision: eye
+/// on S; N = 0; 1/h overflows), and when the image is not representable.
 template <class T>
 std::optional<multivector<T>> try_pseudo_perspective(const vec3<T>& eye, const vec3<T>& through,
                                                      const vec3<T>& normal, const multivector<T>& x) noexcept {
-  const std::optional<vec3<T>> n = try_normalize(normal);
-  if (!n) return std::nullopt;
-  const T h = dot(eye - through, *n);
-  if (h == T(0) || !std::isfinite(h)) return std::nullopt;
-  const vec3<T> foot = eye - h * *n;
-  const multivector<T> to_foot = translator(foot), shear = translator((T(1) / h) * *n);
+  // The setup of dualq::perspective<T>: the same unit normal, height and foot, and the same
+  // rejection of heights within the rounding noise or with an overflowing 1/h.
+  const auto map = dualq::perspective<T>::try_pseudo(eye, through, normal);
+  if (!map) return std::nullopt;
+  const vec3<T> n = map->screen().normal;
+  const T h = map->height();
+  const multivector<T> to_foot = translator(map->foot()), shear = translator((T(1) / h) * n);
   const multivector<T> y = clifford::reverse(to_foot) * x * to_foot;  // translate by −F
   const multivector<T> z = clifford::dual(clifford::sandwich(shear, clifford::dual(y)));
-  return apply(to_foot, z);
+  const multivector<T> result = apply(to_foot, z);
+  for (const T c : result.coefficients)
+    if (!std::isfinite(c)) return std::nullopt;  // an image beyond the range of T
+  return result;
 }
 /// Pseudo-perspective (see try_pseudo_perspective). Precondition: h ≠ 0, N ≠ 0 (asserted;
 /// X unchanged if the handler returns).

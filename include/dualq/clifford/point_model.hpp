@@ -41,6 +41,7 @@
 #include "algebra.hpp"
 #include "laurent.hpp"
 #include "plane_model.hpp"
+#include "../perspective.hpp"
 
 namespace dualq::point_model {
 
@@ -305,15 +306,22 @@ T distance_point_point(const multivector<T>& p, const multivector<T>& q) noexcep
 }
 /// Distance from the point X (mass m ≠ 0) to the line L = (v, m_L), v ≠ 0: the e0-part of
 /// X ∧ L is I4 (m m_L − x × v) (the e023, e013, e012 coefficients), so the distance is
-/// |e0-part| / (|m| |v|). Empty when m = 0 or v = 0 (a line at infinity).
+/// |e0-part| / (|m| |v|). Computed with the unit line L/|v| (dualq::try_unit_line, rescaled,
+/// so a subnormal |v| loses nothing). Empty when m = 0, v = 0 (a line at infinity), X or L
+/// has an infinite (1/ε) part, or the distance is not representable.
 template <class T>
 std::optional<T> try_distance_point_line(const multivector<T>& point_x, const multivector<T>& line_x) noexcept {
-  const T m = detail::st(point_x, blade::e0);
-  const T n = length(extract_line(line_x).direction);
-  if (m == T(0) || !(n > T(0))) return std::nullopt;
-  const multivector<T> w = point_x ^ line_x;
-  const vec3<T> e0_part{standard_part(w[blade::e023]), standard_part(w[blade::e013]), standard_part(w[blade::e012])};
-  return length(e0_part) / (n * std::fabs(m));
+  const auto x = try_standard_part(point_x), l = try_standard_part(line_x);
+  if (!x || !l) return std::nullopt;
+  const T m = detail::st(*x, blade::e0);
+  const auto unit = try_unit_line(extract_line(*l));
+  if (m == T(0) || !unit) return std::nullopt;
+  const auto w = try_standard_part(*x ^ line(*unit));
+  if (!w) return std::nullopt;
+  const vec3<T> e0_part{detail::st(*w, blade::e023), detail::st(*w, blade::e013), detail::st(*w, blade::e012)};
+  const T result = length(e0_part) / std::fabs(m);
+  if (!std::isfinite(result)) return std::nullopt;
+  return result;
 }
 /// Distance point–line (see try_distance_point_line). Precondition: m ≠ 0, v ≠ 0 (asserted;
 /// yields 0 if the handler returns).
@@ -579,14 +587,21 @@ struct perspective_setup {
   T height;        // h = (E − Q)·N = E·N + d
   vec3<T> foot;    // F = E − h N
 };
+/// The setup of dualq::perspective<T> (the same normalization and the same rejection of
+/// heights within the rounding noise or with an overflowing 1/h), so both are empty alike.
 template <class T>
 std::optional<perspective_setup<T>> try_setup(const vec3<T>& eye, const dualq::plane<T>& s) noexcept {
-  const auto n = try_normalize(s.normal);
-  if (!n) return std::nullopt;
-  const T d = s.offset / length(s.normal);
-  const T h = dot(eye, *n) + d;
-  if (!(std::fabs(h) > T(0)) || !std::isfinite(h)) return std::nullopt;
-  return perspective_setup<T>{*n, d, h, eye - h * *n};
+  const auto map = dualq::perspective<T>::try_pseudo(eye, s);
+  if (!map) return std::nullopt;
+  return perspective_setup<T>{map->screen().normal, map->screen().offset, map->height(), map->foot()};
+}
+/// Whether every stored coefficient of x is a finite number (no NaN, no ±∞).
+template <class T>
+bool all_coefficients_finite(const multivector<T>& x) noexcept {
+  for (const auto& c : x.coefficients)
+    for (int k = c.lowest; k <= c.highest; ++k)
+      if (!std::isfinite(c.coefficient(k))) return false;
+  return true;
 }
 }  // namespace detail
 
@@ -594,15 +609,21 @@ std::optional<perspective_setup<T>> try_setup(const vec3<T>& eye, const dualq::p
 ///   Pseudo(X) = T_F D(T_{N/h} D(T̃_F X T_F) T̃_{N/h}) T̃_F
 /// with point-model translators, the combinatorial D, unit N, h = (E − Q)·N and the foot
 /// F = E − hN. Each step keeps the standard part (exact, spec N10d). On points it is the
-/// 4x4 matrix M_pseudo/h: fixes S pointwise, sends E to infinity. Empty when h = 0 (eye on S)
-/// or S has a zero normal.
+/// 4x4 matrix M_pseudo/h: fixes S pointwise, sends E to infinity. Empty exactly when
+/// dualq::perspective<T>::try_pseudo is (h = 0 to working precision: eye on S; S has a zero
+/// normal), when a step leaves an infinite (1/ε) part (X is not a finite element, e.g. P·P),
+/// and when the image is not representable (coordinates whose squares overflow).
 template <class T>
 std::optional<multivector<T>> try_pseudo_perspective(const vec3<T>& eye, const dualq::plane<T>& s, const multivector<T>& x) noexcept {
   const auto setup = detail::try_setup(eye, s);
   if (!setup) return std::nullopt;
-  multivector<T> y = standard_part(sandwich(translator(-setup->foot), x));
-  y = dual(standard_part(sandwich(translator(setup->normal / setup->height), dual(y))));
-  return standard_part(sandwich(translator(setup->foot), y));
+  const auto moved = try_standard_part(sandwich(translator(-setup->foot), x));
+  if (!moved) return std::nullopt;
+  const auto sheared = try_standard_part(sandwich(translator(setup->normal / setup->height), dual(*moved)));
+  if (!sheared) return std::nullopt;
+  const auto result = try_standard_part(sandwich(translator(setup->foot), dual(*sheared)));
+  if (!result || !detail::all_coefficients_finite(*result)) return std::nullopt;
+  return result;
 }
 /// The pseudo-perspective (see try_pseudo_perspective). Precondition: the eye is not on S and
 /// S has a normal (asserted; if the handler returns, yields X's standard part).
