@@ -366,3 +366,20 @@ TEMPLATE_TEST_CASE("model pseudo-perspectives reject what perspective rejects", 
   }
   CHECK(probe.failures() == 0);
 }
+
+TEST_CASE("basis_vector and flip_basis_vector assert on an out-of-range index", "[extremes][clifford]") {
+  using mv = clifford::pga<double>;
+  const mv x = mv::basis_vector(1, 2.0) + mv::scalar(3.0);
+  assertion_probe probe;
+  // Indices 0..3 are e0..e3; 4 and 32 do not exist (32 would shift past the width of unsigned).
+  CHECK(mv::basis_vector(4) == mv::zero());
+  CHECK(mv::basis_vector(32) == mv::zero());
+  CHECK(mv::basis_vector(-1) == mv::zero());
+  CHECK(probe.failures() == assertion_probe::expected(3));
+  CHECK(clifford::flip_basis_vector(x, 32) == x);
+  CHECK(probe.failures() == assertion_probe::expected(4));
+  // In range: e1 ↦ −e1.
+  CHECK(clifford::flip_basis_vector(x, 1) == mv::scalar(3.0) - mv::basis_vector(1, 2.0));
+  CHECK(mv::basis_vector(3)[8u] == 1.0);
+  CHECK(probe.failures() == assertion_probe::expected(4));
+}

@@ -181,8 +181,11 @@ struct multivector {
     r.coefficients[mask & pseudoscalar_mask] = s;
     return r;
   }
-  /// s · e_{first_index + bit}
+  /// s · e_{first_index + bit}. Precondition: 0 ≤ bit < dimension (asserted, as
+  /// vec3::operator[]; yields zero otherwise, never a shift past the width of unsigned).
   static constexpr multivector basis_vector(int bit, const Scalar& s = Scalar(1)) noexcept {
+    DUALQ_ASSERT(bit >= 0 && bit < dimension, "multivector::basis_vector: index out of range");
+    if (bit < 0 || bit >= dimension) return multivector();
     return blade(1u << static_cast<unsigned>(bit), s);
   }
   /// The unit pseudoscalar e_{all} (e0123 for the four-dimensional models, e123 for Cl(3,0)).
@@ -376,8 +379,12 @@ constexpr multivector<S, M> clifford_conjugate(const multivector<S, M>& a) noexc
 /// The automorphism e_bit ↦ −e_bit (other basis vectors fixed): blades containing e_bit
 /// change sign. In the plane model bit 0 gives e0 ↦ −e0, the image of the DQ dual
 /// conjugate (spec II 2.1).
+/// Precondition: 0 ≤ bit < dimension (asserted; yields `a` unchanged otherwise).
 template <class S, class M>
 constexpr multivector<S, M> flip_basis_vector(const multivector<S, M>& a, int bit) noexcept {
+  constexpr int dimension = multivector<S, M>::dimension;
+  DUALQ_ASSERT(bit >= 0 && bit < dimension, "flip_basis_vector: index out of range");
+  if (bit < 0 || bit >= dimension) return a;
   const unsigned b = 1u << static_cast<unsigned>(bit);
   return detail::signed_copy(a, [b](unsigned i) { return (i & b) != 0u ? -1 : 1; });
 }
