@@ -8,6 +8,8 @@
 //                            no rigidity check
 //     dualq_from_mat4        from_mat4(m) → std::optional (checks rigidity first: |RᵀR − I|,
 //                            det R, bottom row), then Shepperd's method
+//     dualq_from_rigid_mat4  from_rigid_mat4(m): the same without the check (matrices known
+//                            to be rigid), like glm_dualquat_cast
 #include <dualq/convert.hpp>
 
 #include "support.hpp"
@@ -112,11 +114,28 @@ void from_mat4_dualq(benchmark::State& state) {
 }
 
 template <class T>
+void from_rigid_mat4_dualq(benchmark::State& state) {
+  std::vector<mat4<T>> src;
+  for (const auto& q : motions<T>()) src.push_back(from_glm(glm_matrix_of(q)));
+  std::vector<dual_quaternion<T>> dst(count);
+  for (std::size_t i = 0; i < count; ++i) dst[i] = from_rigid_mat4(src[i]);
+  std::vector<rigid12<T>> got;
+  for (const auto& q : dst) got.push_back(to_rigid12(q));
+  if (!agree(state, max_difference(got, reference<T>()), convert_tolerance<T>, "dualq from_rigid_mat4 vs glm")) return;
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < count; ++i) dst[i] = from_rigid_mat4(src[i]);
+    escape(dst);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * count));
+}
+
+template <class T>
 void register_all() {
   add<T>("to_mat4_1024", "glm_mat3x4_cast", to_mat4_glm<T>);
   add<T>("to_mat4_1024", "dualq_to_mat4", to_mat4_dualq<T>);
   add<T>("from_mat4_1024", "glm_dualquat_cast", from_mat4_glm<T>);
   add<T>("from_mat4_1024", "dualq_from_mat4", from_mat4_dualq<T>);
+  add<T>("from_mat4_1024", "dualq_from_rigid_mat4", from_rigid_mat4_dualq<T>);
 }
 
 }  // namespace

@@ -289,3 +289,38 @@ TEMPLATE_TEST_CASE("agreement with GLM's dualquat conversions (mat3x4_cast is tr
     CHECK(close(from_glm(glm::inverse(to_glm(q))), quaternion_conjugate(q), tol));
   }
 }
+
+TEMPLATE_TEST_CASE("from_rigid_mat4 is from_mat4 without the check", "[convert]", float, double) {
+  using T = TestType;
+  random_source<T> rng(131);
+  // Shepperd + the translation product (components ≤ 4.4), as the round-trip test above; the
+  // checked path renormalizes q0, which moves it by a rounding of a unit quaternion.
+  const T tol = T(64) * epsilon<T> * T(8);
+  for (int i = 0; i < random_cases; ++i) {
+    const T angle = i % 3 == 0 ? test::pi<T> : rng.angle();  // half turns included
+    const auto [q, m] = random_rigid(rng, angle);
+    const mat4<T> ours = from_glm(m);
+    const dual_quaternion<T> fast = from_rigid_mat4(ours);
+    const auto checked = from_mat4(ours);
+    REQUIRE(checked.has_value());
+    CHECK(close(fast, *checked, tol));
+    CHECK(close_up_to_sign(fast, q, tol));
+    CHECK(fast.real.w >= T(0));
+    CHECK(is_unit(fast, T(16) * epsilon<T>));
+    // Against GLM's own (unchecked) matrix → dual quaternion conversion.
+    const glm_mat3x4<T> rows(glm::transpose(glm::mat<4, 3, T, glm::defaultp>(m)));
+    CHECK(close_up_to_sign(fast, from_glm(glm::dualquat_cast(rows)), tol));
+  }
+  SECTION("a non-rigid matrix is a precondition failure in debug builds") {
+    assertion_probe probe;
+    mat4<T> scaled = mat4<T>::identity();
+    scaled(0, 0) = T(2);
+    const dual_quaternion<T> result = from_rigid_mat4(scaled);
+    CHECK(probe.failures() == assertion_probe::expected(1));
+#ifndef NDEBUG
+    CHECK(result == dual_quaternion<T>::identity());  // the documented fallback
+#else
+    static_cast<void>(result);  // unchecked in release builds: any value
+#endif
+  }
+}

@@ -158,6 +158,14 @@ constexpr T default_tolerance = std::is_same<T, float>::value ? T(3.5e-4) : T(1.
 #define DUALQ_SLOW_PATH
 #endif
 
+/// Inlines a small hot function whose size estimate (a few branches, a square root with its
+/// errno path) would keep GCC from inlining it into loops (measured in bench/bench_convert).
+#if defined(__GNUC__) || defined(__clang__)
+#define DUALQ_ALWAYS_INLINE [[gnu::always_inline]] inline
+#else
+#define DUALQ_ALWAYS_INLINE inline
+#endif
+
 #ifndef DUALQ_ASSERT
 #ifdef NDEBUG
 #define DUALQ_ASSERT(condition, message) static_cast<void>(0)

@@ -4,6 +4,7 @@
 //   to_mat4(q)             [[R, t], [0, 1]],  R = to_mat3(q0),  t = 2 vec(q1 q0*)
 //   from_mat4(m)           q0 = Shepperd(R) (scalar ≥ 0),  q1 = ½ t q0;  empty if m is not rigid
 //   try_from_mat4(m, tol)  the same (the checked-twin name of the error policy)
+//   from_rigid_mat4(m)     the same formula without the check, for matrices known to be rigid
 //   to_plane_mat4(q)       M^{−T} = [[R, 0], [−tᵀ R, 1]]          acts on (N; d)
 //   to_line_mat6(q)        [[R, 0], [[t]× R, R]]                   acts on (v; m)
 //
@@ -62,16 +63,30 @@ constexpr vec3<T> translation_column(const mat4<T>& m) noexcept { return {m(0, 3
 ///   the bottom row is (0, 0, 0, 1) (each entry within tolerance),
 ///   R is a rotation: |RᵀR − I|∞ ≤ tolerance and det R > 0 (see is_rotation),
 ///   t is finite.
-/// Scalings, shears, reflections (det R < 0) and projective rows fail.
+/// Scalings, shears, reflections (det R < 0) and projective rows fail. About 50 flops and
+/// one branch: every deviation goes into one maximum and one sum (NaN as soon as an entry is
+/// not finite; t − t is 0 for a finite t and NaN otherwise), see detail::orthogonality_defect.
 template <class T>
-bool is_rigid(const mat4<T>& m, T tolerance = default_tolerance<T>) noexcept {
-  for (std::size_t j = 0; j < 3; ++j)
-    if (!(std::fabs(m(3, j)) <= tolerance)) return false;
-  if (!(std::fabs(m(3, 3) - T(1)) <= tolerance)) return false;
+DUALQ_ALWAYS_INLINE bool is_rigid(const mat4<T>& m, T tolerance = default_tolerance<T>) noexcept {
+  using detail::larger;
+  const mat3<T> r = linear_block(m);
   const vec3<T> t = translation_column(m);
-  if (!std::isfinite(t.x) || !std::isfinite(t.y) || !std::isfinite(t.z)) return false;
-  return is_rotation(linear_block(m), tolerance);
+  const detail::orthogonality_defect<T> defect(r);
+  const T corner = m(3, 3) - T(1);
+  const T largest = larger(larger(defect.largest, std::fabs(corner)),
+                           larger(larger(std::fabs(m(3, 0)), std::fabs(m(3, 1))), std::fabs(m(3, 2))));
+  const T sum = (defect.sum + corner) + ((m(3, 0) + m(3, 1)) + m(3, 2)) + ((t.x - t.x) + (t.y - t.y) + (t.z - t.z));
+  return largest <= tolerance && sum == sum && determinant(r) > T(0);
 }
+
+namespace detail {
+/// q0 = Shepperd(R), q1 = ½ t q0 for m = [[R, t], [0, 1]] (spec 1.9.2), no check, no
+/// renormalization (unit to rounding when m is rigid to rounding).
+template <class T>
+DUALQ_ALWAYS_INLINE dual_quaternion<T> shepperd_motion(const mat4<T>& m) noexcept {
+  return dual_quaternion<T>::from_rotation_translation(from_mat3(linear_block(m)), translation_column(m));
+}
+}  // namespace detail
 
 /// The unit dual quaternion of the rigid motion m = [[R, t], [0, 1]] (spec 1.9.2):
 ///   q0 = Shepperd(R) (the representative with scalar part ≥ 0, renormalized),  q1 = ½ t q0
@@ -87,10 +102,28 @@ std::optional<dual_quaternion<T>> try_from_mat4(const mat4<T>& m, T tolerance = 
 /// The design.md name of try_from_mat4 (same semantics, same result): a matrix that is not
 /// a rigid motion within `tolerance` gives an empty optional. Both names exist because
 /// design.md lists `from_mat4(m) → std::optional` while the error policy names checked
-/// twins `try_…`; from_mat4 simply calls try_from_mat4, there is no unchecked variant.
+/// twins `try_…`; from_mat4 simply calls try_from_mat4. The unchecked fast path is
+/// from_rigid_mat4.
 template <class T>
 std::optional<dual_quaternion<T>> from_mat4(const mat4<T>& m, T tolerance = default_tolerance<T>) noexcept {
   return try_from_mat4(m, tolerance);
+}
+
+/// The unit dual quaternion of a matrix the caller KNOWS is rigid, without the rigidity check
+/// of from_mat4 (the same formula: q0 = Shepperd(R), q1 = ½ t q0, spec 1.9.2, but without the
+/// renormalization of q0, which is unit to rounding for a rigid m): as cheap as GLM's
+/// unchecked dualquat_cast. For matrices of unknown origin use from_mat4.
+/// Precondition: m is rigid within the default tolerance (checked only in debug builds, by
+/// DUALQ_ASSERT; the identity is returned if the handler returns). In release builds a
+/// non-rigid m gives a meaningless, possibly non-unit or NaN, result.
+template <class T>
+dual_quaternion<T> from_rigid_mat4(const mat4<T>& m) noexcept {
+#ifndef NDEBUG
+  const bool rigid = is_rigid(m);
+  DUALQ_ASSERT(rigid, "from_rigid_mat4: the matrix is not a rigid motion (use from_mat4)");
+  if (!rigid) return dual_quaternion<T>::identity();
+#endif
+  return detail::shepperd_motion(m);
 }
 
 /// The 4x4 matrix of the unit q̂ acting on planes (N; d) (spec 1.4.1, 1.9.2):

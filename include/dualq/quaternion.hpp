@@ -260,37 +260,64 @@ constexpr mat3<T> to_mat3(const quaternion<T>& q) noexcept {
 /// with scalar part ≥ 0 (spec 1.2.1). Exact for 180° rotations.
 /// Precondition: m is a rotation matrix (use try_from_mat3 to check).
 template <class T>
-quaternion<T> from_mat3(const mat3<T>& m) noexcept {
-  const T trace = m(0, 0) + m(1, 1) + m(2, 2);
+DUALQ_ALWAYS_INLINE quaternion<T> from_mat3(const mat3<T>& m) noexcept {
+  const T m00 = m(0, 0), m11 = m(1, 1), m22 = m(2, 2);
+  const T trace = m00 + m11 + m22;
+  // The case first: the first largest of trace, m00, m11, m22 (w, x, y, z), by conditional
+  // moves; then one square root and one division for all four cases.
+  int k = 0;
+  T largest = trace;
+  if (m00 > largest) { k = 1; largest = m00; }
+  if (m11 > largest) { k = 2; largest = m11; }
+  if (m22 > largest) k = 3;
+  // (2 q_k)²: 1 + trace, 1 + m00 − m11 − m22, 1 − m00 + m11 − m22, 1 − m00 − m11 + m22.
+  const T radicand = k == 0 ? T(1) + trace
+                     : k == 1 ? T(1) + m00 - m11 - m22
+                     : k == 2 ? T(1) - m00 + m11 - m22
+                              : T(1) - m00 - m11 + m22;
+  const T r = std::sqrt(radicand);  // = 2|q_k|
+  const T s = T(0.5) / r, h = T(0.5) * r;
+  const T wx = m(2, 1) - m(1, 2), wy = m(0, 2) - m(2, 0), wz = m(1, 0) - m(0, 1);  // 4w·(x, y, z)
+  const T xy = m(0, 1) + m(1, 0), xz = m(0, 2) + m(2, 0), yz = m(1, 2) + m(2, 1);  // 4xy, 4xz, 4yz
   quaternion<T> q{};
-  if (trace >= m(0, 0) && trace >= m(1, 1) && trace >= m(2, 2)) {
-    const T r = std::sqrt(T(1) + trace);  // = 2|w|
-    const T s = T(0.5) / r;
-    q = {T(0.5) * r, (m(2, 1) - m(1, 2)) * s, (m(0, 2) - m(2, 0)) * s, (m(1, 0) - m(0, 1)) * s};
-  } else if (m(0, 0) >= m(1, 1) && m(0, 0) >= m(2, 2)) {
-    const T r = std::sqrt(T(1) + m(0, 0) - m(1, 1) - m(2, 2));  // = 2|x|
-    const T s = T(0.5) / r;
-    q = {(m(2, 1) - m(1, 2)) * s, T(0.5) * r, (m(0, 1) + m(1, 0)) * s, (m(0, 2) + m(2, 0)) * s};
-  } else if (m(1, 1) >= m(2, 2)) {
-    const T r = std::sqrt(T(1) - m(0, 0) + m(1, 1) - m(2, 2));  // = 2|y|
-    const T s = T(0.5) / r;
-    q = {(m(0, 2) - m(2, 0)) * s, (m(0, 1) + m(1, 0)) * s, T(0.5) * r, (m(1, 2) + m(2, 1)) * s};
-  } else {
-    const T r = std::sqrt(T(1) - m(0, 0) - m(1, 1) + m(2, 2));  // = 2|z|
-    const T s = T(0.5) / r;
-    q = {(m(1, 0) - m(0, 1)) * s, (m(0, 2) + m(2, 0)) * s, (m(1, 2) + m(2, 1)) * s, T(0.5) * r};
+  switch (k) {
+    case 0: q = {h, wx * s, wy * s, wz * s}; break;
+    case 1: q = {wx * s, h, xy * s, xz * s}; break;
+    case 2: q = {wy * s, xy * s, h, yz * s}; break;
+    default: q = {wz * s, xz * s, yz * s, h}; break;
   }
-  return q.w < T(0) ? -q : q;
+  // The representative with scalar part ≥ 0 (w = −0 becomes +0 too): a multiplication by
+  // ±1 = copysign(1, w), a bit operation, not a branch.
+  return std::copysign(T(1), q.w) * q;
 }
 
+namespace detail {
+/// max(a, b) as one MAXSS/MAXSD (b when either is NaN; NaNs are caught by the sums below).
+template <class T> constexpr T larger(T a, T b) noexcept { return a > b ? a : b; }
+/// The entries of MᵀM − I on and above the diagonal (MᵀM is symmetric: the six dot products
+/// cᵢ·cⱼ, i ≤ j, of the columns cᵢ of M, 18 mul + 12 add), reduced to their largest
+/// magnitude and their sum (NaN when an entry of M is NaN or ±∞), in pairs: short
+/// dependency chains, no branch.
+template <class T>
+struct orthogonality_defect {
+  T largest, sum;
+  explicit orthogonality_defect(const mat3<T>& m) noexcept {
+    const vec3<T> c0{m(0, 0), m(1, 0), m(2, 0)}, c1{m(0, 1), m(1, 1), m(2, 1)}, c2{m(0, 2), m(1, 2), m(2, 2)};
+    const T g00 = dot(c0, c0) - T(1), g11 = dot(c1, c1) - T(1), g22 = dot(c2, c2) - T(1);
+    const T g01 = dot(c0, c1), g02 = dot(c0, c2), g12 = dot(c1, c2);
+    largest = larger(larger(larger(std::fabs(g00), std::fabs(g11)), larger(std::fabs(g22), std::fabs(g01))),
+                     larger(std::fabs(g02), std::fabs(g12)));
+    sum = ((g00 + g11) + (g22 + g01)) + (g02 + g12);
+  }
+};
+}  // namespace detail
+
 /// True when m is a rotation within `tolerance`: |MᵀM − I|∞ ≤ tolerance and det M > 0.
+/// About 40 flops and one branch (detail::orthogonality_defect).
 template <class T>
 bool is_rotation(const mat3<T>& m, T tolerance = default_tolerance<T>) noexcept {
-  const mat3<T> gram = transpose(m) * m;
-  for (std::size_t i = 0; i < 3; ++i)
-    for (std::size_t j = 0; j < 3; ++j)
-      if (!(std::fabs(gram(i, j) - (i == j ? T(1) : T(0))) <= tolerance)) return false;
-  return determinant(m) > T(0);
+  const detail::orthogonality_defect<T> defect(m);
+  return defect.largest <= tolerance && defect.sum == defect.sum && determinant(m) > T(0);
 }
 
 /// from_mat3(m), or empty when m is not a rotation within `tolerance` (see is_rotation).
