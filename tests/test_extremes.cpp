@@ -383,3 +383,28 @@ TEST_CASE("basis_vector and flip_basis_vector assert on an out-of-range index", 
   CHECK(mv::basis_vector(3)[8u] == 1.0);
   CHECK(probe.failures() == assertion_probe::expected(4));
 }
+
+TEMPLATE_TEST_CASE("perspective at the extremes of the range", "[extremes][perspective]", float, double) {
+  using T = TestType;
+  const bool single = std::is_same<T, float>::value;
+  // The eye on the screen, everything of size 1e-160 (double) / 1e-20 (float): h = 0 exactly.
+  const T tiny = single ? T(1e-20) : T(1e-160);
+  const vec3<T> e{tiny, tiny, tiny};
+  CHECK_FALSE(perspective<T>::try_projection(e, e, e).has_value());
+  CHECK_FALSE(perspective<T>::try_pseudo(e, e, e).has_value());
+  // An eye 1e-36 (float) / 1e-300 (double) above z = 0: accepted, but the image of a far point
+  // (b/h = 1e3/h resp. 1e10/h) is beyond the range: try_apply is empty, never NaN.
+  const T low = single ? T(1e-36) : T(1e-300);
+  const auto map = perspective<T>::try_projection(vec3<T>{T(0), T(0), low}, plane<T>{vec3<T>::unit_z(), T(0)});
+  REQUIRE(map.has_value());
+  const auto image = map->try_apply(point<T>::at({T(1), T(2), single ? T(1e3) : T(1e10)}));
+  if (image) CHECK(finite(image->weighted_position));
+  CHECK_FALSE(image.has_value());
+  // A point on the screen is fixed: (1, 2, 0) ↦ (1, 2, 0) with mass 1.
+  const auto fixed = map->try_apply(point<T>::at({T(1), T(2), T(0)}));
+  REQUIRE(fixed.has_value());
+  CHECK(close(*fixed, point<T>::at({T(1), T(2), T(0)}), T(4) * epsilon<T>));
+  // θ = denorm_min: cot θ and csc θ are infinite.
+  CHECK_FALSE(quaternion_perspective<T>::try_canonical(denorm<T>, vec3<T>::unit_z()).has_value());
+  CHECK(quaternion_perspective<T>::try_canonical(T(0.5), vec3<T>::unit_z()).has_value());
+}

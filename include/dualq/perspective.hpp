@@ -120,7 +120,7 @@ class perspective {
   /// As try_projection, the screen given by a point `through` on it and a normal `normal`.
   static std::optional<perspective> try_projection(const vec3<T>& eye, const vec3<T>& through,
                                                    const vec3<T>& normal, T min_height = T(0)) noexcept {
-    return make(kind::projection, eye, plane<T>::from_point_normal(through, normal), min_height);
+    return make(kind::projection, eye, screen_through(through, normal), min_height);
   }
   /// The perspective projection from `eye` onto `screen` (spec 1.7.3).
   /// Precondition: h ≠ 0 and the screen normal ≠ 0 (asserted, see try_projection); if the
@@ -132,7 +132,7 @@ class perspective {
   }
   /// As projection(eye, screen), the screen given by a point on it and a normal.
   static perspective projection(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal) noexcept {
-    return projection(eye, plane<T>::from_point_normal(through, normal));
+    return projection(eye, screen_through(through, normal));
   }
 
   /// The pseudo-perspective from `eye` onto `screen` (spec 1.7.4), or empty exactly when
@@ -144,7 +144,7 @@ class perspective {
   /// As try_pseudo, the screen given by a point on it and a normal.
   static std::optional<perspective> try_pseudo(const vec3<T>& eye, const vec3<T>& through,
                                                const vec3<T>& normal, T min_height = T(0)) noexcept {
-    return make(kind::pseudo, eye, plane<T>::from_point_normal(through, normal), min_height);
+    return make(kind::pseudo, eye, screen_through(through, normal), min_height);
   }
   /// The pseudo-perspective Pseudo = T_F ∘ D ∘ T_{N/h} ∘ D ∘ T_{−F} (spec 1.7.4).
   /// Precondition: as projection (asserted; the same fallback, with kind pseudo).
@@ -154,7 +154,7 @@ class perspective {
   }
   /// As pseudo(eye, screen), the screen given by a point on it and a normal.
   static perspective pseudo(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal) noexcept {
-    return pseudo(eye, plane<T>::from_point_normal(through, normal));
+    return pseudo(eye, screen_through(through, normal));
   }
 
   // ---- data -------------------------------------------------------------------------------
@@ -192,10 +192,16 @@ class perspective {
   constexpr point<T> apply(const vec3<T>& direction) const noexcept { return apply(point<T>::at_infinity(direction)); }
   /// The image of X as apply, or empty when it is the zero homogeneous vector: for the
   /// projection, exactly when X represents the eye, |p − m E|∞ ≤ 8 ε (|p|∞ + |m| |E|∞)
-  /// (this includes X = 0); for the pseudo-perspective (nonsingular) only when X = 0.
+  /// (this includes X = 0); for the pseudo-perspective (nonsingular) only when X = 0. Empty
+  /// also when the image is not representable (b/h beyond the range of T: a point far from
+  /// the screen seen from an eye very close to it).
   constexpr std::optional<point<T>> try_apply(const point<T>& x) const noexcept {
     if (image_is_zero(x)) return std::nullopt;
-    return image(x);
+    const point<T> result = image(x);
+    if (!detail::is_finite_value(result.weighted_position.x) || !detail::is_finite_value(result.weighted_position.y) ||
+        !detail::is_finite_value(result.weighted_position.z) || !detail::is_finite_value(result.mass))
+      return std::nullopt;
+    return result;
   }
 
   /// The 4x4 matrix of the map on homogeneous columns (p; m), column-major like GLM: its
@@ -233,6 +239,12 @@ class perspective {
   }
 
  private:
+  /// The screen through `through` with normal `normal`, its offset −N̂·Q formed with the unit
+  /// normal (a tiny or huge normal would make N·Q under- or overflow and h meaningless).
+  static plane<T> screen_through(const vec3<T>& through, const vec3<T>& normal) noexcept {
+    const std::optional<vec3<T>> unit = try_normalize(normal);
+    return plane<T>::from_point_normal(through, unit ? *unit : normal);
+  }
   constexpr perspective(kind k, const vec3<T>& eye, const vec3<T>& normal, T offset, T height) noexcept
       : kind_(k), eye_(eye), normal_(normal), offset_(offset), height_(height),
         inverse_height_(T(1) / height), foot_(eye - height * normal) {}
@@ -338,13 +350,15 @@ class quaternion_perspective {
   }
 
   /// The canonical placement (spec 1.7.1): eye E_θ = cot θ N, screen S_θ : N·x = −tan(θ/2),
-  /// or empty unless θ ∈ (0, π) and N ≠ 0 (N is normalized).
+  /// or empty unless θ ∈ (0, π), N ≠ 0 (N is normalized) and cot θ, csc θ are representable
+  /// (θ = denorm_min has csc θ = ∞).
   static std::optional<quaternion_perspective> try_canonical(T angle, const vec3<T>& normal) noexcept {
     const std::optional<vec3<T>> n = try_normalize(normal);
     if (!n || !(angle > T(0)) || !(angle < T(2) * detail::perspective_half_pi<T>) || std::sin(angle) <= T(0))
       return std::nullopt;
-    const T cot = std::cos(angle) / std::sin(angle);
-    return quaternion_perspective(angle, *n, cot * *n, T(1) / std::sin(angle));
+    const T cot = std::cos(angle) / std::sin(angle), csc = T(1) / std::sin(angle);
+    if (!std::isfinite(cot) || !std::isfinite(csc)) return std::nullopt;
+    return quaternion_perspective(angle, *n, cot * *n, csc);
   }
   /// try_canonical; precondition θ ∈ (0, π), N ≠ 0 (asserted; falls back to θ = π/2, N = e_z).
   static quaternion_perspective canonical(T angle, const vec3<T>& normal) noexcept {
