@@ -7,6 +7,8 @@
 //     glm_matrix_route   the ends as glm::mat4: decompose (quat_cast of the 3x3 block, the
 //                        translation column) → slerp + lerp → recompose (mat4_cast)
 //     dualq_sclerp       sclerp(a, b, t) (interpolation.hpp, spec 1.6.3)
+//     dualq_batch        sclerp(batch a, batch b, t[lanes]) (batch.hpp): the same interpolations
+//                        lane-wise, 16 floats / 8 doubles per batch (inputs stored as batches)
 //     Both take the shortest arc and give the same rotation; the translations differ by
 //     design (linear against along the screw), so rotations and the ends are compared, and
 //     every output must be finite.
@@ -17,6 +19,7 @@
 //     dualq_blend        blend(std::array<dual_quaternion, N>, std::array<T, N>) (DLB, 1.6.3)
 #include <array>
 
+#include <dualq/batch.hpp>
 #include <dualq/interpolation.hpp>
 
 #include "support.hpp"
@@ -150,6 +153,34 @@ void sclerp_dualq(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * count));
 }
 
+template <class T>
+void sclerp_dualq_batch(benchmark::State& state) {
+  using batch_t = batch<T>;
+  constexpr std::size_t lanes = batch_t::lanes;
+  const auto& in = sclerp_in<T>();
+  std::vector<batch_t> a(count / lanes), b(count / lanes), out(count / lanes);
+  struct lane_parameters { T t[lanes]; };
+  std::vector<lane_parameters> t(count / lanes);
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    a[k] = batch_t::load(&in.a[k * lanes]);
+    b[k] = batch_t::load(&in.b[k * lanes]);
+    for (std::size_t i = 0; i < lanes; ++i) t[k].t[i] = in.t[k * lanes + i];
+  }
+  const auto run = [&] {
+    for (std::size_t k = 0; k < a.size(); ++k) out[k] = sclerp(a[k], b[k], t[k].t);
+  };
+  run();
+  std::vector<rigid12<T>> got;
+  for (const auto& o : out)
+    for (std::size_t i = 0; i < lanes; ++i) got.push_back(to_rigid12(o.lane(i)));
+  if (!check_interpolations(state, got, matrix_route_reference<T>(), "dualq batch sclerp vs glm matrix route")) return;
+  for (auto _ : state) {
+    run();
+    escape(out);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * count));
+}
+
 // ---- blending -----------------------------------------------------------------------------
 template <class T, std::size_t N>
 struct blend_inputs {
@@ -272,6 +303,7 @@ template <class T>
 void register_all() {
   add<T>("sclerp_256", "glm_matrix_route", sclerp_glm_matrix_route<T>);
   add<T>("sclerp_256", "dualq_sclerp", sclerp_dualq<T>);
+  add<T>("sclerp_256", "dualq_batch", sclerp_dualq_batch<T>);
   add<T>("blend2_256", "glm_dualquat", blend_glm_dualquat<T, 2>);
   add<T>("blend2_256", "glm_mat4_lbs", blend_glm_mat4_lbs<T, 2>);
   add<T>("blend2_256", "dualq_blend", blend_dualq<T, 2>);

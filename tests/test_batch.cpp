@@ -190,3 +190,111 @@ TEMPLATE_TEST_CASE("transform_points(q, in, out, n): one motion, many points, in
   CHECK(close(a.apply(p), glm_apply(q, p), tol));
   CHECK(close(a.translation, translation_part(q), tol));
 }
+
+namespace {
+/// Inputs of the batch interpolation tests: random motions with every edge case of
+/// docs/reliability.md in some lane (identical ends, b = −a, pure translations, a relative
+/// half turn, a relative turn of 1e-6 rad, a relative translation, t = 0, 1, ½, and t
+/// outside [0, 1]).
+template <class T, std::size_t N>
+void interpolation_inputs(random_source<T>& rng, std::vector<dual_quaternion<T>>& a, std::vector<dual_quaternion<T>>& b,
+                          T (&t)[N]) {
+  a.resize(N);
+  b.resize(N);
+  for (std::size_t i = 0; i < N; ++i) {
+    a[i] = rng.rigid_motion(T(5));
+    b[i] = rng.rigid_motion(T(5));
+    t[i] = rng.uniform(T(-0.25), T(1.25));
+  }
+  static_assert(N >= 8, "interpolation_inputs: every edge case needs a lane");
+  const vec3<T> axis = rng.unit_vector();
+  b[0] = a[0];
+  b[1] = -a[1];
+  a[2] = dual_quaternion<T>::translation(rng.vector(T(5)));
+  b[2] = dual_quaternion<T>::translation(rng.vector(T(5)));
+  b[3] = dual_quaternion<T>::rotation(dualq::test::pi<T>, axis) * a[3];
+  b[4] = dual_quaternion<T>::rotation(T(1e-6), axis) * a[4];
+  b[5] = dual_quaternion<T>::translation(rng.vector(T(1))) * a[5];
+  t[6] = T(0);
+  t[7] = T(1);
+  t[2] = T(0.5);
+}
+}  // namespace
+
+TEMPLATE_TEST_CASE("batch: sclerp equals the scalar sclerp lane by lane, edge cases included", "[batch][interpolation]", float, double) {
+  using T = TestType;
+  constexpr std::size_t N = batch_lanes<T>;
+  random_source<T> rng(141);
+  // Both sides evaluate the same closed form with the same kernels; the vector path may
+  // contract differently into FMAs, so lanes agree to a few dozen roundings of values ≤ ~10.
+  const T tol = T(64) * epsilon<T> * T(10);
+  for (int round = 0; round < 200; ++round) {
+    std::vector<dual_quaternion<T>> a, b;
+    T t[N];
+    interpolation_inputs(rng, a, b, t);
+    const batch<T, N> r = sclerp(batch<T, N>::load(a.data()), batch<T, N>::load(b.data()), t);
+    for (std::size_t i = 0; i < N; ++i) {
+      INFO("lane " << i << ", t = " << t[i]);
+      const dual_quaternion<T> expected = sclerp(a[i], b[i], t[i]);
+      CHECK(close(r.lane(i), expected, tol));
+      CHECK(is_unit(r.lane(i), T(64) * epsilon<T>));
+      if (t[i] == T(0)) CHECK(r.lane(i) == a[i]);
+      if (t[i] == T(1)) CHECK((r.lane(i) == b[i] || r.lane(i) == -b[i]));
+    }
+    // One t for every lane.
+    const batch<T, N> half = sclerp(batch<T, N>::load(a.data()), batch<T, N>::load(b.data()), T(0.5));
+    for (std::size_t i = 0; i < N; ++i) CHECK(close(half.lane(i), sclerp(a[i], b[i], T(0.5)), tol));
+  }
+  SECTION("lane counts that are not a register multiple take the portable path") {
+    std::vector<dual_quaternion<T>> a, b;
+    T t[N];
+    interpolation_inputs(rng, a, b, t);  // lanes 0..2: identical ends, b = −a, translations
+    const T t3[3] = {t[0], t[1], t[2]};
+    const batch<T, 3> r = sclerp(batch<T, 3>::load(a.data()), batch<T, 3>::load(b.data()), t3);
+    for (std::size_t i = 0; i < 3; ++i) CHECK(close(r.lane(i), sclerp(a[i], b[i], t[i]), tol));
+  }
+  SECTION("a non-unit lane is a precondition failure in debug builds, interpolated as sclerp does") {
+    std::vector<dual_quaternion<T>> a, b;
+    T t[N];
+    interpolation_inputs(rng, a, b, t);
+    a[5] = T(2) * a[5];
+    dualq::test::assertion_probe probe;
+    const batch<T, N> r = sclerp(batch<T, N>::load(a.data()), batch<T, N>::load(b.data()), t);
+#ifndef NDEBUG
+    CHECK(probe.failures() >= 1);
+    CHECK(close(r.lane(5), sclerp(normalize(a[5]), b[5], t[5]), tol));
+#else
+    CHECK(probe.failures() == 0);  // unchecked in release builds
+    static_cast<void>(r);
+#endif
+  }
+}
+
+TEMPLATE_TEST_CASE("batch: pow equals the scalar pow lane by lane", "[batch][interpolation]", float, double) {
+  using T = TestType;
+  constexpr std::size_t N = batch_lanes<T>;
+  random_source<T> rng(142);
+  // pow(dual_quaternion) goes through log and exp; the batch through the closed form: the same
+  // screw to a few dozen roundings of values ≤ ~10 (|t| ≤ 2 doubles the angle at most).
+  const T tol = T(128) * epsilon<T> * T(10);
+  for (int round = 0; round < 200; ++round) {
+    std::vector<dual_quaternion<T>> q(N);
+    T t[N];
+    for (std::size_t i = 0; i < N; ++i) {
+      q[i] = rng.rigid_motion(T(5));
+      t[i] = rng.uniform(T(-2), T(2));
+    }
+    q[0] = dual_quaternion<T>::translation(rng.vector(T(5)));                  // pure translation
+    q[1] = dual_quaternion<T>::rotation(T(1e-6), rng.unit_vector()) * q[0];  // tiny turn
+    q[2] = -q[2];                                                            // scal q0 < 0
+    t[3] = T(0);
+    const batch<T, N> r = pow(batch<T, N>::load(q.data()), t);
+    for (std::size_t i = 0; i < N; ++i) {
+      INFO("lane " << i << ", t = " << t[i]);
+      CHECK(close(r.lane(i), pow(q[i], t[i]), tol));
+      if (t[i] == T(0)) CHECK(r.lane(i) == dual_quaternion<T>::identity());
+    }
+    const batch<T, N> cube = pow(batch<T, N>::load(q.data()), T(3));
+    for (std::size_t i = 0; i < N; ++i) CHECK(close(cube.lane(i), q[i] * q[i] * q[i], tol));
+  }
+}

@@ -17,6 +17,9 @@
 //   transform_points(q, p)   lane i of q moves point i of p: R p + t (spec 1.4.1)
 //   affine_motion<T>     x ↦ R x + t as a 3x4 matrix, built once from a unit q̂
 //   transform_points(q, in, out, count)   one motion applied to many points
+//   sclerp(a, b, t), pow(q, t)   lane-wise ScLERP and powers (spec 1.6.2, 1.6.3) on dualq's
+//                        own sin/cos and atan2 kernels (elementary.hpp), one t per lane or
+//                        one for all
 //
 // Results equal the scalar functions of dual_quaternion.hpp up to rounding (the same
 // formulas, possibly contracted to fused multiply-adds); tests/test_batch.cpp states the
@@ -30,6 +33,8 @@
 #include <type_traits>
 
 #include "dual_quaternion.hpp"
+#include "elementary.hpp"
+#include "interpolation.hpp"
 #include "quaternion.hpp"
 #include "vec3.hpp"
 
@@ -43,7 +48,7 @@
 #define DUALQ_BATCH_VECTOR_BYTES 16
 #endif
 #if defined(DUALQ_BATCH_VECTOR_BYTES) && (defined(__x86_64__) || defined(__i386__)) && defined(__SSE2__)
-#include <immintrin.h>  // only for the square roots of normalize(batch), see sqrt_vector
+#include <immintrin.h>  // only for the vector square roots, see sqrt_vector
 #endif
 #endif
 
@@ -134,12 +139,9 @@ using batchd = batch<double>;
 
 namespace detail {
 
-/// The eight components of a dual quaternion, each of type V: V = T for one lane, or a
-/// vector of all N lanes. The kernels below are written once for both.
-template <class V>
-struct dual_quaternion_values {
-  V real_w, real_x, real_y, real_z, dual_w, dual_x, dual_y, dual_z;
-};
+// dual_quaternion_values<V> (dual_quaternion.hpp): the eight components of a dual
+// quaternion, each of type V = T for one lane or a vector of lanes; the kernels below are
+// written once for both.
 
 /// The Hamilton product (spec 1.2.1), same expression order as operator*(quaternion, quaternion).
 template <class V>
@@ -446,6 +448,132 @@ void transform_points(const dual_quaternion<T>& q, const vec3<T>* in, vec3<T>* o
     out[i].y = r10 * x + r11 * y + r12 * z + ty;
     out[i].z = r20 * x + r21 * y + r22 * z + tz;
   }
+}
+
+// ---- ScLERP and powers (spec 1.6.2, 1.6.3) -------------------------------------------------
+
+namespace detail {
+template <class V, class M>
+inline dual_quaternion_values<V> select_values(const M& m, const dual_quaternion_values<V>& a,
+                                               const dual_quaternion_values<V>& b) noexcept {
+  return {select(m, a.real_w, b.real_w), select(m, a.real_x, b.real_x), select(m, a.real_y, b.real_y),
+          select(m, a.real_z, b.real_z), select(m, a.dual_w, b.dual_w), select(m, a.dual_x, b.dual_x),
+          select(m, a.dual_y, b.dual_y), select(m, a.dual_z, b.dual_z)};
+}
+template <class V>
+inline dual_quaternion_values<V> conjugate_values(const dual_quaternion_values<V>& q) noexcept {
+  return {q.real_w, -q.real_x, -q.real_y, -q.real_z, q.dual_w, -q.dual_x, -q.dual_y, -q.dual_z};
+}
+template <class V>
+inline dual_quaternion_values<V> scaled_values(const V& s, const dual_quaternion_values<V>& q) noexcept {
+  return {s * q.real_w, s * q.real_x, s * q.real_y, s * q.real_z, s * q.dual_w, s * q.dual_x, s * q.dual_y, s * q.dual_z};
+}
+/// q̂ᵗ of a chunk of unit lanes (detail::power_of_unit), with r = |vec q0| by the vector root.
+template <class V, class T>
+inline dual_quaternion_values<V> chunk_power(const dual_quaternion_values<V>& q, const V& t) noexcept {
+  const V r2 = q.real_x * q.real_x + q.real_y * q.real_y + q.real_z * q.real_z;
+  return power_of_unit(q, sqrt_vector<V, T>(r2), t);
+}
+/// ScLERP of a chunk of unit lanes: the scalar sclerp_of_unit lane-wise, its two choices (the
+/// sign of b, the nearer end) as selections.
+template <class V, class T>
+inline dual_quaternion_values<V> chunk_sclerp(const dual_quaternion_values<V>& a, const dual_quaternion_values<V>& b_in,
+                                              const V& t) noexcept {
+  const V a0_b0 = a.real_w * b_in.real_w + a.real_x * b_in.real_x + a.real_y * b_in.real_y + a.real_z * b_in.real_z;
+  const dual_quaternion_values<V> b = scaled_values(select(a0_b0 < T(0), V{} - T(1), V{} + T(1)), b_in);
+  const auto from_a = t <= T(0.5);
+  const dual_quaternion_values<V> base = select_values(from_a, a, b), other = select_values(from_a, b, a);
+  return product(base, chunk_power<V, T>(product(conjugate_values(base), other), select(from_a, t, T(1) - t)));
+}
+/// Whether every lane of q is unit (is_unit); checked in debug builds only.
+template <class T, std::size_t N>
+bool all_lanes_unit(const batch<T, N>& q) noexcept {
+  bool all = true;
+  for (std::size_t i = 0; i < N; ++i) all = all && is_unit(q.lane(i));
+  return all;
+}
+template <class T, std::size_t N>
+void fill(T (&lanes)[N], T value) noexcept {
+  for (T& x : lanes) x = value;
+}
+}  // namespace detail
+
+/// Lane-wise screw linear interpolation (spec 1.6.3), the batch twin of sclerp: lane i of the
+/// result is ScLERP(a_i, b_i; t_i) = a_i (a_i* b_i)^{t_i}, with the same shortest-path sign rule,
+/// the same evaluation from the nearer end (t = 0 gives a, t = 1 gives ±b exactly) and the
+/// same closed-form power (detail::power_of_unit) on dualq's sin/cos and atan2 kernels, so
+/// every edge case of docs/reliability.md behaves as in sclerp (identical ends, b = −a, pure
+/// translations, a relative half turn, tiny turns); lanes equal the scalar sclerp up to
+/// rounding. No branches on the data: one vector instruction per operation for a register of
+/// lanes. Precondition: every lane of a and b unit (checked in debug builds only: there a
+/// batch with a non-unit lane is interpolated lane by lane by the scalar sclerp, which
+/// asserts and interpolates the renormalizations).
+template <class T, std::size_t N>
+batch<T, N> sclerp(const batch<T, N>& a, const batch<T, N>& b, const T (&t)[N]) noexcept {
+  batch<T, N> r;
+  using chunk = detail::chunk<T, N>;
+#ifndef NDEBUG
+  const bool checked = detail::all_lanes_unit(a) && detail::all_lanes_unit(b);
+#else
+  constexpr bool checked = true;
+#endif
+  if constexpr (chunk::available) {
+    if (checked) {
+      using V = typename chunk::type;
+      for (std::size_t first = 0; first < N; first += chunk::lanes)
+        detail::store_values(r, first, detail::chunk_sclerp<V, T>(detail::load_values<V>(a, first), detail::load_values<V>(b, first),
+                                                                   detail::load_vector<V>(t + first)));
+      return r;
+    }
+  }
+  for (std::size_t i = 0; i < N; ++i)
+    r.set_lane(i, checked ? detail::sclerp_of_unit(a.lane(i), b.lane(i), t[i]) : sclerp(a.lane(i), b.lane(i), t[i]));
+  return r;
+}
+/// Lane-wise ScLERP(a_i, b_i; t) with one t for every lane (see sclerp(a, b, t[N])).
+template <class T, std::size_t N>
+batch<T, N> sclerp(const batch<T, N>& a, const batch<T, N>& b, detail::non_deduced_t<T> t) noexcept {
+  T lanes[N];
+  detail::fill(lanes, t);
+  return sclerp(a, b, lanes);
+}
+
+/// Lane-wise power q_i^{t_i} = exp(t_i log q_i) (spec 1.6.2), the batch twin of pow for unit
+/// lanes: cos(tθ̂/2) + sin(tθ̂/2) L̂ in closed form (detail::power_of_unit, dualq's kernels),
+/// q⁰ = O exactly, pure translations scale, t outside [0, 1] extrapolates; lanes equal
+/// pow(q_i, t_i) up to rounding. Precondition: every lane unit and not the turn by 2π,
+/// −O − ε t/2 (whose powers are ambiguous, spec Appendix A); checked in debug builds only,
+/// where such a batch is computed lane by lane by the scalar pow (which asserts, renormalizes
+/// and yields the identity for the turn by 2π).
+template <class T, std::size_t N>
+batch<T, N> pow(const batch<T, N>& q, const T (&t)[N]) noexcept {
+  batch<T, N> r;
+  using chunk = detail::chunk<T, N>;
+#ifndef NDEBUG
+  bool checked = detail::all_lanes_unit(q);
+  for (std::size_t i = 0; i < N && checked; ++i)
+    checked = detail::log_of_unit(q.lane(i)).has_value();  // not the turn by 2π
+#else
+  constexpr bool checked = true;
+#endif
+  if constexpr (chunk::available) {
+    if (checked) {
+      using V = typename chunk::type;
+      for (std::size_t first = 0; first < N; first += chunk::lanes)
+        detail::store_values(r, first, detail::chunk_power<V, T>(detail::load_values<V>(q, first), detail::load_vector<V>(t + first)));
+      return r;
+    }
+  }
+  for (std::size_t i = 0; i < N; ++i)
+    r.set_lane(i, checked ? detail::pow_of_unit_near(q.lane(i), t[i]) : pow(q.lane(i), t[i]));
+  return r;
+}
+/// Lane-wise power q_i^t with one t for every lane (see pow(q, t[N])).
+template <class T, std::size_t N>
+batch<T, N> pow(const batch<T, N>& q, detail::non_deduced_t<T> t) noexcept {
+  T lanes[N];
+  detail::fill(lanes, t);
+  return pow(q, lanes);
 }
 
 }  // namespace dualq

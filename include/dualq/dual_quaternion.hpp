@@ -123,6 +123,20 @@ constexpr dual_number<T> norm_squared(const dual_quaternion<T>& q) noexcept {
   return {dot(q.real, q.real), T(2) * dot(q.real, q.dual)};
 }
 namespace detail {
+/// The eight components of a dual quaternion, each of type V: V = T for one lane, or a
+/// vector of lanes (batch.hpp). Kernels shared by the scalar and batch functions take these.
+template <class V>
+struct dual_quaternion_values {
+  V real_w, real_x, real_y, real_z, dual_w, dual_x, dual_y, dual_z;
+};
+template <class T>
+constexpr dual_quaternion_values<T> values_of(const dual_quaternion<T>& q) noexcept {
+  return {q.real.w, q.real.x, q.real.y, q.real.z, q.dual.w, q.dual.x, q.dual.y, q.dual.z};
+}
+template <class T>
+constexpr dual_quaternion<T> from_values(const dual_quaternion_values<T>& v) noexcept {
+  return {{v.real_w, v.real_x, v.real_y, v.real_z}, {v.dual_w, v.dual_x, v.dual_y, v.dual_z}};
+}
 template <class T> bool is_finite(const quaternion<T>& q) noexcept { return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z); }
 template <class T> bool is_finite(const dual_quaternion<T>& q) noexcept { return is_finite(q.real) && is_finite(q.dual); }
 /// The exact power of two nearest above max|q0ᵢ| (0 for q0 = 0, non-finite for a non-finite q0).

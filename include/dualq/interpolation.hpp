@@ -25,6 +25,7 @@
 #include "config.hpp"
 #include "dual_number.hpp"
 #include "dual_quaternion.hpp"
+#include "elementary.hpp"
 #include "quaternion.hpp"
 #include "screw.hpp"
 #include "vec3.hpp"
@@ -60,7 +61,7 @@ std::optional<dual_quaternion<T>> log_of_unit(const dual_quaternion<T>& q) noexc
     // θ/2 = atan2(|w|, s) = |w| to rounding here, so (θ/2) u = w; log(O + ε t/2) = ε t/2.
     return dual_quaternion<T>{quaternion<T>::pure(w), quaternion<T>::pure(half_t)};
   }
-  const T half_angle = std::atan2(w_length, s);
+  const T half_angle = detail::atan2(w_length, s);
   const vec3<T> u = w / w_length;
   const T angle_over_sine = half_angle / w_length;  // (θ/2)/sin(θ/2), in [1, π/ε]
   const vec3<T> w1 = q.dual.vector();
@@ -90,12 +91,13 @@ dual_quaternion<T> exp(const dual_quaternion<T>& xi) noexcept {
   const vec3<T> a = xi.real.vector();
   const vec3<T> b = xi.dual.vector();
   const T x = length(a);
-  const T cos_x = std::cos(x);
+  const detail::sin_cos_values<T> sc = detail::sincos(x);  // dualq's kernels (elementary.hpp)
+  const T cos_x = sc.cos;
   dual_quaternion<T> pure_exp{};
   if (x < T(1e-2)) {
     const T x2 = x * x;
     // sin x / x: the series 1 − x²/6 + x⁴/120 − … has a remainder below ε for x < 1e-4.
-    const T sinc = x < T(1e-4) ? T(1) - x2 / T(6) : std::sin(x) / x;
+    const T sinc = x < T(1e-4) ? T(1) - x2 / T(6) : sc.sin / x;
     // (cos x − sinc x)/x² = Σ_{k≥1} (−1)ᵏ 2k/(2k+1)! x^{2k−2} = −1/3 + x²/30 − x⁴/840 + …;
     // below 1e-2 three terms leave a remainder < 1e-17.
     const T c = T(-1) / T(3) + x2 * (T(1) / T(30) - x2 / T(840));
@@ -106,7 +108,7 @@ dual_quaternion<T> exp(const dual_quaternion<T>& xi) noexcept {
     // The same formula with a = x u: sinc · a = sin x · u, sinc (a·b) = sin x (u·b),
     // c (a·b) a = (cos x − sinc x)(u·b) u. The rounding error of cos x − sinc x (≈ ε) is
     // multiplied by (u·b) u, of size ≤ |b|, so it stays at the rounding level.
-    const T sin_x = std::sin(x);
+    const T sin_x = sc.sin;
     const vec3<T> u = a / x;
     const T ub = dot(u, b);
     pure_exp = {quaternion<T>::from_parts(cos_x, sin_x * u),
@@ -199,44 +201,61 @@ dual_quaternion<T> pow(const dual_quaternion<T>& q, detail::interpolation_parame
 
 namespace detail {
 
-/// q̂ᵗ for a q̂ taken as unit (not checked) with scal q0 ≥ 0 — the relative motion of ScLERP
-/// after the sign rule — in closed form, equal to exp(t log q̂) (spec 1.6.2) but with one
-/// atan2 and one sin/cos pair and no logarithm or exponential built. With q0 = (s, w),
-/// q1 = (s1, w1), r = |w|, φ = θ/2 = atan2(r, s), u = w/r, d/2 = u·(t/2) = s (u·w1) − s1 r:
+/// q̂ᵗ for a q̂ taken as unit (not checked) that is not the turn by 2π (−O − ε t/2) — e.g. the
+/// relative motion of ScLERP after the sign rule, scal q0 ≥ 0 — in closed form, equal to
+/// exp(t log q̂) (spec 1.6.2) but with one atan2 and one sin/cos pair and no logarithm or
+/// exponential built. With q0 = (s, w), q1 = (s1, w1), r = |w|, φ = θ/2 = atan2(r, s),
+/// u = w/r, d/2 = u·(t/2) = s (u·w1) − s1 r:
 ///   q̂ᵗ = (cos tφ, sin tφ · u) + ε (−sin tφ · t d/2,  (sin tφ / r)(w1 − (u·w1) u) + cos tφ · t (d/2) u)
 /// i.e. cos(tθ̂/2) + sin(tθ̂/2) L̂ with the moment written as (w1 − (u·w1)u)/r, never divided by
-/// sin(θ/2) alone: sin(tφ)/r = sinc(tφ) · t · φ/r, and φ/r → 1/s as r → 0, so pure translations
-/// (r = 0) give O + ε t·(t/2) exactly and small rotations stay accurate.
+/// sin(θ/2) alone. sin(tφ)/r is accurate for every r > 2^(−e/2) (e the largest exponent of T:
+/// φ, sin tφ and 1/r keep their relative precision); below it the limit t/s = t·s (|s| = 1)
+/// is exact to ε² and u may be any unit vector (its terms cancel), (0, 0, 1): pure
+/// translations give O + ε t·(t/2) exactly. V is T or a vector of T (batch.hpp): every case
+/// is a lane-wise selection, no branch; two divisions (atan2, 1/r). The caller passes
+/// r = |w| (rescaled for a scalar, a vector square root for a batch).
+template <class V>
+inline dual_quaternion_values<V> power_of_unit(const dual_quaternion_values<V>& q, const V& r, const V& t) noexcept {
+  using T = scalar_of<V>;
+  const V s = q.real_w, s1 = q.dual_w;
+  const V phi = detail::atan2(r, s);  // dualq's kernels (elementary.hpp)
+  const sin_cos_values<V> sc = detail::sincos(t * phi);
+  constexpr T smallest_axis = T(1) / comfortable_square_limit<T>();  // 2^(−e/2)
+  const auto has_axis = r > smallest_axis;
+  const V inverse_r = select(has_axis, T(1) / r, V{});  // beside the kernels, off their chain
+  const V sin_x_over_r = select(has_axis, sc.sin * inverse_r, t * s);
+  const V ux = q.real_x * inverse_r, uy = q.real_y * inverse_r;
+  const V uz = select(has_axis, q.real_z * inverse_r, V{} + T(1));
+  const V u_w1 = ux * q.dual_x + uy * q.dual_y + uz * q.dual_z;
+  const V t_half_d = t * (s * u_w1 - s1 * r);
+  const V moment_scale = sc.cos * t_half_d;
+  return {sc.cos, sc.sin * ux, sc.sin * uy, sc.sin * uz,
+          -sc.sin * t_half_d,
+          sin_x_over_r * (q.dual_x - u_w1 * ux) + moment_scale * ux,
+          sin_x_over_r * (q.dual_y - u_w1 * uy) + moment_scale * uy,
+          sin_x_over_r * (q.dual_z - u_w1 * uz) + moment_scale * uz};
+}
+/// power_of_unit of one dual_quaternion (r = |vec q0|, rescaled: see length).
 template <class T>
 dual_quaternion<T> pow_of_unit_near(const dual_quaternion<T>& q, T t) noexcept {
-  const T s = q.real.w, s1 = q.dual.w;
-  const vec3<T> w = q.real.vector(), w1 = q.dual.vector();
-  const T r = length(w);
-  const T phi = std::atan2(r, s);
-  const T x = t * phi;
-  const T cos_x = std::cos(x), sin_x = std::sin(x);
-  // φ/r = atan(r/s)/r = (1/s)(1 − (r/s)²/3 + …): the series has a remainder below ε for r < 1e-4.
-  const T phi_over_r = r < T(1e-4) ? (T(1) - (r * r) / (T(3) * s * s)) / s : phi / r;
-  const T sinc_x = std::fabs(x) < T(1e-4) ? T(1) - x * x / T(6) : sin_x / x;
-  const T sin_x_over_r = sinc_x * t * phi_over_r;
-  const vec3<T> u = r > T(0) ? w / r : vec3<T>::unit_z();  // any unit u when r = 0: it cancels
-  const T u_w1 = dot(u, w1);
-  const T t_half_d = t * (s * u_w1 - s1 * r);
-  return {quaternion<T>::from_parts(cos_x, sin_x * u),
-          quaternion<T>::from_parts(-sin_x * t_half_d, sin_x_over_r * (w1 - u_w1 * u) + (cos_x * t_half_d) * u)};
+  return from_values(power_of_unit(values_of(q), length(q.real.vector()), t));
 }
 
 /// ScLERP of two inputs taken as unit, with the shortest-path sign rule (spec 1.6.3).
+/// Branch-free (random t and random relative signs would mispredict two branches per call):
+/// the sign is a factor ±1 and the nearer end is chosen by reference.
 template <class T>
-dual_quaternion<T> sclerp_of_unit(const dual_quaternion<T>& a, dual_quaternion<T> b, T t) noexcept {
-  // Shortest path: scal(real(a* b)) = a0 · b0.
-  if (dot(a.real, b.real) < T(0)) b = -b;
+dual_quaternion<T> sclerp_of_unit(const dual_quaternion<T>& a, const dual_quaternion<T>& b_in, T t) noexcept {
+  // Shortest path: scal(real(a* b)) = a0 · b0; b becomes −b when it is negative (exactly).
+  const dual_quaternion<T> b = (dot(a.real, b_in.real) < T(0) ? T(-1) : T(1)) * b_in;
   // a (a* b)ᵗ = b (b* a)^{1−t}: evaluate from the nearer end, so that t = 0 gives a and t = 1
   // gives b exactly (x⁰ = O exactly) and the rounding grows with the distance to that end.
   // After the sign rule scal(a0* b0) = scal(b0* a0) ≥ 0, so the relative motion is never the
   // turn by 2π: the closed-form power of a motion with scal q0 ≥ 0 applies.
-  if (t <= T(0.5)) return a * pow_of_unit_near(quaternion_conjugate(a) * b, t);
-  return b * pow_of_unit_near(quaternion_conjugate(b) * a, T(1) - t);
+  const bool from_a = t <= T(0.5);
+  const dual_quaternion<T>& base = from_a ? a : b;
+  const dual_quaternion<T>& other = from_a ? b : a;
+  return base * pow_of_unit_near(quaternion_conjugate(base) * other, from_a ? t : T(1) - t);
 }
 
 }  // namespace detail
