@@ -114,17 +114,17 @@ template <class T>
 constexpr bool is_finite_value(T x) noexcept {
   return x >= -std::numeric_limits<T>::max() && x <= std::numeric_limits<T>::max();
 }
-/// eᵅ as a factor that never over- or underflows on its own: times(x) = eᵅ x is the direct
-/// product when eᵅ is a normal number, and otherwise 2^(k+j) (e^(α − k ln 2) x′) with
-/// k = round(α/ln 2) and x = 2ʲ x′ (frexp; scalbn is exact), so zero stays zero (never
-/// ∞ · 0 = NaN) and the result is ±∞ or 0 only where eᵅ x itself is beyond the range.
+/// eᵅ as a factor that never over- or underflows on its own: times(x, s) = eᵅ x 2ˢ is the
+/// direct product when s = 0 and eᵅ is a normal number, and otherwise 2^(k+j+s) (e^(α − k ln 2) x′)
+/// with k = round(α/ln 2) and x = 2ʲ x′ (frexp; scalbn is exact), so zero stays zero (never
+/// ∞ · 0 = NaN) and the result is ±∞ or 0 only where eᵅ x 2ˢ itself is beyond the range.
 /// The argument reduction runs in long double (k ln 2 to a few ε of T for every k used).
 template <class T>
 struct exp_factor {
   T alpha, value;
   explicit exp_factor(T exponent) noexcept : alpha(exponent), value(std::exp(exponent)) {}
-  T times(T x) const noexcept {
-    if (value >= std::numeric_limits<T>::min() && value <= std::numeric_limits<T>::max()) return value * x;
+  T times(T x, int s = 0) const noexcept {
+    if (s == 0 && value >= std::numeric_limits<T>::min() && value <= std::numeric_limits<T>::max()) return value * x;
     if (!(alpha == alpha) || x == T(0)) return alpha == alpha ? x : alpha;
     constexpr long double ln2 = 0.693147180559945309417232121458176568L;
     // Beyond ±2 (e_max − e_min + digits) ln 2 every nonzero product is already ±∞ or 0.
@@ -133,7 +133,7 @@ struct exp_factor {
     const long double k = std::nearbyint(a / ln2);
     int j = 0;
     const T mantissa = std::frexp(x, &j);
-    return std::scalbn(static_cast<T>(std::exp(a - k * ln2)) * mantissa, static_cast<int>(k) + j);
+    return std::scalbn(static_cast<T>(std::exp(a - k * ln2)) * mantissa, static_cast<int>(k) + j + s);
   }
 };
 }  // namespace detail

@@ -47,13 +47,15 @@ struct dual_quaternion {
   /// `distance` along its unit direction (they commute; spec 1.4.3, Chasles):
   ///   S = cos(θ̂/2) + sin(θ̂/2) L̂,  θ̂ = θ + ε d,  L̂ = u + ε m̂ (unit axis line)
   ///   q0 = cos(θ/2) + sin(θ/2) u,  q1 = −(d/2) sin(θ/2) + sin(θ/2) m̂ + (d/2) cos(θ/2) u
-  /// Precondition: axis.direction ≠ 0 (asserted; yields the identity if the handler returns).
+  /// Precondition: axis.direction ≠ 0, the axis finite and its unit moment representable
+  /// (asserted; yields the identity if the handler returns).
   static dual_quaternion screw(T angle, T distance, const line<T>& axis) noexcept {
-    const T n = length(axis.direction);
-    DUALQ_ASSERT(n > T(0), "dual_quaternion::screw/rotation: axis line has zero direction");
-    if (!(n > T(0))) return identity();
-    const vec3<T> u = axis.direction / n;
-    const vec3<T> m = axis.moment / n;
+    // The unit axis line (try_unit_line, rescaled: exact for subnormal and huge directions).
+    const auto unit = try_unit_line(axis);
+    DUALQ_ASSERT(unit.has_value(), "dual_quaternion::screw/rotation: axis line has zero direction");
+    if (!unit) return identity();
+    const vec3<T> u = unit->direction;
+    const vec3<T> m = unit->moment;
     const T c = std::cos(angle / T(2)), s = std::sin(angle / T(2));
     const T half_d = distance / T(2);
     return {quaternion<T>::from_parts(c, s * u),
@@ -123,7 +125,6 @@ constexpr dual_number<T> norm_squared(const dual_quaternion<T>& q) noexcept {
   return {dot(q.real, q.real), T(2) * dot(q.real, q.dual)};
 }
 namespace detail {
-template <class T> bool is_finite(const quaternion<T>& q) noexcept { return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z); }
 template <class T> bool is_finite(const dual_quaternion<T>& q) noexcept { return is_finite(q.real) && is_finite(q.dual); }
 /// The exact power of two nearest above max|q0ᵢ| (0 for q0 = 0, non-finite for a non-finite q0).
 template <class T>

@@ -10,6 +10,10 @@
 //   line   (v, m)   ↔  v + ε m       (Plücker: m = p × v for p on the line)    spec 1.3.3
 #pragma once
 
+#include <cmath>
+#include <limits>
+#include <optional>
+
 #include "vec3.hpp"
 
 namespace dualq {
@@ -72,4 +76,29 @@ template <class T> constexpr bool operator!=(const plane<T>& a, const plane<T>& 
 template <class T> constexpr bool operator==(const line<T>& a, const line<T>& b) noexcept { return a.direction == b.direction && a.moment == b.moment; }
 template <class T> constexpr bool operator!=(const line<T>& a, const line<T>& b) noexcept { return !(a == b); }
 
+// ---- unit lines (Goldman, §1.3.3) --------------------------------------------------------
+/// The unit line L/|v| = (v/|v|, m/|v|), with L̂² = −1, or empty when v = 0 (a line at
+/// infinity cannot be normalized) or |v| is not finite.                          (spec 1.3.3)
+template <class T>
+std::optional<line<T>> try_unit_line(const line<T>& l) noexcept {
+  // Divide by an exact power of two near |v| first, so that a subnormal or huge direction
+  // still gives |v̂| = 1 to rounding; empty also when the moment m/|v| is not representable.
+  const T components[3] = {l.direction.x, l.direction.y, l.direction.z};
+  const T scale = detail::power_of_two_scale(components);
+  if (!(scale > T(0)) || !(scale <= std::numeric_limits<T>::max())) return std::nullopt;
+  const vec3<T> v = l.direction / scale, m = l.moment / scale;
+  const T n = length(v);
+  const line<T> result{v / n, m / n};
+  if (!std::isfinite(result.moment.x) || !std::isfinite(result.moment.y) || !std::isfinite(result.moment.z))
+    return std::nullopt;
+  return result;
+}
+/// The unit line L/|v| = (v/|v|, m/|v|): same line, |v| = 1, L̂² = −1.         (spec 1.3.3)
+/// Precondition: v ≠ 0 (asserted; yields the line unchanged if the handler returns).
+template <class T>
+line<T> unit_line(const line<T>& l) noexcept {
+  const auto result = try_unit_line(l);
+  DUALQ_ASSERT(result.has_value(), "unit_line: line at infinity (v = 0) cannot be normalized");
+  return result ? *result : l;
+}
 }  // namespace dualq

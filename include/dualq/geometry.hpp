@@ -101,11 +101,14 @@ vec3<T> affine(const point<T>& x) noexcept {
 
 /// Euclidean distance |q/n − p/m| of two finite mass-points, or empty when a mass is 0.
 /// For unit masses this is the length of the ε part of P* Q = O + ε(q − p). (spec 1.2.3, 1.3.1)
+/// Empty also when the distance is not representable (or an input is not finite).
 template <class T>
 std::optional<T> try_distance(const point<T>& a, const point<T>& b) noexcept {
   if (a.mass == T(0) || b.mass == T(0)) return std::nullopt;
-  if (a.mass == b.mass) return length(b.weighted_position - a.weighted_position) / std::fabs(a.mass);
-  return length(b.weighted_position / b.mass - a.weighted_position / a.mass);
+  const T result = a.mass == b.mass ? length(b.weighted_position - a.weighted_position) / std::fabs(a.mass)
+                                    : length(b.weighted_position / b.mass - a.weighted_position / a.mass);
+  if (!std::isfinite(result)) return std::nullopt;
+  return result;
 }
 /// Euclidean distance |q/n − p/m| of two mass-points; |q − p| for unit masses, the length of
 /// the ε part of P* Q = O + ε(q − p).                                        (spec 1.2.3, 1.3.1)
@@ -365,30 +368,6 @@ point<T> closest_point_to_origin(const line<T>& l) noexcept {
   return result ? *result : point<T>{cross(l.direction, l.moment), length_squared(l.direction)};
 }
 
-/// The unit line L/|v| = (v/|v|, m/|v|), with L̂² = −1, or empty when v = 0 (a line at
-/// infinity cannot be normalized) or |v| is not finite.                          (spec 1.3.3)
-template <class T>
-std::optional<line<T>> try_unit_line(const line<T>& l) noexcept {
-  // Divide by an exact power of two near |v| first, so that a subnormal or huge direction
-  // still gives |v̂| = 1 to rounding; empty also when the moment m/|v| is not representable.
-  const T components[3] = {l.direction.x, l.direction.y, l.direction.z};
-  const T scale = detail::power_of_two_scale(components);
-  if (!(scale > T(0)) || !(scale <= std::numeric_limits<T>::max())) return std::nullopt;
-  const vec3<T> v = l.direction / scale, m = l.moment / scale;
-  const T n = length(v);
-  const line<T> result{v / n, m / n};
-  if (!std::isfinite(result.moment.x) || !std::isfinite(result.moment.y) || !std::isfinite(result.moment.z))
-    return std::nullopt;
-  return result;
-}
-/// The unit line L/|v| = (v/|v|, m/|v|): same line, |v| = 1, L̂² = −1.         (spec 1.3.3)
-/// Precondition: v ≠ 0 (asserted; yields the line unchanged if the handler returns).
-template <class T>
-line<T> unit_line(const line<T>& l) noexcept {
-  const auto result = try_unit_line(l);
-  DUALQ_ASSERT(result.has_value(), "unit_line: line at infinity (v = 0) cannot be normalized");
-  return result ? *result : l;
-}
 /// The plane with a unit normal, (N; d)/|N| — the same plane, oriented the same way, so that
 /// (N·p + d) is the signed distance (spec 1.3.2) and reflections may use it (spec 1.4.6:
 /// "normalize Π first"). Rescaled by a power of two first, so a subnormal or huge normal

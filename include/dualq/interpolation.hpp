@@ -13,6 +13,7 @@
 // Composition reads as the book writes it: (b * a) applies a first, then b.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -88,8 +89,15 @@ std::optional<dual_quaternion<T>> log_of_unit(const dual_quaternion<T>& q) noexc
 template <class T>
 dual_quaternion<T> exp(const dual_quaternion<T>& xi) noexcept {
   const vec3<T> a = xi.real.vector();
-  const vec3<T> b = xi.dual.vector();
-  const T x = length(a);
+  // The dual part is linear in b: a huge b (|b|² or a·b beyond the range) is divided by an
+  // exact power of two 2^kb first and the dual part multiplied back at the end (scalbn).
+  const T b_components[3] = {xi.dual.x, xi.dual.y, xi.dual.z};
+  const T b_scale = detail::power_of_two_scale(b_components);
+  const int kb = b_scale > detail::comfortable_square_limit<T>() && b_scale <= std::numeric_limits<T>::max() ? std::ilogb(b_scale) : 0;
+  const vec3<T> b = kb == 0 ? xi.dual.vector() : xi.dual.vector() / b_scale;
+  // |a|, taken as the largest finite value where it overflows (components near the largest
+  // finite value: the phase of such an angle is far below the resolution of T anyway).
+  const T x = std::fmin(length(a), std::numeric_limits<T>::max());
   const T cos_x = std::cos(x);
   dual_quaternion<T> pure_exp{};
   if (x < T(1e-2)) {
@@ -107,17 +115,25 @@ dual_quaternion<T> exp(const dual_quaternion<T>& xi) noexcept {
     // c (a·b) a = (cos x − sinc x)(u·b) u. The rounding error of cos x − sinc x (≈ ε) is
     // multiplied by (u·b) u, of size ≤ |b|, so it stays at the rounding level.
     const T sin_x = std::sin(x);
-    const vec3<T> u = a / x;
+    const auto unit = try_normalize(a);  // rescaled: unit even where |a| overflows
+    const vec3<T> u = unit ? *unit : a;   // (a NaN input stays NaN, no assertion)
     const T ub = dot(u, b);
     pure_exp = {quaternion<T>::from_parts(cos_x, sin_x * u),
                 quaternion<T>::from_parts(-sin_x * ub, (sin_x / x) * b + ((cos_x - sin_x / x) * ub) * u)};
   }
   const T alpha = xi.real.w, beta = xi.dual.w;
-  if (alpha == T(0) && beta == T(0)) return pure_exp;
+  if (alpha == T(0) && beta == T(0)) {
+    if (kb != 0) pure_exp.dual = detail::scaled_by_power_of_two(pure_exp.dual, kb);
+    return pure_exp;
+  }
+  // eᵅ (1 + ε β) exp ξ: the dual part eᵅ (2^kb d′ + β p0) is formed as eᵅ 2ᵏ (2^(kb−k) d′ +
+  // (β/2ᵏ) p0) with 2ᵏ above both terms, so the sum cannot overflow before eᵅ is applied.
+  const int k = beta != T(0) && std::isfinite(beta) ? std::max(kb, std::ilogb(beta) + 1) : kb;
   const detail::exp_factor<T> e(alpha);
-  const quaternion<T> p0 = pure_exp.real, p1 = pure_exp.dual + beta * pure_exp.real;
+  const quaternion<T> p0 = pure_exp.real;
+  const quaternion<T> p1 = detail::scaled_by_power_of_two(pure_exp.dual, kb - k) + std::scalbn(beta, -k) * p0;
   return {{e.times(p0.w), e.times(p0.x), e.times(p0.y), e.times(p0.z)},
-          {e.times(p1.w), e.times(p1.x), e.times(p1.y), e.times(p1.z)}};
+          {e.times(p1.w, k), e.times(p1.x, k), e.times(p1.y, k), e.times(p1.z, k)}};
 }
 
 // ---- log (spec 1.6.2) ----------------------------------------------------------------------

@@ -78,6 +78,14 @@ constexpr dual_quaternion<T> perspective_orthogonal_projection(const dual_quater
 /// (An eye computed to lie on S, e.g. the foot Q + (E − Q)
 /// projected, carries rounding errors of up to ~40 ε (|E|∞ + |d|) in h, measured on 10⁵
 /// random scenes; the factor 64 covers them.)
+/// The screen through `through` with normal `normal`, its offset −N̂·Q formed with the unit
+/// normal (a tiny or huge normal would make N·Q under- or overflow and h meaningless); the
+/// normal as given when it has no direction (the builders then reject it).
+template <class T>
+plane<T> perspective_screen_through(const vec3<T>& through, const vec3<T>& normal) noexcept {
+  const std::optional<vec3<T>> unit = try_normalize(normal);
+  return plane<T>::from_point_normal(through, unit ? *unit : normal);
+}
 template <class T>
 bool perspective_height_is_degenerate(T height, T eye_size, T offset, T min_height) noexcept {
   const T noise = T(64) * epsilon<T> * (eye_size + std::fabs(offset));
@@ -239,11 +247,8 @@ class perspective {
   }
 
  private:
-  /// The screen through `through` with normal `normal`, its offset −N̂·Q formed with the unit
-  /// normal (a tiny or huge normal would make N·Q under- or overflow and h meaningless).
   static plane<T> screen_through(const vec3<T>& through, const vec3<T>& normal) noexcept {
-    const std::optional<vec3<T>> unit = try_normalize(normal);
-    return plane<T>::from_point_normal(through, unit ? *unit : normal);
+    return detail::perspective_screen_through(through, normal);
   }
   constexpr perspective(kind k, const vec3<T>& eye, const vec3<T>& normal, T offset, T height) noexcept
       : kind_(k), eye_(eye), normal_(normal), offset_(offset), height_(height),

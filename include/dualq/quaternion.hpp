@@ -36,14 +36,15 @@ struct quaternion {
 
   /// The rotation by `angle` (radians, right-hand rule) about `axis` through the origin:
   ///   R = cos(θ/2) O + sin(θ/2) u,  u = axis/|axis|                            (spec 1.2.1)
-  /// Precondition: axis ≠ 0 (asserted; yields the identity if the handler returns).
+  /// Precondition: axis ≠ 0 and finite (asserted; yields the identity if the handler returns).
   static quaternion rotation(T angle, const vec3<T>& axis) noexcept {
-    const T n = length(axis);
-    DUALQ_ASSERT(n > T(0), "quaternion::rotation: zero axis");
-    if (!(n > T(0))) return identity();
-    const vec3<T> u = axis / n;  // |uᵢ| ≤ 1 even for a subnormal axis, where sin/n would overflow
+    // u = axis/|axis| rescaled (try_normalize): unit for subnormal axes, where sin/|axis|
+    // would overflow, and for huge ones, where |axis| itself would.
+    const auto u = try_normalize(axis);
+    DUALQ_ASSERT(u.has_value(), "quaternion::rotation: zero axis");
+    if (!u) return identity();
     const T s = std::sin(angle / T(2));
-    return {std::cos(angle / T(2)), s * u.x, s * u.y, s * u.z};
+    return {std::cos(angle / T(2)), s * u->x, s * u->y, s * u->z};
   }
 
   constexpr quaternion& operator+=(const quaternion& b) noexcept { w += b.w; x += b.x; y += b.y; z += b.z; return *this; }
@@ -93,6 +94,8 @@ T norm(const quaternion<T>& q) noexcept {
 }
 
 namespace detail {
+/// Whether every component of q is finite.
+template <class T> bool is_finite(const quaternion<T>& q) noexcept { return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z); }
 /// q*/|q|² through q = s q′ with s an exact power of two: q⁻¹ = q′*/(s |q′|²). Empty for
 /// q = 0, a non-finite q, or an inverse that is not representable.
 template <class T>
@@ -102,8 +105,7 @@ std::optional<quaternion<T>> rescaled_inverse(const quaternion<T>& q) noexcept {
   if (!(scale > T(0)) || !(scale <= std::numeric_limits<T>::max())) return std::nullopt;
   const quaternion<T> unit_sized = q / scale;
   const quaternion<T> result = conjugate(unit_sized) / (scale * dot(unit_sized, unit_sized));
-  if (!std::isfinite(result.w) || !std::isfinite(result.x) || !std::isfinite(result.y) || !std::isfinite(result.z))
-    return std::nullopt;
+  if (!is_finite(result)) return std::nullopt;
   return result;
 }
 }  // namespace detail
@@ -168,11 +170,18 @@ constexpr vec3<T> rotate(const quaternion<T>& q, const vec3<T>& v) noexcept {
 /// component is ±∞ only where its exact value is beyond the range of T.
 template <class T>
 quaternion<T> exp(const quaternion<T>& q) noexcept {
-  const T angle = length(q.vector());
+  // |v|, taken as the largest finite value where it overflows (components near the largest
+  // finite value: the phase of such an angle is far below the resolution of T anyway).
+  const T angle = std::fmin(length(q.vector()), std::numeric_limits<T>::max());
   const detail::exp_factor<T> e(q.w);
-  // sin(a)/a, with its Taylor series where the quotient loses accuracy.
-  const T sinc = angle < T(1e-4) ? T(1) - angle * angle / T(6) : std::sin(angle) / angle;
-  return {e.times(std::cos(angle)), e.times(sinc * q.x), e.times(sinc * q.y), e.times(sinc * q.z)};
+  if (angle < T(1e-4)) {  // sin(a)/a by its Taylor series, where the quotient loses accuracy
+    const T sinc = T(1) - angle * angle / T(6);
+    return {e.times(std::cos(angle)), e.times(sinc * q.x), e.times(sinc * q.y), e.times(sinc * q.z)};
+  }
+  const auto unit = try_normalize(q.vector());  // rescaled: unit even where |v| overflows
+  const vec3<T> u = unit ? *unit : q.vector();   // (a NaN input stays NaN, no assertion)
+  const T s = std::sin(angle);
+  return {e.times(std::cos(angle)), e.times(s * u.x), e.times(s * u.y), e.times(s * u.z)};
 }
 
 /// log q = log|q| O + atan2(|v|, m) v/|v|, empty when q = 0 or q is a negative real
@@ -180,14 +189,22 @@ quaternion<T> exp(const quaternion<T>& q) noexcept {
 template <class T>
 std::optional<quaternion<T>> try_log(const quaternion<T>& q) noexcept {
   const T n = norm(q);
-  if (!(n > T(0)) || !std::isfinite(n)) return std::nullopt;
+  if (!(n > T(0)) || !detail::is_finite(q)) return std::nullopt;
+  // log|q|; where |q| itself overflows (components near the largest finite value), as
+  // log|q/2ᵏ| + k log 2 with the exact power of two 2ᵏ ≤ max|qᵢ|.
+  T log_norm = std::log(n);
+  if (!std::isfinite(n)) {
+    const T components[4] = {q.w, q.x, q.y, q.z};
+    const T scale = detail::power_of_two_scale(components);
+    log_norm = std::log(norm(q / scale)) + std::log(scale);
+  }
   const T vector_length = length(q.vector());
   if (vector_length == T(0) && q.w < T(0)) return std::nullopt;
   const T angle = std::atan2(vector_length, q.w);
   // angle · v/|v| (|vᵢ/|v|| ≤ 1, so a subnormal |v| cannot overflow it), and 0 for v = 0,
   // continuous as |v| → 0 with m > 0.
   const vec3<T> vector_part = vector_length > T(0) ? angle * (q.vector() / vector_length) : vec3<T>::zero();
-  return quaternion<T>::from_parts(std::log(n), vector_part);
+  return quaternion<T>::from_parts(log_norm, vector_part);
 }
 /// log q = log|q| O + atan2(|v|, m) v/|v|. Precondition: q is neither 0 nor a negative
 /// real (asserted; yields 0 if the handler returns).
@@ -205,8 +222,7 @@ std::optional<quaternion<T>> try_pow(const quaternion<T>& q, detail::non_deduced
   const auto l = try_log(q);
   if (!l) return std::nullopt;
   const quaternion<T> result = exp(t * *l);
-  if (!std::isfinite(result.w) || !std::isfinite(result.x) || !std::isfinite(result.y) || !std::isfinite(result.z))
-    return std::nullopt;
+  if (!detail::is_finite(result)) return std::nullopt;
   return result;
 }
 /// qᵗ = exp(t log q); for a unit q = cos(θ/2) + sin(θ/2)u it is cos(tθ/2) + sin(tθ/2)u.

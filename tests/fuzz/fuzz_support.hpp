@@ -9,9 +9,11 @@
 //   const bool use_double = in.flag();
 //   T x = in.value<T>(lo_exponent, hi_exponent);  // ±m·10^e, m ∈ [0, 1), or a special value
 //   T r = in.raw<T>();                            // the next sizeof(T) bytes as T, any bits
+//   T z = in.extreme<T>();                        // anywhere in the range, often an extreme
 //
 // FUZZ_CHECK(condition, ...) prints the failed invariant with printf-style details and aborts,
-// which libFuzzer reports as a crash and saves the input.
+// which libFuzzer reports as a crash and saves the input. FUZZ_CHECK_ENGAGED_FINITE(opt, what)
+// is the promise of every checked twin: empty or finite.
 #pragma once
 
 #include <cmath>
@@ -22,6 +24,7 @@
 #include <cstring>
 #include <limits>
 
+#include <dualq/dual_number.hpp>
 #include <dualq/dual_quaternion.hpp>
 #include <dualq/elements.hpp>
 
@@ -78,6 +81,41 @@ class byte_reader {
     return negative ? -magnitude : magnitude;
   }
 
+  /// A value anywhere in the range of T, 1 time in 2 one of its extremes: 0, ±1, ±denorm_min,
+  /// ±min, ±max, ±max/2, values whose square overflows (2^(e_max/2+1)) or is subnormal
+  /// (2^(e_min/2−1)); otherwise ±m·2^e with m ∈ [1, 2) and e uniform over the whole exponent
+  /// range, subnormals included. The adversarial sweep: every component of every input.
+  template <class T>
+  T extreme() {
+    using limits = std::numeric_limits<T>;
+    const std::uint8_t control = byte();
+    const bool negative = (control & 0x80U) != 0;
+    T v = T(0);
+    switch (control & 0x0FU) {
+      case 0: v = T(0); break;
+      case 1: v = T(1); break;
+      case 2: v = limits::denorm_min(); break;
+      case 3: v = limits::min(); break;
+      case 4: v = limits::max(); break;
+      case 5: v = limits::max() / T(2); break;
+      case 6: v = std::ldexp(T(1), limits::max_exponent / 2 + 1); break;
+      case 7: v = std::ldexp(T(1), limits::min_exponent / 2 - 1); break;
+      default: {
+        const unsigned mantissa = static_cast<unsigned>(byte()) << 8U | byte();
+        const int lowest = limits::min_exponent - limits::digits;
+        const int span = limits::max_exponent - lowest;
+        const unsigned pick = static_cast<unsigned>(byte()) << 8U | byte();
+        v = std::ldexp(T(1) + static_cast<T>(mantissa) / T(65536), lowest + static_cast<int>(pick % static_cast<unsigned>(span)) - 1);
+        if (!std::isfinite(v)) v = limits::max();
+      }
+    }
+    return negative ? -v : v;
+  }
+  template <class T>
+  quaternion<T> extreme_quaternion() { return {extreme<T>(), extreme<T>(), extreme<T>(), extreme<T>()}; }
+  template <class T>
+  vec3<T> extreme_vector() { return {extreme<T>(), extreme<T>(), extreme<T>()}; }
+
   template <class T>
   vec3<T> vector(int lo, int hi) { return {value<T>(lo, hi), value<T>(lo, hi), value<T>(lo, hi)}; }
   template <class T>
@@ -109,9 +147,26 @@ class byte_reader {
 };
 
 template <class T> bool finite(T v) { return std::isfinite(v); }
+template <class T> bool finite(const dual_number<T>& d) { return std::isfinite(d.real) && std::isfinite(d.dual); }
 template <class T> bool finite(const vec3<T>& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 template <class T> bool finite(const quaternion<T>& q) { return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z); }
 template <class T> bool finite(const dual_quaternion<T>& q) { return finite(q.real) && finite(q.dual); }
+
+/// The promise of every checked twin: an engaged result is finite (never NaN or ±∞). With
+/// -UNDEBUG a DUALQ_ASSERT inside the twin aborts before this, so "never asserts" is checked
+/// by every call.
+#define FUZZ_CHECK_ENGAGED_FINITE(result, what)                                          \
+  do {                                                                                 \
+    if (result) FUZZ_CHECK(::dualq::fuzz::finite(*(result)), "%s: engaged but not finite", what); \
+  } while (false)
+
+template <class T> bool finite(const point<T>& p) { return finite(p.weighted_position) && std::isfinite(p.mass); }
+template <class T> bool finite(const plane<T>& p) { return finite(p.normal) && std::isfinite(p.offset); }
+template <class T> bool finite(const line<T>& l) { return finite(l.direction) && finite(l.moment); }
+
+/// The largest |component| (∞-norm) of a quaternion or a dual quaternion.
+template <class T> T max_abs(const quaternion<T>& q) { return std::fmax(std::fmax(std::fabs(q.w), std::fabs(q.x)), std::fmax(std::fabs(q.y), std::fabs(q.z))); }
+template <class T> T max_abs(const dual_quaternion<T>& q) { return std::fmax(max_abs(q.real), max_abs(q.dual)); }
 
 /// max |a_i − b_i| over the 8 components.
 template <class T>

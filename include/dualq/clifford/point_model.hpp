@@ -595,6 +595,17 @@ std::optional<perspective_setup<T>> try_setup(const vec3<T>& eye, const dualq::p
   if (!map) return std::nullopt;
   return perspective_setup<T>{map->screen().normal, map->screen().offset, map->height(), map->foot()};
 }
+/// The largest |coefficient| stored in x (NaN if one is NaN).
+template <class T>
+T largest_coefficient(const multivector<T>& x) noexcept {
+  T largest = T(0);
+  for (const auto& c : x.coefficients)
+    for (int k = c.lowest; k <= c.highest; ++k) {
+      const T a = std::fabs(c.coefficient(k));
+      if (!(a <= largest)) largest = a;
+    }
+  return largest;
+}
 /// Whether every stored coefficient of x is a finite number (no NaN, no ±∞).
 template <class T>
 bool all_coefficients_finite(const multivector<T>& x) noexcept {
@@ -611,12 +622,20 @@ bool all_coefficients_finite(const multivector<T>& x) noexcept {
 /// F = E − hN. Each step keeps the standard part (exact, spec N10d). On points it is the
 /// 4x4 matrix M_pseudo/h: fixes S pointwise, sends E to infinity. Empty exactly when
 /// dualq::perspective<T>::try_pseudo is (h = 0 to working precision: eye on S; S has a zero
-/// normal), when a step leaves an infinite (1/ε) part (X is not a finite element, e.g. P·P),
-/// and when the image is not representable (coordinates whose squares overflow).
+/// normal), when X or a step has an infinite (1/ε) part (X is not a finite element, e.g. P·P),
+/// and when the image is not representable (a coordinate of X, of the foot F or of N/h
+/// beyond √max/16, whose products in the sandwiches would overflow).
 template <class T>
 std::optional<multivector<T>> try_pseudo_perspective(const vec3<T>& eye, const dualq::plane<T>& s, const multivector<T>& x) noexcept {
   const auto setup = detail::try_setup(eye, s);
-  if (!setup) return std::nullopt;
+  // X with an infinite (1/ε) part is no finite element; its products would leave the window.
+  if (!setup || !try_standard_part(x)) return std::nullopt;
+  // The sandwiches multiply coordinates pairwise: beyond √max/16 a product overflows and the
+  // ∞ − ∞ = NaN terms would not cancel. Such inputs have no representable image here.
+  const T limit = std::sqrt(std::numeric_limits<T>::max()) / T(16);
+  if (!(detail::largest_coefficient(x) <= limit) || !(max_abs(setup->foot) <= limit) ||
+      !(max_abs(setup->normal / setup->height) <= limit))
+    return std::nullopt;
   const auto moved = try_standard_part(sandwich(translator(-setup->foot), x));
   if (!moved) return std::nullopt;
   const auto sheared = try_standard_part(sandwich(translator(setup->normal / setup->height), dual(*moved)));
@@ -656,19 +675,19 @@ multivector<T> perspective(const vec3<T>& eye, const dualq::plane<T>& s, const m
 /// plane_model::try_pseudo_perspective): S = (N; −N·Q).
 template <class T>
 std::optional<multivector<T>> try_pseudo_perspective(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal, const multivector<T>& x) noexcept {
-  return try_pseudo_perspective(eye, dualq::plane<T>::from_point_normal(through, normal), x);
+  return try_pseudo_perspective(eye, dualq::detail::perspective_screen_through(through, normal), x);
 }
 template <class T>
 multivector<T> pseudo_perspective(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal, const multivector<T>& x) noexcept {
-  return pseudo_perspective(eye, dualq::plane<T>::from_point_normal(through, normal), x);
+  return pseudo_perspective(eye, dualq::detail::perspective_screen_through(through, normal), x);
 }
 template <class T>
 std::optional<multivector<T>> try_perspective(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal, const multivector<T>& x) noexcept {
-  return try_perspective(eye, dualq::plane<T>::from_point_normal(through, normal), x);
+  return try_perspective(eye, dualq::detail::perspective_screen_through(through, normal), x);
 }
 template <class T>
 multivector<T> perspective(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal, const multivector<T>& x) noexcept {
-  return perspective(eye, dualq::plane<T>::from_point_normal(through, normal), x);
+  return perspective(eye, dualq::detail::perspective_screen_through(through, normal), x);
 }
 
 // ---- maps to and from the plane model (spec II 3 §4–6) ---------------------------------------------
