@@ -408,3 +408,32 @@ TEMPLATE_TEST_CASE("perspective at the extremes of the range", "[extremes][persp
   CHECK_FALSE(quaternion_perspective<T>::try_canonical(denorm<T>, vec3<T>::unit_z()).has_value());
   CHECK(quaternion_perspective<T>::try_canonical(T(0.5), vec3<T>::unit_z()).has_value());
 }
+
+TEMPLATE_TEST_CASE("components near the largest finite value", "[extremes][fuzz]", float, double) {
+  using T = TestType;
+  const T big = maximum<T> / T(2);
+  // log of (big, 0, 0, −2 big): |q| = √5 big overflows, log|q| = log big + ½ log 5 does not;
+  // the angle is atan2(2, 1) about −z.
+  const auto l = try_log(quaternion<T>{big, T(0), T(0), T(-2) * big});
+  REQUIRE(l.has_value());
+  CHECK(close(l->w, std::log(big) + T(0.5) * std::log(T(5)), T(4) * epsilon<T> * std::log(big)));
+  CHECK(close(l->vector(), vec3<T>{T(0), T(0), -std::atan2(T(2), T(1))}, T(4) * epsilon<T>));
+  // exp of a dual part near the largest value: never NaN. ξ = (0, x, 0, 0) + ε (0, 0, b, b):
+  // exp ξ = (cos x, sin x, 0, 0) + ε (0, 0, sinc x · b, sinc x · b) (b ⟂ a: no slide).
+  const T x = T(2);
+  const dual_quaternion<T> e = exp(dual_quaternion<T>{{T(0), x, T(0), T(0)}, {T(0), T(0), big, big}});
+  const T expected = (std::sin(x) / x) * big;
+  CHECK(close(e.dual.y / big, expected / big, T(8) * epsilon<T>));
+  CHECK(close(e.dual.z / big, expected / big, T(8) * epsilon<T>));
+  CHECK(e.dual.w == T(0));
+  CHECK(e.dual.x == T(0));
+  // Rotations about an axis whose length overflows: about x.
+  const quaternion<T> r = quaternion<T>::rotation(T(1), {big, big / T(1e6), T(0)});
+  const T ux = T(1) / std::sqrt(T(1) + T(1e-12)), uy = T(1e-6) * ux;  // (1, 1e-6, 0)/|(1, 1e-6, 0)|
+  CHECK(close(r, quaternion<T>{std::cos(T(0.5)), std::sin(T(0.5)) * ux, std::sin(T(0.5)) * uy, T(0)}, T(4) * epsilon<T>));
+  const dual_quaternion<T> s = dual_quaternion<T>::rotation(T(1), line<T>{{big, T(0), T(0)}, vec3<T>::zero()});
+  CHECK(close(s.real, quaternion<T>{std::cos(T(0.5)), std::sin(T(0.5)), T(0), T(0)}, T(4) * epsilon<T>));
+  // The distance 1.5 max of two points at ±0.75 max overflows: empty, not ∞.
+  const T far = maximum<T> * T(0.75);
+  CHECK_FALSE(try_distance(point<T>::at({far, T(0), T(0)}), point<T>::at({-far, T(0), T(0)})).has_value());
+}
