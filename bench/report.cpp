@@ -122,7 +122,7 @@ std::string format(const char* fmt, double value) {
   return buffer;
 }
 
-/// One target of issue 7: ratio(dualq variant ÷ baseline) ≤ bound, for float and double.
+/// One target: ratio(dualq variant ÷ baseline) ≤ bound, for float and double.
 struct target {
   const char* family;
   const char* dualq;
@@ -154,17 +154,37 @@ const std::vector<target>& targets() {
        "At 24 MiB (float) of traffic per pass the loop is memory-bound; a miss beyond 10 % means the "
        "arithmetic no longer hides under the memory traffic."},
       {"sclerp_256", "dualq_sclerp", "glm_matrix_route", 0.5, "ScLERP vs the matrix route",
-       "Both routes are dominated by libm calls, which GCC and Clang do not vectorize. sclerp "
-       "(interpolation.hpp) computes a* b, the closed-form power cos(tθ̂/2) + sin(tθ̂/2) L̂ (one sqrt, "
-       "one atan2, one sin/cos pair) and a second product; the matrix route spends 2 quat_cast "
-       "(2 sqrt), slerp (acos, 3 sin) and mat4_cast, and interpolates the translation linearly "
-       "(not along the screw). glibc's atan2f alone costs about 26 ns here against 12 ns for acosf and "
-       "11 ns for a sin/cos pair, and two is_unit checks of the ends another ~14 ns; reaching 0.5 "
-       "needs polynomial atan2/sincos kernels of our own, which dualq does not ship."},
-      {"normalize_1024", "dualq_scalar", "glm_normalize", 1.2, "normalize (both conditions) vs glm::normalize",
-       "dualq restores |q0| = 1 and q0·q1 = 0 (one sqrt, two divisions, ~30 flops); GLM restores only the "
-       "first (one sqrt, 8 divisions)."},
-      {"normalize_1024", "dualq_batch", "glm_normalize", 1.2, "batch normalize (both conditions) vs glm::normalize",
+       "One scalar ScLERP is one long dependency chain: a* b, |w| (sqrt), atan2 (a division and "
+       "a polynomial), sin/cos (Cody-Waite reduction and two polynomials), 1/r and a second "
+       "product, about 200 cycles of latency, and a loop of independent calls overlaps them only "
+       "partly (splitting the same work into three loops measured 2.4x faster). dualq's kernels "
+       "(elementary.hpp) replaced libm without changing the scalar time much: latency, not libm's "
+       "throughput, bounds it. The batch (next row) runs the same closed form for 16 floats / 8 "
+       "doubles at once and is the fast path for many interpolations."},
+      {"sclerp_256", "dualq_batch", "glm_matrix_route", 0.2, "batch ScLERP vs the matrix route",
+       "sclerp(batch) evaluates the closed-form power on dualq's vector kernels, branch-free. Double "
+       "lanes are half as many per register and the double kernels are longer (12-term atan, 6-term "
+       "sin/cos, 3-part reduction) with two vector divisions (atan2, 1/r) of 8 lanes each."},
+      {"blend2_256", "dualq_blend", "glm_dualquat", 1.0, "2-motion blend vs GLM dualquat DLB",
+       "blend(range) runs the generic count loop: the dominant-influence search, the zero-weight "
+       "skip and the sign rule per input, then try_normalize with its range check and two "
+       "divisions; GLM's sum is fixed-size with one glm::normalize (no range check)."},
+      {"blend4_256", "dualq_blend", "glm_dualquat", 1.0, "4-motion blend vs GLM dualquat DLB",
+       "As for 2 motions; with 4 inputs the fixed costs (the dominant search, the checked "
+       "renormalization) are shared by more work, so the ratio is closer to 1."},
+      {"from_mat4_1024", "dualq_from_mat4", "glm_dualquat_cast", 2.0, "checked from_mat4 vs GLM dualquat_cast",
+       "from_mat4 checks rigidity (six Gram dot products, the bottom row, t finite, det R > 0: one "
+       "maximum, one sum, one branch), converts by Shepperd's method with one square root, "
+       "renormalizes q0 and returns an optional; GLM's dualquat_cast checks nothing."},
+      {"from_mat4_1024", "dualq_from_rigid_mat4", "glm_dualquat_cast", 1.0, "unchecked from_rigid_mat4 vs GLM dualquat_cast",
+       "The same Shepperd branches as GLM's quat_cast plus the choice of the representative with "
+       "scalar part >= 0 (a copysign multiply) and the full quaternion product t q0 / 2."},
+      {"normalize_1024", "dualq_scalar", "glm_normalize", 1.0, "normalize (both conditions) vs glm::normalize",
+       "dualq restores |q0| = 1 and q0·q1 = 0 (one sqrt, two divisions, ~30 flops) behind the range "
+       "check that keeps every finite input exact (|q0|², |q1|²: four more FMAs and three compares); "
+       "GLM restores only the first and checks nothing (one sqrt, 8 divisions in two vector "
+       "instructions). The loop is throughput-bound on instruction count."},
+      {"normalize_1024", "dualq_batch", "glm_normalize", 1.0, "batch normalize (both conditions) vs glm::normalize",
        "The batch computes the square roots with one vector instruction per register of lanes."},
   };
   return list;
@@ -319,7 +339,7 @@ int main(int argc, char** argv) {
   const std::string all = tables(res, any_error);
   const auto evaluated = evaluate(res);
   const std::string goals = target_table(evaluated);
-  std::cout << "Targets (issue 7):\n\n" << goals << "\nAll cases:\n\n" << all;
+  std::cout << "Targets:\n\n" << goals << "\nAll cases:\n\n" << all;
 
   if (!opt.svg.empty() && !write_file(opt.svg, svg_chart(evaluated))) return 1;
   if (!opt.md.empty()) {
@@ -338,7 +358,7 @@ int main(int argc, char** argv) {
        << "- Google Benchmark 1.7.1; repetitions: " << (opt.repetitions > 0 ? std::to_string(opt.repetitions) : "?") << "\n";
     if (!opt.command.empty()) md << "- Produced by: `" << opt.command << "`\n";
     md << "\n![dualq ÷ baseline ratios](images/benchmark-ratios.svg)\n\n"
-       << "## Targets (issue 7)\n\n" << goals << "\n"
+       << "## Targets\n\n" << goals << "\n"
        << "## Where a target is missed, and why\n\n" << misses(evaluated) << "\n"
        << "## The families\n\n"
        << "- `compose_1024`: 1024 independent products `out[i] = a[i] * b[i]` of random rigid motions. "
@@ -358,7 +378,11 @@ int main(int argc, char** argv) {
        << "- `sclerp_256`: 256 interpolations including the spec 1.6 edge cases (identical ends, b = −a, pure "
           "translations, a relative half turn, a relative turn of 1e-6 rad, t = 0, 1); every output is checked "
           "finite. `glm_matrix_route`: decompose the mat4 ends (quat_cast + translation column), slerp + lerp, "
-          "recompose (mat4_cast).\n"
+          "recompose (mat4_cast); `dualq_sclerp`: sclerp(a, b, t); `dualq_batch`: sclerp(batch, batch, t[lanes]) "
+          "(batch.hpp, 16 floats / 8 doubles per batch, the inputs stored as batches).\n"
+       << "- `to_mat4_1024`, `from_mat4_1024`: 1024 conversions between unit dual quaternions and rigid 4x4 "
+          "matrices. `glm_dualquat_cast` checks nothing; `dualq_from_mat4` checks rigidity (std::optional); "
+          "`dualq_from_rigid_mat4` is the unchecked path for matrices known to be rigid.\n"
        << "- `blend2_256`, `blend4_256`: DLB of 2 or 4 motions. `glm_dualquat`: Σ wᵢ qᵢ sign-aligned, then "
           "glm::normalize; `glm_mat4_lbs`: linear blend skinning Σ wᵢ Mᵢ (not rigid; the usual matrix route).\n\n"
        << "## All cases\n\n" << all;

@@ -31,10 +31,12 @@ using dualq::detail::kernel_atan2;
 using dualq::detail::kernel_sincos;
 
 #ifdef NDEBUG
-constexpr int samples = 4000000;  // per function and type; a few seconds with optimization
+constexpr int samples = 2000000;  // per function and type (sinl/cosl/atan2l dominate the time)
 #else
 constexpr int samples = 1000000;  // Debug and sanitizer builds: the same mix, fewer draws
 #endif
+template <class T> constexpr const char* type_name = "float";
+template <> constexpr const char* type_name<double> = "double";
 
 template <class T>
 long double ulp_at(long double reference) {
@@ -220,7 +222,7 @@ void check_vector_path(int count) {
       worst_atan2 = std::fmax(worst_atan2, ulp_error<T>(angle[l], std::atan2(static_cast<long double>(y[l]), static_cast<long double>(w[l]))));
     }
   }
-  INFO("vector path: sincos " << worst_sincos << " ulp, atan2 " << worst_atan2 << " ulp");
+  INFO("vector path " << type_name<T> << ": sincos " << worst_sincos << " ulp, atan2 " << worst_atan2 << " ulp");
   CHECK(worst_sincos <= bounds<T>::sincos);
   CHECK(worst_atan2 <= bounds<T>::atan2);
   // Special values lane by lane, beside ordinary lanes (the fallback must not disturb them).
@@ -243,14 +245,14 @@ static_assert(kernel_sincos(2.0f).cos < -0.416146 && kernel_sincos(2.0f).cos > -
 
 TEMPLATE_TEST_CASE("sincos kernel ulp", "[elementary]", float, double) {
   const double worst = max_sincos_error<TestType>(samples);
-  INFO("max error " << worst << " ulp over " << samples << " inputs");
+  INFO("sincos " << type_name<TestType> << ": max error " << worst << " ulp over " << samples << " inputs");
   CHECK(worst <= bounds<TestType>::sincos);
   check_sincos_edges<TestType>();
 }
 
 TEMPLATE_TEST_CASE("atan2 kernel ulp", "[elementary]", float, double) {
   const double worst = max_atan2_error<TestType>(samples);
-  INFO("max error " << worst << " ulp over " << samples << " inputs");
+  INFO("atan2 " << type_name<TestType> << ": max error " << worst << " ulp over " << samples << " inputs");
   CHECK(worst <= bounds<TestType>::atan2);
   check_atan2_edges<TestType>();
 }

@@ -47,13 +47,15 @@ struct dual_quaternion {
   /// `distance` along its unit direction (they commute; spec 1.4.3, Chasles):
   ///   S = cos(θ̂/2) + sin(θ̂/2) L̂,  θ̂ = θ + ε d,  L̂ = u + ε m̂ (unit axis line)
   ///   q0 = cos(θ/2) + sin(θ/2) u,  q1 = −(d/2) sin(θ/2) + sin(θ/2) m̂ + (d/2) cos(θ/2) u
-  /// Precondition: axis.direction ≠ 0 (asserted; yields the identity if the handler returns).
+  /// Precondition: axis.direction ≠ 0, the axis finite and its unit moment representable
+  /// (asserted; yields the identity if the handler returns).
   static dual_quaternion screw(T angle, T distance, const line<T>& axis) noexcept {
-    const T n = length(axis.direction);
-    DUALQ_ASSERT(n > T(0), "dual_quaternion::screw/rotation: axis line has zero direction");
-    if (!(n > T(0))) return identity();
-    const vec3<T> u = axis.direction / n;
-    const vec3<T> m = axis.moment / n;
+    // The unit axis line (try_unit_line, rescaled: exact for subnormal and huge directions).
+    const auto unit = try_unit_line(axis);
+    DUALQ_ASSERT(unit.has_value(), "dual_quaternion::screw/rotation: axis line has zero direction");
+    if (!unit) return identity();
+    const vec3<T> u = unit->direction;
+    const vec3<T> m = unit->moment;
     const T c = std::cos(angle / T(2)), s = std::sin(angle / T(2));
     const T half_d = distance / T(2);
     return {quaternion<T>::from_parts(c, s * u),
@@ -137,7 +139,6 @@ template <class T>
 constexpr dual_quaternion<T> from_values(const dual_quaternion_values<T>& v) noexcept {
   return {{v.real_w, v.real_x, v.real_y, v.real_z}, {v.dual_w, v.dual_x, v.dual_y, v.dual_z}};
 }
-template <class T> bool is_finite(const quaternion<T>& q) noexcept { return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z); }
 template <class T> bool is_finite(const dual_quaternion<T>& q) noexcept { return is_finite(q.real) && is_finite(q.dual); }
 /// The exact power of two nearest above max|q0ᵢ| (0 for q0 = 0, non-finite for a non-finite q0).
 template <class T>
@@ -174,7 +175,7 @@ rescaled_parts<T> rescale(const dual_quaternion<T>& q) noexcept {
 /// The renormalization kernel n̂ = q0/|q0| + ε (q1 − (q0·q1)/|q0|² q0)/|q0| given n2 = |q0|²:
 /// orthogonalize the dual part against q0, then scale both parts by 1/|q0|.
 template <class T>
-dual_quaternion<T> renormalized(const dual_quaternion<T>& q, T n2) noexcept {
+DUALQ_ALWAYS_INLINE dual_quaternion<T> renormalized(const dual_quaternion<T>& q, T n2) noexcept {
   const T inverse_n = T(1) / std::sqrt(n2);
   const quaternion<T> dual = q.dual - (dot(q.real, q.dual) / n2) * q.real;
   return {inverse_n * q.real, inverse_n * dual};
