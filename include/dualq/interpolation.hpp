@@ -311,11 +311,11 @@ std::size_t dominant_influence(const T* weights, std::size_t count) noexcept {
   std::size_t dominant = count;
   T largest = T(0);
   for (std::size_t i = 0; i < count; ++i) {
-    // Conditional moves, not a branch: random weights would mispredict it half the time.
     const T magnitude = std::fabs(weights[i]);
-    const bool larger = magnitude > largest;
-    largest = larger ? magnitude : largest;
-    dominant = larger ? i : dominant;
+    if (magnitude > largest) {
+      largest = magnitude;
+      dominant = i;
+    }
   }
   return dominant;
 }
