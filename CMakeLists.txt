@@ -1,5 +1,8 @@
 cmake_minimum_required(VERSION 3.16)
-project(dualq VERSION 0.1.0 LANGUAGES CXX
+# The one version number: VERSION (also read by meson.build and conanfile.py).
+file(STRINGS ${CMAKE_CURRENT_LIST_DIR}/VERSION DUALQ_VERSION_FILE LIMIT_COUNT 1)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/VERSION)
+project(dualq VERSION ${DUALQ_VERSION_FILE} LANGUAGES CXX
         DESCRIPTION "Header-only C++17 dual quaternions and their Clifford algebras (Goldman 2024)")
 
 # Options default to ON only when dualq is the top-level project, so that a parent
@@ -36,6 +39,25 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/dualqConfigVersion.cmake
   COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
 install(FILES ${PROJECT_BINARY_DIR}/dualqConfig.cmake ${PROJECT_BINARY_DIR}/dualqConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/dualq)
+
+# ---- pkg-config: dualq.pc (cmake/dualq.pc.in, shared with meson.build) -----------------
+# Header-only, so it goes to share/pkgconfig. The prefix is found relative to the .pc file
+# itself, so `cmake --install <build> --prefix <anywhere>` gives a correct file.
+if(IS_ABSOLUTE "${CMAKE_INSTALL_DATADIR}")
+  set(DUALQ_PC_PREFIX "${CMAKE_INSTALL_PREFIX}")
+else()
+  file(RELATIVE_PATH DUALQ_PC_UP "/${CMAKE_INSTALL_DATADIR}/pkgconfig" "/")
+  string(REGEX REPLACE "/$" "" DUALQ_PC_UP "${DUALQ_PC_UP}")
+  set(DUALQ_PC_PREFIX "\${pcfiledir}/${DUALQ_PC_UP}")
+endif()
+if(IS_ABSOLUTE "${CMAKE_INSTALL_INCLUDEDIR}")
+  set(DUALQ_PC_INCLUDEDIR "${CMAKE_INSTALL_INCLUDEDIR}")
+else()
+  set(DUALQ_PC_INCLUDEDIR "\${prefix}/${CMAKE_INSTALL_INCLUDEDIR}")
+endif()
+set(DUALQ_PC_VERSION "${PROJECT_VERSION}")
+configure_file(cmake/dualq.pc.in ${PROJECT_BINARY_DIR}/dualq.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/dualq.pc DESTINATION ${CMAKE_INSTALL_DATADIR}/pkgconfig)
 
 # ---- project-wide warning flags for our own targets -----------------------------------
 add_library(dualq_warnings INTERFACE)

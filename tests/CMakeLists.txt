@@ -67,9 +67,104 @@ add_test(NAME package_add_subdirectory
 # (another compiler path) would otherwise make ctest --build-and-test fail.
 add_test(NAME package_clean
   COMMAND ${CMAKE_COMMAND} -E rm -rf ${PROJECT_BINARY_DIR}/consumer-find-package
-          ${PROJECT_BINARY_DIR}/consumer-add-subdirectory)
+          ${PROJECT_BINARY_DIR}/consumer-add-subdirectory ${PROJECT_BINARY_DIR}/consumer-fetch-content)
 set_tests_properties(package_clean PROPERTIES FIXTURES_SETUP dualq_consumers_clean)
 set_tests_properties(package_add_subdirectory PROPERTIES FIXTURES_REQUIRED dualq_consumers_clean)
+
+# More packaging: FetchContent, pkg-config, Meson (subproject and pkg-config) and Conan 2, each
+# building and running tests/consumer/main.cpp; and the one version number seen by all of them.
+# Every test is labelled "packaging"; the Conan ones also "conan". Their tools are required:
+# a missing one is a configure error (scripts/install-dependencies installs them).
+find_program(DUALQ_GIT git REQUIRED)
+find_program(DUALQ_MESON meson REQUIRED)
+find_program(DUALQ_PKG_CONFIG pkg-config REQUIRED)
+find_program(DUALQ_SH sh REQUIRED)
+set(DUALQ_PACKAGING ${CMAKE_CURRENT_SOURCE_DIR}/packaging)
+set(DUALQ_SNAPSHOT ${PROJECT_BINARY_DIR}/package-snapshot)
+set(DUALQ_MESON_PREFIX ${PROJECT_BINARY_DIR}/meson-install)
+# A git repository in the build tree holding the checkout's files as they are on disk (with
+# uncommitted edits), one commit tagged v<version>: what FetchContent, the Meson wrap and Conan
+# fetch, offline (tests/packaging/snapshot.sh).
+add_test(NAME package_snapshot
+  COMMAND ${DUALQ_SH} ${DUALQ_PACKAGING}/snapshot.sh ${PROJECT_SOURCE_DIR} ${DUALQ_SNAPSHOT}
+          ${PROJECT_VERSION})
+set_tests_properties(package_snapshot PROPERTIES FIXTURES_SETUP dualq_snapshot)
+add_test(NAME package_fetch_content
+  COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test
+          ${CMAKE_CURRENT_SOURCE_DIR}/consumer/fetch_content
+          ${PROJECT_BINARY_DIR}/consumer-fetch-content
+          --build-generator ${CMAKE_GENERATOR}
+          --build-options -DDUALQ_GIT_REPOSITORY=file://${DUALQ_SNAPSHOT}
+                          -DDUALQ_GIT_TAG=v${PROJECT_VERSION}
+                          -DDUALQ_EXPECTED_VERSION=${PROJECT_VERSION}
+                          -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+          --test-command consumer)
+set_tests_properties(package_fetch_content PROPERTIES
+                     FIXTURES_REQUIRED "dualq_snapshot;dualq_consumers_clean")
+# pkg-config from a plain compiler command line, against CMake's and Meson's installed prefix.
+add_test(NAME package_pkg_config:cmake
+  COMMAND ${DUALQ_SH} ${CMAKE_CURRENT_SOURCE_DIR}/consumer/pkg_config/build.sh
+          ${DUALQ_CONSUMER_PREFIX} ${PROJECT_BINARY_DIR}/consumer-pkg-config-cmake
+          ${CMAKE_CXX_COMPILER} ${PROJECT_VERSION})
+set_tests_properties(package_pkg_config:cmake PROPERTIES FIXTURES_REQUIRED dualq_installed)
+# meson install of dualq itself: exactly the files under include/dualq (include/meson.build
+# lists them by hand; this test keeps the list from drifting).
+add_test(NAME package_meson_install
+  COMMAND ${DUALQ_SH} ${DUALQ_PACKAGING}/meson_install.sh ${DUALQ_MESON} ${PROJECT_SOURCE_DIR}
+          ${PROJECT_BINARY_DIR}/meson-build ${DUALQ_MESON_PREFIX})
+set_tests_properties(package_meson_install PROPERTIES FIXTURES_SETUP dualq_meson_installed)
+add_test(NAME package_pkg_config:meson
+  COMMAND ${DUALQ_SH} ${CMAKE_CURRENT_SOURCE_DIR}/consumer/pkg_config/build.sh
+          ${DUALQ_MESON_PREFIX} ${PROJECT_BINARY_DIR}/consumer-pkg-config-meson
+          ${CMAKE_CXX_COMPILER} ${PROJECT_VERSION})
+set_tests_properties(package_pkg_config:meson PROPERTIES FIXTURES_REQUIRED dualq_meson_installed)
+# A Meson project doing dependency('dualq'): as a subproject (a wrap cloning the snapshot), and
+# through the dualq.pc that CMake installed.
+add_test(NAME package_meson_subproject
+  COMMAND ${DUALQ_SH} ${CMAKE_CURRENT_SOURCE_DIR}/consumer/meson/build.sh subproject
+          ${DUALQ_SNAPSHOT} ${PROJECT_BINARY_DIR}/consumer-meson-subproject
+          ${CMAKE_CXX_COMPILER} ${PROJECT_VERSION})
+set_tests_properties(package_meson_subproject PROPERTIES FIXTURES_REQUIRED dualq_snapshot)
+add_test(NAME package_meson_pkg_config
+  COMMAND ${DUALQ_SH} ${CMAKE_CURRENT_SOURCE_DIR}/consumer/meson/build.sh pkg-config
+          ${DUALQ_CONSUMER_PREFIX} ${PROJECT_BINARY_DIR}/consumer-meson-pkg-config
+          ${CMAKE_CXX_COMPILER} ${PROJECT_VERSION})
+set_tests_properties(package_meson_pkg_config PROPERTIES FIXTURES_REQUIRED dualq_installed)
+# Conan 2 (ON in the dev preset only: it pip-installs Conan from PyPI once into the build tree,
+# then `conan create` runs offline with its CONAN_HOME in the build tree).
+option(DUALQ_TEST_CONAN "Test the Conan 2 recipe (pip-installs conan into the build tree)" OFF)
+set(DUALQ_CONAN_PIN 2.34.0)
+set(DUALQ_CONAN_VENV ${PROJECT_BINARY_DIR}/conan-venv)
+set(DUALQ_VERSION_CONAN_ARGS)
+if(DUALQ_TEST_CONAN)
+  find_package(Python3 3.8 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME package_conan_venv
+    COMMAND ${DUALQ_SH} ${DUALQ_PACKAGING}/conan.sh venv ${Python3_EXECUTABLE} ${DUALQ_CONAN_VENV}
+            ${DUALQ_CONAN_PIN})
+  set_tests_properties(package_conan_venv PROPERTIES FIXTURES_SETUP dualq_conan LABELS "packaging;conan"
+                       TIMEOUT 600)
+  add_test(NAME package_conan
+    COMMAND ${DUALQ_SH} ${DUALQ_PACKAGING}/conan.sh create ${DUALQ_CONAN_VENV}
+            ${PROJECT_BINARY_DIR}/conan-home ${DUALQ_SNAPSHOT} ${CMAKE_CXX_COMPILER} ${PROJECT_VERSION})
+  set_tests_properties(package_conan PROPERTIES FIXTURES_REQUIRED "dualq_conan;dualq_snapshot"
+                       LABELS "packaging;conan")
+  set(DUALQ_VERSION_CONAN_ARGS -DCONAN=${DUALQ_CONAN_VENV}/bin/conan
+      -DCONAN_HOME=${PROJECT_BINARY_DIR}/conan-home-inspect -DSNAPSHOT=${DUALQ_SNAPSHOT})
+endif()
+add_test(NAME package_version
+  COMMAND ${CMAKE_COMMAND} -DEXPECTED=${PROJECT_VERSION} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DCMAKE_PREFIX=${DUALQ_CONSUMER_PREFIX} -DMESON_BUILD=${PROJECT_BINARY_DIR}/meson-build
+          -DMESON_PREFIX=${DUALQ_MESON_PREFIX} -DMESON=${DUALQ_MESON} -DPKG_CONFIG=${DUALQ_PKG_CONFIG}
+          ${DUALQ_VERSION_CONAN_ARGS} -P ${DUALQ_PACKAGING}/check_version.cmake)
+set(DUALQ_VERSION_FIXTURES dualq_installed dualq_meson_installed)
+if(DUALQ_TEST_CONAN)
+  list(APPEND DUALQ_VERSION_FIXTURES dualq_conan dualq_snapshot)
+endif()
+set_tests_properties(package_version PROPERTIES FIXTURES_REQUIRED "${DUALQ_VERSION_FIXTURES}")
+set_tests_properties(package_install package_find_package package_add_subdirectory package_clean
+  package_snapshot package_fetch_content package_pkg_config:cmake package_pkg_config:meson
+  package_meson_install package_meson_subproject package_meson_pkg_config package_version
+  PROPERTIES LABELS packaging)
 
 # Fuzzers (clang only, -DDUALQ_BUILD_FUZZERS=ON): tests/fuzz/CMakeLists.txt defines the option,
 # the fuzz_* targets and one CTest test each, labelled "fuzz" (issue 9).

@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.16)
+project(dualq_test_package LANGUAGES CXX)
+find_package(dualq CONFIG REQUIRED)
+add_executable(consumer ${CMAKE_CURRENT_SOURCE_DIR}/../tests/consumer/main.cpp)
+target_link_libraries(consumer PRIVATE dualq::dualq)
+target_compile_features(consumer PRIVATE cxx_std_17)
