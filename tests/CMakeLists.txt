@@ -75,6 +75,9 @@ set_tests_properties(package_add_subdirectory PROPERTIES FIXTURES_REQUIRED dualq
 # building and running tests/consumer/main.cpp; and the one version number seen by all of them.
 # Every test is labelled "packaging"; the Conan ones also "conan". Their tools are required:
 # a missing one is a configure error (scripts/install-dependencies installs them).
+if(CMAKE_VERSION VERSION_LESS 3.19)
+  message(FATAL_ERROR "The packaging tests need CMake 3.19 or later (tests/packaging/check_version.cmake reads JSON)")
+endif()
 find_program(DUALQ_GIT git REQUIRED)
 find_program(DUALQ_MESON meson REQUIRED)
 find_program(DUALQ_PKG_CONFIG pkg-config REQUIRED)
