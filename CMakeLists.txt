@@ -35,8 +35,15 @@ install(EXPORT dualqTargets NAMESPACE dualq::
 configure_package_config_file(cmake/dualqConfig.cmake.in
   ${PROJECT_BINARY_DIR}/dualqConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/dualq)
+# Semantic versioning (CHANGELOG.md): before 1.0.0 a minor version may break the API, so
+# find_package(dualq 0.1) accepts 0.1.x only; from 1.0.0 on, any 1.y.z.
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+  set(DUALQ_COMPATIBILITY SameMinorVersion)
+else()
+  set(DUALQ_COMPATIBILITY SameMajorVersion)
+endif()
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/dualqConfigVersion.cmake
-  COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+  COMPATIBILITY ${DUALQ_COMPATIBILITY} ARCH_INDEPENDENT)
 install(FILES ${PROJECT_BINARY_DIR}/dualqConfig.cmake ${PROJECT_BINARY_DIR}/dualqConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/dualq)
 
