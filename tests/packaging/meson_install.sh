@@ -9,5 +9,9 @@ meson=$1 src=$2 build=$3 prefix=$4
 rm -rf "$build" "$prefix"
 "$meson" setup "$build" "$src" --prefix="$prefix" >/dev/null
 "$meson" install -C "$build" --quiet
-diff -r "$src/include/dualq" "$prefix/include/dualq"
+if ! diff -r "$src/include/dualq" "$prefix/include/dualq"; then
+  echo "meson install differs from include/dualq: list every file of include/dualq (\"Only in" >&2
+  echo "$src/include/dualq...\" above) in include/meson.build, and no other" >&2
+  exit 1
+fi
 echo "meson install: $(cd "$prefix/include/dualq" && find . -type f | wc -l) files, equal to include/dualq"
