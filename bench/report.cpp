@@ -122,7 +122,7 @@ std::string format(const char* fmt, double value) {
   return buffer;
 }
 
-/// One target of issue 7: ratio(dualq variant ÷ baseline) ≤ bound, for float and double.
+/// One speed target: ratio(dualq variant ÷ baseline) ≤ bound, for float and double.
 struct target {
   const char* family;
   const char* dualq;
@@ -319,7 +319,7 @@ int main(int argc, char** argv) {
   const std::string all = tables(res, any_error);
   const auto evaluated = evaluate(res);
   const std::string goals = target_table(evaluated);
-  std::cout << "Targets (issue 7):\n\n" << goals << "\nAll cases:\n\n" << all;
+  std::cout << "Targets:\n\n" << goals << "\nAll cases:\n\n" << all;
 
   if (!opt.svg.empty() && !write_file(opt.svg, svg_chart(evaluated))) return 1;
   if (!opt.md.empty()) {
@@ -338,7 +338,7 @@ int main(int argc, char** argv) {
        << "- Google Benchmark 1.7.1; repetitions: " << (opt.repetitions > 0 ? std::to_string(opt.repetitions) : "?") << "\n";
     if (!opt.command.empty()) md << "- Produced by: `" << opt.command << "`\n";
     md << "\n![dualq ÷ baseline ratios](images/benchmark-ratios.svg)\n\n"
-       << "## Targets (issue 7)\n\n" << goals << "\n"
+       << "## Targets\n\n" << goals << "\n"
        << "## Where a target is missed, and why\n\n" << misses(evaluated) << "\n"
        << "## The families\n\n"
        << "- `compose_1024`: 1024 independent products `out[i] = a[i] * b[i]` of random rigid motions. "

@@ -20,14 +20,14 @@ foreach(source IN LISTS DUALQ_TEST_SOURCES)
                        PROPERTIES TIMEOUT 300)
 endforeach()
 
-# The headers compile and run with exceptions disabled (design.md error policy).
+# The headers compile and run with exceptions disabled (README "Errors": nothing throws).
 add_executable(no_exceptions support/no_exceptions.cpp)
 target_compile_options(no_exceptions PRIVATE -fno-exceptions -fno-rtti)
 target_link_libraries(no_exceptions PRIVATE dualq::dualq dualq_warnings)
 add_test(NAME no_exceptions COMMAND no_exceptions)
 
 # The whole library under other standards and flags: each builds tests/support/all_headers.cpp
-# and runs it (design.md: -std=c++17 and -std=c++20, -O0 and -O2 -ffast-math, no exceptions).
+# and runs it (-std=c++17 and -std=c++20, -O0 and -O2 -ffast-math, no exceptions).
 function(dualq_flag_variant name standard)
   add_executable(${name} support/all_headers.cpp)
   set_target_properties(${name} PROPERTIES CXX_STANDARD ${standard} CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
@@ -74,10 +74,10 @@ set_tests_properties(package_clean PROPERTIES FIXTURES_SETUP dualq_consumers_cle
 set_tests_properties(package_add_subdirectory PROPERTIES FIXTURES_REQUIRED dualq_consumers_clean)
 
 # Fuzzers (clang only, -DDUALQ_BUILD_FUZZERS=ON): tests/fuzz/CMakeLists.txt defines the option,
-# the fuzz_* targets and one CTest test each, labelled "fuzz" (issue 9).
+# the fuzz_* targets and one CTest test each, labelled "fuzz".
 add_subdirectory(fuzz)
 
-# The drift report program (10⁶ steps, issue 9): prints the tables of docs/reliability.md and
+# The drift report program (10⁶ steps): prints the tables of docs/reliability.md and
 # rewrites docs/images/drift.svg. Not a test; run it by hand:
 #   cmake --build <dir> --target drift_report && <dir>/tests/drift_report 1000000 docs/images/drift.svg
 add_executable(drift_report support/drift_report.cpp)

@@ -1,7 +1,7 @@
 // tests/test_acceptance.cpp — black-box acceptance test of dualq.
 //
-// Written only from design.md's public names and math-spec.md's formulas, the way a user who
-// read those two documents would call the library. Every expected number comes from the Python
+// Written only from the public names in the docs and the book's formulas, the way a user who
+// read them would call the library. Every expected number comes from the Python
 // reference (tests/acceptance/generate_expected.py -> tests/acceptance/expected_values.hpp).
 // Where the library disagrees with the spec the check is kept and the TEST_CASE is tagged
 // [!mayfail] with the finding's id. (The one finding, B1 — join of collinear points did not
@@ -14,7 +14,7 @@
 
 #include <dualq/dualq.hpp>
 #include <dualq/glm.hpp>
-#include <dualq/io.hpp>  // finding A1: design.md says the umbrella holds everything except glm.hpp, but it omits io.hpp
+#include <dualq/io.hpp>  // finding A1: the umbrella holds everything except glm.hpp and batch.hpp, io.hpp included
 #include <glm/gtc/matrix_transform.hpp>
 #include <sstream>
 
@@ -257,7 +257,7 @@ TEMPLATE_TEST_CASE("1.2 inverse and normalize of a pure dual q0 = 0 are reported
 TEMPLATE_TEST_CASE("1.3 embeddings O + eps p, eps v, N + eps d, v + eps m and back", "[acceptance][1.3]", float, double) {
   using T = TestType;
   const dualq::vec3<T> p = V3<T>(ev::geo_points);
-  const dualq::point<T> P{p};  // design.md: point<T>{vec3} is the point p (mass 1)
+  const dualq::point<T> P{p};  // point<T>{vec3} is the point p (mass 1)
   CHECK(P.mass == T(1));
   const double point_dq[8] = {1, 0, 0, 0, 0, ev::geo_points[0], ev::geo_points[1], ev::geo_points[2]};
   CHECK(near(dualq::embed(P), point_dq, T(0)));
@@ -1184,7 +1184,7 @@ TEMPLATE_TEST_CASE("edge: collinear points have no plane, a mass-0 point has no 
 }
 
 // =====================================================================================
-// GLM interop, operator<<, remaining design.md names
+// GLM interop, operator<<, remaining public names
 // =====================================================================================
 TEMPLATE_TEST_CASE("glm.hpp: to_glm / from_glm and the same action as glm matrices", "[acceptance][glm]", float, double) {
   using T = TestType;

@@ -1,4 +1,4 @@
-// tests/test_compile_time.cpp — compile-time guarantees (issue 9 part 4). The static_asserts
+// tests/test_compile_time.cpp — compile-time guarantees. The static_asserts
 // live in tests/support/all_headers.hpp (this file failing to COMPILE is the failure); the
 // run-time checks below confirm that the constexpr results equal the run-time ones and that
 // the value types copy bytewise.

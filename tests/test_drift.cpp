@@ -1,5 +1,5 @@
 // tests/test_drift.cpp — drift of long chains of rigid motions and renormalization
-// (spec 1.5.2, issue 9 part 1). The experiment is tests/support/drift.hpp; the full 10⁶-step
+// (Goldman §1.5.2). The experiment is tests/support/drift.hpp; the full 10⁶-step
 // report with the table and the plot is tests/support/drift_report.cpp → docs/reliability.md.
 //
 // Here: 10⁵ random small motions composed in float and double, never renormalized and

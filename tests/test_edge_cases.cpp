@@ -1,4 +1,4 @@
-// tests/test_edge_cases.cpp — the edge of every domain (issue 9 part 2, spec Appendix A).
+// tests/test_edge_cases.cpp — the edge of every domain (Goldman, Appendix A).
 //
 // Inputs at, just inside and just outside each precondition: rotation angles θ = 0, 1e-8,
 // π − 1e-8, π, 2π; antipodal quaternions; real parts of norm 1e-30 and 1e30; denormals; lines

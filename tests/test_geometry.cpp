@@ -850,7 +850,7 @@ TEST_CASE("docs/geometry.md example", "[geometry][docs]") {
   CHECK(close(angle, dual_number<double>{pi<double> / 2, 0}, 4 * eps<double>));
 }
 
-// Fixed values printed by the Python reference (/work/shared/spec/reference/refmath.py:
+// Fixed values printed by the project's Python reference (tests/reference/dualq_reference.py:
 // line_dual_angle, dist_lines, meet_line_plane, plane_line_point, meet_three_planes,
 // dist_point_line, plane_point_signed_dist) for the inputs below.
 TEMPLATE_TEST_CASE("values from the Python reference", "[geometry][reference]", float, double) {

@@ -314,7 +314,7 @@ TEMPLATE_TEST_CASE("laurent: truncated inverse", "[laurent]", float, double) {
   }
 }
 
-TEST_CASE("laurent is also reachable as dualq::laurent (design.md)", "[laurent][names]") {
+TEST_CASE("laurent is also reachable as dualq::laurent", "[laurent][names]") {
   static_assert(std::is_same<dualq::laurent<double, -1, 1>, dualq::clifford::laurent<double, -1, 1>>::value,
                 "one type, two spellings");
   const dualq::laurent<double, -1, 1> x = dualq::laurent<double, -1, 1>::epsilon();

@@ -743,7 +743,7 @@ TEMPLATE_TEST_CASE("translations are shears in 8-D", "[motion][8d]", float, doub
   }
 }
 
-// ---- screw parameters through motion.hpp (design.md: motion.hpp exposes screw.hpp) ---------
+// ---- screw parameters through motion.hpp (motion.hpp exposes screw.hpp) ---------
 
 TEMPLATE_TEST_CASE("the screw axis of a motion is fixed by it, and motion.hpp exposes to_screw", "[motion][screw]", float, double) {
   using T = TestType;

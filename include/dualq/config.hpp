@@ -1,4 +1,4 @@
-// dualq/config.hpp — the error policy shared by every header (design.md "Error policy").
+// dualq/config.hpp — the error policy shared by every header (README "Errors", docs/architecture.md).
 //
 // * Fast functions state their precondition in the doc comment and check it with
 //   DUALQ_ASSERT(condition, message). It is active unless NDEBUG is defined. Define

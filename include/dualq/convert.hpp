@@ -84,9 +84,9 @@ std::optional<dual_quaternion<T>> try_from_mat4(const mat4<T>& m, T tolerance = 
   return dual_quaternion<T>::from_rotation_translation(r, translation_column(m));
 }
 
-/// The design.md name of try_from_mat4 (same semantics, same result): a matrix that is not
+/// The first name of try_from_mat4 (same semantics, same result): a matrix that is not
 /// a rigid motion within `tolerance` gives an empty optional. Both names exist because
-/// design.md lists `from_mat4(m) → std::optional` while the error policy names checked
+/// `from_mat4(m) → std::optional` came first while the error policy names checked
 /// twins `try_…`; from_mat4 simply calls try_from_mat4, there is no unchecked variant.
 template <class T>
 std::optional<dual_quaternion<T>> from_mat4(const mat4<T>& m, T tolerance = default_tolerance<T>) noexcept {

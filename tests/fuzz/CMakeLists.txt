@@ -1,4 +1,4 @@
-# libFuzzer targets (issue 9 part 3): built only with clang and -DDUALQ_BUILD_FUZZERS=ON.
+# libFuzzer targets: built only with clang and -DDUALQ_BUILD_FUZZERS=ON.
 # Each target gets a CTest test that runs it for a bounded time from the seed corpus in
 # corpus/<name>/ (read only; new inputs go to the build tree), 5 targets × 10 s ≤ 60 s.
 #   cmake -S . -B build/fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DDUALQ_BUILD_FUZZERS=ON

@@ -1,5 +1,5 @@
 // tests/support/all_headers.cpp — one translation unit with every dualq header and the
-// compile-time static_asserts, built with flag variants (issue 9 part 4):
+// compile-time static_asserts, built with flag variants:
 //   -std=c++17 / -std=c++20, -O0 / -O2 -ffast-math, -fno-exceptions -fno-rtti.
 // It also runs a few checked twins and prints what -ffast-math changed (see docs/reliability.md:
 // under -ffinite-math-only the compiler may assume no NaN/Inf, so guards written with

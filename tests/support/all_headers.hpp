@@ -1,5 +1,5 @@
 // tests/support/all_headers.hpp — every dualq header (the umbrella, plus io.hpp and the
-// Clifford io), and the compile-time guarantees of issue 9 part 4 as static_asserts:
+// Clifford io), and the library's compile-time guarantees as static_asserts:
 // core operations evaluated in constexpr context, every value type trivially copyable and
 // standard layout. Included by tests/test_compile_time.cpp (Catch2) and by
 // tests/support/all_headers.cpp (a plain main() built with flag variants: -std=c++17/20,

@@ -1,4 +1,4 @@
-// tests/support/drift.hpp — the drift experiment of issue 9 (spec 1.5.2), shared by
+// tests/support/drift.hpp — the drift experiment (Goldman §1.5.2), shared by
 // tests/test_drift.cpp (10⁵ steps, asserts the bounds) and tests/support/drift_report.cpp
 // (10⁶ steps, writes the table of docs/reliability.md and docs/images/drift.svg).
 //

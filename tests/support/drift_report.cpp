@@ -1,4 +1,4 @@
-// tests/support/drift_report.cpp — the full drift experiment of issue 9 (spec 1.5.2):
+// tests/support/drift_report.cpp — the full drift experiment (Goldman §1.5.2):
 // 10⁶ random small motions composed in float and double, renormalized never / every 1, 16,
 // 256 steps, against a long double reference, beside the same chain of glm::mat4 products.
 //

@@ -1,5 +1,5 @@
 // Compiled with -fno-exceptions -fno-rtti: every dualq header must build and run without
-// exceptions (design.md error policy). Exercises one checked and one fast path per header.
+// exceptions (README "Errors": nothing throws). Exercises one checked and one fast path per header.
 #include <dualq/dualq.hpp>
 
 int main() {

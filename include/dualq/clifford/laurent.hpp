@@ -349,6 +349,6 @@ std::basic_ostream<CharT, Traits>& operator<<(std::basic_ostream<CharT, Traits>&
 }  // namespace dualq::clifford
 
 namespace dualq {
-/// design.md lists laurent<T, Lo, Hi> among the library's types: also reachable as dualq::laurent.
+/// laurent<T, Lo, Hi> is one of the library's value types: also reachable as dualq::laurent.
 using clifford::laurent;
 }  // namespace dualq
