@@ -83,3 +83,10 @@ add_subdirectory(fuzz)
 add_executable(drift_report support/drift_report.cpp)
 target_include_directories(drift_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(drift_report PRIVATE dualq::dualq dualq_warnings glm::glm)
+
+# The repository stands on its own: no tracked file may name a path outside it or the planning
+# documents it was written from (the patterns are in the script). Needs git; fails without it.
+find_package(Git QUIET)
+add_test(NAME repository_self_contained
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DGIT_EXECUTABLE=${GIT_EXECUTABLE}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_self_contained.cmake)
