@@ -2,14 +2,14 @@
 dualq_reference.py -- an independent numpy model of the formulas dualq implements.
 
 R. Goldman, *Dual Quaternions and Their Associated Clifford Algebras* (CRC Press, 2024).
-Every function cites the part of the book it belongs to: "Goldman §1.3.3" is Part I,
+Each formula's docstring cites the part of the book it belongs to: "Goldman §1.3.3" is Part I,
 section 1.3.3; "Goldman II.2" is Part II, chapter 2 (followed by the topic).  Signs, storage and
 orientations are the library's conventions (docs/conventions.md); where the book leaves a sign or
 a normalization open, the docstring says which one is used here.
 
 This file does not use the C++ library.  tests/acceptance/generate_expected.py imports it to
 print tests/acceptance/expected_values.hpp; running it directly runs a few self-checks against
-plain 4x4 matrices:  python3 tests/reference/dualq_reference.py
+plain 4x4 matrices and across the three models:  python3 tests/reference/dualq_reference.py
 
 Conventions
   quaternion       q = m O + v              np.array([m, v1, v2, v3]), O = the identity
