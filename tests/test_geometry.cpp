@@ -870,7 +870,7 @@ TEMPLATE_TEST_CASE("values from the Python reference", "[geometry][reference]", 
               point<T>{{T(0.97875), T(1.335), T(-1.395)}, T(0.9975)}, tol));
   CHECK(close(distance(x, l1), T(3.1529869220490347), tol));
   CHECK(close(distance(x, pl), T(3.4911897394873073), tol));
-  // Three planes, two of them parallel (refmath: mass 0, position (40, −15, −5)).
+  // Three planes, two of them parallel (Python reference: mass 0, position (40, −15, −5)).
   CHECK(intersect(plane<T>{{T(1), T(2), T(2)}, T(1)}, plane<T>{{T(2), T(4), T(4)}, T(-3)}, plane<T>{{T(0), T(1), T(-3)}, T(2)}) ==
         point<T>{{T(40), T(-15), T(-5)}, T(0)});
 }

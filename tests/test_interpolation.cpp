@@ -131,8 +131,8 @@ TEMPLATE_TEST_CASE("sclerp: exact end points, constant screw velocity, extrapola
 
 TEMPLATE_TEST_CASE("sclerp agrees with the Python reference", "[interpolation][sclerp][reference]", double) {
   using T = TestType;
-  // refmath.dq_screw(0.7, 1.3, unit([0.3, 1, −0.2]), [1, −2, 0.5]) and
-  // refmath.dq_screw(2.9, −0.4, unit([−0.5, 0.1, 1]), [−1, 0.2, 2]); values printed by refmath.
+  // dq_screw(0.7, 1.3, unit([0.3, 1, −0.2]), [1, −2, 0.5]) and dq_screw(2.9, −0.4,
+  // unit([−0.5, 0.1, 1]), [−1, 0.2, 2]) of tests/reference/dualq_reference.py; values printed by it.
   const dual_quaternion<T> a = dual_quaternion<T>::screw(0.7, 1.3, line<T>::from_point_direction({1, -2, 0.5}, {0.3, 1, -0.2}));
   const dual_quaternion<T> b = dual_quaternion<T>::screw(2.9, -0.4, line<T>::from_point_direction({-1, 0.2, 2}, {-0.5, 0.1, 1}));
   const T tol = 64 * epsilon<T>;  // ~10 roundings of values ≤ 1

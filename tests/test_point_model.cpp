@@ -681,10 +681,11 @@ TEMPLATE_TEST_CASE("point model: degenerate inputs and checked twins", "[point_m
   }
 }
 
-TEMPLATE_TEST_CASE("point model: fixed values from the Python reference (refmath.py pm_*)", "[point_model]", float, double) {
+TEMPLATE_TEST_CASE("point model: fixed values from the Python reference", "[point_model]", float, double) {
   using T = TestType;
-  // Produced by reference/refmath.py (chi, pm_apply, pm_reflect, pm_pseudo_perspective,
-  // pm_meet_planes) on the inputs below; coefficients by bitmask blade (e13 = e1e3).
+  // Produced by the project's Python reference of the point model (chi, pm_apply, pm_reflect,
+  // pm_pseudo_perspective, pm_meet_planes; tests/reference/dualq_reference.py keeps the first
+  // three) on the inputs below; coefficients by bitmask blade (e13 = e1e3).
   const T tol = std::is_same<T, float>::value ? T(2e-5) : T(1e-13);  // 15-digit reference; float: values ≤ 19 at ~1e-6 relative
   auto check_blades = [tol](const mv<T>& x, std::initializer_list<std::pair<unsigned, double>> expected) {
     mv<T> e;
@@ -703,7 +704,7 @@ TEMPLATE_TEST_CASE("point model: fixed values from the Python reference (refmath
                                  {b4::e03, -0.263046419976186}, {b4::e13, 4.286036012154086}, {b4::e23, 5.301895720821872}});
   check_blades(pm::apply(r, pl), {{b4::e012, 6.773959283195741}, {b4::e013, -0.292952382099411}, {b4::e023, -1.526074877399049}, {b4::e123, 18.96094575691257}});
   check_blades(pl, {{b4::e012, 5.2}, {b4::e013, -2.575}, {b4::e023, 3.825}, {b4::e123, 6.375}});
-  const mv<T> v = pm::reflector(vec3<T>{0.3, 0.4, -1.0}, T(0.6) * length(vec3<T>{0.3, 0.4, -1.0}));  // refmath: unit N, d = 0.6
+  const mv<T> v = pm::reflector(vec3<T>{0.3, 0.4, -1.0}, T(0.6) * length(vec3<T>{0.3, 0.4, -1.0}));  // reference: unit N, d = 0.6
   check_blades(pm::reflect(v, p), {{b4::e0, 1.0}, {b4::e1, -0.08999378875997}, {b4::e2, 0.54667494832004}, {b4::e3, 3.133312629199899}});
   check_blades(pm::reflect(v, l), {{b4::e01, -0.0952}, {b4::e02, 0.3064}, {b4::e12, 0.024469358204013}, {b4::e03, -2.416}, {b4::e13, 0.515716355943917}, {b4::e23, -2.280813664728067}});
   check_blades(pm::reflect(v, pl), {{b4::e012, 0.364}, {b4::e013, -4.5094}, {b4::e023, 5.2758}, {b4::e123, 3.130912578243304}});

@@ -330,8 +330,8 @@ TEMPLATE_TEST_CASE("try_to_screw is empty exactly on non-unit input, to_screw as
 }
 
 TEST_CASE("to_screw matches the Python reference screw_params", "[screw][reference]") {
-  // refmath.screw_params(dq_screw(2.2, -0.7, unit([1, 2, -1]), [0.5, -1, 3])) and of its
-  // negation, printed with 17 digits by reference/refmath.py.
+  // screw_params(dq_screw(2.2, -0.7, unit([1, 2, -1]), [0.5, -1, 3])) and of its
+  // negation, printed with 17 digits by tests/reference/dualq_reference.py.
   const vec3<double> u = normalize(vec3<double>{1, 2, -1});
   const line<double> axis = line<double>::from_point_direction({0.5, -1, 3}, u);
   const dual_quaternion<double> q = dual_quaternion<double>::screw(2.2, -0.7, axis);
