@@ -122,7 +122,7 @@ std::string format(const char* fmt, double value) {
   return buffer;
 }
 
-/// One target: ratio(dualq variant ÷ baseline) ≤ bound, for float and double.
+/// One speed target: ratio(dualq variant ÷ baseline) ≤ bound, for float and double.
 struct target {
   const char* family;
   const char* dualq;
