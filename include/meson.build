@@ -13,6 +13,7 @@ dualq_headers = files(
   'dualq/dual_number.hpp',
   'dualq/dual_quaternion.hpp',
   'dualq/dualq.hpp',
+  'dualq/elementary.hpp',
   'dualq/elements.hpp',
   'dualq/geometry.hpp',
   'dualq/glm.hpp',
