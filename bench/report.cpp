@@ -166,9 +166,11 @@ const std::vector<target>& targets() {
        "lanes are half as many per register and the double kernels are longer (12-term atan, 6-term "
        "sin/cos, 3-part reduction) with two vector divisions (atan2, 1/r) of 8 lanes each."},
       {"blend2_256", "dualq_blend", "glm_dualquat", 1.0, "2-motion blend vs GLM dualquat DLB",
-       "blend(range) runs the generic count loop: the dominant-influence search, the zero-weight "
-       "skip and the sign rule per input, then try_normalize with its range check and two "
-       "divisions; GLM's sum is fixed-size with one glm::normalize (no range check)."},
+       "blend(range) runs the generic count loop: the dominant-influence search (a conditional "
+       "move), the zero-weight skip and the sign rule per input, then try_normalize, which restores "
+       "both unit conditions behind its range check (one sqrt, two divisions); GLM's DLB restores "
+       "|q0| = 1 only and checks nothing. Each blend is one dependent chain (weights, dominant "
+       "index, reference load, sums, norm) that independent calls overlap only partly."},
       {"blend4_256", "dualq_blend", "glm_dualquat", 1.0, "4-motion blend vs GLM dualquat DLB",
        "As for 2 motions; with 4 inputs the fixed costs (the dominant search, the checked "
        "renormalization) are shared by more work, so the ratio is closer to 1."},
@@ -177,8 +179,10 @@ const std::vector<target>& targets() {
        "maximum, one sum, one branch), converts by Shepperd's method with one square root, "
        "renormalizes q0 and returns an optional; GLM's dualquat_cast checks nothing."},
       {"from_mat4_1024", "dualq_from_rigid_mat4", "glm_dualquat_cast", 1.0, "unchecked from_rigid_mat4 vs GLM dualquat_cast",
-       "The same Shepperd branches as GLM's quat_cast plus the choice of the representative with "
-       "scalar part >= 0 (a copysign multiply) and the full quaternion product t q0 / 2."},
+       "The same Shepperd case selection and one square root as GLM's quat_cast, plus the "
+       "representative with scalar part >= 0 (a copysign multiply) and the product t q0 / 2; "
+       "measured 7.0 against 4.8 ns per conversion, the remaining difference not explained by "
+       "the instruction counts."},
       {"normalize_1024", "dualq_scalar", "glm_normalize", 1.0, "normalize (both conditions) vs glm::normalize",
        "dualq restores |q0| = 1 and q0·q1 = 0 (one sqrt, two divisions, ~30 flops) behind the range "
        "check that keeps every finite input exact (|q0|², |q1|²: four more FMAs and three compares); "
