@@ -113,6 +113,20 @@ constexpr bool any_lane(const M& m) noexcept {
   }
 }
 
+/// c[0] + c[1] u + … + c[N−1] u^(N−1) by Estrin's scheme: pairs c[2i] + c[2i+1] u, then pairs
+/// of those with u², u⁴, …: about log2(N) multiply-adds deep instead of N − 1, which is what
+/// bounds a single interpolation (a dependency chain). Fully unrolled for a constant N.
+template <class V, class T, std::size_t N>
+constexpr V estrin(const V& u, const T (&c)[N]) noexcept {
+  V terms[N] = {};
+  for (std::size_t i = 0; i < N; ++i) terms[i] = V{} + c[i];
+  V power = u;
+  for (std::size_t n = N; n > 1; n = (n + 1) / 2) {
+    for (std::size_t i = 0; 2 * i < n; ++i) terms[i] = 2 * i + 1 < n ? terms[2 * i] + terms[2 * i + 1] * power : terms[2 * i];
+    power = power * power;
+  }
+  return terms[0];
+}
 /// c[0] + u (c[1] + u (… + u c[N−1])), Horner's scheme.
 template <class V, class T, std::size_t N>
 constexpr V horner(const V& u, const T (&c)[N]) noexcept {
@@ -270,7 +284,7 @@ inline V kernel_atan2(const V& y, const V& x) noexcept {
   // 0/0 (x = y = 0) and 0/b give z = 0; a NaN numerator stays NaN.
   const V z = select(numerator == T(0), V{}, numerator / denominator);
   const V z2 = z * z;
-  const V atan_z = z + (z * z2) * horner(z2, C::atan_poly);
+  const V atan_z = z + (z * z2) * estrin(z2, C::atan_poly);
   // angle = k π/4 + σ atan z: reduce → k = 1; swap → π/2 − angle; x < 0 → π − angle.
   const auto negative_x = sign_bit(x);
   V k = select(reduce, V{} + T(1), V{});
