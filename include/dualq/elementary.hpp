@@ -26,7 +26,7 @@
 // S 3, C 3, A 6 coefficients; double S 6, C 6, A 12.
 //
 // Accuracy (tests/test_elementary.cpp measures it against long double; docs/elementary.md
-// has the tables): float sin/cos ≤ 2 ulp and atan2 ≤ 2 ulp, double sin/cos ≤ 2 ulp and
+// has the tables): float sin/cos ≤ 2.5 ulp and atan2 ≤ 2 ulp, double sin/cos ≤ 2 ulp and
 // atan2 ≤ 2 ulp, over the whole domain (beyond the reduction limit the error is libm's).
 //
 // Define DUALQ_USE_LIBM before including dualq to route sincos/atan2 through <cmath>
@@ -180,7 +180,7 @@ struct sin_cos_values {
   V sin, cos;
 };
 
-/// sin x and cos x by dualq's kernel (see the header comment; ≤ 2 ulp, measured by
+/// sin x and cos x by dualq's kernel (see the header comment; ≤ 2.5 ulp float, ≤ 2 double, measured by
 /// tests/test_elementary.cpp). V is T or a vector of T; |x| beyond the reduction limit, ±∞
 /// and NaN lanes are computed by std::sin/std::cos. sin(±0) = ±0, cos(±0) = 1. Usable in
 /// constant expressions for a scalar |x| ≤ the reduction limit.
