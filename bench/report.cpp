@@ -181,8 +181,7 @@ const std::vector<target>& targets() {
       {"from_mat4_1024", "dualq_from_rigid_mat4", "glm_dualquat_cast", 1.0, "unchecked from_rigid_mat4 vs GLM dualquat_cast",
        "The same Shepperd case selection and one square root as GLM's quat_cast, plus the "
        "representative with scalar part >= 0 (a copysign multiply) and the product t q0 / 2; "
-       "measured 7.0 against 4.8 ns per conversion, the remaining difference not explained by "
-       "the instruction counts."},
+       "the rest of the difference is not explained by the instruction counts."},
       {"normalize_1024", "dualq_scalar", "glm_normalize", 1.0, "normalize (both conditions) vs glm::normalize",
        "dualq restores |q0| = 1 and q0·q1 = 0 (one sqrt, two divisions, ~30 flops) behind the range "
        "check that keeps every finite input exact (|q0|², |q1|²: four more FMAs and three compares); "
