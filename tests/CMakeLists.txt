@@ -81,3 +81,6 @@ add_subdirectory(fuzz)
 add_executable(drift_report support/drift_report.cpp)
 target_include_directories(drift_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(drift_report PRIVATE dualq::dualq dualq_warnings glm::glm)
+
+# The GLSL companion: glslangValidator and llvmpipe tests (tests/glsl/CMakeLists.txt).
+add_subdirectory(glsl)

@@ -218,15 +218,36 @@ mat4 dualq_to_mat4(dualq_dual_quaternion q) {
 
 // ---- interpolation (Goldman, sec. 1.6.2, 1.6.3) ----------------------------------------------------
 
+// atan2(r, s) for r >= 0, in [0, pi], accurate to a few ulp relative (Cephes' atanf: reduction
+// to |x| <= tan(pi/8), then x + x^3 P(x^2)). The built-in atan has no precision requirement
+// in OpenGL and 4096 ulp in Vulkan; llvmpipe's errs by 2e-5 relative at small angles, which
+// ScLERP would carry into the axis moment (docs/glsl.md).
+float dualq_detail_angle(float r, float s) {
+  float a = abs(s);
+  if (!(r > 0.0)) return s < 0.0 ? 3.14159265358979 : 0.0;
+  float base = 0.0, x;
+  if (r > 2.414213562373095 * a) {
+    base = 1.5707963267948966;
+    x = -a / r;
+  } else if (r > 0.4142135623730950 * a) {
+    base = 0.7853981633974483;
+    x = (r - a) / (r + a);
+  } else {
+    x = r / a;
+  }
+  float z = x * x;
+  float y = base + ((((0.0805374449538 * z - 0.138776856032) * z + 0.199777106478) * z - 0.333329491539) * z * x + x);
+  return s < 0.0 ? 3.14159265358979 - y : y;
+}
 // q^t for a unit q with scal q0 >= 0, in closed form (cos(ttheta^/2) + sin(ttheta^/2) L^). With
-// q0 = (s, w), q1 = (s1, w1), r = |w|, phi = atan2(r, s), u = w/r, d/2 = s (u.w1) - s1 r:
+// q0 = (s, w), q1 = (s1, w1), r = |w|, phi = atan2(r, s) (dualq_detail_angle), u = w/r, d/2 = s (u.w1) - s1 r:
 //   q^t = (cos tphi, sin tphi u) + e (-sin tphi t d/2, (sin tphi / r)(w1 - (u.w1) u) + cos tphi t (d/2) u)
 // with sin(tphi)/r = sinc(tphi) t phi/r, never divided by sin(theta/2) alone (the C++ pow_of_unit_near).
 dualq_dual_quaternion dualq_detail_pow_of_unit_near(dualq_dual_quaternion q, float t) {
   float s = q.real.x, s1 = q.dual.x;
   vec3 w = q.real.yzw, w1 = q.dual.yzw;
   float r = length(w);
-  float phi = atan(r, s);
+  float phi = dualq_detail_angle(r, s);
   float x = t * phi;
   float cos_x = cos(x), sin_x = sin(x);
   // phi/r = (1/s)(1 - (r/s)^2/3 + ...) and sin x/x = 1 - x^2/6 + ...: series below 1e-4.
