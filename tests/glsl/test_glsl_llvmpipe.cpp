@@ -171,8 +171,10 @@ class checker {
   double worst_ = 0;
 };
 
-[[maybe_unused]] float length4(const quat& q) { return std::sqrt(dot(q, q)); }
-[[maybe_unused]] float max_abs(const vec& v) { return std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fabs(v.z))); }
+/// |q| in double (the scales of tiny and huge inputs must not under- or overflow).
+float norm4(const quat& q) {
+  return float(std::sqrt(double(q.w) * q.w + double(q.x) * q.x + double(q.y) * q.y + double(q.z) * q.z));
+}
 
 constexpr int random_count = 4096;
 
@@ -214,4 +216,233 @@ TEST_CASE("glsl: llvmpipe sin cos atan accuracy", "[glsl]") {
   CHECK(worst[0] <= double(sin_cos_error / eps));
   CHECK(worst[1] <= double(sin_cos_error / eps));
   CHECK(worst[2] <= double(atan_error / eps));
+}
+
+TEST_CASE("glsl: product and conjugates", "[glsl]") {
+  test::random_source<float> random(1301);
+  std::vector<std::pair<dq, dq>> cases;
+  for (int i = 0; i < random_count / 2; ++i) {
+    const dq a = random.any_dual_quaternion(), b = random.any_dual_quaternion();
+    cases.push_back({a, b});
+  }
+  for (int i = 0; i < random_count / 2; ++i) {
+    const dq a = random.rigid_motion(100), b = random.rigid_motion(100);
+    cases.push_back({a, b});
+  }
+  const dq a = random.rigid_motion();
+  for (const float s : {0.0f, 1e-15f, 1e15f}) cases.push_back({s * a, a});  // zero, tiny, huge
+  cases.push_back({dq::identity(), a});
+  cases.push_back({a, dq::translation({1e3f, -2e3f, 5e2f})});
+  slots in;
+  for (const auto& c : cases) { in.add(c.first); in.add(c.second); }
+  const results out{run("dualq_dual_quaternion a = IN_DQ(0), b = IN_DQ(2);\n"
+                        "OUT_DQ(0, dualq_mul(a, b)); OUT_DQ(2, dualq_quaternion_conjugate(a));\n"
+                        "OUT_DQ(4, dualq_dual_conjugate(a)); OUT_DQ(6, dualq_combined_conjugate(a));",
+                        4, 8, in), 8};
+  // Each component of p0 q0 is a signed dot product of p0 with a permutation of q0: at most 4
+  // products and 3 sums, with sum of |terms| <= |p0||q0| (Cauchy-Schwarz); p0 q1 + p1 q0 has 8
+  // terms with S = |p0||q1| + |p1||q0|. n = 8 roundings per side: k = 16.
+  checker product("product", 16);
+  checker conjugates("conjugates (exact)", 0);
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const dq& p = cases[i].first;
+    const dq& q = cases[i].second;
+    const dq cpu = p * q, gpu = out.d(i, 0);
+    product(gpu.real, cpu.real, norm4(p.real) * norm4(q.real), i, "real");
+    product(gpu.dual, cpu.dual, norm4(p.real) * norm4(q.dual) + norm4(p.dual) * norm4(q.real), i, "dual");
+    conjugates.exact(out.d(i, 2), quaternion_conjugate(p), i, "quaternion_conjugate");
+    conjugates.exact(out.d(i, 4), dual_conjugate(p), i, "dual_conjugate");
+    conjugates.exact(out.d(i, 6), combined_conjugate(p), i, "combined_conjugate");
+  }
+}
+
+TEST_CASE("glsl: constructors", "[glsl]") {
+  test::random_source<float> random(1302);
+  struct input { float angle, distance; vec axis; line<float> l; vec t; quat r; };
+  std::vector<input> cases;
+  for (int i = 0; i < random_count; ++i) {
+    input c{};
+    c.angle = random.uniform(-2 * pi, 2 * pi);
+    c.distance = random.uniform(-10, 10);
+    c.axis = random.unit_vector() * random.uniform(0.1f, 3);
+    c.l = random.any_line(5);
+    c.l.direction = c.l.direction * random.uniform(0.1f, 3);
+    c.l.moment = c.l.moment * length(c.l.direction);
+    c.t = random.vector(100);
+    c.r = random.unit_quaternion();
+    cases.push_back(c);
+  }
+  // docs/reliability.md: angles 0, 1e-8, pi - 1e-8, pi, 2 pi.
+  for (const float angle : {0.0f, 1e-8f, pi - 1e-8f, pi, 2 * pi, -pi}) {
+    input c = cases[cases.size() - 1];
+    c.angle = angle;
+    cases.push_back(c);
+  }
+  slots in;
+  for (const input& c : cases) {
+    in.add(c.angle, c.distance);
+    in.add(c.axis); in.add(c.l.direction); in.add(c.l.moment); in.add(c.t); in.add(c.r);
+  }
+  const results out{run("float angle = IN(0).x, distance = IN(0).y;\n"
+                        "dualq_line l = dualq_line(IN(2).xyz, IN(3).xyz);\n"
+                        "OUT_DQ(0, dualq_translation(IN(4).xyz));\n"
+                        "OUT_DQ(2, dualq_rotation(angle, IN(1).xyz));\n"
+                        "OUT_DQ(4, dualq_rotation(angle, l));\n"
+                        "OUT_DQ(6, dualq_screw(angle, distance, l));\n"
+                        "OUT_DQ(8, dualq_from_rotation_translation(IN(5), IN(4).xyz));",
+                        6, 10, in), 10};
+  // Rotations and screws: cos(theta/2), sin(theta/2) (llvmpipe within sin_cos_error = 2 eps,
+  // std::sin/cos in float within 1 eps), one division (2.5 ulp) and a product or two per
+  // component: about 6 eps per side, k = 12; S = 1 for the real part and |m|/|v| + |d|/2 + 1
+  // for the dual part. from_rotation_translation: a product (k = 16 as above), S = |t|/2.
+  checker exact("translation (exact)", 0), rotation("rotation / screw", 12), rigid("from_rotation_translation", 16);
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const input& c = cases[i];
+    exact.exact(out.d(i, 0), dq::translation(c.t), i, "translation");
+    rotation(out.d(i, 2).real, dq::rotation(c.angle, c.axis).real, 1, i, "rotation(axis)");
+    CHECK(out.d(i, 2).dual == quat::zero());
+    const float dual_scale = length(c.l.moment) / length(c.l.direction) + std::fabs(c.distance) / 2 + 1;
+    const dq about_line = dq::rotation(c.angle, c.l), screw = dq::screw(c.angle, c.distance, c.l);
+    rotation(out.d(i, 4).real, about_line.real, 1, i, "rotation(line) real");
+    rotation(out.d(i, 4).dual, about_line.dual, dual_scale, i, "rotation(line) dual");
+    rotation(out.d(i, 6).real, screw.real, 1, i, "screw real");
+    rotation(out.d(i, 6).dual, screw.dual, dual_scale, i, "screw dual");
+    const dq moved = dq::from_rotation_translation(c.r, c.t);
+    CHECK(out.d(i, 8).real == moved.real);
+    rigid(out.d(i, 8).dual, moved.dual, length(c.t) / 2, i, "dual");
+  }
+  // A zero axis gives the identity (C++ asserts first).
+  const results zero{run("OUT_DQ(0, dualq_rotation(1.0, vec3(0.0))); OUT_DQ(2, dualq_screw(1.0, 2.0, dualq_line(vec3(0.0), vec3(1.0))));",
+                         1, 4, [] { slots s; s.add(0); return s; }()), 4};
+  CHECK(zero.d(0, 0) == dq::identity());
+  CHECK(zero.d(0, 2) == dq::identity());
+}
+
+TEST_CASE("glsl: normalize", "[glsl]") {
+  test::random_source<float> random(1303);
+  std::vector<dq> cases;
+  for (int i = 0; i < random_count; ++i) {
+    const float real_scale = std::pow(10.0f, random.uniform(-15, 15));
+    const float dual_scale = real_scale * std::pow(10.0f, random.uniform(-3, 3));
+    cases.push_back({real_scale * random.any_quaternion(), dual_scale * random.any_quaternion()});
+  }
+  for (int i = 0; i < 256; ++i) cases.push_back(random.rigid_motion(100));  // nearly unit already
+  // docs/reliability.md: real parts of norm 1e-30 and 1e30 (|q0|^2 not a normal float: the
+  // rescaling path), 1e-36; q0 = 0 (empty).
+  for (const float s : {1e-30f, 1e30f, 1e-36f, 1e-19f, 1e19f}) cases.push_back({s * random.any_quaternion(), s * random.any_quaternion()});
+  cases.push_back({quat::zero(), random.any_quaternion()});
+  cases.push_back(dq::zero());
+  slots in;
+  for (const dq& q : cases) in.add(q);
+  const results out{run("dualq_dual_quaternion n;\n"
+                        "bool ok = dualq_try_normalize(IN_DQ(0), n);\n"
+                        "OUT_DQ(0, n); OUT(2) = vec4(ok ? 1.0 : 0.0);\n"
+                        "OUT_DQ(3, dualq_normalize(IN_DQ(0)));",
+                        2, 5, in), 5};
+  // n0 = q0/|q0|: |q0|^2 (4 products, 3 sums), sqrt (3 ulp), 1/x (2.5 ulp), a product: ~10 eps
+  // per side, k = 24 with S = 1. n1 = (q1 - (q0.q1/|q0|^2) q0)/|q0|: sum of |terms| <= 2|q1|,
+  // ~12 roundings per side: k = 24 with S = 2|q1|/|q0|.
+  checker normalized("normalize", 24);
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const auto cpu = try_normalize(cases[i]);
+    INFO("case " << i << " " << cases[i]);
+    REQUIRE((out.w(i, 2) == 1.0f) == cpu.has_value());
+    if (!cpu) {
+      CHECK(out.d(i, 0) == dq::identity());
+      CHECK(out.d(i, 3) == dq::identity());
+      continue;
+    }
+    const float dual_scale = 2 * norm4(cases[i].dual) / norm4(cases[i].real);
+    normalized(out.d(i, 0).real, cpu->real, 1, i, "real");
+    normalized(out.d(i, 0).dual, cpu->dual, dual_scale, i, "dual");
+    CHECK(out.d(i, 3) == out.d(i, 0));
+  }
+}
+
+TEST_CASE("glsl: transform points vectors planes lines", "[glsl]") {
+  test::random_source<float> random(1304);
+  struct input { dq q; point<float> p; vec v; plane<float> pl; line<float> l; bool unit; };
+  std::vector<input> cases;
+  for (int i = 0; i < random_count; ++i) {
+    input c{};
+    c.unit = i % 2 == 0;
+    c.q = random.rigid_motion(100);
+    if (!c.unit) c.q = random.uniform(0.5f, 2) * c.q + random.any_dual_quaternion(0.1f);  // any q (spec 1.5.2)
+    c.p = point<float>::with_mass(random.vector(100), i % 7 == 0 ? 0.0f : random.uniform(0.5f, 2));
+    c.v = random.vector(10);
+    c.pl = random.any_plane(100);
+    c.pl.normal = c.pl.normal * random.uniform(0.1f, 3);
+    c.l = random.any_line(100);
+    cases.push_back(c);
+  }
+  // Edge cases: the identity, a large translation, half turns (q0.w = 0), the plane at infinity.
+  input edge = cases[0];
+  for (const dq& q : {dq::identity(), dq::translation({1e3f, -1e3f, 2e3f}), dq::rotation(pi, vec{1, 0, 0}),
+                      dq::from_rotation_translation(quat{0, 0, 0.6f, 0.8f}, {1, 2, 3})}) {
+    edge.q = q;
+    edge.pl = plane<float>::at_infinity();
+    cases.push_back(edge);
+  }
+  slots in;
+  for (const input& c : cases) {
+    in.add(c.q); in.add(c.p.weighted_position, c.p.mass); in.add(c.v); in.add(c.pl.normal, c.pl.offset);
+    in.add(c.l.direction); in.add(c.l.moment);
+  }
+  const results out{run("dualq_dual_quaternion q = IN_DQ(0);\n"
+                        "dualq_point p = dualq_transform(q, dualq_point(IN(2).xyz, IN(2).w));\n"
+                        "dualq_plane pl = dualq_transform(q, dualq_plane(IN(4).xyz, IN(4).w));\n"
+                        "dualq_line l = dualq_transform(q, dualq_line(IN(5).xyz, IN(6).xyz));\n"
+                        "OUT(0) = vec4(p.weighted_position, p.mass); OUT(1) = vec4(dualq_transform(q, IN(3).xyz), 0.0);\n"
+                        "OUT(2) = vec4(pl.normal, pl.offset); OUT(3) = vec4(l.direction, 0.0); OUT(4) = vec4(l.moment, 0.0);",
+                        7, 5, in), 5};
+  // q v q* = |q0|^2 v + 2 w x (w x v + s v): sum of |terms| <= 4 |q0|^2 |v| (|w|, |s| <= |q0|),
+  // about 10 roundings; + m t with t = 2 vec(q1 q0*) (|t| <= 2 |q0||q1|): n <= 16 per side,
+  // k = 32. The mass |q0|^2 m: 5 roundings, k = 10.
+  checker points("transform point / vector", 32), mass("transform mass", 10), planes("transform plane", 32),
+      lines("transform line", 32);
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const input& c = cases[i];
+    const float q0 = norm4(c.q.real), q1 = norm4(c.q.dual), q00 = q0 * q0;
+    const point<float> p = transform(c.q, c.p);
+    points(out.v(i, 0), p.weighted_position, 4 * q00 * length(c.p.weighted_position) + 2 * std::fabs(c.p.mass) * q0 * q1, i, "point");
+    mass(out.w(i, 0), p.mass, q00 * std::fabs(c.p.mass), i, "mass");
+    points(out.v(i, 1), transform(c.q, c.v), 4 * q00 * length(c.v), i, "vector");
+    const plane<float> pl = transform(c.q, c.pl);
+    planes(out.v(i, 2), pl.normal, 4 * q00 * length(c.pl.normal), i, "plane normal");
+    planes(out.w(i, 2), pl.offset, q00 * std::fabs(c.pl.offset) + 2 * length(c.pl.normal) * q0 * q1, i, "plane offset");
+    if (!is_unit(c.q)) continue;  // C++ asserts: lines move by unit dual quaternions only
+    const line<float> l = transform(c.q, c.l);
+    lines(out.v(i, 3), l.direction, 4 * q00 * length(c.l.direction), i, "line direction");
+    lines(out.v(i, 4), l.moment, 4 * q00 * length(c.l.moment) + 2 * q1 * length(c.l.direction) * q0, i, "line moment");
+  }
+}
+
+TEST_CASE("glsl: to_mat4 and translation_part", "[glsl]") {
+  test::random_source<float> random(1305);
+  std::vector<dq> cases;
+  for (int i = 0; i < random_count; ++i) cases.push_back(random.rigid_motion(100));
+  for (const vec axis : {vec{1, 0, 0}, vec{0, 1, 0}, vec{0, 0, 1}, vec{1, 1, 1}})  // half turns round-trip
+    cases.push_back(dq::from_rotation_translation(quat::rotation(pi, axis), {1, -2, 3}));
+  cases.push_back(dq::identity());
+  slots in;
+  for (const dq& q : cases) in.add(q);
+  const results out{run("mat4 m = dualq_to_mat4(IN_DQ(0));\n"
+                        "OUT(0) = m[0]; OUT(1) = m[1]; OUT(2) = m[2]; OUT(3) = m[3];\n"
+                        "OUT(4) = vec4(dualq_translation_part(IN_DQ(0)), 0.0);",
+                        2, 5, in), 5};
+  // R entries 1 - 2(y^2 + z^2) or 2(xy - wz): S <= 1 + 2|q0|^2 = 3, 4 roundings per side (k = 8);
+  // t = 2 vec(q1 q0*): 4 products and 3 sums, S = 2|q0||q1|, k = 16.
+  checker rotation("to_mat4 rotation block", 8), translation("to_mat4 / translation_part t", 16);
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const mat4<float> m = to_mat4(cases[i]);
+    const float t_scale = 2 * norm4(cases[i].real) * norm4(cases[i].dual);
+    for (std::size_t column = 0; column < 4; ++column)
+      for (std::size_t row = 0; row < 4; ++row) {
+        const float gpu = out.at(i, int(column))[row];
+        if (column == 3 && row < 3) translation(gpu, m(row, column), t_scale, i, "t column");
+        else if (row == 3 || column == 3) CHECK(gpu == m(row, column));
+        else rotation(gpu, m(row, column), 3, i, "R");
+      }
+    translation(out.v(i, 4), translation_part(cases[i]), t_scale, i, "translation_part");
+  }
 }
