@@ -446,3 +446,118 @@ TEST_CASE("glsl: to_mat4 and translation_part", "[glsl]") {
     translation(out.v(i, 4), translation_part(cases[i]), t_scale, i, "translation_part");
   }
 }
+
+namespace {
+/// Inputs of a blend kernel: up to 8 dual quaternions, 8 weights and the count (19 vec4).
+void add_blend_input(slots& in, const std::vector<dq>& dqs, const std::vector<float>& weights) {
+  for (std::size_t j = 0; j < 8; ++j) in.add(j < dqs.size() ? dqs[j] : dq::zero());
+  float w[8] = {};
+  for (std::size_t j = 0; j < weights.size() && j < 8; ++j) w[j] = weights[j];
+  in.add(w[0], w[1], w[2], w[3]);
+  in.add(w[4], w[5], w[6], w[7]);
+  in.add(float(dqs.size()));
+}
+const char* const load_blend_input =
+    "dualq_dual_quaternion q[DUALQ_MAX_INFLUENCES]; float w[DUALQ_MAX_INFLUENCES];\n"
+    "for (int j = 0; j < DUALQ_MAX_INFLUENCES; ++j) { q[j] = IN_DQ(2 * j); w[j] = IN(16 + j / 4)[j % 4]; }\n"
+    "int count = int(IN(18).x);\n";
+
+/// The scales of a blend: a = sum |w_i| / |b0| (>= 1, the amplification by cancellation) and
+/// |b1| / |b0|, b = the sign-aligned sum (aligned to slot `pivot`), computed in double.
+struct blend_scale {
+  float amplification, dual_ratio, dual_sum;
+};
+blend_scale scales_of(const std::vector<dq>& dqs, const std::vector<float>& weights, std::size_t pivot) {
+  double sum[8] = {}, weight_sum = 0, dual_sum = 0;
+  for (std::size_t i = 0; i < dqs.size(); ++i) {
+    const double w = dot(dqs[i].real, dqs[pivot].real) < 0 ? -weights[i] : weights[i];
+    const float c[8] = {dqs[i].real.w, dqs[i].real.x, dqs[i].real.y, dqs[i].real.z,
+                        dqs[i].dual.w, dqs[i].dual.x, dqs[i].dual.y, dqs[i].dual.z};
+    for (int k = 0; k < 8; ++k) sum[k] += w * c[k];
+    weight_sum += std::fabs(weights[i]) * norm4(dqs[i].real);
+    dual_sum += std::fabs(weights[i]) * norm4(dqs[i].dual);
+  }
+  const double b0 = std::sqrt(sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2] + sum[3] * sum[3]);
+  const double b1 = std::sqrt(sum[4] * sum[4] + sum[5] * sum[5] + sum[6] * sum[6] + sum[7] * sum[7]);
+  return {float(weight_sum / b0), float(b1 / b0), float(dual_sum / b0)};
+}
+}  // namespace
+
+TEST_CASE("glsl: blend", "[glsl]") {
+  test::random_source<float> random(1306);
+  std::vector<std::pair<std::vector<dq>, std::vector<float>>> cases;
+  for (int i = 0; i < random_count; ++i) {
+    const std::size_t count = 1 + std::size_t(i % 8);
+    std::vector<dq> dqs;
+    std::vector<float> weights;
+    for (std::size_t j = 0; j < count; ++j) {
+      const dq q = random.rigid_motion(10);
+      dqs.push_back(random.unit_interval() < 0.5f ? -q : q);  // both signs: the sign rule
+      weights.push_back(random.uniform(0.05f, 1));
+    }
+    cases.push_back({dqs, weights});
+  }
+  const dq a = random.rigid_motion(10);
+  cases.push_back({{a, -a}, {0.5f, 0.5f}});  // antipodal inputs: aligned, the blend is a
+  const std::size_t empty_begin = cases.size();
+  cases.push_back({{a, a}, {1.0f, -1.0f}});  // cancelling weights: empty
+  cases.push_back({{a, a}, {0.0f, 0.0f}});   // all weights 0: empty
+  cases.push_back({{}, {}});                 // count 0: empty
+  slots in;
+  for (const auto& c : cases) add_blend_input(in, c.first, c.second);
+  const results out{run(std::string(load_blend_input) + "OUT_DQ(0, dualq_blend(q, w, count));", 19, 2, in), 2};
+  // The weighted sum: count <= 8 terms per component (8 roundings), then normalize (~12, see
+  // above), all relative to sum |w_i q_i| / |b0|: n = 20 per side, k = 40, with S = a for the
+  // real part and S = (sum |w_i||q_i1| + a |b1|)/|b0| for the dual part.
+  checker blended("blend", 40);
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const auto cpu = try_blend(cases[i].first, cases[i].second);
+    INFO("case " << i);
+    if (i >= empty_begin) {
+      CHECK(!cpu.has_value());
+      CHECK(out.d(i, 0) == dq::identity());
+      continue;
+    }
+    REQUIRE(cpu.has_value());
+    const blend_scale s = scales_of(cases[i].first, cases[i].second, 0);
+    blended(out.d(i, 0).real, cpu->real, s.amplification, i, "real");
+    blended(out.d(i, 0).dual, cpu->dual, s.dual_sum + s.amplification * s.dual_ratio, i, "dual");
+  }
+}
+
+TEST_CASE("glsl: sclerp", "[glsl]") {
+  test::random_source<float> random(1307);
+  struct input { dq a, b; float t; };
+  std::vector<input> cases;
+  for (int i = 0; i < random_count; ++i) {
+    const dq a = random.rigid_motion(10), b = random.rigid_motion(10);
+    const float t = random.uniform(-0.5f, 1.5f);
+    cases.push_back({a, b, t});
+  }
+  const dq a = random.rigid_motion(10);
+  const dq half_turn = dq::rotation(pi, vec{0, 0, 1});
+  for (const float t : {0.0f, 0.25f, 0.5f, 0.75f, 1.0f}) {
+    cases.push_back({a, a, t});                                                 // identical ends
+    cases.push_back({a, -a, t});                                                // antipodal ends
+    cases.push_back({dq::translation({1, 2, 3}), dq::translation({-4, 5, 60}), t});  // pure translations
+    cases.push_back({a, a * half_turn, t});                                     // relative rotation by pi
+    for (const float angle : {1e-3f, 1e-5f, 1e-7f})                             // small relative rotations
+      cases.push_back({a, a * dq::rotation(angle, line<float>{{1, 2, 2}, {2, -1, 0}}), t});
+  }
+  slots in;
+  for (const input& c : cases) { in.add(c.a); in.add(c.b); in.add(c.t); }
+  const results out{run("OUT_DQ(0, dualq_sclerp(IN_DQ(0), IN_DQ(2), IN(4).x));", 5, 2, in), 2};
+  // a* b and a (.)^t: two products (8 roundings each); the power: the angle (4 eps relative),
+  // sin and cos of t phi (2 eps absolute on llvmpipe, 1 in C++), phi/r, sinc and two
+  // products (~16 roundings): n ~ 40 per side, k = 80. The values have size 1 (real) and
+  // |t| (|a1| + |b1|) + 1 (dual): S = 1 + |t| for the real part and (1 + |t|)(1 + |a1| + |b1|)
+  // for the dual part.
+  checker interpolated("sclerp", 80);
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const input& c = cases[i];
+    const dq cpu = sclerp(c.a, c.b, c.t), gpu = out.d(i, 0);
+    const float s = 1 + std::fabs(c.t);
+    interpolated(gpu.real, cpu.real, s, i, "real");
+    interpolated(gpu.dual, cpu.dual, s * (1 + norm4(c.a.dual) + norm4(c.b.dual)), i, "dual");
+  }
+}
