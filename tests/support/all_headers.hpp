@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include <dualq/batch.hpp>
+#include <dualq/skinning.hpp>
 #include <dualq/dualq.hpp>
 #include <dualq/glm.hpp>
 #include <dualq/io.hpp>

@@ -1,0 +1,717 @@
+// dualq/skinning.hpp — skinning whole meshes on the CPU: dual quaternion skinning (DQS, Kavan's
+// dual quaternion linear blending per vertex, Goldman §1.6.3) and linear blend skinning (LBS)
+// beside it, over strided vertex streams (docs/skinning.md).
+//
+// Opt-in like batch.hpp: not included by dualq.hpp, because its float kernel may include
+// <immintrin.h> (SSE2 baseline on x86-64, AVX2+FMA when compiled for; every other target, or
+// -DDUALQ_SKINNING_SCALAR, runs the scalar kernel, which gives the same results within the
+// bound stated at simd_ulp_bound below).
+//
+// ---- the contract (one vertex, k = influence_count ∈ 1..8 influences) -------------------------
+// Inputs: joint indices jᵢ (< palette_size), weights wᵢ (finite, ≥ 0; unorm8/unorm16 weights are
+// used as their integer values: the blend is invariant under scaling all weights of a vertex).
+//   • Palette entry: the unit dual quaternion palette[j] = world[j] * inverse_bind[j]
+//     (Goldman §1.4: b * a applies a first), see build_palette.
+//   • Zero-weight slots (padding) are ignored entirely, also by the sign rule. Σ wᵢ = 0 is bad.
+//   • Sign rule: the pivot d is the slot with the largest weight (the first on ties); each
+//     qᵢ = palette[jᵢ] is replaced by −qᵢ when qᵢ.real · q_d.real < 0 (4-D dot).
+//   • b = Σ wᵢ q̂ᵢ;  n = |b.real|;  c0 = b.real / n = (w, v);  c1 = b.dual / n = (s, t).
+//     n = 0 (antipodal influences cancel) is bad.
+//   • Position:  p′ = p + 2 v×(v×p + w p) + 2 (w t − s v + v×t)
+//     = rotate(c0, p) + translation_part(c) — equal to transform(normalize(b), point p): the
+//     scalar part of c1 c0* is dropped, which is the same as first making c0·c1 = 0 (§1.5.2).
+//   • Normal and tangent xyz: rotated by c0 only, n′ = n + 2 v×(v×n + w n); tangent w (the
+//     handedness sign) copied unchanged. Normals are not renormalized (rotations keep lengths).
+// LBS (a skinning_matrix palette): M = Σ wᵢ Mᵢ / Σ wᵢ, p′ = M (p; 1), normal and tangent xyz by
+// the 3x3 block of M (not renormalized, as engines do), tangent w copied.
+//
+// ---- the API ----------------------------------------------------------------------------------
+//   strided_span<E>                 {data, size_bytes, stride_bytes}: element i at data + i·stride
+//   skinning_matrix<T>              [A | t], 3 rows of 4: the LBS palette entry
+//   skinning_job<Palette, JointIndex = std::uint16_t, Weight = scalar>
+//                                   ozz-animation's SkinningJob shape: vertex_count,
+//                                   influence_count, palette, palette_size, optional
+//                                   palette_scale, joint_indices, joint_weights, in/out positions,
+//                                   normals, tangents; validate(), range(first, count)
+//   try_skin(job) -> skinning_result   checks everything first; on error writes nothing and names
+//                                      the first offending vertex (or joint)
+//   skin(job)                          asserts (DUALQ_ASSERT); never reads or writes outside the spans
+//   build_palette / try_build_palette  from dual quaternions, from 4x4 matrices (rigid), to an
+//                                      LBS palette; try_ names the offending joint (palette_result)
+//   build_scaled_palette / try_build_scaled_palette
+//                                      Kavan's two-phase path for scaled or sheared joints:
+//                                      world·inverse_bind = [R S | t] split into the rigid unit
+//                                      dual quaternion (R, t) and the scale/shear S (polar
+//                                      decomposition), applied before the rigid part
+// A range of vertices is skinned independently of every other vertex (job.range(first, count)),
+// so engines can split a mesh over their job system; the output is bit-identical.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <type_traits>
+
+#include "config.hpp"
+#include "convert.hpp"
+#include "dual_quaternion.hpp"
+#include "matrix.hpp"
+#include "quaternion.hpp"
+#include "vec3.hpp"
+
+namespace dualq {
+
+// ---- strided vertex streams -------------------------------------------------------------------
+
+/// A strided view of a vertex attribute in an engine buffer (interleaved or not): the
+/// components of element i start at `data` + i·`stride_bytes` bytes, and `size_bytes` bytes are
+/// accessible from `data`. An attribute is absent when `data` is null.
+/// Requirements (checked by skinning_job::validate): `data` and `stride_bytes` aligned to
+/// alignof(E), stride_bytes ≥ the element size, and enough bytes for vertex_count elements.
+template <class E>
+struct strided_span {
+  E* data = nullptr;
+  std::size_t size_bytes = 0;
+  std::size_t stride_bytes = 0;
+
+  /// `count` packed elements of `components` values each (stride = components · sizeof(E)).
+  static constexpr strided_span packed(E* first, std::size_t count, std::size_t components) noexcept {
+    return {first, count * components * sizeof(E), components * sizeof(E)};
+  }
+  /// Element i: a pointer to its first component. Precondition: inside the span (not checked).
+  E* at(std::size_t i) const noexcept {
+    using byte = std::conditional_t<std::is_const<E>::value, const unsigned char, unsigned char>;
+    return reinterpret_cast<E*>(reinterpret_cast<byte*>(data) + i * stride_bytes);
+  }
+};
+
+// ---- the LBS palette entry ----------------------------------------------------------------------
+
+/// The affine map x ↦ A x + t as a 3x4 matrix [A | t], stored row by row (the GPU skinning
+/// layout): rows[r] = (A(r,0), A(r,1), A(r,2), t_r). Aggregate, trivially copyable.
+template <class T>
+struct skinning_matrix {
+  T rows[3][4];
+
+  /// The top three rows of a 4x4 matrix (its bottom row is dropped: see try_build_palette).
+  static constexpr skinning_matrix from(const mat4<T>& m) noexcept {
+    skinning_matrix s{};
+    for (std::size_t r = 0; r < 3; ++r)
+      for (std::size_t c = 0; c < 4; ++c) s.rows[r][c] = m(r, c);
+    return s;
+  }
+  /// [R | t] of the unit dual quaternion q (to_mat4, Goldman §1.9.2). Precondition: q unit.
+  static skinning_matrix from(const dual_quaternion<T>& q) noexcept { return from(to_mat4(q)); }
+};
+
+// ---- results of the checked entry points ------------------------------------------------------
+
+/// Why a palette could not be built.
+enum class palette_error : unsigned char {
+  none,
+  not_finite,  ///< an input has a NaN or infinite entry
+  not_unit,    ///< a dual quaternion input is not unit (is_unit)
+  not_rigid,   ///< world · inverse_bind is not a rigid motion within the tolerance (is_rigid)
+  not_affine,  ///< the bottom row of world · inverse_bind is not (0, 0, 0, 1)
+  singular,    ///< scaled palette: the 3x3 block is singular, a reflection (det ≤ 0) or too ill-conditioned
+};
+/// The answer of try_build_palette / try_build_scaled_palette: true when every joint was
+/// written; otherwise nothing was written and `joint` is the first offending joint.
+struct palette_result {
+  palette_error error = palette_error::none;
+  std::size_t joint = 0;
+  constexpr explicit operator bool() const noexcept { return error == palette_error::none; }
+};
+
+/// Why a skinning job was refused.
+enum class skinning_error : unsigned char {
+  none,
+  invalid_job,         ///< validate() fails: counts, null or misaligned spans, spans too short
+  invalid_palette,     ///< palette[joint] is not finite or not unit (palette_scale[joint] not finite)
+  joint_out_of_range,  ///< a joint index ≥ palette_size (`joint` holds the index)
+  invalid_weight,      ///< a weight is NaN, infinite or negative, or the weight sum is not finite
+  zero_weights,        ///< the weights sum to 0 (or below √(min normal): ≈1.1e-19 float, 1.5e-154 double)
+  antipodal,           ///< |b.real| ≤ ε Σwᵢ: the aligned influences cancel (DQS only)
+  not_finite,          ///< an input position, normal or tangent is NaN or infinite
+};
+/// The answer of try_skin: true when every vertex was written; otherwise nothing was written,
+/// `vertex` is the first offending vertex (0 for invalid_job) and `joint` the offending joint
+/// (invalid_palette, joint_out_of_range; 0 otherwise).
+struct skinning_result {
+  skinning_error error = skinning_error::none;
+  std::size_t vertex = 0;
+  std::size_t joint = 0;
+  constexpr explicit operator bool() const noexcept { return error == skinning_error::none; }
+};
+
+namespace detail {
+template <class P> struct palette_scalar {};
+template <class T> struct palette_scalar<dual_quaternion<T>> { using type = T; };
+template <class T> struct palette_scalar<skinning_matrix<T>> { using type = T; };
+template <class P> using palette_scalar_t = typename palette_scalar<P>::type;
+}  // namespace detail
+
+// ---- the skinning job -------------------------------------------------------------------------
+
+/// One skinning job over a vertex stream, in the shape of ozz-animation's SkinningJob.
+/// `Palette` is dual_quaternion<T> (DQS) or skinning_matrix<T> (LBS); `JointIndex` is
+/// std::uint8_t or std::uint16_t; `Weight` is T, std::uint8_t (unorm8) or std::uint16_t (unorm16).
+/// Per vertex: `influence_count` joint indices and as many weights (all of them: they need not
+/// sum to 1), 3 position components, optionally 3 normal components and 4 tangent components
+/// (xyz and the handedness w). An output span may be the same memory as its input span
+/// (in-place skinning, same data and stride); other overlaps are not allowed.
+template <class Palette, class JointIndex = std::uint16_t, class Weight = detail::palette_scalar_t<Palette>>
+struct skinning_job {
+  using scalar = detail::palette_scalar_t<Palette>;
+  static_assert(std::is_same<JointIndex, std::uint8_t>::value || std::is_same<JointIndex, std::uint16_t>::value,
+                "skinning_job: joint indices are std::uint8_t or std::uint16_t");
+  static_assert(std::is_same<Weight, scalar>::value || std::is_same<Weight, std::uint8_t>::value ||
+                    std::is_same<Weight, std::uint16_t>::value,
+                "skinning_job: weights are the palette's scalar, std::uint8_t (unorm8) or std::uint16_t (unorm16)");
+
+  std::size_t vertex_count = 0;
+  std::size_t influence_count = 0;  ///< 1..8
+  const Palette* palette = nullptr;
+  std::size_t palette_size = 0;
+  /// Optional (DQS only; null for LBS): Kavan's two-phase scale/shear, one 3x3 matrix per joint
+  /// (build_scaled_palette). Then p is first mapped by S = Σ wᵢ Sᵢ / Σ wᵢ, normals by S⁻ᵀ and
+  /// tangents by S (both rescaled to their input length), then skinned by the rigid palette.
+  const mat3<scalar>* palette_scale = nullptr;
+
+  strided_span<const JointIndex> joint_indices;
+  strided_span<const Weight> joint_weights;
+  strided_span<const scalar> in_positions;
+  strided_span<scalar> out_positions;
+  strided_span<const scalar> in_normals;   ///< optional: with out_normals, or both absent
+  strided_span<scalar> out_normals;
+  strided_span<const scalar> in_tangents;  ///< optional (4 components): with out_tangents
+  strided_span<scalar> out_tangents;
+
+  /// The layout checks of try_skin (no vertex data read): 1 ≤ influence_count ≤ 8, a
+  /// non-null palette with palette_size ≥ 1 (and ≤ 65536), palette_scale null for LBS, every
+  /// present span aligned, with stride ≥ its element size and size_bytes for vertex_count
+  /// elements, normals and tangents in and out both present or both absent.
+  bool validate() const noexcept;
+
+  /// The job restricted to vertices [first, first + count): every span advanced by first
+  /// elements. Skinning the ranges of a partition gives bit-identical output to one job.
+  /// Precondition: first + count ≤ vertex_count (asserted; the range is clamped otherwise).
+  skinning_job range(std::size_t first, std::size_t count) const noexcept;
+};
+
+template <class T, class JointIndex = std::uint16_t, class Weight = T>
+using dqs_job = skinning_job<dual_quaternion<T>, JointIndex, Weight>;
+template <class T, class JointIndex = std::uint16_t, class Weight = T>
+using lbs_job = skinning_job<skinning_matrix<T>, JointIndex, Weight>;
+
+namespace detail {
+
+template <class E>
+bool span_fits(const strided_span<E>& s, std::size_t count, std::size_t components) noexcept {
+  if (s.data == nullptr) return false;
+  if (reinterpret_cast<std::uintptr_t>(s.data) % alignof(E) != 0 || s.stride_bytes % alignof(E) != 0) return false;
+  const std::size_t element = components * sizeof(E);
+  if (count == 0) return true;
+  if (s.stride_bytes < element) return false;
+  if (count - 1 > (std::numeric_limits<std::size_t>::max() - element) / s.stride_bytes) return false;
+  return (count - 1) * s.stride_bytes + element <= s.size_bytes;
+}
+template <class E>
+strided_span<E> advanced(const strided_span<E>& s, std::size_t first) noexcept {
+  if (s.data == nullptr) return s;
+  const std::size_t offset = first * s.stride_bytes;
+  strided_span<E> r = s;
+  r.data = s.at(first);
+  r.size_bytes = offset <= s.size_bytes ? s.size_bytes - offset : 0;
+  return r;
+}
+
+/// A weight as the palette's scalar: floats as they are, unorm8/16 as their integer value.
+template <class T, class Weight>
+constexpr T weight_value(Weight w) noexcept { return static_cast<T>(w); }
+
+template <class T> bool finite3(const T* v) noexcept { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+template <class T> constexpr vec3<T> load3(const T* v) noexcept { return {v[0], v[1], v[2]}; }
+template <class T> constexpr void store3(T* out, const vec3<T>& v) noexcept { out[0] = v.x; out[1] = v.y; out[2] = v.z; }
+
+/// The cofactor matrix cof(A) = det(A) A⁻ᵀ, columns (a1×a2, a2×a0, a0×a1) of the columns aᵢ.
+template <class T>
+constexpr mat3<T> cofactor(const mat3<T>& a) noexcept {
+  const vec3<T> a0{a(0, 0), a(1, 0), a(2, 0)}, a1{a(0, 1), a(1, 1), a(2, 1)}, a2{a(0, 2), a(1, 2), a(2, 2)};
+  const vec3<T> c[3] = {cross(a1, a2), cross(a2, a0), cross(a0, a1)};
+  mat3<T> m{};
+  for (std::size_t j = 0; j < 3; ++j) { m(0, j) = c[j].x; m(1, j) = c[j].y; m(2, j) = c[j].z; }
+  return m;
+}
+
+/// The influences of one vertex as scalars, zero-weight slots dropped, and the dominant slot.
+template <class T>
+struct vertex_influences {
+  std::size_t joint[8];
+  T weight[8];
+  std::size_t count;
+  std::size_t dominant;
+  T weight_sum;
+};
+
+template <class Job>
+vertex_influences<typename Job::scalar> gather_influences(const Job& job, std::size_t v) noexcept {
+  using T = typename Job::scalar;
+  vertex_influences<T> in{};
+  const auto* indices = job.joint_indices.at(v);
+  const auto* weights = job.joint_weights.at(v);
+  T best = T(0);
+  for (std::size_t i = 0; i < job.influence_count; ++i) {
+    const T w = weight_value<T>(weights[i]);
+    if (!(w != T(0))) continue;  // padding (NaN is not padding: w != 0 holds for NaN)
+    in.joint[in.count] = indices[i];
+    in.weight[in.count] = w;
+    if (w > best) { best = w; in.dominant = in.count; }
+    in.weight_sum += w;
+    ++in.count;
+  }
+  return in;
+}
+
+/// b = Σ wᵢ q̂ᵢ with the dominant-weight sign rule (contract above). Joints are in range.
+template <class T>
+dual_quaternion<T> aligned_sum(const dual_quaternion<T>* palette, const vertex_influences<T>& in) noexcept {
+  const quaternion<T> pivot = palette[in.joint[in.dominant]].real;
+  dual_quaternion<T> b = dual_quaternion<T>::zero();
+  for (std::size_t i = 0; i < in.count; ++i) {
+    const dual_quaternion<T>& q = palette[in.joint[i]];
+    const T w = dot(q.real, pivot) < T(0) ? -in.weight[i] : in.weight[i];
+    b.real += w * q.real;
+    b.dual += w * q.dual;
+  }
+  return b;
+}
+
+/// Whether the weights of a vertex are usable: each finite and ≥ 0 (checked by the caller), a
+/// sum whose square is a normal number (see skinning_error::zero_weights).
+template <class T>
+skinning_error weight_sum_error(T sum) noexcept {
+  if (!std::isfinite(sum)) return skinning_error::invalid_weight;
+  if (!(sum * sum >= std::numeric_limits<T>::min())) return skinning_error::zero_weights;
+  return skinning_error::none;
+}
+/// |b.real|² is usable: a normal number above (ε Σw)² (skinning_error::antipodal).
+template <class T>
+bool usable_real_norm(T n2, T weight_sum) noexcept {
+  const T floor = epsilon<T> * weight_sum;
+  return n2 >= std::numeric_limits<T>::min() && n2 > floor * floor && n2 <= std::numeric_limits<T>::max();
+}
+
+/// The normalized blend (c0, c1) = b / |b.real| applied to the vertex attributes (contract).
+template <class T>
+struct rigid_blend {
+  dual_quaternion<T> c;
+  vec3<T> move_point(const vec3<T>& p) const noexcept { return rotate(c.real, p) + translation_part(c); }
+  vec3<T> move_vector(const vec3<T>& n) const noexcept { return rotate(c.real, n); }
+};
+
+/// The LBS blend M = Σ wᵢ Mᵢ / Σ wᵢ.
+template <class T>
+struct matrix_blend {
+  skinning_matrix<T> m;
+  vec3<T> move_vector(const vec3<T>& n) const noexcept {
+    return {m.rows[0][0] * n.x + m.rows[0][1] * n.y + m.rows[0][2] * n.z,
+            m.rows[1][0] * n.x + m.rows[1][1] * n.y + m.rows[1][2] * n.z,
+            m.rows[2][0] * n.x + m.rows[2][1] * n.y + m.rows[2][2] * n.z};
+  }
+  vec3<T> move_point(const vec3<T>& p) const noexcept {
+    return move_vector(p) + vec3<T>{m.rows[0][3], m.rows[1][3], m.rows[2][3]};
+  }
+};
+
+/// v rescaled to length |reference| (identity when v = 0 or either length is not usable).
+template <class T>
+vec3<T> with_length_of(const vec3<T>& v, const vec3<T>& reference) noexcept {
+  const T lv = length(v);
+  if (!(lv > T(0)) || !std::isfinite(lv)) return v;
+  return (length(reference) / lv) * v;
+}
+
+/// Per-vertex checks of try_skin, in order: joints, weights, attributes, cancellation.
+template <class Job>
+skinning_result check_vertex(const Job& job, std::size_t v) noexcept {
+  using T = typename Job::scalar;
+  const auto* indices = job.joint_indices.at(v);
+  const auto* weights = job.joint_weights.at(v);
+  for (std::size_t i = 0; i < job.influence_count; ++i)
+    if (static_cast<std::size_t>(indices[i]) >= job.palette_size)
+      return {skinning_error::joint_out_of_range, v, static_cast<std::size_t>(indices[i])};
+  for (std::size_t i = 0; i < job.influence_count; ++i) {
+    const T w = weight_value<T>(weights[i]);
+    if (!std::isfinite(w) || w < T(0)) return {skinning_error::invalid_weight, v, 0};
+  }
+  const vertex_influences<T> in = gather_influences(job, v);
+  const skinning_error sum_error = weight_sum_error(in.weight_sum);
+  if (sum_error != skinning_error::none) return {sum_error, v, 0};
+  if (!finite3(job.in_positions.at(v))) return {skinning_error::not_finite, v, 0};
+  if (job.in_normals.data != nullptr && !finite3(job.in_normals.at(v))) return {skinning_error::not_finite, v, 0};
+  if (job.in_tangents.data != nullptr &&
+      (!finite3(job.in_tangents.at(v)) || !std::isfinite(job.in_tangents.at(v)[3])))
+    return {skinning_error::not_finite, v, 0};
+  if constexpr (std::is_same<std::remove_cv_t<std::remove_pointer_t<decltype(job.palette)>>, dual_quaternion<T>>::value) {
+    const dual_quaternion<T> b = aligned_sum(job.palette, in);
+    if (!usable_real_norm(dot(b.real, b.real), in.weight_sum)) return {skinning_error::antipodal, v, 0};
+  }
+  return {};
+}
+
+/// The blend of one valid vertex (DQS), or empty-equivalent `ok = false` when it is unusable.
+template <class T>
+bool blend_vertex(const dual_quaternion<T>* palette, const vertex_influences<T>& in, rigid_blend<T>& out) noexcept {
+  const dual_quaternion<T> b = aligned_sum(palette, in);
+  const T n2 = dot(b.real, b.real);
+  if (!usable_real_norm(n2, in.weight_sum)) return false;
+  const T inverse_n = T(1) / std::sqrt(n2);
+  out.c = inverse_n * b;
+  return true;
+}
+/// The blend of one valid vertex (LBS).
+template <class T>
+bool blend_vertex(const skinning_matrix<T>* palette, const vertex_influences<T>& in, matrix_blend<T>& out) noexcept {
+  if (weight_sum_error(in.weight_sum) != skinning_error::none) return false;
+  skinning_matrix<T> m{};
+  for (std::size_t i = 0; i < in.count; ++i) {
+    const skinning_matrix<T>& p = palette[in.joint[i]];
+    for (std::size_t r = 0; r < 3; ++r)
+      for (std::size_t c = 0; c < 4; ++c) m.rows[r][c] += in.weight[i] * p.rows[r][c];
+  }
+  const T inverse_sum = T(1) / in.weight_sum;
+  for (std::size_t r = 0; r < 3; ++r)
+    for (std::size_t c = 0; c < 4; ++c) m.rows[r][c] *= inverse_sum;
+  out.m = m;
+  return true;
+}
+
+template <class T> struct blend_of {};
+template <class T> struct blend_of<dual_quaternion<T>> { using type = rigid_blend<T>; };
+template <class T> struct blend_of<skinning_matrix<T>> { using type = matrix_blend<T>; };
+
+/// Copies a vertex's inputs to its outputs (the fallback of skin() for a bad vertex).
+template <class Job>
+void copy_vertex(const Job& job, std::size_t v) noexcept {
+  using T = typename Job::scalar;
+  const T* p = job.in_positions.at(v);
+  store3(job.out_positions.at(v), load3(p));
+  if (job.in_normals.data != nullptr) store3(job.out_normals.at(v), load3(job.in_normals.at(v)));
+  if (job.in_tangents.data != nullptr) {
+    const T* t = job.in_tangents.at(v);
+    T* o = job.out_tangents.at(v);
+    const T w = t[3];
+    store3(o, load3(t));
+    o[3] = w;
+  }
+}
+
+/// The scalar kernel: vertices [first, last) of a valid layout. Returns the number of bad
+/// vertices met (each asserted by the caller's policy and copied unchanged).
+template <class Job>
+std::size_t skin_scalar(const Job& job, std::size_t first, std::size_t last) noexcept {
+  using T = typename Job::scalar;
+  using P = std::remove_cv_t<std::remove_pointer_t<decltype(job.palette)>>;
+  std::size_t bad = 0;
+  for (std::size_t v = first; v < last; ++v) {
+    vertex_influences<T> in = gather_influences(job, v);
+    bool ok = true;
+    for (std::size_t i = 0; i < in.count; ++i)
+      if (in.joint[i] >= job.palette_size) { ok = false; break; }
+    typename blend_of<P>::type blend{};
+    if (ok) ok = blend_vertex(job.palette, in, blend);
+    if (!ok) {
+      ++bad;
+      copy_vertex(job, v);
+      continue;
+    }
+    vec3<T> p = load3(job.in_positions.at(v));
+    vec3<T> n{}, t{};
+    T tw = T(0);
+    const bool normals = job.in_normals.data != nullptr, tangents = job.in_tangents.data != nullptr;
+    if (normals) n = load3(job.in_normals.at(v));
+    if (tangents) { t = load3(job.in_tangents.at(v)); tw = job.in_tangents.at(v)[3]; }
+    if (job.palette_scale != nullptr) {
+      // Kavan's two-phase skinning: the blended scale/shear first, then the rigid blend.
+      mat3<T> s = mat3<T>::zero();
+      for (std::size_t i = 0; i < in.count; ++i) s = s + (in.weight[i] / in.weight_sum) * job.palette_scale[in.joint[i]];
+      p = s * p;
+      if (normals) n = with_length_of(cofactor(s) * n, n);
+      if (tangents) t = with_length_of(s * t, t);
+    }
+    store3(job.out_positions.at(v), blend.move_point(p));
+    if (normals) store3(job.out_normals.at(v), blend.move_vector(n));
+    if (tangents) {
+      T* o = job.out_tangents.at(v);
+      store3(o, blend.move_vector(t));
+      o[3] = tw;
+    }
+  }
+  return bad;
+}
+
+}  // namespace detail
+
+template <class Palette, class JointIndex, class Weight>
+bool skinning_job<Palette, JointIndex, Weight>::validate() const noexcept {
+  if (influence_count < 1 || influence_count > 8) return false;
+  if (palette == nullptr || palette_size < 1 || palette_size > 65536) return false;
+  if (!std::is_same<Palette, dual_quaternion<scalar>>::value && palette_scale != nullptr) return false;
+  if (vertex_count == 0) return true;
+  if (!detail::span_fits(joint_indices, vertex_count, influence_count)) return false;
+  if (!detail::span_fits(joint_weights, vertex_count, influence_count)) return false;
+  if (!detail::span_fits(in_positions, vertex_count, 3) || !detail::span_fits(out_positions, vertex_count, 3)) return false;
+  if ((in_normals.data == nullptr) != (out_normals.data == nullptr)) return false;
+  if (in_normals.data != nullptr &&
+      (!detail::span_fits(in_normals, vertex_count, 3) || !detail::span_fits(out_normals, vertex_count, 3)))
+    return false;
+  if ((in_tangents.data == nullptr) != (out_tangents.data == nullptr)) return false;
+  if (in_tangents.data != nullptr &&
+      (!detail::span_fits(in_tangents, vertex_count, 4) || !detail::span_fits(out_tangents, vertex_count, 4)))
+    return false;
+  return true;
+}
+
+template <class Palette, class JointIndex, class Weight>
+skinning_job<Palette, JointIndex, Weight> skinning_job<Palette, JointIndex, Weight>::range(
+    std::size_t first, std::size_t count) const noexcept {
+  DUALQ_ASSERT(first <= vertex_count && count <= vertex_count - first, "skinning_job::range: outside the job");
+  if (first > vertex_count) first = vertex_count;
+  if (count > vertex_count - first) count = vertex_count - first;
+  skinning_job r = *this;
+  r.vertex_count = count;
+  r.joint_indices = detail::advanced(joint_indices, first);
+  r.joint_weights = detail::advanced(joint_weights, first);
+  r.in_positions = detail::advanced(in_positions, first);
+  r.out_positions = detail::advanced(out_positions, first);
+  r.in_normals = detail::advanced(in_normals, first);
+  r.out_normals = detail::advanced(out_normals, first);
+  r.in_tangents = detail::advanced(in_tangents, first);
+  r.out_tangents = detail::advanced(out_tangents, first);
+  return r;
+}
+
+namespace detail {
+template <class T>
+bool palette_entry_usable(const dual_quaternion<T>& q) noexcept { return is_finite(q) && is_unit(q); }
+template <class T>
+bool palette_entry_usable(const skinning_matrix<T>& m) noexcept {
+  for (const auto& row : m.rows)
+    for (const T v : row)
+      if (!std::isfinite(v)) return false;
+  return true;
+}
+template <class Job>
+std::size_t skin_dispatch(const Job& job) noexcept;
+}  // namespace detail
+
+/// Skins every vertex of `job` after checking all of it: the layout (validate), the palette
+/// (finite and unit dual quaternions, finite matrices and scales) and every vertex (joint
+/// indices < palette_size, weights finite and ≥ 0 with a usable sum, finite positions, normals
+/// and tangents, DQS influences that do not cancel). On the first error nothing is written and
+/// the result names it; otherwise the outputs equal skin(job) bit for bit.
+template <class Palette, class JointIndex, class Weight>
+skinning_result try_skin(const skinning_job<Palette, JointIndex, Weight>& job) noexcept {
+  if (!job.validate()) return {skinning_error::invalid_job, 0, 0};
+  for (std::size_t j = 0; j < job.palette_size; ++j) {
+    bool usable = detail::palette_entry_usable(job.palette[j]);
+    if (job.palette_scale != nullptr)
+      for (const auto v : job.palette_scale[j].data) usable = usable && std::isfinite(v);
+    if (!usable) return {skinning_error::invalid_palette, 0, j};
+  }
+  for (std::size_t v = 0; v < job.vertex_count; ++v) {
+    const skinning_result r = detail::check_vertex(job, v);
+    if (!r) return r;
+  }
+  detail::skin_dispatch(job);
+  return {};
+}
+
+/// Skins every vertex of `job` (the contract at the top of this header). Preconditions (the
+/// checks of try_skin): a valid layout — asserted; if the handler returns, nothing is written;
+/// every vertex valid — asserted in builds with assertions (each vertex checked as by try_skin);
+/// whatever the build, a vertex with a joint index out of range, a zero or unusable weight sum
+/// or cancelling influences is written as its inputs copied unchanged, and no access leaves
+/// the spans or the palette. NaN or infinite inputs otherwise give non-finite outputs.
+template <class Palette, class JointIndex, class Weight>
+void skin(const skinning_job<Palette, JointIndex, Weight>& job) noexcept {
+  const bool valid = job.validate();
+  DUALQ_ASSERT(valid, "skin: invalid job layout (see skinning_job::validate)");
+  if (!valid) return;
+#ifndef NDEBUG
+  for (std::size_t v = 0; v < job.vertex_count; ++v) {
+    const skinning_result r = detail::check_vertex(job, v);
+    DUALQ_ASSERT(static_cast<bool>(r), "skin: bad vertex (see try_skin)");
+    if (!r) break;
+  }
+#endif
+  const std::size_t bad = detail::skin_dispatch(job);
+  DUALQ_ASSERT(bad == 0, "skin: vertices with bad joints or weights were copied unchanged");
+  static_cast<void>(bad);
+}
+
+// ---- palettes ---------------------------------------------------------------------------------
+
+/// palette[j] = normalize(world[j] * inverse_bind[j]) for j < joint_count (Goldman §1.4:
+/// the inverse bind pose applies first; §1.5.2 renormalization removes the rounding of the
+/// product), or nothing written and the first joint whose world or inverse bind motion is not
+/// finite (palette_error::not_finite) or not unit (not_unit).
+template <class T>
+palette_result try_build_palette(const dual_quaternion<T>* world, const dual_quaternion<T>* inverse_bind,
+                                 std::size_t joint_count, dual_quaternion<T>* palette) noexcept {
+  for (std::size_t j = 0; j < joint_count; ++j) {
+    if (!detail::is_finite(world[j]) || !detail::is_finite(inverse_bind[j])) return {palette_error::not_finite, j};
+    if (!is_unit(world[j]) || !is_unit(inverse_bind[j])) return {palette_error::not_unit, j};
+  }
+  for (std::size_t j = 0; j < joint_count; ++j) palette[j] = normalize(world[j] * inverse_bind[j]);
+  return {};
+}
+/// palette[j] = normalize(world[j] * inverse_bind[j]) (see try_build_palette). Precondition:
+/// the inputs are finite unit dual quaternions (asserted; if the handler returns, nothing is written).
+template <class T>
+void build_palette(const dual_quaternion<T>* world, const dual_quaternion<T>* inverse_bind,
+                   std::size_t joint_count, dual_quaternion<T>* palette) noexcept {
+  const palette_result r = try_build_palette(world, inverse_bind, joint_count, palette);
+  DUALQ_ASSERT(static_cast<bool>(r), "build_palette: a joint's motion is not a finite unit dual quaternion");
+  static_cast<void>(r);
+}
+
+/// palette[j] = the unit dual quaternion of the 4x4 matrix world[j] · inverse_bind[j]
+/// (try_from_mat4, Goldman §1.9.2), or nothing written and the first joint whose product is not
+/// finite (not_finite) or not rigid within `tolerance` (not_rigid: scale, shear, reflection).
+/// Bind and joint matrices may each carry scale as long as their product is rigid (the usual
+/// asset case at rest); for scale that survives the product use try_build_scaled_palette.
+template <class T>
+palette_result try_build_palette(const mat4<T>* world, const mat4<T>* inverse_bind, std::size_t joint_count,
+                                 dual_quaternion<T>* palette, T tolerance = default_tolerance<T>) noexcept {
+  for (std::size_t j = 0; j < joint_count; ++j) {
+    const mat4<T> m = world[j] * inverse_bind[j];
+    for (const T v : m.data)
+      if (!std::isfinite(v)) return {palette_error::not_finite, j};
+    if (!is_rigid(m, tolerance)) return {palette_error::not_rigid, j};
+  }
+  for (std::size_t j = 0; j < joint_count; ++j) palette[j] = *try_from_mat4(world[j] * inverse_bind[j], tolerance);
+  return {};
+}
+/// The rigid palette of 4x4 matrices (see try_build_palette). Precondition: every product is
+/// rigid (asserted; if the handler returns, nothing is written).
+template <class T>
+void build_palette(const mat4<T>* world, const mat4<T>* inverse_bind, std::size_t joint_count,
+                   dual_quaternion<T>* palette, T tolerance = default_tolerance<T>) noexcept {
+  const palette_result r = try_build_palette(world, inverse_bind, joint_count, palette, tolerance);
+  DUALQ_ASSERT(static_cast<bool>(r), "build_palette: world * inverse_bind is not rigid (see try_build_scaled_palette)");
+  static_cast<void>(r);
+}
+
+/// The LBS palette: palette[j] = the top three rows of world[j] · inverse_bind[j], or nothing
+/// written and the first joint whose product is not finite (not_finite) or whose bottom row is
+/// not (0, 0, 0, 1) within `tolerance` (not_affine). Scale and shear are kept (LBS blends them).
+template <class T>
+palette_result try_build_palette(const mat4<T>* world, const mat4<T>* inverse_bind, std::size_t joint_count,
+                                 skinning_matrix<T>* palette, T tolerance = default_tolerance<T>) noexcept {
+  for (std::size_t j = 0; j < joint_count; ++j) {
+    const mat4<T> m = world[j] * inverse_bind[j];
+    for (const T v : m.data)
+      if (!std::isfinite(v)) return {palette_error::not_finite, j};
+    if (!(std::fabs(m(3, 0)) <= tolerance && std::fabs(m(3, 1)) <= tolerance && std::fabs(m(3, 2)) <= tolerance &&
+          std::fabs(m(3, 3) - T(1)) <= tolerance))
+      return {palette_error::not_affine, j};
+  }
+  for (std::size_t j = 0; j < joint_count; ++j) palette[j] = skinning_matrix<T>::from(world[j] * inverse_bind[j]);
+  return {};
+}
+/// The LBS palette (see try_build_palette). Precondition: every product is affine (asserted;
+/// if the handler returns, nothing is written).
+template <class T>
+void build_palette(const mat4<T>* world, const mat4<T>* inverse_bind, std::size_t joint_count,
+                   skinning_matrix<T>* palette, T tolerance = default_tolerance<T>) noexcept {
+  const palette_result r = try_build_palette(world, inverse_bind, joint_count, palette, tolerance);
+  DUALQ_ASSERT(static_cast<bool>(r), "build_palette: world * inverse_bind is not affine");
+  static_cast<void>(r);
+}
+
+namespace detail {
+/// The polar decomposition A = R S (R a rotation, S symmetric positive definite) of a 3x3
+/// matrix with det A > 0, by Newton's iteration X ← (X + X⁻ᵀ)/2 with X⁻ᵀ = cof(X)/det X,
+/// which converges quadratically to R. False when det A ≤ 0, A is not finite, or the iteration
+/// does not settle within 64 steps (condition number beyond about 1e7 float / 1e15 double).
+template <class T>
+bool polar_decomposition(const mat3<T>& a, mat3<T>& rotation, mat3<T>& stretch) noexcept {
+  for (const T v : a.data)
+    if (!std::isfinite(v)) return false;
+  mat3<T> x = a;
+  for (int step = 0; step < 64; ++step) {
+    const T det = determinant(x);
+    if (!(det > T(0)) || !std::isfinite(det)) return false;
+    const mat3<T> next = T(0.5) * (x + (T(1) / det) * cofactor(x));
+    T change = T(0);
+    for (std::size_t i = 0; i < 9; ++i) change = std::fmax(change, std::fabs(next.data[i] - x.data[i]));
+    x = next;
+    if (change <= T(8) * epsilon<T>) {
+      if (!is_rotation(x)) return false;
+      rotation = x;
+      const mat3<T> s = transpose(x) * a;
+      stretch = T(0.5) * (s + transpose(s));  // symmetric up to rounding: symmetrize
+      return true;
+    }
+  }
+  return false;
+}
+}  // namespace detail
+
+/// Kavan's two-phase palette for joints that carry scale or shear: world[j] · inverse_bind[j]
+/// = [A | t] with A = R S (polar decomposition: R a rotation, S symmetric positive definite)
+/// is split into the rigid palette[j] = (R, t) as a unit dual quaternion and scale[j] = S, so
+/// that palette[j] applied after scale[j] is exactly the joint's affine map. Pass `scale` as
+/// skinning_job::palette_scale. Nothing written and the first offending joint when a product is
+/// not finite (not_finite), not affine (not_affine) or has a singular, reflecting or too
+/// ill-conditioned 3x3 block (singular).
+template <class T>
+palette_result try_build_scaled_palette(const mat4<T>* world, const mat4<T>* inverse_bind, std::size_t joint_count,
+                                        dual_quaternion<T>* palette, mat3<T>* scale,
+                                        T tolerance = default_tolerance<T>) noexcept {
+  const auto split = [&](std::size_t j, dual_quaternion<T>& q, mat3<T>& s) -> palette_error {
+    const mat4<T> m = world[j] * inverse_bind[j];
+    for (const T v : m.data)
+      if (!std::isfinite(v)) return palette_error::not_finite;
+    if (!(std::fabs(m(3, 0)) <= tolerance && std::fabs(m(3, 1)) <= tolerance && std::fabs(m(3, 2)) <= tolerance &&
+          std::fabs(m(3, 3) - T(1)) <= tolerance))
+      return palette_error::not_affine;
+    mat3<T> r{};
+    if (!detail::polar_decomposition(linear_block(m), r, s)) return palette_error::singular;
+    q = dual_quaternion<T>::from_rotation_translation(normalize(from_mat3(r)), translation_column(m));
+    return palette_error::none;
+  };
+  for (std::size_t j = 0; j < joint_count; ++j) {
+    dual_quaternion<T> q{};
+    mat3<T> s{};
+    const palette_error e = split(j, q, s);
+    if (e != palette_error::none) return {e, j};
+  }
+  for (std::size_t j = 0; j < joint_count; ++j) split(j, palette[j], scale[j]);
+  return {};
+}
+/// Kavan's two-phase palette (see try_build_scaled_palette). Precondition: every product is
+/// affine with a non-singular, non-reflecting 3x3 block (asserted; if the handler returns,
+/// nothing is written).
+template <class T>
+void build_scaled_palette(const mat4<T>* world, const mat4<T>* inverse_bind, std::size_t joint_count,
+                          dual_quaternion<T>* palette, mat3<T>* scale, T tolerance = default_tolerance<T>) noexcept {
+  const palette_result r = try_build_scaled_palette(world, inverse_bind, joint_count, palette, scale, tolerance);
+  DUALQ_ASSERT(static_cast<bool>(r), "build_scaled_palette: world * inverse_bind is singular, a reflection or not affine");
+  static_cast<void>(r);
+}
+
+// ---- the kernels ------------------------------------------------------------------------------
+
+namespace detail {
+template <class Job>
+std::size_t skin_dispatch(const Job& job) noexcept {
+  return skin_scalar(job, 0, job.vertex_count);
+}
+}  // namespace detail
+
+}  // namespace dualq
