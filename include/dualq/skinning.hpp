@@ -132,8 +132,12 @@ enum class skinning_error : unsigned char {
   invalid_palette,     ///< palette[joint] is not finite or not unit (palette_scale[joint] not finite)
   joint_out_of_range,  ///< a joint index ≥ palette_size (`joint` holds the index)
   invalid_weight,      ///< a weight is NaN, infinite or negative, or the weight sum is not finite
-  zero_weights,        ///< the weights sum to 0 (or below √(min normal): ≈1.1e-19 float, 1.5e-154 double)
-  antipodal,           ///< |b.real| ≤ ε Σwᵢ: the aligned influences cancel (DQS only)
+  zero_weights,        ///< the weights sum to 0, or below 8√(min normal) (≈8.7e-19 float, 1.2e-153 double)
+  /// |b.real|² is not a normal number above (ε Σwᵢ)²: the aligned influences cancel (DQS only).
+  /// The dominant-weight sign rule makes b.real · q_d.real ≥ w_d, so with a unit palette (which
+  /// try_skin checks first) |b.real| ≥ max wᵢ ≥ Σwᵢ/8 and this cannot happen: antipodal pairs q,
+  /// −q are aligned, not cancelled. It is the answer for palettes that fail the unit check.
+  antipodal,
   not_finite,          ///< an input position, normal or tangent is NaN or infinite
 };
 /// The answer of try_skin: true when every vertex was written; otherwise nothing was written,
@@ -289,12 +293,13 @@ dual_quaternion<T> aligned_sum(const dual_quaternion<T>* palette, const vertex_i
   return b;
 }
 
-/// Whether the weights of a vertex are usable: each finite and ≥ 0 (checked by the caller), a
-/// sum whose square is a normal number (see skinning_error::zero_weights).
+/// Whether the weight sum of a vertex is usable (each weight finite and ≥ 0 is checked by the
+/// caller): finite, and Σw² ≥ 64 · min normal, so that |b.real|² ≥ (Σw/8)² is a normal number
+/// (see skinning_error::zero_weights).
 template <class T>
 skinning_error weight_sum_error(T sum) noexcept {
   if (!std::isfinite(sum)) return skinning_error::invalid_weight;
-  if (!(sum * sum >= std::numeric_limits<T>::min())) return skinning_error::zero_weights;
+  if (!(sum * sum >= T(64) * std::numeric_limits<T>::min())) return skinning_error::zero_weights;
   return skinning_error::none;
 }
 /// |b.real|² is usable: a normal number above (ε Σw)² (skinning_error::antipodal).
@@ -365,6 +370,7 @@ skinning_result check_vertex(const Job& job, std::size_t v) noexcept {
 /// The blend of one valid vertex (DQS), or empty-equivalent `ok = false` when it is unusable.
 template <class T>
 bool blend_vertex(const dual_quaternion<T>* palette, const vertex_influences<T>& in, rigid_blend<T>& out) noexcept {
+  if (weight_sum_error(in.weight_sum) != skinning_error::none) return false;
   const dual_quaternion<T> b = aligned_sum(palette, in);
   const T n2 = dot(b.real, b.real);
   if (!usable_real_norm(n2, in.weight_sum)) return false;
@@ -708,6 +714,11 @@ void build_scaled_palette(const mat4<T>* world, const mat4<T>* inverse_bind, std
 // ---- the kernels ------------------------------------------------------------------------------
 
 namespace detail {
+/// The SIMD kernel's results differ from the scalar kernel's by at most this many units of
+/// epsilon<T>, relative to |p| + |t| for positions and to 1 for unit normals and tangents
+/// (tests/test_skinning.cpp holds it); the scalar kernel is the reference of the contract.
+constexpr int simd_ulp_bound = 16;
+
 template <class Job>
 std::size_t skin_dispatch(const Job& job) noexcept {
   return skin_scalar(job, 0, job.vertex_count);
