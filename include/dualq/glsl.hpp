@@ -299,39 +299,59 @@ dualq_dual_quaternion dualq_blend(dualq_dual_quaternion dqs[DUALQ_MAX_INFLUENCES
   return dualq_normalize(sum);
 }
 
-// ---- skinning (docs/glsl.md, the contract of dualq's skinning) --------------------------------
+// ---- skinning (docs/glsl.md; the C++ twin is dualq/skinning.hpp) -----------------------------
 
-// The blended motion of one vertex with `count` influences (1 <= count <= DUALQ_MAX_INFLUENCES):
-// palette entries q_i (unit, world . inverse bind) and weights w_i >= 0 (need not sum to 1).
-//   * zero-weight slots are ignored entirely (padding), also for the sign rule;
+// v' = v + 2 w x (w x v + s v): v rotated by the unit quaternion q = s O + w (q v q*, the C++
+// rotate). Precondition: q unit (not checked: the hot path).
+vec3 dualq_rotate(vec4 q, vec3 v) {
+  return v + 2.0 * cross(q.yzw, cross(q.yzw, v) + q.x * v);
+}
+
+// The blended motion c = (c0, c1) of one vertex, as dualq/skinning.hpp computes it, from its
+// `count` (1..DUALQ_MAX_INFLUENCES) palette entries q_i (unit: world * inverse bind) and
+// weights w_i (finite, >= 0, need not sum to 1: scaling them all changes nothing):
+//   * zero-weight slots are ignored entirely (padding), also by the sign rule;
 //   * sign rule: the pivot d is the slot with the largest weight (the first on ties); q_i is
-//     replaced by -q_i when q_i.q0 . q_d.q0 < 0;
-//   * b = sum  w_i q_i, n = |b0|, result c0 = b0/n, c1 = b1/n (the dual part is not orthogonalized:
-//     dualq_skin_position drops the scalar part of c1 c0*, which is the same thing).
-// Returns false (and the identity) when the weights sum to 0 or b0 = 0 (antipodal influences).
+//     replaced by -q_i when q_i.q0 . q_d.q0 < 0 (4-D dot);
+//   * b = sum w_i q_i, n = |b0|, c = b / n (the dual part is not made orthogonal to c0:
+//     dualq_skin_point drops the scalar part of c1 c0*, which is the same).
+// Returns false (and the identity: the vertex keeps its rest pose, as C++ skin() copies it)
+// when the weights sum to a non-finite value or below 8 sqrt(min float) (~8.7e-19), or when
+// |b0|^2 is not a normal float above (eps sum w_i)^2 (influences that cancel).
 bool dualq_try_skinning_blend(dualq_dual_quaternion palette_entries[DUALQ_MAX_INFLUENCES],
                               float weights[DUALQ_MAX_INFLUENCES], int count,
                               out dualq_dual_quaternion result) {
   result = dualq_identity();
-  int n_slots = min(count, DUALQ_MAX_INFLUENCES);
+  int slots = min(count, DUALQ_MAX_INFLUENCES);
   int pivot = -1;
-  for (int i = 0; i < n_slots; ++i)
-    if (weights[i] > 0.0 && (pivot < 0 || weights[i] > weights[pivot])) pivot = i;
-  if (pivot < 0) return false;
+  float best = 0.0, sum = 0.0;
+  for (int i = 0; i < slots; ++i) {
+    float w = weights[i];
+    if (!(w != 0.0)) continue;  // padding
+    if (pivot < 0) pivot = i;
+    if (w > best) {
+      best = w;
+      pivot = i;
+    }
+    sum += w;
+  }
+  if (pivot < 0 || isinf(sum) || isnan(sum) || !(sum * sum >= 64.0 * 1.17549435e-38)) return false;
   vec4 reference = palette_entries[pivot].real;
   vec4 real = vec4(0.0), dual = vec4(0.0);
-  for (int i = 0; i < n_slots; ++i) {
-    if (!(weights[i] > 0.0)) continue;
+  for (int i = 0; i < slots; ++i) {
+    if (!(weights[i] != 0.0)) continue;
     float w = dot(palette_entries[i].real, reference) < 0.0 ? -weights[i] : weights[i];
     real += w * palette_entries[i].real;
     dual += w * palette_entries[i].dual;
   }
-  float n = length(real);
-  if (!(n > 0.0)) return false;
-  result = dualq_dual_quaternion(real / n, dual / n);
+  float n2 = dot(real, real);
+  float cancel = 1.1920929e-7 * sum;
+  if (!(n2 >= 1.17549435e-38 && n2 > cancel * cancel && n2 <= 3.40282347e38)) return false;
+  float inverse_n = 1.0 / sqrt(n2);
+  result = dualq_dual_quaternion(inverse_n * real, inverse_n * dual);
   return true;
 }
-// dualq_try_skinning_blend, or the identity (the vertex stays in its rest pose) on bad input.
+// dualq_try_skinning_blend, or the identity (the vertex keeps its rest pose) on bad input.
 dualq_dual_quaternion dualq_skinning_blend(dualq_dual_quaternion palette_entries[DUALQ_MAX_INFLUENCES],
                                            float weights[DUALQ_MAX_INFLUENCES], int count) {
   dualq_dual_quaternion result;
@@ -339,21 +359,11 @@ dualq_dual_quaternion dualq_skinning_blend(dualq_dual_quaternion palette_entries
   return result;
 }
 // The skinned position (Kavan's formula), c0 = (w, v), c1 = (s, t):
-//   p' = p + 2 v x (v x p + w p) + 2 (w t - s v + v x t)
-vec3 dualq_skin_position(dualq_dual_quaternion c, vec3 p) {
-  vec3 v = c.real.yzw, t = c.dual.yzw;
-  float w = c.real.x, s = c.dual.x;
-  return p + 2.0 * cross(v, cross(v, p) + w * p) + 2.0 * (w * t - s * v + cross(v, t));
-}
-// The skinned normal (or tangent direction), rotated by c0 only:  n' = n + 2 v x (v x n + w n).
-// Not renormalized (the rotation preserves length).
-vec3 dualq_skin_direction(dualq_dual_quaternion c, vec3 n) {
-  vec3 v = c.real.yzw;
-  return n + 2.0 * cross(v, cross(v, n) + c.real.x * n);
-}
-// The skinned tangent: xyz rotated by c0 (dualq_skin_direction), w (handedness) unchanged.
-vec4 dualq_skin_tangent(dualq_dual_quaternion c, vec4 tangent) {
-  return vec4(dualq_skin_direction(c, tangent.xyz), tangent.w);
+//   p' = p + 2 v x (v x p + w p) + 2 (w t - s v + v x t) = rotate(c0, p) + 2 vec(c1 c0*)
+// Normals and tangent directions: dualq_rotate(c.real, n) (rotated by c0 only; the tangent's
+// handedness w is copied). Neither is renormalized (rotations keep lengths).
+vec3 dualq_skin_point(dualq_dual_quaternion c, vec3 p) {
+  return dualq_rotate(c.real, p) + dualq_translation_part(c);
 }
 
 #endif  // DUALQ_GLSL

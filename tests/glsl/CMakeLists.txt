@@ -67,9 +67,12 @@ add_test(NAME glsl_hpp_matches COMMAND glsl_hpp_matches ${header})
 add_executable(test_glsl_llvmpipe test_glsl_llvmpipe.cpp $<TARGET_OBJECTS:dualq_catch_main>)
 target_include_directories(test_glsl_llvmpipe PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/examples)
 target_link_libraries(test_glsl_llvmpipe PRIVATE dualq::dualq dualq_warnings Catch2::Catch2 PkgConfig::DUALQ_GL)
+# Beside the other tests/test_* binaries, so that scripts/check-test-counts and the whole-binary
+# runs of scripts/run-tests include it.
+set_target_properties(test_glsl_llvmpipe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 # Mesa's software driver on every machine (a GPU driver would round differently from the
 # tolerances measured here). Under AddressSanitizer, LeakSanitizer reports allocations that
 # Mesa/LLVM keep until process exit: tests/glsl/lsan.supp suppresses those driver libraries only.
 set(glsl_environment LIBGL_ALWAYS_SOFTWARE=1 LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp)
-catch_discover_tests(test_glsl_llvmpipe TEST_PREFIX "test_glsl_llvmpipe:"
+catch_discover_tests(test_glsl_llvmpipe TEST_PREFIX "test_glsl_llvmpipe:" EXTRA_ARGS --warn NoTests
                      PROPERTIES TIMEOUT 300 ENVIRONMENT "${glsl_environment}")

@@ -24,8 +24,8 @@ vec4 dualq_test_exercise(vec4 a, vec4 b, vec4 c) {
   dualq_dual_quaternion skin;
   ok = ok && dualq_try_skinning_blend(influences, weights, 3, skin);
   skin = dualq_mul(skin, dualq_skinning_blend(influences, weights, DUALQ_MAX_INFLUENCES));
-  vec3 moved = dualq_skin_position(skin, a.xyz) + dualq_skin_direction(skin, b.xyz);
-  vec4 tangent = dualq_skin_tangent(skin, c);
+  vec3 moved = dualq_skin_point(skin, a.xyz) + dualq_rotate(skin.real, b.xyz);
+  vec4 tangent = vec4(dualq_rotate(skin.real, c.xyz), c.w);
   vec3 t = dualq_translation_part(blended) + dualq_mul(dualq_conjugate(a), b).yzw;
   return (ok ? m * vec4(x.weighted_position + v + pl.normal + l.moment + moved + t, x.mass)
              : vec4(pl.offset)) + tangent + vec4(dualq_to_mat3(a) * v, 0.0);

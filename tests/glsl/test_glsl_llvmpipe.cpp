@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <limits>
@@ -30,6 +31,7 @@
 
 #include <dualq/dualq.hpp>
 #include <dualq/glsl.hpp>
+#include <dualq/skinning.hpp>
 
 #include "headless_gl.hpp"
 #include "support/random.hpp"
@@ -560,4 +562,197 @@ TEST_CASE("glsl: sclerp", "[glsl]") {
     interpolated(gpu.real, cpu.real, s, i, "real");
     interpolated(gpu.dual, cpu.dual, s * (1 + norm4(c.a.dual) + norm4(c.b.dual)), i, "dual");
   }
+}
+
+namespace {
+/// A DQS mesh for skinning.hpp and the GLSL skinning: `influences` slots per vertex.
+struct skinned_mesh {
+  std::size_t influences = 0;
+  std::vector<dq> palette;
+  std::vector<std::uint16_t> joints;
+  std::vector<float> weights, positions, normals, tangents;
+  std::size_t vertex_count() const { return positions.size() / 3; }
+};
+
+/// skinning.hpp's result for the mesh: positions, normals, tangents (try_skin must accept it).
+std::vector<float> skin_on_cpu(const skinned_mesh& m) {
+  const std::size_t n = m.vertex_count();
+  std::vector<float> out(n * 10);
+  dqs_job<float> job;
+  job.vertex_count = n;
+  job.influence_count = m.influences;
+  job.palette = m.palette.data();
+  job.palette_size = m.palette.size();
+  job.joint_indices = strided_span<const std::uint16_t>::packed(m.joints.data(), n, m.influences);
+  job.joint_weights = strided_span<const float>::packed(m.weights.data(), n, m.influences);
+  job.in_positions = strided_span<const float>::packed(m.positions.data(), n, 3);
+  job.in_normals = strided_span<const float>::packed(m.normals.data(), n, 3);
+  job.in_tangents = strided_span<const float>::packed(m.tangents.data(), n, 4);
+  job.out_positions = strided_span<float>::packed(out.data(), n, 3);
+  job.out_normals = strided_span<float>::packed(out.data() + 3 * n, n, 3);
+  job.out_tangents = strided_span<float>::packed(out.data() + 6 * n, n, 4);
+  const skinning_result r = try_skin(job);
+  INFO("try_skin error " << int(r.error) << " at vertex " << r.vertex);
+  REQUIRE(static_cast<bool>(r));
+  return out;
+}
+
+/// The GLSL skinning of the mesh on the GPU, in the layout of skin_on_cpu.
+std::vector<float> skin_on_gpu(const skinned_mesh& m) {
+  const std::size_t n = m.vertex_count();
+  slots in;
+  for (std::size_t v = 0; v < n; ++v) {
+    float j[8] = {}, w[8] = {};
+    for (std::size_t i = 0; i < m.influences; ++i) {
+      j[i] = m.joints[v * m.influences + i];
+      w[i] = m.weights[v * m.influences + i];
+    }
+    in.add(j[0], j[1], j[2], j[3]); in.add(j[4], j[5], j[6], j[7]);
+    in.add(w[0], w[1], w[2], w[3]); in.add(w[4], w[5], w[6], w[7]);
+    in.add(float(m.influences));
+    in.add(m.positions[3 * v], m.positions[3 * v + 1], m.positions[3 * v + 2]);
+    in.add(m.normals[3 * v], m.normals[3 * v + 1], m.normals[3 * v + 2]);
+    in.add(m.tangents[4 * v], m.tangents[4 * v + 1], m.tangents[4 * v + 2], m.tangents[4 * v + 3]);
+  }
+  const results out{run("dualq_dual_quaternion q[DUALQ_MAX_INFLUENCES]; float w[DUALQ_MAX_INFLUENCES];\n"
+                        "for (int j = 0; j < DUALQ_MAX_INFLUENCES; ++j) {\n"
+                        "  q[j] = palette[int(IN(j / 4)[j % 4])]; w[j] = IN(2 + j / 4)[j % 4];\n"
+                        "}\n"
+                        "dualq_dual_quaternion c = dualq_skinning_blend(q, w, int(IN(4).x));\n"
+                        "OUT(0) = vec4(dualq_skin_point(c, IN(5).xyz), 0.0);\n"
+                        "OUT(1) = vec4(dualq_rotate(c.real, IN(6).xyz), 0.0);\n"
+                        "OUT(2) = vec4(dualq_rotate(c.real, IN(7).xyz), IN(7).w);",
+                        8, 3, in, m.palette), 3};
+  std::vector<float> result(n * 10);
+  for (std::size_t v = 0; v < n; ++v)
+    for (int k = 0; k < 4; ++k) {
+      if (k < 3) result[3 * v + std::size_t(k)] = out.at(v, 0)[k];
+      if (k < 3) result[3 * n + 3 * v + std::size_t(k)] = out.at(v, 1)[k];
+      result[6 * n + 4 * v + std::size_t(k)] = out.at(v, 2)[k];
+    }
+  return result;
+}
+
+/// Compares the GPU and CPU skinning of a mesh vertex by vertex. The blend as in "blend"
+/// (a = sum w_i / |b0| >= 1 amplifies the rounding of cancelling influences); the position
+/// rotate(c0, p) + 2 vec(c1 c0*) sums terms up to 4 |p| + 2 |c1|, the directions 4 |n|:
+/// n = 20 per side, k = 40 in units of eps S with S = a (4 |p|) + 2 sum w_i |q_i1| / |b0|.
+/// Tangent w is copied: exact.
+void compare_skinning(const skinned_mesh& m, const char* what) {
+  const std::vector<float> cpu = skin_on_cpu(m), gpu = skin_on_gpu(m);
+  const std::size_t n = m.vertex_count();
+  checker skinned(what, 40);
+  for (std::size_t v = 0; v < n; ++v) {
+    std::vector<dq> dqs;
+    std::vector<float> weights;
+    std::size_t pivot = 0;
+    for (std::size_t i = 0; i < m.influences; ++i) {
+      const float w = m.weights[v * m.influences + i];
+      if (w == 0) continue;
+      if (w > (dqs.empty() ? 0.0f : weights[pivot])) pivot = dqs.size();
+      dqs.push_back(m.palette[m.joints[v * m.influences + i]]);
+      weights.push_back(w);
+    }
+    const blend_scale s = scales_of(dqs, weights, pivot);
+    const vec p{m.positions[3 * v], m.positions[3 * v + 1], m.positions[3 * v + 2]};
+    const vec nrm{m.normals[3 * v], m.normals[3 * v + 1], m.normals[3 * v + 2]};
+    const vec t{m.tangents[4 * v], m.tangents[4 * v + 1], m.tangents[4 * v + 2]};
+    const auto at = [](const std::vector<float>& x, std::size_t i) { return vec{x[i], x[i + 1], x[i + 2]}; };
+    skinned(at(gpu, 3 * v), at(cpu, 3 * v), s.amplification * 4 * length(p) + 2 * s.dual_sum, v, "position");
+    skinned(at(gpu, 3 * n + 3 * v), at(cpu, 3 * n + 3 * v), s.amplification * 4 * length(nrm), v, "normal");
+    skinned(at(gpu, 6 * n + 4 * v), at(cpu, 6 * n + 4 * v), s.amplification * 4 * length(t), v, "tangent");
+    CHECK(gpu[6 * n + 4 * v + 3] == cpu[6 * n + 4 * v + 3]);
+  }
+}
+
+/// A random mesh: `joints` palette entries (world * inverse bind, both random rigid motions,
+/// about half of them negated: q and -q are the same motion), each vertex with up to
+/// `influences` nonzero weights (padding zeros, ties and unnormalized sums included).
+skinned_mesh random_mesh(std::uint64_t seed, std::size_t influences, std::size_t vertices) {
+  test::random_source<float> random(seed);
+  skinned_mesh m;
+  m.influences = influences;
+  const std::size_t joints = 40;
+  std::vector<dq> world, inverse_bind;
+  for (std::size_t j = 0; j < joints; ++j) {
+    world.push_back(random.rigid_motion(5));
+    inverse_bind.push_back(random.rigid_motion(5));
+  }
+  m.palette.resize(joints);
+  build_palette(world.data(), inverse_bind.data(), joints, m.palette.data());
+  for (dq& q : m.palette)
+    if (random.unit_interval() < 0.5f) q = -q;
+  for (std::size_t v = 0; v < vertices; ++v) {
+    const float scale = std::pow(10.0f, random.uniform(-2, 2));  // weights need not sum to 1
+    bool any = false;
+    for (std::size_t i = 0; i < influences; ++i) {
+      m.joints.push_back(std::uint16_t(std::size_t(random.unit_interval() * joints) % joints));
+      const float r = random.unit_interval();
+      float w = r < 0.2f ? 0.0f : (r < 0.3f ? 0.5f : random.uniform(0.01f, 1));  // padding, ties
+      if (i + 1 == influences && !any && w == 0) w = 1;
+      any = any || w != 0;
+      m.weights.push_back(scale * w);
+    }
+    const vec p = random.vector(3), n = random.unit_vector(), t = random.unit_vector();
+    m.positions.insert(m.positions.end(), {p.x, p.y, p.z});
+    m.normals.insert(m.normals.end(), {n.x, n.y, n.z});
+    m.tangents.insert(m.tangents.end(), {t.x, t.y, t.z, random.unit_interval() < 0.5f ? -1.0f : 1.0f});
+  }
+  return m;
+}
+}  // namespace
+
+TEST_CASE("glsl: skinning equals skinning.hpp on random meshes", "[glsl]") {
+  compare_skinning(random_mesh(1308, 1, 1024), "skinning (1 influence)");
+  compare_skinning(random_mesh(1309, 4, 4096), "skinning (4 influences)");
+  compare_skinning(random_mesh(1310, 8, 4096), "skinning (8 influences)");
+}
+
+TEST_CASE("glsl: skinning equals skinning.hpp on the twisted cylinder", "[glsl]") {
+  // examples/skinning.cpp's mesh: radius 0.25, x in [0, 2], 41 rings of 32; bone 1 turns by
+  // 180 degrees about the x axis through the joint x = 1; w1 a smooth step over [0.6, 1.4].
+  skinned_mesh m;
+  m.influences = 2;
+  const vec joint{1, 0, 0};
+  const dq world[2] = {dq::identity(), dq::rotation(pi, line<float>::from_point_direction(joint, {1, 0, 0}))};
+  const dq inverse_bind[2] = {dq::identity(), dq::identity()};
+  m.palette.resize(2);
+  build_palette(world, inverse_bind, 2, m.palette.data());
+  for (int i = 0; i < 41; ++i)
+    for (int k = 0; k < 32; ++k) {
+      const float x = 2.0f * float(i) / 40, phi = 2 * pi * float(k) / 32;
+      const float s = std::clamp((x - 0.6f) / 0.8f, 0.0f, 1.0f), w1 = s * s * (3 - 2 * s);
+      m.joints.insert(m.joints.end(), {0, 1});
+      m.weights.insert(m.weights.end(), {1 - w1, w1});
+      m.positions.insert(m.positions.end(), {x, 0.25f * std::cos(phi), 0.25f * std::sin(phi)});
+      m.normals.insert(m.normals.end(), {0, std::cos(phi), std::sin(phi)});
+      m.tangents.insert(m.tangents.end(), {1, 0, 0, 1});
+    }
+  compare_skinning(m, "skinning (twisted cylinder)");
+}
+
+TEST_CASE("glsl: skinning bad vertices keep their rest pose", "[glsl]") {
+  // skinning.hpp's skin() copies a bad vertex unchanged; try_skin refuses the job. The GLSL
+  // function returns false and the identity: all weights 0, a weight sum below 8 sqrt(min
+  // float), count 0.
+  const dq q = dq::translation({1, 2, 3});
+  slots in;
+  for (const float w : {0.0f, 1e-20f}) add_blend_input(in, {q, q}, {w, w});
+  add_blend_input(in, {}, {});
+  add_blend_input(in, {q, q}, {0.25f, 0.0f});  // a good vertex: the translation
+  const results out{run(std::string(load_blend_input) +
+                            "dualq_dual_quaternion c;\n"
+                            "bool ok = dualq_try_skinning_blend(q, w, count, c);\n"
+                            "OUT_DQ(0, c); OUT(2) = vec4(ok ? 1.0 : 0.0);\n"
+                            "OUT(3) = vec4(dualq_skin_point(dualq_skinning_blend(q, w, count), vec3(1.0, -1.0, 0.5)), 0.0);",
+                        19, 4, in), 4};
+  for (std::size_t i = 0; i < 3; ++i) {
+    INFO("bad vertex " << i);
+    CHECK(out.w(i, 2) == 0.0f);
+    CHECK(out.d(i, 0) == dq::identity());
+    CHECK(out.v(i, 3) == vec{1, -1, 0.5f});
+  }
+  CHECK(out.w(3, 2) == 1.0f);
+  CHECK(out.d(3, 0) == q);
+  CHECK(out.v(3, 3) == vec{2, 1, 3.5f});
 }
