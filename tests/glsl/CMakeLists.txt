@@ -48,8 +48,9 @@ endforeach()
 # The text prepended twice: the DUALQ_GLSL guard.
 dualq_glsl_compile(330-twice-frag "330 core" frag "" -DTWICE=1)
 # The #include route (GL_GOOGLE_include_directive), included twice, for OpenGL and Vulkan.
+# (glslangValidator 12 resolves #include only when it links (-l) or generates SPIR-V (-V, -G).)
 add_test(NAME glsl_compile:include-450-frag
-  COMMAND ${DUALQ_GLSLANG_VALIDATOR} -I${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/include.frag)
+  COMMAND ${DUALQ_GLSLANG_VALIDATOR} -l -I${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/include.frag)
 add_test(NAME glsl_compile:include-vulkan450-frag
   COMMAND ${DUALQ_GLSLANG_VALIDATOR} -V -o ${out}/include-vulkan450.spv -I${PROJECT_SOURCE_DIR}/include
           ${CMAKE_CURRENT_SOURCE_DIR}/include.frag)
