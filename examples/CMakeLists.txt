@@ -3,6 +3,7 @@
 # into the working directory given by DUALQ_EXAMPLE_OUTPUT_DIR (default: build tree).
 find_package(glm REQUIRED)
 file(GLOB DUALQ_EXAMPLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER DUALQ_EXAMPLE_SOURCES EXCLUDE REGEX "/gpu_skinning\\.cpp$")  # needs EGL: below
 set(DUALQ_EXAMPLE_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/output CACHE PATH "Where examples write SVG files")
 file(MAKE_DIRECTORY ${DUALQ_EXAMPLE_OUTPUT_DIR})
 foreach(source IN LISTS DUALQ_EXAMPLE_SOURCES)
@@ -14,3 +15,26 @@ foreach(source IN LISTS DUALQ_EXAMPLE_SOURCES)
     add_test(NAME example:${name} COMMAND example_${name} WORKING_DIRECTORY ${DUALQ_EXAMPLE_OUTPUT_DIR})
   endif()
 endforeach()
+
+# gpu_skinning: the GLSL companion on a GL driver (headless EGL; Mesa llvmpipe without a GPU).
+# Built when EGL, libepoxy and stb_image_write.h are found (Debian: libegl-dev libepoxy-dev
+# libstb-dev, installed by scripts/install-dependencies); writes gpu_skinning.png.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(DUALQ_EXAMPLE_GL QUIET IMPORTED_TARGET egl epoxy)
+endif()
+find_path(DUALQ_STB_INCLUDE_DIR stb/stb_image_write.h)
+if(DUALQ_EXAMPLE_GL_FOUND AND DUALQ_STB_INCLUDE_DIR)
+  add_executable(example_gpu_skinning gpu_skinning.cpp)
+  set_target_properties(example_gpu_skinning PROPERTIES OUTPUT_NAME gpu_skinning)
+  target_include_directories(example_gpu_skinning SYSTEM PRIVATE ${DUALQ_STB_INCLUDE_DIR})
+  target_link_libraries(example_gpu_skinning PRIVATE dualq::dualq dualq_warnings glm::glm PkgConfig::DUALQ_EXAMPLE_GL)
+  if(DUALQ_BUILD_TESTS)
+    add_test(NAME example:gpu_skinning COMMAND example_gpu_skinning WORKING_DIRECTORY ${DUALQ_EXAMPLE_OUTPUT_DIR})
+    # Mesa's allocations kept until exit are not leaks of ours (tests/glsl/lsan.supp).
+    set_tests_properties(example:gpu_skinning PROPERTIES ENVIRONMENT
+      "LIBGL_ALWAYS_SOFTWARE=1;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/glsl/lsan.supp")
+  endif()
+else()
+  message(STATUS "examples: gpu_skinning not built (needs EGL, libepoxy and stb_image_write.h)")
+endif()
