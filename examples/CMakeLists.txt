@@ -31,9 +31,13 @@ if(DUALQ_EXAMPLE_GL_FOUND AND DUALQ_STB_INCLUDE_DIR)
   target_link_libraries(example_gpu_skinning PRIVATE dualq::dualq dualq_warnings glm::glm PkgConfig::DUALQ_EXAMPLE_GL)
   if(DUALQ_BUILD_TESTS)
     add_test(NAME example:gpu_skinning COMMAND example_gpu_skinning WORKING_DIRECTORY ${DUALQ_EXAMPLE_OUTPUT_DIR})
-    # Mesa's allocations kept until exit are not leaks of ours (tests/glsl/lsan.supp).
+    # Under AddressSanitizer (the sanitize preset), leak checking is off for this test only:
+    # with Mesa 22.3 llvmpipe, any draw call leaves 112 bytes in 2 blocks that LeakSanitizer
+    # reports at exit from inside the DRI driver, which eglTerminate has unloaded by then, so no
+    # suppression can name it (docs/glsl.md). Address and UB checks stay on; the GLSL tests,
+    # compute only, run with leak checking on.
     set_tests_properties(example:gpu_skinning PROPERTIES ENVIRONMENT
-      "LIBGL_ALWAYS_SOFTWARE=1;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/glsl/lsan.supp")
+      "LIBGL_ALWAYS_SOFTWARE=1;ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   endif()
 else()
   message(STATUS "examples: gpu_skinning not built (needs EGL, libepoxy and stb_image_write.h)")

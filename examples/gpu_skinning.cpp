@@ -1,8 +1,8 @@
 // examples/gpu_skinning.cpp — the GLSL companion (include/dualq/glsl/dualq.glsl) skinning a mesh
 // on the GPU: dual quaternion skinning (DQS) and linear blend skinning (LBS) side by side,
 // rendered offscreen (headless EGL, a framebuffer object; Mesa llvmpipe without a GPU) into a
-// PNG, with a numeric self-check: the vertices the vertex shader skins (captured by transform
-// feedback) equal dualq/skinning.hpp's CPU results.
+// PNG, with a numeric self-check: the vertices the vertex shader skins (written to a shader
+// storage buffer by the same vertex shader that renders) equal dualq/skinning.hpp's CPU results.
 //
 // The mesh is the two-bone cylinder of examples/skinning.cpp (radius 0.25, x in [0, 2]), with
 // bone 1 turned 180 degrees about the bone axis through the joint x = 1 (Goldman, sec. 1.4.2):
@@ -111,8 +111,10 @@ layout(location = 3) in vec4 weights;
 layout(location = 4) in float cap;
 layout(std430, binding = 0) readonly buffer dq_palette { dualq_dual_quaternion palette[]; };
 layout(std430, binding = 1) readonly buffer lbs_palette { vec4 lbs_rows[]; };  // [A | t], 3 rows per joint
+layout(std430, binding = 2) writeonly buffer captured { vec4 captured_vertices[]; };  // position, normal
 layout(location = 0) uniform mat4 view_projection;
 layout(location = 1) uniform int use_lbs;
+layout(location = 3) uniform int capture;
 out vec3 skinned_position;
 out vec3 skinned_normal;
 out vec3 rest;
@@ -143,6 +145,10 @@ void main() {
     vec4 p = vec4(rest_position, 1.0);
     skinned_position = vec3(dot(r0, p), dot(r1, p), dot(r2, p));
     skinned_normal = vec3(dot(r0.xyz, rest_normal), dot(r1.xyz, rest_normal), dot(r2.xyz, rest_normal));
+  }
+  if (capture != 0) {
+    captured_vertices[2 * gl_VertexID] = vec4(skinned_position, 0.0);
+    captured_vertices[2 * gl_VertexID + 1] = vec4(skinned_normal, 0.0);
   }
   rest = rest_position;
   is_cap = cap;
@@ -214,29 +220,31 @@ gpu_mesh upload(const mesh& m) {
   return g;
 }
 
-/// The GPU-skinned positions and normals of every vertex (transform feedback, no rasterizing).
+/// The GPU-skinned positions and normals of every vertex: the rendering vertex shader run
+/// over the vertices as points with rasterization off, writing them to a storage buffer.
 void capture(GLuint program, bool lbs, std::size_t vertices, std::vector<float>& positions, std::vector<float>& normals) {
-  GLuint feedback[2];
-  glGenBuffers(2, feedback);
-  for (int i = 0; i < 2; ++i) {
-    glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, feedback[i]);
-    glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, GLsizeiptr(vertices * 3 * sizeof(float)), nullptr, GL_STREAM_READ);
-    glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, GLuint(i), feedback[i]);
-  }
+  GLuint buffer;
+  glGenBuffers(1, &buffer);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, buffer);
+  glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(vertices * 8 * sizeof(float)), nullptr, GL_STREAM_READ);
   glUseProgram(program);
   glUniform1i(1, lbs ? 1 : 0);
+  glUniform1i(3, 1);
   glEnable(GL_RASTERIZER_DISCARD);
-  glBeginTransformFeedback(GL_POINTS);
   glDrawArrays(GL_POINTS, 0, GLsizei(vertices));
-  glEndTransformFeedback();
   glDisable(GL_RASTERIZER_DISCARD);
+  glUniform1i(3, 0);
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  std::vector<float> data(vertices * 8);
+  glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, GLsizeiptr(data.size() * sizeof(float)), data.data());
+  glDeleteBuffers(1, &buffer);
   positions.assign(vertices * 3, 0);
   normals.assign(vertices * 3, 0);
-  glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, feedback[0]);
-  glGetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0, GLsizeiptr(vertices * 3 * sizeof(float)), positions.data());
-  glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, feedback[1]);
-  glGetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0, GLsizeiptr(vertices * 3 * sizeof(float)), normals.data());
-  glDeleteBuffers(2, feedback);
+  for (std::size_t v = 0; v < vertices; ++v)
+    for (std::size_t k = 0; k < 3; ++k) {
+      positions[3 * v + k] = data[8 * v + k];
+      normals[3 * v + k] = data[8 * v + 4 + k];
+    }
 }
 
 /// skinning.hpp on the CPU (the reference the GPU vertices are checked against).
@@ -321,12 +329,10 @@ int main(int argc, char** argv) {
   std::string log;
   const GLuint shade = headless_gl::build_program(
       {{GL_VERTEX_SHADER, with_header(vertex_shader)}, {GL_FRAGMENT_SHADER, with_header(fragment_shader)}}, log);
-  const GLuint feedback = headless_gl::build_program({{GL_VERTEX_SHADER, with_header(vertex_shader)}}, log,
-                                                     {"skinned_position", "skinned_normal"});
   const GLuint text = headless_gl::build_program(
       {{GL_VERTEX_SHADER, std::string("#version 450 core\n") + text_vertex_shader},
        {GL_FRAGMENT_SHADER, std::string("#version 450 core\n") + text_fragment_shader}}, log);
-  if (shade == 0 || feedback == 0 || text == 0) {
+  if (shade == 0 || text == 0) {
     std::fprintf(stderr, "gpu_skinning: shader build failed:\n%s\n", log.c_str());
     return 1;
   }
@@ -339,7 +345,7 @@ int main(int argc, char** argv) {
   glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(lbs_palette.size() * sizeof(lbs_palette[0])), lbs_palette.data(), GL_STATIC_DRAW);
 
   // ---- the render target (a surfaceless context has no default framebuffer: every draw,
-  // transform feedback included, needs one): 4x multisampled, resolved into fbo[1] ----------
+  // even with rasterization off, needs one): 4x multisampled, resolved into fbo[1] ----------
   const int width = 1280, height = 500;
   GLuint fbo[2], colour[2], depth;
   glGenFramebuffers(2, fbo);
@@ -356,15 +362,15 @@ int main(int argc, char** argv) {
   // ---- numeric self-check: GPU vertices against skinning.hpp ---------------------------------
   std::vector<float> gpu_dqs_p, gpu_dqs_n, gpu_lbs_p, gpu_lbs_n, cpu_dqs_p, cpu_dqs_n, cpu_lbs_p, cpu_lbs_n;
   glBindVertexArray(g.vao);
-  capture(feedback, false, m.vertex_count(), gpu_dqs_p, gpu_dqs_n);
-  capture(feedback, true, m.vertex_count(), gpu_lbs_p, gpu_lbs_n);
+  capture(shade, false, m.vertex_count(), gpu_dqs_p, gpu_dqs_n);
+  capture(shade, true, m.vertex_count(), gpu_lbs_p, gpu_lbs_n);
   const bool cpu_ok = skin_on_cpu(m, palette, cpu_dqs_p, cpu_dqs_n) && skin_on_cpu(m, lbs_palette, cpu_lbs_p, cpu_lbs_n);
   // Positions have size <= 2.1 and normals 1; both sides round a blend of two entries and a
   // rotation in float (~20 roundings each on terms of size <= 4 |p| + 2): 1e-5 is 40 eps times
   // that scale. tests/glsl/test_glsl_llvmpipe.cpp states the per-vertex bound.
   const float dqs_p = max_difference(gpu_dqs_p, cpu_dqs_p), dqs_n = max_difference(gpu_dqs_n, cpu_dqs_n);
   const float lbs_p = max_difference(gpu_lbs_p, cpu_lbs_p), lbs_n = max_difference(gpu_lbs_n, cpu_lbs_n);
-  std::printf("%zu vertices skinned by the vertex shader (transform feedback) vs dualq/skinning.hpp:\n", m.vertex_count());
+  std::printf("%zu vertices skinned by the vertex shader (read back from a storage buffer) vs dualq/skinning.hpp:\n", m.vertex_count());
   std::printf("  DQS: max |gpu - cpu| position %.2e, normal %.2e\n", double(dqs_p), double(dqs_n));
   std::printf("  LBS: max |gpu - cpu| position %.2e, normal %.2e\n", double(lbs_p), double(lbs_n));
   const double rest_volume = volume(m.positions, m.triangles);

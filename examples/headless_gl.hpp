@@ -96,11 +96,9 @@ class context {
   std::string error_;
 };
 
-/// Compiles and links the given (stage, source) pairs, capturing `feedback_varyings` (if any)
-/// by transform feedback into separate buffers. Returns the program, or 0 with the compiler's
-/// or linker's log appended to `log`.
-inline GLuint build_program(const std::vector<std::pair<GLenum, std::string>>& stages, std::string& log,
-                            const std::vector<const char*>& feedback_varyings = {}) {
+/// Compiles and links the given (stage, source) pairs. Returns the program, or 0 with the
+/// compiler's or linker's log appended to `log`.
+inline GLuint build_program(const std::vector<std::pair<GLenum, std::string>>& stages, std::string& log) {
   const GLuint program = glCreateProgram();
   std::vector<GLuint> shaders;
   bool compiled = true;
@@ -122,8 +120,6 @@ inline GLuint build_program(const std::vector<std::pair<GLenum, std::string>>& s
     glAttachShader(program, shader);
     shaders.push_back(shader);
   }
-  if (!feedback_varyings.empty())
-    glTransformFeedbackVaryings(program, GLsizei(feedback_varyings.size()), feedback_varyings.data(), GL_SEPARATE_ATTRIBS);
   GLint linked = GL_FALSE;
   if (compiled) {
     glLinkProgram(program);
