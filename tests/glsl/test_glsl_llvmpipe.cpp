@@ -756,3 +756,41 @@ TEST_CASE("glsl: skinning bad vertices keep their rest pose", "[glsl]") {
   CHECK(out.d(3, 0) == q);
   CHECK(out.v(3, 3) == vec{2, 1, 3.5f});
 }
+
+TEST_CASE("glsl: include via ARB_shading_language_include", "[glsl]") {
+  // The #include route of docs/glsl.md for OpenGL drivers: the text registered as a named
+  // string, included by path, compiled and run by the driver.
+  headless_gl::context& context = gl();
+  INFO(context.error());
+  REQUIRE(context.ok());
+  REQUIRE(epoxy_has_gl_extension("GL_ARB_shading_language_include"));
+  glNamedStringARB(GL_SHADER_INCLUDE_ARB, -1, "/dualq/glsl/dualq.glsl", -1, glsl_source);
+  const std::string source =
+      "#version 450\n"
+      "#extension GL_ARB_shading_language_include : require\n"
+      "#include \"/dualq/glsl/dualq.glsl\"\n"
+      "#include \"/dualq/glsl/dualq.glsl\"\n"
+      "layout(local_size_x = 1) in;\n"
+      "layout(std430, binding = 1) writeonly buffer test_out { vec4 data_out[]; };\n"
+      "void main() { data_out[0] = vec4(dualq_translation_part(dualq_translation(vec3(1.0, 2.0, 3.0))), 4.0); }\n";
+  std::string log;
+  const GLuint program = headless_gl::build_program({{GL_COMPUTE_SHADER, source}}, log);
+  INFO(log);
+  REQUIRE(program != 0);
+  GLuint buffer;
+  glGenBuffers(1, &buffer);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, buffer);
+  glBufferData(GL_SHADER_STORAGE_BUFFER, 16, nullptr, GL_STREAM_READ);
+  glUseProgram(program);
+  glDispatchCompute(1, 1, 1);
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  float out[4] = {};
+  glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof out, out);
+  glDeleteBuffers(1, &buffer);
+  glDeleteProgram(program);
+  glDeleteNamedStringARB(-1, "/dualq/glsl/dualq.glsl");
+  CHECK(out[0] == 1.0f);
+  CHECK(out[1] == 2.0f);
+  CHECK(out[2] == 3.0f);
+  CHECK(out[3] == 4.0f);
+}
