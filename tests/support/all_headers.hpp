@@ -12,6 +12,7 @@
 #include <dualq/skinning.hpp>
 #include <dualq/dualq.hpp>
 #include <dualq/glm.hpp>
+#include <dualq/glsl.hpp>
 #include <dualq/io.hpp>
 #include <dualq/clifford/io.hpp>
 
