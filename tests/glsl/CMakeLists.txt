@@ -75,3 +75,9 @@ set_target_properties(test_glsl_llvmpipe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${P
 # the sanitize preset LeakSanitizer stays on: compute dispatches leave no leak in llvmpipe.
 catch_discover_tests(test_glsl_llvmpipe TEST_PREFIX "test_glsl_llvmpipe:" EXTRA_ARGS --warn NoTests
                      PROPERTIES TIMEOUT 300 ENVIRONMENT LIBGL_ALWAYS_SOFTWARE=1)
+
+# ---- installed with the headers --------------------------------------------------------------
+# cmake --install (the package_install test) puts the .glsl file beside the headers, unchanged.
+add_test(NAME glsl_installed
+  COMMAND ${CMAKE_COMMAND} -E compare_files ${header} ${DUALQ_CONSUMER_PREFIX}/include/dualq/glsl/dualq.glsl)
+set_tests_properties(glsl_installed PROPERTIES FIXTURES_REQUIRED dualq_installed DEPENDS package_install)
