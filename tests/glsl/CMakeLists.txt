@@ -71,10 +71,10 @@ target_link_libraries(test_glsl_llvmpipe PRIVATE dualq::dualq dualq_warnings Cat
 # Beside the other tests/test_* binaries, so that scripts/check-test-counts and the whole-binary
 # runs of scripts/run-tests include it.
 set_target_properties(test_glsl_llvmpipe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
-# Mesa's software driver llvmpipe on every machine (the trig budget is measured on it). Under
-# the sanitize preset LeakSanitizer stays on: compute dispatches leave no leak in llvmpipe.
+# The test selects llvmpipe itself (LIBGL_ALWAYS_SOFTWARE). Under the sanitize preset
+# LeakSanitizer stays on: compute dispatches leave no leak in llvmpipe.
 catch_discover_tests(test_glsl_llvmpipe TEST_PREFIX "test_glsl_llvmpipe:" EXTRA_ARGS --warn NoTests
-                     PROPERTIES TIMEOUT 300 ENVIRONMENT LIBGL_ALWAYS_SOFTWARE=1)
+                     PROPERTIES TIMEOUT 300)
 
 # ---- installed with the headers --------------------------------------------------------------
 # cmake --install (the package_install test) puts the .glsl file beside the headers, unchanged.

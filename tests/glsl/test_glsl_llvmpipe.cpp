@@ -24,6 +24,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <string>
@@ -51,8 +52,13 @@ constexpr float sin_cos_error = 2 * eps;
 /// dualq_detail_angle (the GLSL atan2 of ScLERP): relative error (measured below).
 constexpr float atan_error = 4 * eps;
 
+/// The context, on llvmpipe also where a GPU driver exists (the trig budget is measured on
+/// llvmpipe; Mesa's loader picks its software rasterizer when LIBGL_ALWAYS_SOFTWARE is set).
 headless_gl::context& gl() {
-  static headless_gl::context context;
+  static headless_gl::context context = [] {
+    setenv("LIBGL_ALWAYS_SOFTWARE", "1", 1);
+    return headless_gl::context{};
+  }();
   return context;
 }
 
@@ -334,6 +340,7 @@ TEST_CASE("glsl: normalize", "[glsl]") {
   for (const float s : {1e-30f, 1e30f, 1e-36f, 1e-19f, 1e19f}) cases.push_back({s * random.any_quaternion(), s * random.any_quaternion()});
   cases.push_back({quat::zero(), random.any_quaternion()});
   cases.push_back(dq::zero());
+  cases.push_back({1e-20f * random.any_quaternion(), 1e30f * random.any_quaternion()});  // n1 overflows: empty
   slots in;
   for (const dq& q : cases) in.add(q);
   const results out{run("dualq_dual_quaternion n;\n"
