@@ -18,6 +18,21 @@ foreach(source IN LISTS DUALQ_TEST_SOURCES)
   catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 300)
 endforeach()
 
+# skinning.hpp picks its kernel at compile time: test_skinning (default flags) runs the SSE2
+# kernel on x86-64; the same tests run again on the 8-lane AVX2+FMA kernel and on the scalar
+# kernel (-DDUALQ_SKINNING_SCALAR). On a CPU without AVX2 the avx2 binary fails (never skips).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  foreach(variant avx2 scalar)
+    set(name test_skinning_${variant})
+    add_executable(${name} test_skinning.cpp $<TARGET_OBJECTS:dualq_catch_main>)
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(${name} PRIVATE dualq::dualq dualq_warnings Catch2::Catch2 glm::glm)
+    catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 300)
+  endforeach()
+  target_compile_options(test_skinning_avx2 PRIVATE -mavx2 -mfma)
+  target_compile_definitions(test_skinning_scalar PRIVATE DUALQ_SKINNING_SCALAR)
+endif()
+
 # The headers compile and run with exceptions disabled (design.md error policy).
 add_executable(no_exceptions support/no_exceptions.cpp)
 target_compile_options(no_exceptions PRIVATE -fno-exceptions -fno-rtti)

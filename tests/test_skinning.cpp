@@ -140,6 +140,16 @@ std::vector<skinning_matrix<T>> matrix_palette(const std::vector<dual_quaternion
 
 }  // namespace
 
+TEST_CASE("skinning: the compiled kernel", "[skinning]") {
+#if defined(DUALQ_SKINNING_SIMD) && defined(__AVX2__)
+  CHECK(detail::simd::lanes == 8);
+#elif defined(DUALQ_SKINNING_SIMD)
+  CHECK(detail::simd::lanes == 4);
+#else
+  SUCCEED("the scalar kernel (DUALQ_SKINNING_SCALAR or not x86)");
+#endif
+}
+
 TEMPLATE_TEST_CASE("skinning: DQS equals blend then transform, 1 to 8 influences", "[skinning]", float, double) {
   using T = TestType;
   for (std::size_t k = 1; k <= 8; ++k) {

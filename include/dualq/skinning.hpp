@@ -61,6 +61,14 @@
 #include "quaternion.hpp"
 #include "vec3.hpp"
 
+// The float SIMD kernels: SSE2 on x86 (4 vertices per group), AVX2 (+FMA when available) when
+// compiled for (8 per group). -DDUALQ_SKINNING_SCALAR, double, the scale path and every other
+// target use the scalar kernel.
+#if !defined(DUALQ_SKINNING_SCALAR) && defined(__SSE2__) && (defined(__x86_64__) || defined(__i386__))
+#define DUALQ_SKINNING_SIMD 1
+#include <immintrin.h>
+#endif
+
 namespace dualq {
 
 // ---- strided vertex streams -------------------------------------------------------------------
@@ -715,12 +723,353 @@ void build_scaled_palette(const mat4<T>* world, const mat4<T>* inverse_bind, std
 
 namespace detail {
 /// The SIMD kernel's results differ from the scalar kernel's by at most this many units of
-/// epsilon<T>, relative to |p| + |t| for positions and to 1 for unit normals and tangents
-/// (tests/test_skinning.cpp holds it); the scalar kernel is the reference of the contract.
+/// epsilon<float>, relative to 1 + |p| + |t| for positions and to 1 for unit normals and
+/// tangents (tests/test_skinning.cpp holds it); the scalar kernel is the reference of the
+/// contract. The difference is the order of the sums and fused multiply-adds.
 constexpr int simd_ulp_bound = 16;
+
+#if defined(DUALQ_SKINNING_SIMD)
+namespace simd {
+
+#if defined(__AVX2__)
+constexpr std::size_t lanes = 8;
+struct vf { __m256 v; };
+inline vf splat(float x) noexcept { return {_mm256_set1_ps(x)}; }
+inline vf load(const float* p) noexcept { return {_mm256_load_ps(p)}; }
+inline vf operator+(vf a, vf b) noexcept { return {_mm256_add_ps(a.v, b.v)}; }
+inline vf operator-(vf a, vf b) noexcept { return {_mm256_sub_ps(a.v, b.v)}; }
+inline vf operator*(vf a, vf b) noexcept { return {_mm256_mul_ps(a.v, b.v)}; }
+inline vf operator/(vf a, vf b) noexcept { return {_mm256_div_ps(a.v, b.v)}; }
+inline vf operator&(vf a, vf b) noexcept { return {_mm256_and_ps(a.v, b.v)}; }
+inline vf operator^(vf a, vf b) noexcept { return {_mm256_xor_ps(a.v, b.v)}; }
+inline vf sqrt(vf a) noexcept { return {_mm256_sqrt_ps(a.v)}; }
+inline vf less(vf a, vf b) noexcept { return {_mm256_cmp_ps(a.v, b.v, _CMP_LT_OQ)}; }
+inline vf less_equal(vf a, vf b) noexcept { return {_mm256_cmp_ps(a.v, b.v, _CMP_LE_OQ)}; }
+inline unsigned mask_bits(vf m) noexcept { return static_cast<unsigned>(_mm256_movemask_ps(m.v)); }
+/// a·b + c
+inline vf fma(vf a, vf b, vf c) noexcept {
+#if defined(__FMA__)
+  return {_mm256_fmadd_ps(a.v, b.v, c.v)};
+#else
+  return a * b + c;
+#endif
+}
+/// Four consecutive floats at each of the 8 lane pointers (+ offset) as 4 vectors of lanes.
+inline void load_soa4(const float* const* p, std::size_t offset, vf* out) noexcept {
+  const __m256 r0 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(p[0] + offset)), _mm_loadu_ps(p[4] + offset), 1);
+  const __m256 r1 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(p[1] + offset)), _mm_loadu_ps(p[5] + offset), 1);
+  const __m256 r2 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(p[2] + offset)), _mm_loadu_ps(p[6] + offset), 1);
+  const __m256 r3 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(p[3] + offset)), _mm_loadu_ps(p[7] + offset), 1);
+  const __m256 t0 = _mm256_unpacklo_ps(r0, r1), t1 = _mm256_unpackhi_ps(r0, r1);
+  const __m256 t2 = _mm256_unpacklo_ps(r2, r3), t3 = _mm256_unpackhi_ps(r2, r3);
+  out[0].v = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0));
+  out[1].v = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));
+  out[2].v = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0));
+  out[3].v = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2));
+}
+/// The inverse of load_soa4: lane l's four values (a[l], b[l], c[l], d[l]) as one __m128.
+inline void to_rows(vf a, vf b, vf c, vf d, __m128* rows) noexcept {
+  const __m256 t0 = _mm256_unpacklo_ps(a.v, b.v), t1 = _mm256_unpackhi_ps(a.v, b.v);
+  const __m256 t2 = _mm256_unpacklo_ps(c.v, d.v), t3 = _mm256_unpackhi_ps(c.v, d.v);
+  const __m256 r0 = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0));
+  const __m256 r1 = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));
+  const __m256 r2 = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0));
+  const __m256 r3 = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2));
+  rows[0] = _mm256_castps256_ps128(r0); rows[4] = _mm256_extractf128_ps(r0, 1);
+  rows[1] = _mm256_castps256_ps128(r1); rows[5] = _mm256_extractf128_ps(r1, 1);
+  rows[2] = _mm256_castps256_ps128(r2); rows[6] = _mm256_extractf128_ps(r2, 1);
+  rows[3] = _mm256_castps256_ps128(r3); rows[7] = _mm256_extractf128_ps(r3, 1);
+}
+#else
+constexpr std::size_t lanes = 4;
+struct vf { __m128 v; };
+inline vf splat(float x) noexcept { return {_mm_set1_ps(x)}; }
+inline vf load(const float* p) noexcept { return {_mm_load_ps(p)}; }
+inline vf operator+(vf a, vf b) noexcept { return {_mm_add_ps(a.v, b.v)}; }
+inline vf operator-(vf a, vf b) noexcept { return {_mm_sub_ps(a.v, b.v)}; }
+inline vf operator*(vf a, vf b) noexcept { return {_mm_mul_ps(a.v, b.v)}; }
+inline vf operator/(vf a, vf b) noexcept { return {_mm_div_ps(a.v, b.v)}; }
+inline vf operator&(vf a, vf b) noexcept { return {_mm_and_ps(a.v, b.v)}; }
+inline vf operator^(vf a, vf b) noexcept { return {_mm_xor_ps(a.v, b.v)}; }
+inline vf sqrt(vf a) noexcept { return {_mm_sqrt_ps(a.v)}; }
+inline vf less(vf a, vf b) noexcept { return {_mm_cmplt_ps(a.v, b.v)}; }
+inline vf less_equal(vf a, vf b) noexcept { return {_mm_cmple_ps(a.v, b.v)}; }
+inline unsigned mask_bits(vf m) noexcept { return static_cast<unsigned>(_mm_movemask_ps(m.v)); }
+inline vf fma(vf a, vf b, vf c) noexcept {
+#if defined(__FMA__)
+  return {_mm_fmadd_ps(a.v, b.v, c.v)};
+#else
+  return a * b + c;
+#endif
+}
+inline void load_soa4(const float* const* p, std::size_t offset, vf* out) noexcept {
+  __m128 r0 = _mm_loadu_ps(p[0] + offset), r1 = _mm_loadu_ps(p[1] + offset);
+  __m128 r2 = _mm_loadu_ps(p[2] + offset), r3 = _mm_loadu_ps(p[3] + offset);
+  _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
+  out[0].v = r0; out[1].v = r1; out[2].v = r2; out[3].v = r3;
+}
+inline void to_rows(vf a, vf b, vf c, vf d, __m128* rows) noexcept {
+  __m128 r0 = a.v, r1 = b.v, r2 = c.v, r3 = d.v;
+  _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
+  rows[0] = r0; rows[1] = r1; rows[2] = r2; rows[3] = r3;
+}
+#endif
+
+inline vf operator-(vf a) noexcept { return splat(-0.0f) ^ a; }
+/// Exactly the 12 bytes of x, y, z (never the fourth float: interleaved neighbours survive).
+inline void store3(float* p, __m128 v) noexcept {
+  _mm_storel_pi(reinterpret_cast<__m64*>(p), v);
+  _mm_store_ss(p + 2, _mm_movehl_ps(v, v));
+}
+
+struct vec3v { vf x, y, z; };
+inline vec3v cross(const vec3v& a, const vec3v& b) noexcept {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+/// rotate(c0, v) = v + 2 u×(u×v + w v), c0 = (w, u) (quaternion.hpp, Goldman §1.4.1).
+inline vec3v rotate(vf w, const vec3v& u, const vec3v& v) noexcept {
+  const vec3v c = cross(u, v);
+  const vec3v a{fma(w, v.x, c.x), fma(w, v.y, c.y), fma(w, v.z, c.z)};
+  const vec3v r = cross(u, a);
+  const vf two = splat(2.0f);
+  return {fma(two, r.x, v.x), fma(two, r.y, v.y), fma(two, r.z, v.z)};
+}
+
+/// Reads 3 (or 4) floats of vertex v from a span: directly when 16 bytes may be read there
+/// (inside the span, and inside this vertex's stride or before the job's last vertex, so no
+/// byte of another job is touched), else through `scratch`.
+template <class Span>
+const float* readable4(const Span& s, std::size_t v, std::size_t count, float* scratch, std::size_t components) noexcept {
+  const float* p = s.at(v);
+  if (components == 4 || (v * s.stride_bytes + 16 <= s.size_bytes && (v + 1 < count || s.stride_bytes >= 16))) return p;
+  std::memcpy(scratch, p, 3 * sizeof(float));
+  scratch[3] = 0.0f;
+  return scratch;
+}
+
+/// One group of up to `lanes` vertices of a float job (DQS or LBS): the per-vertex lane setup
+/// shared by both kernels. Lanes past `n` repeat vertex `first` (never written).
+template <class Job>
+struct group {
+  std::size_t vertex[lanes];
+  std::size_t n;
+  alignas(32) float weight[8][lanes];
+  alignas(32) float weight_sum[lanes];
+  unsigned bad = 0;  // lanes whose joints are out of range (nonzero weight)
+
+  group(const Job& job, std::size_t first, std::size_t count) noexcept : n(count) {
+    for (std::size_t l = 0; l < lanes; ++l) vertex[l] = first + (l < count ? l : 0);
+    const std::size_t k = job.influence_count;
+    for (std::size_t l = 0; l < lanes; ++l) {
+      const auto* w = job.joint_weights.at(vertex[l]);
+      const auto* j = job.joint_indices.at(vertex[l]);
+      float sum = 0.0f;
+      for (std::size_t i = 0; i < k; ++i) {
+        const float wi = weight_value<float>(w[i]);
+        weight[i][l] = wi;
+        if (wi != 0.0f) {
+          sum += wi;
+          if (static_cast<std::size_t>(j[i]) >= job.palette_size) bad |= 1U << l;
+        }
+      }
+      weight_sum[l] = sum;
+    }
+  }
+  /// The palette entry of slot i in lane l (joint 0 for an out-of-range joint).
+  template <class P>
+  const float* entry(const Job& job, const P* palette, std::size_t l, std::size_t i) const noexcept {
+    const std::size_t j = job.joint_indices.at(vertex[l])[i];
+    return reinterpret_cast<const float*>(palette + (j < job.palette_size ? j : 0));
+  }
+  /// Usable weight sums: finite with Σw² ≥ 64 · min normal (weight_sum_error).
+  unsigned usable_sums(vf sum) const noexcept {
+    const vf floor = splat(64.0f * std::numeric_limits<float>::min());
+    return mask_bits(less_equal(floor, sum * sum)) & mask_bits(less_equal(sum, splat(std::numeric_limits<float>::max())));
+  }
+};
+
+/// Moves the attributes of a group by per-lane maps and stores the lanes in `write`.
+template <class Job, class MovePoint, class MoveVector>
+void store_group(const Job& job, const group<Job>& g, unsigned write, MovePoint move_point, MoveVector move_vector) noexcept {
+  alignas(16) float scratch[lanes][4];
+  const float* p[lanes];
+  __m128 rows[lanes];
+  vf in[4];
+  for (std::size_t l = 0; l < lanes; ++l) p[l] = readable4(job.in_positions, g.vertex[l], job.vertex_count, scratch[l], 3);
+  load_soa4(p, 0, in);
+  vec3v out = move_point(vec3v{in[0], in[1], in[2]});
+  vf normal_out[3] = {in[0], in[0], in[0]}, tangent_out[4] = {in[0], in[0], in[0], in[0]};
+  const bool normals = job.in_normals.data != nullptr, tangents = job.in_tangents.data != nullptr;
+  if (normals) {
+    alignas(16) float nscratch[lanes][4];
+    for (std::size_t l = 0; l < lanes; ++l) p[l] = readable4(job.in_normals, g.vertex[l], job.vertex_count, nscratch[l], 3);
+    load_soa4(p, 0, in);
+    const vec3v n = move_vector(vec3v{in[0], in[1], in[2]});
+    normal_out[0] = n.x, normal_out[1] = n.y, normal_out[2] = n.z;
+  }
+  if (tangents) {
+    for (std::size_t l = 0; l < lanes; ++l) p[l] = job.in_tangents.at(g.vertex[l]);
+    load_soa4(p, 0, in);
+    const vec3v t = move_vector(vec3v{in[0], in[1], in[2]});
+    tangent_out[0] = t.x, tangent_out[1] = t.y, tangent_out[2] = t.z, tangent_out[3] = in[3];
+  }
+  // Every input is loaded before the first store: in-place skinning is safe.
+  to_rows(out.x, out.y, out.z, out.z, rows);
+  for (std::size_t l = 0; l < lanes; ++l)
+    if (write & (1U << l)) store3(job.out_positions.at(g.vertex[l]), rows[l]);
+  if (normals) {
+    to_rows(normal_out[0], normal_out[1], normal_out[2], normal_out[2], rows);
+    for (std::size_t l = 0; l < lanes; ++l)
+      if (write & (1U << l)) store3(job.out_normals.at(g.vertex[l]), rows[l]);
+  }
+  if (tangents) {
+    to_rows(tangent_out[0], tangent_out[1], tangent_out[2], tangent_out[3], rows);
+    for (std::size_t l = 0; l < lanes; ++l)
+      if (write & (1U << l)) _mm_storeu_ps(job.out_tangents.at(g.vertex[l]), rows[l]);
+  }
+}
+
+/// DQS of vertices [first, last) of a float job with a rigid palette, `lanes` at a time: per
+/// group the palette entries of each influence slot are transposed to structure of arrays
+/// (8 vectors of lanes), sign-aligned to the dominant influence's real part, accumulated, then
+/// normalized and applied lane-wise (the contract's formulas, lane by lane).
+template <class Job>
+std::size_t skin_dqs(const Job& job, std::size_t first, std::size_t last) noexcept {
+  static_assert(sizeof(dual_quaternion<float>) == 8 * sizeof(float), "dual_quaternion<float> is 8 packed floats");
+  const std::size_t k = job.influence_count;
+  std::size_t bad_count = 0;
+  for (std::size_t v = first; v < last; v += lanes) {
+    const std::size_t n = last - v < lanes ? last - v : lanes;
+    group<Job> g(job, v, n);
+    // The dominant slot of each lane (largest weight, first on ties) and its real part.
+    const float* pivot[lanes];
+    for (std::size_t l = 0; l < lanes; ++l) {
+      std::size_t d = 0;
+      float best = 0.0f;
+      for (std::size_t i = 0; i < k; ++i)
+        if (g.weight[i][l] > best) { best = g.weight[i][l]; d = i; }
+      pivot[l] = g.entry(job, job.palette, l, d);
+    }
+    vf pr[4];
+    load_soa4(pivot, 0, pr);
+    vf b[8];
+    for (vf& x : b) x = splat(0.0f);
+    const vf zero = splat(0.0f), sign = splat(-0.0f);
+    for (std::size_t i = 0; i < k; ++i) {
+      const float* q[lanes];
+      for (std::size_t l = 0; l < lanes; ++l) q[l] = g.entry(job, job.palette, l, i);
+      vf c[8];
+      load_soa4(q, 0, c);
+      load_soa4(q, 4, c + 4);
+      const vf dot = fma(c[3], pr[3], fma(c[2], pr[2], fma(c[1], pr[1], c[0] * pr[0])));
+      const vf w = load(g.weight[i]) ^ (less(dot, zero) & sign);
+      for (int m = 0; m < 8; ++m) b[m] = fma(w, c[m], b[m]);
+    }
+    const vf sum = load(g.weight_sum);
+    const vf n2 = fma(b[3], b[3], fma(b[2], b[2], fma(b[1], b[1], b[0] * b[0])));
+    const vf floor = splat(epsilon<float>) * sum;
+    const unsigned usable = g.usable_sums(sum) & mask_bits(less_equal(splat(std::numeric_limits<float>::min()), n2)) &
+                            mask_bits(less(floor * floor, n2)) &
+                            mask_bits(less_equal(n2, splat(std::numeric_limits<float>::max())));
+    const unsigned valid = (1U << n) - 1U;
+    const unsigned bad = (g.bad | ~usable) & valid;
+    const vf inverse_n = splat(1.0f) / sqrt(n2);
+    const vf w = b[0] * inverse_n, s = b[4] * inverse_n;
+    const vec3v u{b[1] * inverse_n, b[2] * inverse_n, b[3] * inverse_n};
+    const vec3v t{b[5] * inverse_n, b[6] * inverse_n, b[7] * inverse_n};
+    // translation_part(c) = 2 vec(c1 c0*) = 2 (w t − s u + u×t)
+    const vec3v ut = cross(u, t);
+    const vf two = splat(2.0f);
+    const vec3v translation{two * (fma(w, t.x, ut.x) - s * u.x), two * (fma(w, t.y, ut.y) - s * u.y),
+                            two * (fma(w, t.z, ut.z) - s * u.z)};
+    store_group(
+        job, g, valid & ~bad,
+        [&](const vec3v& p) {
+          const vec3v r = rotate(w, u, p);
+          return vec3v{r.x + translation.x, r.y + translation.y, r.z + translation.z};
+        },
+        [&](const vec3v& x) { return rotate(w, u, x); });
+    for (std::size_t l = 0; l < n; ++l)
+      if (bad & (1U << l)) { copy_vertex(job, g.vertex[l]); ++bad_count; }
+  }
+  return bad_count;
+}
+
+/// LBS of vertices [first, last) of a float job: per vertex Σ wᵢ Mᵢ in the 12-float row
+/// layout (array of structures, one register per pair of rows), then the blended matrices of
+/// a group transposed to structure of arrays for M p, M n, M t and the division by Σ wᵢ.
+template <class Job>
+std::size_t skin_lbs(const Job& job, std::size_t first, std::size_t last) noexcept {
+  static_assert(sizeof(skinning_matrix<float>) == 12 * sizeof(float), "skinning_matrix<float> is 12 packed floats");
+  const std::size_t k = job.influence_count;
+  std::size_t bad_count = 0;
+  alignas(32) float blended[lanes][12];
+  for (std::size_t v = first; v < last; v += lanes) {
+    const std::size_t n = last - v < lanes ? last - v : lanes;
+    group<Job> g(job, v, n);
+    for (std::size_t l = 0; l < lanes; ++l) {
+      __m128 r0 = _mm_setzero_ps(), r1 = _mm_setzero_ps(), r2 = _mm_setzero_ps();
+      for (std::size_t i = 0; i < k; ++i) {
+        const float* m = g.entry(job, job.palette, l, i);
+        const __m128 w = _mm_set1_ps(g.weight[i][l]);
+#if defined(__FMA__)
+        r0 = _mm_fmadd_ps(w, _mm_loadu_ps(m), r0);
+        r1 = _mm_fmadd_ps(w, _mm_loadu_ps(m + 4), r1);
+        r2 = _mm_fmadd_ps(w, _mm_loadu_ps(m + 8), r2);
+#else
+        r0 = _mm_add_ps(_mm_mul_ps(w, _mm_loadu_ps(m)), r0);
+        r1 = _mm_add_ps(_mm_mul_ps(w, _mm_loadu_ps(m + 4)), r1);
+        r2 = _mm_add_ps(_mm_mul_ps(w, _mm_loadu_ps(m + 8)), r2);
+#endif
+      }
+      _mm_store_ps(blended[l], r0);
+      _mm_store_ps(blended[l] + 4, r1);
+      _mm_store_ps(blended[l] + 8, r2);
+    }
+    const float* rows[lanes];
+    for (std::size_t l = 0; l < lanes; ++l) rows[l] = blended[l];
+    vf m[12];
+    load_soa4(rows, 0, m);
+    load_soa4(rows, 4, m + 4);
+    load_soa4(rows, 8, m + 8);
+    const vf sum = load(g.weight_sum);
+    const unsigned valid = (1U << n) - 1U;
+    const unsigned bad = (g.bad | ~g.usable_sums(sum)) & valid;
+    const vf inverse_sum = splat(1.0f) / sum;
+    const auto linear = [&](const vec3v& x) {
+      return vec3v{fma(m[2], x.z, fma(m[1], x.y, m[0] * x.x)) * inverse_sum,
+                   fma(m[6], x.z, fma(m[5], x.y, m[4] * x.x)) * inverse_sum,
+                   fma(m[10], x.z, fma(m[9], x.y, m[8] * x.x)) * inverse_sum};
+    };
+    store_group(
+        job, g, valid & ~bad,
+        [&](const vec3v& p) {
+          return vec3v{fma(m[2], p.z, fma(m[1], p.y, fma(m[0], p.x, m[3]))) * inverse_sum,
+                       fma(m[6], p.z, fma(m[5], p.y, fma(m[4], p.x, m[7]))) * inverse_sum,
+                       fma(m[10], p.z, fma(m[9], p.y, fma(m[8], p.x, m[11]))) * inverse_sum};
+        },
+        linear);
+    for (std::size_t l = 0; l < n; ++l)
+      if (bad & (1U << l)) { copy_vertex(job, g.vertex[l]); ++bad_count; }
+  }
+  return bad_count;
+}
+
+}  // namespace simd
+#endif  // DUALQ_SKINNING_SIMD
 
 template <class Job>
 std::size_t skin_dispatch(const Job& job) noexcept {
+#if defined(DUALQ_SKINNING_SIMD)
+  using P = std::remove_cv_t<std::remove_pointer_t<decltype(job.palette)>>;
+  if constexpr (std::is_same<typename Job::scalar, float>::value) {
+    if constexpr (std::is_same<P, dual_quaternion<float>>::value) {
+      if (job.palette_scale == nullptr) return simd::skin_dqs(job, 0, job.vertex_count);
+    } else {
+      return simd::skin_lbs(job, 0, job.vertex_count);
+    }
+  }
+#endif
   return skin_scalar(job, 0, job.vertex_count);
 }
 }  // namespace detail
