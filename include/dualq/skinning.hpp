@@ -731,6 +731,12 @@ constexpr int simd_ulp_bound = 16;
 #if defined(DUALQ_SKINNING_SIMD)
 namespace simd {
 
+#if defined(__GNUC__) || defined(__clang__)
+#define DUALQ_SKINNING_INLINE inline __attribute__((always_inline))
+#else
+#define DUALQ_SKINNING_INLINE inline
+#endif
+
 #if defined(__AVX2__)
 constexpr std::size_t lanes = 8;
 struct vf { __m256 v; };
@@ -746,6 +752,11 @@ inline vf sqrt(vf a) noexcept { return {_mm256_sqrt_ps(a.v)}; }
 inline vf less(vf a, vf b) noexcept { return {_mm256_cmp_ps(a.v, b.v, _CMP_LT_OQ)}; }
 inline vf less_equal(vf a, vf b) noexcept { return {_mm256_cmp_ps(a.v, b.v, _CMP_LE_OQ)}; }
 inline unsigned mask_bits(vf m) noexcept { return static_cast<unsigned>(_mm256_movemask_ps(m.v)); }
+inline void store(float* p, vf a) noexcept { _mm256_store_ps(p, a.v); }
+inline void store_integers(std::int32_t* p, vf a) noexcept { _mm256_store_si256(reinterpret_cast<__m256i*>(p), _mm256_cvttps_epi32(a.v)); }
+inline vf maximum(vf a, vf b) noexcept { return {_mm256_max_ps(a.v, b.v)}; }
+/// mask ? a : b, lane by lane
+inline vf select(vf mask, vf a, vf b) noexcept { return {_mm256_blendv_ps(b.v, a.v, mask.v)}; }
 /// a·b + c
 inline vf fma(vf a, vf b, vf c) noexcept {
 #if defined(__FMA__)
@@ -780,6 +791,27 @@ inline void to_rows(vf a, vf b, vf c, vf d, __m128* rows) noexcept {
   rows[2] = _mm256_castps256_ps128(r2); rows[6] = _mm256_extractf128_ps(r2, 1);
   rows[3] = _mm256_castps256_ps128(r3); rows[7] = _mm256_extractf128_ps(r3, 1);
 }
+/// 8 packed xyz triples (96 bytes from p) as x, y, z vectors of lanes, and back.
+inline void load_packed3(const float* p, vf& x, vf& y, vf& z) noexcept {
+  const __m256 a = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(p)), _mm_loadu_ps(p + 12), 1);
+  const __m256 b = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(p + 4)), _mm_loadu_ps(p + 16), 1);
+  const __m256 c = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(p + 8)), _mm_loadu_ps(p + 20), 1);
+  // per 128-bit half: a = [x0 y0 z0 x1], b = [y1 z1 x2 y2], c = [z2 x3 y3 z3]
+  x.v = _mm256_shuffle_ps(_mm256_shuffle_ps(a, a, _MM_SHUFFLE(3, 3, 0, 0)), _mm256_shuffle_ps(b, c, _MM_SHUFFLE(1, 1, 2, 2)), _MM_SHUFFLE(2, 0, 2, 0));
+  y.v = _mm256_shuffle_ps(_mm256_shuffle_ps(a, b, _MM_SHUFFLE(0, 0, 1, 1)), _mm256_shuffle_ps(b, c, _MM_SHUFFLE(2, 2, 3, 3)), _MM_SHUFFLE(2, 0, 2, 0));
+  z.v = _mm256_shuffle_ps(_mm256_shuffle_ps(a, b, _MM_SHUFFLE(1, 1, 2, 2)), _mm256_shuffle_ps(c, c, _MM_SHUFFLE(3, 3, 0, 0)), _MM_SHUFFLE(2, 0, 2, 0));
+}
+inline void store_packed3(float* p, vf x, vf y, vf z) noexcept {
+  const __m256 a = _mm256_shuffle_ps(_mm256_shuffle_ps(x.v, y.v, _MM_SHUFFLE(0, 0, 0, 0)), _mm256_shuffle_ps(z.v, x.v, _MM_SHUFFLE(1, 1, 0, 0)), _MM_SHUFFLE(2, 0, 2, 0));
+  const __m256 b = _mm256_shuffle_ps(_mm256_shuffle_ps(y.v, z.v, _MM_SHUFFLE(1, 1, 1, 1)), _mm256_shuffle_ps(x.v, y.v, _MM_SHUFFLE(2, 2, 2, 2)), _MM_SHUFFLE(2, 0, 2, 0));
+  const __m256 c = _mm256_shuffle_ps(_mm256_shuffle_ps(z.v, x.v, _MM_SHUFFLE(3, 3, 2, 2)), _mm256_shuffle_ps(y.v, z.v, _MM_SHUFFLE(3, 3, 3, 3)), _MM_SHUFFLE(2, 0, 2, 0));
+  _mm_storeu_ps(p, _mm256_castps256_ps128(a));
+  _mm_storeu_ps(p + 4, _mm256_castps256_ps128(b));
+  _mm_storeu_ps(p + 8, _mm256_castps256_ps128(c));
+  _mm_storeu_ps(p + 12, _mm256_extractf128_ps(a, 1));
+  _mm_storeu_ps(p + 16, _mm256_extractf128_ps(b, 1));
+  _mm_storeu_ps(p + 20, _mm256_extractf128_ps(c, 1));
+}
 #else
 constexpr std::size_t lanes = 4;
 struct vf { __m128 v; };
@@ -795,6 +827,10 @@ inline vf sqrt(vf a) noexcept { return {_mm_sqrt_ps(a.v)}; }
 inline vf less(vf a, vf b) noexcept { return {_mm_cmplt_ps(a.v, b.v)}; }
 inline vf less_equal(vf a, vf b) noexcept { return {_mm_cmple_ps(a.v, b.v)}; }
 inline unsigned mask_bits(vf m) noexcept { return static_cast<unsigned>(_mm_movemask_ps(m.v)); }
+inline void store(float* p, vf a) noexcept { _mm_store_ps(p, a.v); }
+inline void store_integers(std::int32_t* p, vf a) noexcept { _mm_store_si128(reinterpret_cast<__m128i*>(p), _mm_cvttps_epi32(a.v)); }
+inline vf maximum(vf a, vf b) noexcept { return {_mm_max_ps(a.v, b.v)}; }
+inline vf select(vf mask, vf a, vf b) noexcept { return {_mm_or_ps(_mm_and_ps(mask.v, a.v), _mm_andnot_ps(mask.v, b.v))}; }
 inline vf fma(vf a, vf b, vf c) noexcept {
 #if defined(__FMA__)
   return {_mm_fmadd_ps(a.v, b.v, c.v)};
@@ -813,73 +849,157 @@ inline void to_rows(vf a, vf b, vf c, vf d, __m128* rows) noexcept {
   _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
   rows[0] = r0; rows[1] = r1; rows[2] = r2; rows[3] = r3;
 }
+/// 4 packed xyz triples (48 bytes from p) as x, y, z vectors of lanes, and back.
+inline void load_packed3(const float* p, vf& x, vf& y, vf& z) noexcept {
+  const __m128 a = _mm_loadu_ps(p), b = _mm_loadu_ps(p + 4), c = _mm_loadu_ps(p + 8);
+  x.v = _mm_shuffle_ps(_mm_shuffle_ps(a, a, _MM_SHUFFLE(3, 3, 0, 0)), _mm_shuffle_ps(b, c, _MM_SHUFFLE(1, 1, 2, 2)), _MM_SHUFFLE(2, 0, 2, 0));
+  y.v = _mm_shuffle_ps(_mm_shuffle_ps(a, b, _MM_SHUFFLE(0, 0, 1, 1)), _mm_shuffle_ps(b, c, _MM_SHUFFLE(2, 2, 3, 3)), _MM_SHUFFLE(2, 0, 2, 0));
+  z.v = _mm_shuffle_ps(_mm_shuffle_ps(a, b, _MM_SHUFFLE(1, 1, 2, 2)), _mm_shuffle_ps(c, c, _MM_SHUFFLE(3, 3, 0, 0)), _MM_SHUFFLE(2, 0, 2, 0));
+}
+inline void store_packed3(float* p, vf x, vf y, vf z) noexcept {
+  _mm_storeu_ps(p, _mm_shuffle_ps(_mm_shuffle_ps(x.v, y.v, _MM_SHUFFLE(0, 0, 0, 0)), _mm_shuffle_ps(z.v, x.v, _MM_SHUFFLE(1, 1, 0, 0)), _MM_SHUFFLE(2, 0, 2, 0)));
+  _mm_storeu_ps(p + 4, _mm_shuffle_ps(_mm_shuffle_ps(y.v, z.v, _MM_SHUFFLE(1, 1, 1, 1)), _mm_shuffle_ps(x.v, y.v, _MM_SHUFFLE(2, 2, 2, 2)), _MM_SHUFFLE(2, 0, 2, 0)));
+  _mm_storeu_ps(p + 8, _mm_shuffle_ps(_mm_shuffle_ps(z.v, x.v, _MM_SHUFFLE(3, 3, 2, 2)), _mm_shuffle_ps(y.v, z.v, _MM_SHUFFLE(3, 3, 3, 3)), _MM_SHUFFLE(2, 0, 2, 0)));
+}
 #endif
 
 inline vf operator-(vf a) noexcept { return splat(-0.0f) ^ a; }
 /// Exactly the 12 bytes of x, y, z (never the fourth float: interleaved neighbours survive).
 inline void store3(float* p, __m128 v) noexcept {
+#if defined(__AVX__)
+  _mm_maskstore_ps(p, _mm_setr_epi32(-1, -1, -1, 0), v);
+#else
   _mm_storel_pi(reinterpret_cast<__m64*>(p), v);
   _mm_store_ss(p + 2, _mm_movehl_ps(v, v));
+#endif
 }
 
 struct vec3v { vf x, y, z; };
 inline vec3v cross(const vec3v& a, const vec3v& b) noexcept {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-/// rotate(c0, v) = v + 2 u×(u×v + w v), c0 = (w, u) (quaternion.hpp, Goldman §1.4.1).
-inline vec3v rotate(vf w, const vec3v& u, const vec3v& v) noexcept {
+/// rotate(c0, v) = v + 2 u′×(u′×v + w′ v) for c0 = (w′, u′) = (w, u)/n, written with the
+/// unnormalized (w, u) and k2 = 2/n² (quaternion.hpp, Goldman §1.4.1).
+inline vec3v rotate(vf w, const vec3v& u, vf k2, const vec3v& v) noexcept {
   const vec3v c = cross(u, v);
   const vec3v a{fma(w, v.x, c.x), fma(w, v.y, c.y), fma(w, v.z, c.z)};
   const vec3v r = cross(u, a);
-  const vf two = splat(2.0f);
-  return {fma(two, r.x, v.x), fma(two, r.y, v.y), fma(two, r.z, v.z)};
+  return {fma(k2, r.x, v.x), fma(k2, r.y, v.y), fma(k2, r.z, v.z)};
 }
 
-/// Reads 3 (or 4) floats of vertex v from a span: directly when 16 bytes may be read there
-/// (inside the span, and inside this vertex's stride or before the job's last vertex, so no
-/// byte of another job is touched), else through `scratch`.
-template <class Span>
-const float* readable4(const Span& s, std::size_t v, std::size_t count, float* scratch, std::size_t components) noexcept {
-  const float* p = s.at(v);
-  if (components == 4 || (v * s.stride_bytes + 16 <= s.size_bytes && (v + 1 < count || s.stride_bytes >= 16))) return p;
-  std::memcpy(scratch, p, 3 * sizeof(float));
-  scratch[3] = 0.0f;
-  return scratch;
+/// Lane l of a group of n consecutive vertices from `first` is vertex first + min(l, n − 1):
+/// the pointers to one attribute of the lanes.
+template <class E>
+DUALQ_SKINNING_INLINE void lane_pointers(const strided_span<E>& s, std::size_t first, std::size_t n, const float** p) noexcept {
+  const unsigned char* base = reinterpret_cast<const unsigned char*>(s.at(first));
+  for (std::size_t l = 0; l < lanes; ++l) p[l] = reinterpret_cast<const float*>(base + (l < n ? l : n - 1) * s.stride_bytes);
+}
+/// The lane pointers of a 3-float attribute for 16-byte loads: directly when the 16 bytes from
+/// the group's last vertex stay inside the span and inside that vertex's stride or before the
+/// job's last vertex (so no byte of another job's vertices is read), else through copies in
+/// `scratch`.
+template <class E>
+DUALQ_SKINNING_INLINE void readable_pointers(const strided_span<E>& s, std::size_t first, std::size_t n, std::size_t count,
+                       float (*scratch)[4], const float** p) noexcept {
+  lane_pointers(s, first, n, p);
+  const std::size_t last = first + n - 1;
+  if (last * s.stride_bytes + 16 <= s.size_bytes && (last + 1 < count || s.stride_bytes >= 16)) return;
+  for (std::size_t l = 0; l < lanes; ++l) {
+    std::memcpy(scratch[l], p[l], 3 * sizeof(float));
+    scratch[l][3] = 0.0f;
+    p[l] = scratch[l];
+  }
 }
 
-/// One group of up to `lanes` vertices of a float job (DQS or LBS): the per-vertex lane setup
-/// shared by both kernels. Lanes past `n` repeat vertex `first` (never written).
-template <class Job>
+/// One group of up to `lanes` consecutive vertices of a float job (DQS or LBS): weights as
+/// vectors of lanes, the dominant slot, and the byte offsets of the palette entries. Lanes past
+/// `n` repeat the last vertex (never written).
+template <class Job, class P>
 struct group {
-  std::size_t vertex[lanes];
-  std::size_t n;
+  using index_type = std::remove_cv_t<std::remove_pointer_t<decltype(Job{}.joint_indices.data)>>;
+  using weight_type = std::remove_cv_t<std::remove_pointer_t<decltype(Job{}.joint_weights.data)>>;
+  std::size_t first, n;
   alignas(32) float weight[8][lanes];
   alignas(32) float weight_sum[lanes];
-  unsigned bad = 0;  // lanes whose joints are out of range (nonzero weight)
+  alignas(32) std::int32_t dominant[lanes];  // the dominant slot (largest weight, first on ties)
+  alignas(16) std::uint32_t offset[lanes][8];  // bytes from the palette start, slot by slot
+  unsigned bad = 0;                            // lanes with a nonzero weight on an outside joint
 
-  group(const Job& job, std::size_t first, std::size_t count) noexcept : n(count) {
-    for (std::size_t l = 0; l < lanes; ++l) vertex[l] = first + (l < count ? l : 0);
+  /// Byte offsets j · sizeof(P) of 4 joint indices (32-bit lanes).
+  static __m128i scaled(__m128i j) noexcept {
+    static_assert(sizeof(P) == 32 || sizeof(P) == 48, "float palette entries are 8 or 12 floats");
+    if (sizeof(P) == 32) return _mm_slli_epi32(j, 5);
+    return _mm_add_epi32(_mm_slli_epi32(j, 5), _mm_slli_epi32(j, 4));
+  }
+
+  group(const Job& job, std::size_t first_vertex, std::size_t count) noexcept : first(first_vertex), n(count) {
     const std::size_t k = job.influence_count;
-    for (std::size_t l = 0; l < lanes; ++l) {
-      const auto* w = job.joint_weights.at(vertex[l]);
-      const auto* j = job.joint_indices.at(vertex[l]);
-      float sum = 0.0f;
-      for (std::size_t i = 0; i < k; ++i) {
-        const float wi = weight_value<float>(w[i]);
-        weight[i][l] = wi;
-        if (wi != 0.0f) {
-          sum += wi;
-          if (static_cast<std::size_t>(j[i]) >= job.palette_size) bad |= 1U << l;
+    const unsigned char* joints = reinterpret_cast<const unsigned char*>(job.joint_indices.at(first));
+    const auto joint = [&](std::size_t l) {
+      return reinterpret_cast<const index_type*>(joints + (l < n ? l : n - 1) * job.joint_indices.stride_bytes);
+    };
+    // Weights as vectors of lanes.
+    if (std::is_same<weight_type, float>::value && (k == 4 || k == 8)) {
+      const float* w[lanes];
+      lane_pointers(job.joint_weights, first, n, w);
+      vf x[4];
+      for (std::size_t base = 0; base < k; base += 4) {
+        load_soa4(w, base, x);
+        for (std::size_t i = 0; i < 4; ++i) store(weight[base + i], x[i]);
+      }
+    } else {
+      const unsigned char* weights = reinterpret_cast<const unsigned char*>(job.joint_weights.at(first));
+      for (std::size_t l = 0; l < lanes; ++l) {
+        const weight_type* w = reinterpret_cast<const weight_type*>(weights + (l < n ? l : n - 1) * job.joint_weights.stride_bytes);
+        for (std::size_t i = 0; i < k; ++i) weight[i][l] = weight_value<float>(w[i]);
+      }
+    }
+    vf sum = splat(0.0f), best = splat(0.0f), d = splat(0.0f);
+    for (std::size_t i = 0; i < k; ++i) {
+      const vf w = load(weight[i]);
+      sum = sum + w;
+      d = select(less(best, w), splat(static_cast<float>(i)), d);
+      best = maximum(best, w);
+    }
+    store(weight_sum, sum);
+    store_integers(dominant, d);
+    // Palette offsets: 4 indices of two lanes per 128-bit register when k = 4.
+    bool outside = false;
+    if (k == 4) {
+      const __m128i zero = _mm_setzero_si128(), top = _mm_set1_epi16(static_cast<short>(job.palette_size - 1));
+      __m128i over = zero;
+      for (std::size_t l = 0; l < lanes; l += 2) {
+        __m128i x;
+        if (sizeof(index_type) == 2) {
+          x = _mm_unpacklo_epi64(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(joint(l))),
+                                 _mm_loadl_epi64(reinterpret_cast<const __m128i*>(joint(l + 1))));
+        } else {
+          std::int32_t a, b;
+          std::memcpy(&a, joint(l), 4);
+          std::memcpy(&b, joint(l + 1), 4);
+          x = _mm_unpacklo_epi8(_mm_unpacklo_epi32(_mm_cvtsi32_si128(a), _mm_cvtsi32_si128(b)), zero);
+        }
+        over = _mm_or_si128(over, _mm_subs_epu16(x, top));  // nonzero where an index > palette_size − 1
+        _mm_store_si128(reinterpret_cast<__m128i*>(offset[l]), scaled(_mm_unpacklo_epi16(x, zero)));
+        _mm_store_si128(reinterpret_cast<__m128i*>(offset[l + 1]), scaled(_mm_unpackhi_epi16(x, zero)));
+      }
+      outside = _mm_movemask_epi8(_mm_cmpeq_epi16(over, zero)) != 0xFFFF;
+    }
+    if (k != 4 || outside) {
+      for (std::size_t l = 0; l < lanes; ++l) {
+        const index_type* j = joint(l);
+        for (std::size_t i = 0; i < k; ++i) {
+          const std::size_t x = j[i];
+          const bool in_range = x < job.palette_size;
+          offset[l][i] = static_cast<std::uint32_t>((in_range ? x : 0) * sizeof(P));
+          if (!in_range && weight[i][l] != 0.0f) bad |= 1U << l;
         }
       }
-      weight_sum[l] = sum;
     }
   }
-  /// The palette entry of slot i in lane l (joint 0 for an out-of-range joint).
-  template <class P>
-  const float* entry(const Job& job, const P* palette, std::size_t l, std::size_t i) const noexcept {
-    const std::size_t j = job.joint_indices.at(vertex[l])[i];
-    return reinterpret_cast<const float*>(palette + (j < job.palette_size ? j : 0));
+  /// The palette entry of slot i in lane l (joint 0 for an outside joint).
+  const float* entry(const P* palette, std::size_t l, std::size_t i) const noexcept {
+    return reinterpret_cast<const float*>(reinterpret_cast<const unsigned char*>(palette) + offset[l][i]);
   }
   /// Usable weight sums: finite with Σw² ≥ 64 · min normal (weight_sum_error).
   unsigned usable_sums(vf sum) const noexcept {
@@ -888,44 +1008,62 @@ struct group {
   }
 };
 
-/// Moves the attributes of a group by per-lane maps and stores the lanes in `write`.
-template <class Job, class MovePoint, class MoveVector>
-void store_group(const Job& job, const group<Job>& g, unsigned write, MovePoint move_point, MoveVector move_vector) noexcept {
-  alignas(16) float scratch[lanes][4];
-  const float* p[lanes];
-  __m128 rows[lanes];
+/// A 3-float attribute of a group as x, y, z vectors of lanes: one block of packed triples
+/// (stride 12, full group), else 16-byte loads per lane (readable_pointers).
+template <class E>
+DUALQ_SKINNING_INLINE vec3v load_attribute(const strided_span<E>& s, std::size_t first, std::size_t n, std::size_t count) noexcept {
   vf in[4];
-  for (std::size_t l = 0; l < lanes; ++l) p[l] = readable4(job.in_positions, g.vertex[l], job.vertex_count, scratch[l], 3);
-  load_soa4(p, 0, in);
-  vec3v out = move_point(vec3v{in[0], in[1], in[2]});
-  vf normal_out[3] = {in[0], in[0], in[0]}, tangent_out[4] = {in[0], in[0], in[0], in[0]};
-  const bool normals = job.in_normals.data != nullptr, tangents = job.in_tangents.data != nullptr;
-  if (normals) {
-    alignas(16) float nscratch[lanes][4];
-    for (std::size_t l = 0; l < lanes; ++l) p[l] = readable4(job.in_normals, g.vertex[l], job.vertex_count, nscratch[l], 3);
+  if (s.stride_bytes == 3 * sizeof(float) && n == lanes) {
+    load_packed3(s.at(first), in[0], in[1], in[2]);
+  } else {
+    alignas(16) float scratch[lanes][4];
+    const float* p[lanes];
+    readable_pointers(s, first, n, count, scratch, p);
     load_soa4(p, 0, in);
-    const vec3v n = move_vector(vec3v{in[0], in[1], in[2]});
-    normal_out[0] = n.x, normal_out[1] = n.y, normal_out[2] = n.z;
   }
+  return {in[0], in[1], in[2]};
+}
+/// Stores x, y, z of the lanes in `write` (exactly 12 bytes per vertex).
+DUALQ_SKINNING_INLINE void store_attribute(const strided_span<float>& s, std::size_t first, unsigned write, const vec3v& v) noexcept {
+  constexpr unsigned all = (1U << lanes) - 1U;
+  if (s.stride_bytes == 3 * sizeof(float) && write == all) {
+    store_packed3(s.at(first), v.x, v.y, v.z);
+    return;
+  }
+  __m128 rows[lanes];
+  to_rows(v.x, v.y, v.z, v.z, rows);
+  unsigned char* base = reinterpret_cast<unsigned char*>(s.at(first));
+  for (std::size_t l = 0; l < lanes; ++l)
+    if (write & (1U << l)) store3(reinterpret_cast<float*>(base + l * s.stride_bytes), rows[l]);
+}
+
+/// Moves the attributes of a group by per-lane maps and stores the lanes in `write`.
+template <class Job, class G, class MovePoint, class MoveVector>
+DUALQ_SKINNING_INLINE void store_group(const Job& job, const G& g, unsigned write, MovePoint move_point,
+                                       MoveVector move_vector) noexcept {
+  const bool normals = job.in_normals.data != nullptr, tangents = job.in_tangents.data != nullptr;
+  const vec3v position = load_attribute(job.in_positions, g.first, g.n, job.vertex_count);
+  vec3v normal = position, tangent = position;
+  vf handedness = position.x;
+  if (normals) normal = load_attribute(job.in_normals, g.first, g.n, job.vertex_count);
   if (tangents) {
-    for (std::size_t l = 0; l < lanes; ++l) p[l] = job.in_tangents.at(g.vertex[l]);
+    const float* p[lanes];
+    vf in[4];
+    lane_pointers(job.in_tangents, g.first, g.n, p);
     load_soa4(p, 0, in);
-    const vec3v t = move_vector(vec3v{in[0], in[1], in[2]});
-    tangent_out[0] = t.x, tangent_out[1] = t.y, tangent_out[2] = t.z, tangent_out[3] = in[3];
+    tangent = {in[0], in[1], in[2]};
+    handedness = in[3];
   }
   // Every input is loaded before the first store: in-place skinning is safe.
-  to_rows(out.x, out.y, out.z, out.z, rows);
-  for (std::size_t l = 0; l < lanes; ++l)
-    if (write & (1U << l)) store3(job.out_positions.at(g.vertex[l]), rows[l]);
-  if (normals) {
-    to_rows(normal_out[0], normal_out[1], normal_out[2], normal_out[2], rows);
-    for (std::size_t l = 0; l < lanes; ++l)
-      if (write & (1U << l)) store3(job.out_normals.at(g.vertex[l]), rows[l]);
-  }
+  store_attribute(job.out_positions, g.first, write, move_point(position));
+  if (normals) store_attribute(job.out_normals, g.first, write, move_vector(normal));
   if (tangents) {
-    to_rows(tangent_out[0], tangent_out[1], tangent_out[2], tangent_out[3], rows);
+    const vec3v t = move_vector(tangent);
+    __m128 rows[lanes];
+    to_rows(t.x, t.y, t.z, handedness, rows);
+    unsigned char* base = reinterpret_cast<unsigned char*>(job.out_tangents.at(g.first));
     for (std::size_t l = 0; l < lanes; ++l)
-      if (write & (1U << l)) _mm_storeu_ps(job.out_tangents.at(g.vertex[l]), rows[l]);
+      if (write & (1U << l)) _mm_storeu_ps(reinterpret_cast<float*>(base + l * job.out_tangents.stride_bytes), rows[l]);
   }
 }
 
@@ -940,16 +1078,10 @@ std::size_t skin_dqs(const Job& job, std::size_t first, std::size_t last) noexce
   std::size_t bad_count = 0;
   for (std::size_t v = first; v < last; v += lanes) {
     const std::size_t n = last - v < lanes ? last - v : lanes;
-    group<Job> g(job, v, n);
-    // The dominant slot of each lane (largest weight, first on ties) and its real part.
+    const group<Job, dual_quaternion<float>> g(job, v, n);
+    // The real part of each lane's dominant influence.
     const float* pivot[lanes];
-    for (std::size_t l = 0; l < lanes; ++l) {
-      std::size_t d = 0;
-      float best = 0.0f;
-      for (std::size_t i = 0; i < k; ++i)
-        if (g.weight[i][l] > best) { best = g.weight[i][l]; d = i; }
-      pivot[l] = g.entry(job, job.palette, l, d);
-    }
+    for (std::size_t l = 0; l < lanes; ++l) pivot[l] = g.entry(job.palette, l, static_cast<std::size_t>(g.dominant[l]));
     vf pr[4];
     load_soa4(pivot, 0, pr);
     vf b[8];
@@ -957,7 +1089,7 @@ std::size_t skin_dqs(const Job& job, std::size_t first, std::size_t last) noexce
     const vf zero = splat(0.0f), sign = splat(-0.0f);
     for (std::size_t i = 0; i < k; ++i) {
       const float* q[lanes];
-      for (std::size_t l = 0; l < lanes; ++l) q[l] = g.entry(job, job.palette, l, i);
+      for (std::size_t l = 0; l < lanes; ++l) q[l] = g.entry(job.palette, l, i);
       vf c[8];
       load_soa4(q, 0, c);
       load_soa4(q, 4, c + 4);
@@ -973,24 +1105,23 @@ std::size_t skin_dqs(const Job& job, std::size_t first, std::size_t last) noexce
                             mask_bits(less_equal(n2, splat(std::numeric_limits<float>::max())));
     const unsigned valid = (1U << n) - 1U;
     const unsigned bad = (g.bad | ~usable) & valid;
-    const vf inverse_n = splat(1.0f) / sqrt(n2);
-    const vf w = b[0] * inverse_n, s = b[4] * inverse_n;
-    const vec3v u{b[1] * inverse_n, b[2] * inverse_n, b[3] * inverse_n};
-    const vec3v t{b[5] * inverse_n, b[6] * inverse_n, b[7] * inverse_n};
-    // translation_part(c) = 2 vec(c1 c0*) = 2 (w t − s u + u×t)
+    // With c = b/n: rotate(c0, x) = x + (2/n²) u×(u×x + w x) and translation_part(c) =
+    // (2/n²)(w t − s u + u×t) for b = (w, u; s, t): one division, no square root.
+    const vf k2 = splat(2.0f) / n2;
+    const vf w = b[0], s = b[4];
+    const vec3v u{b[1], b[2], b[3]}, t{b[5], b[6], b[7]};
     const vec3v ut = cross(u, t);
-    const vf two = splat(2.0f);
-    const vec3v translation{two * (fma(w, t.x, ut.x) - s * u.x), two * (fma(w, t.y, ut.y) - s * u.y),
-                            two * (fma(w, t.z, ut.z) - s * u.z)};
+    const vec3v translation{k2 * (fma(w, t.x, ut.x) - s * u.x), k2 * (fma(w, t.y, ut.y) - s * u.y),
+                            k2 * (fma(w, t.z, ut.z) - s * u.z)};
     store_group(
         job, g, valid & ~bad,
         [&](const vec3v& p) {
-          const vec3v r = rotate(w, u, p);
+          const vec3v r = rotate(w, u, k2, p);
           return vec3v{r.x + translation.x, r.y + translation.y, r.z + translation.z};
         },
-        [&](const vec3v& x) { return rotate(w, u, x); });
+        [&](const vec3v& x) { return rotate(w, u, k2, x); });
     for (std::size_t l = 0; l < n; ++l)
-      if (bad & (1U << l)) { copy_vertex(job, g.vertex[l]); ++bad_count; }
+      if (bad & (1U << l)) { copy_vertex(job, v + l); ++bad_count; }
   }
   return bad_count;
 }
@@ -1006,11 +1137,11 @@ std::size_t skin_lbs(const Job& job, std::size_t first, std::size_t last) noexce
   alignas(32) float blended[lanes][12];
   for (std::size_t v = first; v < last; v += lanes) {
     const std::size_t n = last - v < lanes ? last - v : lanes;
-    group<Job> g(job, v, n);
+    const group<Job, skinning_matrix<float>> g(job, v, n);
     for (std::size_t l = 0; l < lanes; ++l) {
       __m128 r0 = _mm_setzero_ps(), r1 = _mm_setzero_ps(), r2 = _mm_setzero_ps();
       for (std::size_t i = 0; i < k; ++i) {
-        const float* m = g.entry(job, job.palette, l, i);
+        const float* m = g.entry(job.palette, l, i);
         const __m128 w = _mm_set1_ps(g.weight[i][l]);
 #if defined(__FMA__)
         r0 = _mm_fmadd_ps(w, _mm_loadu_ps(m), r0);
@@ -1050,7 +1181,7 @@ std::size_t skin_lbs(const Job& job, std::size_t first, std::size_t last) noexce
         },
         linear);
     for (std::size_t l = 0; l < n; ++l)
-      if (bad & (1U << l)) { copy_vertex(job, g.vertex[l]); ++bad_count; }
+      if (bad & (1U << l)) { copy_vertex(job, v + l); ++bad_count; }
   }
   return bad_count;
 }
