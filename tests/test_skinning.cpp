@@ -223,13 +223,23 @@ TEMPLATE_TEST_CASE("skinning: DQS equals LBS for one influence and for equal inf
 
 TEMPLATE_TEST_CASE("skinning: weights need not sum to 1", "[skinning]", float, double) {
   using T = TestType;
-  mesh<T> a(100, 4, 400), b(100, 4, 400);
-  for (T& w : b.weights) w *= T(37.5);
-  REQUIRE(try_skin(a.dqs()));
-  REQUIRE(try_skin(b.dqs()));
-  for (std::size_t v = 0; v < a.vertices; ++v) {
-    CHECK(close(a.skinned_position(v), b.skinned_position(v), position_tolerance<T>));
-    CHECK(close(a.skinned_normal(v), b.skinned_normal(v), vector_tolerance<T>));
+  // Scaled by s, and by huge and tiny s whose weighted sums would overflow or underflow if the
+  // weights were not divided by their sum first.
+  for (const T scale : {T(37.5), T(1e30), T(1e-30)}) {
+    mesh<T> a(100, 4, 400), b(100, 4, 400);
+    for (T& w : b.weights) w *= scale;
+    REQUIRE(try_skin(a.dqs()));
+    REQUIRE(try_skin(b.dqs()));
+    const auto matrices = matrix_palette(a.palette);
+    mesh<T> la(100, 4, 400), lb(100, 4, 400);
+    for (T& w : lb.weights) w *= scale;
+    REQUIRE(try_skin(la.job(matrices.data())));
+    REQUIRE(try_skin(lb.job(matrices.data())));
+    for (std::size_t v = 0; v < a.vertices; ++v) {
+      CHECK(close(a.skinned_position(v), b.skinned_position(v), position_tolerance<T>));
+      CHECK(close(a.skinned_normal(v), b.skinned_normal(v), vector_tolerance<T>));
+      CHECK(close(la.skinned_position(v), lb.skinned_position(v), position_tolerance<T>));
+    }
   }
 }
 
@@ -567,7 +577,7 @@ TEMPLATE_TEST_CASE("skinning: every bad input is named and nothing is written", 
   { mesh<T> m(50, 4, 1); for (int i = 0; i < 4; ++i) m.weights[4 * 9 + i] = T(0); expect(m, skinning_error::zero_weights, 9, 0); }
   {
     mesh<T> m(50, 4, 1);
-    for (int i = 0; i < 4; ++i) m.weights[4 * 9 + i] = std::numeric_limits<T>::min();  // sum underflows |b|²
+    for (int i = 0; i < 4; ++i) m.weights[4 * 9 + i] = std::numeric_limits<T>::denorm_min();  // 1/Σw overflows
     expect(m, skinning_error::zero_weights, 9, 0);
   }
   {

@@ -139,12 +139,12 @@ enum class skinning_error : unsigned char {
   invalid_job,         ///< validate() fails: counts, null or misaligned spans, spans too short
   invalid_palette,     ///< palette[joint] is not finite or not unit (palette_scale[joint] not finite)
   joint_out_of_range,  ///< a joint index ≥ palette_size (`joint` holds the index)
-  invalid_weight,      ///< a weight is NaN, infinite or negative, or the weight sum is not finite
-  zero_weights,        ///< the weights sum to 0, or below 8√(min normal) (≈8.7e-19 float, 1.2e-153 double)
-  /// |b.real|² is not a normal number above (ε Σwᵢ)²: the aligned influences cancel (DQS only).
-  /// The dominant-weight sign rule makes b.real · q_d.real ≥ w_d, so with a unit palette (which
-  /// try_skin checks first) |b.real| ≥ max wᵢ ≥ Σwᵢ/8 and this cannot happen: antipodal pairs q,
-  /// −q are aligned, not cancelled. It is the answer for palettes that fail the unit check.
+  invalid_weight,      ///< a weight is NaN, infinite or negative, or the weight sum overflows
+  zero_weights,        ///< the weights sum to 0, or to so little that 1/Σwᵢ overflows (Σwᵢ < 1/max)
+  /// |b.real|² ≤ ε² for the weights divided by their sum: the aligned influences cancel (DQS
+  /// only). The dominant-weight sign rule makes b.real · q_d.real ≥ w_d, so with a unit palette
+  /// (which try_skin checks first) |b.real| ≥ max wᵢ/Σwᵢ ≥ 1/8 and this cannot happen:
+  /// antipodal pairs q, −q are aligned, not cancelled. It answers palettes that fail is_unit.
   antipodal,
   not_finite,          ///< an input position, normal or tangent is NaN or infinite
 };
@@ -287,14 +287,17 @@ vertex_influences<typename Job::scalar> gather_influences(const Job& job, std::s
   return in;
 }
 
-/// b = Σ wᵢ q̂ᵢ with the dominant-weight sign rule (contract above). Joints are in range.
+/// b = Σ (wᵢ/Σw) q̂ᵢ with the dominant-weight sign rule (contract above; dividing the weights
+/// by their sum first changes nothing after normalization and keeps b of size ≤ 1 + |t|/2, so
+/// huge weights cannot overflow it). Joints are in range, the sum usable (weight_sum_error).
 template <class T>
 dual_quaternion<T> aligned_sum(const dual_quaternion<T>* palette, const vertex_influences<T>& in) noexcept {
   const quaternion<T> pivot = palette[in.joint[in.dominant]].real;
+  const T inverse_sum = T(1) / in.weight_sum;
   dual_quaternion<T> b = dual_quaternion<T>::zero();
   for (std::size_t i = 0; i < in.count; ++i) {
     const dual_quaternion<T>& q = palette[in.joint[i]];
-    const T w = dot(q.real, pivot) < T(0) ? -in.weight[i] : in.weight[i];
+    const T w = (dot(q.real, pivot) < T(0) ? -in.weight[i] : in.weight[i]) * inverse_sum;
     b.real += w * q.real;
     b.dual += w * q.dual;
   }
@@ -302,19 +305,18 @@ dual_quaternion<T> aligned_sum(const dual_quaternion<T>* palette, const vertex_i
 }
 
 /// Whether the weight sum of a vertex is usable (each weight finite and ≥ 0 is checked by the
-/// caller): finite, and Σw² ≥ 64 · min normal, so that |b.real|² ≥ (Σw/8)² is a normal number
-/// (see skinning_error::zero_weights).
+/// caller): finite (else invalid_weight), and ≥ 1/max so that 1/Σw is finite (else zero_weights).
 template <class T>
 skinning_error weight_sum_error(T sum) noexcept {
-  if (!std::isfinite(sum)) return skinning_error::invalid_weight;
-  if (!(sum * sum >= T(64) * std::numeric_limits<T>::min())) return skinning_error::zero_weights;
+  if (!(sum <= std::numeric_limits<T>::max())) return skinning_error::invalid_weight;
+  if (!(sum >= T(1) / std::numeric_limits<T>::max())) return skinning_error::zero_weights;
   return skinning_error::none;
 }
-/// |b.real|² is usable: a normal number above (ε Σw)² (skinning_error::antipodal).
+/// |b.real|² of the sum with normalized weights is usable: above ε² and finite
+/// (skinning_error::antipodal).
 template <class T>
-bool usable_real_norm(T n2, T weight_sum) noexcept {
-  const T floor = epsilon<T> * weight_sum;
-  return n2 >= std::numeric_limits<T>::min() && n2 > floor * floor && n2 <= std::numeric_limits<T>::max();
+bool usable_real_norm(T n2) noexcept {
+  return n2 > epsilon<T> * epsilon<T> && n2 <= std::numeric_limits<T>::max();
 }
 
 /// The normalized blend (c0, c1) = b / |b.real| applied to the vertex attributes (contract).
@@ -370,7 +372,7 @@ skinning_result check_vertex(const Job& job, std::size_t v) noexcept {
     return {skinning_error::not_finite, v, 0};
   if constexpr (std::is_same<std::remove_cv_t<std::remove_pointer_t<decltype(job.palette)>>, dual_quaternion<T>>::value) {
     const dual_quaternion<T> b = aligned_sum(job.palette, in);
-    if (!usable_real_norm(dot(b.real, b.real), in.weight_sum)) return {skinning_error::antipodal, v, 0};
+    if (!usable_real_norm(dot(b.real, b.real))) return {skinning_error::antipodal, v, 0};
   }
   return {};
 }
@@ -381,7 +383,7 @@ bool blend_vertex(const dual_quaternion<T>* palette, const vertex_influences<T>&
   if (weight_sum_error(in.weight_sum) != skinning_error::none) return false;
   const dual_quaternion<T> b = aligned_sum(palette, in);
   const T n2 = dot(b.real, b.real);
-  if (!usable_real_norm(n2, in.weight_sum)) return false;
+  if (!usable_real_norm(n2)) return false;
   const T inverse_n = T(1) / std::sqrt(n2);
   out.c = inverse_n * b;
   return true;
@@ -390,15 +392,16 @@ bool blend_vertex(const dual_quaternion<T>* palette, const vertex_influences<T>&
 template <class T>
 bool blend_vertex(const skinning_matrix<T>* palette, const vertex_influences<T>& in, matrix_blend<T>& out) noexcept {
   if (weight_sum_error(in.weight_sum) != skinning_error::none) return false;
+  // Σ (wᵢ/Σw) Mᵢ: the weights divided by their sum first (as aligned_sum), so huge weights
+  // cannot overflow the blended matrix.
+  const T inverse_sum = T(1) / in.weight_sum;
   skinning_matrix<T> m{};
   for (std::size_t i = 0; i < in.count; ++i) {
     const skinning_matrix<T>& p = palette[in.joint[i]];
+    const T w = in.weight[i] * inverse_sum;
     for (std::size_t r = 0; r < 3; ++r)
-      for (std::size_t c = 0; c < 4; ++c) m.rows[r][c] += in.weight[i] * p.rows[r][c];
+      for (std::size_t c = 0; c < 4; ++c) m.rows[r][c] += w * p.rows[r][c];
   }
-  const T inverse_sum = T(1) / in.weight_sum;
-  for (std::size_t r = 0; r < 3; ++r)
-    for (std::size_t c = 0; c < 4; ++c) m.rows[r][c] *= inverse_sum;
   out.m = m;
   return true;
 }
@@ -527,26 +530,35 @@ std::size_t skin_dispatch(const Job& job) noexcept;
 /// indices < palette_size, weights finite and ≥ 0 with a usable sum, finite positions, normals
 /// and tangents, DQS influences that do not cancel). On the first error nothing is written and
 /// the result names it; otherwise the outputs equal skin(job) bit for bit.
-template <class Palette, class JointIndex, class Weight>
-skinning_result try_skin(const skinning_job<Palette, JointIndex, Weight>& job) noexcept {
+namespace detail {
+/// Every check of try_skin, in order: layout, palette, vertices.
+template <class Job>
+skinning_result check_job(const Job& job) noexcept {
   if (!job.validate()) return {skinning_error::invalid_job, 0, 0};
   for (std::size_t j = 0; j < job.palette_size; ++j) {
-    bool usable = detail::palette_entry_usable(job.palette[j]);
+    bool usable = palette_entry_usable(job.palette[j]);
     if (job.palette_scale != nullptr)
       for (const auto v : job.palette_scale[j].data) usable = usable && std::isfinite(v);
     if (!usable) return {skinning_error::invalid_palette, 0, j};
   }
   for (std::size_t v = 0; v < job.vertex_count; ++v) {
-    const skinning_result r = detail::check_vertex(job, v);
+    const skinning_result r = check_vertex(job, v);
     if (!r) return r;
   }
-  detail::skin_dispatch(job);
   return {};
+}
+}  // namespace detail
+
+template <class Palette, class JointIndex, class Weight>
+skinning_result try_skin(const skinning_job<Palette, JointIndex, Weight>& job) noexcept {
+  const skinning_result r = detail::check_job(job);
+  if (r) detail::skin_dispatch(job);
+  return r;
 }
 
 /// Skins every vertex of `job` (the contract at the top of this header). Preconditions (the
 /// checks of try_skin): a valid layout — asserted; if the handler returns, nothing is written;
-/// every vertex valid — asserted in builds with assertions (each vertex checked as by try_skin);
+/// palette and vertices valid — asserted in builds with assertions (checked as by try_skin);
 /// whatever the build, a vertex with a joint index out of range, a zero or unusable weight sum
 /// or cancelling influences is written as its inputs copied unchanged, and no access leaves
 /// the spans or the palette. NaN or infinite inputs otherwise give non-finite outputs.
@@ -556,11 +568,7 @@ void skin(const skinning_job<Palette, JointIndex, Weight>& job) noexcept {
   DUALQ_ASSERT(valid, "skin: invalid job layout (see skinning_job::validate)");
   if (!valid) return;
 #ifndef NDEBUG
-  for (std::size_t v = 0; v < job.vertex_count; ++v) {
-    const skinning_result r = detail::check_vertex(job, v);
-    DUALQ_ASSERT(static_cast<bool>(r), "skin: bad vertex (see try_skin)");
-    if (!r) break;
-  }
+  DUALQ_ASSERT(static_cast<bool>(detail::check_job(job)), "skin: bad palette or vertex (see try_skin)");
 #endif
   const std::size_t bad = detail::skin_dispatch(job);
   DUALQ_ASSERT(bad == 0, "skin: vertices with bad joints or weights were copied unchanged");
@@ -1001,10 +1009,10 @@ struct group {
   const float* entry(const P* palette, std::size_t l, std::size_t i) const noexcept {
     return reinterpret_cast<const float*>(reinterpret_cast<const unsigned char*>(palette) + offset[l][i]);
   }
-  /// Usable weight sums: finite with Σw² ≥ 64 · min normal (weight_sum_error).
+  /// Usable weight sums: 1/max ≤ Σw ≤ max (weight_sum_error).
   unsigned usable_sums(vf sum) const noexcept {
-    const vf floor = splat(64.0f * std::numeric_limits<float>::min());
-    return mask_bits(less_equal(floor, sum * sum)) & mask_bits(less_equal(sum, splat(std::numeric_limits<float>::max())));
+    constexpr float largest = std::numeric_limits<float>::max();
+    return mask_bits(less_equal(splat(1.0f / largest), sum)) & mask_bits(less_equal(sum, splat(largest)));
   }
 };
 
@@ -1087,6 +1095,7 @@ std::size_t skin_dqs(const Job& job, std::size_t first, std::size_t last) noexce
     vf b[8];
     for (vf& x : b) x = splat(0.0f);
     const vf zero = splat(0.0f), sign = splat(-0.0f);
+    const vf sum = load(g.weight_sum), inverse_sum = splat(1.0f) / sum;
     for (std::size_t i = 0; i < k; ++i) {
       const float* q[lanes];
       for (std::size_t l = 0; l < lanes; ++l) q[l] = g.entry(job.palette, l, i);
@@ -1094,14 +1103,11 @@ std::size_t skin_dqs(const Job& job, std::size_t first, std::size_t last) noexce
       load_soa4(q, 0, c);
       load_soa4(q, 4, c + 4);
       const vf dot = fma(c[3], pr[3], fma(c[2], pr[2], fma(c[1], pr[1], c[0] * pr[0])));
-      const vf w = load(g.weight[i]) ^ (less(dot, zero) & sign);
+      const vf w = (load(g.weight[i]) * inverse_sum) ^ (less(dot, zero) & sign);
       for (int m = 0; m < 8; ++m) b[m] = fma(w, c[m], b[m]);
     }
-    const vf sum = load(g.weight_sum);
     const vf n2 = fma(b[3], b[3], fma(b[2], b[2], fma(b[1], b[1], b[0] * b[0])));
-    const vf floor = splat(epsilon<float>) * sum;
-    const unsigned usable = g.usable_sums(sum) & mask_bits(less_equal(splat(std::numeric_limits<float>::min()), n2)) &
-                            mask_bits(less(floor * floor, n2)) &
+    const unsigned usable = g.usable_sums(sum) & mask_bits(less(splat(epsilon<float> * epsilon<float>), n2)) &
                             mask_bits(less_equal(n2, splat(std::numeric_limits<float>::max())));
     const unsigned valid = (1U << n) - 1U;
     const unsigned bad = (g.bad | ~usable) & valid;
@@ -1126,9 +1132,9 @@ std::size_t skin_dqs(const Job& job, std::size_t first, std::size_t last) noexce
   return bad_count;
 }
 
-/// LBS of vertices [first, last) of a float job: per vertex Σ wᵢ Mᵢ in the 12-float row
-/// layout (array of structures, one register per pair of rows), then the blended matrices of
-/// a group transposed to structure of arrays for M p, M n, M t and the division by Σ wᵢ.
+/// LBS of vertices [first, last) of a float job: per vertex Σ (wᵢ/Σw) Mᵢ in the 12-float row
+/// layout (array of structures: rows 0-1 in one 256-bit register with AVX), then the blended
+/// matrices of a group transposed to structure of arrays for M p, M n and M t.
 template <class Job>
 std::size_t skin_lbs(const Job& job, std::size_t first, std::size_t last) noexcept {
   static_assert(sizeof(skinning_matrix<float>) == 12 * sizeof(float), "skinning_matrix<float> is 12 packed floats");
@@ -1137,25 +1143,39 @@ std::size_t skin_lbs(const Job& job, std::size_t first, std::size_t last) noexce
   alignas(32) float blended[lanes][12];
   for (std::size_t v = first; v < last; v += lanes) {
     const std::size_t n = last - v < lanes ? last - v : lanes;
-    const group<Job, skinning_matrix<float>> g(job, v, n);
+    group<Job, skinning_matrix<float>> g(job, v, n);
+    const vf sum = load(g.weight_sum), inverse_sum = splat(1.0f) / sum;
+    for (std::size_t i = 0; i < k; ++i) store(g.weight[i], load(g.weight[i]) * inverse_sum);
     for (std::size_t l = 0; l < lanes; ++l) {
+#if defined(__AVX__)
+      // Rows 0 and 1 in one 256-bit register, row 2 in a 128-bit one.
+      __m256 r01 = _mm256_setzero_ps();
+      __m128 r2 = _mm_setzero_ps();
+      for (std::size_t i = 0; i < k; ++i) {
+        const float* m = g.entry(job.palette, l, i);
+        const float w = g.weight[i][l];
+        r01 = fma(vf{_mm256_set1_ps(w)}, vf{_mm256_loadu_ps(m)}, vf{r01}).v;
+#if defined(__FMA__)
+        r2 = _mm_fmadd_ps(_mm_set1_ps(w), _mm_loadu_ps(m + 8), r2);
+#else
+        r2 = _mm_add_ps(_mm_mul_ps(_mm_set1_ps(w), _mm_loadu_ps(m + 8)), r2);
+#endif
+      }
+      _mm256_storeu_ps(blended[l], r01);
+      _mm_store_ps(blended[l] + 8, r2);
+#else
       __m128 r0 = _mm_setzero_ps(), r1 = _mm_setzero_ps(), r2 = _mm_setzero_ps();
       for (std::size_t i = 0; i < k; ++i) {
         const float* m = g.entry(job.palette, l, i);
         const __m128 w = _mm_set1_ps(g.weight[i][l]);
-#if defined(__FMA__)
-        r0 = _mm_fmadd_ps(w, _mm_loadu_ps(m), r0);
-        r1 = _mm_fmadd_ps(w, _mm_loadu_ps(m + 4), r1);
-        r2 = _mm_fmadd_ps(w, _mm_loadu_ps(m + 8), r2);
-#else
         r0 = _mm_add_ps(_mm_mul_ps(w, _mm_loadu_ps(m)), r0);
         r1 = _mm_add_ps(_mm_mul_ps(w, _mm_loadu_ps(m + 4)), r1);
         r2 = _mm_add_ps(_mm_mul_ps(w, _mm_loadu_ps(m + 8)), r2);
-#endif
       }
       _mm_store_ps(blended[l], r0);
       _mm_store_ps(blended[l] + 4, r1);
       _mm_store_ps(blended[l] + 8, r2);
+#endif
     }
     const float* rows[lanes];
     for (std::size_t l = 0; l < lanes; ++l) rows[l] = blended[l];
@@ -1163,21 +1183,17 @@ std::size_t skin_lbs(const Job& job, std::size_t first, std::size_t last) noexce
     load_soa4(rows, 0, m);
     load_soa4(rows, 4, m + 4);
     load_soa4(rows, 8, m + 8);
-    const vf sum = load(g.weight_sum);
     const unsigned valid = (1U << n) - 1U;
     const unsigned bad = (g.bad | ~g.usable_sums(sum)) & valid;
-    const vf inverse_sum = splat(1.0f) / sum;
     const auto linear = [&](const vec3v& x) {
-      return vec3v{fma(m[2], x.z, fma(m[1], x.y, m[0] * x.x)) * inverse_sum,
-                   fma(m[6], x.z, fma(m[5], x.y, m[4] * x.x)) * inverse_sum,
-                   fma(m[10], x.z, fma(m[9], x.y, m[8] * x.x)) * inverse_sum};
+      return vec3v{fma(m[2], x.z, fma(m[1], x.y, m[0] * x.x)), fma(m[6], x.z, fma(m[5], x.y, m[4] * x.x)),
+                   fma(m[10], x.z, fma(m[9], x.y, m[8] * x.x))};
     };
     store_group(
         job, g, valid & ~bad,
         [&](const vec3v& p) {
-          return vec3v{fma(m[2], p.z, fma(m[1], p.y, fma(m[0], p.x, m[3]))) * inverse_sum,
-                       fma(m[6], p.z, fma(m[5], p.y, fma(m[4], p.x, m[7]))) * inverse_sum,
-                       fma(m[10], p.z, fma(m[9], p.y, fma(m[8], p.x, m[11]))) * inverse_sum};
+          return vec3v{fma(m[2], p.z, fma(m[1], p.y, fma(m[0], p.x, m[3]))), fma(m[6], p.z, fma(m[5], p.y, fma(m[4], p.x, m[7]))),
+                       fma(m[10], p.z, fma(m[9], p.y, fma(m[8], p.x, m[11])))};
         },
         linear);
     for (std::size_t l = 0; l < n; ++l)

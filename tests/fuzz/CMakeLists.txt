@@ -1,6 +1,6 @@
 # libFuzzer targets (issue 9 part 3): built only with clang and -DDUALQ_BUILD_FUZZERS=ON.
 # Each target gets a CTest test that runs it for a bounded time from the seed corpus in
-# corpus/<name>/ (read only; new inputs go to the build tree), 5 targets × 10 s ≤ 60 s.
+# corpus/<name>/ (read only; new inputs go to the build tree), 6 targets × 10 s ≤ 70 s.
 #   cmake -S . -B build/fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DDUALQ_BUILD_FUZZERS=ON
 #   cmake --build build/fuzz && ctest --test-dir build/fuzz -R fuzz_
 option(DUALQ_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
@@ -9,7 +9,7 @@ if(NOT DUALQ_BUILD_FUZZERS OR NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   return()
 endif()
 
-set(DUALQ_FUZZERS from_mat4 normalize log perspective screw)
+set(DUALQ_FUZZERS from_mat4 normalize log perspective screw skinning)
 foreach(name IN LISTS DUALQ_FUZZERS)
   set(target fuzz_${name})
   add_executable(${target} ${target}.cpp)
