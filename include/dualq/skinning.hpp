@@ -902,16 +902,16 @@ DUALQ_SKINNING_INLINE void lane_pointers(const strided_span<E>& s, std::size_t f
   const unsigned char* base = reinterpret_cast<const unsigned char*>(s.at(first));
   for (std::size_t l = 0; l < lanes; ++l) p[l] = reinterpret_cast<const float*>(base + (l < n ? l : n - 1) * s.stride_bytes);
 }
-/// The lane pointers of a 3-float attribute for 16-byte loads: directly when the 16 bytes from
-/// the group's last vertex stay inside the span and inside that vertex's stride or before the
-/// job's last vertex (so no byte of another job's vertices is read), else through copies in
-/// `scratch`.
+/// The lane pointers of a 3-float attribute for 16-byte loads: directly when the group does not
+/// hold the job's last vertex (the 4 bytes read past a vertex's attribute then belong to the
+/// job's next vertex, never to another job's, so concurrent ranges do not race), else through
+/// copies in `scratch`.
 template <class E>
 DUALQ_SKINNING_INLINE void readable_pointers(const strided_span<E>& s, std::size_t first, std::size_t n, std::size_t count,
                        float (*scratch)[4], const float** p) noexcept {
   lane_pointers(s, first, n, p);
   const std::size_t last = first + n - 1;
-  if (last * s.stride_bytes + 16 <= s.size_bytes && (last + 1 < count || s.stride_bytes >= 16)) return;
+  if (last + 1 < count && last * s.stride_bytes + 16 <= s.size_bytes) return;
   for (std::size_t l = 0; l < lanes; ++l) {
     std::memcpy(scratch[l], p[l], 3 * sizeof(float));
     scratch[l][3] = 0.0f;
