@@ -166,6 +166,20 @@ const std::vector<target>& targets() {
        "first (one sqrt, 8 divisions)."},
       {"normalize_1024", "dualq_batch", "glm_normalize", 1.2, "batch normalize (both conditions) vs glm::normalize",
        "The batch computes the square roots with one vector instruction per register of lanes."},
+      {"skin_10k", "dualq_dqs_simd", "dualq_lbs_simd", 1.0, "DQS SIMD vs dualq SIMD LBS, 10k vertices in cache",
+       "Both kernels share the vertex I/O (weights, joint offsets, positions and normals in and out: about half "
+       "the time); per influence DQS transposes 8 floats per lane and adds a sign test, LBS blends 12 floats per "
+       "vertex without transposes, and DQS normalizes and rotates (about 60 more operations per 8 vertices). "
+       "The two land within a few percent of each other; DQS ahead needs wider registers (AVX-512: the per-slot "
+       "transposes are per group, LBS's blend per vertex), which the kernels do not use yet."},
+      {"skin_1M", "dualq_dqs_simd", "dualq_lbs_simd", 1.0, "DQS SIMD vs dualq SIMD LBS, 1M vertices streamed",
+       "As for skin_10k; streaming adds the same memory traffic to both (DQS reads 32-byte palette entries, LBS "
+       "48-byte ones, both from cache)."},
+      {"skin_10k", "dualq_dqs_simd", "glm_dualquat_dlb", 0.3, "DQS SIMD vs GLM dualquat DLB, 10k vertices",
+       "GLM's loop is scalar per vertex: four dualquat sums, glm::normalize (one square root, eight divisions) "
+       "and dualquat * vec3."},
+      {"skin_1M", "dualq_dqs_simd", "glm_dualquat_dlb", 0.3, "DQS SIMD vs GLM dualquat DLB, 1M vertices",
+       "As for skin_10k."},
   };
   return list;
 }
@@ -208,6 +222,7 @@ std::vector<target_result> evaluate(results& res) {
     for (const char* type : {"float", "double"}) {
       const row* d = res.find(t.family, type, t.dualq);
       const row* b = res.find(t.family, type, t.baseline);
+      if (!d && !b && std::string(t.family).rfind("skin_", 0) == 0) continue;  // the skinning cases are float only
       const double ratio = d && b && d->error.empty() && b->error.empty() ? d->ns_per_item / b->ns_per_item : NAN;
       out.push_back({&t, type, ratio});
     }
@@ -360,7 +375,12 @@ int main(int argc, char** argv) {
           "finite. `glm_matrix_route`: decompose the mat4 ends (quat_cast + translation column), slerp + lerp, "
           "recompose (mat4_cast).\n"
        << "- `blend2_256`, `blend4_256`: DLB of 2 or 4 motions. `glm_dualquat`: Σ wᵢ qᵢ sign-aligned, then "
-          "glm::normalize; `glm_mat4_lbs`: linear blend skinning Σ wᵢ Mᵢ (not rigid; the usual matrix route).\n\n"
+          "glm::normalize; `glm_mat4_lbs`: linear blend skinning Σ wᵢ Mᵢ (not rigid; the usual matrix route).\n"
+       << "- `skin_10k` (in cache), `skin_1M` (streamed): skinning whole meshes, per vertex, float, 4 influences, "
+          "positions + normals, 64 joints, random weights (docs/skinning.md). `dualq_dqs_simd`: `skin(dqs_job)`; "
+          "`dualq_dqs_scalar`: its scalar kernel; `dualq_lbs_simd`: `skin(lbs_job)` (3x4 matrix palette); "
+          "`glm_mat4_lbs`: Σ wᵢ Mᵢ on glm::mat4, then M · vec4; `glm_dualquat_dlb`: Σ wᵢ qᵢ (signs aligned to the "
+          "dominant influence), glm::normalize, q · v.\n\n"
        << "## All cases\n\n" << all;
     if (!write_file(opt.md, md.str())) return 1;
   }
