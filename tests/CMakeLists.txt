@@ -19,10 +19,22 @@ foreach(source IN LISTS DUALQ_TEST_SOURCES)
 endforeach()
 
 # skinning.hpp picks its kernel at compile time: test_skinning (default flags) runs the SSE2
-# kernel on x86-64; the same tests run again on the 8-lane AVX2+FMA kernel and on the scalar
-# kernel (-DDUALQ_SKINNING_SCALAR). On a CPU without AVX2 the avx2 binary fails (never skips).
+# kernel on x86-64; the same tests run again on the 8-lane AVX2+FMA kernel, on the scalar
+# kernel (-DDUALQ_SKINNING_SCALAR) and, when the build machine has AVX-512 (checked here, and
+# reported), on the 16-lane AVX-512 kernel. On a CPU without AVX2 the avx2 binary fails.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  foreach(variant avx2 scalar)
+  include(CheckCXXSourceRuns)
+  set(CMAKE_REQUIRED_FLAGS "-mavx512f -mavx512vl -mavx512dq")
+  check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx512f\") && __builtin_cpu_supports(\"avx512vl\") && __builtin_cpu_supports(\"avx512dq\") ? 0 : 1; }"
+                        DUALQ_BUILD_MACHINE_HAS_AVX512)
+  unset(CMAKE_REQUIRED_FLAGS)
+  set(skinning_variants avx2 scalar)
+  if(DUALQ_BUILD_MACHINE_HAS_AVX512)
+    list(APPEND skinning_variants avx512)
+  else()
+    message(STATUS "test_skinning_avx512 not built: the build machine has no AVX-512 (the AVX-512 kernel is untested here)")
+  endif()
+  foreach(variant IN LISTS skinning_variants)
     set(name test_skinning_${variant})
     add_executable(${name} test_skinning.cpp $<TARGET_OBJECTS:dualq_catch_main>)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -30,6 +42,9 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCH
     catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 300)
   endforeach()
   target_compile_options(test_skinning_avx2 PRIVATE -mavx2 -mfma)
+  if(DUALQ_BUILD_MACHINE_HAS_AVX512)
+    target_compile_options(test_skinning_avx512 PRIVATE -mavx2 -mfma -mavx512f -mavx512vl -mavx512dq)
+  endif()
   target_compile_definitions(test_skinning_scalar PRIVATE DUALQ_SKINNING_SCALAR)
 endif()
 

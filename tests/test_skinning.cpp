@@ -141,7 +141,9 @@ std::vector<skinning_matrix<T>> matrix_palette(const std::vector<dual_quaternion
 }  // namespace
 
 TEST_CASE("skinning: the compiled kernel", "[skinning]") {
-#if defined(DUALQ_SKINNING_SIMD) && defined(__AVX2__)
+#if defined(DUALQ_SKINNING_SIMD) && defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512DQ__)
+  CHECK(detail::simd::lanes == 16);
+#elif defined(DUALQ_SKINNING_SIMD) && defined(__AVX2__)
   CHECK(detail::simd::lanes == 8);
 #elif defined(DUALQ_SKINNING_SIMD)
   CHECK(detail::simd::lanes == 4);

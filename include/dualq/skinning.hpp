@@ -66,7 +66,16 @@
 // target use the scalar kernel.
 #if !defined(DUALQ_SKINNING_SCALAR) && defined(__SSE2__) && (defined(__x86_64__) || defined(__i386__))
 #define DUALQ_SKINNING_SIMD 1
+#if defined(__GNUC__) && !defined(__clang__) && defined(__AVX512F__)
+// g++ 12 warns about its own _mm512_undefined_ps() (self-initialized) inside the AVX-512
+// unpack intrinsics once they are inlined: a false positive in the compiler's header.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <immintrin.h>
+#pragma GCC diagnostic pop
+#else
+#include <immintrin.h>
+#endif
 #endif
 
 namespace dualq {
@@ -745,7 +754,78 @@ namespace simd {
 #define DUALQ_SKINNING_INLINE inline
 #endif
 
-#if defined(__AVX2__)
+#if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512DQ__)
+constexpr std::size_t lanes = 16;
+struct vf { __m512 v; };
+struct vmask { __mmask16 m; };
+inline vf splat(float x) noexcept { return {_mm512_set1_ps(x)}; }
+inline vf load(const float* p) noexcept { return {_mm512_loadu_ps(p)}; }
+inline void store(float* p, vf a) noexcept { _mm512_storeu_ps(p, a.v); }
+inline void store_integers(std::int32_t* p, vf a) noexcept { _mm512_storeu_si512(p, _mm512_cvttps_epi32(a.v)); }
+inline vf operator+(vf a, vf b) noexcept { return {_mm512_add_ps(a.v, b.v)}; }
+inline vf operator-(vf a, vf b) noexcept { return {_mm512_sub_ps(a.v, b.v)}; }
+inline vf operator*(vf a, vf b) noexcept { return {_mm512_mul_ps(a.v, b.v)}; }
+inline vf operator/(vf a, vf b) noexcept { return {_mm512_div_ps(a.v, b.v)}; }
+inline vf operator^(vf a, vf b) noexcept { return {_mm512_xor_ps(a.v, b.v)}; }
+inline vf maximum(vf a, vf b) noexcept { return {_mm512_max_ps(a.v, b.v)}; }
+inline vf fma(vf a, vf b, vf c) noexcept { return {_mm512_fmadd_ps(a.v, b.v, c.v)}; }
+inline vmask less(vf a, vf b) noexcept { return {_mm512_cmp_ps_mask(a.v, b.v, _CMP_LT_OQ)}; }
+inline vmask less_equal(vf a, vf b) noexcept { return {_mm512_cmp_ps_mask(a.v, b.v, _CMP_LE_OQ)}; }
+inline unsigned mask_bits(vmask m) noexcept { return static_cast<unsigned>(m.m); }
+inline vf select(vmask m, vf a, vf b) noexcept { return {_mm512_mask_blend_ps(m.m, b.v, a.v)}; }
+inline vf negate_where(vmask m, vf a) noexcept { return {_mm512_mask_xor_ps(a.v, m.m, a.v, _mm512_set1_ps(-0.0f))}; }
+/// Four consecutive floats at each of the 16 lane pointers (+ offset) as 4 vectors of lanes:
+/// 128-bit block b of register j holds lane j + 4b, then a 4x4 transpose inside each block.
+inline __m512 four_blocks(const float* a, const float* b, const float* c, const float* d) noexcept {
+  return _mm512_insertf32x4(_mm512_insertf32x4(_mm512_insertf32x4(_mm512_castps128_ps512(_mm_loadu_ps(a)), _mm_loadu_ps(b), 1),
+                                               _mm_loadu_ps(c), 2),
+                            _mm_loadu_ps(d), 3);
+}
+inline void load_soa4(const float* const* p, std::size_t offset, vf* out) noexcept {
+  const __m512 r0 = four_blocks(p[0] + offset, p[4] + offset, p[8] + offset, p[12] + offset);
+  const __m512 r1 = four_blocks(p[1] + offset, p[5] + offset, p[9] + offset, p[13] + offset);
+  const __m512 r2 = four_blocks(p[2] + offset, p[6] + offset, p[10] + offset, p[14] + offset);
+  const __m512 r3 = four_blocks(p[3] + offset, p[7] + offset, p[11] + offset, p[15] + offset);
+  const __m512 t0 = _mm512_unpacklo_ps(r0, r1), t1 = _mm512_unpackhi_ps(r0, r1);
+  const __m512 t2 = _mm512_unpacklo_ps(r2, r3), t3 = _mm512_unpackhi_ps(r2, r3);
+  out[0].v = _mm512_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0));
+  out[1].v = _mm512_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));
+  out[2].v = _mm512_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0));
+  out[3].v = _mm512_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2));
+}
+inline void to_rows(vf a, vf b, vf c, vf d, __m128* rows) noexcept {
+  const __m512 t0 = _mm512_unpacklo_ps(a.v, b.v), t1 = _mm512_unpackhi_ps(a.v, b.v);
+  const __m512 t2 = _mm512_unpacklo_ps(c.v, d.v), t3 = _mm512_unpackhi_ps(c.v, d.v);
+  const __m512 r[4] = {_mm512_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0)), _mm512_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2)),
+                       _mm512_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0)), _mm512_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2))};
+  for (int j = 0; j < 4; ++j) {
+    rows[j] = _mm512_castps512_ps128(r[j]);
+    rows[j + 4] = _mm512_extractf32x4_ps(r[j], 1);
+    rows[j + 8] = _mm512_extractf32x4_ps(r[j], 2);
+    rows[j + 12] = _mm512_extractf32x4_ps(r[j], 3);
+  }
+}
+/// 16 packed xyz triples (192 bytes from p) as x, y, z vectors of lanes, and back: block b of
+/// a, b, c holds the 48 bytes of vertices 4b..4b+3, shuffled as in the 4-lane version.
+inline __m512 load_blocks(const float* p) noexcept { return four_blocks(p, p + 12, p + 24, p + 36); }
+inline void store_blocks(float* p, __m512 x) noexcept {
+  _mm_storeu_ps(p, _mm512_castps512_ps128(x));
+  _mm_storeu_ps(p + 12, _mm512_extractf32x4_ps(x, 1));
+  _mm_storeu_ps(p + 24, _mm512_extractf32x4_ps(x, 2));
+  _mm_storeu_ps(p + 36, _mm512_extractf32x4_ps(x, 3));
+}
+inline void load_packed3(const float* p, vf& x, vf& y, vf& z) noexcept {
+  const __m512 a = load_blocks(p), b = load_blocks(p + 4), c = load_blocks(p + 8);
+  x.v = _mm512_shuffle_ps(_mm512_shuffle_ps(a, a, _MM_SHUFFLE(3, 3, 0, 0)), _mm512_shuffle_ps(b, c, _MM_SHUFFLE(1, 1, 2, 2)), _MM_SHUFFLE(2, 0, 2, 0));
+  y.v = _mm512_shuffle_ps(_mm512_shuffle_ps(a, b, _MM_SHUFFLE(0, 0, 1, 1)), _mm512_shuffle_ps(b, c, _MM_SHUFFLE(2, 2, 3, 3)), _MM_SHUFFLE(2, 0, 2, 0));
+  z.v = _mm512_shuffle_ps(_mm512_shuffle_ps(a, b, _MM_SHUFFLE(1, 1, 2, 2)), _mm512_shuffle_ps(c, c, _MM_SHUFFLE(3, 3, 0, 0)), _MM_SHUFFLE(2, 0, 2, 0));
+}
+inline void store_packed3(float* p, vf x, vf y, vf z) noexcept {
+  store_blocks(p, _mm512_shuffle_ps(_mm512_shuffle_ps(x.v, y.v, _MM_SHUFFLE(0, 0, 0, 0)), _mm512_shuffle_ps(z.v, x.v, _MM_SHUFFLE(1, 1, 0, 0)), _MM_SHUFFLE(2, 0, 2, 0)));
+  store_blocks(p + 4, _mm512_shuffle_ps(_mm512_shuffle_ps(y.v, z.v, _MM_SHUFFLE(1, 1, 1, 1)), _mm512_shuffle_ps(x.v, y.v, _MM_SHUFFLE(2, 2, 2, 2)), _MM_SHUFFLE(2, 0, 2, 0)));
+  store_blocks(p + 8, _mm512_shuffle_ps(_mm512_shuffle_ps(z.v, x.v, _MM_SHUFFLE(3, 3, 2, 2)), _mm512_shuffle_ps(y.v, z.v, _MM_SHUFFLE(3, 3, 3, 3)), _MM_SHUFFLE(2, 0, 2, 0)));
+}
+#elif defined(__AVX2__)
 constexpr std::size_t lanes = 8;
 struct vf { __m256 v; };
 inline vf splat(float x) noexcept { return {_mm256_set1_ps(x)}; }
@@ -872,9 +952,15 @@ inline void store_packed3(float* p, vf x, vf y, vf z) noexcept {
 #endif
 
 inline vf operator-(vf a) noexcept { return splat(-0.0f) ^ a; }
+#if !(defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512DQ__))
+using vmask = vf;  // a lane mask: all bits set where true
+inline vf negate_where(vmask m, vf a) noexcept { return a ^ (m & splat(-0.0f)); }
+#endif
 /// Exactly the 12 bytes of x, y, z (never the fourth float: interleaved neighbours survive).
 inline void store3(float* p, __m128 v) noexcept {
-#if defined(__AVX__)
+#if defined(__AVX512VL__)
+  _mm_mask_storeu_ps(p, 0x7, v);
+#elif defined(__AVX__)
   _mm_maskstore_ps(p, _mm_setr_epi32(-1, -1, -1, 0), v);
 #else
   _mm_storel_pi(reinterpret_cast<__m64*>(p), v);
@@ -927,9 +1013,9 @@ struct group {
   using index_type = std::remove_cv_t<std::remove_pointer_t<decltype(Job{}.joint_indices.data)>>;
   using weight_type = std::remove_cv_t<std::remove_pointer_t<decltype(Job{}.joint_weights.data)>>;
   std::size_t first, n;
-  alignas(32) float weight[8][lanes];
-  alignas(32) float weight_sum[lanes];
-  alignas(32) std::int32_t dominant[lanes];  // the dominant slot (largest weight, first on ties)
+  alignas(64) float weight[8][lanes];
+  alignas(64) float weight_sum[lanes];
+  alignas(64) std::int32_t dominant[lanes];  // the dominant slot (largest weight, first on ties)
   alignas(16) std::uint32_t offset[lanes][8];  // bytes from the palette start, slot by slot
   unsigned bad = 0;                            // lanes with a nonzero weight on an outside joint
 
@@ -1094,7 +1180,7 @@ std::size_t skin_dqs(const Job& job, std::size_t first, std::size_t last) noexce
     load_soa4(pivot, 0, pr);
     vf b[8];
     for (vf& x : b) x = splat(0.0f);
-    const vf zero = splat(0.0f), sign = splat(-0.0f);
+    const vf zero = splat(0.0f);
     const vf sum = load(g.weight_sum), inverse_sum = splat(1.0f) / sum;
     for (std::size_t i = 0; i < k; ++i) {
       const float* q[lanes];
@@ -1103,7 +1189,7 @@ std::size_t skin_dqs(const Job& job, std::size_t first, std::size_t last) noexce
       load_soa4(q, 0, c);
       load_soa4(q, 4, c + 4);
       const vf dot = fma(c[3], pr[3], fma(c[2], pr[2], fma(c[1], pr[1], c[0] * pr[0])));
-      const vf w = (load(g.weight[i]) * inverse_sum) ^ (less(dot, zero) & sign);
+      const vf w = negate_where(less(dot, zero), load(g.weight[i]) * inverse_sum);
       for (int m = 0; m < 8; ++m) b[m] = fma(w, c[m], b[m]);
     }
     const vf n2 = fma(b[3], b[3], fma(b[2], b[2], fma(b[1], b[1], b[0] * b[0])));
@@ -1147,17 +1233,24 @@ std::size_t skin_lbs(const Job& job, std::size_t first, std::size_t last) noexce
     const vf sum = load(g.weight_sum), inverse_sum = splat(1.0f) / sum;
     for (std::size_t i = 0; i < k; ++i) store(g.weight[i], load(g.weight[i]) * inverse_sum);
     for (std::size_t l = 0; l < lanes; ++l) {
-#if defined(__AVX__)
+#if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512DQ__)
+      // All 12 floats in one 512-bit register (masked loads and store).
+      __m512 r = _mm512_setzero_ps();
+      for (std::size_t i = 0; i < k; ++i)
+        r = _mm512_fmadd_ps(_mm512_set1_ps(g.weight[i][l]), _mm512_maskz_loadu_ps(0x0FFF, g.entry(job.palette, l, i)), r);
+      _mm512_mask_storeu_ps(blended[l], 0x0FFF, r);
+#elif defined(__AVX__)
       // Rows 0 and 1 in one 256-bit register, row 2 in a 128-bit one.
       __m256 r01 = _mm256_setzero_ps();
       __m128 r2 = _mm_setzero_ps();
       for (std::size_t i = 0; i < k; ++i) {
         const float* m = g.entry(job.palette, l, i);
         const float w = g.weight[i][l];
-        r01 = fma(vf{_mm256_set1_ps(w)}, vf{_mm256_loadu_ps(m)}, vf{r01}).v;
 #if defined(__FMA__)
+        r01 = _mm256_fmadd_ps(_mm256_set1_ps(w), _mm256_loadu_ps(m), r01);
         r2 = _mm_fmadd_ps(_mm_set1_ps(w), _mm_loadu_ps(m + 8), r2);
 #else
+        r01 = _mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(w), _mm256_loadu_ps(m)), r01);
         r2 = _mm_add_ps(_mm_mul_ps(_mm_set1_ps(w), _mm_loadu_ps(m + 8)), r2);
 #endif
       }
