@@ -170,8 +170,9 @@ const std::vector<target>& targets() {
        "Both kernels share the vertex I/O (weights, joint offsets, positions and normals in and out: about half "
        "the time); per influence DQS transposes 8 floats per lane and adds a sign test, LBS blends 12 floats per "
        "vertex without transposes, and DQS normalizes and rotates (about 60 more operations per 8 vertices). "
-       "The two land within a few percent of each other; DQS ahead needs wider registers (AVX-512: the per-slot "
-       "transposes are per group, LBS's blend per vertex), which the kernels do not use yet."},
+       "The two land within about 10% of each other: with AVX2 (8 lanes) DQS is ~5% slower, with AVX-512 (16 "
+       "lanes: the per-slot transposes are per group, LBS's blend per vertex) ~5-10% faster; a miss is noise on "
+       "the shared machine or a build without AVX-512."},
       {"skin_1M", "dualq_dqs_simd", "dualq_lbs_simd", 1.0, "DQS SIMD vs dualq SIMD LBS, 1M vertices streamed",
        "As for skin_10k; streaming adds the same memory traffic to both (DQS reads 32-byte palette entries, LBS "
        "48-byte ones, both from cache)."},

@@ -3,9 +3,9 @@
 // beside it, over strided vertex streams (docs/skinning.md).
 //
 // Opt-in like batch.hpp: not included by dualq.hpp, because its float kernel may include
-// <immintrin.h> (SSE2 baseline on x86-64, AVX2+FMA when compiled for; every other target, or
-// -DDUALQ_SKINNING_SCALAR, runs the scalar kernel, which gives the same results within the
-// bound stated at simd_ulp_bound below).
+// <immintrin.h> (SSE2 baseline on x86-64, AVX2+FMA or AVX-512 F+VL+DQ when compiled for; every
+// other target, or -DDUALQ_SKINNING_SCALAR, runs the scalar kernel, which gives the same results
+// within the bound stated at simd_ulp_bound below).
 //
 // ---- the contract (one vertex, k = influence_count ∈ 1..8 influences) -------------------------
 // Inputs: joint indices jᵢ (< palette_size), weights wᵢ (finite, ≥ 0; unorm8/unorm16 weights are
@@ -62,8 +62,8 @@
 #include "vec3.hpp"
 
 // The float SIMD kernels: SSE2 on x86 (4 vertices per group), AVX2 (+FMA when available) when
-// compiled for (8 per group). -DDUALQ_SKINNING_SCALAR, double, the scale path and every other
-// target use the scalar kernel.
+// compiled for (8 per group), AVX-512 F+VL+DQ when compiled for (16 per group).
+// -DDUALQ_SKINNING_SCALAR, double, the scale path and every other target use the scalar kernel.
 #if !defined(DUALQ_SKINNING_SCALAR) && defined(__SSE2__) && (defined(__x86_64__) || defined(__i386__))
 #define DUALQ_SKINNING_SIMD 1
 #if defined(__GNUC__) && !defined(__clang__) && defined(__AVX512F__)
@@ -289,7 +289,9 @@ vertex_influences<typename Job::scalar> gather_influences(const Job& job, std::s
     if (!(w != T(0))) continue;  // padding (NaN is not padding: w != 0 holds for NaN)
     in.joint[in.count] = indices[i];
     in.weight[in.count] = w;
-    if (w > best) { best = w; in.dominant = in.count; }
+    const bool larger = w > best;  // selects, not a branch: random weights would mispredict it
+    best = larger ? w : best;
+    in.dominant = larger ? in.count : in.dominant;
     in.weight_sum += w;
     ++in.count;
   }
