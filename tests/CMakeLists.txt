@@ -50,14 +50,14 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCH
   target_compile_definitions(test_skinning_scalar PRIVATE DUALQ_SKINNING_SCALAR)
 endif()
 
-# The headers compile and run with exceptions disabled (design.md error policy).
+# The headers compile and run with exceptions disabled (README "Errors": nothing throws).
 add_executable(no_exceptions support/no_exceptions.cpp)
 target_compile_options(no_exceptions PRIVATE -fno-exceptions -fno-rtti)
 target_link_libraries(no_exceptions PRIVATE dualq::dualq dualq_warnings)
 add_test(NAME no_exceptions COMMAND no_exceptions)
 
 # The whole library under other standards and flags: each builds tests/support/all_headers.cpp
-# and runs it (design.md: -std=c++17 and -std=c++20, -O0 and -O2 -ffast-math, no exceptions).
+# and runs it (-std=c++17 and -std=c++20, -O0 and -O2 -ffast-math, no exceptions).
 function(dualq_flag_variant name standard)
   add_executable(${name} support/all_headers.cpp)
   set_target_properties(${name} PROPERTIES CXX_STANDARD ${standard} CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
@@ -104,15 +104,22 @@ set_tests_properties(package_clean PROPERTIES FIXTURES_SETUP dualq_consumers_cle
 set_tests_properties(package_add_subdirectory PROPERTIES FIXTURES_REQUIRED dualq_consumers_clean)
 
 # Fuzzers (clang only, -DDUALQ_BUILD_FUZZERS=ON): tests/fuzz/CMakeLists.txt defines the option,
-# the fuzz_* targets and one CTest test each, labelled "fuzz" (issue 9).
+# the fuzz_* targets and one CTest test each, labelled "fuzz".
 add_subdirectory(fuzz)
 
-# The drift report program (10⁶ steps, issue 9): prints the tables of docs/reliability.md and
+# The drift report program (10⁶ steps): prints the tables of docs/reliability.md and
 # rewrites docs/images/drift.svg. Not a test; run it by hand:
 #   cmake --build <dir> --target drift_report && <dir>/tests/drift_report 1000000 docs/images/drift.svg
 add_executable(drift_report support/drift_report.cpp)
 target_include_directories(drift_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(drift_report PRIVATE dualq::dualq dualq_warnings glm::glm)
+
+# The repository stands on its own: no tracked file may name a path outside it or the planning
+# documents it was written from (the patterns are in the script). Needs git; fails without it.
+find_package(Git QUIET)
+add_test(NAME repository_self_contained
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DGIT_EXECUTABLE=${GIT_EXECUTABLE}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_self_contained.cmake)
 
 # The GLSL companion: glslangValidator and llvmpipe tests (tests/glsl/CMakeLists.txt).
 add_subdirectory(glsl)
