@@ -102,7 +102,7 @@ double volume(const std::vector<float>& p, const std::vector<std::uint32_t>& tri
 // ---- shaders ---------------------------------------------------------------------------------
 
 // The vertex shader: dualq.glsl is prepended after #version (the engine route). use_lbs selects
-// the matrix blend of skinning.hpp, M = sum w_i M_i / sum w_i, written here for comparison.
+// the matrix blend of skinning.hpp, M = sum (w_i / sum w) M_i, written here for comparison.
 const char* const vertex_shader = R"(
 layout(location = 0) in vec3 rest_position;
 layout(location = 1) in vec3 rest_normal;
@@ -131,17 +131,17 @@ void main() {
     skinned_position = dualq_skin_point(c, rest_position);
     skinned_normal = dualq_rotate(c.real, rest_normal);
   } else {
-    vec4 r0 = vec4(0.0), r1 = vec4(0.0), r2 = vec4(0.0);
     float sum = 0.0;
+    for (int i = 0; i < 4; ++i) sum += weights[i] != 0.0 ? weights[i] : 0.0;
+    float inverse_sum = 1.0 / sum;
+    vec4 r0 = vec4(0.0), r1 = vec4(0.0), r2 = vec4(0.0);
     for (int i = 0; i < 4; ++i) {
       if (!(weights[i] != 0.0)) continue;
-      r0 += weights[i] * lbs_rows[3 * joints[i]];
-      r1 += weights[i] * lbs_rows[3 * joints[i] + 1];
-      r2 += weights[i] * lbs_rows[3 * joints[i] + 2];
-      sum += weights[i];
+      float w = weights[i] * inverse_sum;
+      r0 += w * lbs_rows[3 * joints[i]];
+      r1 += w * lbs_rows[3 * joints[i] + 1];
+      r2 += w * lbs_rows[3 * joints[i] + 2];
     }
-    float inverse_sum = 1.0 / sum;
-    r0 *= inverse_sum; r1 *= inverse_sum; r2 *= inverse_sum;
     vec4 p = vec4(rest_position, 1.0);
     skinned_position = vec3(dot(r0, p), dot(r1, p), dot(r2, p));
     skinned_normal = vec3(dot(r0.xyz, rest_normal), dot(r1.xyz, rest_normal), dot(r2.xyz, rest_normal));

@@ -690,7 +690,7 @@ skinned_mesh random_mesh(std::uint64_t seed, std::size_t influences, std::size_t
   for (dq& q : m.palette)
     if (random.unit_interval() < 0.5f) q = -q;
   for (std::size_t v = 0; v < vertices; ++v) {
-    const float scale = std::pow(10.0f, random.uniform(-2, 2));  // weights need not sum to 1
+    const float scale = std::pow(10.0f, random.uniform(-30, 30));  // weights need not sum to 1
     bool any = false;
     for (std::size_t i = 0; i < influences; ++i) {
       m.joints.push_back(std::uint16_t(std::size_t(random.unit_interval() * joints) % joints));
@@ -740,11 +740,11 @@ TEST_CASE("glsl: skinning equals skinning.hpp on the twisted cylinder", "[glsl]"
 
 TEST_CASE("glsl: skinning bad vertices keep their rest pose", "[glsl]") {
   // skinning.hpp's skin() copies a bad vertex unchanged; try_skin refuses the job. The GLSL
-  // function returns false and the identity: all weights 0, a weight sum below 8 sqrt(min
-  // float), count 0.
+  // function returns false and the identity: all weights 0, a weight sum that overflows,
+  // count 0.
   const dq q = dq::translation({1, 2, 3});
   slots in;
-  for (const float w : {0.0f, 1e-20f}) add_blend_input(in, {q, q}, {w, w});
+  for (const float w : {0.0f, 3e38f}) add_blend_input(in, {q, q}, {w, w});
   add_blend_input(in, {}, {});
   add_blend_input(in, {q, q}, {0.25f, 0.0f});  // a good vertex: the translation
   const results out{run(std::string(load_blend_input) +

@@ -302,11 +302,13 @@ vec3 dualq_rotate(vec4 q, vec3 v) {
 //   * zero-weight slots are ignored entirely (padding), also by the sign rule;
 //   * sign rule: the pivot d is the slot with the largest weight (the first on ties); q_i is
 //     replaced by -q_i when q_i.q0 . q_d.q0 < 0 (4-D dot);
-//   * b = sum w_i q_i, n = |b0|, c = b / n (the dual part is not made orthogonal to c0:
+//   * b = sum (w_i / sum w) q_i (the weights divided by their sum first, so that huge weights
+//     cannot overflow b), n = |b0|, c = b / n (the dual part is not made orthogonal to c0:
 //     dualq_skin_point drops the scalar part of c1 c0*, which is the same).
 // Returns false (and the identity: the vertex keeps its rest pose, as C++ skin() copies it)
-// when the weights sum to a non-finite value or below 8 sqrt(min float) (~8.7e-19), or when
-// |b0|^2 is not a normal float above (eps sum w_i)^2 (influences that cancel).
+// when the weight sum is not finite or below 2^-128 (1/sum would overflow), or when |b0|^2 is
+// not finite or not above eps^2 (influences that cancel; with unit entries and the sign rule
+// |b0| >= max w_i / sum w >= 1/8, so this needs a palette that is not unit).
 bool dualq_try_skinning_blend(dualq_dual_quaternion palette_entries[DUALQ_MAX_INFLUENCES],
                               float weights[DUALQ_MAX_INFLUENCES], int count,
                               out dualq_dual_quaternion result) {
@@ -324,18 +326,19 @@ bool dualq_try_skinning_blend(dualq_dual_quaternion palette_entries[DUALQ_MAX_IN
     }
     sum += w;
   }
-  if (pivot < 0 || isinf(sum) || isnan(sum) || !(sum * sum >= 64.0 * 1.17549435e-38)) return false;
+  // sum >= 2^-128 written as sum * 2^127 >= 1/2 (exact), without a denormal constant.
+  if (pivot < 0 || !(sum <= 3.40282347e38) || !(sum * 1.70141183e38 >= 0.5)) return false;
+  float inverse_sum = 1.0 / sum;
   vec4 reference = palette_entries[pivot].real;
   vec4 real = vec4(0.0), dual = vec4(0.0);
   for (int i = 0; i < slots; ++i) {
     if (!(weights[i] != 0.0)) continue;
-    float w = dot(palette_entries[i].real, reference) < 0.0 ? -weights[i] : weights[i];
+    float w = (dot(palette_entries[i].real, reference) < 0.0 ? -weights[i] : weights[i]) * inverse_sum;
     real += w * palette_entries[i].real;
     dual += w * palette_entries[i].dual;
   }
   float n2 = dot(real, real);
-  float cancel = 1.1920929e-7 * sum;
-  if (!(n2 >= 1.17549435e-38 && n2 > cancel * cancel && n2 <= 3.40282347e38)) return false;
+  if (!(n2 > 1.42108547e-14 && n2 <= 3.40282347e38)) return false;  // eps^2 = 2^-46
   float inverse_n = 1.0 / sqrt(n2);
   result = dualq_dual_quaternion(inverse_n * real, inverse_n * dual);
   return true;
