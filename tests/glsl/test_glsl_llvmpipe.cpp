@@ -13,9 +13,11 @@
 // (Higham, Accuracy and Stability of Numerical Algorithms, 2nd ed., sec. 3.1), so the two
 // differ by at most 2 n eps S. Each check states n (as k = 2n, rounded up, in units of eps S)
 // and S; division and sqrt add their GLSL allowance (2.5 and 3 ulp, GLSL 4.60 sec. 4.7.1).
-// sin, cos and atan have no precision requirement in OpenGL GLSL; the checks that use them add
-// the absolute error of llvmpipe's sin/cos/atan, measured against double by the first test
-// case below (which fails if it exceeds the bound used).
+// sin and cos have no precision requirement in OpenGL GLSL; the checks that use them add the
+// absolute error of llvmpipe's sin/cos, measured against double by the "accuracy" test case
+// (which fails if it exceeds the budget used). ScLERP's angle uses dualq's own atan2
+// (dualq_detail_angle), measured there too; llvmpipe's built-in atan (175 eps relative at small
+// angles) is printed for comparison only.
 // Denormals: GLSL allows flushing them to zero, so the edge cases stay at normal magnitudes
 // (real parts down to 1e-30, whose squares are denormal, exercise the rescaling path).
 #include <catch2/catch.hpp>
