@@ -81,3 +81,14 @@ catch_discover_tests(test_glsl_llvmpipe TEST_PREFIX "test_glsl_llvmpipe:" EXTRA_
 add_test(NAME glsl_installed
   COMMAND ${CMAKE_COMMAND} -E compare_files ${header} ${DUALQ_CONSUMER_PREFIX}/include/dualq/glsl/dualq.glsl)
 set_tests_properties(glsl_installed PROPERTIES FIXTURES_REQUIRED dualq_installed DEPENDS package_install)
+
+# ---- the GL_ARB_shading_language_include route on llvmpipe -----------------------------------
+# Its own program: Mesa 22.3 leaks the include paths it copies, from inside the DRI driver that
+# eglTerminate has unloaded before LeakSanitizer reports, so no suppression can name them. Under
+# the sanitize preset leak checking is therefore off for this test only (address and UB checks
+# stay on); test_glsl_llvmpipe, which does not include, keeps it on.
+add_executable(glsl_include_arb glsl_include_arb.cpp)
+target_include_directories(glsl_include_arb PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+target_link_libraries(glsl_include_arb PRIVATE dualq::dualq dualq_warnings PkgConfig::DUALQ_GL)
+add_test(NAME glsl_include_arb COMMAND glsl_include_arb)
+set_tests_properties(glsl_include_arb PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
