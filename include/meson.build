@@ -16,6 +16,8 @@ dualq_headers = files(
   'dualq/elements.hpp',
   'dualq/geometry.hpp',
   'dualq/glm.hpp',
+  'dualq/glsl.hpp',
+  'dualq/glsl/dualq.glsl',
   'dualq/interpolation.hpp',
   'dualq/io.hpp',
   'dualq/matrix.hpp',
@@ -23,6 +25,7 @@ dualq_headers = files(
   'dualq/perspective.hpp',
   'dualq/quaternion.hpp',
   'dualq/screw.hpp',
+  'dualq/skinning.hpp',
   'dualq/vec3.hpp',
   'dualq/visualization.hpp',
 )
