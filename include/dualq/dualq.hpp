@@ -13,6 +13,7 @@
 #include "screw.hpp"
 #include "motion.hpp"
 #include "interpolation.hpp"
+#include "motion_parameters.hpp"
 #include "perspective.hpp"
 #include "visualization.hpp"
 #include "convert.hpp"
