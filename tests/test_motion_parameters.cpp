@@ -216,7 +216,7 @@ TEMPLATE_TEST_CASE("to_twist is (theta u, theta m + d u) of the canonical screw"
   CHECK(probe.failures() == assertion_probe::expected(3));
 }
 
-// Values from pytransform3d 3.18.0 (pip install pytransform3d; numpy 2.4.6), produced by
+// Values from pytransform3d 3.18.0 (numpy 2.4.6), printed by tests/acceptance/motion_parameters_reference.py:
 //   q = [1, -1, 0.5]; s = [1, 2, 2]/3; h = 0.3; theta = 2.0
 //   dq = pt.dual_quaternion_from_screw_parameters(q, s, h, theta)
 //   Stheta = pt.exponential_coordinates_from_transform(pt.transform_from_dual_quaternion(dq))
@@ -265,7 +265,7 @@ TEMPLATE_TEST_CASE("motion parameters match pytransform3d", "[motion_parameters]
                                                     -0.2524412954423689, 0.7874407542210823, 0.31267503123032026, -0.9495314459815243}), tol));
 }
 
-// Values from DQ Robotics (pip install dqrobotics, 26.4.0a7, Python), on the dq of the
+// Values from DQ Robotics (Python, 26.4.0a7), printed by tests/acceptance/motion_parameters_reference.py, on the dq of the
 // pytransform3d case above, x = DQ(dq):
 //   x.rotation_angle(), x.rotation_axis().vec3(), x.translation().vec3(), x.log().vec8(),
 //   Ad(x, DQ([0, 0, .6, .8, 0, 1, -.8, .6])).vec8()  (a line: direction (0,.6,.8), moment (1,-.8,.6)),
