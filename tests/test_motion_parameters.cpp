@@ -286,6 +286,11 @@ TEMPLATE_TEST_CASE("motion parameters match DQ Robotics", "[motion_parameters]",
   CHECK(close(T(0.5) * rotation_angle(x) * rotation_axis(x), dqr_log_real, tol));
   CHECK(close(T(0.5) * translation_part(x), dqr_log_dual, tol));
   CHECK_FALSE(close(log(x).dual.vector(), dqr_log_dual, T(0.1)));
+  // They agree when the screw axis passes through O (DQ Robotics: log of the screw by 1.2 rad
+  // and 0.6 along z through O is 0.6 k + ε 0.3 k).
+  const auto through_origin = dual_quaternion<T>::screw(T(1.2), T(0.6), line<T>{{0, 0, 1}, {0, 0, 0}});
+  CHECK(close(log(through_origin), dual_quaternion<T>{{0, 0, 0, T(0.6)}, {0, 0, 0, T(0.3)}}, tol));
+  CHECK(close(T(0.5) * translation_part(through_origin), vec3<T>{0, 0, T(0.3)}, tol));
   // Ad(x, l) = x l x* = transform on lines.
   const line<T> l{{0, T(0.6), T(0.8)}, {1, T(-0.8), T(0.6)}};
   CHECK(close(transform(x, l), line<T>{{T(5.6181867272475761e-01), T(3.8899061588086592e-01), T(7.3010004775675563e-01)},

@@ -21,4 +21,5 @@
 #include "clifford/laurent.hpp"
 #include "clifford/plane_model.hpp"
 #include "clifford/point_model.hpp"
+#include "clifford/pga.hpp"
 #include "io.hpp"

@@ -42,3 +42,7 @@ print("dqr Adsharp plane", Adsharp(x, pl).vec8())
 print("dqr sharp", sharp(x).vec8(), "conj", conj(x).vec8())
 x2 = DQ(list(dq2))
 print("dqr2 rotation_angle", repr(x2.rotation_angle()), x2.rotation_axis().vec3())
+# the screw by 1.2 rad and 0.6 along z through O: DQ Robotics' log equals the screw log there
+from dqrobotics import log as dq_log
+c, s_ = np.cos(0.6), np.sin(0.6); rz = DQ([c, 0, 0, s_]); xz = rz + E_ * 0.5 * DQ([0, 0, 0, 0.6]) * rz
+print("dqr log screw through O", dq_log(xz).vec8())
