@@ -206,6 +206,10 @@ TEMPLATE_TEST_CASE("to_twist is (theta u, theta m + d u) of the canonical screw"
   CHECK(close_twist(screw_axis(st), twist<T>{vec3<T>::zero(), t / T(3)}, T(4) * epsilon<T>));
   CHECK_FALSE(try_pitch(st).has_value());
   CHECK(to_twist(dual_quaternion<T>::identity()) == twist<T>{vec3<T>::zero(), vec3<T>::zero()});
+  // A half turn with scalar part exactly 0: canonical_sign picks +x over −x, the twist is π x.
+  const dual_quaternion<T> half_turn{{T(0), T(-1), T(0), T(0)}, quaternion<T>::zero()};
+  CHECK(close_twist(to_twist(half_turn), twist<T>{{pi<T>, 0, 0}, {0, 0, 0}}, T(4) * epsilon<T>));
+  CHECK(to_twist(half_turn) == to_twist(-half_turn));
   // Not unit: try_ is empty, the plain one asserts and twists the renormalized motion.
   const auto doubled = T(2) * shift;
   CHECK_FALSE(try_to_twist(doubled).has_value());

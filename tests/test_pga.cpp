@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <type_traits>
 
 #include <dualq/clifford/pga.hpp>
@@ -480,4 +481,24 @@ TEMPLATE_TEST_CASE("the 4x4 matrix of any motor", "[pga]", float, double) {
   const mat4<T> matrix = tp::to_mat4(m);
   for (std::size_t col = 0; col < 4; ++col)
     for (std::size_t row = 0; row < 4; ++row) CHECK(close(matrix(row, col), T(columns[4 * col + row]), tol_klein<T>));
+}
+
+TEMPLATE_TEST_CASE("typed try_ functions are empty on non-finite input", "[pga]", float, double) {
+  using T = TestType;
+  const T nan = std::numeric_limits<T>::quiet_NaN(), inf = std::numeric_limits<T>::infinity();
+  for (const T bad : {nan, inf}) {
+    CHECK_FALSE(tp::try_inverse(tp::plane<T>(1, 0, 0, bad)).has_value());
+    CHECK_FALSE(tp::try_inverse(tp::point<T>(bad, 0, 0)).has_value());
+    CHECK_FALSE(tp::try_inverse(tp::line<T>(bad, 0, 0, 1, 0, 0)).has_value());
+    CHECK_FALSE(tp::try_inverse(tp::motor<T>(1, 0, 0, 0, bad, 0, 0, 0)).has_value());
+    CHECK_FALSE(tp::try_normalize(tp::plane<T>(1, 0, 0, bad)).has_value());
+    CHECK_FALSE(tp::try_normalize(tp::point<T>(0, bad, 0)).has_value());
+    CHECK_FALSE(tp::try_normalize(tp::direction<T>(bad, 1, 0)).has_value());
+    CHECK_FALSE(tp::try_normalize(tp::line<T>(0, bad, 0, 1, 0, 0)).has_value());
+    CHECK_FALSE(tp::try_normalize(tp::motor<T>(1, 0, 0, 0, 0, bad, 0, 0)).has_value());
+    CHECK_FALSE(tp::try_log(tp::motor<T>(1, 0, 0, 0, 0, 0, bad, 0)).has_value());
+    CHECK_FALSE(tp::try_sqrt(tp::motor<T>(1, 0, 0, 0, 0, 0, 0, bad)).has_value());
+  }
+  // A point of tiny weight: P/w overflows, so normalize is empty rather than ∞.
+  CHECK_FALSE(tp::try_normalize(tp::point<T>(dualq::point<T>{{T(1e30), 0, 0}, std::numeric_limits<T>::denorm_min()})).has_value());
 }

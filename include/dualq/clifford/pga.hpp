@@ -227,6 +227,13 @@ template <class T> struct is_element<direction<T>> : std::true_type {};
 template <class T> struct is_element<motor<T>> : std::true_type {};
 template <class X> using enable_element = std::enable_if_t<is_element<X>::value>;
 template <class X> using scalar_of = typename X::scalar_type;
+/// x when every coefficient is finite, else empty: a try_ result is never engaged with NaN.
+template <class X>
+std::optional<X> if_finite(const X& x) noexcept {
+  for (const auto c : x.to_multivector().coefficients)
+    if (!std::isfinite(c)) return std::nullopt;
+  return x;
+}
 }  // namespace detail
 
 template <class X, class = detail::enable_element<X>>
@@ -316,13 +323,15 @@ template <class T> constexpr motor<T> operator*(const motor<T>& a, const motor<T
 // =========================================================================================
 // Inverse and division
 // =========================================================================================
+// Every try_ function below is empty, never engaged with NaN or ∞, when its input has a
+// non-finite coefficient or its result would not be finite.
 
 /// a⁻¹ = a/(a|a) = a/|N|², or empty when N = 0 (or |N|² is not a normal number).
 template <class T>
 std::optional<plane<T>> try_inverse(const plane<T>& a) noexcept {
   const T n2 = a | a;
   if (!dualq::detail::is_normal_square(n2)) return std::nullopt;
-  return a / n2;
+  return detail::if_finite(a / n2);
 }
 /// P⁻¹ = P/(P|P) = −P/w² (P P⁻¹ = 1; klein's point::inverse() is P/w², the negative of it),
 /// or empty when w = 0 (a direction has no inverse) or w² is not a normal number.
@@ -330,7 +339,7 @@ template <class T>
 std::optional<point<T>> try_inverse(const point<T>& p) noexcept {
   const T n2 = p | p;  // −w²
   if (!dualq::detail::is_normal_square(-n2)) return std::nullopt;
-  return p / n2;
+  return detail::if_finite(p / n2);
 }
 /// L⁻¹ = λ(inverse(λ⁻¹ L)) = −(v + ε m)/(|v|² + 2 ε v·m) through φ: the bivector with
 /// L L⁻¹ = 1, or empty when the direction v = 0 (a line at infinity) — see try_inverse of
@@ -339,7 +348,7 @@ template <class T>
 std::optional<line<T>> try_inverse(const line<T>& l) noexcept {
   const std::optional<dual_quaternion<T>> inverse_dq = dualq::try_inverse(line_to_dual_quaternion(l.to_multivector()));
   if (!inverse_dq) return std::nullopt;
-  return line<T>::from_multivector(line_from_dual_quaternion(*inverse_dq));
+  return detail::if_finite(line<T>::from_multivector(line_from_dual_quaternion(*inverse_dq)));
 }
 /// M⁻¹ = φ(q̂⁻¹), q̂ = φ⁻¹(M) (spec II 2.1; M̃ for a unit M), or empty when the real part
 /// (scalar and e23, e31, e12) is 0.
@@ -347,7 +356,7 @@ template <class T>
 std::optional<motor<T>> try_inverse(const motor<T>& m) noexcept {
   const std::optional<dual_quaternion<T>> inverse_dq = dualq::try_inverse(m.to_dual_quaternion());
   if (!inverse_dq) return std::nullopt;
-  return motor<T>::from_dual_quaternion(*inverse_dq);
+  return detail::if_finite(motor<T>::from_dual_quaternion(*inverse_dq));
 }
 /// x⁻¹ (see try_inverse). Precondition: x is invertible (asserted; x unchanged if the handler returns).
 template <class X, class = detail::enable_element<X>>
@@ -373,7 +382,7 @@ template <class T>
 std::optional<plane<T>> try_normalize(const plane<T>& a) noexcept {
   const std::optional<dualq::plane<T>> n = dualq::try_normalize(a.value);
   if (!n) return std::nullopt;
-  return plane<T>(*n);
+  return detail::if_finite(plane<T>(*n));
 }
 /// P/w (e123 = 1), or empty when w = 0 or the quotient is not finite.
 template <class T>
@@ -382,14 +391,14 @@ std::optional<point<T>> try_normalize(const point<T>& p) noexcept {
   if (w == T(0)) return std::nullopt;
   const vec3<T> x = p.value.weighted_position / w;
   if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z)) return std::nullopt;
-  return point<T>(x);
+  return detail::if_finite(point<T>(x));
 }
 /// The unit direction v/|v|, or empty when v = 0.
 template <class T>
 std::optional<direction<T>> try_normalize(const direction<T>& d) noexcept {
   const std::optional<vec3<T>> v = dualq::try_normalize(d.value.weighted_position);
   if (!v) return std::nullopt;
-  return direction<T>(*v);
+  return detail::if_finite(direction<T>(*v));
 }
 /// L/√(L L̃) = λ(normalize(λ⁻¹ L)): (v, m) ↦ (v/|v|, (m − (v·m)/|v|² v)/|v|), so |v| = 1 and
 /// v·m = 0 (klein's line normalization: a bivector becomes a line), or empty when v = 0.
@@ -397,7 +406,7 @@ template <class T>
 std::optional<line<T>> try_normalize(const line<T>& l) noexcept {
   const std::optional<dual_quaternion<T>> n = dualq::try_normalize(line_to_dual_quaternion(l.to_multivector()));
   if (!n) return std::nullopt;
-  return line<T>::from_multivector(line_from_dual_quaternion(*n));
+  return detail::if_finite(line<T>::from_multivector(line_from_dual_quaternion(*n)));
 }
 /// M/√(M M̃) = φ(normalize(φ⁻¹ M)) (spec 1.5.2): a unit motor with the same action on
 /// points and planes, or empty when the real part is 0.
@@ -405,7 +414,7 @@ template <class T>
 std::optional<motor<T>> try_normalize(const motor<T>& m) noexcept {
   const std::optional<dual_quaternion<T>> n = dualq::try_normalize(m.to_dual_quaternion());
   if (!n) return std::nullopt;
-  return motor<T>::from_dual_quaternion(*n);
+  return detail::if_finite(motor<T>::from_dual_quaternion(*n));
 }
 /// The normalized x (see try_normalize). Precondition: as there (asserted; x unchanged).
 template <class X, class = detail::enable_element<X>>
@@ -435,7 +444,7 @@ template <class T>
 std::optional<line<T>> try_log(const motor<T>& m) noexcept {
   const std::optional<dual_quaternion<T>> l = dualq::try_log(m.to_dual_quaternion());
   if (!l) return std::nullopt;
-  return line<T>::from_multivector(from_dual_quaternion(*l));
+  return detail::if_finite(line<T>::from_multivector(from_dual_quaternion(*l)));
 }
 /// log M (see try_log). Precondition: as there (asserted; the zero line if the handler returns).
 template <class T>
@@ -453,7 +462,7 @@ template <class T>
 std::optional<motor<T>> try_sqrt(const motor<T>& m) noexcept {
   const std::optional<dual_quaternion<T>> r = dualq::try_pow(m.to_dual_quaternion(), T(0.5));
   if (!r) return std::nullopt;
-  return motor<T>::from_dual_quaternion(*r);
+  return detail::if_finite(motor<T>::from_dual_quaternion(*r));
 }
 /// √M (see try_sqrt). Precondition: as there (asserted; the identity if the handler returns).
 template <class T>
