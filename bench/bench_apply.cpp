@@ -162,6 +162,26 @@ void apply_dualq_soa(benchmark::State& state, std::size_t count) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * count));
 }
 
+// The typed plane model (clifford/pga.hpp): one motor applied to an array of mass-points,
+// klein's m(in, out, count); it shares the kernel of dualq::transform on ranges.
+template <class T>
+void apply_dualq_pga_motor(benchmark::State& state, std::size_t count) {
+  namespace pga = plane_model::typed;
+  const auto& in = inputs<T>(count);
+  const pga::motor<T> m = pga::motor<T>::from_dual_quaternion(in.motion);
+  std::vector<pga::point<T>> src, dst(count);
+  for (const auto& p : in.points) src.emplace_back(p);
+  m(src.data(), dst.data(), count);
+  std::vector<vec3<T>> got;
+  for (const auto& p : dst) got.push_back(p.value.weighted_position);  // mass |q0|² = 1 to rounding
+  if (!agree(state, max_difference(got, in.reference), apply_tolerance<T>, "dualq pga motor on points")) return;
+  for (auto _ : state) {
+    m(src.data(), dst.data(), count);
+    escape(dst);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * count));
+}
+
 template <class T>
 void register_all() {
   for (std::size_t count : {std::size_t(4096), std::size_t(1) << 20}) {
@@ -173,6 +193,7 @@ void register_all() {
     add<T>(family, "dualq_closed_form", [count](benchmark::State& s) { apply_dualq_closed_form<T>(s, count); });
     add<T>(family, "dualq_batch", [count](benchmark::State& s) { apply_dualq_batch<T>(s, count); });
     add<T>(family, "dualq_soa", [count](benchmark::State& s) { apply_dualq_soa<T>(s, count); });
+    add<T>(family, "dualq_pga_motor", [count](benchmark::State& s) { apply_dualq_pga_motor<T>(s, count); });
   }
 }
 
