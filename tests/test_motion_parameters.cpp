@@ -211,6 +211,10 @@ TEMPLATE_TEST_CASE("to_twist is (theta u, theta m + d u) of the canonical screw"
   CHECK(close_twist(to_twist(half_turn), twist<T>{{pi<T>, 0, 0}, {0, 0, 0}}, T(4) * epsilon<T>));
   CHECK(to_twist(half_turn) == to_twist(-half_turn));
   // Not unit: try_ is empty, the plain one asserts and twists the renormalized motion.
+  // A unit q̂ whose translation overflows T (found by fuzz_pga): no representable twist.
+  const dual_quaternion<T> huge{{0, 1, 0, 0}, {T(0.9) * std::numeric_limits<T>::max(), 0, 0, 0}};  // |t| = 1.8 max
+  REQUIRE(is_unit(huge));
+  CHECK_FALSE(try_to_twist(huge).has_value());
   const auto doubled = T(2) * shift;
   CHECK_FALSE(try_to_twist(doubled).has_value());
   assertion_probe probe;

@@ -173,11 +173,15 @@ twist<T> to_twist(const dual_quaternion<T>& q) noexcept {
   if (!n) return {vec3<T>::zero(), vec3<T>::zero()};
   return detail::twist_of_unit(*n);
 }
-/// to_twist(q̂), or empty when q̂ is not unit within `tolerance` (see is_unit).
+/// to_twist(q̂), or empty when q̂ is not unit within `tolerance` (see is_unit) or the twist is
+/// not representable (|v| ≈ |t| beyond the range of T: a dual part near the largest T).
 template <class T>
 std::optional<twist<T>> try_to_twist(const dual_quaternion<T>& q, T tolerance = default_tolerance<T>) noexcept {
   if (!is_unit(q, tolerance)) return std::nullopt;
-  return detail::twist_of_unit(q);
+  const twist<T> xi = detail::twist_of_unit(q);
+  for (const T c : {xi.angular.x, xi.angular.y, xi.angular.z, xi.linear.x, xi.linear.y, xi.linear.z})
+    if (!std::isfinite(c)) return std::nullopt;
+  return xi;
 }
 
 /// The unit dual quaternion of the twist ξ = (ω, v): exp(ξ/2) = exp(ω/2 + ε v/2) (spec

@@ -9,7 +9,7 @@ if(NOT DUALQ_BUILD_FUZZERS OR NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   return()
 endif()
 
-set(DUALQ_FUZZERS from_mat4 normalize log perspective screw)
+set(DUALQ_FUZZERS from_mat4 normalize log perspective screw pga)
 foreach(name IN LISTS DUALQ_FUZZERS)
   set(target fuzz_${name})
   add_executable(${target} ${target}.cpp)
