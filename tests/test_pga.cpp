@@ -198,6 +198,12 @@ TEMPLATE_TEST_CASE("typed products match klein", "[pga]", float, double) {
   CHECK(close_el(m(l), tp::line<T>(T(-6.26103973), T(-3.32308388), T(8.33121967), T(-0.183451772), T(3.60865402), T(1.30152154)), tol));
   // klein's direction{0.2, -1, 0.4} is normalized on construction.
   CHECK(close_el(m(tp::normalize(tp::direction<T>(T(0.2), -1, T(0.4)))), tp::direction<T>(T(0.417355716), T(-0.76359731), T(0.492679775)), tol));
+  // klein's screw motor{1.1, 0.7, (p & q).normalized()} is the same motor here (so it turns
+  // the other way from klein's own rotor{1.1, …}); and the DQ screw through φ.
+  const tp::line<T> axis = tp::normalize(l);
+  CHECK(close_motor(tp::motor<T>(T(1.1), T(0.7), axis),
+                    {0.852524519, 0.340240419, -0.340240419, -0.204144239, 0.772639811, 0.180033252, 0.223701715, 0.182940558}, tol));
+  CHECK(close(tp::motor<T>(T(1.1), T(0.7), axis).to_dual_quaternion(), dual_quaternion<T>::screw(T(1.1), T(0.7), axis.value), tol_products<T>));
   // klein's rotor{π/2, 0, 0, 1} moves (1, 0, 0) to (0, −1, 0): rotor(−π/2, z) here.
   const tp::rotor<T> klein_quarter(-pi<T> / T(2), 0, 0, 1);
   CHECK(close_motor(klein_quarter, {0.707106769, 0, 0, 0.707106769, 0, 0, 0, 0}, tol));

@@ -49,5 +49,7 @@ int main() {
   line ex{0.f, 0.f, 0.f, 1.f, 0.f, 0.f}, ey{0.f, 0.f, 0.f, 0.f, 1.f, 0.f};
   P("e23*e31", ex * ey); P("normalized a", a.normalized());
   std::printf("direction{0.2, -1, 0.4}: %.9g, %.9g, %.9g\n", dir.x(), dir.y(), dir.z());
+  motor screw{1.1f, 0.7f, l.normalized()};
+  P("motor(1.1, 0.7, normalized p&q)", screw);
   rotor r{kln::pi * 0.5f, 0.f, 0.f, 1.f}; P("rotor(pi/2, z)", motor{r}); P("rotor(pi/2,z)(1,0,0)", r(point{1.f, 0.f, 0.f}));
 }

@@ -149,6 +149,12 @@ struct motor {
   /// a + b e23 + c e31 + d e12 + e e01 + f e02 + g e03 + h e0123 (klein's argument order).
   constexpr motor(T a, T b, T c, T d, T e, T f, T g, T h) noexcept : value{a, {b, c, d}, {e, f, g}, h} {}
   explicit constexpr motor(const motor_value<T>& m) noexcept : value(m) {}
+  /// The screw motor: rotation by `angle` about `axis` (right-hand rule about its direction)
+  /// and translation by `distance` along its unit direction, plane_model::motor(angle,
+  /// distance, axis) = φ(cos(θ̂/2) + sin(θ̂/2) L̂) (spec II 3, 1.4.3). klein's motor(θ, d, l)
+  /// gives the same motor. Precondition: axis direction ≠ 0 (asserted; the identity).
+  motor(T angle, T distance, const line<T>& axis) noexcept
+      : value(motor_value<T>::from_multivector(plane_model::motor(angle, distance, axis.value))) {}
 
   constexpr T scalar() const noexcept { return value.scalar; }
   constexpr T e23() const noexcept { return value.bivector.x; }
