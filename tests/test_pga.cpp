@@ -487,6 +487,14 @@ TEMPLATE_TEST_CASE("the 4x4 matrix of any motor", "[pga]", float, double) {
   const mat4<T> matrix = tp::to_mat4(m);
   for (std::size_t col = 0; col < 4; ++col)
     for (std::size_t row = 0; row < 4; ++row) CHECK(close(matrix(row, col), T(columns[4 * col + row]), tol_klein<T>));
+  // klein's as_mat4x4 and sandwich of the non-unit motor m2 agree with ours.
+  const tp::motor<T> m2(T(0.9), T(0.2), T(-0.4), T(0.3), T(0.5), T(-0.7), T(0.1), T(0.25));
+  const double columns2[16] = {0.599999964, -0.700000048, -0.599999964, 0, 0.379999995, 0.839999974, -0.600000024, 0,
+                               0.839999974, 0.119999975, 0.699999928, 0, -0.659999967, 1.72000003, -0.209999993, 1.10000002};
+  const mat4<T> matrix2 = tp::to_mat4(m2);
+  for (std::size_t col = 0; col < 4; ++col)
+    for (std::size_t row = 0; row < 4; ++row) CHECK(close(matrix2(row, col), T(columns2[4 * col + row]), tol_klein<T>));
+  CHECK(close_el(m2(tp::point<T>(1, 2, 3)), tp::point<T>(dualq::point<T>{{T(3.21999979), T(3.05999994), T(0.0899999738)}, T(1.0999999)}), tol_klein<T>));
 }
 
 TEMPLATE_TEST_CASE("typed try_ functions are empty on non-finite input", "[pga]", float, double) {

@@ -49,6 +49,10 @@ int main() {
   line ex{0.f, 0.f, 0.f, 1.f, 0.f, 0.f}, ey{0.f, 0.f, 0.f, 0.f, 1.f, 0.f};
   P("e23*e31", ex * ey); P("normalized a", a.normalized());
   std::printf("direction{0.2, -1, 0.4}: %.9g, %.9g, %.9g\n", dir.x(), dir.y(), dir.z());
+  mat4x4 m2m = m2.as_mat4x4();
+  for (int i = 0; i < 4; ++i) _mm_storeu_ps(cols + 4 * i, m2m.cols[i]);
+  std::printf("m2.as_mat4x4 columns:"); for (float x : cols) std::printf(" %.9g,", x); std::printf("\n");
+  P("m2(1, 2, 3)", m2(point{1.f, 2.f, 3.f}));
   motor screw{1.1f, 0.7f, l.normalized()};
   P("motor(1.1, 0.7, normalized p&q)", screw);
   rotor r{kln::pi * 0.5f, 0.f, 0.f, 1.f}; P("rotor(pi/2, z)", motor{r}); P("rotor(pi/2,z)(1,0,0)", r(point{1.f, 0.f, 0.f}));
