@@ -19,6 +19,8 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
+#include <limits>
 #include <optional>
 
 #include "config.hpp"

@@ -30,6 +30,7 @@
 #include <cmath>
 #include <cstddef>
 #include <optional>
+#include <type_traits>
 
 #include "../config.hpp"
 #include "../dual_quaternion.hpp"
