@@ -307,6 +307,16 @@ TEMPLATE_TEST_CASE("motion parameters match DQ Robotics", "[motion_parameters]",
   // dualq's plane (n; −d), and the offset negated back.
   const plane<T> moved = transform(x, plane<T>{{0, 0, 1}, T(-2)});
   CHECK(close(moved, plane<T>{{T(9.2089758156093071e-01), T(3.2629945174572506e-01), T(2.1325175747380984e-01)}, T(-2.6012240085521112)}, tol));
+  // The raw adjoint actions on dual quaternions: Ad(x, y) = x y x*, Adsharp(x, y) = x♯ y x*.
+  const dual_quaternion<T> l_dq{{0, 0, T(0.6), T(0.8)}, {0, 1, T(-0.8), T(0.6)}};
+  CHECK(close(x * l_dq * quaternion_conjugate(x),
+              dual_quaternion<T>{{0, T(5.6181867272475761e-01), T(3.8899061588086592e-01), T(7.3010004775675563e-01)},
+                                 {0, T(-1.3316256778348317e+00), T(1.5634016694221300e+00), T(1.9173206885793892e-01)}}, tol));
+  const dual_quaternion<T> plane_dq{{0, 0, 0, 1}, {2, 0, 0, 0}};
+  const dual_quaternion<T> adsharp{{0, T(9.2089758156093071e-01), T(3.2629945174572506e-01), T(2.1325175747380984e-01)},
+                                   {T(2.6012240085521112), 0, 0, 0}};
+  CHECK(close(dual_conjugate(x) * plane_dq * quaternion_conjugate(x), adsharp, tol));
+  CHECK(close(dual_conjugate(x * dual_conjugate(plane_dq) * combined_conjugate(x)), adsharp, tol));
   // sharp = dual_conjugate.
   CHECK(close(dual_conjugate(x), dq_from<T>({0.5403023058681398, 0.28049032826929887, 0.5609806565385977, 0.5609806565385977,
                                               0.25244129544236893, 0.7874407542210825, 0.3126750312303203, -0.9495314459815245}), tol));
