@@ -2,7 +2,7 @@
 // quaternion directly (spec 1.4.1, 1.4.3, 1.6.2): rotation angle and axis, the sign of the
 // representative, twists (exponential coordinates), screw axis and pitch.
 //
-//   rotation_angle(q̂)    θ = 2 atan2(|vec q0|, scal q0) ∈ [0, 2π]          = to_screw(q̂).angle
+//   rotation_angle(q̂)    θ = 2 atan2(|vec q0|, scal q0) ∈ [0, 2π]          = to_screw(q̂).angle (also of a quaternion)
 //   rotation_axis(q̂)     u = vec q0/|vec q0| ((0,0,1) without rotation)   = to_screw(q̂).axis.direction (θ ≠ 0)
 //   translation_part(q̂)  t = 2 vec(q1 q0*)   (dual_quaternion.hpp; x ↦ R x + t)
 //   canonical_sign(q̂)    ±q̂ with scal q0 ≥ 0 (ties broken deterministically)
@@ -59,31 +59,41 @@ constexpr bool is_negative_first(T x, const T (&rest)[N]) noexcept {
 
 // ---- rotation angle and axis (spec 1.4.1, 1.4.3) --------------------------------------------
 
-/// The rotation angle of the motion q̂ = q0 + ε q1, without the rest of the screw:
-///   θ = 2 atan2(|vec q0|, scal q0) ∈ [0, 2π]
-/// the same angle as to_screw(q̂).angle (which is θ ∈ [0, 2π) with θ = 0 below its pure
-/// translation threshold |vec q0| ≤ ε). −q̂ has the angle 2π − θ about the reversed axis
-/// (the same motion); rotation_angle(canonical_sign(q̂)) ∈ [0, π] is the angle of the
-/// motion itself. Scale-invariant: any q0 ≠ 0 gives the angle of normalize(q̂); q0 = 0 gives 0.
+/// The rotation angle of the quaternion q = cos(θ/2) + sin(θ/2) u (any nonzero multiple):
+///   θ = 2 atan2(|vec q|, scal q) ∈ [0, 2π]
+/// −q has the angle 2π − θ about −u (the same rotation). Scale-invariant (q is rescaled by a
+/// power of two first, so subnormal and huge q work); q = 0 gives 0.
 template <class T>
-T rotation_angle(const dual_quaternion<T>& q) noexcept {
-  const quaternion<T> r = detail::unit_sized_rotation(q.real);
+T rotation_angle(const quaternion<T>& q) noexcept {
+  const quaternion<T> r = detail::unit_sized_rotation(q);
   return T(2) * std::atan2(length(r.vector()), r.w);
 }
-
-/// The unit direction of the rotation axis of q̂, u = vec q0/|vec q0| (right-hand rule with
-/// rotation_angle(q̂)), or (0, 0, 1) when |vec q0| ≤ ε |q0| (no rotation to resolve, as in
-/// to_screw, and as DQ Robotics' rotation_axis()). For θ ≠ 0 it equals
-/// to_screw(q̂).axis.direction; the axis line through its points is to_screw(q̂).axis.
-/// −q̂ gives −u. Scale-invariant like rotation_angle.
+/// The unit rotation axis u = vec q/|vec q| of the quaternion q (right-hand rule with
+/// rotation_angle(q)), or (0, 0, 1) when |vec q| ≤ ε |q| (no rotation to resolve). −q gives −u.
 template <class T>
-vec3<T> rotation_axis(const dual_quaternion<T>& q) noexcept {
-  const quaternion<T> r = detail::unit_sized_rotation(q.real);
+vec3<T> rotation_axis(const quaternion<T>& q) noexcept {
+  const quaternion<T> r = detail::unit_sized_rotation(q);
   const vec3<T> w = r.vector();
   const T w_length = length(w);
   if (!(w_length > detail::pure_translation_threshold<T> * norm(r))) return vec3<T>::unit_z();
   return w / w_length;
 }
+
+/// The rotation angle of the motion q̂ = q0 + ε q1, without the rest of the screw:
+/// rotation_angle(q0) = 2 atan2(|vec q0|, scal q0) ∈ [0, 2π], the same angle as
+/// to_screw(q̂).angle (which is θ ∈ [0, 2π) with θ = 0 below its pure translation threshold
+/// |vec q0| ≤ ε). −q̂ has the angle 2π − θ about the reversed axis (the same motion);
+/// rotation_angle(canonical_sign(q̂)) ∈ [0, π] is the angle of the motion itself.
+/// Scale-invariant: any q0 ≠ 0 gives the angle of normalize(q̂); q0 = 0 gives 0.
+template <class T>
+T rotation_angle(const dual_quaternion<T>& q) noexcept { return rotation_angle(q.real); }
+
+/// The unit direction of the rotation axis of q̂, rotation_axis(q0) = vec q0/|vec q0|, or
+/// (0, 0, 1) when |vec q0| ≤ ε |q0| (no rotation to resolve, as in to_screw, and as DQ
+/// Robotics' rotation_axis()). For θ ≠ 0 it equals to_screw(q̂).axis.direction; the axis line
+/// through its points is to_screw(q̂).axis. −q̂ gives −u. Scale-invariant like rotation_angle.
+template <class T>
+vec3<T> rotation_axis(const dual_quaternion<T>& q) noexcept { return rotation_axis(q.real); }
 
 // ---- the sign of the representative ---------------------------------------------------------
 

@@ -46,3 +46,6 @@ print("dqr2 rotation_angle", repr(x2.rotation_angle()), x2.rotation_axis().vec3(
 from dqrobotics import log as dq_log
 c, s_ = np.cos(0.6), np.sin(0.6); rz = DQ([c, 0, 0, s_]); xz = rz + E_ * 0.5 * DQ([0, 0, 0, 0.6]) * rz
 print("dqr log screw through O", dq_log(xz).vec8())
+# axis-angle of a quaternion with a negative scalar part
+qn = np.array([-0.4, 0.5, -0.3, np.sqrt(1 - 0.16 - 0.25 - 0.09)])
+print("axis_angle_from_quaternion", repr(pr.axis_angle_from_quaternion(qn)))
