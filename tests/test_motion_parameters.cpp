@@ -270,11 +270,10 @@ TEMPLATE_TEST_CASE("motion parameters match pytransform3d", "[motion_parameters]
   const screw_parameters<T> st = to_screw(shift);
   CHECK(close(st.distance, T(3), tol));
   CHECK(close_twist(screw_axis(st), twist<T>{{0, 0, 0}, {T(1) / T(3), T(2) / T(3), T(-2) / T(3)}}, tol));
-  // pr.axis_angle_from_quaternion([-0.4, 0.5, -0.3, sqrt(0.5)]) = (-0.54554473, 0.32732684, -0.77151675, 2.31855896):
-  // the axis and angle of canonical_sign(q).
+  // pr.axis_angle_from_quaternion([-0.4, 0.5, -0.3, sqrt(0.5)]): the axis and angle of canonical_sign(q).
   const quaternion<T> qn{T(-0.4), T(0.5), T(-0.3), std::sqrt(T(0.5))};
-  CHECK(close(rotation_axis(canonical_sign(qn)), vec3<T>{T(-0.54554473), T(0.32732684), T(-0.77151675)}, T(1e-7) + tol));
-  CHECK(close(rotation_angle(canonical_sign(qn)), T(2.31855896), T(1e-7) + tol));  // 9 printed digits
+  CHECK(close(rotation_axis(canonical_sign(qn)), vec3<T>{T(-0.545544725589981), T(0.3273268353539886), T(-0.7715167498104596)}, tol));
+  CHECK(close(rotation_angle(canonical_sign(qn)), T(2.318558961454817), tol));
   // dq_conj is combined_conjugate, dq_q_conj is quaternion_conjugate.
   CHECK(close(combined_conjugate(dq), dq_from<T>({0.5403023058681397, -0.2804903282692988, -0.5609806565385976, -0.5609806565385976,
                                                   0.2524412954423689, -0.7874407542210823, -0.31267503123032026, 0.9495314459815243}), tol));
