@@ -338,6 +338,16 @@ TEMPLATE_TEST_CASE("typed exp, log and sqrt of lines and motors", "[pga]", float
     const vec3<T> t = rng.vector(3);
     CHECK(close_el(tp::exp(tp::line<T>(line<T>{vec3<T>::zero(), T(-0.5) * t})), tp::translator<T>(t), tol));
   }
+  // √L of lines: R R = L as even elements, and (1 + L̂)/√2 for a unit line.
+  for (int i = 0; i < 100; ++i) {
+    const tp::line<T> l = random_bivector(rng);
+    if (length(l.value.direction) < T(0.25)) continue;
+    const tp::motor<T> r = tp::sqrt(l);
+    CHECK(close_mv((r * r).to_multivector(), l.to_multivector(), tol));
+    const tp::line<T> unit = tp::normalize(l);
+    CHECK(close_el(tp::sqrt(unit), T(1) / std::sqrt(T(2)) * (tp::motor<T>() + tp::motor<T>::from_multivector(unit.to_multivector())), tol));
+  }
+  CHECK_FALSE(tp::try_sqrt(tp::line<T>(1, 2, 3, 0, 0, 0)).has_value());
   // klein's values on its motor m (exp(log m) = m, sqrt m) and on a bivector that is no line.
   const tp::motor<T> m = tp::rotor<T>(T(-1.1), 1, -2, T(0.5)) * tp::translator<T>(T(1.5), T(0.3), T(-0.2), 1);
   CHECK(close_el(tp::log(m), tp::line<T>(T(-0.528254867), T(0.015827626), T(-0.573477507), T(0.240039647), T(-0.480079293), T(0.120019823)), tol_klein<T>));
@@ -364,7 +374,8 @@ TEMPLATE_TEST_CASE("typed exp, log and sqrt of lines and motors", "[pga]", float
   assertion_probe probe;
   CHECK(tp::log(full) == tp::line<T>{});
   CHECK(tp::sqrt(full) == tp::motor<T>{});
-  CHECK(probe.failures() == assertion_probe::expected(2));
+  CHECK(tp::sqrt(tp::line<T>(1, 2, 3, 0, 0, 0)) == tp::motor<T>{});
+  CHECK(probe.failures() == assertion_probe::expected(3));
 }
 
 TEMPLATE_TEST_CASE("typed projections against direct geometry", "[pga]", float, double) {

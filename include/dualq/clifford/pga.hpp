@@ -479,6 +479,21 @@ motor<T> sqrt(const motor<T>& m) noexcept {
   return r ? *r : motor<T>{};
 }
 
+/// √L of a line, the motor R with R R = L (as even elements): for a unit line L̂ (which is
+/// itself the half turn about L̂) the quarter turn (1 + L̂)/√2, klein's sqrt(branch). Through
+/// φ: φ(pow(φ⁻¹ L, ½)). Empty when the direction is 0 (an ideal line has no square root).
+template <class T>
+std::optional<motor<T>> try_sqrt(const line<T>& l) noexcept {
+  return try_sqrt(motor<T>::from_multivector(l.to_multivector()));
+}
+/// √L (see try_sqrt). Precondition: direction ≠ 0 (asserted; the identity if the handler returns).
+template <class T>
+motor<T> sqrt(const line<T>& l) noexcept {
+  const std::optional<motor<T>> r = try_sqrt(l);
+  DUALQ_ASSERT(r.has_value(), "plane_model::typed::sqrt: line at infinity has no square root");
+  return r ? *r : motor<T>{};
+}
+
 // =========================================================================================
 // Projections (spec II 2.3–2.4)
 // =========================================================================================
