@@ -19,6 +19,7 @@
 #include <dualq/clifford/plane_model.hpp>
 #include <dualq/clifford/point_model.hpp>
 #include <dualq/geometry.hpp>
+#include <dualq/interpolation.hpp>
 #include <dualq/motion.hpp>
 
 #include "support/approx.hpp"
@@ -767,5 +768,28 @@ TEMPLATE_TEST_CASE("rotors in the narrow window c0 + c1 ε: products and sandwic
     CHECK(close(moved[b4::e1].coefficient(0), expected.weighted_position.x, tol));
     CHECK(close(moved[b4::e2].coefficient(0), expected.weighted_position.y, tol));
     CHECK(close(moved[b4::e3].coefficient(0), expected.weighted_position.z, tol));
+  }
+}
+
+// ---- inverse, exp, log, sqrt of point-model rotors through χ (docs/point-model.md) ----------------
+TEMPLATE_TEST_CASE("point model rotors: inverse, log, exp, sqrt through chi", "[point_model]", float, double) {
+  using T = TestType;
+  dualq::test::random_source<T> rng(1709);
+  // A few sandwiches and products of values ≲ 10: a few hundred roundings.
+  const T tol = T(1024) * epsilon<T> * T(10);
+  for (int i = 0; i < dualq::test::random_cases; ++i) {
+    const dual_quaternion<T> q = rng.rigid_motion(3);
+    const mv<T> r = pm::motor(q);
+    const point<T> x = rng.any_point(3);
+    const point<T> moved = pm::apply(r, x);
+    // R⁻¹ = χ(q̂⁻¹): R⁻¹ R has standard part 1, and R⁻¹ undoes R on points.
+    const mv<T> r_inverse = pm::from_dual_quaternion(inverse(pm::to_dual_quaternion(r)));
+    CHECK(close(pm::to_dual_quaternion(r_inverse * r), dual_quaternion<T>::identity(), tol));
+    CHECK(close(pm::apply(r_inverse, moved), x, tol));
+    // exp(log R) = R and √R √R = R, on points (against the plane-model DQ side: transform).
+    const mv<T> r_again = pm::from_dual_quaternion(exp(log(pm::to_dual_quaternion(r))));
+    CHECK(close(pm::apply(r_again, x), transform(q, x), tol));
+    const mv<T> root = pm::from_dual_quaternion(pow(pm::to_dual_quaternion(r), T(0.5)));
+    CHECK(close(pm::apply(root, pm::apply(root, x)), transform(q, x), tol));
   }
 }
