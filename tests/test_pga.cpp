@@ -116,6 +116,7 @@ TEMPLATE_TEST_CASE("typed products follow the grades and equal the engine", "[pg
                 std::is_same<decltype(L() | X()), P>::value && std::is_same<decltype(P() | P()), T>::value, "inner products");
   static_assert(std::is_same<decltype(P() * P()), M>::value && std::is_same<decltype(L() * L()), M>::value &&
                 std::is_same<decltype(X() * X()), M>::value && std::is_same<decltype(M() * M()), M>::value &&
+                std::is_same<decltype(P() * X()), M>::value && std::is_same<decltype(X() * P()), M>::value &&
                 std::is_same<decltype(tp::rotor<T>() * tp::translator<T>()), M>::value, "even products are motors");
   static_assert(std::is_same<decltype(!P()), X>::value && std::is_same<decltype(!X()), P>::value && std::is_same<decltype(~M()), M>::value, "involutions");
   random_source<T> rng(1702);
@@ -146,6 +147,8 @@ TEMPLATE_TEST_CASE("typed products follow the grades and equal the engine", "[pg
     CHECK(close_el(a * b, M::from_multivector(A * B), tol));
     CHECK(close_el(l * k, M::from_multivector(Lm * Km), tol));
     CHECK(close_el(p * q, M::from_multivector(Pm * Qm), tol));
+    CHECK(close_el(a * p, M::from_multivector(A * Pm), tol));
+    CHECK(close_el(p * a, M::from_multivector(Pm * A), tol));
     CHECK(close_el(m * n, M::from_multivector(Mm * Nm), T(4) * tol));
     CHECK(close_el(~m, M::from_multivector(clifford::reverse(Mm)), T(0)));
     CHECK(close_el(!a, X::from_multivector(clifford::dual(A)), T(0)));
@@ -182,6 +185,8 @@ TEMPLATE_TEST_CASE("typed products match klein", "[pga]", float, double) {
   CHECK(close_el(l | p, tp::plane<T>(T(2.5), T(-2.5), T(-1.5), T(-6.75)), tol));
   CHECK(close_el(p | l, tp::plane<T>(T(2.5), T(-2.5), T(-1.5), T(-6.75)), tol));
   CHECK(close_motor(a * b, {-0.5, 5, -1.5, 2, 1.25, 3.5, -0.5, 0}, tol));
+  CHECK(close_motor(a * p, {0, 1, 2, -1, 1, 1.5, 4, -3}, tol));
+  CHECK(close_motor(p * a, {0, 1, 2, -1, 1, 1.5, 4, 3}, tol));
   // klein's line * line exchanges the e23 and e12 coefficients (its e23 * e31 is −e23; the
   // algebra gives e2 e3 e3 e1 = −e12): klein printed (−1, 7.5, 1, 5.5, …).
   CHECK(close_motor(l * bv, {-1, 5.5, 1, 7.5, -9.30000019, 5.05000019, 6, -7.75}, tol));

@@ -19,7 +19,7 @@ int main() {
   P("p&q", p & q); P("p&bv", p & bv);
   std::printf("a|b: %.9g  l|bv: %.9g  p|q: %.9g\n", a | b, l | bv, p | q);
   P("a|l", a | l); P("l|a", l | a); P("p|a", p | a); P("a|p", a | p); P("l|p", l | p); P("p|l", p | l);
-  P("a*b", a * b); P("l*bv", l * bv);
+  P("a*b", a * b); P("a*p", a * p); P("p*a", p * a); P("l*bv", l * bv);
   motor ab = a * b; (void)ab;
   translator pq = p * q; std::printf("p*q translator e01,e02,e03: %.9g, %.9g, %.9g\n", pq.e01(), pq.e02(), pq.e03());
   motor m = rotor{1.1f, 1.f, -2.f, 0.5f} * translator{1.5f, 0.3f, -0.2f, 1.f};

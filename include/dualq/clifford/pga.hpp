@@ -12,7 +12,7 @@
 //   ^ meet     plane ^ plane → line,  line ^ plane → point,  plane ^ point → T (e0123)
 //   & join     point & point → line,  point & line → plane
 //   | inner    plane | plane → T,  plane | line → plane,  point | plane → line, …
-//   * product  plane * plane, line * line, point * point, motor * motor → motor
+//   * product  plane * plane, line * line, point * point, plane * point, motor * motor → motor
 //   / division x / y = x * inverse(y) → motor;   ~ reverse;   ! the duality D (spec II 2.4)
 //   m(x)       the sandwich m x m̃ on planes, lines, points, directions, and arrays of them
 //
@@ -324,6 +324,10 @@ template <class T> constexpr plane<T> operator|(const point<T>& p, const line<T>
 template <class T> constexpr motor<T> operator*(const plane<T>& a, const plane<T>& b) noexcept { return motor<T>::from_multivector(a.to_multivector() * b.to_multivector()); }
 template <class T> constexpr motor<T> operator*(const line<T>& a, const line<T>& b) noexcept { return motor<T>::from_multivector(a.to_multivector() * b.to_multivector()); }
 template <class T> constexpr motor<T> operator*(const point<T>& a, const point<T>& b) noexcept { return motor<T>::from_multivector(a.to_multivector() * b.to_multivector()); }
+/// The geometric product of a plane and a point (grades 2 and 4): an even element, the line
+/// through P perpendicular to a plus (a ∧ P) e0123 (klein's plane * point).
+template <class T> constexpr motor<T> operator*(const plane<T>& a, const point<T>& p) noexcept { return motor<T>::from_multivector(a.to_multivector() * p.to_multivector()); }
+template <class T> constexpr motor<T> operator*(const point<T>& p, const plane<T>& a) noexcept { return motor<T>::from_multivector(p.to_multivector() * a.to_multivector()); }
 /// The product of two motors: applies b first, then a; = φ(φ⁻¹(a) φ⁻¹(b)) (spec II 2.1).
 template <class T> constexpr motor<T> operator*(const motor<T>& a, const motor<T>& b) noexcept { return motor<T>(a.value * b.value); }
 
