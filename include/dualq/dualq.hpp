@@ -13,6 +13,7 @@
 #include "screw.hpp"
 #include "motion.hpp"
 #include "interpolation.hpp"
+#include "motion_parameters.hpp"
 #include "perspective.hpp"
 #include "visualization.hpp"
 #include "convert.hpp"
@@ -20,4 +21,5 @@
 #include "clifford/laurent.hpp"
 #include "clifford/plane_model.hpp"
 #include "clifford/point_model.hpp"
+#include "clifford/pga.hpp"
 #include "io.hpp"
