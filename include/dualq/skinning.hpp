@@ -1130,7 +1130,7 @@ DUALQ_SKINNING_INLINE void store_attribute(const strided_span<float>& s, std::si
   to_rows(v.x, v.y, v.z, v.z, rows);
   unsigned char* base = reinterpret_cast<unsigned char*>(s.at(first));
   for (std::size_t l = 0; l < lanes; ++l)
-    if (write & (1U << l)) store3(reinterpret_cast<float*>(base + l * s.stride_bytes), rows[l]);
+    if ((write & (1U << l)) != 0U) store3(reinterpret_cast<float*>(base + l * s.stride_bytes), rows[l]);
 }
 
 /// Moves the attributes of a group by per-lane maps and stores the lanes in `write`.
@@ -1159,7 +1159,7 @@ DUALQ_SKINNING_INLINE void store_group(const Job& job, const G& g, unsigned writ
     to_rows(t.x, t.y, t.z, handedness, rows);
     unsigned char* base = reinterpret_cast<unsigned char*>(job.out_tangents.at(g.first));
     for (std::size_t l = 0; l < lanes; ++l)
-      if (write & (1U << l)) _mm_storeu_ps(reinterpret_cast<float*>(base + l * job.out_tangents.stride_bytes), rows[l]);
+      if ((write & (1U << l)) != 0U) _mm_storeu_ps(reinterpret_cast<float*>(base + l * job.out_tangents.stride_bytes), rows[l]);
   }
 }
 
@@ -1215,7 +1215,7 @@ std::size_t skin_dqs(const Job& job, std::size_t first, std::size_t last) noexce
         },
         [&](const vec3v& x) { return rotate(w, u, k2, x); });
     for (std::size_t l = 0; l < n; ++l)
-      if (bad & (1U << l)) { copy_vertex(job, v + l); ++bad_count; }
+      if ((bad & (1U << l)) != 0U) { copy_vertex(job, v + l); ++bad_count; }
   }
   return bad_count;
 }
@@ -1292,7 +1292,7 @@ std::size_t skin_lbs(const Job& job, std::size_t first, std::size_t last) noexce
         },
         linear);
     for (std::size_t l = 0; l < n; ++l)
-      if (bad & (1U << l)) { copy_vertex(job, v + l); ++bad_count; }
+      if ((bad & (1U << l)) != 0U) { copy_vertex(job, v + l); ++bad_count; }
   }
   return bad_count;
 }
