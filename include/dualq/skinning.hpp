@@ -15,14 +15,16 @@
 //   • Zero-weight slots (padding) are ignored entirely, also by the sign rule. Σ wᵢ = 0 is bad.
 //   • Sign rule: the pivot d is the slot with the largest weight (the first on ties); each
 //     qᵢ = palette[jᵢ] is replaced by −qᵢ when qᵢ.real · q_d.real < 0 (4-D dot).
-//   • b = Σ wᵢ q̂ᵢ;  n = |b.real|;  c0 = b.real / n = (w, v);  c1 = b.dual / n = (s, t).
-//     n = 0 (antipodal influences cancel) is bad.
+//   • b = Σ (wᵢ/Σw) q̂ᵢ;  n = |b.real|;  c0 = b.real / n = (w, v);  c1 = b.dual / n = (s, t).
+//     (Dividing by Σw first changes nothing after the division by n, and keeps b from
+//     overflowing for huge weights.) n = 0 is bad; with the sign rule and a unit palette
+//     n ≥ w_d/Σw ≥ 1/8, so antipodal influences (q, −q) are aligned, never cancelled.
 //   • Position:  p′ = p + 2 v×(v×p + w p) + 2 (w t − s v + v×t)
 //     = rotate(c0, p) + translation_part(c) — equal to transform(normalize(b), point p): the
 //     scalar part of c1 c0* is dropped, which is the same as first making c0·c1 = 0 (§1.5.2).
 //   • Normal and tangent xyz: rotated by c0 only, n′ = n + 2 v×(v×n + w n); tangent w (the
 //     handedness sign) copied unchanged. Normals are not renormalized (rotations keep lengths).
-// LBS (a skinning_matrix palette): M = Σ wᵢ Mᵢ / Σ wᵢ, p′ = M (p; 1), normal and tangent xyz by
+// LBS (a skinning_matrix palette): M = Σ (wᵢ/Σw) Mᵢ, p′ = M (p; 1), normal and tangent xyz by
 // the 3x3 block of M (not renormalized, as engines do), tangent w copied.
 //
 // ---- the API ----------------------------------------------------------------------------------
