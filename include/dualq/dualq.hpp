@@ -1,5 +1,5 @@
 // dualq/dualq.hpp — the umbrella header: everything except the optional glm.hpp (which
-// includes GLM) and the opt-in batch.hpp (SIMD batches).
+// includes GLM) and the opt-in batch.hpp (SIMD batches) and skinning.hpp (SIMD skinning).
 #pragma once
 
 #include "config.hpp"
