@@ -35,6 +35,9 @@
 //                                   influence_count, palette, palette_size, optional
 //                                   palette_scale, joint_indices, joint_weights, in/out positions,
 //                                   normals, tangents; validate(), range(first, count)
+//   dqs_job<T, JointIndex, Weight>, lbs_job<T, JointIndex, Weight>   the two palette kinds
+//   skinning_result {error, vertex, joint}, skinning_error; palette_result {error, joint},
+//   palette_error                   the answers of the checked entry points (true on success)
 //   try_skin(job) -> skinning_result   checks everything first; on error writes nothing and names
 //                                      the first offending vertex (or joint)
 //   skin(job)                          asserts (DUALQ_ASSERT); never reads or writes outside the spans
@@ -1319,3 +1322,5 @@ std::size_t skin_dispatch(const Job& job) noexcept {
 }  // namespace detail
 
 }  // namespace dualq
+
+#undef DUALQ_SKINNING_INLINE
