@@ -15,14 +15,16 @@
 //   • Zero-weight slots (padding) are ignored entirely, also by the sign rule. Σ wᵢ = 0 is bad.
 //   • Sign rule: the pivot d is the slot with the largest weight (the first on ties); each
 //     qᵢ = palette[jᵢ] is replaced by −qᵢ when qᵢ.real · q_d.real < 0 (4-D dot).
-//   • b = Σ wᵢ q̂ᵢ;  n = |b.real|;  c0 = b.real / n = (w, v);  c1 = b.dual / n = (s, t).
-//     n = 0 (antipodal influences cancel) is bad.
+//   • b = Σ (wᵢ/Σw) q̂ᵢ;  n = |b.real|;  c0 = b.real / n = (w, v);  c1 = b.dual / n = (s, t).
+//     (Dividing by Σw first changes nothing after the division by n, and keeps b from
+//     overflowing for huge weights.) n = 0 is bad; with the sign rule and a unit palette
+//     n ≥ w_d/Σw ≥ 1/8, so antipodal influences (q, −q) are aligned, never cancelled.
 //   • Position:  p′ = p + 2 v×(v×p + w p) + 2 (w t − s v + v×t)
 //     = rotate(c0, p) + translation_part(c) — equal to transform(normalize(b), point p): the
 //     scalar part of c1 c0* is dropped, which is the same as first making c0·c1 = 0 (§1.5.2).
 //   • Normal and tangent xyz: rotated by c0 only, n′ = n + 2 v×(v×n + w n); tangent w (the
 //     handedness sign) copied unchanged. Normals are not renormalized (rotations keep lengths).
-// LBS (a skinning_matrix palette): M = Σ wᵢ Mᵢ / Σ wᵢ, p′ = M (p; 1), normal and tangent xyz by
+// LBS (a skinning_matrix palette): M = Σ (wᵢ/Σw) Mᵢ, p′ = M (p; 1), normal and tangent xyz by
 // the 3x3 block of M (not renormalized, as engines do), tangent w copied.
 //
 // ---- the API ----------------------------------------------------------------------------------
@@ -33,6 +35,9 @@
 //                                   influence_count, palette, palette_size, optional
 //                                   palette_scale, joint_indices, joint_weights, in/out positions,
 //                                   normals, tangents; validate(), range(first, count)
+//   dqs_job<T, JointIndex, Weight>, lbs_job<T, JointIndex, Weight>   the two palette kinds
+//   skinning_result {error, vertex, joint}, skinning_error; palette_result {error, joint},
+//   palette_error                   the answers of the checked entry points (true on success)
 //   try_skin(job) -> skinning_result   checks everything first; on error writes nothing and names
 //                                      the first offending vertex (or joint)
 //   skin(job)                          asserts (DUALQ_ASSERT); never reads or writes outside the spans
@@ -1130,7 +1135,7 @@ DUALQ_SKINNING_INLINE void store_attribute(const strided_span<float>& s, std::si
   to_rows(v.x, v.y, v.z, v.z, rows);
   unsigned char* base = reinterpret_cast<unsigned char*>(s.at(first));
   for (std::size_t l = 0; l < lanes; ++l)
-    if (write & (1U << l)) store3(reinterpret_cast<float*>(base + l * s.stride_bytes), rows[l]);
+    if ((write & (1U << l)) != 0U) store3(reinterpret_cast<float*>(base + l * s.stride_bytes), rows[l]);
 }
 
 /// Moves the attributes of a group by per-lane maps and stores the lanes in `write`.
@@ -1159,7 +1164,7 @@ DUALQ_SKINNING_INLINE void store_group(const Job& job, const G& g, unsigned writ
     to_rows(t.x, t.y, t.z, handedness, rows);
     unsigned char* base = reinterpret_cast<unsigned char*>(job.out_tangents.at(g.first));
     for (std::size_t l = 0; l < lanes; ++l)
-      if (write & (1U << l)) _mm_storeu_ps(reinterpret_cast<float*>(base + l * job.out_tangents.stride_bytes), rows[l]);
+      if ((write & (1U << l)) != 0U) _mm_storeu_ps(reinterpret_cast<float*>(base + l * job.out_tangents.stride_bytes), rows[l]);
   }
 }
 
@@ -1215,7 +1220,7 @@ std::size_t skin_dqs(const Job& job, std::size_t first, std::size_t last) noexce
         },
         [&](const vec3v& x) { return rotate(w, u, k2, x); });
     for (std::size_t l = 0; l < n; ++l)
-      if (bad & (1U << l)) { copy_vertex(job, v + l); ++bad_count; }
+      if ((bad & (1U << l)) != 0U) { copy_vertex(job, v + l); ++bad_count; }
   }
   return bad_count;
 }
@@ -1292,7 +1297,7 @@ std::size_t skin_lbs(const Job& job, std::size_t first, std::size_t last) noexce
         },
         linear);
     for (std::size_t l = 0; l < n; ++l)
-      if (bad & (1U << l)) { copy_vertex(job, v + l); ++bad_count; }
+      if ((bad & (1U << l)) != 0U) { copy_vertex(job, v + l); ++bad_count; }
   }
   return bad_count;
 }
@@ -1317,3 +1322,5 @@ std::size_t skin_dispatch(const Job& job) noexcept {
 }  // namespace detail
 
 }  // namespace dualq
+
+#undef DUALQ_SKINNING_INLINE
