@@ -9,8 +9,10 @@
 #include <type_traits>
 
 #include <dualq/batch.hpp>
+#include <dualq/skinning.hpp>
 #include <dualq/dualq.hpp>
 #include <dualq/glm.hpp>
+#include <dualq/glsl.hpp>
 #include <dualq/io.hpp>
 #include <dualq/clifford/io.hpp>
 
