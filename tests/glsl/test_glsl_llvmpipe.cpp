@@ -530,7 +530,9 @@ TEST_CASE("glsl: blend", "[glsl]") {
       continue;
     }
     REQUIRE(cpu.has_value());
-    const blend_scale s = scales_of(cases[i].first, cases[i].second, 0);
+    // The sign pivot of dualq::blend: the dominant influence (largest |weight|).
+    const blend_scale s = scales_of(cases[i].first, cases[i].second,
+                                    dualq::detail::dominant_influence(cases[i].second.data(), cases[i].second.size()));
     blended(out.d(i, 0).real, cpu->real, s.amplification, i, "real");
     blended(out.d(i, 0).dual, cpu->dual, s.dual_sum + s.amplification * s.dual_ratio, i, "dual");
   }
