@@ -437,3 +437,20 @@ TEMPLATE_TEST_CASE("components near the largest finite value", "[extremes][fuzz]
   const T far = maximum<T> * T(0.75);
   CHECK_FALSE(try_distance(point<T>::at({far, T(0), T(0)}), point<T>::at({-far, T(0), T(0)})).has_value());
 }
+
+TEMPLATE_TEST_CASE("is_unit and try_norm with dual parts at the ends of the range", "[extremes][is_unit][fuzz]", float, double) {
+  using T = TestType;
+  // q1 with components near max: |q1| = 1.13 max overflows, q0·q1 = 0.8 max is far from 0.
+  const T big = maximum<T> * T(0.8);
+  const dual_quaternion<T> q{quaternion<T>::identity(), {big, big, T(0), T(0)}};
+  CHECK_FALSE(is_unit(q));
+  // Orthogonal to q0 it is unit (q0·q1 = 0), even though |q1| overflows.
+  CHECK(is_unit(dual_quaternion<T>{quaternion<T>::identity(), {T(0), big, big, T(0)}}));
+  // |q1|² underflows to 0 although q1 ≠ 0: (q0·q1)/|q0| is still exact, s O + ε t O gives t.
+  const bool single = std::is_same<T, float>::value;
+  const T s = single ? T(1e-12) : T(1e-71), t = single ? T(1e-25) : T(5e-251);
+  const auto n = try_norm(dual_quaternion<T>{{s, T(0), T(0), T(0)}, {t, T(0), T(0), T(0)}});
+  REQUIRE(n.has_value());
+  CHECK(close(n->real, s, T(2) * epsilon<T> * s));
+  CHECK(close(n->dual, t, T(4) * epsilon<T> * t));
+}

@@ -329,7 +329,7 @@ inline batch<T, N>& operator*=(batch<T, N>& p, const batch<T, N>& q) noexcept {
 ///   n̂ = q0/|q0| + ε (q1 − (q0·q1)/|q0|² q0)/|q0|,
 /// which restores both unit conditions |q0| = 1 and q0·q1 = 0 in one pass (one square root
 /// and one division per lane; the second division is folded into 1/|q0|²). Lanes that fail
-/// the scalar fast path's range check (detail::is_comfortable: tiny, huge or non-finite
+/// the scalar fast path's range check (detail::has_comfortable_parts: tiny, huge or non-finite
 /// parts) are renormalized one by one on exactly rescaled parts, as the scalar
 /// try_normalize does, so every lane equals the scalar normalize up to rounding.
 /// Precondition: every lane has q0 ≠ 0 and is finite (asserted once for the batch; a failing
@@ -342,14 +342,15 @@ batch<T, N> normalize(const batch<T, N>& q) noexcept {
     // Vector path for batches whose lanes all pass the range check (the normal case).
     using V = typename chunk::type;
     constexpr T limit = detail::comfortable_square_limit<T>();
-    // detail::is_comfortable lane-wise, as a vector mask (all bits set where it holds).
+    // detail::has_comfortable_parts lane-wise, as a vector mask (all bits set where it holds).
     using mask = decltype(V{} < V{});
     mask comfortable = V{} == V{};
     for (std::size_t first = 0; first < N; first += chunk::lanes) {
       const auto v = detail::load_values<V>(q, first);
       const V n2 = detail::real_norm_squared(v);
       const V d2 = detail::dual_norm_squared(v);
-      comfortable &= (n2 >= T(1) / limit) & (n2 <= limit) & (d2 <= limit);
+      const auto dual_zero = (v.dual_w == T(0)) & (v.dual_x == T(0)) & (v.dual_y == T(0)) & (v.dual_z == T(0));
+      comfortable &= (n2 >= T(1) / limit) & (n2 <= limit) & (dual_zero | ((d2 >= T(1) / limit) & (d2 <= limit)));
       const V inverse_n = T(1) / detail::sqrt_vector<V, T>(n2);
       detail::store_values(r, first, detail::renormalized(v, inverse_n, detail::real_dot_dual(v)));
     }
@@ -363,7 +364,7 @@ batch<T, N> normalize(const batch<T, N>& q) noexcept {
   for (std::size_t i = 0; i < N; ++i) {
     const auto v = detail::lane_values(q, i);
     const T n2 = detail::real_norm_squared(v);
-    if (detail::is_comfortable(n2, detail::dual_norm_squared(v))) {
+    if (detail::has_comfortable_parts(q.lane(i), n2, detail::dual_norm_squared(v))) {
       detail::set_lane_values(r, i, detail::renormalized(v, T(1) / std::sqrt(n2), detail::real_dot_dual(v)));
       continue;
     }

@@ -71,15 +71,14 @@ constexpr T comfortable_square_limit() noexcept {
   for (int k = 0; k < std::numeric_limits<T>::max_exponent / 2; ++k) x *= T(2);
   return x;
 }
-/// The cheap range check of the fast paths of dual quaternion norms, inverses and
-/// renormalizations: |q0|² = n2 in [2^(−e/2), 2^(e/2)] and |q1|² = d2 ≤ 2^(e/2). Then
-/// |q0| and |q1| lie within 2^(±e/4), so q0·q1, |q1|/|q0| and |q1|/|q0|² are all finite
-/// and the direct formulas are exact to rounding. False for NaN and ∞ as well, so the
-/// rescaled path decides those cases.
+/// The cheap range check of the fast paths of norms, inverses and renormalizations: a sum of
+/// squares in [2^(−e/2), 2^(e/2)]. For |q0|² and |q1|² both in it, |q0| and |q1| lie within
+/// 2^(±e/4), so q0·q1, |q1|/|q0| and |q1|/|q0|² are finite normal numbers and the direct
+/// formulas are exact to rounding. False for 0, NaN and ∞, so the rescaled path decides those.
 template <class T>
-constexpr bool is_comfortable(T n2, T d2) noexcept {
+constexpr bool is_comfortable_square(T x) noexcept {
   constexpr T limit = comfortable_square_limit<T>();
-  return n2 >= T(1) / limit && n2 <= limit && d2 <= limit;
+  return x >= T(1) / limit && x <= limit;
 }
 /// The power of two 2^k with 2^k ≤ max|c| < 2^(k+1) (k from frexp; it never overflows, even
 /// for max|c| near the largest finite value), or 0 when every c is 0, or the non-finite value

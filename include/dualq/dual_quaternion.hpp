@@ -133,6 +133,14 @@ T real_part_scale(const dual_quaternion<T>& q) noexcept {
   return power_of_two_scale(components);
 }
 template <class T> bool is_usable_scale(T scale) noexcept { return scale > T(0) && scale <= std::numeric_limits<T>::max(); }
+/// Whether the direct formulas of the norm, inverse and renormalization are exact to rounding
+/// for q with n2 = |q0|², d2 = |q1|²: both in the comfortable range (is_comfortable_square),
+/// or q1 = 0 exactly (pure rotations; an underflowed d2 = 0 of a tiny q1 ≠ 0 does not count).
+template <class T>
+constexpr bool has_comfortable_parts(const dual_quaternion<T>& q, T n2, T d2) noexcept {
+  return is_comfortable_square(n2) &&
+         (is_comfortable_square(d2) || (d2 == T(0) && q.dual.w == T(0) && q.dual.x == T(0) && q.dual.y == T(0) && q.dual.z == T(0)));
+}
 /// 2ᵏ q, exact (std::scalbn per component; over- and underflows only if the result does).
 template <class T>
 quaternion<T> scaled_by_power_of_two(const quaternion<T>& q, int k) noexcept {
@@ -181,12 +189,12 @@ DUALQ_SLOW_PATH std::optional<dual_quaternion<T>> rescaled_normalize(const dual_
 }  // namespace detail
 
 /// |q̂| = |q0| + (q0·q1)/|q0| ε, or empty when q0 = 0 (or q̂ is not finite, or the result
-/// is not representable). Outside the comfortable range (see detail::is_comfortable) it is
+/// is not representable). Outside the comfortable range (see detail::has_comfortable_parts) it is
 /// computed on exactly rescaled parts: |q̂| = 2ʲ |q0′| + ε 2ᵏ (q0′·q1′)/|q0′|.
 template <class T>
 std::optional<dual_number<T>> try_norm(const dual_quaternion<T>& q) noexcept {
   const T n2 = dot(q.real, q.real);
-  if (detail::is_comfortable(n2, dot(q.dual, q.dual))) {
+  if (detail::has_comfortable_parts(q, n2, dot(q.dual, q.dual))) {
     const T n = std::sqrt(n2);
     return dual_number<T>{n, dot(q.real, q.dual) / n};
   }
@@ -207,12 +215,12 @@ dual_number<T> norm(const dual_quaternion<T>& q) noexcept {
 
 /// q̂⁻¹ = q0⁻¹ − ε q0⁻¹ q1 q0⁻¹ = q̂*/|q̂|², or empty when q0 = 0 (then every product has
 /// zero real part and no inverse exists), q̂ is not finite, or the inverse is not
-/// representable. Outside the comfortable range (see detail::is_comfortable) it is computed
+/// representable. Outside the comfortable range (see detail::has_comfortable_parts) it is computed
 /// on exactly rescaled parts: q̂⁻¹ = 2⁻ʲ q0′⁻¹ − ε 2^(k−2j) q0′⁻¹ q1′ q0′⁻¹.
 template <class T>
 constexpr std::optional<dual_quaternion<T>> try_inverse(const dual_quaternion<T>& q) noexcept {
   const T n2 = norm_squared(q.real);
-  if (detail::is_comfortable(n2, norm_squared(q.dual))) {
+  if (detail::has_comfortable_parts(q, n2, norm_squared(q.dual))) {
     const quaternion<T> inverse_real = conjugate(q.real) / n2;
     return dual_quaternion<T>{inverse_real, -(inverse_real * q.dual * inverse_real)};
   }
@@ -238,7 +246,7 @@ constexpr dual_quaternion<T> inverse(const dual_quaternion<T>& q) noexcept {
 /// The second condition scales with the dual part: a motion with translation t has
 /// |q1| = |t|/2, and rounding leaves q0·q1 ≈ ε |q1|, so an absolute bound would reject
 /// correctly rounded motions with large translations. It compares squares only where they
-/// cannot overflow (|q1|² ≤ 2^(e/2)); beyond, |q1| is the rescaled norm.
+/// cannot overflow (|q1|² ≤ 2^(e/2)); beyond, q1 is divided by an exact power of two first.
 template <class T>
 bool is_unit(const dual_quaternion<T>& q, T tolerance = default_tolerance<T>) noexcept {
   if (!(std::fabs(dot(q.real, q.real) - T(1)) <= T(2) * tolerance)) return false;
@@ -246,7 +254,13 @@ bool is_unit(const dual_quaternion<T>& q, T tolerance = default_tolerance<T>) no
   const T dual_size_squared = dot(q.dual, q.dual);
   if (dual_size_squared <= detail::comfortable_square_limit<T>())
     return orthogonality * orthogonality <= tolerance * tolerance * std::fmax(T(1), dual_size_squared);
-  return std::fabs(orthogonality) <= tolerance * norm(q.dual);
+  // A huge (or non-finite) q1: compare q0·(q1/s) with tol·|q1/s| for the exact power of two s
+  // ≤ max|q1ᵢ|, so that neither the dot product nor |q1| overflows.
+  const T components[4] = {q.dual.w, q.dual.x, q.dual.y, q.dual.z};
+  const T scale = detail::power_of_two_scale(components);
+  if (!detail::is_usable_scale(scale)) return false;
+  const quaternion<T> unit_sized = q.dual / scale;
+  return std::fabs(dot(q.real, unit_sized)) <= tolerance * norm(unit_sized);
 }
 
 // ---- renormalization (spec 1.5.2) ----------------------------------------------------------
@@ -255,13 +269,13 @@ bool is_unit(const dual_quaternion<T>& q, T tolerance = default_tolerance<T>) no
 /// unit, renormalization is idempotent, and n̂ moves points and planes exactly as q̂ does
 /// (q̂ X q̂† = |q0|² n̂ X n̂†). It is not the Euclidean-nearest unit dual quaternion of R⁸
 /// (Goldman, §1.5.2); it is the one with the same action. Fast path: the direct formula,
-/// taken when |q0|² and |q1|² pass one cheap range check (detail::is_comfortable); every
+/// taken when |q0|² and |q1|² pass one cheap range check (detail::has_comfortable_parts); every
 /// other finite q̂ with q0 ≠ 0 is renormalized on exactly rescaled parts
 /// (detail::rescaled_normalize), so the result is exact to rounding wherever it exists.
 template <class T>
 std::optional<dual_quaternion<T>> try_normalize(const dual_quaternion<T>& q) noexcept {
   const T n2 = dot(q.real, q.real);
-  if (detail::is_comfortable(n2, dot(q.dual, q.dual))) return detail::renormalized(q, n2);
+  if (detail::has_comfortable_parts(q, n2, dot(q.dual, q.dual))) return detail::renormalized(q, n2);
   return detail::rescaled_normalize(q);
 }
 /// The renormalized q̂/|q̂| (see try_normalize). Precondition: q0 ≠ 0, q̂ finite (asserted;

@@ -1,7 +1,10 @@
 // tests/fuzz/fuzz_normalize.cpp — try_normalize of dual quaternions, quaternions, vectors and
 // lines (spec 1.5.2, 1.3.3). Invariants: no UB; a non-empty result is finite, unit and
 // idempotent, and moves points exactly as the input does (q̂ X q̂† = |q0|² n̂ X n̂†); empty only
-// for a zero or non-finite real part, or when the normalized dual part overflows.
+// for a zero or non-finite real part, or when the normalized dual part overflows. With q0 and q1
+// scaled independently over the whole range: try_normalize, try_norm, try_inverse empty or
+// finite, engaged and accurate (long double reference) whenever the result is representable,
+// and is_unit accepts only what satisfies the exact unit conditions.
 #include <dualq/geometry.hpp>
 #include <dualq/motion.hpp>
 
@@ -83,6 +86,48 @@ void check(dualq::fuzz::byte_reader& in) {
       FUZZ_CHECK(fuzz::finite(u->direction), "line direction not finite");
       FUZZ_CHECK(std::fabs(length(u->direction) - T(1)) <= T(4) * eps, "line not unit");
     }
+  }
+
+  // Independent scales of q0 and q1 over the whole range (the direct formulas' products
+  // q0·q1, |q1|² and |q1|/|q0|² over- or underflow there): every checked twin is empty or
+  // finite; try_normalize is engaged whenever n̂ is representable and then unit; try_norm
+  // matches a long double evaluation; is_unit agrees with the exact conditions.
+  const T s0 = in.extreme<T>(), s1 = in.extreme<T>();
+  const dual_quaternion<T> w{s0 * in.any_quaternion<T>(-1, 0), s1 * in.any_quaternion<T>(-1, 0)};
+  const auto wn = try_normalize(w);
+  FUZZ_CHECK_ENGAGED_FINITE(wn, "try_normalize of independently scaled parts");
+  const auto wnorm = try_norm(w);
+  FUZZ_CHECK_ENGAGED_FINITE(wnorm, "try_norm of independently scaled parts");
+  const auto winv = try_inverse(w);
+  FUZZ_CHECK_ENGAGED_FINITE(winv, "try_inverse of independently scaled parts");
+  using wide = long double;
+  const auto wide_dot = [](const quaternion<T>& a, const quaternion<T>& b) {
+    return wide(a.w) * wide(b.w) + wide(a.x) * wide(b.x) + wide(a.y) * wide(b.y) + wide(a.z) * wide(b.z);
+  };
+  const wide n0 = std::sqrt(wide_dot(w.real, w.real)), n1 = std::sqrt(wide_dot(w.dual, w.dual));
+  const wide biggest = wide(std::numeric_limits<T>::max()) / 16, smallest = wide(std::numeric_limits<T>::min()) * 16;
+  // Representable and accurate: |q0|, |q1|/|q0| inside the range with margin (x86 long double
+  // has the range to evaluate them), and q0 normal-sized enough to carry its digits.
+  const bool inside = fuzz::finite(w) && n0 >= smallest && n0 <= biggest && n1 / n0 <= biggest && (n1 == 0 || n1 >= smallest);
+  if (inside && sizeof(long double) > sizeof(double)) {
+    FUZZ_CHECK(wn.has_value(), "try_normalize empty although the result is representable");
+    FUZZ_CHECK(std::fabs(norm(wn->real) - T(1)) <= T(8) * eps, "not unit");
+    const wide expected_dual = wide_dot(w.real, w.dual) / n0;
+    if (std::fabs(expected_dual) <= biggest) {  // (q0·q1)/|q0| ≤ |q1| may exceed the range
+      FUZZ_CHECK(wnorm.has_value(), "try_norm empty although representable: n0 %Lg n1 %Lg", n0, n1);
+      FUZZ_CHECK(std::fabs(wide(wnorm->real) - n0) <= wide(4 * eps) * n0, "|q0| off");
+      FUZZ_CHECK(std::fabs(wide(wnorm->dual) - expected_dual) <= wide(16 * eps) * n1, "(q0.q1)/|q0| off: %Lg vs %Lg, n0 %Lg n1 %Lg",
+                 wide(wnorm->dual), expected_dual, n0, n1);
+    }
+  }
+  // is_unit: accepted only if the exact conditions hold with the tolerance (and a rounding margin).
+  const dual_quaternion<T> u{w.real / T(std::fmax(T(n0), std::numeric_limits<T>::min())), w.dual};
+  if (fuzz::finite(u) && is_unit(u)) {
+    const wide un0 = std::sqrt(wide_dot(u.real, u.real)), un1 = std::sqrt(wide_dot(u.dual, u.dual));
+    const wide tol = wide(default_tolerance<T>);
+    FUZZ_CHECK(std::fabs(un0 * un0 - 1) <= 2 * tol + 8 * wide(eps), "is_unit accepted |q0| = %Lg", un0);
+    FUZZ_CHECK(std::fabs(wide_dot(u.real, u.dual)) <= (tol + 8 * wide(eps)) * std::fmax(wide(1), un1), "is_unit accepted q0.q1 = %Lg",
+               wide_dot(u.real, u.dual));
   }
 }
 

@@ -4,6 +4,8 @@
 // an independent long double h, up to a factor 2 of slack on the threshold); a built map has
 // h equal to the independent one to rounding, finite images of finite points, projection
 // images on the screen, the eye's image empty (try_apply), and screen points fixed by both maps.
+// With every component anywhere in the range: empty or finite builders and images, and an eye
+// exactly on the screen always rejected.
 #include <dualq/perspective.hpp>
 
 #include "fuzz_support.hpp"
@@ -22,6 +24,24 @@ void check(dualq::fuzz::byte_reader& in) {
     const plane<T> screen{{in.raw<T>(), in.raw<T>(), in.raw<T>()}, in.raw<T>()};
     if (const auto p = perspective<T>::try_projection(eye, screen)) FUZZ_CHECK(std::isfinite(p->height()), "raw: infinite h");
     (void)perspective<T>::try_pseudo(eye, screen);
+    return;
+  }
+  if (in.choice(4) == 0) {
+    // Every component anywhere in the range (extreme()): the builders and try_apply are empty
+    // or finite; an eye exactly on the screen (E = Q) is always rejected, whatever the sizes.
+    const vec3<T> eye = in.extreme_vector<T>(), through = in.flag() ? eye : in.extreme_vector<T>();
+    const vec3<T> normal = in.extreme_vector<T>();
+    const point<T> x{in.extreme_vector<T>(), in.flag() ? T(1) : in.extreme<T>()};
+    for (const bool pseudo : {false, true}) {
+      const auto map = pseudo ? perspective<T>::try_pseudo(eye, through, normal) : perspective<T>::try_projection(eye, through, normal);
+      if (through == eye) FUZZ_CHECK(!map, "eye on the screen (E = Q) accepted, h = %g", static_cast<double>(map->height()));
+      if (!map) continue;
+      FUZZ_CHECK(std::isfinite(map->height()) && std::isfinite(T(1) / map->height()), "accepted a height without a finite inverse");
+      const auto image = map->try_apply(x);
+      if (image) FUZZ_CHECK(fuzz::finite(image->weighted_position) && std::isfinite(image->mass), "try_apply engaged but not finite");
+    }
+    const auto canonical = quaternion_perspective<T>::try_canonical(in.extreme<T>(), normal);
+    if (canonical) FUZZ_CHECK(fuzz::finite(canonical->eye()) && std::isfinite(canonical->height()), "try_canonical engaged but not finite");
     return;
   }
   // Magnitudes ≤ 1e4, normals down to 1e-6 (finding F5: |N|² or |E|² overflow/underflow beyond
