@@ -454,3 +454,19 @@ TEMPLATE_TEST_CASE("is_unit and try_norm with dual parts at the ends of the rang
   CHECK(close(n->real, s, T(2) * epsilon<T> * s));
   CHECK(close(n->dual, t, T(4) * epsilon<T> * t));
 }
+
+TEMPLATE_TEST_CASE("point-model perspective with a subnormal screen normal", "[extremes][point_model][perspective]", float, double) {
+  using T = TestType;
+  namespace pm = dualq::point_model;
+  // The screen through Q = (0.3, 0.7, 1.1) with the normal (3dm, 3dm, 3dm) ∥ (1, 1, 1): the plane
+  // x + y + z = 2.1 (N·Q with the subnormal N would round 0.9 dm to dm). Eye E = (0, 0, 5), point
+  // P = (1, 2, 3): h = (5 − 2.1)/√3, b = (6 − 2.1)/√3, and the projection is the homogeneous M/h
+  // image (P − (b/h) E ; 1 − b/h) with b/h = 3.9/2.9 (direct geometry).
+  const vec3<T> eye{T(0), T(0), T(5)}, through{T(0.3), T(0.7), T(1.1)};
+  const vec3<T> normal{T(3) * denorm<T>, T(3) * denorm<T>, T(3) * denorm<T>};
+  const auto image = pm::try_perspective(eye, through, normal, pm::point(vec3<T>{T(1), T(2), T(3)}));
+  REQUIRE(image.has_value());
+  const T ratio = (T(6) - (T(0.3) + T(0.7) + T(1.1))) / (T(5) - (T(0.3) + T(0.7) + T(1.1)));
+  const point<T> expected{{T(1), T(2), T(3) - ratio * T(5)}, T(1) - ratio};
+  CHECK(close(pm::extract_point(*image), expected, T(64) * epsilon<T>));  // a dozen roundings of values ≤ 7
+}
