@@ -131,8 +131,8 @@ TEMPLATE_TEST_CASE("sclerp: exact end points, constant screw velocity, extrapola
 
 TEMPLATE_TEST_CASE("sclerp agrees with the Python reference", "[interpolation][sclerp][reference]", double) {
   using T = TestType;
-  // refmath.dq_screw(0.7, 1.3, unit([0.3, 1, −0.2]), [1, −2, 0.5]) and
-  // refmath.dq_screw(2.9, −0.4, unit([−0.5, 0.1, 1]), [−1, 0.2, 2]); values printed by refmath.
+  // dq_screw(0.7, 1.3, unit([0.3, 1, −0.2]), [1, −2, 0.5]) and dq_screw(2.9, −0.4,
+  // unit([−0.5, 0.1, 1]), [−1, 0.2, 2]) of tests/reference/dualq_reference.py; values printed by it.
   const dual_quaternion<T> a = dual_quaternion<T>::screw(0.7, 1.3, line<T>::from_point_direction({1, -2, 0.5}, {0.3, 1, -0.2}));
   const dual_quaternion<T> b = dual_quaternion<T>::screw(2.9, -0.4, line<T>::from_point_direction({-1, 0.2, 2}, {-0.5, 0.1, 1}));
   const T tol = 64 * epsilon<T>;  // ~10 roundings of values ≤ 1
@@ -349,7 +349,7 @@ TEMPLATE_TEST_CASE("sclerp edge cases of spec 1.6: no NaN anywhere", "[interpola
   }
 }
 
-TEMPLATE_TEST_CASE("try_log / try_pow are empty exactly for q0 = 0 and the turn by 2π; log, pow, sclerp assert", "[interpolation][error]", float, double) {
+TEMPLATE_TEST_CASE("try_log / try_pow are empty exactly for q0 = 0 and the turn by 2π, log, pow, sclerp assert", "[interpolation][error]", float, double) {
   using T = TestType;
   dualq::test::random_source<T> rng(1607);
   const dual_quaternion<T> q = rng.rigid_motion(3);
@@ -440,7 +440,7 @@ TEMPLATE_TEST_CASE("blend (DLB): rigid, sign-aligned, equal to sclerp about one 
   CHECK(close(rotations.real, expected, T(8) * epsilon<T>));
 }
 
-TEMPLATE_TEST_CASE("try_blend is empty exactly when the weighted sum has zero real part; blend asserts", "[interpolation][blend][error]", float, double) {
+TEMPLATE_TEST_CASE("try_blend is empty exactly when the weighted sum has zero real part, blend asserts", "[interpolation][blend][error]", float, double) {
   using T = TestType;
   dualq::test::random_source<T> rng(1609);
   const dual_quaternion<T> a = rng.rigid_motion(3), b = rng.rigid_motion(3);
