@@ -124,7 +124,7 @@ struct exp_factor {
   explicit exp_factor(T exponent) noexcept : alpha(exponent), value(std::exp(exponent)) {}
   T times(T x, int s = 0) const noexcept {
     if (s == 0 && value >= std::numeric_limits<T>::min() && value <= std::numeric_limits<T>::max()) return value * x;
-    if (!(alpha == alpha) || x == T(0)) return alpha == alpha ? x : alpha;
+    if (std::isnan(alpha) || x == T(0)) return std::isnan(alpha) ? alpha : x;
     constexpr long double ln2 = 0.693147180559945309417232121458176568L;
     // Beyond ±2 (e_max − e_min + digits) ln 2 every nonzero product is already ±∞ or 0.
     constexpr long double bound = 2.0L * (std::numeric_limits<T>::max_exponent - std::numeric_limits<T>::min_exponent + std::numeric_limits<T>::digits) * ln2;
