@@ -293,10 +293,9 @@ std::size_t dominant_influence(const T* weights, std::size_t count) noexcept {
   T largest = T(0);
   for (std::size_t i = 0; i < count; ++i) {
     const T magnitude = std::fabs(weights[i]);
-    if (magnitude > largest) {
-      largest = magnitude;
-      dominant = i;
-    }
+    const bool larger = magnitude > largest;  // selects, not a branch: random weights would mispredict it
+    largest = larger ? magnitude : largest;
+    dominant = larger ? i : dominant;
   }
   return dominant;
 }
