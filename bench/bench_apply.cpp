@@ -4,7 +4,7 @@
 //   apply_1M/<T>/*       1 048 576 points streamed (12 / 24 MiB per array)
 // GLM sides: the affine 3x4 matrix (glm::mat4x3 * vec4(p, 1)), the full glm::mat4, and
 // glm::dualquat * vec3. dualq sides: the closed form R p + t per point (rotate + cached
-// translation_part, spec 1.4.1), transform_points (one conversion to an affine 3x4, then a
+// translation_part, Goldman §1.4.1), transform_points (one conversion to an affine 3x4, then a
 // vectorized loop, batch.hpp), and transform_points on SoA vec3_batch blocks. The streaming
 // bound is a plain copy loop out[i] = in[i] over the same arrays (same bytes read and written).
 #include <dualq/batch.hpp>

@@ -4,7 +4,7 @@
 //                          whose 8 components drifted by up to ±1e-3 (both unit conditions
 //                          broken: |q0| ≠ 1 and q0·q1 ≠ 0)
 // GLM side: glm::normalize(dualquat) = q / |q0|, which restores |q0| = 1 only.
-// dualq sides: normalize(dual_quaternion) (spec 1.5.2: restores |q0| = 1 and q0·q1 = 0) on an
+// dualq sides: normalize(dual_quaternion) (Goldman §1.5.2: restores |q0| = 1 and q0·q1 = 0) on an
 // array of structures, and normalize(batch) (the same formula, lane-wise) on SoA batches.
 // Both sides describe the same motion afterwards (the orthogonalization changes only the
 // scalar part of q1 q0*, not the translation 2 vec(q1 q0*)), which is what is compared.

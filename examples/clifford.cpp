@@ -3,13 +3,13 @@
 // The same screw motion and the same reflection applied to a point, a vector, a plane and a
 // line in
 //   * dual quaternions (Part I): points, vectors and planes move by q̂ X q̂†, lines by
-//     q̂ L q̂* (spec 1.4.1); reflections are −Π X* Π and Π L̄ Π̄ (spec 1.4.6);
+//     q̂ L q̂* (Goldman §1.4.1); reflections are −Π X* Π and Π L̄ Π̄ (Goldman §1.4.6);
 //   * the plane model Cl(3,0,1), e0² = 0 (Part II ch. 2): planes are vectors, lines
 //     bivectors, points trivectors, and EVERY element moves by the one sandwich R X R̃ with the
-//     motor R = φ(q̂) (φ: i, j, k ↦ −e23, −e31, −e12, ε ↦ −e0123, spec II 2.1);
+//     motor R = φ(q̂) (φ: i, j, k ↦ −e23, −e31, −e12, ε ↦ −e0123, Goldman Part II §2.1);
 //   * the point model, e0² = 1/ε (Part II ch. 3): points are vectors, lines joins of two
 //     points, planes joins of three; R = χ(q̂) acts by R X R̃ and the infinitesimals are
-//     discarded at the end (the standard part, spec II 3 "ε-bookkeeping").
+//     discarded at the end (the standard part, Goldman Part II §3 "ε-bookkeeping").
 // It also builds the line through two points (DQ join by duality; plane-model P ∨ Q; point-model
 // P ∧ Q) and the line where two planes meet (DQ formula; plane-model a ∧ b; point-model meet by
 // the duality D).
@@ -73,7 +73,7 @@ int main() {
   // The motion: a screw of 1.1 rad and slide 0.7 about the line through (0.5, −1, 0) along (1, 2, 2).
   const dualq::line<double> axis = dualq::line<double>::from_point_direction({0.5, -1, 0}, {1, 2, 2});
   const double angle = 1.1, slide = 0.7;
-  const dq q = dq::screw(angle, slide, axis);                          // spec 1.4.3
+  const dq q = dq::screw(angle, slide, axis);                          // Goldman §1.4.3
   const plane_model::multivector<double> motor = plane_model::motor(angle, slide, axis);  // φ(q̂)
   const point_model::multivector<double> rotor = point_model::motor(angle, slide, axis);  // χ(q̂)
 

@@ -1,11 +1,11 @@
 // examples/interpolation.cpp — ScLERP versus the two usual matrix-side interpolations.
 //
-// Two poses of a coordinate frame: A = the identity, B = a screw motion (spec 1.4.3): a turn
+// Two poses of a coordinate frame: A = the identity, B = a screw motion (Goldman §1.4.3): a turn
 // of 160° about the vertical line through (1.2, 0, 0) together with a slide of 2 along it.
 // Three ways to move from A to B:
 //
-// 1. ScLERP (spec 1.6.3): ScLERP(A, B; t) = A (A* B)^t, with (A* B)^t = cos(tθ̂/2) + sin(tθ̂/2) L̂
-//    (spec 1.6.2): the same screw axis L̂, the dual angle θ̂ = θ + ε d scaled by t. Every point
+// 1. ScLERP (Goldman §1.6.3): ScLERP(A, B; t) = A (A* B)^t, with (A* B)^t = cos(tθ̂/2) + sin(tθ̂/2) L̂
+//    (Goldman §1.6.2): the same screw axis L̂, the dual angle θ̂ = θ + ε d scaled by t. Every point
 //    of the frame moves on a helix about that axis at constant speed, and every value is a
 //    unit dual quaternion — a rigid motion.
 // 2. Naive matrix lerp: M(t) = (1 − t) M_A + t M_B. Not a rigid motion: halfway, the 3x3
@@ -67,7 +67,7 @@ int main() {
   const vec axis_point{1.2, 0, 0}, axis_direction{0, 0, 1};
   const dualq::line<double> axis = dualq::line<double>::from_point_direction(axis_point, axis_direction);
   const dq a = dq::identity();
-  const dq b = dq::screw(screw_angle, screw_slide, axis);  // cos(θ̂/2) + sin(θ̂/2) L̂, spec 1.4.3
+  const dq b = dq::screw(screw_angle, screw_slide, axis);  // cos(θ̂/2) + sin(θ̂/2) L̂, Goldman §1.4.3
   const glm::dmat4 ma = dualq::to_glm(dualq::to_mat4(a)), mb = dualq::to_glm(dualq::to_mat4(b));
 
   // The matrix-side ingredients of method 3: the rotation quaternions and translations.
@@ -96,7 +96,7 @@ int main() {
     const double t = static_cast<double>(i) / steps;
     const dq q = dualq::sclerp(a, b, t);
     const double unit_real = dualq::dot(q.real, q.real) - 1, unit_dual = dualq::dot(q.real, q.dual);
-    // Every value is unit (spec 1.6.3) and its matrix is rigid.
+    // Every value is unit (Goldman §1.6.3) and its matrix is rigid.
     const double tol = 64 * dualq::epsilon<double>;  // a few dozen roundings on values of size ~1
     if (!(std::fabs(unit_real) <= tol && std::fabs(unit_dual) <= tol && dualq::is_rigid(dualq::to_mat4(q), 1e-12)))
       sclerp_ok = false;

@@ -1,17 +1,17 @@
-// examples/perspective.cpp — perspective and pseudo-perspective from duality (spec 1.7).
+// examples/perspective.cpp — perspective and pseudo-perspective from duality (Goldman §1.7).
 //
 // A wireframe scene (five cubes on a ground grid) seen from an eye E through a screen plane S.
 //
-// * The perspective projection is built the book's way (spec 1.7.2–1.7.3): duality
+// * The perspective projection is built the book's way (Goldman §1.7.2–1.7.3): duality
 //   D(q0 + ε q1) = q1 + ε q0 does not commute with translations, and the "dual translation"
 //   D∘T_t∘D : m O + ε p ↦ (m − t·p) O + ε p is a shear that turns depth into mass. Moved to
 //   the foot F = E − hN of the eye,
-//       Pseudo = T_F ∘ D ∘ T_{N/h} ∘ D ∘ T_{−F}                (spec 1.7.4)
+//       Pseudo = T_F ∘ D ∘ T_{N/h} ∘ D ∘ T_{−F}                (Goldman §1.7.4)
 //   is the pseudo-perspective, and its orthogonal projection onto S = N − ε(N·Q),
-//       Persp(P) = (Y − S Y* S)/2,  Y = Pseudo(P)             (spec 1.7.3)
+//       Persp(P) = (Y − S Y* S)/2,  Y = Pseudo(P)             (Goldman §1.7.3)
 //   is the perspective. perspective<T>::apply_by_construction runs exactly these products.
 // * The same map as a 4x4 matrix: to_mat4() = M_persp/h with
-//       M_persp = [[h I − E Nᵀ, (N·Q) E], [−Nᵀ, N·E]]          (spec 1.7.3, column vectors)
+//       M_persp = [[h I − E Nᵀ, (N·Q) E], [−Nᵀ, N·E]]          (Goldman §1.7.3, column vectors)
 //   which we also build independently from that formula with GLM.
 //
 // The left panel of perspective.svg overlays the two projections (they must coincide). The
@@ -86,7 +86,7 @@ int main() {
               persp.foot().z);
 
   // ---- the 4x4 matrices -----------------------------------------------------------------------
-  // Independently from spec 1.7.3: M_persp = [[h I − E Nᵀ, (N·Q) E], [−Nᵀ, N·E]], then / h.
+  // Independently from Goldman §1.7.3: M_persp = [[h I − E Nᵀ, (N·Q) E], [−Nᵀ, N·E]], then / h.
   const glm::dvec3 e = dualq::to_glm(eye), n = dualq::to_glm(normal);
   const double n_dot_q = dot(normal, through), n_dot_e = dot(normal, eye);
   glm::dmat4 classical(0.0);
@@ -101,7 +101,7 @@ int main() {
   double matrix_difference = 0;
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r) matrix_difference = std::max(matrix_difference, std::fabs(matrix[c][r] - classical[c][r]));
-  std::printf("|to_mat4() - M_persp/h (built from the spec formula with GLM)| = %.1e\n", matrix_difference);
+  std::printf("|to_mat4() - M_persp/h (built from the book formula with GLM)| = %.1e\n", matrix_difference);
 
   // ---- project every vertex both ways -----------------------------------------------------------
   auto by_construction = [&](const vec& p) {  // the dual quaternion products of the book
@@ -111,7 +111,7 @@ int main() {
     const glm::dvec4 x = matrix * glm::dvec4(p.x, p.y, p.z, 1.0);
     return vec{x.x / x.w, x.y / x.w, x.z / x.w};
   };
-  const auto quaternion_form = dualq::quaternion_perspective<double>::general(eye, screen);  // spec 1.7.1
+  const auto quaternion_form = dualq::quaternion_perspective<double>::general(eye, screen);  // Goldman §1.7.1
   double projection_difference = 0, quaternion_difference = 0, ray_difference = 0, size = 0;
   for (const segment& s : scene)
     for (const vec& p : {s.a, s.b}) {
@@ -156,7 +156,7 @@ int main() {
 
   // ---- the picture ----------------------------------------------------------------------------
   svg::document doc(1240, 600);
-  doc.text(620, 24, "Perspective from duality and translations (spec 1.7): dual quaternion construction vs 4x4 matrix",
+  doc.text(620, 24, "Perspective from duality and translations (Goldman §1.7): dual quaternion construction vs 4x4 matrix",
            17, "middle");
   double sx0 = 1e9, sx1 = -1e9, sy0 = 1e9, sy1 = -1e9;
   for (const segment& s : scene)

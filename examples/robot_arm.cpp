@@ -7,16 +7,16 @@
 // 1. The matrix chain (GLM), link by link:  T = Π_i translate(o_i) · rotate(θ_i, a_i) · translate(o_tool).
 // 2. The dual quaternion chain of screws ("product of exponentials"): joint i is a rotation
 //    about a fixed line of space — the joint's axis in the zero configuration, through the
-//    point p_i = o_1 + … + o_i with direction a_i (spec 1.4.2):
+//    point p_i = o_1 + … + o_i with direction a_i (Goldman §1.4.2):
 //        S_i(θ) = T_p R T_p* = cos(θ/2) + sin(θ/2)(a_i + ε p_i × a_i)
 //    and the pose is T = S_1(θ1) S_2(θ2) … S_6(θ6) · M, M = translation(p_tool) the home pose.
-//    Composition reads as the book writes it: S_6 is applied first (spec 1.4.1). No link
+//    Composition reads as the book writes it: S_6 is applied first (Goldman §1.4.1). No link
 //    frames are needed: the screws are fixed lines of the base frame.
 // 3. The dual quaternion chain link by link, the exact analogue of 1:
 //        T = Π_i translation(o_i) · rotation(θ_i, a_i) · translation(o_tool).
 //
 // The program prints the three end-effector poses for one configuration, the screw of that
-// pose (Chasles, spec 1.4.3), the time of each chain over many random configurations, and
+// pose (Chasles, Goldman §1.4.3), the time of each chain over many random configurations, and
 // exits 0 only when the three chains agree for every configuration.
 #include <dualq/dualq.hpp>
 #include <dualq/glm.hpp>
@@ -81,7 +81,7 @@ screw_chain make_screw_chain() {
 
 dq product_of_screws(const screw_chain& c, const angles& theta) {
   dq t = dq::identity();
-  for (int i = 0; i < 6; ++i) t = t * dq::rotation(theta[i], c.axes[i]);  // spec 1.4.2
+  for (int i = 0; i < 6; ++i) t = t * dq::rotation(theta[i], c.axes[i]);  // Goldman §1.4.2
   return t * c.home;
 }
 
@@ -122,7 +122,7 @@ int main() {
   print_pose("dual quaternions, link by link", dualq::to_mat4(links));
   std::printf("end effector as a dual quaternion: real [%.5f; %.5f, %.5f, %.5f]  dual [%.5f; %.5f, %.5f, %.5f]\n",
               poe.real.w, poe.real.x, poe.real.y, poe.real.z, poe.dual.w, poe.dual.x, poe.dual.y, poe.dual.z);
-  const dualq::screw_parameters<double> s = dualq::to_screw(poe);  // Chasles (spec 1.4.3)
+  const dualq::screw_parameters<double> s = dualq::to_screw(poe);  // Chasles (Goldman §1.4.3)
   const vec a = s.axis_point();
   std::printf("the same pose as one screw: turn %.4f rad about the line through (%.4f, %.4f, %.4f) along "
               "(%.4f, %.4f, %.4f), slide %.4f\n\n",

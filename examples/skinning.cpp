@@ -8,12 +8,12 @@
 //   blended matrix is not a rigid motion: halfway between the identity and a half turn it
 //   is diag(1, 0, 0) — the cylinder's cross-section collapses to a point, the
 //   "candy-wrapper" artefact.
-// * Dual quaternion linear blending (DLB, Kavan et al.; spec 1.6.3): q̂ = normalize(w0 q̂0 +
-//   w1 q̂1) with the renormalization q̂/|q̂| of spec 1.5.2. Every blend is a unit dual
-//   quaternion, i.e. a rigid motion (spec 1.2.3, 1.4.1), so each cross-section keeps its
+// * Dual quaternion linear blending (DLB, Kavan et al.; Goldman §1.6.3): q̂ = normalize(w0 q̂0 +
+//   w1 q̂1) with the renormalization q̂/|q̂| of Goldman §1.5.2. Every blend is a unit dual
+//   quaternion, i.e. a rigid motion (Goldman §1.2.3, 1.4.1), so each cross-section keeps its
 //   shape; the blend of two rotations about the same axis is a rotation about that axis.
 //
-// Bone 1 is the rotation about the line through the joint (spec 1.4.2):
+// Bone 1 is the rotation about the line through the joint (Goldman §1.4.2):
 //   T_a R T_a* = cos(θ/2) + sin(θ/2)(u + ε a × u)   = dual_quaternion::rotation(θ, line).
 //
 // The program prints the volume lost by each method (divergence theorem on the closed
@@ -101,7 +101,7 @@ bone_pose bone1(double angle, const vec& axis) {
   const glm::dmat4 m = glm::translate(glm::dmat4(1.0), dualq::to_glm(joint)) *
                        glm::rotate(glm::dmat4(1.0), angle, dualq::to_glm(axis)) *
                        glm::translate(glm::dmat4(1.0), -dualq::to_glm(joint));
-  const dq q = dq::rotation(angle, dualq::line<double>::from_point_direction(joint, axis));  // spec 1.4.2
+  const dq q = dq::rotation(angle, dualq::line<double>::from_point_direction(joint, axis));  // Goldman §1.4.2
   return {m, q};
 }
 
@@ -117,7 +117,7 @@ std::vector<vec> skin_lbs(const std::vector<vec>& rest, const bone_pose& b) {
   return out;
 }
 
-/// DQB: q̂ = normalize(w0 q̂0 + w1 q̂1) (spec 1.6.3 DLB), then p' = q̂ P q̂† (spec 1.4.1).
+/// DQB: q̂ = normalize(w0 q̂0 + w1 q̂1) (Goldman §1.6.3 DLB), then p' = q̂ P q̂† (Goldman §1.4.1).
 std::vector<vec> skin_dqb(const std::vector<vec>& rest, const bone_pose& b) {
   std::vector<vec> out;
   for (const vec& p : rest) {
@@ -201,7 +201,7 @@ int main() {
   std::printf("Two-bone cylinder, radius %.2f, length %.1f, %d vertices; rest volume %.5f (pi r^2 L = %.5f)\n",
               radius, length_x, static_cast<int>(rest.size()), rest_volume, pi * radius * radius * length_x);
 
-  // The two constructions of bone 1 are the same rigid motion (spec 1.9.2: to_mat4).
+  // The two constructions of bone 1 are the same rigid motion (Goldman §1.9.2: to_mat4).
   double bone_check = 0;
   for (double angle : {0.7, 2.0, pi}) {
     for (const vec& axis : {twist_axis, bend_axis}) {

@@ -1,10 +1,10 @@
-// examples/visualize.cpp — seeing a dual quaternion as a motion of 8-dimensional space (spec 1.8).
+// examples/visualize.cpp — seeing a dual quaternion as a motion of 8-dimensional space (Goldman §1.8).
 //
 // A dual quaternion x̂ = x0 + ε x1 is an 8-vector (x0 | x1). Take a unit q̂ = T_t R with
 // R = cos(θ/2) + sin(θ/2) u and complete u to an orthonormal frame (u, v, w = u × v). Then
-// R⁸ splits into four mutually orthogonal planes (spec 1.8)
+// R⁸ splits into four mutually orthogonal planes (Goldman §1.8)
 //     span{O, u},  span{v, w},  ε span{O, u},  ε span{v, w},
-// and left multiplication x̂ ↦ R x̂ (the 8x8 matrix L8(R), spec 1.5.1) turns each of them
+// and left multiplication x̂ ↦ R x̂ (the 8x8 matrix L8(R), Goldman §1.5.1) turns each of them
 // rigidly by θ/2, like the hands of four clocks. The translation T_t = O + ε t/2 is no
 // rotation at all: L8(T_t) = [[I, 0], [L(t/2), I]] is a SHEAR, (x0 | x1) ↦ (x0 | x1 + (t/2) x0)
 // — L8(T_t) − I ≠ 0 but (L8(T_t) − I)² = 0 — and the point sandwich X ↦ T_t X T_t† is the
@@ -55,7 +55,7 @@ int main() {
   const dq rotation = dq::rotation(theta, u);
   const dualq::rotation_frame<double> frame = dualq::rotation_frame_of(rotation);
   const vec t = 0.9 * u + 0.7 * frame.v;  // a translation with parts along and across the axis
-  const dq q = dq::translation(t) * rotation;  // q̂ = T_t R: rotate, then translate (spec 1.4.1)
+  const dq q = dq::translation(t) * rotation;  // q̂ = T_t R: rotate, then translate (Goldman §1.4.1)
 
   const dualq::dual_quaternion_picture<double> picture = dualq::visualize(q);
   const std::array<dualq::plane8<double>, 4>& planes = picture.planes;
@@ -119,7 +119,7 @@ int main() {
 
   // ---- the picture ----------------------------------------------------------------------------
   svg::document doc(1220, 660);
-  doc.text(610, 24, "A unit dual quaternion q = T_t R in 8 dimensions (spec 1.8): four planes turned by θ/2, and a translation is a shear",
+  doc.text(610, 24, "A unit dual quaternion q = T_t R in 8 dimensions (Goldman §1.8): four planes turned by θ/2, and a translation is a shear",
            16, "middle");
   for (int i = 0; i < 4; ++i) {
     char title[96];

@@ -3,7 +3,7 @@
 // Written only from the public names in the docs and the book's formulas, the way a user who
 // read them would call the library. Every expected number comes from the Python
 // reference (tests/acceptance/generate_expected.py -> tests/acceptance/expected_values.hpp).
-// Where the library disagrees with the spec the check is kept and the TEST_CASE is tagged
+// Where the library disagrees with the book the check is kept and the TEST_CASE is tagged
 // [!mayfail] with the finding's id. (The one finding, B1 — join of collinear points did not
 // assert — is fixed; its test now runs as a normal check.)
 #include <catch2/catch.hpp>
@@ -88,7 +88,7 @@ template <class T> constexpr T tolerance(double roundings_times_size) { return T
 }  // namespace
 
 // =====================================================================================
-// spec 1.1 — dual numbers
+// Goldman §1.1 — dual numbers
 // =====================================================================================
 TEMPLATE_TEST_CASE("1.1 dual-number functions f(a + b eps) = f(a) + b f'(a) eps", "[acceptance][1.1]", float, double) {
   using T = TestType;
@@ -166,7 +166,7 @@ TEMPLATE_TEST_CASE("1.1 dual-number domain errors are reported, never NaN", "[ac
 }
 
 // =====================================================================================
-// spec 1.2.1 — quaternions
+// Goldman §1.2.1 — quaternions
 // =====================================================================================
 TEMPLATE_TEST_CASE("1.2.1 quaternion algebra m O + v", "[acceptance][1.2]", float, double) {
   using T = TestType;
@@ -196,7 +196,7 @@ TEMPLATE_TEST_CASE("1.2.1 quaternion algebra m O + v", "[acceptance][1.2]", floa
 }
 
 // =====================================================================================
-// spec 1.2 — dual quaternions: product, conjugates, dot, norm, inverse
+// Goldman §1.2 — dual quaternions: product, conjugates, dot, norm, inverse
 // =====================================================================================
 TEMPLATE_TEST_CASE("1.2 dual-quaternion product, conjugates, dot, norm, inverse", "[acceptance][1.2]", float, double) {
   using T = TestType;
@@ -252,7 +252,7 @@ TEMPLATE_TEST_CASE("1.2 inverse and normalize of a pure dual q0 = 0 are reported
 }
 
 // =====================================================================================
-// spec 1.3 — geometry: embeddings, incidence, distances, dual angle, meets, joins, duality
+// Goldman §1.3 — geometry: embeddings, incidence, distances, dual angle, meets, joins, duality
 // =====================================================================================
 TEMPLATE_TEST_CASE("1.3 embeddings O + eps p, eps v, N + eps d, v + eps m and back", "[acceptance][1.3]", float, double) {
   using T = TestType;
@@ -285,7 +285,7 @@ TEMPLATE_TEST_CASE("1.3 distances, incidence and the dual angle of two lines", "
   const dualq::plane<T> pi1 = PL<T>(ev::geo_planes);
   const dualq::line<T> l12 = LN<T>(ev::geo_line12), l2 = LN<T>(ev::geo_line2), lpar = LN<T>(ev::geo_parallel_line);
   CHECK(near(dualq::distance(p1, p2), ev::geo_dist_pp[0], tol));
-  // spec 1.3.2: signed distance (N·p + d)/|N|
+  // Goldman §1.3.2: signed distance (N·p + d)/|N|
   CHECK(near(dualq::distance(p1, pi1), ev::geo_signed_dist_p1_plane1[0], tol));
   CHECK(near(dualq::distance(p2, pi1), ev::geo_signed_dist_p1_plane1[1], tol));
   CHECK(near(dualq::distance(p1, PL<T>(ev::geo_nonunit_plane)), ev::geo_nonunit_plane[4], tol));
@@ -378,7 +378,7 @@ TEMPLATE_TEST_CASE("1.3.4 duality D(q0 + q1 eps) = q1 + q0 eps on each type", "[
 }
 
 // =====================================================================================
-// spec 1.4 — rigid motions
+// Goldman §1.4 — rigid motions
 // =====================================================================================
 TEMPLATE_TEST_CASE("1.4 translation, rotation, rotation about a line, screw", "[acceptance][1.4]", float, double) {
   using T = TestType;
@@ -507,7 +507,7 @@ TEMPLATE_TEST_CASE("1.4.6 reflection in a plane given with a non-unit normal", "
 }
 
 // =====================================================================================
-// spec 1.5 — 8x8 matrices and renormalization
+// Goldman §1.5 — 8x8 matrices and renormalization
 // =====================================================================================
 namespace {
 template <class M> double entry(const M& m, int r, int c) { return double(m(r, c)); }
@@ -591,7 +591,7 @@ TEMPLATE_TEST_CASE("1.5.2 renormalization q/|q| keeps the action on points and p
 }
 
 // =====================================================================================
-// spec 1.6 — slerp, log, exp, pow, sclerp, blend
+// Goldman §1.6 — slerp, log, exp, pow, sclerp, blend
 // =====================================================================================
 TEMPLATE_TEST_CASE("1.6 sclerp, log, exp, pow against the reference", "[acceptance][1.6]", float, double) {
   using T = TestType;
@@ -652,7 +652,7 @@ TEMPLATE_TEST_CASE("1.6 blend(dqs, weights): dual-quaternion linear blending wit
 }
 
 // =====================================================================================
-// spec 1.7 — perspective and pseudo-perspective
+// Goldman §1.7 — perspective and pseudo-perspective
 // =====================================================================================
 TEMPLATE_TEST_CASE("1.7 perspective<T>::projection and ::pseudo: apply and to_mat4 = M/h", "[acceptance][1.7]", float, double) {
   using T = TestType;
@@ -716,7 +716,7 @@ TEMPLATE_TEST_CASE("1.7 perspective degenerate cases: vanishing plane, P = E, ey
 }
 
 // =====================================================================================
-// spec 1.8 — invariant planes in 8-D; translations are shears
+// Goldman §1.8 — invariant planes in 8-D; translations are shears
 // =====================================================================================
 TEMPLATE_TEST_CASE("1.8 L8(R) rotates span{O,u} and span{v,w} by theta/2, L8(T) - I squares to 0", "[acceptance][1.8]", float, double) {
   using T = TestType;
@@ -747,7 +747,7 @@ TEMPLATE_TEST_CASE("1.8 L8(R) rotates span{O,u} and span{v,w} by theta/2, L8(T) 
 }
 
 // =====================================================================================
-// spec 1.9 — to_mat4 / from_mat4
+// Goldman §1.9 — to_mat4 / from_mat4
 // =====================================================================================
 TEMPLATE_TEST_CASE("1.9 to_mat4 and from_mat4 (std::optional, empty when not rigid)", "[acceptance][1.9]", float, double) {
   using T = TestType;
@@ -878,7 +878,7 @@ TEMPLATE_TEST_CASE("II.2 plane model: coefficient patterns of plane, point, line
   const DQ s = DQ8<T>(ev::mot_screw + 2);
   CHECK(near_mv(pm::from_dual_quaternion(s), ev::pga_motor_screw, T(0)));
   CHECK(near_mv(pm::motor(T(ev::mot_screw[0]), T(ev::mot_screw[1]), LN<T>(ev::mot_axis_line)), ev::pga_motor_screw, tol));
-  // φ: the table of spec II 2.1, an algebra isomorphism; quaternion conjugate ↔ reverse
+  // φ: the table of Goldman Part II §2.1, an algebra isomorphism; quaternion conjugate ↔ reverse
   const DQ p = DQ8<T>(ev::dq_p), q = DQ8<T>(ev::dq_q);
   CHECK(near_mv(pm::from_dual_quaternion(p), ev::pga_phi_P, T(0)));
   CHECK(near(pm::to_dual_quaternion(pm::from_dual_quaternion(p)), ev::dq_p, T(0)));
@@ -918,7 +918,7 @@ TEMPLATE_TEST_CASE("II.2 plane model: one sandwich for every grade, wedge meets,
   CHECK(near_mv(pm::join(p1, p2), ev::pga_join, tol));
   CHECK(near_mv(dualq::clifford::dual(dualq::clifford::dual(p1) ^ dualq::clifford::dual(p2)), ev::pga_join, tol));
   CHECK(near(pm::extract_line(p1 & p2), ev::geo_line12, tol));
-  // duality table of spec II 2.4
+  // duality table of Goldman Part II §2.4
   CHECK(near_mv(dualq::clifford::dual(x), ev::pga_dual_point, T(0)));
   CHECK(near_mv(dualq::clifford::dual(l), ev::pga_dual_line, T(0)));
   CHECK(near_mv(dualq::clifford::dual(MV::scalar(T(1))), ev::pga_dual_scalar, T(0)));
@@ -1285,7 +1285,7 @@ TEMPLATE_TEST_CASE("more spec statements: mass-point distances, translation blen
 }
 
 // =====================================================================================
-// The spec's "throw" list: each fast path asserts, each checked twin is empty
+// The error-policy list (README "Errors"): each fast path asserts, each checked twin is empty
 // =====================================================================================
 TEMPLATE_TEST_CASE("spec 'throw' cases assert in the fast path and return finite fallbacks", "[acceptance][appendix-A]", float, double) {
   using T = TestType;
@@ -1315,11 +1315,11 @@ TEMPLATE_TEST_CASE("spec 'throw' cases assert in the fast path and return finite
   CHECK((finite(unit_back.direction.x) && finite(unit_back.moment.x)));
 }
 
-TEMPLATE_TEST_CASE("finding B1: join of three collinear points must be reported (spec 1.3.2 'throw')", "[acceptance][1.3][appendix-A]", float, double) {
+TEMPLATE_TEST_CASE("finding B1: join of three collinear points must be reported (Goldman §1.3.2 'throw')", "[acceptance][1.3][appendix-A]", float, double) {
   using T = TestType;
   const dualq::point<T> a{dualq::vec3<T>{T(0), T(0), T(0)}}, b{dualq::vec3<T>{T(1), T(1), T(1)}}, c{dualq::vec3<T>{T(2), T(2), T(2)}};
   assertion_probe probe;
-  const dualq::plane<T> p = dualq::join(a, b, c);  // N = 0: spec 1.3.2 "the points are collinear: throw"
+  const dualq::plane<T> p = dualq::join(a, b, c);  // N = 0: Goldman §1.3.2 "the points are collinear: throw"
   CHECK(probe.failures() == assertion_probe::expected(1));
   CHECK(finite(p.offset));
 }

@@ -1,4 +1,4 @@
-// tests/test_clifford_algebra.cpp — the generic Clifford engine (spec Part II ch. 1).
+// tests/test_clifford_algebra.cpp — the generic Clifford engine (Goldman Part II ch. 1).
 //
 // Independent references: a first-principles blade multiplier written here (basis-vector
 // lists, bubble sort, metric contraction of adjacent equal vectors), kingdon's Cl(3,0,1)
@@ -301,7 +301,7 @@ TEMPLATE_TEST_CASE("engine agrees with kingdon on Cl(3,0,1)", "[clifford][algebr
   }
 }
 
-TEMPLATE_TEST_CASE("duality table of spec II 2.4", "[clifford][algebra][dual]", float, double) {
+TEMPLATE_TEST_CASE("duality table of Goldman Part II §2.4", "[clifford][algebra][dual]", float, double) {
   using T = TestType;
   using namespace blade4;
   using mv = pga<T>;

@@ -1,6 +1,6 @@
-// Tests for dualq/dual_number.hpp (spec 1.1): arithmetic, the conjugate, the inverse, and
+// Tests for dualq/dual_number.hpp (Goldman §1.1): arithmetic, the conjugate, the inverse, and
 // f(a + bε) = f(a) + b f′(a) ε checked against central finite differences in long double and
-// against identities, plus every domain boundary of the spec's table.
+// against identities, plus every domain boundary of docs/dual_number.md's table.
 #include <catch2/catch.hpp>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Tests for dualq/dual_quaternion.hpp (spec 1.1, 1.2, 1.5.2): the algebraic laws on random
+// Tests for dualq/dual_quaternion.hpp (Goldman §1.1, 1.2, 1.5.2): the algebraic laws on random
 // inputs, the three conjugates, the dual-number dot product and norm, the inverse,
 // renormalization, and the basic motions against GLM 4x4 matrices.
 #include <catch2/catch.hpp>
@@ -17,7 +17,7 @@ using namespace dualq;
 using dualq::test::close;
 
 namespace {
-// The point sandwich q X q† computed with the raw product (spec 1.4.1), so that these tests
+// The point sandwich q X q† computed with the raw product (Goldman §1.4.1), so that these tests
 // depend only on dual_quaternion.hpp and geometry.hpp's embedding.
 template <class T>
 point<T> sandwich_point(const dual_quaternion<T>& q, const point<T>& x) {
@@ -56,7 +56,7 @@ TEMPLATE_TEST_CASE("dual quaternion product: associative, not commutative, dual 
   CHECK(non_commuting > dualq::test::random_cases * 9 / 10);
 }
 
-TEMPLATE_TEST_CASE("the three conjugates (spec 1.2.2)", "[dual_quaternion][conjugate]", float, double) {
+TEMPLATE_TEST_CASE("the three conjugates (Goldman §1.2.2)", "[dual_quaternion][conjugate]", float, double) {
   using T = TestType;
   dualq::test::random_source<T> rng(302);
   const T tol = 64 * epsilon<T>;  // two Hamilton products, values ≤ 1
@@ -78,7 +78,7 @@ TEMPLATE_TEST_CASE("the three conjugates (spec 1.2.2)", "[dual_quaternion][conju
   }
 }
 
-TEMPLATE_TEST_CASE("dot product and norm are dual numbers (spec 1.2.3)", "[dual_quaternion][norm]", float, double) {
+TEMPLATE_TEST_CASE("dot product and norm are dual numbers (Goldman §1.2.3)", "[dual_quaternion][norm]", float, double) {
   using T = TestType;
   dualq::test::random_source<T> rng(303);
   const T tol = 64 * epsilon<T>;  // products of up to four factors ≤ 1 summed over 8 terms
@@ -158,7 +158,7 @@ TEMPLATE_TEST_CASE("translation, rotation and their composition against GLM matr
   }
 }
 
-TEMPLATE_TEST_CASE("renormalization (spec 1.5.2)", "[dual_quaternion][normalize]", float, double) {
+TEMPLATE_TEST_CASE("renormalization (Goldman §1.5.2)", "[dual_quaternion][normalize]", float, double) {
   using T = TestType;
   dualq::test::random_source<T> rng(306);
   const T tol = 256 * epsilon<T>;  // quotients by |q0| ∈ [0.1, 2]
@@ -168,7 +168,7 @@ TEMPLATE_TEST_CASE("renormalization (spec 1.5.2)", "[dual_quaternion][normalize]
     const dual_quaternion<T> n = normalize(q);
     CHECK(is_unit(n, 16 * epsilon<T>));
     CHECK(close(normalize(n), n, 8 * epsilon<T>));  // idempotent
-    // The formula of the spec, written independently: q0/|q0| + ε (q1/|q0| − q0 (q0·q1)/|q0|³).
+    // The formula of the book, written independently: q0/|q0| + ε (q1/|q0| − q0 (q0·q1)/|q0|³).
     const T length0 = norm(q.real);
     const dual_quaternion<T> formula{q.real / length0,
                                      q.dual / length0 - (dot(q.real, q.dual) / (length0 * length0 * length0)) * q.real};
@@ -190,7 +190,7 @@ TEMPLATE_TEST_CASE("renormalization (spec 1.5.2)", "[dual_quaternion][normalize]
   CHECK(is_unit(normalize(drifted), 16 * epsilon<T>));
 }
 
-TEMPLATE_TEST_CASE("degenerate dual quaternions (spec Appendix A)", "[dual_quaternion][degenerate]", float, double) {
+TEMPLATE_TEST_CASE("degenerate dual quaternions (Goldman Appendix A)", "[dual_quaternion][degenerate]", float, double) {
   using T = TestType;
   const dual_quaternion<T> pure_dual{quaternion<T>::zero(), {1, 2, 3, 4}};
   // q0 = 0: no inverse, no norm, no renormalization.

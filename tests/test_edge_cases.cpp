@@ -3,7 +3,7 @@
 // Inputs at, just inside and just outside each precondition: rotation angles θ = 0, 1e-8,
 // π − 1e-8, π, 2π; antipodal quaternions; real parts of norm 1e-30 and 1e30; denormals; lines
 // with a tiny direction; an eye 1e-12 from the screen — in float and in double. Checked twins
-// must be empty exactly where the spec says; fast paths must never return NaN or Inf for inputs
+// must be empty exactly where the book says; fast paths must never return NaN or Inf for inputs
 // inside their stated domain.
 //
 // Tests tagged [finding] record a robustness defect found by this file (F1–F4 in
@@ -104,7 +104,7 @@ TEMPLATE_TEST_CASE("screws at theta = 0, 1e-8, pi - 1e-8, pi, 2pi: unit, finite,
         CHECK(close(*half * *half, q, trip_tol));  // (q^½)² = q
       } else {
         CHECK(close(q.real, -quaternion<T>::identity(), 2 * epsilon<T>));
-        CHECK(try_log(-q).has_value());  // spec Appendix A: negate first
+        CHECK(try_log(-q).has_value());  // Goldman Appendix A: negate first
       }
       // ScLERP from the identity: unit and finite for every t, exact ends.
       for (const T t : {T(0), T(0.25), T(0.5), T(1)}) {
@@ -182,7 +182,7 @@ TEMPLATE_TEST_CASE("antipodal inputs: slerp, sclerp and blend take the shortest 
     const auto b = try_blend({a, -a}, {T(0.5), T(0.5)});
     REQUIRE(b.has_value());
     CHECK(close(*b, a, tol));
-    // Weights that cancel exactly: the real part of the sum is 0, so empty (spec 1.6.3 DLB).
+    // Weights that cancel exactly: the real part of the sum is 0, so empty (Goldman §1.6.3 DLB).
     CHECK_FALSE(try_blend({a, a}, {T(1), T(-1)}).has_value());
     // A relative rotation by exactly π (p·q = 0): slerp is unit and finite either way.
     const quaternion<T> q = p * quaternion<T>{T(0), T(1), T(0), T(0)};
@@ -258,7 +258,7 @@ TEMPLATE_TEST_CASE("denormal and zero real parts", "[edge][denormal]", float, do
   using T = TestType;
   const T denormal = std::numeric_limits<T>::denorm_min() * T(16);
   REQUIRE(std::fpclassify(denormal) == FP_SUBNORMAL);
-  // q0 = 0 exactly: every checked twin is empty (spec Appendix A), the fast paths assert and
+  // q0 = 0 exactly: every checked twin is empty (Goldman Appendix A), the fast paths assert and
   // return their documented fallbacks, all finite.
   const dual_quaternion<T> pure_dual{quaternion<T>::zero(), {T(1), T(2), T(3), T(4)}};
   CHECK_FALSE(try_normalize(pure_dual).has_value());
@@ -307,7 +307,7 @@ TEST_CASE("denormal real part in float and double: normalize is not empty", "[ed
 
 TEMPLATE_TEST_CASE("dual numbers at the edges of their domains", "[edge][dual_number]", float, double) {
   using T = TestType;
-  // Checked twins empty exactly at the spec's boundary (spec 1.1 table).
+  // Checked twins empty exactly at the book's boundary (Goldman §1.1 table).
   CHECK_FALSE(try_inverse(dual_number<T>{T(0), T(1)}).has_value());
   CHECK(try_inverse(dual_number<T>{std::numeric_limits<T>::min(), T(0)}).has_value());
   CHECK_FALSE(try_sqrt(dual_number<T>{T(0), T(1)}).has_value());
@@ -430,7 +430,7 @@ TEMPLATE_TEST_CASE("perspective with the eye 1e-12 from the screen", "[edge][per
   const auto near = perspective<T>::try_projection({T(0.25), T(-0.5), T(0.501)}, screen);
   REQUIRE(near.has_value());
   CHECK(all_finite(near->apply(point<T>::at({T(3), T(-1), T(-2)}))));
-  // The eye exactly on the screen: empty (spec 1.7, h = 0), and the fast builder asserts and
+  // The eye exactly on the screen: empty (Goldman §1.7, h = 0), and the fast builder asserts and
   // falls back to a finite map.
   const vec3<T> on{T(0.25), T(-0.5), T(0.5)};
   CHECK_FALSE(perspective<T>::try_projection(on, screen).has_value());
@@ -441,7 +441,7 @@ TEMPLATE_TEST_CASE("perspective with the eye 1e-12 from the screen", "[edge][per
   CHECK(all_finite(fallback.to_mat4()));
   // A zero screen normal is not a plane: empty.
   CHECK_FALSE(perspective<T>::try_projection(eye, plane<T>{vec3<T>::zero(), T(1)}).has_value());
-  // The image of the eye itself is the zero vector: try_apply empty (spec 1.7.3).
+  // The image of the eye itself is the zero vector: try_apply empty (Goldman §1.7.3).
   CHECK_FALSE(near->try_apply(point<T>::at(near->eye())).has_value());
   // A point on the vanishing plane (b = h): mass 0, a direction, finite — never divided.
   const point<T> vanishing = near->apply(point<T>::at({T(5), T(5), T(0.501)}));

@@ -1,9 +1,9 @@
-// tests/test_geometry.cpp — dualq/geometry.hpp (spec 1.3, 1.2.3, Appendix A).
+// tests/test_geometry.cpp — dualq/geometry.hpp (Goldman §1.3, 1.2.3, Appendix A).
 //
 // Every construction is held against plain coordinate geometry computed here in long double
 // from the same (float or double) inputs: the 2x2 closest-points system of two lines, a
 // golden-section minimization along a parametrized line, Gaussian elimination for three
-// planes, and the vector forms of rigid motions (spec 1.4.1) with R from glm::rotate.
+// planes, and the vector forms of rigid motions (Goldman §1.4.1) with R from glm::rotate.
 // Tolerances are k·epsilon<T> times the size of the quantities that were rounded.
 #include <catch2/catch.hpp>
 
@@ -85,7 +85,7 @@ closest_pair closest_points(wide_vec p1, wide_vec v1, wide_vec p2, wide_vec v2) 
   return {p1 + s * v1, p2 + t * v2};
 }
 
-// ---- an independent rigid motion x ↦ R x + t (spec 1.4.1 vector forms) --------------------
+// ---- an independent rigid motion x ↦ R x + t (Goldman §1.4.1 vector forms) --------------------
 template <class T>
 struct rigid {
   glm::mat<3, 3, T, glm::defaultp> rotation;
@@ -289,7 +289,7 @@ TEMPLATE_TEST_CASE("plane through three points", "[geometry][plane][join]", floa
   // Exactly collinear points (small integers): N = 0 and d = 0 exactly, never NaN.
   const point<T> a = point<T>::at({T(1), T(2), T(3)}), b = point<T>::at({T(2), T(3), T(4)}), c = point<T>::at({T(4), T(5), T(6)});
   {
-    assertion_probe probe;  // exactly collinear: the fast join asserts (spec 1.3.2 "throw")
+    assertion_probe probe;  // exactly collinear: the fast join asserts (Goldman §1.3.2 "throw")
     CHECK(join(a, b, c) == plane<T>{vec3<T>::zero(), T(0)});
     CHECK(probe.failures() == assertion_probe::expected(1));
   }
@@ -446,7 +446,7 @@ TEMPLATE_TEST_CASE("unit lines: L/|v|, L^2 = -1, lines at infinity cannot be nor
     const ld inverse_length = 1 / wnorm(wide(l.direction));
     CHECK(close(u.moment, vec3<T>{T(l.moment.x * inverse_length), T(l.moment.y * inverse_length), T(l.moment.z * inverse_length)},
                 4 * eps<T> * T(50)));  // one rounding per component of m (|m| ≤ 50)
-    // L̂² = −1 with the dual-quaternion product (spec 1.3.3).
+    // L̂² = −1 with the dual-quaternion product (Goldman §1.3.3).
     const dual_quaternion<T> square = embed(u) * embed(u);
     CHECK(close(square, -dual_quaternion<T>::identity(), 16 * eps<T> * T(50)));  // v̂·m̂ ≈ 0 up to |m̂| ≤ 50 roundings
     CHECK(normalize(l) == u);
@@ -786,7 +786,7 @@ TEMPLATE_TEST_CASE("duality swaps points and planes, (v, m) <-> (m, v), preserve
       CHECK_FALSE(on(point<T>::at(away), l, T(0.01)));
       CHECK(length(residual.weighted_position) > T(0.1) * length(l.direction));  // |y × v − m| = |v|·distance
     }
-    // D commutes with a rotation about O (vector forms, spec 1.3.4) ...
+    // D commutes with a rotation about O (vector forms, Goldman §1.3.4) ...
     rigid<T> rotation = rigid<T>::random(rng);
     rotation.t = vec3<T>::zero();
     CHECK(close(dual_of(rotation(x)), rotation(dual_of(x)), 8 * eps<T> * T(10)));  // rotation of a vector ≤ 10, one matrix product

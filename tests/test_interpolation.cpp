@@ -1,7 +1,7 @@
-// Tests for dualq/interpolation.hpp (spec 1.6): ScLERP against GLM matrices built from screw
+// Tests for dualq/interpolation.hpp (Goldman §1.6): ScLERP against GLM matrices built from screw
 // parameters read off M0⁻¹M1, the exact end points, constant screw velocity, unit values,
 // the laws of exp, log and pow (power series, inverse pairs, q^a q^b = q^{a+b}), DLB, the
-// Python reference values, every degenerate case of spec 1.6 / Appendix A, the checked twins
+// Python reference values, every degenerate case of Goldman §1.6 / Appendix A, the checked twins
 // and the assertions; quaternion slerp against glm::slerp.
 #include <catch2/catch.hpp>
 
@@ -61,7 +61,7 @@ dual_quaternion<T> pure(const vec3<T>& a, const vec3<T>& b) {
 }
 }  // namespace
 
-TEMPLATE_TEST_CASE("sclerp moves points like M0 · screw(tθ, td) from the matrix of M0⁻¹M1 (spec 1.6.3)", "[interpolation][sclerp]", float, double) {
+TEMPLATE_TEST_CASE("sclerp moves points like M0 · screw(tθ, td) from the matrix of M0⁻¹M1 (Goldman §1.6.3)", "[interpolation][sclerp]", float, double) {
   using T = TestType;
   dualq::test::random_source<T> rng(1601);
   int compared = 0;
@@ -108,7 +108,7 @@ TEMPLATE_TEST_CASE("sclerp: exact end points, constant screw velocity, extrapola
     if (i % 2 == 1) b = -b;
     const dual_quaternion<T> aligned = dot(a.real, b.real) < T(0) ? -b : b;
     // End points are exact (not merely close): x⁰ = O exactly and the far end is evaluated
-    // from b (spec 1.6.3 written from the nearer end).
+    // from b (Goldman §1.6.3 written from the nearer end).
     CHECK(sclerp(a, b, T(0)) == a);
     CHECK(sclerp(a, b, T(1)) == aligned);
     // Constant screw velocity: q(t)* q(t + h) = (a* b)^h for every t (8 equal steps).
@@ -123,7 +123,7 @@ TEMPLATE_TEST_CASE("sclerp: exact end points, constant screw velocity, extrapola
     // Extrapolation along the same screw: t = 2 is a (a* b)², t = −1 is a (a* b)⁻¹.
     CHECK(close(sclerp(a, b, T(2)), a * relative * relative, T(2) * tol));
     CHECK(close(sclerp(a, b, T(-1)), a * quaternion_conjugate(relative), T(2) * tol));
-    // The two closed forms of spec 1.6.3 agree: a (a* b)ᵗ = (b a*)ᵗ a.
+    // The two closed forms of Goldman §1.6.3 agree: a (a* b)ᵗ = (b a*)ᵗ a.
     const T t = rng.uniform(T(0), T(1));
     CHECK(close(sclerp(a, b, t), pow(aligned * quaternion_conjugate(a), t) * a, tol));
   }
@@ -145,7 +145,7 @@ TEMPLATE_TEST_CASE("sclerp agrees with the Python reference", "[interpolation][s
   CHECK(close(exp(pure<T>({0.4, -1.1, 0.3}, {2.0, 0.5, -0.7})), {{0.35460513894136636, 0.30952994772876585, -0.85120735625410615, 0.23214746079657436}, {-0.03095299477287659, 1.543055549817741, 0.39954645393269983, -0.54512305014490625}}, tol));
 }
 
-TEMPLATE_TEST_CASE("exp equals its power series Σ ξᵏ/k! (spec 1.6.2)", "[interpolation][exp]", float, double) {
+TEMPLATE_TEST_CASE("exp equals its power series Σ ξᵏ/k! (Goldman §1.6.2)", "[interpolation][exp]", float, double) {
   using T = TestType;
   dualq::test::random_source<T> rng(1603);
   for (int i = 0; i < dualq::test::random_cases; ++i) {
@@ -170,20 +170,20 @@ TEMPLATE_TEST_CASE("exp equals its power series Σ ξᵏ/k! (spec 1.6.2)", "[int
   CHECK(exp(pure(vec3<T>::zero(), b)) == dual_quaternion<T>{quaternion<T>::identity(), quaternion<T>::pure(b)});
 }
 
-TEMPLATE_TEST_CASE("exp(log q) == q and log(exp ξ) == ξ for |a| < π (spec 1.6.2)", "[interpolation][log]", float, double) {
+TEMPLATE_TEST_CASE("exp(log q) == q and log(exp ξ) == ξ for |a| < π (Goldman §1.6.2)", "[interpolation][log]", float, double) {
   using T = TestType;
   dualq::test::random_source<T> rng(1604);
   int compared = 0;
   for (int i = 0; i < dualq::test::random_cases; ++i) {
     dual_quaternion<T> q = rng.rigid_motion(5);
     if (i % 2 == 1) q = -q;  // θ ∈ (π, 2π): log has |a| = θ/2 ∈ (π/2, π)
-    // log is singular at q0 = −O (θ = 2π, spec Appendix A): its dual part grows like
+    // log is singular at q0 = −O (θ = 2π, Goldman Appendix A): its dual part grows like
     // π |t⊥| / |vec q0|, and exp(log q) loses π ε/|vec q0|. Keep |vec q0| ≥ 0.05 there.
     if (q.real.w < T(0) && length(q.real.vector()) < T(0.05)) continue;
     ++compared;
     const T tol = T(64) * epsilon<T> * T(10) * T(20);  // ≤ 20× amplification, translations ≤ 9
     CHECK(close(exp(log(q)), q, tol));
-    // The log of a unit q̂ is pure, the spec's (θ̂/2) L̂ in screw parameters.
+    // The log of a unit q̂ is pure, the book's (θ̂/2) L̂ in screw parameters.
     const dual_quaternion<T> l = log(q);
     const screw_parameters<T> s = to_screw(q);
     CHECK(std::fabs(l.real.w) <= T(4) * epsilon<T>);  // log|q0| of a unit q0
@@ -242,7 +242,7 @@ TEMPLATE_TEST_CASE("log of real parts whose |q0|² under- or overflows: scaled b
   CHECK_FALSE(try_log(infinite).has_value());
 }
 
-TEMPLATE_TEST_CASE("pow: q^a q^b = q^(a+b), the screw form cos(tθ̂/2) + sin(tθ̂/2) L̂ (spec 1.6.2)", "[interpolation][pow]", float, double) {
+TEMPLATE_TEST_CASE("pow: q^a q^b = q^(a+b), the screw form cos(tθ̂/2) + sin(tθ̂/2) L̂ (Goldman §1.6.2)", "[interpolation][pow]", float, double) {
   using T = TestType;
   dualq::test::random_source<T> rng(1605);
   for (int i = 0; i < dualq::test::random_cases; ++i) {
@@ -253,7 +253,7 @@ TEMPLATE_TEST_CASE("pow: q^a q^b = q^(a+b), the screw form cos(tθ̂/2) + sin(t�
     const T tol = T(64) * epsilon<T> * T(40) * T(20);  // translations ≤ 4·9; ≤ 20× near −O
     CHECK(close(pow(q, x) * pow(q, y), pow(q, x + y), tol));
     CHECK(unit_within(pow(q, x), T(64) * epsilon<T> * T(40)));
-    // The spec's form: the same axis, t θ and t d.
+    // The book's form: the same axis, t θ and t d.
     const screw_parameters<T> s = to_screw(q);
     if (length(q.real.vector()) > T(0.05)) {  // from_screw multiplies m (|m| ≤ |t|/|vec q0|)
       CHECK(close(pow(q, x), from_screw(screw_parameters<T>{x * s.angle, x * s.distance, s.axis}), tol));
@@ -274,7 +274,7 @@ TEMPLATE_TEST_CASE("pow: q^a q^b = q^(a+b), the screw form cos(tθ̂/2) + sin(t�
   CHECK(close(pow(dual_quaternion<T>::translation(t), T(-2)), dual_quaternion<T>::translation(T(-2) * t), T(16) * epsilon<T>));
 }
 
-TEMPLATE_TEST_CASE("sclerp edge cases of spec 1.6: no NaN anywhere", "[interpolation][sclerp][edge]", float, double) {
+TEMPLATE_TEST_CASE("sclerp edge cases of Goldman §1.6: no NaN anywhere", "[interpolation][sclerp][edge]", float, double) {
   using T = TestType;
   dualq::test::random_source<T> rng(1606);
   const dual_quaternion<T> a = rng.rigid_motion(4);
@@ -390,7 +390,7 @@ TEMPLATE_TEST_CASE("try_log / try_pow are empty exactly for q0 = 0 and the turn 
   }
 }
 
-TEMPLATE_TEST_CASE("blend (DLB): rigid, sign-aligned, equal to sclerp about one axis at t = 0, ½, 1 (spec 1.6.3)", "[interpolation][blend]", float, double) {
+TEMPLATE_TEST_CASE("blend (DLB): rigid, sign-aligned, equal to sclerp about one axis at t = 0, ½, 1 (Goldman §1.6.3)", "[interpolation][blend]", float, double) {
   using T = TestType;
   dualq::test::random_source<T> rng(1608);
   for (int i = 0; i < dualq::test::random_cases; ++i) {

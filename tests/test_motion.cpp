@@ -1,4 +1,4 @@
-// Tests of dualq/motion.hpp (spec 1.4, 1.5.1) and of the motion builders of
+// Tests of dualq/motion.hpp (Goldman §1.4, 1.5.1) and of the motion builders of
 // dual_quaternion.hpp: every motion against an independently built GLM 4x4 matrix, every
 // closed form against its sandwich, reflections against the Householder matrix, and the
 // 8x8 matrices against the dual quaternion products and the dual dot product.
@@ -92,7 +92,7 @@ std::pair<dual_quaternion<T>, glm_mat4<T>> random_motion_with_matrix(random_sour
 
 }  // namespace
 
-// ---- the motion builders against GLM (spec 1.4.1 – 1.4.3) ---------------------------------
+// ---- the motion builders against GLM (Goldman §1.4.1 – 1.4.3) ---------------------------------
 
 TEMPLATE_TEST_CASE("motions match independently built GLM matrices", "[motion][glm]", float, double) {
   using T = TestType;
@@ -183,7 +183,7 @@ TEMPLATE_TEST_CASE("screw motions satisfy Chasles: rotation and slide along the 
   }
 }
 
-// ---- closed forms against sandwiches (spec 1.4.1) -------------------------------------------
+// ---- closed forms against sandwiches (Goldman §1.4.1) -------------------------------------------
 
 TEMPLATE_TEST_CASE("closed forms equal their sandwiches for every dual quaternion", "[motion][sandwich]", float, double) {
   using T = TestType;
@@ -222,7 +222,7 @@ TEMPLATE_TEST_CASE("the closed forms are constexpr", "[motion]", float, double) 
   CHECK(moved.mass == T(1));
 }
 
-TEMPLATE_TEST_CASE("non-unit dual quaternions move points and planes projectively (spec 1.5.2)", "[motion][degenerate]", float, double) {
+TEMPLATE_TEST_CASE("non-unit dual quaternions move points and planes projectively (Goldman §1.5.2)", "[motion][degenerate]", float, double) {
   using T = TestType;
   random_source<T> rng(13);
   for (int i = 0; i < random_cases; ++i) {
@@ -249,7 +249,7 @@ TEMPLATE_TEST_CASE("non-unit dual quaternions move points and planes projectivel
   }
 }
 
-TEMPLATE_TEST_CASE("lines need a unit dual quaternion (spec 1.5.2)", "[motion][degenerate]", float, double) {
+TEMPLATE_TEST_CASE("lines need a unit dual quaternion (Goldman §1.5.2)", "[motion][degenerate]", float, double) {
   using T = TestType;
   random_source<T> rng(17);
   int broken = 0;
@@ -295,7 +295,7 @@ TEMPLATE_TEST_CASE("normalize gives the unit dual quaternion with the same actio
     const dual_quaternion<T> n = normalize(q);
     CHECK(is_unit(n, T(16) * epsilon<T>));  // unit to a few roundings
     CHECK(close(normalize(n), n, tol));     // idempotent
-    // q = |q| n with the dual norm |q| (spec 1.5.2).
+    // q = |q| n with the dual norm |q| (Goldman §1.5.2).
     CHECK(close(norm(q) * n, q, tol));
   }
   SECTION("q0 = 0 has no normalization") {
@@ -303,7 +303,7 @@ TEMPLATE_TEST_CASE("normalize gives the unit dual quaternion with the same actio
   }
 }
 
-// ---- composition (spec 1.4.1) -----------------------------------------------------------------
+// ---- composition (Goldman §1.4.1) -----------------------------------------------------------------
 
 TEMPLATE_TEST_CASE("chains of 2 to 16 motions agree with GLM matrix products, both ways", "[motion][glm][composition]", float, double) {
   using T = TestType;
@@ -357,7 +357,7 @@ TEMPLATE_TEST_CASE("inverse motions undo and q and -q are the same motion", "[mo
   }
 }
 
-// ---- incidence is preserved (spec 1.4.4, 1.4.5) -------------------------------------------------
+// ---- incidence is preserved (Goldman §1.4.4, 1.4.5) -------------------------------------------------
 
 TEMPLATE_TEST_CASE("moved planes contain moved points, moved lines contain moved points", "[motion][incidence]", float, double) {
   using T = TestType;
@@ -452,7 +452,7 @@ TEMPLATE_TEST_CASE("transform over spans equals the single-element transform", "
   }
 }
 
-// ---- reflections (spec 1.4.6) -------------------------------------------------------------
+// ---- reflections (Goldman §1.4.6) -------------------------------------------------------------
 
 TEMPLATE_TEST_CASE("reflections match the Householder matrix and their sandwiches", "[motion][reflection][glm]", float, double) {
   using T = TestType;
@@ -630,7 +630,7 @@ TEMPLATE_TEST_CASE("intersecting mirrors rotate by twice the dihedral angle, par
   }
 }
 
-// ---- eight dimensions (spec 1.5.1, 1.8) ----------------------------------------------------
+// ---- eight dimensions (Goldman §1.5.1, 1.8) ----------------------------------------------------
 
 namespace {
 /// G = diag(I4, 0): the real part of the dual dot product of 8-vectors.
@@ -714,7 +714,7 @@ TEMPLATE_TEST_CASE("unit dual quaternions are isometries of the dual dot product
       CHECK(max_entry(transpose(line_isometry8(skewed)) * j * line_isometry8(skewed) - j) > T(0.5));
       CHECK(max_entry(transpose(line_isometry8(scaled)) * g * line_isometry8(scaled) - g) > T(1));
       // Precisely: q̂ = (a + bε) n̂ gives q̂ X q̂† = a² n̂ X n̂† — the dual part b of the norm
-      // cancels in the point/plane sandwich (spec 1.5.2), so isometry8 fails only through
+      // cancels in the point/plane sandwich (Goldman §1.5.2), so isometry8 fails only through
       // |q0| ≠ 1, while the line sandwich (a + bε)² n̂ L n̂* fails through q0·q1 ≠ 0 too.
       CHECK(close(isometry8(skewed), isometry8(unit), T(64) * epsilon<T> * T(16)));  // entries ≤ 16
     }

@@ -1,9 +1,9 @@
-// tests/test_perspective.cpp — perspective and pseudo-perspective (spec 1.7).
+// tests/test_perspective.cpp — perspective and pseudo-perspective (Goldman §1.7).
 //
-// Independent references: the classical 4x4 matrices of spec 1.7.3/1.7.4 built here with GLM
+// Independent references: the classical 4x4 matrices of Goldman §1.7.3/1.7.4 built here with GLM
 // (glm::outerProduct, column vectors), the ray–plane intersection of direct coordinate
 // geometry, glm::frustum / glm::perspective / glm::lookAt of a real engine, and the
-// quaternion form of spec 1.7.1 against the dual quaternion form.
+// quaternion form of Goldman §1.7.1 against the dual quaternion form.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -33,7 +33,7 @@ template <class T> using gmat3 = glm::mat<3, 3, T, glm::defaultp>;
 template <class T> using gmat4 = glm::mat<4, 4, T, glm::defaultp>;
 
 /// The classical matrix [[h I − C Nᵀ, (N·Q) C], [−Nᵀ, N·E]] (column vectors), h = (E − Q)·N:
-/// C = E gives M_persp (spec 1.7.3), C = F = E − hN gives M_pseudo (spec 1.7.4).
+/// C = E gives M_persp (Goldman §1.7.3), C = F = E − hN gives M_pseudo (Goldman §1.7.4).
 template <class T>
 gmat4<T> classical_matrix(const gvec3<T>& eye, const gvec3<T>& through, const gvec3<T>& unit_normal,
                           const gvec3<T>& center) {
@@ -143,7 +143,7 @@ TEMPLATE_TEST_CASE("perspective projection equals the classical matrix M_persp/h
 
 // ---- 1.7.4 pseudo-perspective --------------------------------------------------------------
 
-TEMPLATE_TEST_CASE("pseudo-perspective equals M_pseudo/h and has the properties of spec 1.7.4",
+TEMPLATE_TEST_CASE("pseudo-perspective equals M_pseudo/h and has the properties of Goldman §1.7.4",
                    "[perspective][1.7.4]", float, double) {
   using T = TestType;
   random_source<T> rng(0x95e0d0);
@@ -237,7 +237,7 @@ TEMPLATE_TEST_CASE("the dual quaternion construction T_F D T_{N/h} D T_-F and (Y
       const point<T> x = point<T>::with_mass(rng.vector(T(5)), rng.uniform(T(-2), T(2)));
       CHECK(close(map.apply_by_construction(x), map.apply(x), 64 * epsilon<T> * size * std::fmax(T(1), magnitude(x))));  // as above, times |x|
     }
-    // the dual translation D∘T_t∘D: m O + ε p ↦ (m − t·p) O + ε p (spec 1.7.2)
+    // the dual translation D∘T_t∘D: m O + ε p ↦ (m − t·p) O + ε p (Goldman §1.7.2)
     const vec3<T> t = rng.vector(T(2)), p = rng.vector(T(5));
     const T m = rng.uniform(T(-2), T(2));
     const dual_quaternion<T> y = detail::perspective_dual_translation(t, embed(point<T>{p, m}));
@@ -245,7 +245,7 @@ TEMPLATE_TEST_CASE("the dual quaternion construction T_F D T_{N/h} D T_-F and (Y
   }
 }
 
-TEST_CASE("conjugating D T D about a point of S other than the foot F is not a pseudo-perspective (spec 1.7.4 caveat)",
+TEST_CASE("conjugating D T D about a point of S other than the foot F is not a pseudo-perspective (Goldman §1.7.4 caveat)",
           "[perspective][1.7.4]") {
   using T = double;
   random_source<T> rng(0xca7e);
@@ -415,7 +415,7 @@ TEMPLATE_TEST_CASE("glm::frustum and glm::perspective are pseudo-perspectives up
   }
 }
 
-// ---- degenerate cases (spec Appendix A) ---------------------------------------------------
+// ---- degenerate cases (Goldman Appendix A) ---------------------------------------------------
 
 TEMPLATE_TEST_CASE("perspective: eye on the screen (h = 0) is rejected, the fast builders assert",
                    "[perspective][degenerate]", float, double) {

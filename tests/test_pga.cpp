@@ -136,7 +136,7 @@ TEMPLATE_TEST_CASE("typed products follow the grades and equal the engine", "[pg
     CHECK(close(l ^ k, (Lm ^ Km)[bl::e0123], tol));
     CHECK(close_el(p & q, L::from_multivector(Pm & Qm), tol));
     // The plane of a point and a line contains both (the engine's & has the opposite sign
-    // for grades 3 and 2; the join is D(D(P) ∧ D(L)), spec II 2.4).
+    // for grades 3 and 2; the join is D(D(P) ∧ D(L)), Goldman Part II §2.4).
     const L line_k = random_line(rng);
     const P pl = p & line_k;
     CHECK(close(pl ^ p, T(0), T(4) * tol));
@@ -324,7 +324,7 @@ TEMPLATE_TEST_CASE("typed exp, log and sqrt of lines and motors", "[pga]", float
     const tp::motor<T> m = tp::motor<T>::from_dual_quaternion(q);
     const tp::line<T> l = tp::log(m);
     CHECK(close_el(tp::exp(l), m, tol));
-    // −(θ̂/2) λ(L̂) from the screw of q̂ (spec 1.6.2): θ u and the moment written out.
+    // −(θ̂/2) λ(L̂) from the screw of q̂ (Goldman §1.6.2): θ u and the moment written out.
     const screw_parameters<T> s = to_screw(q);
     const dualq::line<T> expected_line{(s.angle / T(2)) * s.axis.direction,
                                        (s.distance / T(2)) * s.axis.direction + (s.angle / T(2)) * s.axis.moment};

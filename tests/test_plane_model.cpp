@@ -1,9 +1,9 @@
-// tests/test_plane_model.cpp — the plane model Cl(3,0,1) (spec Part II ch. 2).
+// tests/test_plane_model.cpp — the plane model Cl(3,0,1) (Goldman Part II ch. 2).
 //
 // Independent references: dual-quaternion products written out here (q X q†, q L q*,
 // −Π X* Π, Π L̄ Π̄, D), GLM 4x4 matrices (glm::translate, glm::rotate, inverse transpose
 // for planes), direct coordinate geometry (Cramer's rule, projections), and the 4x4
-// perspective matrices of spec 1.7 built from their printed formulas.
+// perspective matrices of Goldman §1.7 built from their printed formulas.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -49,13 +49,13 @@ mv<T> random_mv(random_source<T>& rng, T range = T(1)) {
 }
 
 // ---- dual-quaternion twins, written from spec Part I -------------------------------------
-/// q X q† (points, vectors, planes; spec 1.4.1)
+/// q X q† (points, vectors, planes; Goldman §1.4.1)
 template <class T> dual_quaternion<T> dq_point_sandwich(const dual_quaternion<T>& q, const dual_quaternion<T>& x) { return q * x * combined_conjugate(q); }
-/// q L q* (lines; spec 1.4.1)
+/// q L q* (lines; Goldman §1.4.1)
 template <class T> dual_quaternion<T> dq_line_sandwich(const dual_quaternion<T>& q, const dual_quaternion<T>& l) { return q * l * quaternion_conjugate(q); }
-/// −Π X* Π (points, planes; spec 1.4.6)
+/// −Π X* Π (points, planes; Goldman §1.4.6)
 template <class T> dual_quaternion<T> dq_reflect_point(const dual_quaternion<T>& pi, const dual_quaternion<T>& x) { return -(pi * quaternion_conjugate(x) * pi); }
-/// Π L̄ Π̄ (lines; spec 1.4.6)
+/// Π L̄ Π̄ (lines; Goldman §1.4.6)
 template <class T> dual_quaternion<T> dq_reflect_line(const dual_quaternion<T>& pi, const dual_quaternion<T>& l) { return pi * dual_conjugate(l) * dual_conjugate(pi); }
 template <class T> dual_quaternion<T> dq_embed_point(const point<T>& p) { return {{p.mass, 0, 0, 0}, quaternion<T>::pure(p.weighted_position)}; }
 template <class T> dual_quaternion<T> dq_embed_plane(const plane<T>& a) { return {quaternion<T>::pure(a.normal), {a.offset, 0, 0, 0}}; }
@@ -101,7 +101,7 @@ TEMPLATE_TEST_CASE("φ is an algebra isomorphism, conjugates ↔ reverse / e0 fl
   using T = TestType;
   random_source<T> rng(11);
   const T tol = 64 * epsilon<T>;  // DQ product: 3 Hamilton products of values ≤ 1
-  // the basis map of spec II 2.1
+  // the basis map of Goldman Part II §2.1
   CHECK(pm::from_dual_quaternion(dual_quaternion<T>{{1, 0, 0, 0}, {}}) == mv<T>::scalar(1));
   CHECK(pm::from_dual_quaternion(dual_quaternion<T>{{0, 1, 0, 0}, {}}) == mv<T>::blade(bl::e23, T(-1)));
   CHECK(pm::from_dual_quaternion(dual_quaternion<T>{{0, 0, 1, 0}, {}}) == mv<T>::blade(bl::e13, T(1)));  // −e31
@@ -139,7 +139,7 @@ TEMPLATE_TEST_CASE("ψ and λ give the standard elements and are equivariant", "
     const line<T> l = rng.any_line();
     const vec3<T> v = rng.vector(T(5));
     const T tol = scaled(16 * epsilon<T>, T(10));  // one signed product per coefficient, values ≤ 10
-    // the standard PGA forms of spec II 2.2–2.3
+    // the standard PGA forms of Goldman Part II §2.2–2.3
     CHECK(close_mv(pm::odd_from_dual_quaternion(dq_embed_point(x)), pm::embed(x), tol));
     CHECK(close_mv(pm::odd_from_dual_quaternion(dq_embed_plane(a)), pm::plane(a.normal, a.offset), tol));
     CHECK(close_mv(pm::odd_from_dual_quaternion(dq_embed_point(point<T>::at_infinity(v))), pm::vector(v), tol));
@@ -215,7 +215,7 @@ TEMPLATE_TEST_CASE("meets and joins agree with coordinate geometry", "[plane_mod
   CHECK(checked > random_cases / 4);
 }
 
-TEMPLATE_TEST_CASE("incidence and distances of spec II 2.3", "[plane_model][incidence]", float, double) {
+TEMPLATE_TEST_CASE("incidence and distances of Goldman Part II §2.3", "[plane_model][incidence]", float, double) {
   using T = TestType;
   random_source<T> rng(14);
   for (int n = 0; n < random_cases; ++n) {
@@ -312,7 +312,7 @@ TEMPLATE_TEST_CASE("motions: translators, rotors, motors agree with dual quatern
     CHECK(close(position(pm::extract_point(pm::apply(s, pm::embed(x)))), apply_glm(screw, position(x)), tol));
     CHECK(close(pm::extract_plane(pm::apply(s, pm::embed(a))), apply_glm(screw, a), tol));
     CHECK(close_mv(s, pm::from_dual_quaternion(dual_quaternion<T>::screw(angle, distance, axis_line)), T(0)));
-    // the rotor about a line is φ of the DQ rotation about that line (spec 1.4.2)
+    // the rotor about a line is φ of the DQ rotation about that line (Goldman §1.4.2)
     CHECK(close_mv(pm::rotor(angle, axis_line), pm::from_dual_quaternion(dual_quaternion<T>::rotation(angle, axis_line)), tol));
     // the rotor formula cos(θ/2) − sin(θ/2)(u1e23 + u2e31 + u3e12)
     CHECK(close_mv(pm::rotor(angle, axis), pm::from_dual_quaternion(dual_quaternion<T>::rotation(angle, axis)), 4 * epsilon<T>));
@@ -324,7 +324,7 @@ TEMPLATE_TEST_CASE("motions: translators, rotors, motors agree with dual quatern
   }
 }
 
-TEMPLATE_TEST_CASE("reflections: sign table of spec II 3 against −ΠX*Π, ΠL̄Π̄ and the 4x4 matrix", "[plane_model][reflection]", float, double) {
+TEMPLATE_TEST_CASE("reflections: sign table of Goldman Part II §3 against −ΠX*Π, ΠL̄Π̄ and the 4x4 matrix", "[plane_model][reflection]", float, double) {
   using T = TestType;
   random_source<T> rng(16);
   const T tol = scaled(256 * epsilon<T>, T(10));  // triple products, values ≤ 10
@@ -383,7 +383,7 @@ TEMPLATE_TEST_CASE("duality D agrees with the DQ duality D(q0 + εq1) = q1 + εq
   }
 }
 
-TEMPLATE_TEST_CASE("perspective and pseudo-perspective equal the matrices of spec 1.7 and the DQ construction", "[plane_model][perspective]", float, double) {
+TEMPLATE_TEST_CASE("perspective and pseudo-perspective equal the matrices of Goldman §1.7 and the DQ construction", "[plane_model][perspective]", float, double) {
   using T = TestType;
   random_source<T> rng(18);
   int checked = 0;
@@ -424,7 +424,7 @@ TEMPLATE_TEST_CASE("perspective and pseudo-perspective equal the matrices of spe
   CHECK(checked > random_cases / 4);
 }
 
-TEMPLATE_TEST_CASE("perspective degenerate cases (spec Appendix A)", "[plane_model][perspective][degenerate]", float, double) {
+TEMPLATE_TEST_CASE("perspective degenerate cases (Goldman Appendix A)", "[plane_model][perspective][degenerate]", float, double) {
   using T = TestType;
   const vec3<T> eye{0, 0, 2}, through{0, 0, 0}, normal{0, 0, 1};
   // eye on the plane: h = 0
@@ -491,7 +491,7 @@ TEMPLATE_TEST_CASE("typed fast paths equal the generic engine", "[plane_model][f
   static_assert(o.weighted_position.y == 2.0 && o.mass == 1.0, "identity motor fixes points");
 }
 
-TEMPLATE_TEST_CASE("degenerate elements and checked twins (spec Appendix A)", "[plane_model][degenerate]", float, double) {
+TEMPLATE_TEST_CASE("degenerate elements and checked twins (Goldman Appendix A)", "[plane_model][degenerate]", float, double) {
   using T = TestType;
   const mv<T> at_infinity = pm::embed(plane<T>::at_infinity());  // e0
   const mv<T> origin = pm::point(vec3<T>::zero()), somewhere = pm::point(vec3<T>{1, 2, 3});

@@ -1,5 +1,5 @@
 // tests/test_point_model.cpp — the point model e0² = 1/ε (dualq/clifford/point_model.hpp,
-// spec Part II ch. 3).
+// Goldman Part II ch. 3).
 //
 // Independent references: GLM 4x4 matrices (tests/support/glm_reference.hpp), the dual
 // quaternion twins (products and sandwiches q X q†, q L q* of dual_quaternion.hpp with the
@@ -54,7 +54,7 @@ bool is_plain(const mv<T>& a) {
   return true;
 }
 
-// ---- dual-quaternion twins (spec 1.4.1) ------------------------------------------------------
+// ---- dual-quaternion twins (Goldman §1.4.1) ------------------------------------------------------
 template <class T> point<T> dq_apply(const dual_quaternion<T>& q, const point<T>& x) { return extract_point(q * embed(x) * combined_conjugate(q)); }
 template <class T> vec3<T> dq_apply(const dual_quaternion<T>& q, const vec3<T>& v) { return extract_vector(q * embed(v) * combined_conjugate(q)); }
 template <class T> plane<T> dq_apply(const dual_quaternion<T>& q, const plane<T>& p) { return extract_plane(q * embed(p) * combined_conjugate(q)); }
@@ -446,7 +446,7 @@ TEMPLATE_TEST_CASE("point model: pseudo-perspective and perspective (N09)", "[po
     const T b = dot(p, nrm) + s.offset;  // (P − Q)·N
     if (std::fabs(h - b) < T(0.2)) continue;  // away from the vanishing plane
     const vec3<T> foot = eye - h * nrm;
-    // closed forms of spec 1.7.4 / 1.7.3, written directly
+    // closed forms of Goldman §1.7.4 / 1.7.3, written directly
     const vec3<T> pseudo_expected = (h * p - b * foot) / (h - b);
     const vec3<T> ray_hit = eye + ((-s.offset - dot(eye, nrm)) / dot(p - eye, nrm)) * (p - eye);
     const point<T> y = pm::extract_point(pm::pseudo_perspective(eye, s, pm::point(p)));
@@ -590,7 +590,7 @@ TEST_CASE("point model: a genuine Cl(4,0) with e0 = f0/√ε converges to the st
     }
   }
   CHECK(converging >= 3 * cases * 9 / 10);
-  // the reference values of the spec note (N05): errors of the point p/m, ~4e-4, 4e-6, 4e-8
+  // the reference values of docs/infinitesimal.md: errors of the point p/m, ~4e-4, 4e-6, 4e-8
   const mv<T> mo = pm::motor(dual_quaternion<T>::translation({0.7, -0.3, 0.5}) * dual_quaternion<T>::rotation(1.1, vec3<T>{0, 0, 1}));
   const T e2 = finite_error(metric_1e2{}, 1e-2, mo, pm::point(vec3<T>{0.3, 0.2, -0.4}));
   const T e6 = finite_error(metric_1e6{}, 1e-6, mo, pm::point(vec3<T>{0.3, 0.2, -0.4}));
@@ -606,7 +606,7 @@ TEMPLATE_TEST_CASE("point model: maps to and from the plane model", "[point_mode
     const vec3<T> p = rng.vector(T(5));
     const plane<T> pl = rng.any_plane();
     const line<T> l = rng.any_line();
-    // the standard PGA point, plane and line (spec II 2.2, 2.3), written out
+    // the standard PGA point, plane and line (Goldman Part II §2.2, 2.3), written out
     pga point_pga;
     point_pga[b4::e123] = T(1); point_pga[b4::e023] = -p.x; point_pga[b4::e013] = p.y; point_pga[b4::e012] = -p.z;
     CHECK(pm::element_to_plane_model(pm::point(p)) == point_pga);
@@ -623,7 +623,7 @@ TEMPLATE_TEST_CASE("point model: maps to and from the plane model", "[point_mode
     CHECK(pm::element_to_plane_model(pm::plane(pl)) == plane_model::embed(pl));
     CHECK(pm::element_to_plane_model(pm::line(l)) == plane_model::embed(l));
     CHECK(pm::element_to_plane_model(pm::vector(p)) == plane_model::vector(p));
-    // motors: φ(q) explicit (spec II 2.1), and the two models move elements the same way
+    // motors: φ(q) explicit (Goldman Part II §2.1), and the two models move elements the same way
     const dual_quaternion<T> q = rng.rigid_motion();
     const pga phi_q = pm::motor_to_plane_model(pm::motor(q));
     CHECK(phi_q[b4::scalar] == q.real.w);
@@ -720,7 +720,7 @@ TEMPLATE_TEST_CASE("point_model::dual is the combinatorial duality D of the plan
   random_source<T> rng(2612);
   for (int i = 0; i < 100; ++i) {
     const vec3<T> p = rng.vector(T(5));
-    // D(e0 + p) = e123 − e0123 p: the plane p·x + 1 = 0 (spec II ch. 3 §2).
+    // D(e0 + p) = e123 − e0123 p: the plane p·x + 1 = 0 (Goldman Part II ch. 3 §2).
     const mv<T> d = pm::dual(pm::point(p));
     CHECK(pm::extract_plane(d).normal == p);
     CHECK(pm::extract_plane(d).offset == T(1));
@@ -764,7 +764,7 @@ TEMPLATE_TEST_CASE("rotors in the narrow window c0 + c1 ε: products and sandwic
       CHECK_FALSE(moved[b].lost_terms_below_window());
       CHECK(close(moved[b].coefficient(0), wide_moved[b].coefficient(0), tol));
     }
-    const point<T> expected = transform(q1, point<T>::at(p));  // R p + t (spec 1.4.1)
+    const point<T> expected = transform(q1, point<T>::at(p));  // R p + t (Goldman §1.4.1)
     CHECK(close(moved[b4::e0].coefficient(0), expected.mass, tol));
     CHECK(close(moved[b4::e1].coefficient(0), expected.weighted_position.x, tol));
     CHECK(close(moved[b4::e2].coefficient(0), expected.weighted_position.y, tol));

@@ -1,4 +1,4 @@
-// Tests for dualq/quaternion.hpp (spec 1.2.1, 1.6.1): the Hamilton product and rotations
+// Tests for dualq/quaternion.hpp (Goldman §1.2.1, 1.6.1): the Hamilton product and rotations
 // against GLM (quaternions and 4x4 matrices), exp/log/pow identities, slerp against
 // glm::slerp, and Shepperd's matrix conversion including 180° rotations.
 #include <catch2/catch.hpp>
@@ -105,7 +105,7 @@ TEMPLATE_TEST_CASE("quaternion exp, log and pow", "[quaternion]", float, double)
     CHECK(close(pow(quaternion<T>::rotation(angle, axis), a), quaternion<T>::rotation(a * angle, axis), tol));
     CHECK(close(pow(q, T(2)), q * q, tol));
   }
-  // Degenerate cases (spec Appendix A): log and pow of 0 and of −O are not determined.
+  // Degenerate cases (Goldman Appendix A): log and pow of 0 and of −O are not determined.
   CHECK_FALSE(try_log(quaternion<T>::zero()).has_value());
   CHECK_FALSE(try_log(quaternion<T>{-2, 0, 0, 0}).has_value());
   CHECK_FALSE(try_pow(quaternion<T>{-1, 0, 0, 0}, T(0.5)).has_value());

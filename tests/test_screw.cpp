@@ -1,4 +1,4 @@
-// Tests for dualq/screw.hpp (spec 1.4.3, Chasles): to_screw / from_screw against GLM screw
+// Tests for dualq/screw.hpp (Goldman §1.4.3, Chasles): to_screw / from_screw against GLM screw
 // matrices and screw parameters read off 4x4 matrices, the round trips both ways, the
 // dual-angle form, every degenerate case (pure translations, identity, −O, θ = π, θ near 0
 // and near 2π), the checked twin and the assertions.
@@ -34,7 +34,7 @@ void check_canonical_axis(const screw_parameters<T>& s, T tol) {
 }
 }  // namespace
 
-TEMPLATE_TEST_CASE("to_screw reproduces the motion as a GLM screw matrix (spec 1.4.3)", "[screw]", float, double) {
+TEMPLATE_TEST_CASE("to_screw reproduces the motion as a GLM screw matrix (Goldman §1.4.3)", "[screw]", float, double) {
   using T = TestType;
   dualq::test::random_source<T> rng(1401);
   int reversed = 0;
@@ -143,7 +143,7 @@ TEMPLATE_TEST_CASE("round trips: from_screw(to_screw(q)) == q and to_screw(from_
   }
 }
 
-TEMPLATE_TEST_CASE("the dual-angle form cos(θ̂/2) + sin(θ̂/2) L̂ (spec 1.4.3)", "[screw]", float, double) {
+TEMPLATE_TEST_CASE("the dual-angle form cos(θ̂/2) + sin(θ̂/2) L̂ (Goldman §1.4.3)", "[screw]", float, double) {
   using T = TestType;
   dualq::test::random_source<T> rng(1405);
   for (int i = 0; i < dualq::test::random_cases; ++i) {
@@ -168,7 +168,7 @@ TEMPLATE_TEST_CASE("the dual-angle form cos(θ̂/2) + sin(θ̂/2) L̂ (spec 1.4.
   }
 }
 
-TEMPLATE_TEST_CASE("degenerate screws: pure translations, identity, −O, θ = π (spec 1.4.3)", "[screw][edge]", float, double) {
+TEMPLATE_TEST_CASE("degenerate screws: pure translations, identity, −O, θ = π (Goldman §1.4.3)", "[screw][edge]", float, double) {
   using T = TestType;
   const T tol = T(16) * epsilon<T> * T(4);  // a few roundings of values ≤ 4
   SECTION("identity: u = (0, 0, 1), d = 0, m = 0, θ = 0") {
@@ -226,7 +226,7 @@ TEMPLATE_TEST_CASE("degenerate screws: pure translations, identity, −O, θ = �
   }
 }
 
-TEMPLATE_TEST_CASE("screws with θ near 0 and near 2π: no NaN, exact round trips (spec 1.4.3)", "[screw][edge]", float, double) {
+TEMPLATE_TEST_CASE("screws with θ near 0 and near 2π: no NaN, exact round trips (Goldman §1.4.3)", "[screw][edge]", float, double) {
   using T = TestType;
   const vec3<T> u = normalize(vec3<T>{T(1), T(2), T(-2)});
   const line<T> axis = line<T>::from_point_direction({T(1), T(-3), T(2)}, u);
@@ -263,7 +263,7 @@ TEMPLATE_TEST_CASE("screws with θ near 0 and near 2π: no NaN, exact round trip
 TEMPLATE_TEST_CASE("a small relative rotation computed as a product: d stays stable", "[screw][edge]", float, double) {
   using T = TestType;
   // q = A* (A S) = S up to absolute rounding ε |t_A| in every component. d = u·t is stable;
-  // the equal −2 scal(q1)/sin(θ/2) would carry ε |t_A| / sin(θ/2) (spec 1.4.3).
+  // the equal −2 scal(q1)/sin(θ/2) would carry ε |t_A| / sin(θ/2) (Goldman §1.4.3).
   dualq::test::random_source<T> rng(1407);
   const line<T> axis = line<T>::from_point_direction({T(0.5), T(-1), T(0.25)}, normalize(vec3<T>{T(2), T(1), T(-1)}));
   const T angle = std::is_same<T, float>::value ? T(1e-3) : T(1e-6);

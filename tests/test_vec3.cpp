@@ -1,4 +1,4 @@
-// Tests for dualq/vec3.hpp and dualq/matrix.hpp: the 3-vector identities of the spec's
+// Tests for dualq/vec3.hpp and dualq/matrix.hpp: the 3-vector identities of the book's
 // cross-product appendix and the small matrices, against GLM.
 #include <catch2/catch.hpp>
 

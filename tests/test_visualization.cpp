@@ -1,8 +1,8 @@
 // tests/test_visualization.cpp — the four invariant planes of 8-D and translations as shears
-// (spec 1.8).
+// (Goldman §1.8).
 //
-// Independent references: the 4x4 matrices L(q), R(q) of spec 1.2.1 typed in here and
-// assembled into L8, R8 (spec 1.5.1) in this file; GLM rotations (glm::angleAxis, glm::rotate)
+// Independent references: the 4x4 matrices L(q), R(q) of Goldman §1.2.1 typed in here and
+// assembled into L8, R8 (Goldman §1.5.1) in this file; GLM rotations (glm::angleAxis, glm::rotate)
 // and translations (glm::translate) for the 3-D meaning of the 4-D/8-D motions.
 #include <catch2/catch.hpp>
 
@@ -27,7 +27,7 @@ using dualq::test::random_source;
 
 namespace {
 
-/// L(q) and R(q) of spec 1.2.1 (q = (m, a, b, c)), as plain row-major arrays.
+/// L(q) and R(q) of Goldman §1.2.1 (q = (m, a, b, c)), as plain row-major arrays.
 template <class T> std::array<std::array<T, 4>, 4> left4(const quaternion<T>& q) {
   const T m = q.w, a = q.x, b = q.y, c = q.z;
   return {{{m, -a, -b, -c}, {a, m, -c, b}, {b, c, m, -a}, {c, -b, a, m}}};
@@ -36,7 +36,7 @@ template <class T> std::array<std::array<T, 4>, 4> right4(const quaternion<T>& q
   const T m = q.w, a = q.x, b = q.y, c = q.z;
   return {{{m, -a, -b, -c}, {a, m, c, -b}, {b, -c, m, a}, {c, b, -a, m}}};
 }
-/// [[A, 0], [C, A]] (spec 1.5.1: L8 = [[L(q0), 0], [L(q1), L(q0)]], R8 likewise).
+/// [[A, 0], [C, A]] (Goldman §1.5.1: L8 = [[L(q0), 0], [L(q1), L(q0)]], R8 likewise).
 template <class T> mat8<T> block8(const std::array<std::array<T, 4>, 4>& a, const std::array<std::array<T, 4>, 4>& c) {
   mat8<T> m = mat8<T>::zero();
   for (std::size_t i = 0; i < 4; ++i)

@@ -1,9 +1,9 @@
-// dualq/dual_number.hpp — dual numbers a + b ε with ε ≠ 0, ε² = 0 (spec 1.1).
+// dualq/dual_number.hpp — dual numbers a + b ε with ε ≠ 0, ε² = 0 (Goldman §1.1).
 //
 // A function of a dual number is its value plus the derivative in the ε part:
-//   f(a + b ε) = f(a) + b f′(a) ε                                     (spec 1.1, Kavan 2006)
+//   f(a + b ε) = f(a) + b f′(a) ε                                     (Goldman §1.1, Kavan 2006)
 // which makes dual numbers forward-mode automatic differentiation, and gives the dual
-// angle θ + ε d of a screw motion its trigonometry (spec 1.6.2).
+// angle θ + ε d of a screw motion its trigonometry (Goldman §1.6.2).
 #pragma once
 
 #include <cmath>
@@ -28,7 +28,7 @@ struct dual_number {
 using dual_numberf = dual_number<float>;
 using dual_numberd = dual_number<double>;
 
-// ---- arithmetic (spec 1.1) --------------------------------------------------------------
+// ---- arithmetic (Goldman §1.1) --------------------------------------------------------------
 template <class T> constexpr dual_number<T> operator+(const dual_number<T>& a, const dual_number<T>& b) noexcept { return {a.real + b.real, a.dual + b.dual}; }
 template <class T> constexpr dual_number<T> operator-(const dual_number<T>& a, const dual_number<T>& b) noexcept { return {a.real - b.real, a.dual - b.dual}; }
 template <class T> constexpr dual_number<T> operator-(const dual_number<T>& a) noexcept { return {-a.real, -a.dual}; }
@@ -77,7 +77,7 @@ template <class T> constexpr dual_number<T> operator/(const dual_number<T>& a, c
 /// s/(x + yε). Precondition: x ≠ 0.
 template <class T> constexpr dual_number<T> operator/(detail::non_deduced_t<T> s, const dual_number<T>& b) noexcept { return s * inverse(b); }
 
-// ---- functions: f(a + bε) = f(a) + b f′(a) ε (spec 1.1 table) ---------------------------
+// ---- functions: f(a + bε) = f(a) + b f′(a) ε (Goldman §1.1 table) ---------------------------
 
 /// √(a + bε) = √a + b/(2√a) ε, empty unless a > 0.
 template <class T>

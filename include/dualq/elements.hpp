@@ -1,13 +1,13 @@
-// dualq/elements.hpp — the geometric element types as plain data (spec 1.3).
+// dualq/elements.hpp — the geometric element types as plain data (Goldman §1.3).
 //
 // The types live here, apart from geometry.hpp, so that dual_quaternion.hpp can build
 // rotations about lines without a circular include. Their embeddings into dual
 // quaternions, incidence, measure and intersections are in geometry.hpp.
 //
-//   point  (p; m)   ↔  m O + ε p     (the point p/m; a direction when m = 0)   spec 1.3.1
-//   vector v        ↔  ε v           (a vec3<T>)                               spec 1.3.1
-//   plane  (N; d)   ↔  N + ε d O     ({x : N·x + d = 0})                       spec 1.3.2
-//   line   (v, m)   ↔  v + ε m       (Plücker: m = p × v for p on the line)    spec 1.3.3
+//   point  (p; m)   ↔  m O + ε p     (the point p/m; a direction when m = 0)   Goldman §1.3.1
+//   vector v        ↔  ε v           (a vec3<T>)                               Goldman §1.3.1
+//   plane  (N; d)   ↔  N + ε d O     ({x : N·x + d = 0})                       Goldman §1.3.2
+//   line   (v, m)   ↔  v + ε m       (Plücker: m = p × v for p on the line)    Goldman §1.3.3
 #pragma once
 
 #include <cmath>
@@ -37,7 +37,7 @@ struct point {
 };
 
 /// The plane {x : normal · x + offset = 0}. The normal points to the positive side; the
-/// sign of (normal, offset) is the orientation (spec 1.3.2). `normal` need not be unit.
+/// sign of (normal, offset) is the orientation (Goldman §1.3.2). `normal` need not be unit.
 template <class T>
 struct plane {
   vec3<T> normal;
@@ -52,7 +52,7 @@ struct plane {
 };
 
 /// A line in Plücker coordinates (direction v, moment m = p × v for any point p on it).
-/// Valid iff v · m = 0 and (v, m) ≠ 0; v = 0 is a line at infinity (spec 1.3.3).
+/// Valid iff v · m = 0 and (v, m) ≠ 0; v = 0 is a line at infinity (Goldman §1.3.3).
 /// `direction` need not be unit; a unit line has |v| = 1.
 template <class T>
 struct line {
@@ -78,7 +78,7 @@ template <class T> constexpr bool operator!=(const line<T>& a, const line<T>& b)
 
 // ---- unit lines (Goldman, §1.3.3) --------------------------------------------------------
 /// The unit line L/|v| = (v/|v|, m/|v|), with L̂² = −1, or empty when v = 0 (a line at
-/// infinity cannot be normalized) or |v| is not finite.                          (spec 1.3.3)
+/// infinity cannot be normalized) or |v| is not finite.                          (Goldman §1.3.3)
 template <class T>
 std::optional<line<T>> try_unit_line(const line<T>& l) noexcept {
   // Divide by an exact power of two near |v| first, so that a subnormal or huge direction
@@ -93,7 +93,7 @@ std::optional<line<T>> try_unit_line(const line<T>& l) noexcept {
     return std::nullopt;
   return result;
 }
-/// The unit line L/|v| = (v/|v|, m/|v|): same line, |v| = 1, L̂² = −1.         (spec 1.3.3)
+/// The unit line L/|v| = (v/|v|, m/|v|): same line, |v| = 1, L̂² = −1.         (Goldman §1.3.3)
 /// Precondition: v ≠ 0 (asserted; yields the line unchanged if the handler returns).
 template <class T>
 line<T> unit_line(const line<T>& l) noexcept {

@@ -1,10 +1,10 @@
 // dualq/geometry.hpp — points, vectors, planes and lines in the space of dual quaternions
-// (spec 1.3): embeddings, incidence, measure, intersections and duality.
+// (Goldman §1.3): embeddings, incidence, measure, intersections and duality.
 //
-//   point  (p; m)   ↔  m O + ε p          spec 1.3.1
-//   vector v        ↔  ε v                spec 1.3.1
-//   plane  (N; d)   ↔  N + ε d O          spec 1.3.2   ({x : N·x + d = 0})
-//   line   (v, m)   ↔  v + ε m            spec 1.3.3   (m = p × v)
+//   point  (p; m)   ↔  m O + ε p          Goldman §1.3.1
+//   vector v        ↔  ε v                Goldman §1.3.1
+//   plane  (N; d)   ↔  N + ε d O          Goldman §1.3.2   ({x : N·x + d = 0})
+//   line   (v, m)   ↔  v + ε m            Goldman §1.3.3   (m = p × v)
 //
 // Conventions used by every function below.
 // * Homogeneous throughout. A point is the mass-point (p̃; w) with p̃ = weighted_position and
@@ -13,7 +13,7 @@
 //   intersect, dual_of) are polynomial in the coordinates: degenerate configurations come
 //   out as a point at infinity (mass 0), a line at infinity (direction 0), the plane at
 //   infinity (normal 0), or the all-zero element (no unique answer) — never as NaN
-//   (spec Appendix A: "report it and do not divide").
+//   (Goldman Appendix A: "report it and do not divide").
 // * Incidence predicates on(…, tolerance) compare a homogeneous residual with a tolerance
 //   that is a Euclidean distance when the elements are finite, and a relative (angular)
 //   tolerance when an element is at infinity. The default is default_tolerance<T>.
@@ -32,7 +32,7 @@
 
 namespace dualq {
 
-// ---- embeddings (spec 1.3) -----------------------------------------------------------------
+// ---- embeddings (Goldman §1.3) -----------------------------------------------------------------
 /// The mass-point (p; m) as m O + ε p.
 template <class T> constexpr dual_quaternion<T> embed(const point<T>& x) noexcept { return {{x.mass, T(0), T(0), T(0)}, quaternion<T>::pure(x.weighted_position)}; }
 /// The vector v as ε v (a point at infinity: mass 0).
@@ -51,22 +51,22 @@ template <class T> constexpr plane<T> extract_plane(const dual_quaternion<T>& q)
 /// v + ε m ↦ the line (v, m).
 template <class T> constexpr line<T> extract_line(const dual_quaternion<T>& q) noexcept { return {q.real.vector(), q.dual.vector()}; }
 
-// ---- duality (spec 1.3.4) ------------------------------------------------------------------
+// ---- duality (Goldman §1.3.4) ------------------------------------------------------------------
 /// D(q0 + ε q1) = q1 + ε q0: a linear involution of R⁸ (not multiplicative). It swaps
 /// points and planes and (v, m) ↔ (m, v) on lines, commutes with rotations about O, and
-/// not with translations — the origin of perspective (spec 1.7.2).
+/// not with translations — the origin of perspective (Goldman §1.7.2).
 template <class T> constexpr dual_quaternion<T> dual_of(const dual_quaternion<T>& q) noexcept { return {q.dual, q.real}; }
 
 /// D(m O + ε p) = p + ε m O: the mass-point (p; m) ↦ the plane p·x + m = 0, its polar plane
 /// with respect to the imaginary sphere x·x = −1. The origin O ↦ the plane at infinity εO.
-/// Equals extract_plane(dual_of(embed(x))).                                       (spec 1.3.4)
+/// Equals extract_plane(dual_of(embed(x))).                                       (Goldman §1.3.4)
 template <class T> constexpr plane<T> dual_of(const point<T>& x) noexcept { return {x.weighted_position, x.mass}; }
 /// D(N + ε d O) = d O + ε N: the plane (N; d) ↦ the mass-point (N; d), i.e. the point N/d
 /// (the direction N at infinity when d = 0). Equals extract_point(dual_of(embed(p))).
-/// D(Π)·D(P) = P·Π: incidence is preserved.                                       (spec 1.3.4)
+/// D(Π)·D(P) = P·Π: incidence is preserved.                                       (Goldman §1.3.4)
 template <class T> constexpr point<T> dual_of(const plane<T>& p) noexcept { return {p.normal, p.offset}; }
 /// D(v + ε m) = m + ε v: the line (v, m) ↦ the line (m, v). A line through O becomes a line
-/// at infinity and back.                                                          (spec 1.3.4)
+/// at infinity and back.                                                          (Goldman §1.3.4)
 template <class T> constexpr line<T> dual_of(const line<T>& l) noexcept { return {l.moment, l.direction}; }
 
 namespace detail {
@@ -76,12 +76,12 @@ template <class T> using geometry_scalar_t = typename geometry_scalar<T>::type;
 template <class T> bool geometry_finite(const vec3<T>& v) noexcept { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 }  // namespace detail
 
-// ---- points (spec 1.3.1) -------------------------------------------------------------------
-/// The mass m of the mass-point m O + ε p: 0 for a point at infinity (a vector). (spec 1.3.1)
+// ---- points (Goldman §1.3.1) -------------------------------------------------------------------
+/// The mass m of the mass-point m O + ε p: 0 for a point at infinity (a vector). (Goldman §1.3.1)
 template <class T> constexpr T mass(const point<T>& x) noexcept { return x.mass; }
 
 /// The affine position p/m of the mass-point (p; m), or empty when |m| ≤ tolerance (default 0:
-/// empty exactly for points at infinity) or when p/m is not finite (overflow).   (spec 1.3.1)
+/// empty exactly for points at infinity) or when p/m is not finite (overflow).   (Goldman §1.3.1)
 template <class T>
 std::optional<vec3<T>> try_affine(const point<T>& x, detail::geometry_scalar_t<T> tolerance = T(0)) noexcept {
   if (!(std::fabs(x.mass) > tolerance)) return std::nullopt;
@@ -90,7 +90,7 @@ std::optional<vec3<T>> try_affine(const point<T>& x, detail::geometry_scalar_t<T
   return position;
 }
 /// The affine position p/m of the mass-point (p; m). The only place a point is divided by its
-/// mass; everything else stays homogeneous.                                       (spec 1.3.1)
+/// mass; everything else stays homogeneous.                                       (Goldman §1.3.1)
 /// Precondition: m ≠ 0 (asserted; if the handler returns, yields the direction p unchanged).
 template <class T>
 vec3<T> affine(const point<T>& x) noexcept {
@@ -100,7 +100,7 @@ vec3<T> affine(const point<T>& x) noexcept {
 }
 
 /// Euclidean distance |q/n − p/m| of two finite mass-points, or empty when a mass is 0.
-/// For unit masses this is the length of the ε part of P* Q = O + ε(q − p). (spec 1.2.3, 1.3.1)
+/// For unit masses this is the length of the ε part of P* Q = O + ε(q − p). (Goldman §1.2.3, 1.3.1)
 /// Empty also when the distance is not representable (or an input is not finite).
 template <class T>
 std::optional<T> try_distance(const point<T>& a, const point<T>& b) noexcept {
@@ -111,7 +111,7 @@ std::optional<T> try_distance(const point<T>& a, const point<T>& b) noexcept {
   return result;
 }
 /// Euclidean distance |q/n − p/m| of two mass-points; |q − p| for unit masses, the length of
-/// the ε part of P* Q = O + ε(q − p).                                        (spec 1.2.3, 1.3.1)
+/// the ε part of P* Q = O + ε(q − p).                                        (Goldman §1.2.3, 1.3.1)
 /// Precondition: both masses ≠ 0 (asserted; yields 0 if the handler returns).
 template <class T>
 T distance(const point<T>& a, const point<T>& b) noexcept {
@@ -120,9 +120,9 @@ T distance(const point<T>& a, const point<T>& b) noexcept {
   return result ? *result : T(0);
 }
 
-// ---- planes (spec 1.3.2) -------------------------------------------------------------------
+// ---- planes (Goldman §1.3.2) -------------------------------------------------------------------
 /// Whether the mass-point X = (p; m) lies on the plane Π = (N; d). The incidence number is the
-/// ε part of P·Π = (N·p + d m) ε (spec 1.2.3, 1.3.2); the test is
+/// ε part of P·Π = (N·p + d m) ε (Goldman §1.2.3, 1.3.2); the test is
 ///   |N·p + d m| ≤ tolerance·|N|·|m|   for m ≠ 0 (the distance to the plane is ≤ tolerance),
 ///   |N·p|       ≤ tolerance·|N|·|p|   for m = 0 (the direction p is parallel to the plane
 ///                                      within the angle tolerance; every point at infinity
@@ -136,7 +136,7 @@ bool on(const point<T>& x, const plane<T>& p, detail::geometry_scalar_t<T> toler
 
 /// Signed distance from the mass-point (p; m) to the plane (N; d), positive on the side N
 /// points to:  (N·p + d m)/(|N| m), the ε part of P·Π over |N| m, or empty when |N| = 0 (the
-/// plane at infinity or no plane) or m = 0 (a point at infinity).                 (spec 1.3.2)
+/// plane at infinity or no plane) or m = 0 (a point at infinity).                 (Goldman §1.3.2)
 /// Computed on the unit plane (N̂; d̂) = (N; d)/|N| (try_normalize, rescaled), so a subnormal
 /// or huge normal loses nothing: (N̂·p + d̂ m)/m.
 template <class T>
@@ -148,7 +148,7 @@ std::optional<T> try_distance(const point<T>& x, const plane<T>& p) noexcept {
   return result;
 }
 /// Signed distance (N·p + d m)/(|N| m) from the mass-point (p; m) to the plane (N; d); for a
-/// unit mass (N·p + d)/|N|, positive on the side the normal points to.            (spec 1.3.2)
+/// unit mass (N·p + d)/|N|, positive on the side the normal points to.            (Goldman §1.3.2)
 /// Precondition: |N| ≠ 0 and m ≠ 0 (asserted; yields 0 if the handler returns).
 template <class T>
 T distance(const point<T>& x, const plane<T>& p) noexcept {
@@ -185,14 +185,14 @@ constexpr line<T> line_through_points(const point<T>& a, const point<T>& b) noex
 }
 }  // namespace detail
 
-/// The plane through three mass-points, oriented by the right-hand rule p → q → r (spec 1.3.2).
+/// The plane through three mass-points, oriented by the right-hand rule p → q → r (Goldman §1.3.2).
 /// For unit masses:  N = (q − p) × (r − p),  d = −N·p.
 /// In general (masses w1, w2, w3), the homogeneous cofactor form of the same plane:
 ///   N = w1 (q × r) + w2 (r × p) + w3 (p × q),  d = −det[p q r]
 /// (equal masses w use N = w (q − p) × (r − p), d = −((q − p) × (r − p))·p, the same value
 /// computed without cancellation far from the origin). Never divides: collinear points give
 /// N = 0 and d = 0 (no unique plane); three points at infinity give the plane at infinity.
-/// Precondition: the points are not collinear (spec 1.3.2 "throw"): an exactly zero result is
+/// Precondition: the points are not collinear (Goldman §1.3.2 "throw"): an exactly zero result is
 /// asserted and returned as the homogeneous answer; try_join detects near-collinear points.
 template <class T>
 constexpr plane<T> join(const point<T>& a, const point<T>& b, const point<T>& c) noexcept {
@@ -203,7 +203,7 @@ constexpr plane<T> join(const point<T>& a, const point<T>& b, const point<T>& c)
 }
 /// The plane through three points (see join(a, b, c)), or empty when the points are collinear
 /// (or two coincide): N and d vanish within `tolerance` times the size of the products that
-/// cancel in them (the sine of the angle at the points, for equal masses).        (spec 1.3.2)
+/// cancel in them (the sine of the angle at the points, for equal masses).        (Goldman §1.3.2)
 template <class T>
 std::optional<plane<T>> try_join(const point<T>& a, const point<T>& b, const point<T>& c,
                                  detail::geometry_scalar_t<T> tolerance = default_tolerance<T>) noexcept {
@@ -227,7 +227,7 @@ std::optional<plane<T>> try_join(const point<T>& a, const point<T>& b, const poi
 }
 
 /// The plane through the line L = (v, m) and the mass-point (p; w):
-///   N = w m + v × p,  d = −m·p                     (for w = 1: N = m + v × p, spec 1.3.2 / 1.3.3)
+///   N = w m + v × p,  d = −m·p                     (for w = 1: N = m + v × p, Goldman §1.3.2 / 1.3.3)
 /// A point at infinity (w = 0) gives the plane through L parallel to the direction p. Never
 /// divides: p on L gives N = 0, d = 0 (no unique plane). Precondition: p is not on L (an
 /// exactly zero result is asserted and returned; try_join detects points near L).
@@ -241,7 +241,7 @@ constexpr plane<T> join(const line<T>& l, const point<T>& x) noexcept {
 /// The same plane as join(l, x), arguments in the other order.
 template <class T> constexpr plane<T> join(const point<T>& x, const line<T>& l) noexcept { return join(l, x); }
 /// The plane through a line and a point (see join(l, x)), or empty when the point lies on the
-/// line: N and d vanish within `tolerance` times the size of their terms.         (spec 1.3.2)
+/// line: N and d vanish within `tolerance` times the size of their terms.         (Goldman §1.3.2)
 template <class T>
 std::optional<plane<T>> try_join(const line<T>& l, const point<T>& x,
                                  detail::geometry_scalar_t<T> tolerance = default_tolerance<T>) noexcept {
@@ -260,12 +260,12 @@ std::optional<plane<T>> try_join(const point<T>& x, const line<T>& l,
   return try_join(l, x, tolerance);
 }
 
-// ---- lines (spec 1.3.3) --------------------------------------------------------------------
+// ---- lines (Goldman §1.3.3) --------------------------------------------------------------------
 /// The line through the mass-points (p; w1) then (q; w2), in Plücker coordinates:
 ///   v = w1 q − w2 p,  m = p × q                                  (unit masses: v = q − p)
-/// It is D(intersect(D P, D Q)), the join by duality (spec 1.3.4). Two points at infinity give
+/// It is D(intersect(D P, D Q)), the join by duality (Goldman §1.3.4). Two points at infinity give
 /// their line at infinity (v = 0); coincident points give the all-zero (v, m), which is not a
-/// line (spec Appendix A). Precondition: the points differ (an exactly zero result is asserted
+/// line (Goldman Appendix A). Precondition: the points differ (an exactly zero result is asserted
 /// and returned; try_join detects nearly coincident points).
 template <class T>
 constexpr line<T> join(const point<T>& a, const point<T>& b) noexcept {
@@ -275,7 +275,7 @@ constexpr line<T> join(const point<T>& a, const point<T>& b) noexcept {
   return result;
 }
 /// The line through two points (see join(a, b)), or empty when they coincide: v and m vanish
-/// within `tolerance` times the size of their terms.                             (spec 1.3.3)
+/// within `tolerance` times the size of their terms.                             (Goldman §1.3.3)
 template <class T>
 std::optional<line<T>> try_join(const point<T>& a, const point<T>& b,
                                 detail::geometry_scalar_t<T> tolerance = default_tolerance<T>) noexcept {
@@ -289,7 +289,7 @@ std::optional<line<T>> try_join(const point<T>& a, const point<T>& b,
 }
 
 /// Whether the mass-point (p; w) lies on the line (v, m). Incidence is p × v − w m = 0 together
-/// with p·m = 0 (implied by the first when w ≠ 0; spec 1.3.3: "p × v − m = 0"). The test is
+/// with p·m = 0 (implied by the first when w ≠ 0; Goldman §1.3.3: "p × v − m = 0"). The test is
 ///   |p × v − w m| ≤ tolerance·|w|·|v|    when w ≠ 0 and v ≠ 0 (distance to the line ≤ tolerance),
 /// and otherwise, relative (angular) for elements at infinity,
 ///   |p × v − w m| ≤ tolerance·(|p||v| + |w||m|)  and  |p·m| ≤ tolerance·|p||m|.
@@ -305,7 +305,7 @@ bool on(const point<T>& x, const line<T>& l, detail::geometry_scalar_t<T> tolera
 }
 
 /// Whether the line L = (v, m) lies in the plane Π = (N; d): their meet intersect(L, Π) is the
-/// all-zero point (spec 1.3.3). For a finite line and plane the test is
+/// all-zero point (Goldman §1.3.3). For a finite line and plane the test is
 ///   |N·v| ≤ tolerance·|N||v|                (parallel within the angle tolerance) and
 ///   |N·(v × m) + d |v|²| ≤ tolerance·|N||v|² (the point of L nearest O is within tolerance),
 /// and otherwise (a line or plane at infinity), relative:
@@ -323,7 +323,7 @@ bool on(const line<T>& l, const plane<T>& p, detail::geometry_scalar_t<T> tolera
 
 /// Distance from the mass-point (p; w) to the line (v, m):  |p × v − w m|/(|w||v|), i.e.
 /// |p × v − m|/|v| for a unit mass, or empty when v = 0 (a line at infinity) or w = 0 (a point
-/// at infinity).                                                                 (spec 1.3.3)
+/// at infinity).                                                                 (Goldman §1.3.3)
 /// Computed on the unit line (v̂, m̂) = (v, m)/|v| (try_unit_line, rescaled), so a subnormal
 /// or huge direction loses nothing: |p × v̂ − w m̂|/|w|.
 template <class T>
@@ -334,7 +334,7 @@ std::optional<T> try_distance(const point<T>& x, const line<T>& l) noexcept {
   if (!std::isfinite(result)) return std::nullopt;
   return result;
 }
-/// Distance |p × v − w m|/(|w||v|) from the mass-point (p; w) to the line (v, m). (spec 1.3.3)
+/// Distance |p × v − w m|/(|w||v|) from the mass-point (p; w) to the line (v, m). (Goldman §1.3.3)
 /// Precondition: v ≠ 0 and w ≠ 0 (asserted; yields 0 if the handler returns).
 template <class T>
 T distance(const point<T>& x, const line<T>& l) noexcept {
@@ -349,7 +349,7 @@ template <class T> T distance(const line<T>& l, const point<T>& x) noexcept { re
 
 /// The point of the line (v, m) nearest the origin, v × m/|v|² (unit mass), or empty when
 /// v = 0 (a line at infinity) or the point is not representable. Computed on the unit line
-/// (try_unit_line, rescaled) as v̂ × m̂, so |v|² never under- or overflows.         (spec 1.3.3)
+/// (try_unit_line, rescaled) as v̂ × m̂, so |v|² never under- or overflows.         (Goldman §1.3.3)
 template <class T>
 std::optional<point<T>> try_closest_point_to_origin(const line<T>& l) noexcept {
   const auto unit = try_unit_line(l);
@@ -358,7 +358,7 @@ std::optional<point<T>> try_closest_point_to_origin(const line<T>& l) noexcept {
   if (!detail::geometry_finite(position)) return std::nullopt;
   return point<T>::at(position);
 }
-/// The point of the line (v, m) nearest the origin, v × m/|v|², with mass 1.   (spec 1.3.3)
+/// The point of the line (v, m) nearest the origin, v × m/|v|², with mass 1.   (Goldman §1.3.3)
 /// Precondition: v ≠ 0 (asserted; if the handler returns, yields the homogeneous
 /// (v × m; |v|²), the all-zero point for a line at infinity).
 template <class T>
@@ -369,7 +369,7 @@ point<T> closest_point_to_origin(const line<T>& l) noexcept {
 }
 
 /// The plane with a unit normal, (N; d)/|N| — the same plane, oriented the same way, so that
-/// (N·p + d) is the signed distance (spec 1.3.2) and reflections may use it (spec 1.4.6:
+/// (N·p + d) is the signed distance (Goldman §1.3.2) and reflections may use it (Goldman §1.4.6:
 /// "normalize Π first"). Rescaled by a power of two first, so a subnormal or huge normal
 /// still gives |N̂| = 1 to rounding. Empty when N = 0 (e.g. the plane at infinity εO), when
 /// an input is not finite, or when d/|N| is not representable.
@@ -398,8 +398,8 @@ template <class T> std::optional<line<T>> try_normalize(const line<T>& l) noexce
 /// The unit line L/|v|, the same as unit_line(l). Precondition: v ≠ 0 (asserted).
 template <class T> line<T> normalize(const line<T>& l) noexcept { return unit_line(l); }
 
-/// The reciprocal product v1·m2 + v2·m1 of two lines: the ε part of L1·L2 (spec 1.2.3). It
-/// vanishes exactly when the lines are coplanar (meet or are parallel).          (spec 1.3.3)
+/// The reciprocal product v1·m2 + v2·m1 of two lines: the ε part of L1·L2 (Goldman §1.2.3). It
+/// vanishes exactly when the lines are coplanar (meet or are parallel).          (Goldman §1.3.3)
 template <class T>
 constexpr T reciprocal_product(const line<T>& a, const line<T>& b) noexcept {
   return dot(a.direction, b.moment) + dot(b.direction, a.moment);
@@ -425,7 +425,7 @@ T geometry_parallel_line_distance(const line<T>& a, const line<T>& b) noexcept {
 ///   θ = ∠(v1, v2) = atan2(|v1 × v2|, v1·v2) ∈ [0, π],
 ///   d = −(v1·m2 + v2·m1)/|v1 × v2|: the signed distance from L1 to L2 measured along
 ///       n = v1 × v2/|v1 × v2| (the foot on L2 minus the foot on L1, dotted with n).
-/// (spec 1.3.3; near-parallel lines are cut off at the tolerance because d is ill-conditioned
+/// (Goldman §1.3.3; near-parallel lines are cut off at the tolerance because d is ill-conditioned
 /// there: its relative error is ε/sin θ.)
 /// Computed on the unit lines (try_unit_line, rescaled), so tiny or huge directions lose
 /// nothing: θ = atan2(|v̂1 × v̂2|, v̂1·v̂2), d = −(v̂1·m̂2 + v̂2·m̂1)/|v̂1 × v̂2|.
@@ -442,7 +442,7 @@ std::optional<dual_number<T>> try_dual_angle(const line<T>& a, const line<T>& b,
 }
 /// The dual angle θ̂ = θ + ε d of two lines: L̂1·L̂2 = cos(θ + ε d) = cos θ − d sin θ ε, with
 /// θ = ∠(v1, v2) ∈ [0, π] and d = −(v1·m2 + v2·m1)/|v1 × v2| the signed distance from L1 to
-/// L2 along v1 × v2 (see try_dual_angle).                                         (spec 1.3.3)
+/// L2 along v1 × v2 (see try_dual_angle).                                         (Goldman §1.3.3)
 /// Precondition: v1, v2 ≠ 0 and the lines are not parallel, |v1 × v2| > default_tolerance·|v1||v2|
 /// (asserted; if the handler returns, yields {θ, distance(l1, l2)} for parallel lines — θ = 0
 /// or π, any d satisfies the dot relation there — and {0, 0} for a zero direction).
@@ -462,7 +462,7 @@ dual_number<T> dual_angle(const line<T>& a, const line<T>& b) noexcept {
 /// the parallel branch taken when |v1 × v2| ≤ default_tolerance·|v1||v2| (the same cut as
 /// dual_angle; there both formulas agree to O(√ε·size)). Computed on the unit lines
 /// (try_unit_line, rescaled), so tiny or huge directions lose nothing; empty also when a
-/// unit line or the distance is not representable.                               (spec 1.3.3)
+/// unit line or the distance is not representable.                               (Goldman §1.3.3)
 template <class T>
 std::optional<T> try_distance(const line<T>& a, const line<T>& b) noexcept {
   const auto ua = try_unit_line(a), ub = try_unit_line(b);
@@ -474,7 +474,7 @@ std::optional<T> try_distance(const line<T>& a, const line<T>& b) noexcept {
   return result;
 }
 /// Distance between two lines: |v1·m2 + v2·m1|/|v1 × v2|, or for parallel lines the distance
-/// from a point of L2 to L1 (see try_distance(line, line)).                      (spec 1.3.3)
+/// from a point of L2 to L1 (see try_distance(line, line)).                      (Goldman §1.3.3)
 /// Precondition: v1, v2 ≠ 0 (asserted; yields 0 if the handler returns).
 template <class T>
 T distance(const line<T>& a, const line<T>& b) noexcept {
@@ -483,11 +483,11 @@ T distance(const line<T>& a, const line<T>& b) noexcept {
   return result ? *result : T(0);
 }
 
-// ---- intersections: dual Plücker coordinates (spec 1.3.3) -----------------------------------
+// ---- intersections: dual Plücker coordinates (Goldman §1.3.3) -----------------------------------
 /// The line of intersection of two planes:
 ///   L = (Π1 Π̄2 − Π2 Π̄1)/2 = (N1 × N2) + ε (d1 N2 − d2 N1),
 /// the vector part of Π1 Π̄2. Parallel planes give a line at infinity (v = 0, m ∥ N);
-/// coincident planes give the all-zero (v, m).                                    (spec 1.3.3)
+/// coincident planes give the all-zero (v, m).                                    (Goldman §1.3.3)
 template <class T>
 constexpr line<T> intersect(const plane<T>& a, const plane<T>& b) noexcept {
   return {cross(a.normal, b.normal), a.offset * b.normal - b.offset * a.normal};
@@ -496,7 +496,7 @@ constexpr line<T> intersect(const plane<T>& a, const plane<T>& b) noexcept {
 /// The meet of the line (v, m) and the plane (N; d), a mass-point:
 ///   (N·v) O + ε (N × m − d v).
 /// Never divides: a line parallel to the plane gives mass 0 (the point at infinity in the
-/// direction of the line, or the all-zero point when the line lies in the plane). (spec 1.3.3)
+/// direction of the line, or the all-zero point when the line lies in the plane). (Goldman §1.3.3)
 template <class T>
 constexpr point<T> intersect(const line<T>& l, const plane<T>& p) noexcept {
   return {cross(p.normal, l.moment) - p.offset * l.direction, dot(p.normal, l.direction)};
@@ -508,7 +508,7 @@ template <class T> constexpr point<T> intersect(const plane<T>& p, const line<T>
 ///   mass det[N1 N2 N3] = N1·(N2 × N3),  position −(d1 N2 × N3 + d2 N3 × N1 + d3 N1 × N2).
 /// Never divides: planes not in general position give mass 0 (parallel normals: a point at
 /// infinity along the common direction) or the all-zero point (a pencil through one line).
-/// (spec 1.3.3)
+/// (Goldman §1.3.3)
 template <class T>
 constexpr point<T> intersect(const plane<T>& a, const plane<T>& b, const plane<T>& c) noexcept {
   const vec3<T> bc = cross(b.normal, c.normal);

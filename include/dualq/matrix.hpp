@@ -2,7 +2,7 @@
 //
 // mat3<T> and mat4<T> act on column vectors, like GLM: element (row, col) is stored at
 // data[col * N + row], so a mat4's 16 numbers can be memcpy'd to and from glm::mat4.
-// mat8<T> is the 8x8 real matrix of spec 1.5 (left/right multiplication by a dual
+// mat8<T> is the 8x8 real matrix of Goldman §1.5 (left/right multiplication by a dual
 // quaternion in the basis (q0 | q1)).
 #pragma once
 

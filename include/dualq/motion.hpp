@@ -1,12 +1,12 @@
 // dualq/motion.hpp — rigid motions acting on points, vectors, planes and lines; reflections;
-// rigid motions as linear isometries of R⁸ (spec 1.4, 1.5.1).
+// rigid motions as linear isometries of R⁸ (Goldman §1.4, 1.5.1).
 //
 // The motions themselves are built by dual_quaternion<T>: identity(), translation(t),
 // rotation(angle, axis), rotation(angle, line), screw(angle, distance, line),
 // from_rotation_translation(r, t). Their screw parameters (Chasles: to_screw, from_screw,
 // screw_parameters) come from screw.hpp, included here. This header applies them.
 //
-//   element            dual quaternion   motion by q̂ (spec 1.4.1)   reflection in Π (spec 1.4.6)
+//   element            dual quaternion   motion by q̂ (Goldman §1.4.1)   reflection in Π (Goldman §1.4.6)
 //   point (p; m)       m O + ε p         q̂ X q̂†                     −Π X* Π
 //   vector v           ε v               q̂ X q̂†                     −Π X* Π
 //   plane (N; d)       N + ε d O         q̂ X q̂†                     −Π X* Π
@@ -59,22 +59,22 @@ constexpr mat3<T> conjugation_matrix(const quaternion<T>& q) noexcept {
 }
 }  // namespace detail
 
-// ---- applying a motion: closed forms (spec 1.4.1, 1.4.4, 1.4.5) ----------------------------
+// ---- applying a motion: closed forms (Goldman §1.4.1, 1.4.4, 1.4.5) ----------------------------
 
-/// The mass-point (p; m) moved by q̂, X ↦ q̂ X q̂† with X = m O + ε p (spec 1.4.1):
+/// The mass-point (p; m) moved by q̂, X ↦ q̂ X q̂† with X = m O + ε p (Goldman §1.4.1):
 ///   (p; m) ↦ (q0 p q0* + m t; |q0|² m),   t = 2 vec(q1 q0*)
-/// For a unit q̂ this is the spec's vector form (R p + m t; m): the point p/m goes to
+/// For a unit q̂ this is the book's vector form (R p + m t; m): the point p/m goes to
 /// R p/m + t, and a point at infinity (m = 0, a direction) is only rotated.
 /// Any q̂ is allowed: the closed form equals the sandwich for every q̂, so a non-unit q̂
 /// moves points projectively exactly as normalize(q̂) does, with the mass scaled by |q0|²
-/// (spec 1.5.2, Appendix A). For a unit q̂ the mass is m|q0|² = m up to rounding.
+/// (Goldman §1.5.2, Appendix A). For a unit q̂ the mass is m|q0|² = m up to rounding.
 template <class T>
 constexpr point<T> transform(const dual_quaternion<T>& q, const point<T>& x) noexcept {
   return {detail::conjugate_vector(q.real, x.weighted_position) + x.mass * translation_part(q),
           norm_squared(q.real) * x.mass};
 }
 
-/// The vector v moved by q̂, ε v ↦ q̂ (ε v) q̂† = ε q0 v q0* (spec 1.4.1): R v for a unit q̂
+/// The vector v moved by q̂, ε v ↦ q̂ (ε v) q̂† = ε q0 v q0* (Goldman §1.4.1): R v for a unit q̂
 /// (translations do not move vectors). For any q̂ the result is |q0|² R v, exactly the
 /// sandwich.
 template <class T>
@@ -82,12 +82,12 @@ constexpr vec3<T> transform(const dual_quaternion<T>& q, const vec3<T>& v) noexc
   return detail::conjugate_vector(q.real, v);
 }
 
-/// The plane (N; d) moved by q̂, Π ↦ q̂ Π q̂† with Π = N + ε d (spec 1.4.1, 1.4.4):
+/// The plane (N; d) moved by q̂, Π ↦ q̂ Π q̂† with Π = N + ε d (Goldman §1.4.1, 1.4.4):
 ///   (N; d) ↦ (q0 N q0*; |q0|² d − 2 N · vec(q0* q1))
-/// For a unit q̂ this is the spec's vector form (R N; d − (R N)·t), i.e. M^{−T} (N; d)
+/// For a unit q̂ this is the book's vector form (R N; d − (R N)·t), i.e. M^{−T} (N; d)
 /// for the 4x4 matrix M of the motion; the moved plane contains the moved points. For a
 /// non-unit q̂ the result is |q0|² times the plane moved by normalize(q̂) — the same plane,
-/// exactly the sandwich (spec 1.5.2).
+/// exactly the sandwich (Goldman §1.5.2).
 template <class T>
 constexpr plane<T> transform(const dual_quaternion<T>& q, const plane<T>& x) noexcept {
   return {detail::conjugate_vector(q.real, x.normal),
@@ -95,12 +95,12 @@ constexpr plane<T> transform(const dual_quaternion<T>& q, const plane<T>& x) noe
               T(2) * dot(x.normal, (conjugate(q.real) * q.dual).vector())};
 }
 
-/// The line (v, m) moved by q̂, L ↦ q̂ L q̂* with L = v + ε m (spec 1.4.1, 1.4.5):
+/// The line (v, m) moved by q̂, L ↦ q̂ L q̂* with L = v + ε m (Goldman §1.4.1, 1.4.5):
 ///   (v, m) ↦ (q0 v q0*, q0 m q0* + 2 vec(q1 v q0*))
-/// which for a unit q̂ is the spec's vector form (R v, R m + t × R v), i.e. the 6x6 Plücker
+/// which for a unit q̂ is the book's vector form (R v, R m + t × R v), i.e. the 6x6 Plücker
 /// matrix [[R, 0], [[t]× R, R]]. The moved line contains the moved points.
 /// Precondition: q̂ is unit (is_unit, asserted in debug builds: a non-unit q̂ does not even
-/// give a Plücker line, v·m ≠ 0 — renormalize first, spec 1.5.2). If the handler returns,
+/// give a Plücker line, v·m ≠ 0 — renormalize first, Goldman §1.5.2). If the handler returns,
 /// the result is the sandwich q̂ L q̂* of the non-unit q̂ (finite, not a motion of the line).
 template <class T>
 line<T> transform(const dual_quaternion<T>& q, const line<T>& x) noexcept {
@@ -110,7 +110,7 @@ line<T> transform(const dual_quaternion<T>& q, const line<T>& x) noexcept {
               T(2) * (q.dual * quaternion<T>::pure(x.direction) * conjugate(q.real)).vector()};
 }
 
-// ---- applying a motion: the literal sandwiches (spec 1.4.1) --------------------------------
+// ---- applying a motion: the literal sandwiches (Goldman §1.4.1) --------------------------------
 
 /// The point sandwich evaluated as dual quaternion products: extract(q̂ (m O + ε p) q̂†).
 /// Equal to transform(q, x) for every q̂ (the reference the closed form is tested against).
@@ -129,7 +129,7 @@ constexpr plane<T> transform_by_sandwich(const dual_quaternion<T>& q, const plan
   return extract_plane(q * embed(x) * combined_conjugate(q));
 }
 /// The line sandwich q̂ (v + ε m) q̂* as dual quaternion products. No precondition: this is
-/// the literal formula, for any q̂ (it yields a Plücker line only for a unit q̂, spec 1.5.2).
+/// the literal formula, for any q̂ (it yields a Plücker line only for a unit q̂, Goldman §1.5.2).
 template <class T>
 constexpr line<T> transform_by_sandwich(const dual_quaternion<T>& q, const line<T>& x) noexcept {
   return extract_line(q * embed(x) * quaternion_conjugate(q));
@@ -214,12 +214,12 @@ void transform(const dual_quaternion<T>& q, const InputRange& points_in, OutputR
   transform(q, first, std::next(first, static_cast<std::ptrdiff_t>(count)), std::begin(points_out));
 }
 
-// ---- reflections (spec 1.4.6) -------------------------------------------------------------
+// ---- reflections (Goldman §1.4.6) -------------------------------------------------------------
 // The mirror plane Π = N + ε d is scaled to |N| = 1 first; a plane with N = 0 (the plane at
 // infinity, or no plane) has no reflection: reflect asserts, try_reflect returns empty.
 // With H = I − 2 N Nᵀ the mirror is the 4x4 matrix [[H, −2 d N], [0, 1]] (Householder).
 
-/// The mirror image of the mass-point (p; m) in the plane Π (spec 1.4.6):
+/// The mirror image of the mass-point (p; m) in the plane Π (Goldman §1.4.6):
 ///   X ↦ −Π X* Π,  i.e.  (p; m) ↦ (p − 2 (N·p + d m) N; m)   (|N| = 1; the mass is kept)
 /// or empty when Π has a zero (or non-finite) normal.
 template <class T>
@@ -237,7 +237,7 @@ std::optional<vec3<T>> try_reflect(const plane<T>& mirror, const vec3<T>& v) noe
   if (!u) return std::nullopt;
   return v - (T(2) * dot(u->normal, v)) * u->normal;
 }
-/// The mirror image of the plane (N′; d′) in the plane Π (spec 1.4.6):
+/// The mirror image of the plane (N′; d′) in the plane Π (Goldman §1.4.6):
 ///   X ↦ −Π X* Π,  i.e.  (N′; d′) ↦ (N′ − 2 (N·N′) N; d′ − 2 d (N·N′))
 /// (the mirrored normal; the image contains the mirrored points), or empty when Π has a
 /// zero normal.
@@ -248,7 +248,7 @@ std::optional<plane<T>> try_reflect(const plane<T>& mirror, const plane<T>& x) n
   const T c = T(2) * dot(u->normal, x.normal);
   return plane<T>{x.normal - c * u->normal, x.offset - c * u->offset};
 }
-/// The mirror image of the line (v, m) in the plane Π (spec 1.4.6):
+/// The mirror image of the line (v, m) in the plane Π (Goldman §1.4.6):
 ///   L ↦ Π L̄ Π̄,  i.e.  (v, m) ↦ (H v, −H m − 2 d N × v),  H = I − 2 N Nᵀ
 /// (the mirrored direction, and the moment of the mirrored line), or empty when Π has a
 /// zero normal.
@@ -262,7 +262,7 @@ std::optional<line<T>> try_reflect(const plane<T>& mirror, const line<T>& x) noe
   return line<T>{direction, -mirrored_moment - (T(2) * u->offset) * cross(n, x.direction)};
 }
 
-/// The mirror image of x (point, vec3, plane or line) in the plane `mirror` (spec 1.4.6),
+/// The mirror image of x (point, vec3, plane or line) in the plane `mirror` (Goldman §1.4.6),
 /// by the closed forms of try_reflect. Reflections are involutions and reverse orientation.
 /// Precondition: mirror.normal ≠ 0 (asserted; if the handler returns, x is returned unchanged).
 template <class T, class Element,
@@ -274,7 +274,7 @@ Element reflect(const plane<T>& mirror, const Element& x) noexcept {
 }
 
 /// The reflection sandwiches evaluated as dual quaternion products with the unit plane
-/// Π = N/|N| + ε d/|N| (spec 1.4.6): −Π X* Π for points, vectors and planes, Π L̄ Π̄ for
+/// Π = N/|N| + ε d/|N| (Goldman §1.4.6): −Π X* Π for points, vectors and planes, Π L̄ Π̄ for
 /// lines. Equal to reflect(mirror, x); the reference its closed forms are tested against.
 /// Precondition: mirror.normal ≠ 0 (asserted; if the handler returns, x is returned unchanged).
 template <class T>
@@ -310,7 +310,7 @@ line<T> reflect_by_sandwich(const plane<T>& mirror, const line<T>& x) noexcept {
   return extract_line(p * dual_conjugate(embed(x)) * dual_conjugate(p));
 }
 
-/// The rigid motion "reflect in `first`, then in `second`" (spec 1.4.6):
+/// The rigid motion "reflect in `first`, then in `second`" (Goldman §1.4.6):
 ///   q̂ = Π2 Π1*   (Π1, Π2 scaled to unit normals; q̂ is unit and acts by q̂ X q̂†, q̂ L q̂*)
 /// so that transform(q̂, x) = reflect(second, reflect(first, x)). Intersecting planes give
 /// the rotation about their line of intersection by twice the dihedral angle from N1 to
@@ -334,7 +334,7 @@ dual_quaternion<T> reflection_composition(const plane<T>& first, const plane<T>&
   return result ? *result : dual_quaternion<T>::identity();
 }
 
-// ---- eight dimensions (spec 1.2.1, 1.5.1) -------------------------------------------------
+// ---- eight dimensions (Goldman §1.2.1, 1.5.1) -------------------------------------------------
 // A dual quaternion x̂ = x0 + ε x1 is the 8-vector (x0.w, x0.x, x0.y, x0.z, x1.w, x1.x,
 // x1.y, x1.z) — the basis (q0 | q1). The dual dot product is x·y = xᵀ G y + (xᵀ J y) ε with
 // G = diag(I4, 0) and J = [[0, I4], [I4, 0]]. For a unit q̂ the matrices below satisfy
@@ -342,7 +342,7 @@ dual_quaternion<T> reflection_composition(const plane<T>& first, const plane<T>&
 // over the dual numbers, in SO(4,4)); they are not Euclidean-orthogonal when q̂ translates,
 // and a translation is a shear (M − I ≠ 0, (M − I)² = 0).
 
-/// L(q), the 4x4 matrix of x ↦ q x on (w, x, y, z) (spec 1.2.1):
+/// L(q), the 4x4 matrix of x ↦ q x on (w, x, y, z) (Goldman §1.2.1):
 ///   [[m, −a, −b, −c], [a, m, −c, b], [b, c, m, −a], [c, −b, a, m]],  q = (m, a, b, c)
 template <class T>
 constexpr mat4<T> left_matrix(const quaternion<T>& q) noexcept {
@@ -354,7 +354,7 @@ constexpr mat4<T> left_matrix(const quaternion<T>& q) noexcept {
   r(3, 0) = c; r(3, 1) = -b; r(3, 2) = a;  r(3, 3) = m;
   return r;
 }
-/// R(q), the 4x4 matrix of x ↦ x q on (w, x, y, z) (spec 1.2.1):
+/// R(q), the 4x4 matrix of x ↦ x q on (w, x, y, z) (Goldman §1.2.1):
 ///   [[m, −a, −b, −c], [a, m, c, −b], [b, −c, m, a], [c, b, −a, m]],  q = (m, a, b, c)
 template <class T>
 constexpr mat4<T> right_matrix(const quaternion<T>& q) noexcept {
@@ -390,27 +390,27 @@ constexpr mat8<T> left_right_product(const dual_quaternion<T>& q, const dual_qua
 }
 }  // namespace detail
 
-/// L8(q̂), the 8x8 matrix of x̂ ↦ q̂ x̂ in the basis (x0 | x1) (spec 1.5.1):
+/// L8(q̂), the 8x8 matrix of x̂ ↦ q̂ x̂ in the basis (x0 | x1) (Goldman §1.5.1):
 ///   [[L(q0), 0], [L(q1), L(q0)]]
 template <class T>
 constexpr mat8<T> left_matrix(const dual_quaternion<T>& q) noexcept {
   const mat4<T> l0 = left_matrix(q.real);
   return detail::lower_block_matrix(l0, left_matrix(q.dual), l0);
 }
-/// R8(q̂), the 8x8 matrix of x̂ ↦ x̂ q̂ in the basis (x0 | x1) (spec 1.5.1):
+/// R8(q̂), the 8x8 matrix of x̂ ↦ x̂ q̂ in the basis (x0 | x1) (Goldman §1.5.1):
 ///   [[R(q0), 0], [R(q1), R(q0)]]
 template <class T>
 constexpr mat8<T> right_matrix(const dual_quaternion<T>& q) noexcept {
   const mat4<T> r0 = right_matrix(q.real);
   return detail::lower_block_matrix(r0, right_matrix(q.dual), r0);
 }
-/// The point/plane sandwich X ↦ q̂ X q̂† as an 8x8 matrix, L8(q̂) R8(q̂†) (spec 1.5.1).
+/// The point/plane sandwich X ↦ q̂ X q̂† as an 8x8 matrix, L8(q̂) R8(q̂†) (Goldman §1.5.1).
 /// For a unit q̂: MᵀGM = G, MᵀJM = J, det M = 1 (a linear isometry of the dual dot product).
 template <class T>
 constexpr mat8<T> isometry8(const dual_quaternion<T>& q) noexcept {
   return detail::left_right_product(q, combined_conjugate(q));
 }
-/// The line sandwich L ↦ q̂ L q̂* as an 8x8 matrix, L8(q̂) R8(q̂*) (spec 1.5.1); the same
+/// The line sandwich L ↦ q̂ L q̂* as an 8x8 matrix, L8(q̂) R8(q̂*) (Goldman §1.5.1); the same
 /// isometry properties as isometry8 for a unit q̂.
 template <class T>
 constexpr mat8<T> line_isometry8(const dual_quaternion<T>& q) noexcept {

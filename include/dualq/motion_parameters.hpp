@@ -1,5 +1,5 @@
 // dualq/motion_parameters.hpp — what a rigid motion is made of, read off its unit dual
-// quaternion directly (spec 1.4.1, 1.4.3, 1.6.2): rotation angle and axis, the sign of the
+// quaternion directly (Goldman §1.4.1, 1.4.3, 1.6.2): rotation angle and axis, the sign of the
 // representative, twists (exponential coordinates), screw axis and pitch.
 //
 //   rotation_angle(q̂)    θ = 2 atan2(|vec q0|, scal q0) ∈ [0, 2π]          = to_screw(q̂).angle (also of a quaternion)
@@ -11,7 +11,7 @@
 //   from_twist(ξ)        exp(ξ/2)
 //   screw_axis(s), try_pitch(s)   S = (u, m + h u), h = d/θ;  ξ = θ S
 //
-// The factor 2: log q̂ = (θ̂/2) L̂ (spec 1.6.2) carries half angles, because q̂ acts by a
+// The factor 2: log q̂ = (θ̂/2) L̂ (Goldman §1.6.2) carries half angles, because q̂ acts by a
 // two-sided sandwich; the twist (pytransform3d's exponential coordinates, Lynch & Park's
 // S θ) carries the whole angle θ and the whole slide d, so ξ = 2 log and q̂ = exp(ξ/2).
 //
@@ -57,7 +57,7 @@ constexpr bool is_negative_first(T x, const T (&rest)[N]) noexcept {
 }
 }  // namespace detail
 
-// ---- rotation angle and axis (spec 1.4.1, 1.4.3) --------------------------------------------
+// ---- rotation angle and axis (Goldman §1.4.1, 1.4.3) --------------------------------------------
 
 /// The rotation angle of the quaternion q = cos(θ/2) + sin(θ/2) u (any nonzero multiple):
 ///   θ = 2 atan2(|vec q|, scal q) ∈ [0, 2π]
@@ -139,7 +139,7 @@ bool same_motion(const dual_quaternion<T>& a, const dual_quaternion<T>& b,
   return difference <= bound || sum <= bound;
 }
 
-// ---- twists: exponential coordinates (spec 1.4.3, 1.6.2) ------------------------------------
+// ---- twists: exponential coordinates (Goldman §1.4.3, 1.6.2) ------------------------------------
 
 /// A twist ξ = (angular, linear) = (ω, v) of R⁶, in the order of pytransform3d and Lynch &
 /// Park: the motion exp(ξ/2) (as the pure dual quaternion ω + ε v halved) rotates by |ω|

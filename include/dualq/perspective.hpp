@@ -1,13 +1,13 @@
-// dualq/perspective.hpp — perspective and pseudo-perspective (spec 1.7).
+// dualq/perspective.hpp — perspective and pseudo-perspective (Goldman §1.7).
 //
-// Setup (spec 1.7): eye E; perspective plane ("screen") S through Q with unit normal N;
+// Setup (Goldman §1.7): eye E; perspective plane ("screen") S through Q with unit normal N;
 //   h = (E − Q)·N   signed eye height (h = 0: eye on S, undefined),
 //   F = E − h N     foot of the eye on S,
 //   b = (P − Q)·N   signed height of a point P (for a mass-point (p; m): b = N·p + m d).
 //
 // Two constructions, both of the book:
 //
-// * Dual quaternions (spec 1.7.2–1.7.4). Duality D together with a translation gives the
+// * Dual quaternions (Goldman §1.7.2–1.7.4). Duality D together with a translation gives the
 //   "dual translation" D∘T_t∘D : m O + ε p ↦ (m − t·p) O + ε p, a shear turning depth into
 //   mass. Conjugated by the translation to the foot F it is the pseudo-perspective
 //     Pseudo = T_F ∘ D ∘ T_{N/h} ∘ D ∘ T_{−F}       (point sandwich X ↦ q X q† each time)
@@ -15,15 +15,15 @@
 //     Persp(P) = (Y − S Y* S)/2,  Y = Pseudo(P).
 //   On mass-points both are linear, and the construction yields EXACTLY (not just up to a
 //   factor) the classical matrices divided by h:
-//     Pseudo ↔ M_pseudo/h,  M_pseudo = [[h I − F Nᵀ, (N·Q) F], [−Nᵀ, N·E]]   (spec 1.7.4)
-//     Persp  ↔ M_persp/h,   M_persp  = [[h I − E Nᵀ, (N·Q) E], [−Nᵀ, N·E]]   (spec 1.7.3)
+//     Pseudo ↔ M_pseudo/h,  M_pseudo = [[h I − F Nᵀ, (N·Q) F], [−Nᵀ, N·E]]   (Goldman §1.7.4)
+//     Persp  ↔ M_persp/h,   M_persp  = [[h I − E Nᵀ, (N·Q) E], [−Nᵀ, N·E]]   (Goldman §1.7.3)
 //   i.e. for a unit-mass point P
 //     Pseudo(P) = ( P − (b/h) F ; (h − b)/h )  ~  (hP − bF)/(h − b)
 //     Persp(P)  = ( P − (b/h) E ; (h − b)/h )  ~  (hP − bE)/(h − b).
 //   perspective<T>::apply uses these closed forms; apply_by_construction runs the
 //   dual quaternion products themselves; to_mat4 returns M/h.
 //
-// * Quaternions (spec 1.7.1, Goldman 2013). q = cos(θ/2) O + sin(θ/2) N and x ↦ q x q rotate
+// * Quaternions (Goldman §1.7.1, Goldman 2013). q = cos(θ/2) O + sin(θ/2) N and x ↦ q x q rotate
 //   the O–N plane of R⁴ by θ (distance along N becomes mass at O). Orthogonal projection of
 //   q (O + p) q onto S_θ : N·x = −tan(θ/2) is the perspective from E_θ = cot θ N. In general
 //   position a similarity σ carries (E, S) to (E_θ, S_θ). quaternion_perspective<T>
@@ -48,7 +48,7 @@ namespace dualq {
 
 namespace detail {
 
-/// The point/plane sandwich X ↦ q X q† (spec 1.4.1), written out for the perspective
+/// The point/plane sandwich X ↦ q X q† (Goldman §1.4.1), written out for the perspective
 /// construction.
 template <class T>
 constexpr dual_quaternion<T> perspective_point_sandwich(const dual_quaternion<T>& q,
@@ -57,7 +57,7 @@ constexpr dual_quaternion<T> perspective_point_sandwich(const dual_quaternion<T>
 }
 
 /// The dual translation D∘T_t∘D: X ↦ D(T_t D(X) T_t†); on mass-points
-/// m O + ε p ↦ (m − t·p) O + ε p (spec 1.7.2).
+/// m O + ε p ↦ (m − t·p) O + ε p (Goldman §1.7.2).
 template <class T>
 constexpr dual_quaternion<T> perspective_dual_translation(const vec3<T>& t,
                                                           const dual_quaternion<T>& x) noexcept {
@@ -65,7 +65,7 @@ constexpr dual_quaternion<T> perspective_dual_translation(const vec3<T>& t,
 }
 
 /// Orthogonal projection of a mass-point onto the plane S = N + ε d O with unit N:
-///   proj_S(X) = (X − S X* S)/2  (spec 1.4.6, 1.7.3). Mass is kept.
+///   proj_S(X) = (X − S X* S)/2  (Goldman §1.4.6, 1.7.3). Mass is kept.
 template <class T>
 constexpr dual_quaternion<T> perspective_orthogonal_projection(const dual_quaternion<T>& s,
                                                                const dual_quaternion<T>& x) noexcept {
@@ -99,7 +99,7 @@ constexpr T perspective_half_pi = T(1.5707963267948966192313216916397514L);
 }  // namespace detail
 
 /// A perspective projection or a pseudo-perspective from an eye E onto a plane S
-/// (spec 1.7.3, 1.7.4), built the book's way from duality and translations.
+/// (Goldman §1.7.3, 1.7.4), built the book's way from duality and translations.
 ///
 /// Build it with projection(eye, plane) / pseudo(eye, plane) (asserting h ≠ 0) or with the
 /// checked twins try_projection / try_pseudo. The plane's normal need not be unit (it is
@@ -115,7 +115,7 @@ class perspective {
 
   // ---- construction -----------------------------------------------------------------------
 
-  /// The perspective projection from `eye` onto `screen` (spec 1.7.3), or empty when the eye
+  /// The perspective projection from `eye` onto `screen` (Goldman §1.7.3), or empty when the eye
   /// lies on the screen (h = 0 to working precision, see below), the screen normal is zero,
   /// or an input is not finite. "h = 0" means |h| ≤ max(min_height, 64 ε (|E|∞ + |d|)) with
   /// the normalized plane (N; d): the rounding noise of coordinates of the scene's size. So
@@ -130,7 +130,7 @@ class perspective {
                                                    const vec3<T>& normal, T min_height = T(0)) noexcept {
     return make(kind::projection, eye, screen_through(through, normal), min_height);
   }
-  /// The perspective projection from `eye` onto `screen` (spec 1.7.3).
+  /// The perspective projection from `eye` onto `screen` (Goldman §1.7.3).
   /// Precondition: h ≠ 0 and the screen normal ≠ 0 (asserted, see try_projection); if the
   /// handler returns, yields the map from the eye moved to height 1 above its foot on the
   /// normalized screen (a zero or non-finite normal is replaced by e_z, offset 0; a
@@ -143,7 +143,7 @@ class perspective {
     return projection(eye, screen_through(through, normal));
   }
 
-  /// The pseudo-perspective from `eye` onto `screen` (spec 1.7.4), or empty exactly when
+  /// The pseudo-perspective from `eye` onto `screen` (Goldman §1.7.4), or empty exactly when
   /// try_projection is.
   static std::optional<perspective> try_pseudo(const vec3<T>& eye, const plane<T>& screen,
                                                T min_height = T(0)) noexcept {
@@ -154,7 +154,7 @@ class perspective {
                                                const vec3<T>& normal, T min_height = T(0)) noexcept {
     return make(kind::pseudo, eye, screen_through(through, normal), min_height);
   }
-  /// The pseudo-perspective Pseudo = T_F ∘ D ∘ T_{N/h} ∘ D ∘ T_{−F} (spec 1.7.4).
+  /// The pseudo-perspective Pseudo = T_F ∘ D ∘ T_{N/h} ∘ D ∘ T_{−F} (Goldman §1.7.4).
   /// Precondition: as projection (asserted; the same fallback, with kind pseudo).
   /// det(to_mat4()) = 1: all factors are translations and the shear D∘T∘D.
   static perspective pseudo(const vec3<T>& eye, const plane<T>& screen) noexcept {
@@ -183,7 +183,7 @@ class perspective {
 
   // ---- application (closed forms, the fast path) ------------------------------------------
 
-  /// The image of the mass-point X = (p; m), homogeneous, never divided (spec 1.7.3/1.7.4):
+  /// The image of the mass-point X = (p; m), homogeneous, never divided (Goldman §1.7.3/1.7.4):
   ///   b = N·p + m d,  projection: (p − (b/h) E ; m − b/h),  pseudo: (p − (b/h) F ; m − b/h),
   /// which is M_persp/h resp. M_pseudo/h applied to (p; m); for m = 1 the affine image is
   /// (hP − bE)/(h − b) resp. (hP − bF)/(h − b). A point on the vanishing plane (b = h·m,
@@ -213,10 +213,10 @@ class perspective {
   }
 
   /// The 4x4 matrix of the map on homogeneous columns (p; m), column-major like GLM: its
-  /// columns are the images of ε e_x, ε e_y, ε e_z and O (spec 1.9.2). It is exactly
+  /// columns are the images of ε e_x, ε e_y, ε e_z and O (Goldman §1.9.2). It is exactly
   ///   M_persp/h = [[I − E Nᵀ/h, (N·Q) E/h], [−Nᵀ/h, N·E/h]]  (projection, rank 3) or
   ///   M_pseudo/h = [[I − F Nᵀ/h, (N·Q) F/h], [−Nᵀ/h, N·E/h]] (pseudo, nonsingular),
-  /// with N·Q = −d. Multiply by h() for the classical matrices of spec 1.7.3/1.7.4.
+  /// with N·Q = −d. Multiply by h() for the classical matrices of Goldman §1.7.3/1.7.4.
   constexpr mat4<T> to_mat4() const noexcept {
     mat4<T> m = mat4<T>::zero();
     const vec3<T> columns[3] = {vec3<T>::unit_x(), vec3<T>::unit_y(), vec3<T>::unit_z()};
@@ -227,7 +227,7 @@ class perspective {
 
   // ---- the book's construction (dual quaternion products) ---------------------------------
 
-  /// The image of the mass-point X = m O + ε p by the construction itself (spec 1.7.4/1.7.3):
+  /// The image of the mass-point X = m O + ε p by the construction itself (Goldman §1.7.4/1.7.3):
   ///   Y = T_F D( T_{N/h} D( T_{−F} X T_{−F}† ) T_{N/h}† ) T_F†      (pseudo-perspective)
   ///   (Y − S Y* S)/2 with S = N + ε d O = N − ε(N·Q)              (projection)
   /// where T_t = O + ε t/2 and D(q0 + ε q1) = q1 + ε q0. Equals embed(apply(extract_point(X)))
@@ -316,15 +316,15 @@ class perspective {
 using perspectivef = perspective<float>;
 using perspectived = perspective<double>;
 
-// ---- the quaternion form (spec 1.7.1) ------------------------------------------------------
+// ---- the quaternion form (Goldman §1.7.1) ------------------------------------------------------
 
-/// Perspective by rotations in 4 dimensions (spec 1.7.1, Goldman 2013). The unit quaternion
+/// Perspective by rotations in 4 dimensions (Goldman §1.7.1, Goldman 2013). The unit quaternion
 ///   q = cos(θ/2) O + sin(θ/2) N
 /// acts by x ↦ q x q (the same q on both sides): it rotates the O–N plane by θ,
 ///   (m, z) ↦ (m cos θ − z sin θ, m sin θ + z cos θ)   (mass m, height z = x·N),
 /// and fixes N⊥; on columns (p; m) its matrix is orthogonal with det 1:
 ///   [[I + (cos θ − 1) N Nᵀ, sin θ N], [−sin θ Nᵀ, cos θ]].
-/// Theorem (spec 1.7.1): for θ ∈ (0, π), orthogonal projection onto S_θ : N·x = −tan(θ/2) of
+/// Theorem (Goldman §1.7.1): for θ ∈ (0, π), orthogonal projection onto S_θ : N·x = −tan(θ/2) of
 /// q (O + p) q is the perspective projection of p from E_θ = cot θ N onto S_θ (h_θ = csc θ).
 /// General position: the similarity σ(x) = cot θ N + (csc θ/h)(x − E), with N flipped so that
 /// h > 0, carries E to E_θ and S to S_θ; then Persp(P) = σ⁻¹(proj_{S_θ}(q σ(P) q)).
@@ -337,10 +337,10 @@ class quaternion_perspective {
   static quaternion<T> rotor(T angle, const vec3<T>& unit_normal) noexcept {
     return quaternion<T>::from_parts(std::cos(angle / T(2)), std::sin(angle / T(2)) * unit_normal);
   }
-  /// x ↦ q x q (spec 1.7.1).
+  /// x ↦ q x q (Goldman §1.7.1).
   static constexpr quaternion<T> sandwich(const quaternion<T>& q, const quaternion<T>& x) noexcept { return q * x * q; }
   /// The orthogonal 4x4 matrix of x ↦ q x q on columns (p; m), q = rotor(θ, N), unit N:
-  ///   [[I + (cos θ − 1) N Nᵀ, sin θ N], [−sin θ Nᵀ, cos θ]]      (spec 1.7.1)
+  ///   [[I + (cos θ − 1) N Nᵀ, sin θ N], [−sin θ Nᵀ, cos θ]]      (Goldman §1.7.1)
   static mat4<T> rotation_matrix(T angle, const vec3<T>& unit_normal) noexcept {
     const T c = std::cos(angle), s = std::sin(angle);
     const T n[3] = {unit_normal.x, unit_normal.y, unit_normal.z};
@@ -354,7 +354,7 @@ class quaternion_perspective {
     return m;
   }
 
-  /// The canonical placement (spec 1.7.1): eye E_θ = cot θ N, screen S_θ : N·x = −tan(θ/2),
+  /// The canonical placement (Goldman §1.7.1): eye E_θ = cot θ N, screen S_θ : N·x = −tan(θ/2),
   /// or empty unless θ ∈ (0, π), N ≠ 0 (N is normalized) and cot θ, csc θ are representable
   /// (θ = denorm_min has csc θ = ∞).
   static std::optional<quaternion_perspective> try_canonical(T angle, const vec3<T>& normal) noexcept {
@@ -373,7 +373,7 @@ class quaternion_perspective {
   }
 
   /// The perspective from `eye` onto `screen` in general position through the similarity σ
-  /// (spec 1.7.1), with the rotation angle θ ∈ (0, π) (default π/2: E ↦ O, S ↦ N·x = −1).
+  /// (Goldman §1.7.1), with the rotation angle θ ∈ (0, π) (default π/2: E ↦ O, S ↦ N·x = −1).
   /// Empty when perspective<T>::try_projection(eye, screen) is, or θ ∉ (0, π).
   static std::optional<quaternion_perspective> try_general(const vec3<T>& eye, const plane<T>& screen,
                                                            T angle = detail::perspective_half_pi<T>) noexcept {
@@ -408,7 +408,7 @@ class quaternion_perspective {
   /// The canonical screen S_θ : N·x + tan(θ/2) = 0.
   plane<T> canonical_screen() const noexcept { return {normal_, std::tan(angle_ / T(2))}; }
 
-  /// σ⁻¹(proj_{S_θ}(q σ(X) q)) for the mass-point X = (p; m), homogeneous (spec 1.7.1):
+  /// σ⁻¹(proj_{S_θ}(q σ(X) q)) for the mass-point X = (p; m), homogeneous (Goldman §1.7.1):
   ///   σ(p; m) = (λ p + m (E_θ − λ E); m),  λ = csc θ / h,
   ///   y = q (m O + σp) q,   proj_{S_θ}(y; μ) = (y − (N·y + μ tan(θ/2)) N; μ),
   ///   σ⁻¹(z; μ) = ((z − μ E_θ)/λ + μ E; μ).

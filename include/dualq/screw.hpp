@@ -1,8 +1,8 @@
-// dualq/screw.hpp — Chasles' theorem: every rigid motion is a screw (spec 1.4.3).
+// dualq/screw.hpp — Chasles' theorem: every rigid motion is a screw (Goldman §1.4.3).
 //
 // A unit dual quaternion q̂ is a rotation by θ about a unique axis line L̂ = u + ε m
 // (|u| = 1, m = a × u for a point a of the axis) together with a translation by d along u:
-//   q̂ = cos(θ̂/2) + sin(θ̂/2) L̂,   θ̂ = θ + ε d                                 (spec 1.4.3)
+//   q̂ = cos(θ̂/2) + sin(θ̂/2) L̂,   θ̂ = θ + ε d                                 (Goldman §1.4.3)
 //   q0 = cos(θ/2) + sin(θ/2) u,   q1 = −(d/2) sin(θ/2) + sin(θ/2) m + (d/2) cos(θ/2) u
 // The rotation and the translation along the axis commute: q̂ = T_{d u} (T_a R T_a*).
 //
@@ -10,7 +10,7 @@
 // two representatives have θ and 2π − θ (with the axis reversed), so the round trip
 // from_screw(to_screw(q̂)) == q̂ keeps the sign. from_screw() rebuilds q̂ by
 // dual_quaternion::screw(); from_screw(θ̂, L̂) evaluates the dual-angle form with dual-number
-// trigonometry (spec 1.1).
+// trigonometry (Goldman §1.1).
 #pragma once
 
 #include <cmath>
@@ -25,7 +25,7 @@
 
 namespace dualq {
 
-/// The screw of a rigid motion (spec 1.4.3, Chasles): the rotation by `angle` (radians,
+/// The screw of a rigid motion (Goldman §1.4.3, Chasles): the rotation by `angle` (radians,
 /// right-hand rule about axis.direction) about the line `axis`, together with the
 /// translation by `distance` along axis.direction. to_screw() returns a unit direction u,
 /// the moment m = a × u with a = u × m the point of the axis closest to the origin, and
@@ -36,9 +36,9 @@ struct screw_parameters {
   T distance;     ///< d, the translation along axis.direction
   line<T> axis;   ///< L̂ = u + ε m, Plücker coordinates (unit u from to_screw)
 
-  /// The dual angle θ̂ = θ + ε d of the screw (spec 1.4.3).
+  /// The dual angle θ̂ = θ + ε d of the screw (Goldman §1.4.3).
   constexpr dual_number<T> dual_angle() const noexcept { return {angle, distance}; }
-  /// The point of the axis closest to the origin, a = u × m (spec 1.3.3, for a unit u).
+  /// The point of the axis closest to the origin, a = u × m (Goldman §1.3.3, for a unit u).
   constexpr vec3<T> axis_point() const noexcept { return cross(axis.direction, axis.moment); }
 };
 
@@ -54,7 +54,7 @@ namespace detail {
 template <class T>
 constexpr T pure_translation_threshold = epsilon<T>;
 
-/// The extraction of spec 1.4.3 for a q̂ that is unit (not checked here).
+/// The extraction of Goldman §1.4.3 for a q̂ that is unit (not checked here).
 template <class T>
 screw_parameters<T> screw_of_unit(const dual_quaternion<T>& q) noexcept {
   const T full_turn = T(6.283185307179586476925286766559005768L);
@@ -84,7 +84,7 @@ screw_parameters<T> screw_of_unit(const dual_quaternion<T>& q) noexcept {
 }  // namespace detail
 
 /// The screw parameters of the unit dual quaternion q̂ = q0 + ε q1, q0 = (s, w),
-/// t = 2 vec(q1 q0*) (spec 1.4.3, stable form):
+/// t = 2 vec(q1 q0*) (Goldman §1.4.3, stable form):
 ///   θ = 2 atan2(|w|, s) ∈ [0, 2π),  u = w/|w|,  d = u·t,
 ///   m = (vec q1 − (d/2) cos(θ/2) u)/sin(θ/2),   axis point a = u × m = (t⊥ + cot(θ/2) u×t)/2.
 /// Degenerate cases: |w| ≤ ε (pure translation q0 = ±O): θ = 0 (2π for −O), u = t/|t|,
@@ -111,7 +111,7 @@ std::optional<screw_parameters<T>> try_to_screw(const dual_quaternion<T>& q,
   return detail::screw_of_unit(q);
 }
 
-/// The screw motion of the parameters s (spec 1.4.3):
+/// The screw motion of the parameters s (Goldman §1.4.3):
 ///   S = cos(θ̂/2) + sin(θ̂/2) L̂ = T_{d u} (T_a R T_a*),  θ̂ = θ + ε d,  L̂ = axis/|axis.direction|
 /// i.e. dual_quaternion<T>::screw(s.angle, s.distance, s.axis). from_screw(to_screw(q̂)) == q̂
 /// (same sign). Precondition: s.axis.direction ≠ 0 (asserted; yields the identity).
@@ -120,7 +120,7 @@ dual_quaternion<T> from_screw(const screw_parameters<T>& s) noexcept {
   return dual_quaternion<T>::screw(s.angle, s.distance, s.axis);
 }
 
-/// The dual angle θ̂ = θ + ε d of the unit q̂ (spec 1.4.3): to_screw(q̂).dual_angle().
+/// The dual angle θ̂ = θ + ε d of the unit q̂ (Goldman §1.4.3): to_screw(q̂).dual_angle().
 /// Precondition: as to_screw.
 template <class T>
 dual_number<T> screw_dual_angle(const dual_quaternion<T>& q) noexcept {
@@ -128,7 +128,7 @@ dual_number<T> screw_dual_angle(const dual_quaternion<T>& q) noexcept {
 }
 
 /// The screw motion in its dual-angle form, evaluated with dual-number trigonometry
-/// (spec 1.1, 1.4.3):
+/// (Goldman §1.1, 1.4.3):
 ///   S = cos(θ̂/2) + sin(θ̂/2) L̂,  L̂ = (v + ε m)/|v|,
 /// with cos(θ + εd)/2 = cos(θ/2) − ε (d/2) sin(θ/2), sin(θ̂/2) = sin(θ/2) + ε (d/2) cos(θ/2).
 /// Equal to from_screw({θ, d, axis}). Precondition: axis.direction ≠ 0 (asserted; yields the

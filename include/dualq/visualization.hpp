@@ -1,9 +1,9 @@
 // dualq/visualization.hpp — seeing quaternions and dual quaternions as motions of 4-D and
-// 8-D space (spec 1.8).
+// 8-D space (Goldman §1.8).
 //
 // A unit quaternion q0 = cos(θ/2) O + sin(θ/2) u, with an orthonormal frame (u, v, w = u×v),
 // splits R⁴ into two orthogonal planes span{O, u} and span{v, w} that every map built from
-// q0 turns rigidly (spec 1.8):
+// q0 turns rigidly (Goldman §1.8):
 //   x ↦ q0 x      rotates span{O,u} by +θ/2 and span{v,w} by +θ/2,
 //   x ↦ x q0      rotates span{O,u} by +θ/2 and span{v,w} by −θ/2,
 //   x ↦ q0 x q0*  fixes span{O,u} and rotates span{v,w} by θ (the rotation of R³).
@@ -66,7 +66,7 @@ rotation_frame<T> visualization_frame(const quaternion<T>& q0) noexcept {
 }
 }  // namespace detail
 
-/// The frame (u, v, w) and angle θ of the unit quaternion q0 (see rotation_frame; spec 1.8).
+/// The frame (u, v, w) and angle θ of the unit quaternion q0 (see rotation_frame; Goldman §1.8).
 /// Precondition: q0 is unit (asserted; the frame of q0/|q0| is returned, e_z/θ = 0 for q0 = 0).
 template <class T>
 rotation_frame<T> rotation_frame_of(const quaternion<T>& q0) noexcept {
@@ -78,7 +78,7 @@ rotation_frame<T> rotation_frame_of(const quaternion<T>& q0) noexcept {
 template <class T>
 rotation_frame<T> rotation_frame_of(const dual_quaternion<T>& q) noexcept { return rotation_frame_of(q.real); }
 
-/// The four mutually orthogonal planes of R⁸ (spec 1.8), in this order:
+/// The four mutually orthogonal planes of R⁸ (Goldman §1.8), in this order:
 ///   span{O, u}, span{v, w}, ε span{O, u}, ε span{v, w}.
 /// Their eight basis vectors are an orthonormal basis of R⁸.
 template <class T>
@@ -91,7 +91,7 @@ constexpr std::array<plane8<T>, 4> invariant_planes(const rotation_frame<T>& fra
 template <class T>
 std::array<plane8<T>, 4> invariant_planes(const dual_quaternion<T>& q) noexcept { return invariant_planes(rotation_frame_of(q)); }
 
-/// The Euclidean dot product of R⁸, x0·y0 + x1·y1 (not the dual dot product of spec 1.2.3).
+/// The Euclidean dot product of R⁸, x0·y0 + x1·y1 (not the dual dot product of Goldman §1.2.3).
 template <class T>
 constexpr T dot8(const dual_quaternion<T>& x, const dual_quaternion<T>& y) noexcept { return dot(x.real, y.real) + dot(x.dual, y.dual); }
 
@@ -102,7 +102,7 @@ constexpr std::array<T, 2> plane_coordinates(const plane8<T>& plane, const dual_
   return {dot8(plane.first, x), dot8(plane.second, x)};
 }
 
-/// The rotation angles of x̂ ↦ R x̂ (L8(R)) on the four planes: {θ/2, θ/2, θ/2, θ/2} (spec 1.8).
+/// The rotation angles of x̂ ↦ R x̂ (L8(R)) on the four planes: {θ/2, θ/2, θ/2, θ/2} (Goldman §1.8).
 template <class T>
 constexpr std::array<T, 4> left_multiplication_angles(const rotation_frame<T>& frame) noexcept {
   const T half = frame.angle / T(2);
@@ -122,7 +122,7 @@ constexpr std::array<T, 4> sandwich_angles(const rotation_frame<T>& frame) noexc
 }
 
 /// L8(T_t) = left_matrix(T_t) (motion.hpp), the 8x8 matrix of x̂ ↦ T_t x̂ with T_t = O + ε t/2
-/// (spec 1.8): the shear
+/// (Goldman §1.8): the shear
 ///   [[I, 0], [L(t/2), I]],  (x0 | x1) ↦ (x0 | x1 + (t/2) x0).
 /// M − I ≠ 0 for t ≠ 0 and (M − I)² = 0.
 template <class T>
@@ -130,7 +130,7 @@ constexpr mat8<T> translation_left_shear(const vec3<T>& t) noexcept {
   return left_matrix(dual_quaternion<T>::translation(t));
 }
 /// isometry8(T_t) (motion.hpp), the 8x8 matrix of the point/plane sandwich X ↦ T_t X T_t†
-/// (spec 1.8): the shear
+/// (Goldman §1.8): the shear
 ///   [[I, 0], [L(t/2) + R(t/2), I]],  (x0 | x1) ↦ (x0 | x1 + (t x0 + x0 t)/2),
 /// with (t x0 + x0 t)/2 = (−t·vec x0, (scal x0) t); so m O + ε p ↦ m O + ε (p + m t).
 template <class T>
@@ -138,7 +138,7 @@ constexpr mat8<T> translation_sandwich_shear(const vec3<T>& t) noexcept {
   return isometry8(dual_quaternion<T>::translation(t));
 }
 
-/// Everything spec 1.8 draws for a unit dual quaternion q̂ = T_t R:
+/// Everything Goldman §1.8 draws for a unit dual quaternion q̂ = T_t R:
 /// the frame of R, the translation t = 2 vec(q1 q0*), the four planes, the rotation angles
 /// of L8(R), R8(R) and the sandwiches on them, and q̂ itself projected onto each plane
 /// (coordinates[0] = (cos θ/2, sin θ/2), coordinates[1] = (0, 0), coordinates[2], [3] = the
@@ -154,7 +154,7 @@ struct dual_quaternion_picture {
   std::array<std::array<T, 2>, 4> coordinates;
 };
 
-/// The picture of the unit dual quaternion q̂ (spec 1.8; see dual_quaternion_picture).
+/// The picture of the unit dual quaternion q̂ (Goldman §1.8; see dual_quaternion_picture).
 /// Precondition: q̂ is unit (asserted; a non-unit q̂ is pictured as given, with the frame of
 /// q0/|q0|).
 template <class T>

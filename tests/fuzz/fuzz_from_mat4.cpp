@@ -1,4 +1,4 @@
-// tests/fuzz/fuzz_from_mat4.cpp — try_from_mat4 (spec 1.9.2) on near-rigid and raw matrices.
+// tests/fuzz/fuzz_from_mat4.cpp — try_from_mat4 (Goldman §1.9.2) on near-rigid and raw matrices.
 // Invariants: no UB; a non-empty result is finite and unit, the input passes is_rigid, and
 // to_mat4 of the result reproduces the input's rotation within the rigidity tolerance and its
 // translation to rounding; an exactly rigid input (to_mat4 of a unit q̂) is never rejected and

@@ -1,4 +1,4 @@
-// tests/fuzz/fuzz_log.cpp — try_log / try_pow / sclerp of dual quaternions (spec 1.6).
+// tests/fuzz/fuzz_log.cpp — try_log / try_pow / sclerp of dual quaternions (Goldman §1.6).
 // Invariants: no UB; try_log of a unit q̂ is empty exactly for the turn by 2π (|vec q0| ≤ ε,
 // scal q0 < 0) and otherwise finite and pure with exp(log q̂) = q̂ (the tolerance grows as π/|vec q0|
 // past θ = π, where log's moment term is ill-conditioned near the 2π cut); q̂⁰ = O exactly; q̂¹ ≈ q̂;

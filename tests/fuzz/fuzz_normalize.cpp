@@ -1,5 +1,5 @@
 // tests/fuzz/fuzz_normalize.cpp — try_normalize of dual quaternions, quaternions, vectors and
-// lines (spec 1.5.2, 1.3.3). Invariants: no UB; a non-empty result is finite, unit and
+// lines (Goldman §1.5.2, 1.3.3). Invariants: no UB; a non-empty result is finite, unit and
 // idempotent, and moves points exactly as the input does (q̂ X q̂† = |q0|² n̂ X n̂†); empty only
 // for a zero or non-finite real part, or when the normalized dual part overflows. With q0 and q1
 // scaled independently over the whole range: try_normalize, try_norm, try_inverse empty or

@@ -1,4 +1,4 @@
-// tests/fuzz/fuzz_perspective.cpp — perspective<T>::try_projection / try_pseudo (spec 1.7).
+// tests/fuzz/fuzz_perspective.cpp — perspective<T>::try_projection / try_pseudo (Goldman §1.7).
 // Invariants: no UB; the builders are empty exactly when the screen normal is zero or the eye
 // height h = N̂·E + d̂ is within the documented rounding noise 64 ε (|E|∞ + |d̂|) (checked with
 // an independent long double h, up to a factor 2 of slack on the threshold); a built map has

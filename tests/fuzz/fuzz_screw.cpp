@@ -1,4 +1,4 @@
-// tests/fuzz/fuzz_screw.cpp — to_screw / try_to_screw (spec 1.4.3, Chasles).
+// tests/fuzz/fuzz_screw.cpp — to_screw / try_to_screw (Goldman §1.4.3, Chasles).
 // Invariants: no UB; for a unit q̂ the parameters are finite, θ ∈ [0, 2π], |u| = 1, u·m ≈ 0 (a
 // Plücker line), and from_screw(to_screw(q̂)) = q̂ with the same sign; try_to_screw is empty
 // exactly when is_unit is false.

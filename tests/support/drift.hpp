@@ -7,7 +7,7 @@
 // in five arithmetics at once:
 //   * long double, renormalized every step: the reference;
 //   * dual_quaternion<float> and dual_quaternion<double>, never renormalized and renormalized
-//     (dualq::normalize, spec 1.5.2) every k = 1, 16, 256 steps;
+//     (dualq::normalize, Goldman §1.5.2) every k = 1, 16, 256 steps;
 //   * glm::mat4 and glm::dmat4 products, never orthonormalized and orthonormalized (GLM's
 //     Gram–Schmidt, glm::orthonormalize) every k steps.
 // Every chain starts from the correctly rounded copy of the exact step (the long double step
@@ -23,7 +23,7 @@
 //   point_error           |x′ − x′_ref| for a fixed point x, x′ = affine(transform(q̂, x)) or
 //                         M x for GLM, at the sample steps
 //   line_residual         |v·m|/|v|² of a fixed unit line moved by the line sandwich q̂ L q̂*
-//                         (spec 1.5.2: non-unit q̂ do not even give a Plücker line)
+//                         (Goldman §1.5.2: non-unit q̂ do not even give a Plücker line)
 #pragma once
 
 #ifndef GLM_ENABLE_EXPERIMENTAL

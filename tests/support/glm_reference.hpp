@@ -63,7 +63,7 @@ template <class T>
 glm_mat4<T> glm_rigid(const glm_quat<T>& r, const vec3<T>& t) {
   return glm_translation(t) * glm::mat4_cast(r);
 }
-/// The reflection in the plane N·x + d = 0, written out (spec 1.4.6) with N̂ = N/|N|,
+/// The reflection in the plane N·x + d = 0, written out (Goldman §1.4.6) with N̂ = N/|N|,
 /// d̂ = d/|N|: [[I − 2 N̂N̂ᵀ, −2 d̂ N̂], [0, 1]]. GLM has no reflection builder.
 template <class T>
 glm_mat4<T> glm_reflection(const vec3<T>& normal, T offset) {

@@ -39,7 +39,7 @@ inline glm_mat4 screw_matrix(double angle, double distance, const glm_vec3& u, c
 /// The point m·p of a rigid 4x4 matrix (column vectors).
 inline glm_vec3 apply(const glm_mat4& m, const glm_vec3& p) { return glm_vec3(m * glm::dvec4(p, 1.0)); }
 
-/// A point moved by the unit dual quaternion q, computed from its parts (spec 1.4.1):
+/// A point moved by the unit dual quaternion q, computed from its parts (Goldman §1.4.1):
 /// p ↦ R p + t with R = rotation_part(q), t = translation_part(q).
 template <class T>
 vec3<T> move_point(const dual_quaternion<T>& q, const vec3<T>& p) {

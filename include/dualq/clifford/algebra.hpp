@@ -1,5 +1,5 @@
 // dualq/clifford/algebra.hpp — the generic Clifford engine multivector<Scalar, Metric>
-// (spec Part II ch. 1), instantiated as the plane model Cl(3,0,1), the point model
+// (Goldman Part II ch. 1), instantiated as the plane model Cl(3,0,1), the point model
 // (e0² = 1/ε, in point_model.hpp) and the Euclidean algebra Cl(3,0).
 //
 // ---- interface summary (stable) ----------------------------------------------------------
@@ -22,7 +22,7 @@
 //     scalar_product, inner, outer, regressive, geometric_product (by name)
 //     reverse, involute, clifford_conjugate, flip_basis_vector(A, bit) (e.g. e0 ↦ −e0)
 //     grade<k>(A), grade(A, k), even_part, odd_part
-//     right_complement, left_complement, dual, undual   (dual: spec II 2.4 table for n = 4)
+//     right_complement, left_complement, dual, undual   (dual: Goldman Part II §2.4 table for n = 4)
 //     sandwich(r, x) = r x r̃
 //   Scalar requirements: copyable; +, − (binary and unary), *, ==; constructible from int 0
 //   and 1. The engine never divides, never compares to order, and never converts a Scalar.
@@ -32,7 +32,7 @@
 //   euclidean3_metric (Cl(3,0) on e1, e2, e3). Aliases pga<T> and cl3<T>.
 // -----------------------------------------------------------------------------------------
 //
-// Blades (spec II ch. 1): e_i² = g_i, e_i e_j = −e_j e_i (i ≠ j). A basis blade is the
+// Blades (Goldman Part II ch. 1): e_i² = g_i, e_i e_j = −e_j e_i (i ≠ j). A basis blade is the
 // product of distinct basis vectors in ascending index order, encoded as a bitmask. The
 // product of two basis blades a, b is  e_a e_b = σ(a, b) · Π_{i ∈ a∧b} g_i · e_{a xor b},
 // where σ(a, b) = (−1)^{#{(i, j) : i ∈ a, j ∈ b, i > j}} is the sign of reordering. σ is a
@@ -119,7 +119,7 @@ constexpr std::array<unsigned, (1u << N)> canonical_blade_order() noexcept {
 }
 
 // ---- metrics -----------------------------------------------------------------------------
-/// The plane model Cl(3,0,1) (spec II 2.1): e0² = 0, e1² = e2² = e3² = 1; bit i ↔ e_i.
+/// The plane model Cl(3,0,1) (Goldman Part II §2.1): e0² = 0, e1² = e2² = e3² = 1; bit i ↔ e_i.
 struct plane_model_metric {
   static constexpr int dimension = 4;
   static constexpr int first_index = 0;
@@ -127,7 +127,7 @@ struct plane_model_metric {
   template <class S> static constexpr S square(int bit) noexcept { return bit == 0 ? S(0) : S(1); }
 };
 
-/// The Euclidean algebra Cl(3,0) (spec II ch. 1): e1² = e2² = e3² = 1; bit i ↔ e_{i+1}.
+/// The Euclidean algebra Cl(3,0) (Goldman Part II ch. 1): e1² = e2² = e3² = 1; bit i ↔ e_{i+1}.
 struct euclidean3_metric {
   static constexpr int dimension = 3;
   static constexpr int first_index = 1;
@@ -136,7 +136,7 @@ struct euclidean3_metric {
 };
 
 /// Blade bitmasks of the four-dimensional algebras (plane model, point model): bit i ↔ e_i.
-/// Names list indices ascending, as stored: e13 = e1e3 (the spec's e31 is −e13).
+/// Names list indices ascending, as stored: e13 = e1e3 (the book's e31 is −e13).
 namespace blade4 {
 constexpr unsigned scalar = 0u, e0 = 1u, e1 = 2u, e2 = 4u, e3 = 8u;
 constexpr unsigned e01 = 3u, e02 = 5u, e03 = 9u, e12 = 6u, e13 = 10u, e23 = 12u;
@@ -151,7 +151,7 @@ constexpr unsigned e12 = 3u, e13 = 5u, e23 = 6u, e123 = 7u;
 
 // ---- the multivector ----------------------------------------------------------------------
 /// A multivector of the Clifford algebra on `Metric::dimension` basis vectors with
-/// coefficients in `Scalar`: Σ_mask coefficients[mask] e_mask (spec II ch. 1).
+/// coefficients in `Scalar`: Σ_mask coefficients[mask] e_mask (Goldman Part II ch. 1).
 template <class Scalar, class Metric>
 struct multivector {
   static constexpr int dimension = Metric::dimension;
@@ -286,17 +286,17 @@ struct multivector {
     for (unsigned i = 0; i < blade_count; ++i) r.coefficients[i] = a.coefficients[i] * s;
     return r;
   }
-  /// Geometric product AB = Σ A_a B_b σ(a,b) Π_{a∧b} g_i e_{a xor b}        (spec II ch. 1)
+  /// Geometric product AB = Σ A_a B_b σ(a,b) Π_{a∧b} g_i e_{a xor b}        (Goldman Part II ch. 1)
   friend constexpr multivector operator*(const multivector& a, const multivector& b) noexcept {
     return product(a, b, [](unsigned, unsigned) { return true; });
   }
-  /// Outer product A∧B = Σ ⟨A_r B_s⟩_{r+s}: blade pairs with no common vector (spec II ch. 1)
+  /// Outer product A∧B = Σ ⟨A_r B_s⟩_{r+s}: blade pairs with no common vector (Goldman Part II ch. 1)
   friend constexpr multivector operator^(const multivector& a, const multivector& b) noexcept {
     return product(a, b, [](unsigned i, unsigned j) { return (i & j) == 0u; });
   }
   /// Inner product A|B = Σ_{r,s} ⟨A_r B_s⟩_{|r−s|} (symmetric; includes grade 0, so
   /// s|B = sB). This is the `|` of kingdon and ganja. See hestenes_dot (r, s > 0 only)
-  /// and left_contraction for the others.                                    (spec II ch. 1)
+  /// and left_contraction for the others.                                    (Goldman Part II ch. 1)
   friend constexpr multivector operator|(const multivector& a, const multivector& b) noexcept {
     return product(a, b, [](unsigned i, unsigned j) {
       const int d = grade_of(i) - grade_of(j);
@@ -311,17 +311,17 @@ struct multivector {
   friend constexpr bool operator!=(const multivector& a, const multivector& b) noexcept { return !(a == b); }
 };
 
-/// Cl(3,0,1) with real coefficients: the plane model (spec II ch. 2).
+/// Cl(3,0,1) with real coefficients: the plane model (Goldman Part II ch. 2).
 template <class T> using pga = multivector<T, plane_model_metric>;
-/// Cl(3,0) with real coefficients (spec II ch. 1).
+/// Cl(3,0) with real coefficients (Goldman Part II ch. 1).
 template <class T> using cl3 = multivector<T, euclidean3_metric>;
 
 // ---- products by name --------------------------------------------------------------------
-/// AB (spec II ch. 1)
+/// AB (Goldman Part II ch. 1)
 template <class S, class M> constexpr multivector<S, M> geometric_product(const multivector<S, M>& a, const multivector<S, M>& b) noexcept { return a * b; }
-/// A∧B = Σ ⟨A_r B_s⟩_{r+s} (spec II ch. 1)
+/// A∧B = Σ ⟨A_r B_s⟩_{r+s} (Goldman Part II ch. 1)
 template <class S, class M> constexpr multivector<S, M> outer(const multivector<S, M>& a, const multivector<S, M>& b) noexcept { return a ^ b; }
-/// A|B = Σ ⟨A_r B_s⟩_{|r−s|}, grade 0 included (spec II ch. 1)
+/// A|B = Σ ⟨A_r B_s⟩_{|r−s|}, grade 0 included (Goldman Part II ch. 1)
 template <class S, class M> constexpr multivector<S, M> inner(const multivector<S, M>& a, const multivector<S, M>& b) noexcept { return a | b; }
 /// Left contraction A⌋B = Σ ⟨A_r B_s⟩_{s−r} (zero when r > s): blade pairs a ⊆ b.
 template <class S, class M>
@@ -333,7 +333,7 @@ template <class S, class M>
 constexpr multivector<S, M> right_contraction(const multivector<S, M>& a, const multivector<S, M>& b) noexcept {
   return multivector<S, M>::product(a, b, [](unsigned i, unsigned j) { return (i & j) == j; });
 }
-/// Hestenes inner product A·B = Σ_{r,s>0} ⟨A_r B_s⟩_{|r−s|} (scalars give 0)  (spec II ch. 1)
+/// Hestenes inner product A·B = Σ_{r,s>0} ⟨A_r B_s⟩_{|r−s|} (scalars give 0)  (Goldman Part II ch. 1)
 template <class S, class M>
 constexpr multivector<S, M> hestenes_dot(const multivector<S, M>& a, const multivector<S, M>& b) noexcept {
   return multivector<S, M>::product(a, b, [](unsigned i, unsigned j) {
@@ -358,12 +358,12 @@ constexpr multivector<S, M> signed_copy(const multivector<S, M>& a, SignOf sign_
 }
 }  // namespace detail
 
-/// Reverse Ã: grade k gets (−1)^{k(k−1)/2}. Anti-automorphism: (AB)~ = B̃Ã  (spec II ch. 1)
+/// Reverse Ã: grade k gets (−1)^{k(k−1)/2}. Anti-automorphism: (AB)~ = B̃Ã  (Goldman Part II ch. 1)
 template <class S, class M>
 constexpr multivector<S, M> reverse(const multivector<S, M>& a) noexcept {
   return detail::signed_copy(a, [](unsigned i) { return detail::reverse_sign(detail::popcount(i)); });
 }
-/// Grade involution Â: grade k gets (−1)^k. Automorphism                       (spec II ch. 1)
+/// Grade involution Â: grade k gets (−1)^k. Automorphism                       (Goldman Part II ch. 1)
 template <class S, class M>
 constexpr multivector<S, M> involute(const multivector<S, M>& a) noexcept {
   return detail::signed_copy(a, [](unsigned i) { return (detail::popcount(i) & 1) ? -1 : 1; });
@@ -378,7 +378,7 @@ constexpr multivector<S, M> clifford_conjugate(const multivector<S, M>& a) noexc
 }
 /// The automorphism e_bit ↦ −e_bit (other basis vectors fixed): blades containing e_bit
 /// change sign. In the plane model bit 0 gives e0 ↦ −e0, the image of the DQ dual
-/// conjugate (spec II 2.1).
+/// conjugate (Goldman Part II §2.1).
 /// Precondition: 0 ≤ bit < dimension (asserted; yields `a` unchanged otherwise).
 template <class S, class M>
 constexpr multivector<S, M> flip_basis_vector(const multivector<S, M>& a, int bit) noexcept {
@@ -390,7 +390,7 @@ constexpr multivector<S, M> flip_basis_vector(const multivector<S, M>& a, int bi
 }
 
 // ---- grades ------------------------------------------------------------------------------
-/// ⟨A⟩_k, the grade-k part (k outside 0..n gives 0)                           (spec II ch. 1)
+/// ⟨A⟩_k, the grade-k part (k outside 0..n gives 0)                           (Goldman Part II ch. 1)
 template <class S, class M>
 constexpr multivector<S, M> grade(const multivector<S, M>& a, int k) noexcept {
   multivector<S, M> r;
@@ -398,7 +398,7 @@ constexpr multivector<S, M> grade(const multivector<S, M>& a, int k) noexcept {
     if (detail::popcount(i) == k) r.coefficients[i] = a.coefficients[i];
   return r;
 }
-/// ⟨A⟩_K, the grade-K part                                                     (spec II ch. 1)
+/// ⟨A⟩_K, the grade-K part                                                     (Goldman Part II ch. 1)
 template <int K, class S, class M>
 constexpr multivector<S, M> grade(const multivector<S, M>& a) noexcept {
   static_assert(K >= 0 && K <= M::dimension, "grade<K>: K must lie in 0..dimension");
@@ -448,20 +448,20 @@ constexpr multivector<S, M> regressive(const multivector<S, M>& a, const multive
 }
 /// Regressive product (join) A∨B = lc(rc(A) ∧ rc(B)) with the combinatorial complements
 /// (metric-free, exact for every Scalar). For two points of the plane model it equals
-/// D(D(P) ∧ D(Q)), the line P→Q, with kingdon's sign                           (spec II 2.4)
+/// D(D(P) ∧ D(Q)), the line P→Q, with kingdon's sign                           (Goldman Part II §2.4)
 template <class S, class M>
 constexpr multivector<S, M> operator&(const multivector<S, M>& a, const multivector<S, M>& b) noexcept {
   return regressive(a, b);
 }
 
 /// The duality D.
-///  * Four basis vectors (plane and point models), the table of spec II 2.4, transported
+///  * Four basis vectors (plane and point models), the table of Goldman Part II §2.4, transported
 ///    from the DQ duality D(q0 + ε q1) = q1 + ε q0:
 ///      e0↔e123, e1↔e032, e2↔e013, e3↔e021, e01↔e23, e02↔e31, e03↔e12, 1↔−e0123.
 ///    It is the right complement on grades 1 and 2, the left complement on grade 3, and
 ///    −(complement) on grades 0 and 4; an involution, exact for every Scalar.
 ///  * Three basis vectors (Cl(3,0)): the Hodge star ⋆A = Ã I, I = e123, which for the
-///    Euclidean metric is the right complement (spec II ch. 1).
+///    Euclidean metric is the right complement (Goldman Part II ch. 1).
 template <class S, class M>
 constexpr multivector<S, M> dual(const multivector<S, M>& a) noexcept {
   static_assert(M::dimension == 4 || M::dimension == 3, "dual: defined for 3 or 4 basis vectors");
@@ -492,14 +492,14 @@ constexpr multivector<S, M> undual(const multivector<S, M>& a) noexcept {
 }
 
 // ---- sandwich ----------------------------------------------------------------------------
-/// r x r̃: the action of a rotor (or versor, up to the sign tables of spec II 3) on x.
+/// r x r̃: the action of a rotor (or versor, up to the sign tables of Goldman Part II §3) on x.
 /// Composition reads right to left: sandwich(b * a, x) applies a first, then b.
 template <class S, class M>
 constexpr multivector<S, M> sandwich(const multivector<S, M>& r, const multivector<S, M>& x) noexcept {
   return r * x * reverse(r);
 }
 
-// ---- Cl(3,0): vectors, quaternions, cross product (spec II ch. 1) -------------------------
+// ---- Cl(3,0): vectors, quaternions, cross product (Goldman Part II ch. 1) -------------------------
 namespace euclidean3 {
 /// v ↦ v1e1 + v2e2 + v3e3
 template <class T> constexpr cl3<T> vector(const vec3<T>& v) noexcept {
@@ -509,12 +509,12 @@ template <class T> constexpr cl3<T> vector(const vec3<T>& v) noexcept {
 }
 /// The grade-1 coefficients (e1, e2, e3).
 template <class T> constexpr vec3<T> to_vec3(const cl3<T>& a) noexcept { return {a[blade3::e1], a[blade3::e2], a[blade3::e3]}; }
-/// Hodge star ⋆A = Ã I, I = e123; satisfies A ∧ ⋆B = ⟨A, B⟩ I               (spec II ch. 1)
+/// Hodge star ⋆A = Ã I, I = e123; satisfies A ∧ ⋆B = ⟨A, B⟩ I               (Goldman Part II ch. 1)
 template <class T> constexpr cl3<T> hodge_star(const cl3<T>& a) noexcept { return reverse(a) * cl3<T>::pseudoscalar(); }
-/// u × v = ⋆(u ∧ v) = −I (u ∧ v)                                             (spec II ch. 1)
+/// u × v = ⋆(u ∧ v) = −I (u ∧ v)                                             (Goldman Part II ch. 1)
 template <class T> constexpr vec3<T> cross(const vec3<T>& u, const vec3<T>& v) noexcept { return to_vec3(hodge_star(vector(u) ^ vector(v))); }
 /// The quaternion subalgebra: m O + v ↦ m − I v, i.e. i, j, k ↦ −e23, −e31 (= e13), −e12.
-/// An algebra isomorphism onto the even subalgebra; q* ↦ reverse.           (spec II ch. 1)
+/// An algebra isomorphism onto the even subalgebra; q* ↦ reverse.           (Goldman Part II ch. 1)
 template <class T> constexpr cl3<T> from_quaternion(const quaternion<T>& q) noexcept {
   cl3<T> r;
   r[blade3::scalar] = q.w;

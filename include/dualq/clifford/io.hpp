@@ -1,4 +1,4 @@
-// dualq/clifford/io.hpp — blade names and operator<< for multivectors (spec Part II ch. 1).
+// dualq/clifford/io.hpp — blade names and operator<< for multivectors (Goldman Part II ch. 1).
 //
 // Format: the non-zero terms in canonical order (by grade, then lexicographic), each as
 // "coefficient blade", e.g.  2 - 1.5 e023 + 0.5 e0123 ; the zero multivector prints "0".

@@ -1,5 +1,5 @@
 // dualq/clifford/laurent.hpp — truncated Laurent polynomials in an infinitesimal ε
-// (spec Part II ch. 3 §1 "Coefficient ring", and "ε-bookkeeping").
+// (Goldman Part II ch. 3 §1 "Coefficient ring", and "ε-bookkeeping").
 //
 // The point model of Clifford algebra squares e0 to 1/ε, where ε is an infinitesimal: a
 // number that is not zero but smaller than every positive real. Its coefficients are
@@ -16,7 +16,7 @@
 //
 //   * ABOVE Hi the product is truncated: terms ε^k, k > Hi, are dropped. This is the ring
 //     R[ε, ε⁻¹] modulo ε^{Hi+1}, it is exact for everything of order ≤ Hi, and it is what
-//     the spec's ε-bookkeeping analysis shows to be harmless (infinitesimal terms never
+//     the ε-bookkeeping analysis of docs/infinitesimal.md shows to be harmless (infinitesimal terms never
 //     re-enter the standard part of a sandwich, a wedge or a duality).
 //   * BELOW Lo nothing may be dropped: a term ε^k, k < Lo, is an infinite quantity of higher
 //     order than the window can hold, and dropping it would silently change a finite
@@ -225,7 +225,7 @@ class laurent {
   /// a·b·ε^shift, with the whole product formed before it is shifted and truncated: so a term
   /// that a plain product would truncate above ε^Hi is kept when the shift brings it back into
   /// the window. The point model contracts e0² = 1/ε this way (shift −1), which makes rotors
-  /// work in the narrow window [0, 1] (spec II 3, ε-bookkeeping). Precondition: as for `*`,
+  /// work in the narrow window [0, 1] (Goldman Part II §3, ε-bookkeeping). Precondition: as for `*`,
   /// no nonzero term below ε^Lo (asserted; if the handler returns, it is dropped and flagged).
   friend constexpr laurent multiply_shifted(const laurent& a, const laurent& b, int shift) noexcept {
     bool lost = false;

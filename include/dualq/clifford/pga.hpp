@@ -1,4 +1,4 @@
-// dualq/clifford/pga.hpp — typed elements of the plane model Cl(3,0,1) (spec Part II ch. 2–3)
+// dualq/clifford/pga.hpp — typed elements of the plane model Cl(3,0,1) (Goldman Part II ch. 2–3)
 // with the basis names of PGA libraries (klein's e31(), e032(), …) and products whose result
 // types follow the grades:
 //
@@ -13,7 +13,7 @@
 //   & join     point & point → line,  point & line → plane
 //   | inner    plane | plane → T,  plane | line → plane,  point | plane → line, …
 //   * product  plane * plane, line * line, point * point, plane * point, motor * motor → motor
-//   / division x / y = x * inverse(y) → motor;   ~ reverse;   ! the duality D (spec II 2.4)
+//   / division x / y = x * inverse(y) → motor;   ~ reverse;   ! the duality D (Goldman Part II §2.4)
 //   m(x)       the sandwich m x m̃ on planes, lines, points, directions, and arrays of them
 //
 // One formula in one place: these are views over dualq's element types (plane<T>, line<T>,
@@ -21,7 +21,7 @@
 // coefficients. Meets, joins, motor products and sandwiches use the closed forms of
 // plane_model.hpp; the other products go through the multivector engine; inverse, normalize,
 // exp, log and sqrt of lines and motors go through the isomorphism φ to the dual-quaternion
-// functions (spec II 2.1), where they are exact: φ is an algebra isomorphism of the even
+// functions (Goldman Part II §2.1), where they are exact: φ is an algebra isomorphism of the even
 // subalgebra, and a line is the even element λ(v + ε m) = −φ(v + ε m).
 //
 // Composition reads right to left as the book writes it: (b * a)(x) applies a first, then b.
@@ -49,7 +49,7 @@ namespace dualq::plane_model::typed {
 // The element types
 // =========================================================================================
 
-/// The plane a x + b y + c z + d = 0 as the vector a e1 + b e2 + c e3 + d e0 (spec II 2.2).
+/// The plane a x + b y + c z + d = 0 as the vector a e1 + b e2 + c e3 + d e0 (Goldman Part II §2.2).
 template <class T>
 struct plane {
   using scalar_type = T;
@@ -75,7 +75,7 @@ struct plane {
 };
 
 /// The line with direction (d, e, f) and moment (a, b, c) (Plücker, moment = p × direction):
-/// a e01 + b e02 + c e03 + d e23 + e e31 + f e12 (spec II 2.3).
+/// a e01 + b e02 + c e03 + d e23 + e e31 + f e12 (Goldman Part II §2.3).
 template <class T>
 struct line {
   using scalar_type = T;
@@ -99,7 +99,7 @@ struct line {
   static constexpr line from_multivector(const multivector<T>& x) noexcept { return line(extract_line(x)); }
 };
 
-/// The mass-point (x, y, z; w) as x e032 + y e013 + z e021 + w e123 (spec II 2.2): the point
+/// The mass-point (x, y, z; w) as x e032 + y e013 + z e021 + w e123 (Goldman Part II §2.2): the point
 /// (x, y, z)/w, a direction when w = 0. Never divided by w (normalize does that).
 template <class T>
 struct point {
@@ -129,7 +129,7 @@ struct point {
   static constexpr point from_multivector(const multivector<T>& x) noexcept { return point(extract_point(x)); }
 };
 
-/// The direction (point at infinity) x e032 + y e013 + z e021 (spec II 2.2): a point with w = 0.
+/// The direction (point at infinity) x e032 + y e013 + z e021 (Goldman Part II §2.2): a point with w = 0.
 template <class T>
 struct direction : point<T> {
   constexpr direction() noexcept : point<T>(dualq::point<T>{vec3<T>::zero(), T(0)}) {}
@@ -140,7 +140,7 @@ struct direction : point<T> {
 };
 
 /// An even element s + b1 e23 + b2 e31 + b3 e12 + t1 e01 + t2 e02 + t3 e03 + p e0123: the
-/// motor φ(q̂) of a rigid motion when q̂ is unit (spec II 2.1, 3). Default: the identity.
+/// motor φ(q̂) of a rigid motion when q̂ is unit (Goldman Part II §2.1, 3). Default: the identity.
 template <class T>
 struct motor {
   using scalar_type = T;
@@ -152,7 +152,7 @@ struct motor {
   explicit constexpr motor(const motor_value<T>& m) noexcept : value(m) {}
   /// The screw motor: rotation by `angle` about `axis` (right-hand rule about its direction)
   /// and translation by `distance` along its unit direction, plane_model::motor(angle,
-  /// distance, axis) = φ(cos(θ̂/2) + sin(θ̂/2) L̂) (spec II 3, 1.4.3). klein's motor(θ, d, l)
+  /// distance, axis) = φ(cos(θ̂/2) + sin(θ̂/2) L̂) (Goldman Part II §3, 1.4.3). klein's motor(θ, d, l)
   /// gives the same motor. Precondition: axis direction ≠ 0 (asserted; the identity).
   motor(T angle, T distance, const line<T>& axis) noexcept
       : value(motor_value<T>::from_multivector(plane_model::motor(angle, distance, axis.value))) {}
@@ -166,15 +166,15 @@ struct motor {
   constexpr T e03() const noexcept { return value.ideal.z; }
   constexpr T e0123() const noexcept { return value.pseudoscalar; }
 
-  /// φ(q̂) (spec II 2.1).
+  /// φ(q̂) (Goldman Part II §2.1).
   static constexpr motor from_dual_quaternion(const dual_quaternion<T>& q) noexcept { return motor(motor_value<T>::from_dual_quaternion(q)); }
-  /// φ⁻¹ (spec II 2.1).
+  /// φ⁻¹ (Goldman Part II §2.1).
   constexpr dual_quaternion<T> to_dual_quaternion() const noexcept { return value.to_dual_quaternion(); }
   constexpr multivector<T> to_multivector() const noexcept { return value.to_multivector(); }
   /// The even part of X.
   static constexpr motor from_multivector(const multivector<T>& x) noexcept { return motor(motor_value<T>::from_multivector(x)); }
 
-  /// m x m̃ (spec II 3), in the closed forms of plane_model.hpp; any even m, unit or not.
+  /// m x m̃ (Goldman Part II §3), in the closed forms of plane_model.hpp; any even m, unit or not.
   constexpr plane<T> operator()(const plane<T>& x) const noexcept { return plane<T>(plane_model::apply(value, x.value)); }
   constexpr line<T> operator()(const line<T>& x) const noexcept { return line<T>(plane_model::apply(value, x.value)); }
   constexpr point<T> operator()(const point<T>& x) const noexcept { return point<T>(plane_model::apply(value, x.value)); }
@@ -275,40 +275,40 @@ template <class T> constexpr bool operator!=(const motor<T>& a, const motor<T>& 
 template <class T> constexpr motor<T> operator~(const motor<T>& a) noexcept { return motor<T>(reverse(a.value)); }
 
 /// The reverse X̃ (grade k times (−1)^{k(k−1)/2}): planes unchanged, lines and points
-/// negated, motors φ(q̂*) (spec II 2.1).
+/// negated, motors φ(q̂*) (Goldman Part II §2.1).
 template <class X, class = detail::enable_element<X>>
 constexpr X operator~(const X& a) noexcept { return X::from_multivector(clifford::reverse(a.to_multivector())); }
 
-/// The duality D of spec II 2.4 (e0 ↔ e123, e1 ↔ e032, e2 ↔ e013, e3 ↔ e021, e01 ↔ e23,
+/// The duality D of Goldman Part II §2.4 (e0 ↔ e123, e1 ↔ e032, e2 ↔ e013, e3 ↔ e021, e01 ↔ e23,
 /// e02 ↔ e31, e03 ↔ e12): the plane (N; d) ↔ the mass-point (N; d), the line (v, m) ↔ (m, v).
 template <class T> constexpr point<T> operator!(const plane<T>& a) noexcept { return point<T>::from_multivector(clifford::dual(a.to_multivector())); }
 template <class T> constexpr plane<T> operator!(const point<T>& a) noexcept { return plane<T>::from_multivector(clifford::dual(a.to_multivector())); }
 template <class T> constexpr line<T> operator!(const line<T>& a) noexcept { return line<T>::from_multivector(clifford::dual(a.to_multivector())); }
 
 // =========================================================================================
-// Products with grade-following result types (spec II 2.2–2.4)
+// Products with grade-following result types (Goldman Part II §2.2–2.4)
 // =========================================================================================
 
-/// Meet a ∧ b of two planes: the line (N1 × N2, d1 N2 − d2 N1) (spec II 2.3).
+/// Meet a ∧ b of two planes: the line (N1 × N2, d1 N2 − d2 N1) (Goldman Part II §2.3).
 template <class T> constexpr line<T> operator^(const plane<T>& a, const plane<T>& b) noexcept { return line<T>(plane_model::meet(a.value, b.value)); }
-/// Meet of a line and a plane: their point (N·v mass, N × m − d v) (spec II 2.3); L ∧ a = a ∧ L.
+/// Meet of a line and a plane: their point (N·v mass, N × m − d v) (Goldman Part II §2.3); L ∧ a = a ∧ L.
 template <class T> constexpr point<T> operator^(const line<T>& l, const plane<T>& a) noexcept { return point<T>(plane_model::meet(l.value, a.value)); }
 template <class T> constexpr point<T> operator^(const plane<T>& a, const line<T>& l) noexcept { return l ^ a; }
-/// a ∧ P = (N·p + d m) e0123: the e0123 coefficient (spec II 2.2); P ∧ a = −a ∧ P.
+/// a ∧ P = (N·p + d m) e0123: the e0123 coefficient (Goldman Part II §2.2); P ∧ a = −a ∧ P.
 template <class T> constexpr T operator^(const plane<T>& a, const point<T>& p) noexcept { return plane_model::incidence(a.to_multivector(), p.to_multivector()); }
 template <class T> constexpr T operator^(const point<T>& p, const plane<T>& a) noexcept { return -(a ^ p); }
-/// L1 ∧ L2 = (v1·m2 + v2·m1) e0123: the e0123 coefficient (spec II 2.3).
+/// L1 ∧ L2 = (v1·m2 + v2·m1) e0123: the e0123 coefficient (Goldman Part II §2.3).
 template <class T> constexpr T operator^(const line<T>& a, const line<T>& b) noexcept { return plane_model::reciprocal_product(a.to_multivector(), b.to_multivector()); }
 
-/// Join P ∨ Q of two mass-points: the line (m1 q − m2 p, p × q), p → q for unit masses (spec II 2.4).
+/// Join P ∨ Q of two mass-points: the line (m1 q − m2 p, p × q), p → q for unit masses (Goldman Part II §2.4).
 template <class T> constexpr line<T> operator&(const point<T>& p, const point<T>& q) noexcept { return line<T>(plane_model::join(p.value, q.value)); }
-/// Join of a point and a line: their plane, D(D(P) ∧ D(L)) (spec II 2.4); P ∨ L = L ∨ P.
+/// Join of a point and a line: their plane, D(D(P) ∧ D(L)) (Goldman Part II §2.4); P ∨ L = L ∨ P.
 template <class T> constexpr plane<T> operator&(const point<T>& p, const line<T>& l) noexcept {
   return plane<T>::from_multivector(plane_model::join(p.to_multivector(), l.to_multivector()));
 }
 template <class T> constexpr plane<T> operator&(const line<T>& l, const point<T>& p) noexcept { return p & l; }
 
-/// The symmetric inner product (the engine's |, spec II ch. 1), by grades.
+/// The symmetric inner product (the engine's |, Goldman Part II ch. 1), by grades.
 template <class T> constexpr T operator|(const plane<T>& a, const plane<T>& b) noexcept { return (a.to_multivector() | b.to_multivector())[blade::scalar]; }
 template <class T> constexpr T operator|(const line<T>& a, const line<T>& b) noexcept { return (a.to_multivector() | b.to_multivector())[blade::scalar]; }
 template <class T> constexpr T operator|(const point<T>& a, const point<T>& b) noexcept { return (a.to_multivector() | b.to_multivector())[blade::scalar]; }
@@ -319,7 +319,7 @@ template <class T> constexpr line<T> operator|(const point<T>& p, const plane<T>
 template <class T> constexpr plane<T> operator|(const line<T>& l, const point<T>& p) noexcept { return plane<T>::from_multivector(l.to_multivector() | p.to_multivector()); }
 template <class T> constexpr plane<T> operator|(const point<T>& p, const line<T>& l) noexcept { return plane<T>::from_multivector(p.to_multivector() | l.to_multivector()); }
 
-/// The geometric product of two planes, lines or points: an even element (spec II 3; two
+/// The geometric product of two planes, lines or points: an even element (Goldman Part II §3; two
 /// unit planes give the motor "reflect in b, then in a" up to sign: b a acts by sandwich).
 template <class T> constexpr motor<T> operator*(const plane<T>& a, const plane<T>& b) noexcept { return motor<T>::from_multivector(a.to_multivector() * b.to_multivector()); }
 template <class T> constexpr motor<T> operator*(const line<T>& a, const line<T>& b) noexcept { return motor<T>::from_multivector(a.to_multivector() * b.to_multivector()); }
@@ -328,7 +328,7 @@ template <class T> constexpr motor<T> operator*(const point<T>& a, const point<T
 /// through P perpendicular to a plus (a ∧ P) e0123 (klein's plane * point).
 template <class T> constexpr motor<T> operator*(const plane<T>& a, const point<T>& p) noexcept { return motor<T>::from_multivector(a.to_multivector() * p.to_multivector()); }
 template <class T> constexpr motor<T> operator*(const point<T>& p, const plane<T>& a) noexcept { return motor<T>::from_multivector(p.to_multivector() * a.to_multivector()); }
-/// The product of two motors: applies b first, then a; = φ(φ⁻¹(a) φ⁻¹(b)) (spec II 2.1).
+/// The product of two motors: applies b first, then a; = φ(φ⁻¹(a) φ⁻¹(b)) (Goldman Part II §2.1).
 template <class T> constexpr motor<T> operator*(const motor<T>& a, const motor<T>& b) noexcept { return motor<T>(a.value * b.value); }
 
 // =========================================================================================
@@ -361,7 +361,7 @@ std::optional<line<T>> try_inverse(const line<T>& l) noexcept {
   if (!inverse_dq) return std::nullopt;
   return detail::if_finite(line<T>::from_multivector(line_from_dual_quaternion(*inverse_dq)));
 }
-/// M⁻¹ = φ(q̂⁻¹), q̂ = φ⁻¹(M) (spec II 2.1; M̃ for a unit M), or empty when the real part
+/// M⁻¹ = φ(q̂⁻¹), q̂ = φ⁻¹(M) (Goldman Part II §2.1; M̃ for a unit M), or empty when the real part
 /// (scalar and e23, e31, e12) is 0.
 template <class T>
 std::optional<motor<T>> try_inverse(const motor<T>& m) noexcept {
@@ -419,7 +419,7 @@ std::optional<line<T>> try_normalize(const line<T>& l) noexcept {
   if (!n) return std::nullopt;
   return detail::if_finite(line<T>::from_multivector(line_from_dual_quaternion(*n)));
 }
-/// M/√(M M̃) = φ(normalize(φ⁻¹ M)) (spec 1.5.2): a unit motor with the same action on
+/// M/√(M M̃) = φ(normalize(φ⁻¹ M)) (Goldman §1.5.2): a unit motor with the same action on
 /// points and planes, or empty when the real part is 0.
 template <class T>
 std::optional<motor<T>> try_normalize(const motor<T>& m) noexcept {
@@ -436,19 +436,19 @@ X normalize(const X& x) noexcept {
 }
 
 // =========================================================================================
-// exp, log, sqrt (spec II 2.1, 1.6.2)
+// exp, log, sqrt (Goldman Part II §2.1, 1.6.2)
 // =========================================================================================
 
 /// exp(B) = φ(exp(φ⁻¹ B)) for any bivector B (not only a line, v·m ≠ 0 allowed): the motor
 /// with axis B. exp(−(θ/2) L̂) = rotor(θ, L̂) for a unit line L̂, and exp(−e0 t/2) is the
-/// translator by t, since λ(v + ε m) = −φ(v + ε m) (spec II 2.3).
+/// translator by t, since λ(v + ε m) = −φ(v + ε m) (Goldman Part II §2.3).
 template <class T>
 motor<T> exp(const line<T>& b) noexcept {
   return motor<T>::from_dual_quaternion(dualq::exp(dualq::plane_model::to_dual_quaternion(b.to_multivector())));
 }
 /// The principal logarithm of a motor, a line: φ(log φ⁻¹(M)) without its scalar and e0123
 /// parts, so exp(log M) = normalize(M) (= M for a unit M). For a unit M = φ(q̂) with the
-/// screw (θ ∈ [0, 2π), d, L̂) of q̂ it is −(θ̂/2) λ(L̂), θ̂ = θ + ε d (spec 1.6.2); a half turn
+/// screw (θ ∈ [0, 2π), d, L̂) of q̂ it is −(θ̂/2) λ(L̂), θ̂ = θ + ε d (Goldman §1.6.2); a half turn
 /// (scalar part 0) is regular and gives |θ| = π exactly, not 0. Empty when the real part is
 /// 0, and for the turn by 2π (φ of −O − ε t/2), whose axis is undetermined (negate first).
 template <class T>
@@ -464,7 +464,7 @@ line<T> log(const motor<T>& m) noexcept {
   DUALQ_ASSERT(r.has_value(), "plane_model::typed::log: real part is zero, or a turn by 2 pi (negate first)");
   return r ? *r : line<T>{};
 }
-/// √M = φ(pow(φ⁻¹ M, ½)) (spec 1.6.2): half the angle and half the slide about the same
+/// √M = φ(pow(φ⁻¹ M, ½)) (Goldman §1.6.2): half the angle and half the slide about the same
 /// axis, √M √M = M. The sign of M chooses the root, as for pow: a scalar part ≥ 0 gives the
 /// short one; −M gives the other, √M times a half turn about the axis (see
 /// docs/motion_parameters.md). A half turn (scalar part 0) gives the quarter turn. Equal to
@@ -499,7 +499,7 @@ motor<T> sqrt(const line<T>& l) noexcept {
 }
 
 // =========================================================================================
-// Projections (spec II 2.3–2.4)
+// Projections (Goldman Part II §2.3–2.4)
 // =========================================================================================
 // proj_b a = (a | b) ∧ b⁻¹ when grade a > grade b, (a | b) | b⁻¹ when grade a < grade b
 // (klein's formulas with b⁻¹ in place of a normalized b, so b need not be normalized and the
@@ -540,7 +540,7 @@ template <class T> plane<T> project(const plane<T>& a, const line<T>& l) noexcep
 /// The 4x4 matrix of P ↦ M P M̃ on mass-points (x, y, z; w), for every even M = φ(q̂), unit
 /// or not (the sandwich is linear in P):
 ///   [[S, t], [0, |q0|²]],  S = the matrix of p ↦ q0 p q0*,  t = 2 vec(q1 q0*)
-/// (motion.hpp's transform of points, spec 1.4.1, 1.5.2). For a unit M it is to_mat4(φ⁻¹ M)
+/// (motion.hpp's transform of points, Goldman §1.4.1, 1.5.2). For a unit M it is to_mat4(φ⁻¹ M)
 /// (convert.hpp); for M = s n̂ (s real) it is s² times the matrix of n̂ — the same projective
 /// map. Column-major, GLM layout.
 template <class T>

@@ -1,13 +1,13 @@
-// dualq/clifford/plane_model.hpp — the plane model Cl(3,0,1) (spec Part II ch. 2):
+// dualq/clifford/plane_model.hpp — the plane model Cl(3,0,1) (Goldman Part II ch. 2):
 // planes are vectors, lines are bivectors, points are trivectors, and every rigid motion,
 // reflection and perspective is a product in one algebra.
 //
-//   metric      e0² = 0, e1² = e2² = e3² = 1                                 (spec II 2.1)
-//   plane       (N; d)  ↦  N1e1 + N2e2 + N3e3 + d e0                         (spec II 2.2)
-//   point       (p; m)  ↦  m e123 − p1e023 + p2e013 − p3e012                  (spec II 2.2)
-//   line        (v, m)  ↦  v1e23 + v2e31 + v3e12 + m1e01 + m2e02 + m3e03       (spec II 2.3)
-//   motion      X ↦ R X R̃ for every grade, R = φ(q̂)                           (spec II 3)
-//   meet ∧, join P ∨ Q = D(D(P) ∧ D(Q)) = P & Q                              (spec II 2.3–2.4)
+//   metric      e0² = 0, e1² = e2² = e3² = 1                                 (Goldman Part II §2.1)
+//   plane       (N; d)  ↦  N1e1 + N2e2 + N3e3 + d e0                         (Goldman Part II §2.2)
+//   point       (p; m)  ↦  m e123 − p1e023 + p2e013 − p3e012                  (Goldman Part II §2.2)
+//   line        (v, m)  ↦  v1e23 + v2e31 + v3e12 + m1e01 + m2e02 + m3e03       (Goldman Part II §2.3)
+//   motion      X ↦ R X R̃ for every grade, R = φ(q̂)                           (Goldman Part II §3)
+//   meet ∧, join P ∨ Q = D(D(P) ∧ D(Q)) = P & Q                              (Goldman Part II §2.3–2.4)
 //
 // Storage is the engine's bitmask order; e31 = −e13 (so a line's e13 coefficient is −v2).
 // The generic layer works on clifford::pga<T> (16 coefficients); the typed layer (the
@@ -38,10 +38,10 @@ template <class T> using multivector = clifford::pga<T>;
 namespace blade = clifford::blade4;
 
 // =========================================================================================
-// The isomorphisms with dual quaternions (spec II 2.1–2.3)
+// The isomorphisms with dual quaternions (Goldman Part II §2.1–2.3)
 // =========================================================================================
 
-/// φ: dual quaternions → the even subalgebra, an algebra isomorphism    (spec II 2.1)
+/// φ: dual quaternions → the even subalgebra, an algebra isomorphism    (Goldman Part II §2.1)
 ///   O ↦ 1, i, j, k ↦ −e23, −e31, −e12, ε ↦ −e0123, εi, εj, εk ↦ −e01, −e02, −e03.
 /// φ(p̂q̂) = φ(p̂)φ(q̂); q̂* ↦ reverse, q̂̄ ↦ (e0 ↦ −e0), q̂† ↦ both.
 template <class T>
@@ -58,7 +58,7 @@ constexpr multivector<T> from_dual_quaternion(const dual_quaternion<T>& q) noexc
   return r;
 }
 
-/// φ⁻¹ on the even part of X (odd coefficients are ignored)               (spec II 2.1)
+/// φ⁻¹ on the even part of X (odd coefficients are ignored)               (Goldman Part II §2.1)
 template <class T>
 constexpr dual_quaternion<T> to_dual_quaternion(const multivector<T>& x) noexcept {
   return {{x[blade::scalar], -x[blade::e23], x[blade::e13], -x[blade::e12]},
@@ -66,40 +66,40 @@ constexpr dual_quaternion<T> to_dual_quaternion(const multivector<T>& x) noexcep
 }
 
 /// ψ(X) = φ(X) e123: dual-quaternion points, vectors and planes → odd elements. Equivariant:
-/// φ(q̂) ψ(X) φ(q̂)~ = ψ(q̂ X q̂†)                                            (spec II 2.2)
+/// φ(q̂) ψ(X) φ(q̂)~ = ψ(q̂ X q̂†)                                            (Goldman Part II §2.2)
 template <class T>
 constexpr multivector<T> odd_from_dual_quaternion(const dual_quaternion<T>& x) noexcept {
   return from_dual_quaternion(x) * multivector<T>::blade(blade::e123);
 }
 
-/// ψ⁻¹(X) = φ⁻¹(X e123⁻¹), e123⁻¹ = −e123 (even coefficients of X are ignored) (spec II 2.2)
+/// ψ⁻¹(X) = φ⁻¹(X e123⁻¹), e123⁻¹ = −e123 (even coefficients of X are ignored) (Goldman Part II §2.2)
 template <class T>
 constexpr dual_quaternion<T> odd_to_dual_quaternion(const multivector<T>& x) noexcept {
   return to_dual_quaternion(clifford::odd_part(x) * multivector<T>::blade(blade::e123, T(-1)));
 }
 
 /// λ(L) = −φ(L): dual-quaternion lines v + εm → bivectors. Equivariant:
-/// φ(q̂) λ(L) φ(q̂)~ = λ(q̂ L q̂*)                                             (spec II 2.3)
+/// φ(q̂) λ(L) φ(q̂)~ = λ(q̂ L q̂*)                                             (Goldman Part II §2.3)
 template <class T>
 constexpr multivector<T> line_from_dual_quaternion(const dual_quaternion<T>& l) noexcept {
   return -from_dual_quaternion(l);
 }
 
-/// λ⁻¹(B) = φ⁻¹(−B)                                                          (spec II 2.3)
+/// λ⁻¹(B) = φ⁻¹(−B)                                                          (Goldman Part II §2.3)
 template <class T>
 constexpr dual_quaternion<T> line_to_dual_quaternion(const multivector<T>& b) noexcept {
   return to_dual_quaternion(-b);
 }
 
-/// The automorphism e0 ↦ −e0, the image of the dual conjugate q̂̄         (spec II 2.1)
+/// The automorphism e0 ↦ −e0, the image of the dual conjugate q̂̄         (Goldman Part II §2.1)
 template <class T>
 constexpr multivector<T> flip_e0(const multivector<T>& x) noexcept { return clifford::flip_basis_vector(x, 0); }
 
 // =========================================================================================
-// Elements (spec II 2.2–2.3)
+// Elements (Goldman Part II §2.2–2.3)
 // =========================================================================================
 
-/// The plane N·x + d = 0 as the vector N1e1 + N2e2 + N3e3 + d e0          (spec II 2.2)
+/// The plane N·x + d = 0 as the vector N1e1 + N2e2 + N3e3 + d e0          (Goldman Part II §2.2)
 template <class T>
 constexpr multivector<T> plane(const vec3<T>& normal, T offset) noexcept {
   multivector<T> r;
@@ -110,7 +110,7 @@ constexpr multivector<T> plane(const vec3<T>& normal, T offset) noexcept {
   return r;
 }
 
-/// The point p (mass 1): e123 − p1e023 + p2e013 − p3e012                  (spec II 2.2)
+/// The point p (mass 1): e123 − p1e023 + p2e013 − p3e012                  (Goldman Part II §2.2)
 template <class T>
 constexpr multivector<T> point(const vec3<T>& position) noexcept {
   multivector<T> r;
@@ -122,7 +122,7 @@ constexpr multivector<T> point(const vec3<T>& position) noexcept {
 }
 
 /// The vector (direction, point at infinity) v: −v1e023 + v2e013 − v3e012, no e123 part
-/// (spec II 2.2)
+/// (Goldman Part II §2.2)
 template <class T>
 constexpr multivector<T> vector(const vec3<T>& v) noexcept {
   multivector<T> r = point(v);
@@ -131,7 +131,7 @@ constexpr multivector<T> vector(const vec3<T>& v) noexcept {
 }
 
 /// The line with direction v and moment m (Plücker, m = p × v):
-/// v1e23 + v2e31 + v3e12 + m1e01 + m2e02 + m3e03                           (spec II 2.3)
+/// v1e23 + v2e31 + v3e12 + m1e01 + m2e02 + m3e03                           (Goldman Part II §2.3)
 template <class T>
 constexpr multivector<T> line(const vec3<T>& direction, const vec3<T>& moment) noexcept {
   multivector<T> r;
@@ -184,29 +184,29 @@ constexpr dualq::line<T> extract_line(const multivector<T>& x) noexcept {
 }
 
 // =========================================================================================
-// Meet, join, incidence, distances (spec II 2.2–2.4)
+// Meet, join, incidence, distances (Goldman Part II §2.2–2.4)
 // =========================================================================================
 
-/// The Goldman duality D of spec II 2.4 (e0↔e123, e1↔e032, e2↔e013, e3↔e021, e01↔e23,
+/// The Goldman duality D of Goldman Part II §2.4 (e0↔e123, e1↔e032, e2↔e013, e3↔e021, e01↔e23,
 /// e02↔e31, e03↔e12, 1↔−e0123): points ↔ planes, (v, m) ↔ (m, v) on lines. An involution.
 template <class T> constexpr multivector<T> dual(const multivector<T>& x) noexcept { return clifford::dual(x); }
 
 /// The meet (intersection) a ∧ b: two planes give their line, a line and a plane give their
-/// point, three planes a ∧ b ∧ c their point                             (spec II 2.2–2.3)
+/// point, three planes a ∧ b ∧ c their point                             (Goldman Part II §2.2–2.3)
 template <class T> constexpr multivector<T> meet(const multivector<T>& a, const multivector<T>& b) noexcept { return a ^ b; }
 
 /// The join P ∨ Q = D(D(P) ∧ D(Q)): two points give the line P → Q (v = q − p, m = p × q),
-/// a point and a line give their plane. Equals the regressive product P & Q (spec II 2.4)
+/// a point and a line give their plane. Equals the regressive product P & Q (Goldman Part II §2.4)
 template <class T>
 constexpr multivector<T> join(const multivector<T>& p, const multivector<T>& q) noexcept {
   return clifford::dual(clifford::dual(p) ^ clifford::dual(q));
 }
 
-/// a ∧ P = (N·p + d m) e0123 for a plane a and a point P: the e0123 coefficient (spec II 2.2)
+/// a ∧ P = (N·p + d m) e0123 for a plane a and a point P: the e0123 coefficient (Goldman Part II §2.2)
 template <class T>
 constexpr T incidence(const multivector<T>& a, const multivector<T>& p) noexcept { return (a ^ p)[blade::e0123]; }
 
-/// Whether the point P lies on the plane a: |(a ∧ P)_e0123| ≤ tol         (spec II 2.2)
+/// Whether the point P lies on the plane a: |(a ∧ P)_e0123| ≤ tol         (Goldman Part II §2.2)
 template <class T>
 bool point_on_plane(const multivector<T>& p, const multivector<T>& a, T tol = default_tolerance<T>) noexcept {
   return std::fabs(incidence(a, p)) <= tol;
@@ -222,37 +222,37 @@ T max_abs_coefficient(const multivector<T>& x) noexcept {
 }  // namespace detail
 
 /// Whether the line L lies in the plane a: L ∧ a = ψ(L ∩ a) = 0 (every coefficient ≤ tol)
-/// (spec II 2.3)
+/// (Goldman Part II §2.3)
 template <class T>
 bool line_in_plane(const multivector<T>& l, const multivector<T>& a, T tol = default_tolerance<T>) noexcept {
   return detail::max_abs_coefficient(l ^ a) <= tol;
 }
 
 /// Whether the point P lies on the line L: D(P) ∧ D(L) = 0 (every coefficient ≤ tol)
-/// (spec II 2.3)
+/// (Goldman Part II §2.3)
 template <class T>
 bool point_on_line(const multivector<T>& p, const multivector<T>& l, T tol = default_tolerance<T>) noexcept {
   return detail::max_abs_coefficient(clifford::dual(p) ^ clifford::dual(l)) <= tol;
 }
 
-/// L1 ∧ L2 = (v1·m2 + v2·m1) e0123 (the reciprocal product): the e0123 coefficient (spec II 2.3)
+/// L1 ∧ L2 = (v1·m2 + v2·m1) e0123 (the reciprocal product): the e0123 coefficient (Goldman Part II §2.3)
 template <class T>
 constexpr T reciprocal_product(const multivector<T>& l1, const multivector<T>& l2) noexcept { return (l1 ^ l2)[blade::e0123]; }
 
-/// Whether two lines are coplanar: |L1 ∧ L2| ≤ tol                            (spec II 2.3)
+/// Whether two lines are coplanar: |L1 ∧ L2| ≤ tol                            (Goldman Part II §2.3)
 template <class T>
 bool lines_coplanar(const multivector<T>& l1, const multivector<T>& l2, T tol = default_tolerance<T>) noexcept {
   return std::fabs(reciprocal_product(l1, l2)) <= tol;
 }
 
-/// Whether a bivector B is a line: B ∧ B = 2(v·m) e0123 = 0 (|coefficient| ≤ tol)  (spec II 2.3)
+/// Whether a bivector B is a line: B ∧ B = 2(v·m) e0123 = 0 (|coefficient| ≤ tol)  (Goldman Part II §2.3)
 template <class T>
 bool is_line(const multivector<T>& b, T tol = default_tolerance<T>) noexcept {
   return std::fabs((b ^ b)[blade::e0123]) <= tol;
 }
 
 /// Signed distance from the point P (mass m ≠ 0) to the plane a (N ≠ 0):
-/// (a ∧ P)_e0123 / (|N| m) = (N·p/m + d)/|N|. Empty when N = 0 or m = 0.  (spec II 2.3)
+/// (a ∧ P)_e0123 / (|N| m) = (N·p/m + d)/|N|. Empty when N = 0 or m = 0.  (Goldman Part II §2.3)
 template <class T>
 std::optional<T> try_signed_distance(const multivector<T>& a, const multivector<T>& p) noexcept {
   const T n = length(extract_plane(a).normal), m = p[blade::e123];
@@ -269,7 +269,7 @@ T signed_distance(const multivector<T>& a, const multivector<T>& p) noexcept {
 }
 
 /// Distance between two points (masses m1, m2 ≠ 0): |v| of P ∨ Q divided by |m1 m2|.
-/// Empty when a mass is 0.                                                  (spec II 2.3)
+/// Empty when a mass is 0.                                                  (Goldman Part II §2.3)
 template <class T>
 std::optional<T> try_distance_point_point(const multivector<T>& p, const multivector<T>& q) noexcept {
   const T mp = p[blade::e123], mq = q[blade::e123];
@@ -285,7 +285,7 @@ T distance_point_point(const multivector<T>& p, const multivector<T>& q) noexcep
 }
 
 /// Distance from the point P (mass m ≠ 0) to the line L (v ≠ 0): |normal(P ∨ L)| / (|v| |m|).
-/// Empty when m = 0 or v = 0 (a line at infinity).                          (spec II 2.3)
+/// Empty when m = 0 or v = 0 (a line at infinity).                          (Goldman Part II §2.3)
 template <class T>
 std::optional<T> try_distance_point_line(const multivector<T>& p, const multivector<T>& l) noexcept {
   const T m = p[blade::e123], v = length(extract_line(l).direction);
@@ -300,27 +300,27 @@ T distance_point_line(const multivector<T>& p, const multivector<T>& l) noexcept
   return r ? *r : T(0);
 }
 
-/// a · b = N1 · N2 for planes: the cosine of the dihedral angle for unit normals (spec II 2.3)
+/// a · b = N1 · N2 for planes: the cosine of the dihedral angle for unit normals (Goldman Part II §2.3)
 template <class T>
 constexpr T plane_dot(const multivector<T>& a, const multivector<T>& b) noexcept { return (a | b)[blade::scalar]; }
 
 // =========================================================================================
-// Rotors, motors, reflectors (spec II 3)
+// Rotors, motors, reflectors (Goldman Part II §3)
 // =========================================================================================
 
-/// X ↦ R X R̃, the action of a rotor or motor on every grade                  (spec II 3)
+/// X ↦ R X R̃, the action of a rotor or motor on every grade                  (Goldman Part II §3)
 template <class T>
 constexpr multivector<T> apply(const multivector<T>& r, const multivector<T>& x) noexcept { return clifford::sandwich(r, x); }
 
 /// The translator by t: φ(O + εt/2) = 1 − ½(t1e01 + t2e02 + t3e03) = 1 − e0 t/2. Moves
-/// points by +t                                                               (spec II 3)
+/// points by +t                                                               (Goldman Part II §3)
 template <class T>
 constexpr multivector<T> translator(const vec3<T>& t) noexcept {
   return from_dual_quaternion(dual_quaternion<T>::translation(t));
 }
 
 /// The rotor by `angle` about `axis` through O (axis ≠ 0, normalized here):
-/// cos(θ/2) − sin(θ/2)(u1e23 + u2e31 + u3e12) = φ(cos(θ/2) + sin(θ/2)u)     (spec II 3)
+/// cos(θ/2) − sin(θ/2)(u1e23 + u2e31 + u3e12) = φ(cos(θ/2) + sin(θ/2)u)     (Goldman Part II §3)
 /// Precondition: axis ≠ 0 (asserted; the identity if the handler returns).
 template <class T>
 multivector<T> rotor(T angle, const vec3<T>& axis) noexcept {
@@ -332,7 +332,7 @@ multivector<T> rotor(T angle, const vec3<T>& axis) noexcept {
 }
 
 /// The rotor by `angle` about the line `axis` (direction ≠ 0, any length):
-/// exp(−(θ/2) λ(L̂)) = cos(θ/2) − sin(θ/2) λ(L̂), L̂ = (v, m)/|v|             (spec II 3)
+/// exp(−(θ/2) λ(L̂)) = cos(θ/2) − sin(θ/2) λ(L̂), L̂ = (v, m)/|v|             (Goldman Part II §3)
 /// Precondition: axis.direction ≠ 0 (asserted; the identity if the handler returns).
 /// (It is the image of dual_quaternion::rotation(angle, axis), which divides the line by |v|
 /// before scaling, so a subnormal direction cannot overflow sin(θ/2)/|v|.)
@@ -342,19 +342,19 @@ multivector<T> rotor(T angle, const dualq::line<T>& axis) noexcept {
 }
 
 /// The motor of the screw motion: rotation by `angle` about `axis` and translation by
-/// `distance` along its unit direction: φ(cos(θ̂/2) + sin(θ̂/2) L̂), θ̂ = θ + εd  (spec II 3, 1.4.3)
+/// `distance` along its unit direction: φ(cos(θ̂/2) + sin(θ̂/2) L̂), θ̂ = θ + εd  (Goldman Part II §3, 1.4.3)
 /// Precondition: axis.direction ≠ 0 (asserted; the identity if the handler returns).
 template <class T>
 multivector<T> motor(T angle, T distance, const dualq::line<T>& axis) noexcept {
   return from_dual_quaternion(dual_quaternion<T>::screw(angle, distance, axis));
 }
-/// The motor of a rigid motion given as a dual quaternion: φ(q̂) (spec II 2.1), the same as
+/// The motor of a rigid motion given as a dual quaternion: φ(q̂) (Goldman Part II §2.1), the same as
 /// from_dual_quaternion (and as point_model::motor).
 template <class T>
 constexpr multivector<T> motor(const dual_quaternion<T>& q) noexcept { return from_dual_quaternion(q); }
 
 /// The reflector of the plane a: a/|N| (a unit plane). Empty when N = 0 (the plane at
-/// infinity is no mirror)                                                      (spec II 3)
+/// infinity is no mirror)                                                      (Goldman Part II §3)
 template <class T>
 std::optional<multivector<T>> try_reflector(const multivector<T>& a) noexcept {
   const std::optional<dualq::plane<T>> unit = dualq::try_normalize(extract_plane(a));
@@ -372,7 +372,7 @@ multivector<T> reflector(const multivector<T>& a) noexcept {
 template <class T>
 multivector<T> reflector(const dualq::plane<T>& a) noexcept { return reflector(plane_model::embed(a)); }
 
-/// The mirror image of X in the plane a (normalized here), with the sign table of spec II 3
+/// The mirror image of X in the plane a (normalized here), with the sign table of Goldman Part II §3
 /// that keeps the DQ orientations:
 ///   grade 1 (plane) −aXa,  grade 2 (line) −aXa,  grade 3 (point) +aXa;
 /// grade 0 is kept (+aXa) and grade 4 −aXa keeps e0123 (a choice; no geometry lives there).
@@ -393,7 +393,7 @@ multivector<T> reflect(const multivector<T>& a, const multivector<T>& x) noexcep
 }
 
 /// Orthogonal projection of the point P onto the plane a (normalized here): (P + aPa)/2.
-/// Keeps the mass. Precondition: N ≠ 0 (asserted; P unchanged)               (spec II 3)
+/// Keeps the mass. Precondition: N ≠ 0 (asserted; P unchanged)               (Goldman Part II §3)
 template <class T>
 multivector<T> orthogonal_projection(const multivector<T>& a, const multivector<T>& p) noexcept {
   const std::optional<multivector<T>> r = try_reflector(a);
@@ -403,14 +403,14 @@ multivector<T> orthogonal_projection(const multivector<T>& a, const multivector<
 }
 
 // =========================================================================================
-// Perspective and pseudo-perspective (spec II 3, spec 1.7)
+// Perspective and pseudo-perspective (Goldman Part II §3, Goldman §1.7)
 // =========================================================================================
 
 /// Pseudo-perspective from the eye E onto the plane S through Q with normal N (normalized
 /// here), on any element X (points in practice):
 ///   Pseudo(X) = T_F D(T_{N/h} D(T̃_F X T_F) T̃_{N/h}) T̃_F,
 ///   h = (E − Q)·N (eye height, ≠ 0), F = E − hN (the foot of the eye on S).
-/// On mass-points it is the matrix M_pseudo/h of spec 1.7.4: fixes S, sends E to infinity.
+/// On mass-points it is the matrix M_pseudo/h of Goldman §1.7.4: fixes S, sends E to infinity.
 /// Empty exactly when dualq::perspective<T>::try_pseudo is (h = 0 to working precision: eye
 /// on S; N = 0; 1/h overflows), and when the image is not representable.
 template <class T>
@@ -442,7 +442,7 @@ multivector<T> pseudo_perspective(const vec3<T>& eye, const vec3<T>& through, co
 
 /// Perspective projection of the point P from E onto S: the orthogonal projection onto S
 /// of Pseudo(P), (Y + sYs)/2 with s = N·e − (N·Q)e0 unit. On mass-points it is M_persp/h of
-/// spec 1.7.3; a point on the plane through E parallel to S gets mass 0 (a vanishing
+/// Goldman §1.7.3; a point on the plane through E parallel to S gets mass 0 (a vanishing
 /// direction, not divided), and P = E gives 0. Empty when h = 0 or N = 0.
 template <class T>
 std::optional<multivector<T>> try_perspective(const vec3<T>& eye, const vec3<T>& through,
@@ -463,7 +463,7 @@ multivector<T> perspective(const vec3<T>& eye, const vec3<T>& through, const vec
 }
 
 // =========================================================================================
-// Typed fast paths: grade-specific values and closed forms (spec II 5–6 trade-off)
+// Typed fast paths: grade-specific values and closed forms (Goldman Part II §5–6 trade-off)
 // =========================================================================================
 // Planes, points and lines use dualq's element types (plane<T>, point<T>, line<T>), whose
 // fields are exactly the plane-model coefficients listed at the top of this file. A motor
@@ -485,7 +485,7 @@ struct motor_value {
     return {x[blade::scalar], {x[blade::e23], -x[blade::e13], x[blade::e12]},
             {x[blade::e01], x[blade::e02], x[blade::e03]}, x[blade::e0123]};
   }
-  /// φ(q̂) (spec II 2.1): s = q0.w, b = −vec q0, t = −vec q1, p = −q1.w.
+  /// φ(q̂) (Goldman Part II §2.1): s = q0.w, b = −vec q0, t = −vec q1, p = −q1.w.
   static constexpr motor_value from_dual_quaternion(const dual_quaternion<T>& q) noexcept {
     return {q.real.w, -q.real.vector(), -q.dual.vector(), -q.dual.w};
   }
@@ -501,7 +501,7 @@ struct motor_value {
     r[blade::e0123] = pseudoscalar;
     return r;
   }
-  /// φ⁻¹ (spec II 2.1).
+  /// φ⁻¹ (Goldman Part II §2.1).
   constexpr dual_quaternion<T> to_dual_quaternion() const noexcept {
     return {quaternion<T>::from_parts(scalar, -bivector), quaternion<T>::from_parts(-pseudoscalar, -ideal)};
   }
@@ -517,7 +517,7 @@ constexpr vec3<T> conjugate_pure(T s, const vec3<T>& w, const vec3<T>& v) noexce
 
 /// The product a b of two even elements, the motor that applies b first, then a: the
 /// closed form of the geometric product on the 8 even coefficients, equal to
-/// φ(φ⁻¹(a) φ⁻¹(b)) (the DQ product, about 48 multiplications; spec II 2.1).
+/// φ(φ⁻¹(a) φ⁻¹(b)) (the DQ product, about 48 multiplications; Goldman Part II §2.1).
 template <class T>
 constexpr motor_value<T> operator*(const motor_value<T>& a, const motor_value<T>& b) noexcept {
   // With q0 = (s, −B), q1 = (−p, −t):  (a0 + εa1)(b0 + εb1) = a0b0 + ε(a0b1 + a1b0).
@@ -546,7 +546,7 @@ constexpr motor_value<T> reverse(const motor_value<T>& m) noexcept { return {m.s
 
 /// M P M̃ for a mass-point (p; m) in closed form (any even M, not only unit ones): with
 /// q̂ = φ⁻¹(M) = (s, w) + ε(a, b),  m' = m|q0|²,  p' = q0 p q0* + 2m vec(q1 q0*),
-/// vec(q1 q0*) = s b − a w − b × w                                        (spec II 2.2, 3)
+/// vec(q1 q0*) = s b − a w − b × w                                        (Goldman Part II §2.2, 3)
 template <class T>
 constexpr dualq::point<T> apply(const motor_value<T>& motor, const dualq::point<T>& x) noexcept {
   const T s = motor.scalar, a = -motor.pseudoscalar;
@@ -561,7 +561,7 @@ constexpr vec3<T> apply(const motor_value<T>& motor, const vec3<T>& v) noexcept 
   return detail::conjugate_pure(motor.scalar, -motor.bivector, v);
 }
 /// M a M̃ for a plane (N; d) in closed form: N' = q0 N q0*, d' = d|q0|² + 2 scal(q1 N q0*),
-/// scal(q1 N q0*) = −s b·N + a w·N + (b × N)·w                            (spec II 2.2, 3)
+/// scal(q1 N q0*) = −s b·N + a w·N + (b × N)·w                            (Goldman Part II §2.2, 3)
 template <class T>
 constexpr dualq::plane<T> apply(const motor_value<T>& motor, const dualq::plane<T>& x) noexcept {
   const T s = motor.scalar, a = -motor.pseudoscalar;
@@ -571,7 +571,7 @@ constexpr dualq::plane<T> apply(const motor_value<T>& motor, const dualq::plane<
           x.offset * (s * s + dot(w, w)) + T(2) * (-s * dot(b, n) + a * dot(w, n) + dot(cross(b, n), w))};
 }
 /// M L M̃ for a line (v, m) in closed form: v' = q0 v q0*, m' = q0 m q0* + 2 vec(q1 v q0*),
-/// with (c, u) = q1 v = (−b·v, a v + b × v):  vec(q1 v q0*) = −c w + s u − u × w  (spec II 2.3, 3)
+/// with (c, u) = q1 v = (−b·v, a v + b × v):  vec(q1 v q0*) = −c w + s u − u × w  (Goldman Part II §2.3, 3)
 template <class T>
 constexpr dualq::line<T> apply(const motor_value<T>& motor, const dualq::line<T>& x) noexcept {
   const T s = motor.scalar, a = -motor.pseudoscalar;
@@ -582,26 +582,26 @@ constexpr dualq::line<T> apply(const motor_value<T>& motor, const dualq::line<T>
           detail::conjugate_pure(s, w, x.moment) + T(2) * (s * u - c * w - cross(u, w))};
 }
 
-/// a ∧ b for two planes: the line (N1 × N2, d1 N2 − d2 N1)                 (spec II 2.3, 1.3.3)
+/// a ∧ b for two planes: the line (N1 × N2, d1 N2 − d2 N1)                 (Goldman Part II §2.3, 1.3.3)
 template <class T>
 constexpr dualq::line<T> meet(const dualq::plane<T>& a, const dualq::plane<T>& b) noexcept {
   return {cross(a.normal, b.normal), a.offset * b.normal - b.offset * a.normal};
 }
 /// L ∧ a for a line and a plane: the mass-point ((N·v); N × m − d v); mass 0 when L ∥ a,
-/// all zero when L lies in a                                                (spec II 2.3, 1.3.3)
+/// all zero when L lies in a                                                (Goldman Part II §2.3, 1.3.3)
 template <class T>
 constexpr dualq::point<T> meet(const dualq::line<T>& l, const dualq::plane<T>& a) noexcept {
   return {cross(a.normal, l.moment) - a.offset * l.direction, dot(a.normal, l.direction)};
 }
 /// a ∧ b ∧ c for three planes: mass det[N1 N2 N3], weighted position
-/// −(d1 N2×N3 + d2 N3×N1 + d3 N1×N2)                                         (spec II 2.2, 1.3.3)
+/// −(d1 N2×N3 + d2 N3×N1 + d3 N1×N2)                                         (Goldman Part II §2.2, 1.3.3)
 template <class T>
 constexpr dualq::point<T> meet(const dualq::plane<T>& a, const dualq::plane<T>& b, const dualq::plane<T>& c) noexcept {
   return {-(a.offset * cross(b.normal, c.normal) + b.offset * cross(c.normal, a.normal) + c.offset * cross(a.normal, b.normal)),
           dot(a.normal, cross(b.normal, c.normal))};
 }
 /// P ∨ Q for two mass-points (p; m1), (q; m2): the line (m1 q − m2 p, p × q), i.e. p → q for
-/// unit masses                                                                (spec II 2.4)
+/// unit masses                                                                (Goldman Part II §2.4)
 template <class T>
 constexpr dualq::line<T> join(const dualq::point<T>& p, const dualq::point<T>& q) noexcept {
   return {p.mass * q.weighted_position - q.mass * p.weighted_position, cross(p.weighted_position, q.weighted_position)};

@@ -1,5 +1,5 @@
 // dualq/clifford/point_model.hpp — the point model of Clifford algebra: e0² = 1/ε
-// (spec Part II ch. 3).
+// (Goldman Part II ch. 3).
 //
 // Points and vectors are the basic (grade-1) elements: the point p is e0 + p, the vector v
 // is v1e1 + v2e2 + v3e3. Lines are joins of two points (grade 2), planes joins of three
@@ -26,7 +26,7 @@
 // standard part requested while an ε⁻¹ survives (e.g. P P = 1/ε + |p|²) is reported as an
 // infinite quantity: asserted by standard_part, an empty optional from try_standard_part.
 //
-// Blades are bitmasks (clifford::blade4): e13 = e1e3, so the spec's e31 is −e13.
+// Blades are bitmasks (clifford::blade4): e13 = e1e3, so the book's e31 is −e13.
 // Composition reads as the book writes it: sandwich(b * a, x) applies a first, then b.
 #pragma once
 
@@ -45,7 +45,7 @@
 
 namespace dualq::point_model {
 
-/// The point-model metric (spec II 3 §1): e0² = 1/ε, e1² = e2² = e3² = 1; bit i ↔ e_i.
+/// The point-model metric (Goldman Part II §3 §1): e0² = 1/ε, e1² = e2² = e3² = 1; bit i ↔ e_i.
 /// `square<S>` needs a Scalar that holds ε⁻¹: clifford::laurent<T, Lo, Hi> with Lo ≤ −1.
 struct metric {
   static constexpr int dimension = 4;
@@ -55,7 +55,7 @@ struct metric {
   static constexpr S square(int bit) noexcept { return bit == 0 ? S::inverse_epsilon() : S(1); }
   /// a b Π_{i ∈ common} e_i²: a contraction over e0 divides by ε, done as an exponent shift
   /// of the whole product (clifford::multiply_shifted), so it is exact in every window —
-  /// including the rotor window [0, 1] of the spec's ε-bookkeeping, which cannot hold 1/ε.
+  /// including the rotor window [0, 1] of the library's ε-bookkeeping (docs/infinitesimal.md), which cannot hold 1/ε.
   template <class S>
   static constexpr S contracted_product(unsigned common, const S& a, const S& b) noexcept {
     return (common & 1u) != 0u ? multiply_shifted(a, b, -1) : a * b;
@@ -66,8 +66,8 @@ struct metric {
 template <class T> using scalar = clifford::laurent<T, -1, 1>;
 /// The generic point-model multivector (16 blades, window [−1, +1]).
 template <class T> using multivector = clifford::multivector<scalar<T>, metric>;
-/// Rotors and versors in the spec's narrow window: coefficients c0 + c1 ε, products truncated
-/// above ε¹ (spec II 3, ε-bookkeeping: exact for rotor products and single sandwiches; the
+/// Rotors and versors in the book's narrow window: coefficients c0 + c1 ε, products truncated
+/// above ε¹ (Goldman Part II §3, ε-bookkeeping: exact for rotor products and single sandwiches; the
 /// geometric elements of a sandwich may share it, their e0 terms meet the rotor's ε).
 template <class T> using rotor_scalar = clifford::laurent<T, 0, 1>;
 template <class T> using rotor_multivector = clifford::multivector<rotor_scalar<T>, metric>;
@@ -79,7 +79,7 @@ using clifford::try_standard_part;
 /// The infinitesimal ε as a coefficient.
 template <class T> constexpr scalar<T> infinitesimal() noexcept { return scalar<T>::epsilon(); }
 
-// ---- standard parts (spec II 3 "ε-bookkeeping") ---------------------------------------------
+// ---- standard parts (Goldman Part II §3 "ε-bookkeeping") ---------------------------------------------
 /// The standard part of every coefficient (ε → 0: infinitesimal terms dropped), or empty when
 /// an infinite part survives: some ε⁻¹ coefficient with magnitude > tolerance (or a term
 /// lost below the window). E.g. P P = 1/ε + |p|² for a point P is infinite; (P − Q)² is finite.
@@ -119,7 +119,7 @@ template <class T> constexpr T st(const multivector<T>& x, unsigned mask) noexce
 template <class T> constexpr void set(multivector<T>& x, unsigned mask, T value) noexcept { x[mask] = scalar<T>(value); }
 }  // namespace detail
 
-// ---- geometric elements (spec II 3 §2) --------------------------------------------------------
+// ---- geometric elements (Goldman Part II §3 §2) --------------------------------------------------------
 /// The point p: e0 + p = e0 + p1e1 + p2e2 + p3e3 = χ_odd(O + ε p).
 template <class T>
 constexpr multivector<T> point(const vec3<T>& p) noexcept {
@@ -144,7 +144,7 @@ constexpr multivector<T> vector(const vec3<T>& v) noexcept {
   return point(dualq::point<T>{v, T(0)});
 }
 /// The line with direction v and moment m (Plücker):
-///   e0∧v + I3 m = v1e01 + v2e02 + v3e03 + m1e23 + m2e31 + m3e12     (spec II 3 §2)
+///   e0∧v + I3 m = v1e01 + v2e02 + v3e03 + m1e23 + m2e31 + m3e12     (Goldman Part II §3 §2)
 /// It is P ∧ Q for the points p, q with v = q − p, m = p × q.
 template <class T>
 constexpr multivector<T> line(const vec3<T>& direction, const vec3<T>& moment) noexcept {
@@ -162,7 +162,7 @@ template <class T>
 constexpr multivector<T> line(const dualq::line<T>& l) noexcept { return line(l.direction, l.moment); }
 /// The plane N·x + d = 0:
 ///   pm_plane(N, d) = d e123 − e0123 N = d e123 − N1e023 + N2e013 − N3e012 = χ_odd(N + εd)
-/// (spec II 3 §2): the plane model's point pattern, roles of points and planes exchanged.
+/// (Goldman Part II §3 §2): the plane model's point pattern, roles of points and planes exchanged.
 template <class T>
 constexpr multivector<T> plane(const vec3<T>& normal, T offset) noexcept {
   multivector<T> r;
@@ -214,17 +214,17 @@ constexpr dualq::plane<T> extract_plane(const multivector<T>& x) noexcept {
   return {{-detail::st(x, blade::e023), detail::st(x, blade::e013), -detail::st(x, blade::e012)}, detail::st(x, blade::e123)};
 }
 
-/// The combinatorial duality D of spec II ch. 3 §2: the same blade table as the plane model,
+/// The combinatorial duality D of Goldman Part II ch. 3 §2: the same blade table as the plane model,
 /// exact (no ε). D(e0 + p) = e123 − e0123 p, the plane p·x + 1 = 0; on lines v ↔ m.
 template <class T>
 constexpr multivector<T> dual(const multivector<T>& x) noexcept { return clifford::dual(x); }
 
-// ---- joins and meets (spec II 3 §2) ------------------------------------------------------------
+// ---- joins and meets (Goldman Part II §3 §2) ------------------------------------------------------------
 /// The line through P then Q: P ∧ Q = e0∧v + I3 m, v = q − p, m = p × q (unit masses).
 template <class T>
 constexpr multivector<T> join(const multivector<T>& a, const multivector<T>& b) noexcept { return a ^ b; }
 /// The plane through three points, or through a point and two vectors, or through a line and
-/// a point: a ∧ b ∧ c. Sign (spec II 3 §2): P∧Q∧R = −pm_plane(N, −N·p), N = (q − p)×(r − p),
+/// a point: a ∧ b ∧ c. Sign (Goldman Part II §3 §2): P∧Q∧R = −pm_plane(N, −N·p), N = (q − p)×(r − p),
 /// and P∧u∧w = −pm_plane(u×w, −(u×w)·p); likewise P∧L = −pm_plane(plane through L and P).
 template <class T>
 constexpr multivector<T> join(const multivector<T>& a, const multivector<T>& b, const multivector<T>& c) noexcept { return a ^ b ^ c; }
@@ -239,7 +239,7 @@ constexpr multivector<T> meet(const multivector<T>& a, const multivector<T>& b, 
   return dual(dual(a) ^ dual(b) ^ dual(c));
 }
 
-// ---- incidence and distances (spec II 3 §2) ------------------------------------------------------
+// ---- incidence and distances (Goldman Part II §3 §2) ------------------------------------------------------
 // Argument order as in the plane model (plane_model.hpp): incidence and signed_distance take
 // the plane first, the predicates the element that lies in the other first.
 
@@ -257,7 +257,7 @@ template <class T>
 constexpr T reciprocal_product(const multivector<T>& l1, const multivector<T>& l2) noexcept {
   return standard_part((l1 ^ l2)[blade::e0123]);
 }
-/// Whether two lines are coplanar: |L1 ∧ L2| ≤ tol (spec II 3 §2).
+/// Whether two lines are coplanar: |L1 ∧ L2| ≤ tol (Goldman Part II §3 §2).
 template <class T>
 bool lines_coplanar(const multivector<T>& l1, const multivector<T>& l2, T tol = default_tolerance<T>) noexcept {
   return std::fabs(reciprocal_product(l1, l2)) <= tol;
@@ -285,7 +285,7 @@ T signed_distance(const multivector<T>& plane_x, const multivector<T>& point_x) 
   return r ? *r : T(0);
 }
 /// Distance between two points of equal mass m ≠ 0: (P − Q)² = m²|p − q|² is finite because
-/// e0 cancels (spec II 3 §2), distance = √st((P − Q)²)/|m|. Empty when the masses differ
+/// e0 cancels (Goldman Part II §3 §2), distance = √st((P − Q)²)/|m|. Empty when the masses differ
 /// (then e0 survives in P − Q and (P − Q)² = (m1 − m2)²/ε + … is infinite) or are 0.
 template <class T>
 std::optional<T> try_distance_point_point(const multivector<T>& p, const multivector<T>& q) noexcept {
@@ -337,7 +337,7 @@ bool point_on_plane(const multivector<T>& point_x, const multivector<T>& plane_x
   const T m = std::fabs(detail::st(point_x, blade::e0));
   return std::fabs(incidence(plane_x, point_x)) <= tol * std::fmax(m, T(1)) * std::fmax(length(extract_plane(plane_x).normal), T(1));
 }
-/// Whether the point lies on the line: P ∧ L = 0 (spec II 3 §2), all four grade-3 standard
+/// Whether the point lies on the line: P ∧ L = 0 (Goldman Part II §3 §2), all four grade-3 standard
 /// coefficients within tol·max(1, |m|)·max(1, |v|, |m_L|)·max(1, |p|).
 template <class T>
 bool point_on_line(const multivector<T>& point_x, const multivector<T>& line_x, T tol = default_tolerance<T>) noexcept {
@@ -350,7 +350,7 @@ bool point_on_line(const multivector<T>& point_x, const multivector<T>& line_x, 
     if (std::fabs(standard_part(w[mask])) > tol * scale) return false;
   return true;
 }
-/// Whether the line lies in the plane: D(L) ∧ D(Π) = 0 (spec II 3 §2; their meet is the
+/// Whether the line lies in the plane: D(L) ∧ D(Π) = 0 (Goldman Part II §3 §2; their meet is the
 /// zero point), within tol times the sizes of L and Π.
 template <class T>
 bool line_in_plane(const multivector<T>& line_x, const multivector<T>& plane_x, T tol = default_tolerance<T>) noexcept {
@@ -364,8 +364,8 @@ bool line_in_plane(const multivector<T>& line_x, const multivector<T>& plane_x, 
   return true;
 }
 
-// ---- rotors and the map χ from dual quaternions (spec II 3 §1, §3) -------------------------------
-/// χ(q̂): as the plane model's φ but with ε_DQ ↦ −ε e0123 (spec II 3 §1):
+// ---- rotors and the map χ from dual quaternions (Goldman Part II §3 §1, §3) -------------------------------
+/// χ(q̂): as the plane model's φ but with ε_DQ ↦ −ε e0123 (Goldman Part II §3 §1):
 ///   O ↦ 1, i, j, k ↦ −e23, −e31 (= e13), −e12, ε ↦ −ε e0123, so ε v ↦ −ε e0∧v.
 /// A homomorphism only modulo ε: χ(p̂q̂) − χ(p̂)χ(q̂) has only positive powers of ε; χ(ε)² = ε.
 /// Coefficients are c0 + c1 ε: a rotor of the point model.
@@ -416,38 +416,38 @@ constexpr dual_quaternion<T> to_dual_quaternion(const multivector<T>& r) noexcep
 }
 
 /// The translator by t: T = χ(O + εt/2) = 1 + (ε/2) t e0 = 1 − (ε/2)(t1e01 + t2e02 + t3e03)
-/// (spec II 3 §3). It moves points by +t and fixes vectors (standard part).
+/// (Goldman Part II §3 §3). It moves points by +t and fixes vectors (standard part).
 template <class T>
 constexpr multivector<T> translator(const vec3<T>& t) noexcept {
   return from_dual_quaternion(dual_quaternion<T>::translation(t));
 }
 /// The rotor by `angle` about `axis` through O: cos(θ/2) − sin(θ/2) I3 u
-///   = cos(θ/2) − sin(θ/2)(u1e23 + u2e31 + u3e12),  u = axis/|axis|     (spec II 3 §3)
+///   = cos(θ/2) − sin(θ/2)(u1e23 + u2e31 + u3e12),  u = axis/|axis|     (Goldman Part II §3 §3)
 /// Precondition: axis ≠ 0 (asserted by quaternion::rotation).
 template <class T>
 multivector<T> rotor(T angle, const vec3<T>& axis) noexcept {
   return from_dual_quaternion(dual_quaternion<T>::rotation(angle, axis));
 }
-/// The rotor by `angle` about the line `axis`: χ(cos(θ/2) + sin(θ/2) L̂) (spec 1.4.2, II 3 §3).
+/// The rotor by `angle` about the line `axis`: χ(cos(θ/2) + sin(θ/2) L̂) (Goldman §1.4.2, II 3 §3).
 /// Precondition: axis.direction ≠ 0 (asserted).
 template <class T>
 multivector<T> rotor(T angle, const dualq::line<T>& axis) noexcept {
   return from_dual_quaternion(dual_quaternion<T>::rotation(angle, axis));
 }
-/// The general motion χ(q̂) of a unit dual quaternion q̂ (spec II 3 §3): acts on every grade
+/// The general motion χ(q̂) of a unit dual quaternion q̂ (Goldman Part II §3 §3): acts on every grade
 /// by X ↦ R X R̃ (standard part), as q̂ X q̂† on points and planes and q̂ L q̂* on lines.
 template <class T>
 constexpr multivector<T> motor(const dual_quaternion<T>& q) noexcept { return from_dual_quaternion(q); }
-/// The screw motion χ(cos(θ̂/2) + sin(θ̂/2) L̂), θ̂ = angle + ε distance (spec 1.4.3).
+/// The screw motion χ(cos(θ̂/2) + sin(θ̂/2) L̂), θ̂ = angle + ε distance (Goldman §1.4.3).
 /// Precondition: axis.direction ≠ 0 (asserted).
 template <class T>
 multivector<T> motor(T angle, T distance, const dualq::line<T>& axis) noexcept {
   return from_dual_quaternion(dual_quaternion<T>::screw(angle, distance, axis));
 }
 
-// ---- reflections (spec II 3 §3) -------------------------------------------------------------------
+// ---- reflections (Goldman Part II §3 §3) -------------------------------------------------------------------
 /// The reflection versor of the plane N·x + d = 0, normalized: V = N̂ + ε d̂ e0 with
-/// N̂ = N/|N|, d̂ = d/|N| (spec II 3 §3, metric dual of the plane: pm_plane · I4⁻¹).
+/// N̂ = N/|N|, d̂ = d/|N| (Goldman Part II §3 §3, metric dual of the plane: pm_plane · I4⁻¹).
 /// V² = 1 + ε d̂², so V⁻¹ = V in the standard part. Empty when N = 0 or not finite.
 template <class T>
 std::optional<multivector<T>> try_reflector(const dualq::plane<T>& p) noexcept {
@@ -476,7 +476,7 @@ multivector<T> reflector(const vec3<T>& normal, T offset) noexcept { return refl
 template <class T>
 multivector<T> reflector(const multivector<T>& plane_x) noexcept { return reflector(extract_plane(plane_x)); }
 
-/// The mirror image of X in the plane of the versor V (spec II 3 §3 sign table):
+/// The mirror image of X in the plane of the versor V (Goldman Part II §3 §3 sign table):
 ///   grade 1 (points, vectors): −V X V;  grade 2 (lines): +V X V;  grade 3 (planes): +V X V;
 ///   grades 0 and 4: +V X V.
 /// Returns the standard part (exact by the ε-bookkeeping). Keeps the DQ orientations: mass
@@ -493,7 +493,7 @@ constexpr multivector<T> orthogonal_projection(const multivector<T>& v, const mu
   return standard_part((p - v * p * v) * scalar<T>(T(0.5)));
 }
 
-// ---- fast paths: motors on elements in closed form (spec II 3 §3, spec 1.4.1) ---------------------
+// ---- fast paths: motors on elements in closed form (Goldman Part II §3 §3, Goldman §1.4.1) ---------------------
 /// st(R X R̃) for a unit motor R = χ(q̂) with the infinitesimals eliminated: with q̂ = T_t R_q
 /// (rotation R_q, translation t = 2 vec(q1 q0*)), grade by grade
 ///   grade 1, m e0 + p:       m e0 + (R_q p + m t)
@@ -540,7 +540,7 @@ multivector<T> transform(const multivector<T>& motor_r, const multivector<T>& x)
 ///   apply(R, X) = st(R X R̃),
 /// computed generically in the ε-window [−1, 1] (the book's formula; transform() is the
 /// closed form). Precondition: the result is finite (asserted), true for geometric X and
-/// rotors R (spec II 3 "ε-bookkeeping"). clifford::sandwich(R, X) keeps the ε terms.
+/// rotors R (Goldman Part II §3 "ε-bookkeeping"). clifford::sandwich(R, X) keeps the ε terms.
 template <class T>
 constexpr multivector<T> apply(const multivector<T>& r, const multivector<T>& x) noexcept {
   return standard_part(sandwich(r, x));
@@ -578,7 +578,7 @@ dualq::plane<T> apply(const multivector<T>& motor_r, const dualq::plane<T>& p) n
   return {n, p.offset - dot(n, translation_part(q))};
 }
 
-// ---- perspective and pseudo-perspective (spec II 3 §3, spec 1.7) ----------------------------------
+// ---- perspective and pseudo-perspective (Goldman Part II §3 §3, Goldman §1.7) ----------------------------------
 namespace detail {
 template <class T>
 struct perspective_setup {
@@ -616,7 +616,7 @@ bool all_coefficients_finite(const multivector<T>& x) noexcept {
 }
 }  // namespace detail
 
-/// The pseudo-perspective for the eye E and the perspective plane S (spec II 3 §3, 1.7.4):
+/// The pseudo-perspective for the eye E and the perspective plane S (Goldman Part II §3 §3, 1.7.4):
 ///   Pseudo(X) = T_F D(T_{N/h} D(T̃_F X T_F) T̃_{N/h}) T̃_F
 /// with point-model translators, the combinatorial D, unit N, h = (E − Q)·N and the foot
 /// F = E − hN. Each step keeps the standard part (exact, spec N10d). On points it is the
@@ -652,7 +652,7 @@ multivector<T> pseudo_perspective(const vec3<T>& eye, const dualq::plane<T>& s, 
   DUALQ_ASSERT(r.has_value(), "point_model::pseudo_perspective: the eye lies on the perspective plane");
   return r ? *r : standard_part(x);
 }
-/// The perspective projection from E onto S (spec II 3 §3, 1.7.3): the orthogonal projection
+/// The perspective projection from E onto S (Goldman Part II §3 §3, 1.7.3): the orthogonal projection
 /// onto S of the pseudo-perspective, (Y − V Y V)/2 with Y = Pseudo(P) and V = reflector(S).
 /// On points: (hP − bE)/(h − b); a point on the vanishing plane gives mass 0 (a direction),
 /// P = E gives zero. Empty when h = 0 or S has a zero normal.
@@ -690,9 +690,9 @@ multivector<T> perspective(const vec3<T>& eye, const vec3<T>& through, const vec
   return perspective(eye, dualq::detail::perspective_screen_through(through, normal), x);
 }
 
-// ---- maps to and from the plane model (spec II 3 §4–6) ---------------------------------------------
+// ---- maps to and from the plane model (Goldman Part II §3 §4–6) ---------------------------------------------
 /// A geometric element of the point model as the same element of the plane model Cl(3,0,1):
-/// the combinatorial D, blade by blade (spec II 3 §4–6: the multiplication tables are the same
+/// the combinatorial D, blade by blade (Goldman Part II §3 §4–6: the multiplication tables are the same
 /// with points and planes exchanged). e0 + p ↦ e123 − p1e023 + p2e013 − p3e012 (the PGA
 /// point), d e123 − e0123 N ↦ N·e + d e0 (the PGA plane), and the line (v, m) ↦ the PGA line
 /// v·(e23, e31, e12) + m·(e01, e02, e03). Precondition: X finite (asserted).
@@ -712,7 +712,7 @@ constexpr multivector<T> element_from_plane_model(const clifford::pga<T>& x) noe
 }
 /// A point-model rotor as the plane-model rotor of the same motion, through the dual
 /// quaternion: φ(χ⁻¹(R)) = plane_model::from_dual_quaternion(to_dual_quaternion(R)), with
-/// φ: O ↦ 1, i, j, k ↦ −e23, −e31, −e12, ε ↦ −e0123 (spec II 2.1). It is R with the ε of its
+/// φ: O ↦ 1, i, j, k ↦ −e23, −e31, −e12, ε ↦ −e0123 (Goldman Part II §2.1). It is R with the ε of its
 /// e0-blades removed. Precondition: R is a rotor (asserted).
 template <class T>
 constexpr clifford::pga<T> motor_to_plane_model(const multivector<T>& r) noexcept {
