@@ -283,15 +283,27 @@ dualq_dual_quaternion dualq_sclerp(dualq_dual_quaternion a, dualq_dual_quaternio
 
 // Dual quaternion linear blending (Kavan et al.; Goldman, sec. 1.6.3, 1.5.2) of the first `count`
 // (<= DUALQ_MAX_INFLUENCES) unit dual quaternions with real weights, as dualq::blend:
-//   normalize(sum  w_i q_i),  each q_i replaced by -q_i when q_i.q0 . q_0.q0 < 0 (aligned to the first),
-// then renormalized (dualq_normalize). The weights need not sum to 1. The identity when
-// count <= 0 or the real part of the sum is zero (cancelling inputs, all weights 0).
+//   normalize(sum  w_i q_i),  each q_i replaced by -q_i when q_i.q0 . q_k.q0 < 0, aligned to the
+// dominant influence q_k (the largest |w_i|, the first of equal ones); inputs of weight 0 are
+// ignored entirely. Then renormalized (dualq_normalize). The weights need not sum to 1. The
+// identity when count <= 0 or the real part of the sum is zero (cancelling inputs, all weights 0).
 dualq_dual_quaternion dualq_blend(dualq_dual_quaternion dqs[DUALQ_MAX_INFLUENCES],
                                   float weights[DUALQ_MAX_INFLUENCES], int count) {
-  if (count <= 0) return dualq_identity();
-  vec4 reference = dqs[0].real;
-  dualq_dual_quaternion sum = dualq_dual_quaternion(weights[0] * dqs[0].real, weights[0] * dqs[0].dual);
-  for (int i = 1; i < count && i < DUALQ_MAX_INFLUENCES; ++i) {
+  int n = min(count, DUALQ_MAX_INFLUENCES);
+  // The dominant influence (largest |weight|, the first of equal ones) chooses the signs.
+  int dominant = -1;
+  float largest = 0.0;
+  for (int i = 0; i < n; ++i) {
+    if (abs(weights[i]) > largest) {
+      largest = abs(weights[i]);
+      dominant = i;
+    }
+  }
+  if (dominant < 0) return dualq_identity();
+  vec4 reference = dqs[dominant].real;
+  dualq_dual_quaternion sum = dualq_dual_quaternion(vec4(0.0), vec4(0.0));
+  for (int i = 0; i < n; ++i) {
+    if (weights[i] == 0.0) continue;  // zero-weight slots neither choose signs nor enter the sum
     float w = dot(dqs[i].real, reference) < 0.0 ? -weights[i] : weights[i];
     sum.real += w * dqs[i].real;
     sum.dual += w * dqs[i].dual;

@@ -510,6 +510,11 @@ TEST_CASE("glsl: blend", "[glsl]") {
   }
   const dq a = random.rigid_motion(10);
   cases.push_back({{a, -a}, {0.5f, 0.5f}});  // antipodal inputs: aligned, the blend is a
+  // A zero-weight slot never chooses the signs: the pivot is the dominant (largest |w|) input.
+  const vec3<float> x_axis{1, 0, 0};
+  cases.push_back({{dq::rotation(3.14159265f, x_axis), dq::rotation(0.2f, x_axis), dq::rotation(-0.2f, x_axis)},
+                   {0.0f, 0.5f, 0.5f}});
+  cases.push_back({{-a, a, random.rigid_motion(10)}, {0.25f, 0.5f, 0.25f}});  // dominant slot 1
   const std::size_t empty_begin = cases.size();
   cases.push_back({{a, a}, {1.0f, -1.0f}});  // cancelling weights: empty
   cases.push_back({{a, a}, {0.0f, 0.0f}});   // all weights 0: empty
@@ -530,7 +535,10 @@ TEST_CASE("glsl: blend", "[glsl]") {
       continue;
     }
     REQUIRE(cpu.has_value());
-    const blend_scale s = scales_of(cases[i].first, cases[i].second, 0);
+    const auto& w = cases[i].second;
+    const std::size_t pivot = std::size_t(std::max_element(w.begin(), w.end(),
+        [](float x, float y) { return std::fabs(x) < std::fabs(y); }) - w.begin());  // first largest |w|
+    const blend_scale s = scales_of(cases[i].first, cases[i].second, pivot);
     blended(out.d(i, 0).real, cpu->real, s.amplification, i, "real");
     blended(out.d(i, 0).dual, cpu->dual, s.dual_sum + s.amplification * s.dual_ratio, i, "dual");
   }
