@@ -81,3 +81,13 @@ add_subdirectory(fuzz)
 add_executable(drift_report support/drift_report.cpp)
 target_include_directories(drift_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(drift_report PRIVATE dualq::dualq dualq_warnings glm::glm)
+
+# The real-character tests (test_character.cpp) load Debian's assimp-testmodels with assimp,
+# through the example's loader (examples/character/asset.hpp). assimp is required: a missing
+# loader must be a configure error, never a silently skipped test (scripts/install-dependencies
+# installs libassimp-dev and assimp-testmodels).
+find_package(assimp REQUIRED)
+if(NOT EXISTS /usr/share/assimp/models/X/BCN_Epileptic.X)
+  message(FATAL_ERROR "test_character needs Debian's assimp-testmodels (/usr/share/assimp/models); run scripts/install-dependencies")
+endif()
+target_link_libraries(test_character PRIVATE assimp::assimp)

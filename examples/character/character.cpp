@@ -1,0 +1,380 @@
+// examples/character/character.cpp — real characters end to end: Debian's assimp-testmodels
+// loaded with assimp, animated with ScLERP, world motions as dual quaternion chains, skinned
+// by dual quaternion skinning (DQS) and by linear blend skinning (LBS), and drawn.
+//
+// For each listed asset (asset.hpp) and its animation, sampled at 30 frames per second:
+//   * the dual quaternion pipeline (float): ScLERP between keys (Goldman §1.6.3), the chain
+//     world = parent · local (§1.2), the palette world · offset with the scale path of
+//     animation.hpp (pre-scale, then the rigid part), DQS: DLB of the palette (§1.6.3) applied
+//     to each vertex (§1.4.1);
+//   * the matrix pipeline (GLM, float): slerp + lerp keys, mat4 chain, mat4 palette, LBS.
+// It prints vertex, triangle, bone and frame counts; how far the DQ chain sampled the matrix
+// way is from the GLM chain (their agreement is the program's self-check, with the
+// one-influence vertices, where DQS and LBS must agree); how far ScLERP moves joints from
+// slerp + lerp between keys; the largest per-vertex DQS − LBS distance; at the most twisted
+// joint pairs, the area change of the triangles they share (LBS loses area there: the
+// candy-wrapper collapse); and the time per frame of each phase of both pipelines.
+// With --images DIR it writes character-<asset>.png there: a filmstrip of poses, DQS above
+// LBS, triangles tinted red where they lost area and yellow where they gained it, and a
+// close-up of the most twisted region.
+#include "animation.hpp"
+#include "raster.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace character;
+using clock_type = std::chrono::steady_clock;
+using vec3f = dualq::vec3f;
+
+double seconds_since(clock_type::time_point start) {
+  return std::chrono::duration<double>(clock_type::now() - start).count();
+}
+
+/// The rotation angle between two unit quaternions (as rotations): 2 acos |p · q|.
+float angle_between(const dualq::quaternionf& p, const dualq::quaternionf& q) {
+  return 2 * std::acos(std::min(1.0f, std::fabs(dualq::dot(p, q))));
+}
+
+float triangle_area(const std::vector<vec3f>& p, const std::array<std::uint32_t, 3>& t) {
+  return 0.5f * dualq::length(dualq::cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]));
+}
+
+/// The pose of one frame in both pipelines.
+struct frame_state {
+  std::vector<pose<float>> local, world, world_lerp;
+  std::vector<palette_entry<float>> palette;
+  std::vector<glm::mat4> mlocal, mworld, mpalette;
+  std::vector<vec3f> dqs, lbs, rest;  // rest: the mesh pre-scaled (area reference)
+};
+
+struct pipelines {
+  const asset& a;
+  dq_rig<float> rig = make_dq_rig<float>(a);
+  matrix_rig mrig = make_matrix_rig(a);
+  skin_input input = make_skin_input(a);
+
+  void evaluate(double t, frame_state& s) const {
+    sample(rig, t, sampling::screw, s.local);
+    world_poses(rig, s.local, s.world);
+    palette(rig, s.world, s.palette);
+    skin_dqs(input, s.palette, s.dqs);
+    sample(mrig, t, s.mlocal);
+    world_poses(mrig, s.mlocal, s.mworld);
+    palette(mrig, s.mworld, s.mpalette);
+    skin_lbs(input, s.mpalette, s.lbs);
+    s.rest.resize(input.positions.size());
+    for (std::size_t v = 0; v < input.positions.size(); ++v) {
+      vec3f scale{0, 0, 0};
+      float sum = 0;
+      for (std::size_t i = 0; i < max_influences; ++i) {
+        const float w = input.weights[v][i];
+        if (w > 0) { scale += w * s.palette[input.joints[v][i]].prescale; sum += w; }
+      }
+      const vec3f& p = input.positions[v];
+      s.rest[v] = {p.x * scale.x / sum, p.y * scale.y / sum, p.z * scale.z / sum};
+    }
+  }
+};
+
+/// A blend region: the vertices whose two largest influences are joints i and k, both ≥ 0.2.
+struct region {
+  int i, k;
+  std::vector<std::size_t> triangles;
+  float angle = 0;  // largest angle between the two palette rotations over the clip
+  double time = 0;  // when
+};
+
+std::vector<region> blend_regions(const asset& a) {
+  std::map<std::pair<int, int>, region> by_pair;
+  std::vector<std::pair<int, int>> vertex_pair(a.mesh.positions.size(), {-1, -1});
+  for (std::size_t v = 0; v < a.mesh.positions.size(); ++v) {
+    std::array<std::pair<float, int>, max_influences> w{};
+    for (std::size_t s = 0; s < max_influences; ++s) w[s] = {a.mesh.weights[v][s], a.mesh.joints[v][s]};
+    std::sort(w.begin(), w.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    if (w[1].first >= 0.2f) vertex_pair[v] = {std::min(w[0].second, w[1].second), std::max(w[0].second, w[1].second)};
+  }
+  for (std::size_t t = 0; t < a.mesh.triangles.size(); ++t) {
+    const auto& tri = a.mesh.triangles[t];
+    const auto p = vertex_pair[tri[0]];
+    if (p.first < 0 || vertex_pair[tri[1]] != p || vertex_pair[tri[2]] != p) continue;
+    auto& r = by_pair[p];
+    r.i = p.first;
+    r.k = p.second;
+    r.triangles.push_back(t);
+  }
+  std::vector<region> out;
+  for (auto& [pair, r] : by_pair)
+    if (r.triangles.size() >= 6) out.push_back(r);
+  return out;
+}
+
+float region_area(const std::vector<vec3f>& p, const asset& a, const region& r) {
+  float sum = 0;
+  for (const std::size_t t : r.triangles) sum += triangle_area(p, a.mesh.triangles[t]);
+  return sum;
+}
+
+/// Red where a triangle lost area against the rest mesh, yellow where it gained.
+std::vector<rgb> area_colors(const asset& a, const std::vector<vec3f>& skinned, const std::vector<vec3f>& rest) {
+  const rgb base{0.62f, 0.70f, 0.82f}, shrunk{0.95f, 0.12f, 0.08f}, grown{0.98f, 0.85f, 0.15f};
+  std::vector<rgb> out;
+  for (const auto& t : a.mesh.triangles) {
+    const float r0 = triangle_area(rest, t);
+    const float ratio = r0 > 0 ? triangle_area(skinned, t) / r0 : 1.0f;
+    const float s = std::clamp((1 - ratio) / 0.35f, 0.0f, 1.0f), g = std::clamp((ratio - 1) / 0.35f, 0.0f, 1.0f);
+    const rgb& target = ratio < 1 ? shrunk : grown;
+    const float m = ratio < 1 ? s : g;
+    out.push_back({base[0] + m * (target[0] - base[0]), base[1] + m * (target[1] - base[1]), base[2] + m * (target[2] - base[2])});
+  }
+  return out;
+}
+
+/// A 3/4 view: up along the longest extent of the clip's box, looking along the shortest,
+/// turned by 30° about up.
+camera make_camera(const vec3f& lo, const vec3f& hi) {
+  const vec3f e = hi - lo;
+  std::array<int, 3> axes{0, 1, 2};
+  std::sort(axes.begin(), axes.end(), [&e](int x, int y) { return e[std::size_t(x)] > e[std::size_t(y)]; });
+  vec3f up{0, 0, 0}, right{0, 0, 0};
+  up[std::size_t(axes[0])] = 1;
+  right[std::size_t(axes[1])] = 1;
+  const dualq::quaternionf turn = dualq::quaternionf::rotation(0.52f, up);
+  camera c;
+  c.up = up;
+  c.right = dualq::rotate(turn, right);
+  c.forward = dualq::cross(c.right, c.up);
+  return c;
+}
+
+/// Fits the camera (scale and centre) to points in a viewport.
+void fit(camera& c, const std::vector<vec3f>& points, float x, float y, float w, float h, float fill) {
+  float r0 = 1e30f, r1 = -1e30f, u0 = 1e30f, u1 = -1e30f;
+  for (const vec3f& p : points) {
+    r0 = std::min(r0, dualq::dot(c.right, p)); r1 = std::max(r1, dualq::dot(c.right, p));
+    u0 = std::min(u0, dualq::dot(c.up, p)); u1 = std::max(u1, dualq::dot(c.up, p));
+  }
+  c.pixels_per_unit = fill * std::min(w / std::max(r1 - r0, 1e-6f), h / std::max(u1 - u0, 1e-6f));
+  c.centre = 0.5f * (r0 + r1) * c.right + 0.5f * (u0 + u1) * c.up;
+  c.viewport_x = x; c.viewport_y = y; c.viewport_w = w; c.viewport_h = h;
+}
+
+std::string file_stem(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  std::string stem = path.substr(slash == std::string::npos ? 0 : slash + 1);
+  stem = stem.substr(0, stem.find('.'));
+  std::transform(stem.begin(), stem.end(), stem.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
+  return stem;
+}
+
+struct outcome {
+  bool ok = true;
+};
+
+/// Draws the filmstrip: `times` in columns, then a close-up of `focus` at its worst time.
+bool draw_filmstrip(const pipelines& p, const std::vector<double>& times, const region& focus,
+                    const vec3f& lo, const vec3f& hi, const std::string& path) {
+  const asset& a = p.a;
+  const int cell_w = 190, cell_h = 250, header = 22, label = 44;
+  const int columns = int(times.size()) + 1;
+  canvas img(label + columns * cell_w, header + 2 * cell_h, {1, 1, 1});
+  const rgb ink{0.1f, 0.1f, 0.1f};
+  img.text(label + 4, 4, file_stem(a.file) + "  " + a.animation_name, ink, 2);
+  img.text(4, header + cell_h / 2 - 7, "DQS", ink, 2);
+  img.text(4, header + cell_h + cell_h / 2 - 7, "LBS", ink, 2);
+  frame_state s;
+  camera cam = make_camera(lo, hi);
+  for (int c = 0; c < columns; ++c) {
+    const bool close_up = c == columns - 1;
+    const double t = close_up ? focus.time : times[std::size_t(c)];
+    p.evaluate(t, s);
+    const float x = float(label + c * cell_w);
+    std::vector<vec3f> frame_points = s.dqs;
+    frame_points.insert(frame_points.end(), s.lbs.begin(), s.lbs.end());
+    if (close_up) {
+      std::vector<vec3f> region_points;
+      for (const std::size_t tri : focus.triangles)
+        for (const auto v : a.mesh.triangles[tri]) region_points.push_back(s.dqs[v]);
+      fit(cam, region_points, x, float(header), float(cell_w), float(cell_h), 0.45f);
+      img.rectangle(label + c * cell_w, header, 2, 2 * cell_h, {0.3f, 0.3f, 0.3f});
+    } else {
+      fit(cam, frame_points, x, float(header), float(cell_w), float(cell_h), 0.92f);
+    }
+    draw_mesh(img, cam, s.dqs, a.mesh.triangles, area_colors(a, s.dqs, s.rest));
+    camera lower = cam;
+    lower.viewport_y += float(cell_h);
+    draw_mesh(img, lower, s.lbs, a.mesh.triangles, area_colors(a, s.lbs, s.rest));
+    char caption[64];
+    std::snprintf(caption, sizeof caption, close_up ? "ZOOM %.2fS" : "T %.2fS", t / a.ticks_per_second);
+    img.text(label + c * cell_w + 6, header + cell_h - 14, caption, ink, 1);
+  }
+  img.rectangle(label, header + cell_h - 1, columns * cell_w, 1, {0.6f, 0.6f, 0.6f});
+  return img.write_png(path);
+}
+
+outcome run(const asset_file& f, const std::string& image_directory) {
+  outcome result;
+  const auto loaded = load_asset(std::string(models_directory) + f.path, f.animation);
+  if (!loaded.value) {
+    std::printf("FAILED to load: %s\n", loaded.error.c_str());
+    result.ok = false;
+    return result;
+  }
+  const asset& a = *loaded.value;
+  const pipelines p{a};
+  const int frames = 1 + int(std::floor(a.seconds() * 30));
+  std::printf("==== %s, animation '%s' (%u of %u)\n", f.path, a.animation_name.c_str(), f.animation + 1, a.animation_count);
+  std::printf("  %zu vertices, %zu triangles (%u meshes), %zu bones in %zu nodes, up to %d influences/vertex\n",
+              a.mesh.positions.size(), a.mesh.triangles.size(), a.mesh_count, a.skin.size(), a.joints.size(), a.mesh.influences);
+  std::printf("  %.2f s at %.0f ticks/s, sampled at 30 fps: %d frames\n", a.seconds(), a.ticks_per_second, frames);
+  int flagged = 0;
+  float largest_scale = 1;
+  {
+    std::vector<pose<float>> local, world;
+    sample(p.rig, 0, sampling::screw, local);
+    world_poses(p.rig, local, world);
+    for (const auto& w : world) {
+      flagged += !w.similarity;
+      if (w.similarity) largest_scale = std::max(largest_scale, w.scale);
+    }
+  }
+  if (flagged > 0 || largest_scale != 1)
+    std::printf("  scale: %d nodes with non-uniform scale (none skinned: %s), joint scale up to %g, offsets %s\n", flagged,
+                "checked in tests", largest_scale, p.rig.offsets_decomposed ? "rigid after a diagonal pre-scale" : "NOT decomposable");
+
+  // Agreement and differences over every frame.
+  frame_state s;
+  auto regions = blend_regions(a);
+  double chain_gap = 0, sclerp_gap = 0, dqs_lbs = 0, single_gap = 0, extent = 0;
+  vec3f lo{1e30f, 1e30f, 1e30f}, hi{-1e30f, -1e30f, -1e30f};
+  for (int i = 0; i < frames; ++i) {
+    const double t = i * a.ticks_per_second / 30;
+    p.evaluate(t, s);
+    sample(p.rig, t, sampling::slerp_lerp, s.local);
+    world_poses(p.rig, s.local, s.world_lerp);
+    for (std::size_t j = 0; j < s.world.size(); ++j) {
+      if (!s.world[j].similarity) continue;
+      const glm::mat4& m = s.mworld[j];
+      const vec3f t_matrix{m[3][0], m[3][1], m[3][2]};
+      const vec3f t_lerp = dualq::translation_part(s.world_lerp[j].motion);
+      extent = std::max(extent, double(dualq::max_abs(t_matrix)));
+      chain_gap = std::max(chain_gap, double(dualq::max_abs(t_lerp - t_matrix)));
+      sclerp_gap = std::max(sclerp_gap, double(dualq::max_abs(dualq::translation_part(s.world[j].motion) - t_lerp)));
+    }
+    for (std::size_t v = 0; v < s.dqs.size(); ++v) {
+      const double d = dualq::length(s.dqs[v] - s.lbs[v]);
+      dqs_lbs = std::max(dqs_lbs, d);
+      if (!(p.input.weights[v][1] > 0)) single_gap = std::max(single_gap, d);
+      for (std::size_t k = 0; k < 3; ++k) {
+        lo[k] = std::min(lo[k], s.dqs[v][k]);
+        hi[k] = std::max(hi[k], s.dqs[v][k]);
+      }
+    }
+    for (auto& r : regions) {
+      const float angle = angle_between(s.palette[std::size_t(r.i)].motion.real, s.palette[std::size_t(r.k)].motion.real);
+      if (angle > r.angle) { r.angle = angle; r.time = t; }
+    }
+  }
+  const double size = dualq::length(hi - lo);
+  const double scale_of_chain = std::max(1.0, extent);
+  std::printf("  DQ chain (slerp+lerp keys) vs GLM mat4 chain: max joint distance %.2e (%.1e of the largest joint offset %.3g)\n",
+              chain_gap, chain_gap / scale_of_chain, extent);
+  std::printf("  ScLERP vs slerp+lerp between keys: joints up to %.3g apart (%.2f%% of the mesh size %.3g)\n",
+              sclerp_gap, 100 * sclerp_gap / size, size);
+  std::printf("  DQS vs LBS: largest per-vertex distance %.4g (%.2f%% of the mesh size); one-influence vertices %.1e\n",
+              dqs_lbs, 100 * dqs_lbs / size, single_gap);
+  // Self-check: the chains are one computation (float rounding of a 13-deep chain: 2e-5 of its size),
+  // and a vertex with one influence moves the same under DQS and LBS.
+  if (!(chain_gap <= 2e-5 * scale_of_chain) || !(single_gap <= 2e-5 * size)) {
+    std::printf("  CHECK FAILED: the DQ and matrix pipelines disagree\n");
+    result.ok = false;
+  }
+
+  // The most twisted blend regions, at their worst frame.
+  std::sort(regions.begin(), regions.end(), [](const region& x, const region& y) { return x.angle > y.angle; });
+  if (regions.size() > 3) regions.resize(3);
+  for (const region& r : regions) {
+    p.evaluate(r.time, s);
+    const float rest = region_area(s.rest, a, r);
+    const float dqs = region_area(s.dqs, a, r) / rest - 1, lbs = region_area(s.lbs, a, r) / rest - 1;
+    std::printf("  twist %5.1f deg between %s and %s (t = %.2f s, %zu triangles): area change DQS %+6.1f%%, LBS %+6.1f%%\n",
+                double(r.angle) * 180 / 3.14159265358979, a.skin[std::size_t(r.i)].name.c_str(), a.skin[std::size_t(r.k)].name.c_str(),
+                r.time / a.ticks_per_second, r.triangles.size(), 100.0 * dqs, 100.0 * lbs);
+  }
+
+  // Time per frame: three passes over the clip, the fastest kept.
+  double best[6] = {1e30, 1e30, 1e30, 1e30, 1e30, 1e30};
+  std::vector<vec3f> out;
+  for (int pass = 0; pass < 3; ++pass) {
+    double spent[6] = {};
+    for (int i = 0; i < frames; ++i) {
+      const double t = i * a.ticks_per_second / 30;
+      auto start = clock_type::now();
+      sample(p.rig, t, sampling::screw, s.local);
+      spent[0] += seconds_since(start);
+      start = clock_type::now();
+      world_poses(p.rig, s.local, s.world);
+      palette(p.rig, s.world, s.palette);
+      spent[1] += seconds_since(start);
+      start = clock_type::now();
+      skin_dqs(p.input, s.palette, out);
+      spent[2] += seconds_since(start);
+      start = clock_type::now();
+      sample(p.mrig, t, s.mlocal);
+      spent[3] += seconds_since(start);
+      start = clock_type::now();
+      world_poses(p.mrig, s.mlocal, s.mworld);
+      palette(p.mrig, s.mworld, s.mpalette);
+      spent[4] += seconds_since(start);
+      start = clock_type::now();
+      skin_lbs(p.input, s.mpalette, out);
+      spent[5] += seconds_since(start);
+    }
+    for (int k = 0; k < 6; ++k) best[k] = std::min(best[k], spent[k] / frames);
+  }
+  const double us = 1e6;
+  std::printf("  time per frame (us): DQ    sampling (ScLERP) %7.1f  hierarchy+palette %6.1f  skinning (DQS) %8.1f  total %8.1f\n",
+              best[0] * us, best[1] * us, best[2] * us, (best[0] + best[1] + best[2]) * us);
+  std::printf("                       GLM   sampling (slerp)  %7.1f  hierarchy+palette %6.1f  skinning (LBS) %8.1f  total %8.1f\n",
+              best[3] * us, best[4] * us, best[5] * us, (best[3] + best[4] + best[5]) * us);
+
+  if (!image_directory.empty() && !regions.empty() && a.mesh.positions.size() > 100) {
+    std::vector<double> times;
+    for (int c = 0; c < 4; ++c) times.push_back(a.duration * (c + 0.5) / 4);
+    times[std::size_t(std::min<std::size_t>(3, std::size_t(regions[0].time / a.duration * 4)))] = regions[0].time;
+    const std::string path = image_directory + "/character-" + file_stem(a.file) + ".png";
+    if (draw_filmstrip(p, times, regions[0], lo, hi, path)) {
+      std::printf("  wrote %s\n", path.c_str());
+    } else {
+      std::printf("  FAILED to write %s\n", path.c_str());
+      result.ok = false;
+    }
+  }
+  return result;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string images = ".";
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--images" && i + 1 < argc) images = argv[++i];
+    else if (arg == "--no-images") images.clear();
+    else {
+      std::printf("usage: character [--images DIR | --no-images]\n");
+      return 2;
+    }
+  }
+  bool ok = true;
+  for (const auto& f : listed_assets()) ok = run(f, images).ok && ok;
+  std::printf(ok ? "character: all checks passed\n" : "character: CHECKS FAILED\n");
+  return ok ? 0 : 1;
+}
