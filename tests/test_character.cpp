@@ -157,11 +157,16 @@ double difference(const dualq::mat4<T>& a, const amat& b) {
   return worst;
 }
 
+/// Loads (once per file and animation: the test cases share the assets) or fails the test.
 std::shared_ptr<asset> load(const char* file, unsigned animation) {
-  const auto loaded = character::load_asset(std::string(character::models_directory) + file, animation);
-  INFO(loaded.error);
-  REQUIRE(loaded.value != nullptr);
-  return loaded.value;
+  static std::map<std::pair<std::string, unsigned>, character::load_result> cache;
+  auto found = cache.find({file, animation});
+  if (found == cache.end())
+    found = cache.emplace(std::make_pair(std::string(file), animation),
+                          character::load_asset(std::string(character::models_directory) + file, animation)).first;
+  INFO(found->second.error);
+  REQUIRE(found->second.value != nullptr);
+  return found->second.value;
 }
 
 /// Every (asset, animation) pair of the listed assets.
@@ -169,7 +174,7 @@ std::vector<std::pair<const char*, unsigned>> clips() {
   std::vector<std::pair<const char*, unsigned>> out;
   for (const auto& f : character::listed_assets()) {
     const auto a = character::load_asset(std::string(character::models_directory) + f.path, 0);
-    const unsigned count = a.value ? a.value->animation_count : 1;  // a failed load fails below
+    const unsigned count = a.value ? a.value->animation_count : 1;  // a failed load fails in load()
     for (unsigned i = 0; i < count; ++i) out.push_back({f.path, i});
   }
   return out;
@@ -462,9 +467,14 @@ TEST_CASE("character: non-uniform scale is flagged and the scale path is the mat
   }
 }
 
-TEST_CASE("character: one-influence vertices skin the same by DQS and LBS", "[character]") {
-  // With a single influence DLB is that influence's motion, so DQS with its pre-scale equals
-  // the matrix palette's LBS; float both sides: 1e-5 of the mesh's size.
+TEST_CASE("character: skinning.hpp on real meshes", "[character]") {
+  // On every listed mesh, at mid-clip (float, both pipelines sampled slerp + lerp):
+  //   * dualq::skin (DQS, dominant-weight sign rule, two-phase scale) equals DLB composed by hand
+  //     from blend and transform (sign of the first influence; the same on these meshes, whose
+  //     influences never turn more than 180° apart): 1e-5 of the mesh's size, float rounding of
+  //     a few products of size-1 rotations and size-s positions;
+  //   * with a single influence, DQS equals LBS (skinning.hpp's and GLM's): the same motion;
+  //   * skinning.hpp's LBS equals GLM's mat4 LBS.
   for (const auto& f : character::listed_assets()) {
     const auto a = load(f.path, f.animation);
     const auto rig = character::make_dq_rig<float>(*a);
@@ -472,26 +482,89 @@ TEST_CASE("character: one-influence vertices skin the same by DQS and LBS", "[ch
     const auto in = character::make_skin_input(*a);
     std::vector<character::pose<float>> local, world;
     std::vector<character::palette_entry<float>> pal;
+    character::dq_palette<float> spal;
     std::vector<glm::mat4> mlocal, mworld, mpal;
-    std::vector<dualq::vec3f> dqs, lbs;
+    std::vector<dualq::skinning_matrix<float>> lpal;
+    std::vector<dualq::vec3f> dqs, by_blend, lbs, lbs_glm;
     const double t = a->duration / 2;
     character::sample(rig, t, character::sampling::slerp_lerp, local);
     character::world_poses(rig, local, world);
     character::palette(rig, world, pal);
+    character::to_skinning_palette(pal, spal);
     character::sample(mrig, t, mlocal);
     character::world_poses(mrig, mlocal, mworld);
     character::palette(mrig, mworld, mpal);
-    character::skin_dqs(in, pal, dqs);
-    character::skin_lbs(in, mpal, lbs);
-    float size = 1, worst = 0;
+    character::to_skinning_palette(mpal, lpal);
+    character::skin_dqs(in, spal, dqs);
+    character::skin_dqs_by_blend(in, pal, by_blend);
+    character::skin_lbs(in, lpal, lbs);
+    character::skin_lbs_glm(in, mpal, lbs_glm);
+    float size = 1, worst_single = 0, worst_blend = 0, worst_lbs = 0;
     int single = 0;
+    for (std::size_t v = 0; v < dqs.size(); ++v) size = std::fmax(size, dualq::max_abs(lbs_glm[v]));
     for (std::size_t v = 0; v < dqs.size(); ++v) {
-      size = std::fmax(size, dualq::max_abs(lbs[v]));
+      worst_blend = std::fmax(worst_blend, dualq::max_abs(dqs[v] - by_blend[v]));
+      worst_lbs = std::fmax(worst_lbs, dualq::max_abs(lbs[v] - lbs_glm[v]));
       if (in.weights[v][1] > 0) continue;
       ++single;
-      worst = std::fmax(worst, dualq::max_abs(dqs[v] - lbs[v]));
+      worst_single = std::fmax(worst_single, dualq::max_abs(dqs[v] - lbs[v]));
     }
-    INFO(f.path << ": " << single << " one-influence vertices, worst " << worst << " of size " << size);
-    CHECK(worst <= 1e-5f * size);
+    INFO(f.path << ": size " << size << ", DQS - blend " << worst_blend << ", LBS - GLM " << worst_lbs << ", "
+                << single << " one-influence vertices: DQS - LBS " << worst_single);
+    CHECK(worst_blend <= 1e-5f * size);
+    CHECK(worst_lbs <= 1e-5f * size);
+    CHECK(worst_single <= 1e-5f * size);
   }
+}
+
+TEST_CASE("character: the scale path is skinning.hpp's scaled palette", "[character]") {
+  // The FBX asset's palette entries carry scale (armature 100, mesh 1.21366 x 1 x 1): the
+  // pipeline's (rigid, diag(prescale)) must be what try_build_scaled_palette (polar decomposition
+  // of assimp's world · offset, in double) makes of the matrices. Tolerance: assimp's chain
+  // sampled slerp + lerp, relative 4e-6 (between_tolerance), times the entry size.
+  const auto a = load("FBX/animation_with_skeleton.fbx", 0);
+  const aiAnimation* anim = a->scene->mAnimations[0];
+  const auto rig = character::make_dq_rig<double>(*a);
+  std::vector<character::pose<double>> local, world;
+  std::vector<character::palette_entry<double>> pal;
+  double worst_motion = 0, worst_scale = 0;
+  for (int i = 0; i <= 20; ++i) {
+    const double t = a->duration * i / 20;
+    character::sample(rig, t, character::sampling::slerp_lerp, local);
+    character::world_poses(rig, local, world);
+    character::palette(rig, world, pal);
+    std::map<std::string, amat> reference;
+    assimp_world(a->scene, anim, t, reference);
+    std::vector<dualq::mat4d> worlds, offsets;
+    for (const auto& s : a->skin) {
+      const amat& m = reference.at(a->joints[static_cast<std::size_t>(s.joint)].name);
+      dualq::mat4d w{};
+      for (unsigned r = 0; r < 4; ++r)
+        for (unsigned c = 0; c < 4; ++c) w(r, c) = m[r][c];
+      worlds.push_back(w);
+      offsets.push_back(s.offset);
+    }
+    std::vector<dualq::dual_quaternion<double>> rigid(a->skin.size());
+    std::vector<dualq::mat3d> scale(a->skin.size());
+    const auto built = dualq::try_build_scaled_palette(worlds.data(), offsets.data(), a->skin.size(), rigid.data(), scale.data(), 1e-6);
+    REQUIRE(static_cast<bool>(built));
+    for (std::size_t k = 0; k < a->skin.size(); ++k) {
+      const double size = std::fmax(1, dualq::max_abs(dualq::translation_part(rigid[k])));
+      const double sign = dualq::dot(rigid[k].real, pal[k].motion.real) < 0 ? -1 : 1;
+      const auto d = sign * pal[k].motion - rigid[k];
+      worst_motion = std::fmax(worst_motion, std::fmax(dualq::length(d.real.vector()) + std::fabs(d.real.w),
+                                                       (dualq::length(d.dual.vector()) + std::fabs(d.dual.w)) / size));
+      const double s_size = std::fmax(std::fabs(pal[k].prescale.x), std::fmax(pal[k].prescale.y, pal[k].prescale.z));
+      for (std::size_t r = 0; r < 3; ++r)
+        for (std::size_t c = 0; c < 3; ++c) {
+          const double expected = r != c ? 0.0 : (r == 0 ? pal[k].prescale.x : r == 1 ? pal[k].prescale.y : pal[k].prescale.z);
+          worst_scale = std::fmax(worst_scale, std::fabs(scale[k](r, c) - expected) / s_size);
+        }
+    }
+  }
+  INFO("rigid part worst " << worst_motion << ", scale worst " << worst_scale);
+  CHECK(worst_motion <= between_tolerance);
+  CHECK(worst_scale <= between_tolerance);
+  CHECK(std::fabs(pal[0].prescale.x / pal[0].prescale.y - 1.21366) < 1e-4);
+  CHECK(std::fabs(pal[0].prescale.y - 100) < 1e-3);
 }

@@ -22,15 +22,20 @@
 //   4. Palette: entry k = world_joint(k) · offset_k. The offset (inverse bind) matrix is
 //      decomposed as rigid ∘ diag(S) — scale applied before the rigid part — so the entry is
 //      the rigid motion q̂_k applied after the pre-scale s_world · S (Kavan's two-phase
-//      skinning: blend the scales linearly, then the rigid parts by DLB).
+//      skinning: blend the scales linearly, then the rigid parts by DLB). skinning.hpp's
+//      skinning_job::palette_scale takes diag(s_world · S) per entry; its
+//      build_scaled_palette reaches the same split from the 4x4 product by a polar
+//      decomposition (tests/test_character.cpp checks that they agree).
 // Matrix pipeline (GLM, float): local = translate(p) · mat4_cast(slerp(R)) · scale(s),
-// world = parent · local, palette = world · offset, LBS p' = (Σ wᵢ Mᵢ) p.
+// world = parent · local, palette = world · offset, LBS p' = (Σ wᵢ Mᵢ) p (GLM, or skinning.hpp's
+// LBS job on the same palette).
 #pragma once
 
 #include "asset.hpp"
 
 #include <dualq/dualq.hpp>
 #include <dualq/glm.hpp>
+#include <dualq/skinning.hpp>
 
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -113,9 +118,11 @@ inline std::pair<std::size_t, double> locate(const std::vector<double>& times, d
 }
 template <class Value>
 std::pair<std::size_t, double> locate_key(const std::vector<key<Value>>& keys, double t) {
-  std::vector<double> times;
-  for (const auto& k : keys) times.push_back(k.time);
-  return locate(times, t);
+  if (keys.size() < 2 || t <= keys.front().time) return {0, 0.0};
+  if (t >= keys.back().time) return {keys.size() - 1, 0.0};
+  const auto upper = std::upper_bound(keys.begin(), keys.end(), t, [](double x, const key<Value>& k) { return x < k.time; });
+  const auto k = static_cast<std::size_t>(upper - keys.begin()) - 1;
+  return {k, (t - keys[k].time) / (keys[k + 1].time - keys[k].time)};
 }
 /// A track's value at t by assimp's convention: slerp for rotations, lerp otherwise.
 inline dualq::quaterniond value_at(const std::vector<key<dualq::quaterniond>>& keys, double t) {
@@ -327,9 +334,11 @@ inline void palette(const matrix_rig& rig, const std::vector<glm::mat4>& world, 
   for (std::size_t k = 0; k < out.size(); ++k) out[k] = world[static_cast<std::size_t>(rig.skin_joints[k])] * rig.offsets[k];
 }
 
-// ---- skinning --------------------------------------------------------------------------------
+// ---- skinning (dualq/skinning.hpp) ------------------------------------------------------------
 
-/// The mesh's positions and influences in float, as a skinning job takes them.
+/// The mesh's positions and influences in float, as a skinning job takes them: positions
+/// packed (3 floats), joint indices and weights in slots of 8 per vertex, of which the first
+/// `influences` are read.
 struct skin_input {
   std::vector<dualq::vec3f> positions;
   std::vector<std::array<std::uint16_t, max_influences>> joints;
@@ -345,8 +354,73 @@ inline skin_input make_skin_input(const asset& a) {
   return in;
 }
 
-/// LBS: p' = (Σ wᵢ Mᵢ) p / Σ wᵢ, the usual engine code.
-inline void skin_lbs(const skin_input& in, const std::vector<glm::mat4>& pal, std::vector<dualq::vec3f>& out) {
+/// The DQS palette in skinning.hpp's form: the rigid parts, and Kavan's two-phase scales
+/// diag(prescale) when any entry carries scale (skinning_job::palette_scale), else none.
+template <class T>
+struct dq_palette {
+  std::vector<dualq::dual_quaternion<T>> motions;
+  std::vector<dualq::mat3<T>> scales;  // empty when every prescale is 1
+};
+template <class T>
+void to_skinning_palette(const std::vector<palette_entry<T>>& entries, dq_palette<T>& out) {
+  out.motions.resize(entries.size());
+  bool scaled = false;
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    out.motions[k] = entries[k].motion;
+    const dualq::vec3<T>& s = entries[k].prescale;
+    scaled = scaled || s.x != T(1) || s.y != T(1) || s.z != T(1);
+  }
+  out.scales.clear();
+  if (!scaled) return;
+  for (const auto& e : entries) {
+    dualq::mat3<T> m = dualq::mat3<T>::zero();
+    m(0, 0) = e.prescale.x;
+    m(1, 1) = e.prescale.y;
+    m(2, 2) = e.prescale.z;
+    out.scales.push_back(m);
+  }
+}
+
+template <class Job>
+void fill_streams(Job& job, const skin_input& in, std::vector<dualq::vec3f>& out) {
+  out.resize(in.positions.size());
+  const std::size_t n = in.positions.size();
+  job.vertex_count = n;
+  job.influence_count = static_cast<std::size_t>(in.influences);
+  job.joint_indices = {in.joints.empty() ? nullptr : in.joints[0].data(), n * sizeof(in.joints[0]), sizeof(in.joints[0])};
+  job.joint_weights = {in.weights.empty() ? nullptr : in.weights[0].data(), n * sizeof(in.weights[0]), sizeof(in.weights[0])};
+  job.in_positions = dualq::strided_span<const float>::packed(&in.positions[0].x, n, 3);
+  job.out_positions = dualq::strided_span<float>::packed(&out[0].x, n, 3);
+}
+
+/// DQS with dualq::skin (skinning.hpp): DLB with the dominant-weight sign rule, Goldman §1.6.3,
+/// after the two-phase pre-scale when the palette has one.
+inline void skin_dqs(const skin_input& in, const dq_palette<float>& pal, std::vector<dualq::vec3f>& out) {
+  dualq::dqs_job<float> job;
+  job.palette = pal.motions.data();
+  job.palette_size = pal.motions.size();
+  job.palette_scale = pal.scales.empty() ? nullptr : pal.scales.data();
+  fill_streams(job, in, out);
+  dualq::skin(job);
+}
+
+/// LBS with dualq::skin: M = Σ wᵢ Mᵢ / Σ wᵢ, p' = M p, the matrices built from the GLM palette.
+inline void to_skinning_palette(const std::vector<glm::mat4>& pal, std::vector<dualq::skinning_matrix<float>>& out) {
+  out.resize(pal.size());
+  for (std::size_t k = 0; k < pal.size(); ++k)
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 4; ++c) out[k].rows[r][c] = pal[k][c][r];
+}
+inline void skin_lbs(const skin_input& in, const std::vector<dualq::skinning_matrix<float>>& pal, std::vector<dualq::vec3f>& out) {
+  dualq::lbs_job<float> job;
+  job.palette = pal.data();
+  job.palette_size = pal.size();
+  fill_streams(job, in, out);
+  dualq::skin(job);
+}
+
+/// LBS the usual GLM way: M = Σ wᵢ Mᵢ (mat4), p' = M (p; 1) / Σ wᵢ.
+inline void skin_lbs_glm(const skin_input& in, const std::vector<glm::mat4>& pal, std::vector<dualq::vec3f>& out) {
   out.resize(in.positions.size());
   const auto n = static_cast<std::size_t>(in.influences);
   for (std::size_t v = 0; v < in.positions.size(); ++v) {
@@ -362,10 +436,10 @@ inline void skin_lbs(const skin_input& in, const std::vector<glm::mat4>& pal, st
   }
 }
 
-/// DQS with the scale path: p_s = (Σ wᵢ Sᵢ / Σ wᵢ) p, then p' = DLB(q̂ᵢ; wᵢ) p_s
-/// (dualq::blend, Goldman §1.6.3, then transform, §1.4.1).
+/// DQS composed by hand from the primitives, the reference for skin_dqs on real meshes:
+/// p_s = (Σ wᵢ Sᵢ / Σ wᵢ) p, then p' = transform(blend(q̂ᵢ; wᵢ), p_s) (Goldman §1.6.3, §1.4.1).
 template <class T>
-void skin_dqs(const skin_input& in, const std::vector<palette_entry<T>>& pal, std::vector<dualq::vec3<T>>& out) {
+void skin_dqs_by_blend(const skin_input& in, const std::vector<palette_entry<T>>& pal, std::vector<dualq::vec3<T>>& out) {
   out.resize(in.positions.size());
   const auto n = static_cast<std::size_t>(in.influences);
   dualq::dual_quaternion<T> motions[max_influences];

@@ -5,9 +5,10 @@
 // For each listed asset (asset.hpp) and its animation, sampled at 30 frames per second:
 //   * the dual quaternion pipeline (float): ScLERP between keys (Goldman §1.6.3), the chain
 //     world = parent · local (§1.2), the palette world · offset with the scale path of
-//     animation.hpp (pre-scale, then the rigid part), DQS: DLB of the palette (§1.6.3) applied
-//     to each vertex (§1.4.1);
-//   * the matrix pipeline (GLM, float): slerp + lerp keys, mat4 chain, mat4 palette, LBS.
+//     animation.hpp (pre-scale, then the rigid part), DQS by dualq::skin (skinning.hpp: DLB of the
+//     palette, §1.6.3, applied to each vertex, §1.4.1);
+//   * the matrix pipeline (GLM, float): slerp + lerp keys, mat4 chain, mat4 palette, LBS (GLM's
+//     mat4 sum, and skinning.hpp's LBS job on the same palette, which draws the pictures).
 // It prints vertex, triangle, bone and frame counts; how far the DQ chain sampled the matrix
 // way is from the GLM chain (their agreement is the program's self-check, with the
 // one-influence vertices, where DQS and LBS must agree); how far ScLERP moves joints from
@@ -50,9 +51,12 @@ float triangle_area(const std::vector<vec3f>& p, const std::array<std::uint32_t,
 /// The pose of one frame in both pipelines.
 struct frame_state {
   std::vector<pose<float>> local, world, world_lerp;
-  std::vector<palette_entry<float>> palette;
+  std::vector<palette_entry<float>> palette, palette_lerp;
+  dq_palette<float> skinning_palette, skinning_palette_lerp;
   std::vector<glm::mat4> mlocal, mworld, mpalette;
+  std::vector<dualq::skinning_matrix<float>> lbs_palette;
   std::vector<vec3f> dqs, lbs, rest;  // rest: the mesh pre-scaled (area reference)
+  std::vector<vec3f> dqs_lerp;        // DQS of the slerp + lerp palette (compared with LBS)
 };
 
 struct pipelines {
@@ -65,11 +69,13 @@ struct pipelines {
     sample(rig, t, sampling::screw, s.local);
     world_poses(rig, s.local, s.world);
     palette(rig, s.world, s.palette);
-    skin_dqs(input, s.palette, s.dqs);
+    to_skinning_palette(s.palette, s.skinning_palette);
+    skin_dqs(input, s.skinning_palette, s.dqs);
     sample(mrig, t, s.mlocal);
     world_poses(mrig, s.mlocal, s.mworld);
     palette(mrig, s.mworld, s.mpalette);
-    skin_lbs(input, s.mpalette, s.lbs);
+    to_skinning_palette(s.mpalette, s.lbs_palette);
+    skin_lbs(input, s.lbs_palette, s.lbs);
     s.rest.resize(input.positions.size());
     for (std::size_t v = 0; v < input.positions.size(); ++v) {
       vec3f scale{0, 0, 0};
@@ -122,6 +128,15 @@ float region_area(const std::vector<vec3f>& p, const asset& a, const region& r) 
   return sum;
 }
 
+/// The vertices moved by joint i or k (weight ≥ 0.1): the limb around a blend region.
+std::vector<std::size_t> limb_vertices(const asset& a, const region& r) {
+  std::vector<std::size_t> out;
+  for (std::size_t v = 0; v < a.mesh.positions.size(); ++v)
+    for (std::size_t s = 0; s < max_influences; ++s)
+      if (a.mesh.weights[v][s] >= 0.1f && (a.mesh.joints[v][s] == r.i || a.mesh.joints[v][s] == r.k)) { out.push_back(v); break; }
+  return out;
+}
+
 /// Red where a triangle lost area against the rest mesh, yellow where it gained.
 std::vector<rgb> area_colors(const asset& a, const std::vector<vec3f>& skinned, const std::vector<vec3f>& rest) {
   const rgb base{0.62f, 0.70f, 0.82f}, shrunk{0.95f, 0.12f, 0.08f}, grown{0.98f, 0.85f, 0.15f};
@@ -129,7 +144,8 @@ std::vector<rgb> area_colors(const asset& a, const std::vector<vec3f>& skinned, 
   for (const auto& t : a.mesh.triangles) {
     const float r0 = triangle_area(rest, t);
     const float ratio = r0 > 0 ? triangle_area(skinned, t) / r0 : 1.0f;
-    const float s = std::clamp((1 - ratio) / 0.35f, 0.0f, 1.0f), g = std::clamp((ratio - 1) / 0.35f, 0.0f, 1.0f);
+    // Tinted from 15% change on, fully at 50%: the rig's own stretching stays mostly untinted.
+    const float s = std::clamp((0.85f - ratio) / 0.35f, 0.0f, 1.0f), g = std::clamp((ratio - 1.15f) / 0.35f, 0.0f, 1.0f);
     const rgb& target = ratio < 1 ? shrunk : grown;
     const float m = ratio < 1 ? s : g;
     out.push_back({base[0] + m * (target[0] - base[0]), base[1] + m * (target[1] - base[1]), base[2] + m * (target[2] - base[2])});
@@ -137,15 +153,12 @@ std::vector<rgb> area_colors(const asset& a, const std::vector<vec3f>& skinned, 
   return out;
 }
 
-/// A 3/4 view: up along the longest extent of the clip's box, looking along the shortest,
-/// turned by 30° about up.
+/// A 3/4 view: the listed assets are all y-up; the camera faces the longer horizontal side of
+/// the clip's box (x or z), turned by 30° about up.
 camera make_camera(const vec3f& lo, const vec3f& hi) {
   const vec3f e = hi - lo;
-  std::array<int, 3> axes{0, 1, 2};
-  std::sort(axes.begin(), axes.end(), [&e](int x, int y) { return e[std::size_t(x)] > e[std::size_t(y)]; });
-  vec3f up{0, 0, 0}, right{0, 0, 0};
-  up[std::size_t(axes[0])] = 1;
-  right[std::size_t(axes[1])] = 1;
+  const vec3f up{0, 1, 0};
+  const vec3f right = e.x >= e.z ? vec3f{1, 0, 0} : vec3f{0, 0, 1};
   const dualq::quaternionf turn = dualq::quaternionf::rotation(0.52f, up);
   camera c;
   c.up = up;
@@ -200,17 +213,19 @@ bool draw_filmstrip(const pipelines& p, const std::vector<double>& times, const 
     frame_points.insert(frame_points.end(), s.lbs.begin(), s.lbs.end());
     if (close_up) {
       std::vector<vec3f> region_points;
-      for (const std::size_t tri : focus.triangles)
-        for (const auto v : a.mesh.triangles[tri]) region_points.push_back(s.dqs[v]);
-      fit(cam, region_points, x, float(header), float(cell_w), float(cell_h), 0.45f);
+      for (const std::size_t v : limb_vertices(a, focus)) region_points.push_back(s.dqs[v]);
+      fit(cam, region_points, x, float(header), float(cell_w), float(cell_h), 0.9f);
       img.rectangle(label + c * cell_w, header, 2, 2 * cell_h, {0.3f, 0.3f, 0.3f});
     } else {
       fit(cam, frame_points, x, float(header), float(cell_w), float(cell_h), 0.92f);
     }
+    img.clip(label + c * cell_w, header, cell_w, cell_h);
     draw_mesh(img, cam, s.dqs, a.mesh.triangles, area_colors(a, s.dqs, s.rest));
     camera lower = cam;
     lower.viewport_y += float(cell_h);
+    img.clip(label + c * cell_w, header + cell_h, cell_w, cell_h);
     draw_mesh(img, lower, s.lbs, a.mesh.triangles, area_colors(a, s.lbs, s.rest));
+    img.clip(0, 0, img.width(), img.height());
     char caption[64];
     std::snprintf(caption, sizeof caption, close_up ? "ZOOM %.2fS" : "T %.2fS", t / a.ticks_per_second);
     img.text(label + c * cell_w + 6, header + cell_h - 14, caption, ink, 1);
@@ -259,6 +274,9 @@ outcome run(const asset_file& f, const std::string& image_directory) {
     p.evaluate(t, s);
     sample(p.rig, t, sampling::slerp_lerp, s.local);
     world_poses(p.rig, s.local, s.world_lerp);
+    palette(p.rig, s.world_lerp, s.palette_lerp);
+    to_skinning_palette(s.palette_lerp, s.skinning_palette_lerp);
+    skin_dqs(p.input, s.skinning_palette_lerp, s.dqs_lerp);
     for (std::size_t j = 0; j < s.world.size(); ++j) {
       if (!s.world[j].similarity) continue;
       const glm::mat4& m = s.mworld[j];
@@ -271,7 +289,7 @@ outcome run(const asset_file& f, const std::string& image_directory) {
     for (std::size_t v = 0; v < s.dqs.size(); ++v) {
       const double d = dualq::length(s.dqs[v] - s.lbs[v]);
       dqs_lbs = std::max(dqs_lbs, d);
-      if (!(p.input.weights[v][1] > 0)) single_gap = std::max(single_gap, d);
+      if (!(p.input.weights[v][1] > 0)) single_gap = std::max(single_gap, double(dualq::length(s.dqs_lerp[v] - s.lbs[v])));
       for (std::size_t k = 0; k < 3; ++k) {
         lo[k] = std::min(lo[k], s.dqs[v][k]);
         hi[k] = std::max(hi[k], s.dqs[v][k]);
@@ -309,11 +327,11 @@ outcome run(const asset_file& f, const std::string& image_directory) {
                 r.time / a.ticks_per_second, r.triangles.size(), 100.0 * dqs, 100.0 * lbs);
   }
 
-  // Time per frame: three passes over the clip, the fastest kept.
-  double best[6] = {1e30, 1e30, 1e30, 1e30, 1e30, 1e30};
+  // Time per frame: five passes over the clip, the fastest kept (the machine is shared).
+  double best[7] = {1e30, 1e30, 1e30, 1e30, 1e30, 1e30, 1e30};
   std::vector<vec3f> out;
-  for (int pass = 0; pass < 3; ++pass) {
-    double spent[6] = {};
+  for (int pass = 0; pass < 5; ++pass) {
+    double spent[7] = {};
     for (int i = 0; i < frames; ++i) {
       const double t = i * a.ticks_per_second / 30;
       auto start = clock_type::now();
@@ -322,9 +340,10 @@ outcome run(const asset_file& f, const std::string& image_directory) {
       start = clock_type::now();
       world_poses(p.rig, s.local, s.world);
       palette(p.rig, s.world, s.palette);
+      to_skinning_palette(s.palette, s.skinning_palette);
       spent[1] += seconds_since(start);
       start = clock_type::now();
-      skin_dqs(p.input, s.palette, out);
+      skin_dqs(p.input, s.skinning_palette, out);
       spent[2] += seconds_since(start);
       start = clock_type::now();
       sample(p.mrig, t, s.mlocal);
@@ -334,16 +353,21 @@ outcome run(const asset_file& f, const std::string& image_directory) {
       palette(p.mrig, s.mworld, s.mpalette);
       spent[4] += seconds_since(start);
       start = clock_type::now();
-      skin_lbs(p.input, s.mpalette, out);
+      skin_lbs_glm(p.input, s.mpalette, out);
       spent[5] += seconds_since(start);
+      start = clock_type::now();
+      to_skinning_palette(s.mpalette, s.lbs_palette);
+      skin_lbs(p.input, s.lbs_palette, out);
+      spent[6] += seconds_since(start);
     }
-    for (int k = 0; k < 6; ++k) best[k] = std::min(best[k], spent[k] / frames);
+    for (int k = 0; k < 7; ++k) best[k] = std::min(best[k], spent[k] / frames);
   }
   const double us = 1e6;
-  std::printf("  time per frame (us): DQ    sampling (ScLERP) %7.1f  hierarchy+palette %6.1f  skinning (DQS) %8.1f  total %8.1f\n",
+  std::printf("  time per frame (us): dual quaternions  sampling (ScLERP) %6.1f  hierarchy+palette %5.1f  DQS (skinning.hpp) %7.1f  total %7.1f\n",
               best[0] * us, best[1] * us, best[2] * us, (best[0] + best[1] + best[2]) * us);
-  std::printf("                       GLM   sampling (slerp)  %7.1f  hierarchy+palette %6.1f  skinning (LBS) %8.1f  total %8.1f\n",
+  std::printf("                       GLM matrices      sampling (slerp)  %6.1f  hierarchy+palette %5.1f  LBS (GLM mat4)     %7.1f  total %7.1f\n",
               best[3] * us, best[4] * us, best[5] * us, (best[3] + best[4] + best[5]) * us);
+  std::printf("                       (LBS by skinning.hpp on the same matrix palette: %.1f)\n", best[6] * us);
 
   if (!image_directory.empty() && !regions.empty() && a.mesh.positions.size() > 100) {
     std::vector<double> times;

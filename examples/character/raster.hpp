@@ -28,6 +28,11 @@ class canvas {
         depth_(static_cast<std::size_t>(width_ * height_), std::numeric_limits<float>::infinity()) {}
 
   int width() const { return width_ / scale_; }
+  /// Restricts triangle() to a rectangle (output pixels).
+  void clip(int x, int y, int w, int h) {
+    clip_x0_ = x * scale_; clip_y0_ = y * scale_;
+    clip_x1_ = std::min(width_, (x + w) * scale_) - 1; clip_y1_ = std::min(height_, (y + h) * scale_) - 1;
+  }
   int height() const { return height_ / scale_; }
 
   /// Fills the triangle with screen coordinates (x, y in output pixels, z = depth, smaller is
@@ -37,10 +42,10 @@ class canvas {
     const float ax = a.x * s, ay = a.y * s, bx = b.x * s, by = b.y * s, cx = c.x * s, cy = c.y * s;
     const float area = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
     if (area == 0) return;
-    const int x0 = std::max(0, int(std::floor(std::min({ax, bx, cx}))));
-    const int x1 = std::min(width_ - 1, int(std::ceil(std::max({ax, bx, cx}))));
-    const int y0 = std::max(0, int(std::floor(std::min({ay, by, cy}))));
-    const int y1 = std::min(height_ - 1, int(std::ceil(std::max({ay, by, cy}))));
+    const int x0 = std::max(clip_x0_, int(std::floor(std::min({ax, bx, cx}))));
+    const int x1 = std::min(clip_x1_, int(std::ceil(std::max({ax, bx, cx}))));
+    const int y0 = std::max(clip_y0_, int(std::floor(std::min({ay, by, cy}))));
+    const int y1 = std::min(clip_y1_, int(std::ceil(std::max({ay, by, cy}))));
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) {
         const float px = float(x) + 0.5f, py = float(y) + 0.5f;
@@ -125,6 +130,7 @@ class canvas {
   }
 
   int width_, height_, scale_;
+  int clip_x0_ = 0, clip_y0_ = 0, clip_x1_ = width_ - 1, clip_y1_ = height_ - 1;
   std::vector<rgb> color_;
   std::vector<float> depth_;
 };
