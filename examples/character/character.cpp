@@ -65,13 +65,23 @@ struct pipelines {
   matrix_rig mrig = make_matrix_rig(a);
   skin_input input = make_skin_input(a);
 
-  void evaluate(double t, frame_state& s) const {
+  /// Both pipelines at time t; with twist_joint ≥ 0 that joint is also turned by `angle` about
+  /// its bone axis (the direction to its first child, in its own frame), applied first.
+  void evaluate(double t, frame_state& s, int twist_joint = -1, float angle = 0) const {
     sample(rig, t, sampling::screw, s.local);
+    sample(mrig, t, s.mlocal);
+    if (twist_joint >= 0) {
+      const auto j = std::size_t(twist_joint);
+      std::size_t child = j + 1;
+      while (child < rig.parents.size() && rig.parents[child] != twist_joint) ++child;
+      const vec3f axis = child < rig.parents.size() ? dualq::translation_part(s.local[child].motion) : vec3f{1, 0, 0};
+      s.local[j].motion = s.local[j].motion * dualq::dual_quaternion<float>::rotation(angle, axis);
+      s.mlocal[j] = s.mlocal[j] * glm::rotate(glm::mat4(1.0f), angle, dualq::to_glm(axis));
+    }
     world_poses(rig, s.local, s.world);
     palette(rig, s.world, s.palette);
     to_skinning_palette(s.palette, s.skinning_palette);
     skin_dqs(input, s.skinning_palette, s.dqs);
-    sample(mrig, t, s.mlocal);
     world_poses(mrig, s.mlocal, s.mworld);
     palette(mrig, s.mworld, s.mpalette);
     to_skinning_palette(s.mpalette, s.lbs_palette);
@@ -232,6 +242,95 @@ bool draw_filmstrip(const pipelines& p, const std::vector<double>& times, const 
   }
   img.rectangle(label, header + cell_h - 1, columns * cell_w, 1, {0.6f, 0.6f, 0.6f});
   return img.write_png(path);
+}
+
+/// The candy wrapper on a real rig: BCN_Epileptic at its first frame with the left forearm
+/// turned about its own axis by growing angles. The elbow's blend region (upper arm and
+/// forearm weights) twists about that axis: LBS pulls its vertices towards the axis (the
+/// collapse), DQS turns each of them about the axis, which keeps its distance. Prints the mean
+/// distance of the region's vertices from the axis per angle (against the untwisted pose),
+/// draws character-twist.png, and checks that DQS keeps the distance within 2% and LBS loses
+/// more than 10% at 150° and beyond.
+bool twist_study(const std::string& image_directory) {
+  const auto loaded = load_asset(std::string(models_directory) + "X/BCN_Epileptic.X", 0);
+  if (!loaded.value) { std::printf("FAILED to load: %s\n", loaded.error.c_str()); return false; }
+  const asset& a = *loaded.value;
+  const pipelines p{a};
+  int forearm = -1, upper = -1, forearm_joint = -1;
+  for (std::size_t k = 0; k < a.skin.size(); ++k) {
+    if (a.skin[k].name == "B_ForeArm_Left") { forearm = int(k); forearm_joint = a.skin[k].joint; }
+    if (a.skin[k].name == "B_UpperArm_Left") upper = int(k);
+  }
+  if (forearm < 0 || upper < 0) { std::printf("FAILED: no left arm in BCN_Epileptic\n"); return false; }
+  region elbow{std::min(upper, forearm), std::max(upper, forearm), {}, 0, 0};
+  for (const region& r : blend_regions(a))
+    if (r.i == elbow.i && r.k == elbow.k) elbow.triangles = r.triangles;
+  std::printf("==== the candy wrapper on a real rig: X/BCN_Epileptic.X, left forearm twisted about its axis\n");
+  const float angles[] = {0, 60, 120, 150, 170};
+  frame_state s;
+  bool ok = !elbow.triangles.empty();
+  std::vector<std::uint32_t> elbow_vertices;
+  for (const std::size_t t : elbow.triangles)
+    for (const auto v : a.mesh.triangles[t]) elbow_vertices.push_back(v);
+  std::sort(elbow_vertices.begin(), elbow_vertices.end());
+  elbow_vertices.erase(std::unique(elbow_vertices.begin(), elbow_vertices.end()), elbow_vertices.end());
+  std::size_t child = std::size_t(forearm_joint) + 1;
+  while (child < a.joints.size() && a.joints[child].parent != forearm_joint) ++child;
+  // Mean distance of the elbow vertices from the forearm's axis (world), which the twist keeps.
+  const auto mean_radius = [&](const std::vector<vec3f>& positions) {
+    const pose<float>& w = s.world[std::size_t(forearm_joint)];
+    const vec3f origin = dualq::translation_part(w.motion);
+    const vec3f axis = dualq::normalize(dualq::translation_part(s.world[child].motion) - origin);
+    float sum = 0;
+    for (const auto v : elbow_vertices) sum += dualq::length(dualq::cross(positions[v] - origin, axis));
+    return sum / float(elbow_vertices.size());
+  };
+  p.evaluate(0, s);
+  const float rest_radius = mean_radius(s.dqs);
+  const int cell_w = 190, cell_h = 230, header = 22, label = 44;
+  canvas img(label + 5 * cell_w, header + 2 * cell_h, {1, 1, 1});
+  const rgb ink{0.1f, 0.1f, 0.1f};
+  img.text(label + 4, 4, "BCN_EPILEPTIC  LEFT FOREARM TWISTED ABOUT ITS AXIS", ink, 2);
+  img.text(4, header + cell_h / 2 - 7, "DQS", ink, 2);
+  img.text(4, header + cell_h + cell_h / 2 - 7, "LBS", ink, 2);
+  for (int c = 0; c < 5; ++c) {
+    const float degrees = angles[c];
+    p.evaluate(0, s, forearm_joint, degrees * 3.14159265f / 180);
+    const float dqs = mean_radius(s.dqs) / rest_radius - 1, lbs = mean_radius(s.lbs) / rest_radius - 1;
+    std::printf("  twist %5.1f deg: elbow region (%zu vertices) distance from the forearm axis DQS %+6.1f%%, LBS %+6.1f%%\n",
+                double(degrees), elbow_vertices.size(), 100.0 * dqs, 100.0 * lbs);
+    if (degrees >= 150 && !(std::fabs(dqs) < 0.02f && lbs < -0.10f)) ok = false;
+    std::vector<vec3f> arm;
+    for (const std::size_t v : limb_vertices(a, elbow)) arm.push_back(s.dqs[v]);
+    vec3f lo{1e30f, 1e30f, 1e30f}, hi{-1e30f, -1e30f, -1e30f};
+    for (const vec3f& q : s.dqs)
+      for (std::size_t k = 0; k < 3; ++k) { lo[k] = std::min(lo[k], q[k]); hi[k] = std::max(hi[k], q[k]); }
+    camera cam = make_camera(lo, hi);
+    fit(cam, arm, float(label + c * cell_w), float(header), float(cell_w), float(cell_h), 0.95f);
+    img.clip(label + c * cell_w, header, cell_w, cell_h);
+    draw_mesh(img, cam, s.dqs, a.mesh.triangles, area_colors(a, s.dqs, s.rest));
+    camera lower = cam;
+    lower.viewport_y += float(cell_h);
+    img.clip(label + c * cell_w, header + cell_h, cell_w, cell_h);
+    draw_mesh(img, lower, s.lbs, a.mesh.triangles, area_colors(a, s.lbs, s.rest));
+    img.clip(0, 0, img.width(), img.height());
+    char caption[64];
+    std::snprintf(caption, sizeof caption, "%.0f DEG", double(degrees));
+    img.text(label + c * cell_w + 6, header + 4, caption, ink, 2);
+    char numbers[64];
+    std::snprintf(numbers, sizeof numbers, "ELBOW RADIUS %+.0f%%", 100.0 * dqs);
+    img.text(label + c * cell_w + 6, header + cell_h - 14, numbers, ink, 1);
+    std::snprintf(numbers, sizeof numbers, "ELBOW RADIUS %+.0f%%", 100.0 * lbs);
+    img.text(label + c * cell_w + 6, header + 2 * cell_h - 14, numbers, ink, 1);
+  }
+  img.rectangle(label, header + cell_h - 1, 5 * cell_w, 1, {0.6f, 0.6f, 0.6f});
+  if (!ok) std::printf("  CHECK FAILED: at 150 deg and beyond DQS should keep the elbow's radius (2%%) and LBS lose > 10%%\n");
+  if (!image_directory.empty()) {
+    const std::string path = image_directory + "/character-twist.png";
+    if (img.write_png(path)) std::printf("  wrote %s\n", path.c_str());
+    else { std::printf("  FAILED to write %s\n", path.c_str()); ok = false; }
+  }
+  return ok;
 }
 
 outcome run(const asset_file& f, const std::string& image_directory) {
@@ -399,6 +498,7 @@ int main(int argc, char** argv) {
   }
   bool ok = true;
   for (const auto& f : listed_assets()) ok = run(f, images).ok && ok;
+  ok = twist_study(images) && ok;
   std::printf(ok ? "character: all checks passed\n" : "character: CHECKS FAILED\n");
   return ok ? 0 : 1;
 }
