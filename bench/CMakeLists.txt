@@ -14,3 +14,13 @@ endforeach()
 add_executable(bench_report report.cpp)
 target_link_libraries(bench_report PRIVATE dualq_warnings)
 target_compile_features(bench_report PRIVATE cxx_std_17)
+
+# bench_character loads Debian's assimp-testmodels through examples/character/asset.hpp: it needs
+# assimp (scripts/install-dependencies installs it); without it the binary is left out of the build.
+find_package(assimp QUIET)
+if(assimp_FOUND)
+  target_link_libraries(bench_character PRIVATE assimp::assimp)
+else()
+  set_target_properties(bench_character PROPERTIES EXCLUDE_FROM_ALL TRUE)
+  message(STATUS "dualq: bench_character not built (needs assimp)")
+endif()

@@ -214,14 +214,15 @@ constexpr double float_tolerance = 1e-5;
 constexpr double between_tolerance = 4e-6;
 
 /// The largest relative spread (max − min)/max of the scales that the pipeline takes as
-/// uniform (channel keys and rest matrices, from the aiScene): the DQ side uses their mean, so a
-/// chain of d joints may differ from assimp's by d times this (0 when every scale is exact).
+/// uniform (channel keys, rest and offset matrices, from the aiScene): the DQ side uses their
+/// mean, so a chain of d joints may differ from assimp's by d times this (0 when every scale is
+/// exact).
 double scale_spread(const asset& a, const aiAnimation* anim) {
   double spread = 0;
   const auto add = [&spread](const aiVector3D& v) {
     const double hi = std::fmax(v.x, std::fmax(v.y, v.z)), lo = std::fmin(v.x, std::fmin(v.y, v.z));
     const double s = (hi - lo) / hi;
-    if (s <= character::uniform_tolerance) spread = std::fmax(spread, s);
+    if (s <= character::uniform_tolerance) spread = std::fmax(spread, s);  // others: flagged, checked elsewhere
   };
   for (unsigned c = 0; c < anim->mNumChannels; ++c)
     for (unsigned k = 0; k < anim->mChannels[c]->mNumScalingKeys; ++k) add(anim->mChannels[c]->mScalingKeys[k].mValue);
@@ -231,6 +232,13 @@ double scale_spread(const asset& a, const aiAnimation* anim) {
     j.node->mTransformation.Decompose(s, r, p);
     add(s);
   }
+  for (unsigned m = 0; m < a.scene->mNumMeshes; ++m)
+    for (unsigned b = 0; b < a.scene->mMeshes[m]->mNumBones; ++b) {
+      aiVector3D s, p;
+      aiQuaternion r;
+      a.scene->mMeshes[m]->mBones[b]->mOffsetMatrix.Decompose(s, r, p);
+      add(s);
+    }
   return spread;
 }
 
@@ -334,16 +342,17 @@ TEST_CASE("character: slerp-lerp DQ chain is assimp's chain at 30 fps", "[charac
     const auto rig_d = character::make_dq_rig<double>(*a);
     const auto rig_f = character::make_dq_rig<float>(*a);
     const int frames = 1 + static_cast<int>(std::floor(a->seconds() * 30));
+    const double tolerance = between_tolerance + 16 * scale_spread(*a, anim);
     double worst_d = 0, worst_f = 0;
     for (int i = 0; i < frames; ++i) {
       const double t = i * a->ticks_per_second / 30;
-      check_chain_at(*a, anim, rig_d, t, character::sampling::slerp_lerp, between_tolerance, worst_d);
-      check_chain_at(*a, anim, rig_f, t, character::sampling::slerp_lerp, between_tolerance + float_tolerance, worst_f);
+      check_chain_at(*a, anim, rig_d, t, character::sampling::slerp_lerp, tolerance, worst_d);
+      check_chain_at(*a, anim, rig_f, t, character::sampling::slerp_lerp, tolerance + float_tolerance, worst_f);
     }
     INFO(file << " #" << animation << ": " << frames << " frames, worst relative difference double "
               << worst_d << " float " << worst_f);
-    CHECK(worst_d <= between_tolerance);
-    CHECK(worst_f <= between_tolerance + float_tolerance);
+    CHECK(worst_d <= tolerance);
+    CHECK(worst_f <= tolerance + float_tolerance);
   }
 }
 
@@ -463,7 +472,7 @@ TEST_CASE("character: non-uniform scale is flagged and the scale path is the mat
       }
     }
     INFO(file << " #" << animation << " palette worst relative difference " << worst);
-    CHECK(worst <= between_tolerance);
+    CHECK(worst <= between_tolerance + 16 * scale_spread(*a, anim));
   }
 }
 
@@ -472,7 +481,8 @@ TEST_CASE("character: skinning.hpp on real meshes", "[character]") {
   //   * dualq::skin (DQS, dominant-weight sign rule, two-phase scale) equals DLB composed by hand
   //     from blend and transform (sign of the first influence; the same on these meshes, whose
   //     influences never turn more than 180° apart): 1e-5 of the mesh's size, float rounding of
-  //     a few products of size-1 rotations and size-s positions;
+  //     a few products of size-1 rotations and size-s positions (and the pre-scales within 1e-6
+  //     of 1 that skin_dqs takes as 1);
   //   * with a single influence, DQS equals LBS (skinning.hpp's and GLM's): the same motion;
   //   * skinning.hpp's LBS equals GLM's mat4 LBS.
   for (const auto& f : character::listed_assets()) {
@@ -562,9 +572,10 @@ TEST_CASE("character: the scale path is skinning.hpp's scaled palette", "[charac
         }
     }
   }
-  INFO("rigid part worst " << worst_motion << ", scale worst " << worst_scale);
-  CHECK(worst_motion <= between_tolerance);
-  CHECK(worst_scale <= between_tolerance);
+  const double spread = scale_spread(*a, anim);
+  INFO("rigid part worst " << worst_motion << ", scale worst " << worst_scale << ", scale spread " << spread);
+  CHECK(worst_motion <= between_tolerance + 16 * spread);
+  CHECK(worst_scale <= between_tolerance + spread);
   CHECK(std::fabs(pal[0].prescale.x / pal[0].prescale.y - 1.21366) < 1e-4);
   CHECK(std::fabs(pal[0].prescale.y - 100) < 1e-3);
 }

@@ -69,7 +69,8 @@ pose<T> compose(const pose<T>& parent, const pose<T>& local) {
 /// uniform up to their rounding (the FBX armature: 100, 99.9999924, 99.9999924). The pipeline
 /// then uses the mean of the three factors.
 constexpr double uniform_tolerance = 1e-6;
-inline double mean(const dualq::vec3d& s) { return (s.x + s.y + s.z) / 3; }
+/// The factor used for a scale taken as uniform: the mean of the three.
+inline double uniform_factor(const dualq::vec3d& s) { return (s.x + s.y + s.z) / 3; }
 inline bool is_uniform(const dualq::vec3d& s) {
   const double hi = std::fmax(s.x, std::fmax(s.y, s.z)), lo = std::fmin(s.x, std::fmin(s.y, s.z));
   return lo > 0 && hi - lo <= uniform_tolerance * hi;
@@ -153,7 +154,7 @@ track<T> make_track(const channel& c) {
     out.rotations.push_back(rt);
     out.translations.push_back(pt);
     out.motions.push_back(dualq::dual_quaternion<T>::from_rotation_translation(rt, pt));
-    out.scales.push_back(T(mean(s)));
+    out.scales.push_back(T(uniform_factor(s)));
     out.uniform = out.uniform && is_uniform(s);
   }
   return out;
@@ -181,7 +182,7 @@ dq_rig<T> make_dq_rig(const asset& a) {
     if (const auto d = decompose(j.rest_local)) {
       const dualq::quaternion<T> r{T(d->rotation.w), T(d->rotation.x), T(d->rotation.y), T(d->rotation.z)};
       rest.motion = dualq::dual_quaternion<T>::from_rotation_translation(r, {T(d->translation.x), T(d->translation.y), T(d->translation.z)});
-      rest.scale = T(mean(d->scale));
+      rest.scale = T(uniform_factor(d->scale));
       rest.similarity = is_uniform(d->scale);
     } else {
       rest.similarity = false;
@@ -344,6 +345,8 @@ struct skin_input {
   std::vector<std::array<std::uint16_t, max_influences>> joints;
   std::vector<std::array<float, max_influences>> weights;
   int influences = 0;
+  std::vector<std::uint16_t> packed_joints;  // `influences` per vertex, for the skinning jobs
+  std::vector<float> packed_weights;
 };
 inline skin_input make_skin_input(const asset& a) {
   skin_input in;
@@ -351,11 +354,20 @@ inline skin_input make_skin_input(const asset& a) {
   in.joints = a.mesh.joints;
   in.weights = a.mesh.weights;
   in.influences = a.mesh.influences;
+  for (std::size_t v = 0; v < in.positions.size(); ++v)
+    for (std::size_t i = 0; i < static_cast<std::size_t>(in.influences); ++i) {
+      in.packed_joints.push_back(in.joints[v][i]);
+      in.packed_weights.push_back(in.weights[v][i]);
+    }
   return in;
 }
 
 /// The DQS palette in skinning.hpp's form: the rigid parts, and Kavan's two-phase scales
-/// diag(prescale) when any entry carries scale (skinning_job::palette_scale), else none.
+/// diag(prescale) when any entry carries scale (skinning_job::palette_scale), else none. A
+/// prescale within uniform_tolerance of 1 in every component (the float noise of unscaled
+/// offset matrices: BCN_Epileptic's 0.999999) counts as none, so that such meshes take
+/// skinning.hpp's SIMD kernel (which has no pre-scale); that moves vertices by at most
+/// 1e-6 of their distance from the joint.
 template <class T>
 struct dq_palette {
   std::vector<dualq::dual_quaternion<T>> motions;
@@ -368,7 +380,9 @@ void to_skinning_palette(const std::vector<palette_entry<T>>& entries, dq_palett
   for (std::size_t k = 0; k < entries.size(); ++k) {
     out.motions[k] = entries[k].motion;
     const dualq::vec3<T>& s = entries[k].prescale;
-    scaled = scaled || s.x != T(1) || s.y != T(1) || s.z != T(1);
+    const T tolerance = T(uniform_tolerance);
+    scaled = scaled || !(std::fabs(s.x - T(1)) <= tolerance && std::fabs(s.y - T(1)) <= tolerance &&
+                         std::fabs(s.z - T(1)) <= tolerance);
   }
   out.scales.clear();
   if (!scaled) return;
@@ -387,8 +401,8 @@ void fill_streams(Job& job, const skin_input& in, std::vector<dualq::vec3f>& out
   const std::size_t n = in.positions.size();
   job.vertex_count = n;
   job.influence_count = static_cast<std::size_t>(in.influences);
-  job.joint_indices = {in.joints.empty() ? nullptr : in.joints[0].data(), n * sizeof(in.joints[0]), sizeof(in.joints[0])};
-  job.joint_weights = {in.weights.empty() ? nullptr : in.weights[0].data(), n * sizeof(in.weights[0]), sizeof(in.weights[0])};
+  job.joint_indices = dualq::strided_span<const std::uint16_t>::packed(in.packed_joints.data(), n, job.influence_count);
+  job.joint_weights = dualq::strided_span<const float>::packed(in.packed_weights.data(), n, job.influence_count);
   job.in_positions = dualq::strided_span<const float>::packed(&in.positions[0].x, n, 3);
   job.out_positions = dualq::strided_span<float>::packed(&out[0].x, n, 3);
 }
