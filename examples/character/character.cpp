@@ -12,12 +12,13 @@
 // It prints vertex, triangle, bone and frame counts; how far the DQ chain sampled the matrix
 // way is from the GLM chain (their agreement is the program's self-check, with the
 // one-influence vertices, where DQS and LBS must agree); how far ScLERP moves joints from
-// slerp + lerp between keys; the largest per-vertex DQS − LBS distance; at the most twisted
-// joint pairs, the area change of the triangles they share (LBS loses area there: the
-// candy-wrapper collapse); and the time per frame of each phase of both pipelines.
+// slerp + lerp between keys; the largest per-vertex DQS − LBS distance; at the joint pairs that
+// turn most against each other (bend and twist), the area change of the triangles they share
+// (LBS loses area there, DQS tends to bulge); the candy wrapper itself on BCN_Epileptic's
+// forearm twisted by hand (twist_study); and the time per frame of each phase of both pipelines.
 // With --images DIR it writes character-<asset>.png there: a filmstrip of poses, DQS above
 // LBS, triangles tinted red where they lost area and yellow where they gained it, and a
-// close-up of the most twisted region.
+// close-up of the region turned most (and character-twist.png, the twisted forearm).
 #include "animation.hpp"
 #include "raster.hpp"
 
@@ -414,14 +415,16 @@ outcome run(const asset_file& f, const std::string& image_directory) {
     result.ok = false;
   }
 
-  // The most twisted blend regions, at their worst frame.
+  // The most turned blend regions (largest rotation between the two joints' palette entries:
+  // bend and twist together), at their worst frame.
+  std::printf("  blend regions turned most (rotation between their two joints) and the area of their triangles:\n");
   std::sort(regions.begin(), regions.end(), [](const region& x, const region& y) { return x.angle > y.angle; });
   if (regions.size() > 3) regions.resize(3);
   for (const region& r : regions) {
     p.evaluate(r.time, s);
     const float rest = region_area(s.rest, a, r);
     const float dqs = region_area(s.dqs, a, r) / rest - 1, lbs = region_area(s.lbs, a, r) / rest - 1;
-    std::printf("  twist %5.1f deg between %s and %s (t = %.2f s, %zu triangles): area change DQS %+6.1f%%, LBS %+6.1f%%\n",
+    std::printf("  %5.1f deg between %s and %s (t = %.2f s, %zu triangles): area change DQS %+6.1f%%, LBS %+6.1f%%\n",
                 double(r.angle) * 180 / 3.14159265358979, a.skin[std::size_t(r.i)].name.c_str(), a.skin[std::size_t(r.k)].name.c_str(),
                 r.time / a.ticks_per_second, r.triangles.size(), 100.0 * dqs, 100.0 * lbs);
   }
