@@ -290,7 +290,7 @@ TEMPLATE_TEST_CASE("a tiny rotation about a far axis keeps its huge but exact mo
   CHECK(close(s.distance, T(0.25), T(64) * epsilon<T>));
 }
 
-TEMPLATE_TEST_CASE("try_to_screw is empty exactly on non-unit input; to_screw asserts", "[screw][error]", float, double) {
+TEMPLATE_TEST_CASE("try_to_screw is empty exactly on non-unit input, to_screw asserts", "[screw][error]", float, double) {
   using T = TestType;
   dualq::test::random_source<T> rng(1406);
   const dual_quaternion<T> q = rng.rigid_motion(3);
@@ -330,8 +330,8 @@ TEMPLATE_TEST_CASE("try_to_screw is empty exactly on non-unit input; to_screw as
 }
 
 TEST_CASE("to_screw matches the Python reference screw_params", "[screw][reference]") {
-  // refmath.screw_params(dq_screw(2.2, -0.7, unit([1, 2, -1]), [0.5, -1, 3])) and of its
-  // negation, printed with 17 digits by reference/refmath.py.
+  // screw_params(dq_screw(2.2, -0.7, unit([1, 2, -1]), [0.5, -1, 3])) and of its
+  // negation, printed with 17 digits by tests/reference/dualq_reference.py.
   const vec3<double> u = normalize(vec3<double>{1, 2, -1});
   const line<double> axis = line<double>::from_point_direction({0.5, -1, 3}, u);
   const dual_quaternion<double> q = dual_quaternion<double>::screw(2.2, -0.7, axis);
