@@ -23,6 +23,7 @@ dualq_headers = files(
   'dualq/perspective.hpp',
   'dualq/quaternion.hpp',
   'dualq/screw.hpp',
+  'dualq/skinning.hpp',
   'dualq/vec3.hpp',
   'dualq/visualization.hpp',
 )

@@ -276,6 +276,26 @@ TEST_CASE("character: every listed asset loads with skin and animation", "[chara
     CHECK(a->mesh.influences <= character::max_influences);
     CHECK(a->duration > 0);
     CHECK(!a->channels.empty());
+    // The loader's copies against the aiScene's own counts.
+    std::size_t vertices = 0, bones = 0, nodes = 0;
+    for (unsigned m = 0; m < a->scene->mNumMeshes; ++m)
+      if (a->scene->mMeshes[m]->mNumBones > 0) {
+        vertices += a->scene->mMeshes[m]->mNumVertices;
+        bones += a->scene->mMeshes[m]->mNumBones;
+      }
+    std::vector<const aiNode*> stack{a->scene->mRootNode};
+    while (!stack.empty()) {
+      const aiNode* n = stack.back();
+      stack.pop_back();
+      ++nodes;
+      for (unsigned c = 0; c < n->mNumChildren; ++c) stack.push_back(n->mChildren[c]);
+    }
+    CHECK(a->mesh.positions.size() == vertices);
+    CHECK(a->skin.size() == bones);
+    CHECK(a->joints.size() == nodes);
+    CHECK(a->channels.size() == a->scene->mAnimations[f.animation]->mNumChannels);
+    for (std::size_t j = 0; j < a->joints.size(); ++j)
+      if (a->joints[j].parent >= 0) CHECK(a->joints[j].parent < static_cast<int>(j));  // parents first
     for (const auto& w : a->mesh.weights) {
       float sum = 0;
       for (const float x : w) sum += x;

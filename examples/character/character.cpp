@@ -2,7 +2,7 @@
 // loaded with assimp, animated with ScLERP, world motions as dual quaternion chains, skinned
 // by dual quaternion skinning (DQS) and by linear blend skinning (LBS), and drawn.
 //
-// For each listed asset (asset.hpp) and its animation, sampled at 30 frames per second:
+// For each listed asset (asset.hpp) and its animation, sampled at 30 frames per second (--fps):
 //   * the dual quaternion pipeline (float): ScLERP between keys (Goldman §1.6.3), the chain
 //     world = parent · local (§1.2), the palette world · offset with the scale path of
 //     animation.hpp (pre-scale, then the rigid part), DQS by dualq::skin (skinning.hpp: DLB of the
@@ -23,7 +23,9 @@
 #include "raster.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -334,7 +336,7 @@ bool twist_study(const std::string& image_directory) {
   return ok;
 }
 
-outcome run(const asset_file& f, const std::string& image_directory) {
+outcome run(const asset_file& f, const std::string& image_directory, double fps) {
   outcome result;
   const auto loaded = load_asset(std::string(models_directory) + f.path, f.animation);
   if (!loaded.value) {
@@ -344,11 +346,11 @@ outcome run(const asset_file& f, const std::string& image_directory) {
   }
   const asset& a = *loaded.value;
   const pipelines p{a};
-  const int frames = 1 + int(std::floor(a.seconds() * 30));
+  const int frames = 1 + int(std::floor(a.seconds() * fps));
   std::printf("==== %s, animation '%s' (%u of %u)\n", f.path, a.animation_name.c_str(), f.animation + 1, a.animation_count);
   std::printf("  %zu vertices, %zu triangles (%u meshes), %zu bones in %zu nodes, up to %d influences/vertex\n",
               a.mesh.positions.size(), a.mesh.triangles.size(), a.mesh_count, a.skin.size(), a.joints.size(), a.mesh.influences);
-  std::printf("  %.2f s at %.0f ticks/s, sampled at 30 fps: %d frames\n", a.seconds(), a.ticks_per_second, frames);
+  std::printf("  %.2f s at %.0f ticks/s, sampled at %g fps: %d frames\n", a.seconds(), a.ticks_per_second, fps, frames);
   int flagged = 0;
   float largest_scale = 1;
   {
@@ -370,7 +372,7 @@ outcome run(const asset_file& f, const std::string& image_directory) {
   double chain_gap = 0, sclerp_gap = 0, dqs_lbs = 0, single_gap = 0, extent = 0;
   vec3f lo{1e30f, 1e30f, 1e30f}, hi{-1e30f, -1e30f, -1e30f};
   for (int i = 0; i < frames; ++i) {
-    const double t = i * a.ticks_per_second / 30;
+    const double t = i * a.ticks_per_second / fps;
     p.evaluate(t, s);
     sample(p.rig, t, sampling::slerp_lerp, s.local);
     world_poses(p.rig, s.local, s.world_lerp);
@@ -435,7 +437,7 @@ outcome run(const asset_file& f, const std::string& image_directory) {
   for (int pass = 0; pass < 5; ++pass) {
     double spent[7] = {};
     for (int i = 0; i < frames; ++i) {
-      const double t = i * a.ticks_per_second / 30;
+      const double t = i * a.ticks_per_second / fps;
       auto start = clock_type::now();
       sample(p.rig, t, sampling::screw, s.local);
       spent[0] += seconds_since(start);
@@ -490,17 +492,19 @@ outcome run(const asset_file& f, const std::string& image_directory) {
 
 int main(int argc, char** argv) {
   std::string images = ".";
+  double fps = 30;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--images" && i + 1 < argc) images = argv[++i];
     else if (arg == "--no-images") images.clear();
+    else if (arg == "--fps" && i + 1 < argc && std::atof(argv[i + 1]) > 0) fps = std::atof(argv[++i]);
     else {
-      std::printf("usage: character [--images DIR | --no-images]\n");
+      std::printf("usage: character [--images DIR | --no-images] [--fps FRAMES_PER_SECOND]\n");
       return 2;
     }
   }
   bool ok = true;
-  for (const auto& f : listed_assets()) ok = run(f, images).ok && ok;
+  for (const auto& f : listed_assets()) ok = run(f, images, fps).ok && ok;
   ok = twist_study(images) && ok;
   std::printf(ok ? "character: all checks passed\n" : "character: CHECKS FAILED\n");
   return ok ? 0 : 1;
