@@ -4,7 +4,10 @@
 //   skin_<mesh>/float/*      one frame's skinning of a real mesh (mid-clip palette), per vertex:
 //                            glm_lbs (Σ wᵢ Mᵢ with glm::mat4, then M (p; 1)), dualq_lbs and
 //                            dualq_dqs (dualq::skin, skinning.hpp), dualq_dqs_blend (DLB composed
-//                            by hand from blend and transform, as before skinning.hpp)
+//                            by hand from blend and transform, as before skinning.hpp); for the
+//                            FBX mesh, whose pre-scale is one matrix for every joint, also
+//                            dualq_dqs_prescaled (the mesh pre-scaled per frame, then the rigid
+//                            SIMD job: equal, since Σ wᵢ S / Σ wᵢ = S)
 //                            meshes: bcn_epileptic (3014 vertices, ≤ 3 influences),
 //                            testwuson (3205, ≤ 4), fbx_skeleton (2464, ≤ 6, two-phase scale)
 //   hierarchy_01_01/<T>/*    all 2752 frames of BVH/01_01.bvh (38 nodes), world = parent · local
@@ -101,6 +104,17 @@ void run_skin(benchmark::State& state, const char* path, Skin skin, bool dqs) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(c->in.positions.size()));
 }
 
+/// DQS with one common pre-scale S: p_s = S p for every vertex (a pass per frame), then the rigid
+/// job. Equal to the two-phase job when every palette_scale entry is S (here they agree to 1e-6).
+void skin_prescaled(const skin_case& c, std::vector<vec3f>& scaled, character::skin_input& work, std::vector<vec3f>& out) {
+  const mat3<float>& s = c.dq.scales.front();
+  for (std::size_t v = 0; v < c.in.positions.size(); ++v) scaled[v] = s * c.in.positions[v];
+  work.positions.swap(scaled);
+  const character::dq_palette<float> rigid{c.dq.motions, {}};
+  character::skin_dqs(work, rigid, out);
+  work.positions.swap(scaled);
+}
+
 void register_skinning(const std::string& family, const char* path) {
   add<float>(family, "glm_lbs", [path](benchmark::State& state) {
     run_skin(state, path, [](const skin_case& c, std::vector<vec3f>& out) { character::skin_lbs_glm(c.in, c.mat, out); }, false);
@@ -113,6 +127,20 @@ void register_skinning(const std::string& family, const char* path) {
   });
   add<float>(family, "dualq_dqs_blend", [path](benchmark::State& state) {
     run_skin(state, path, [](const skin_case& c, std::vector<vec3f>& out) { character::skin_dqs_by_blend(c.in, c.entries, out); }, true);
+  });
+  if (std::string(path) != "FBX/animation_with_skeleton.fbx") return;
+  add<float>(family, "dualq_dqs_prescaled", [path](benchmark::State& state) {
+    const skin_case* c = skin_inputs(path);
+    bool common = c->a && !c->dq.scales.empty();
+    // Equal up to the float noise of the file's scales (1e-6 relative, character::uniform_tolerance).
+    for (std::size_t k = 0; common && k < c->dq.scales.size(); ++k)
+      for (std::size_t i = 0; i < 9; ++i)
+        common = common && std::fabs(c->dq.scales[k].data[i] - c->dq.scales[0].data[i]) <=
+                               float(character::uniform_tolerance) * std::fabs(c->dq.scales[0](0, 0));
+    if (!common) { state.SkipWithError("the palette has no common pre-scale"); return; }
+    character::skin_input work = c->in;
+    std::vector<vec3f> scaled(c->in.positions.size());
+    run_skin(state, path, [&](const skin_case& cc, std::vector<vec3f>& out) { skin_prescaled(cc, scaled, work, out); }, true);
   });
 }
 
