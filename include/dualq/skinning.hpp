@@ -3,9 +3,9 @@
 // beside it, over strided vertex streams (docs/skinning.md).
 //
 // Opt-in like batch.hpp: not included by dualq.hpp, because its float kernel may include
-// <immintrin.h> (SSE2 baseline on x86-64, AVX2+FMA when compiled for; every other target, or
-// -DDUALQ_SKINNING_SCALAR, runs the scalar kernel, which gives the same results within the
-// bound stated at simd_ulp_bound below).
+// <immintrin.h> (SSE2 baseline on x86-64, AVX2+FMA or AVX-512 F+VL+DQ when compiled for; every
+// other target, or -DDUALQ_SKINNING_SCALAR, runs the scalar kernel, which gives the same results
+// within the bound stated at simd_ulp_bound below).
 //
 // ---- the contract (one vertex, k = influence_count ∈ 1..8 influences) -------------------------
 // Inputs: joint indices jᵢ (< palette_size), weights wᵢ (finite, ≥ 0; unorm8/unorm16 weights are
@@ -15,14 +15,16 @@
 //   • Zero-weight slots (padding) are ignored entirely, also by the sign rule. Σ wᵢ = 0 is bad.
 //   • Sign rule: the pivot d is the slot with the largest weight (the first on ties); each
 //     qᵢ = palette[jᵢ] is replaced by −qᵢ when qᵢ.real · q_d.real < 0 (4-D dot).
-//   • b = Σ wᵢ q̂ᵢ;  n = |b.real|;  c0 = b.real / n = (w, v);  c1 = b.dual / n = (s, t).
-//     n = 0 (antipodal influences cancel) is bad.
+//   • b = Σ (wᵢ/Σw) q̂ᵢ;  n = |b.real|;  c0 = b.real / n = (w, v);  c1 = b.dual / n = (s, t).
+//     (Dividing by Σw first changes nothing after the division by n, and keeps b from
+//     overflowing for huge weights.) n = 0 is bad; with the sign rule and a unit palette
+//     n ≥ w_d/Σw ≥ 1/8, so antipodal influences (q, −q) are aligned, never cancelled.
 //   • Position:  p′ = p + 2 v×(v×p + w p) + 2 (w t − s v + v×t)
 //     = rotate(c0, p) + translation_part(c) — equal to transform(normalize(b), point p): the
 //     scalar part of c1 c0* is dropped, which is the same as first making c0·c1 = 0 (§1.5.2).
 //   • Normal and tangent xyz: rotated by c0 only, n′ = n + 2 v×(v×n + w n); tangent w (the
 //     handedness sign) copied unchanged. Normals are not renormalized (rotations keep lengths).
-// LBS (a skinning_matrix palette): M = Σ wᵢ Mᵢ / Σ wᵢ, p′ = M (p; 1), normal and tangent xyz by
+// LBS (a skinning_matrix palette): M = Σ (wᵢ/Σw) Mᵢ, p′ = M (p; 1), normal and tangent xyz by
 // the 3x3 block of M (not renormalized, as engines do), tangent w copied.
 //
 // ---- the API ----------------------------------------------------------------------------------
@@ -62,11 +64,20 @@
 #include "vec3.hpp"
 
 // The float SIMD kernels: SSE2 on x86 (4 vertices per group), AVX2 (+FMA when available) when
-// compiled for (8 per group). -DDUALQ_SKINNING_SCALAR, double, the scale path and every other
-// target use the scalar kernel.
+// compiled for (8 per group), AVX-512 F+VL+DQ when compiled for (16 per group).
+// -DDUALQ_SKINNING_SCALAR, double, the scale path and every other target use the scalar kernel.
 #if !defined(DUALQ_SKINNING_SCALAR) && defined(__SSE2__) && (defined(__x86_64__) || defined(__i386__))
 #define DUALQ_SKINNING_SIMD 1
+#if defined(__GNUC__) && !defined(__clang__) && defined(__AVX512F__)
+// g++ 12 warns about its own _mm512_undefined_ps() (self-initialized) inside the AVX-512
+// unpack intrinsics once they are inlined: a false positive in the compiler's header.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <immintrin.h>
+#pragma GCC diagnostic pop
+#else
+#include <immintrin.h>
+#endif
 #endif
 
 namespace dualq {
@@ -139,12 +150,12 @@ enum class skinning_error : unsigned char {
   invalid_job,         ///< validate() fails: counts, null or misaligned spans, spans too short
   invalid_palette,     ///< palette[joint] is not finite or not unit (palette_scale[joint] not finite)
   joint_out_of_range,  ///< a joint index ≥ palette_size (`joint` holds the index)
-  invalid_weight,      ///< a weight is NaN, infinite or negative, or the weight sum is not finite
-  zero_weights,        ///< the weights sum to 0, or below 8√(min normal) (≈8.7e-19 float, 1.2e-153 double)
-  /// |b.real|² is not a normal number above (ε Σwᵢ)²: the aligned influences cancel (DQS only).
-  /// The dominant-weight sign rule makes b.real · q_d.real ≥ w_d, so with a unit palette (which
-  /// try_skin checks first) |b.real| ≥ max wᵢ ≥ Σwᵢ/8 and this cannot happen: antipodal pairs q,
-  /// −q are aligned, not cancelled. It is the answer for palettes that fail the unit check.
+  invalid_weight,      ///< a weight is NaN, infinite or negative, or the weight sum overflows
+  zero_weights,        ///< the weights sum to 0, or to so little that 1/Σwᵢ overflows (Σwᵢ < 1/max)
+  /// |b.real|² ≤ ε² for the weights divided by their sum: the aligned influences cancel (DQS
+  /// only). The dominant-weight sign rule makes b.real · q_d.real ≥ w_d, so with a unit palette
+  /// (which try_skin checks first) |b.real| ≥ max wᵢ/Σwᵢ ≥ 1/8 and this cannot happen:
+  /// antipodal pairs q, −q are aligned, not cancelled. It answers palettes that fail is_unit.
   antipodal,
   not_finite,          ///< an input position, normal or tangent is NaN or infinite
 };
@@ -280,21 +291,26 @@ vertex_influences<typename Job::scalar> gather_influences(const Job& job, std::s
     if (!(w != T(0))) continue;  // padding (NaN is not padding: w != 0 holds for NaN)
     in.joint[in.count] = indices[i];
     in.weight[in.count] = w;
-    if (w > best) { best = w; in.dominant = in.count; }
+    const bool larger = w > best;  // selects, not a branch: random weights would mispredict it
+    best = larger ? w : best;
+    in.dominant = larger ? in.count : in.dominant;
     in.weight_sum += w;
     ++in.count;
   }
   return in;
 }
 
-/// b = Σ wᵢ q̂ᵢ with the dominant-weight sign rule (contract above). Joints are in range.
+/// b = Σ (wᵢ/Σw) q̂ᵢ with the dominant-weight sign rule (contract above; dividing the weights
+/// by their sum first changes nothing after normalization and keeps b of size ≤ 1 + |t|/2, so
+/// huge weights cannot overflow it). Joints are in range, the sum usable (weight_sum_error).
 template <class T>
 dual_quaternion<T> aligned_sum(const dual_quaternion<T>* palette, const vertex_influences<T>& in) noexcept {
   const quaternion<T> pivot = palette[in.joint[in.dominant]].real;
+  const T inverse_sum = T(1) / in.weight_sum;
   dual_quaternion<T> b = dual_quaternion<T>::zero();
   for (std::size_t i = 0; i < in.count; ++i) {
     const dual_quaternion<T>& q = palette[in.joint[i]];
-    const T w = dot(q.real, pivot) < T(0) ? -in.weight[i] : in.weight[i];
+    const T w = (dot(q.real, pivot) < T(0) ? -in.weight[i] : in.weight[i]) * inverse_sum;
     b.real += w * q.real;
     b.dual += w * q.dual;
   }
@@ -302,19 +318,18 @@ dual_quaternion<T> aligned_sum(const dual_quaternion<T>* palette, const vertex_i
 }
 
 /// Whether the weight sum of a vertex is usable (each weight finite and ≥ 0 is checked by the
-/// caller): finite, and Σw² ≥ 64 · min normal, so that |b.real|² ≥ (Σw/8)² is a normal number
-/// (see skinning_error::zero_weights).
+/// caller): finite (else invalid_weight), and ≥ 1/max so that 1/Σw is finite (else zero_weights).
 template <class T>
 skinning_error weight_sum_error(T sum) noexcept {
-  if (!std::isfinite(sum)) return skinning_error::invalid_weight;
-  if (!(sum * sum >= T(64) * std::numeric_limits<T>::min())) return skinning_error::zero_weights;
+  if (!(sum <= std::numeric_limits<T>::max())) return skinning_error::invalid_weight;
+  if (!(sum >= T(1) / std::numeric_limits<T>::max())) return skinning_error::zero_weights;
   return skinning_error::none;
 }
-/// |b.real|² is usable: a normal number above (ε Σw)² (skinning_error::antipodal).
+/// |b.real|² of the sum with normalized weights is usable: above ε² and finite
+/// (skinning_error::antipodal).
 template <class T>
-bool usable_real_norm(T n2, T weight_sum) noexcept {
-  const T floor = epsilon<T> * weight_sum;
-  return n2 >= std::numeric_limits<T>::min() && n2 > floor * floor && n2 <= std::numeric_limits<T>::max();
+bool usable_real_norm(T n2) noexcept {
+  return n2 > epsilon<T> * epsilon<T> && n2 <= std::numeric_limits<T>::max();
 }
 
 /// The normalized blend (c0, c1) = b / |b.real| applied to the vertex attributes (contract).
@@ -370,7 +385,7 @@ skinning_result check_vertex(const Job& job, std::size_t v) noexcept {
     return {skinning_error::not_finite, v, 0};
   if constexpr (std::is_same<std::remove_cv_t<std::remove_pointer_t<decltype(job.palette)>>, dual_quaternion<T>>::value) {
     const dual_quaternion<T> b = aligned_sum(job.palette, in);
-    if (!usable_real_norm(dot(b.real, b.real), in.weight_sum)) return {skinning_error::antipodal, v, 0};
+    if (!usable_real_norm(dot(b.real, b.real))) return {skinning_error::antipodal, v, 0};
   }
   return {};
 }
@@ -381,7 +396,7 @@ bool blend_vertex(const dual_quaternion<T>* palette, const vertex_influences<T>&
   if (weight_sum_error(in.weight_sum) != skinning_error::none) return false;
   const dual_quaternion<T> b = aligned_sum(palette, in);
   const T n2 = dot(b.real, b.real);
-  if (!usable_real_norm(n2, in.weight_sum)) return false;
+  if (!usable_real_norm(n2)) return false;
   const T inverse_n = T(1) / std::sqrt(n2);
   out.c = inverse_n * b;
   return true;
@@ -390,15 +405,16 @@ bool blend_vertex(const dual_quaternion<T>* palette, const vertex_influences<T>&
 template <class T>
 bool blend_vertex(const skinning_matrix<T>* palette, const vertex_influences<T>& in, matrix_blend<T>& out) noexcept {
   if (weight_sum_error(in.weight_sum) != skinning_error::none) return false;
+  // Σ (wᵢ/Σw) Mᵢ: the weights divided by their sum first (as aligned_sum), so huge weights
+  // cannot overflow the blended matrix.
+  const T inverse_sum = T(1) / in.weight_sum;
   skinning_matrix<T> m{};
   for (std::size_t i = 0; i < in.count; ++i) {
     const skinning_matrix<T>& p = palette[in.joint[i]];
+    const T w = in.weight[i] * inverse_sum;
     for (std::size_t r = 0; r < 3; ++r)
-      for (std::size_t c = 0; c < 4; ++c) m.rows[r][c] += in.weight[i] * p.rows[r][c];
+      for (std::size_t c = 0; c < 4; ++c) m.rows[r][c] += w * p.rows[r][c];
   }
-  const T inverse_sum = T(1) / in.weight_sum;
-  for (std::size_t r = 0; r < 3; ++r)
-    for (std::size_t c = 0; c < 4; ++c) m.rows[r][c] *= inverse_sum;
   out.m = m;
   return true;
 }
@@ -527,26 +543,35 @@ std::size_t skin_dispatch(const Job& job) noexcept;
 /// indices < palette_size, weights finite and ≥ 0 with a usable sum, finite positions, normals
 /// and tangents, DQS influences that do not cancel). On the first error nothing is written and
 /// the result names it; otherwise the outputs equal skin(job) bit for bit.
-template <class Palette, class JointIndex, class Weight>
-skinning_result try_skin(const skinning_job<Palette, JointIndex, Weight>& job) noexcept {
+namespace detail {
+/// Every check of try_skin, in order: layout, palette, vertices.
+template <class Job>
+skinning_result check_job(const Job& job) noexcept {
   if (!job.validate()) return {skinning_error::invalid_job, 0, 0};
   for (std::size_t j = 0; j < job.palette_size; ++j) {
-    bool usable = detail::palette_entry_usable(job.palette[j]);
+    bool usable = palette_entry_usable(job.palette[j]);
     if (job.palette_scale != nullptr)
       for (const auto v : job.palette_scale[j].data) usable = usable && std::isfinite(v);
     if (!usable) return {skinning_error::invalid_palette, 0, j};
   }
   for (std::size_t v = 0; v < job.vertex_count; ++v) {
-    const skinning_result r = detail::check_vertex(job, v);
+    const skinning_result r = check_vertex(job, v);
     if (!r) return r;
   }
-  detail::skin_dispatch(job);
   return {};
+}
+}  // namespace detail
+
+template <class Palette, class JointIndex, class Weight>
+skinning_result try_skin(const skinning_job<Palette, JointIndex, Weight>& job) noexcept {
+  const skinning_result r = detail::check_job(job);
+  if (r) detail::skin_dispatch(job);
+  return r;
 }
 
 /// Skins every vertex of `job` (the contract at the top of this header). Preconditions (the
 /// checks of try_skin): a valid layout — asserted; if the handler returns, nothing is written;
-/// every vertex valid — asserted in builds with assertions (each vertex checked as by try_skin);
+/// palette and vertices valid — asserted in builds with assertions (checked as by try_skin);
 /// whatever the build, a vertex with a joint index out of range, a zero or unusable weight sum
 /// or cancelling influences is written as its inputs copied unchanged, and no access leaves
 /// the spans or the palette. NaN or infinite inputs otherwise give non-finite outputs.
@@ -556,11 +581,7 @@ void skin(const skinning_job<Palette, JointIndex, Weight>& job) noexcept {
   DUALQ_ASSERT(valid, "skin: invalid job layout (see skinning_job::validate)");
   if (!valid) return;
 #ifndef NDEBUG
-  for (std::size_t v = 0; v < job.vertex_count; ++v) {
-    const skinning_result r = detail::check_vertex(job, v);
-    DUALQ_ASSERT(static_cast<bool>(r), "skin: bad vertex (see try_skin)");
-    if (!r) break;
-  }
+  DUALQ_ASSERT(static_cast<bool>(detail::check_job(job)), "skin: bad palette or vertex (see try_skin)");
 #endif
   const std::size_t bad = detail::skin_dispatch(job);
   DUALQ_ASSERT(bad == 0, "skin: vertices with bad joints or weights were copied unchanged");
@@ -737,7 +758,78 @@ namespace simd {
 #define DUALQ_SKINNING_INLINE inline
 #endif
 
-#if defined(__AVX2__)
+#if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512DQ__)
+constexpr std::size_t lanes = 16;
+struct vf { __m512 v; };
+struct vmask { __mmask16 m; };
+inline vf splat(float x) noexcept { return {_mm512_set1_ps(x)}; }
+inline vf load(const float* p) noexcept { return {_mm512_loadu_ps(p)}; }
+inline void store(float* p, vf a) noexcept { _mm512_storeu_ps(p, a.v); }
+inline void store_integers(std::int32_t* p, vf a) noexcept { _mm512_storeu_si512(p, _mm512_cvttps_epi32(a.v)); }
+inline vf operator+(vf a, vf b) noexcept { return {_mm512_add_ps(a.v, b.v)}; }
+inline vf operator-(vf a, vf b) noexcept { return {_mm512_sub_ps(a.v, b.v)}; }
+inline vf operator*(vf a, vf b) noexcept { return {_mm512_mul_ps(a.v, b.v)}; }
+inline vf operator/(vf a, vf b) noexcept { return {_mm512_div_ps(a.v, b.v)}; }
+inline vf operator^(vf a, vf b) noexcept { return {_mm512_xor_ps(a.v, b.v)}; }
+inline vf maximum(vf a, vf b) noexcept { return {_mm512_max_ps(a.v, b.v)}; }
+inline vf fma(vf a, vf b, vf c) noexcept { return {_mm512_fmadd_ps(a.v, b.v, c.v)}; }
+inline vmask less(vf a, vf b) noexcept { return {_mm512_cmp_ps_mask(a.v, b.v, _CMP_LT_OQ)}; }
+inline vmask less_equal(vf a, vf b) noexcept { return {_mm512_cmp_ps_mask(a.v, b.v, _CMP_LE_OQ)}; }
+inline unsigned mask_bits(vmask m) noexcept { return static_cast<unsigned>(m.m); }
+inline vf select(vmask m, vf a, vf b) noexcept { return {_mm512_mask_blend_ps(m.m, b.v, a.v)}; }
+inline vf negate_where(vmask m, vf a) noexcept { return {_mm512_mask_xor_ps(a.v, m.m, a.v, _mm512_set1_ps(-0.0f))}; }
+/// Four consecutive floats at each of the 16 lane pointers (+ offset) as 4 vectors of lanes:
+/// 128-bit block b of register j holds lane j + 4b, then a 4x4 transpose inside each block.
+inline __m512 four_blocks(const float* a, const float* b, const float* c, const float* d) noexcept {
+  return _mm512_insertf32x4(_mm512_insertf32x4(_mm512_insertf32x4(_mm512_castps128_ps512(_mm_loadu_ps(a)), _mm_loadu_ps(b), 1),
+                                               _mm_loadu_ps(c), 2),
+                            _mm_loadu_ps(d), 3);
+}
+inline void load_soa4(const float* const* p, std::size_t offset, vf* out) noexcept {
+  const __m512 r0 = four_blocks(p[0] + offset, p[4] + offset, p[8] + offset, p[12] + offset);
+  const __m512 r1 = four_blocks(p[1] + offset, p[5] + offset, p[9] + offset, p[13] + offset);
+  const __m512 r2 = four_blocks(p[2] + offset, p[6] + offset, p[10] + offset, p[14] + offset);
+  const __m512 r3 = four_blocks(p[3] + offset, p[7] + offset, p[11] + offset, p[15] + offset);
+  const __m512 t0 = _mm512_unpacklo_ps(r0, r1), t1 = _mm512_unpackhi_ps(r0, r1);
+  const __m512 t2 = _mm512_unpacklo_ps(r2, r3), t3 = _mm512_unpackhi_ps(r2, r3);
+  out[0].v = _mm512_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0));
+  out[1].v = _mm512_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));
+  out[2].v = _mm512_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0));
+  out[3].v = _mm512_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2));
+}
+inline void to_rows(vf a, vf b, vf c, vf d, __m128* rows) noexcept {
+  const __m512 t0 = _mm512_unpacklo_ps(a.v, b.v), t1 = _mm512_unpackhi_ps(a.v, b.v);
+  const __m512 t2 = _mm512_unpacklo_ps(c.v, d.v), t3 = _mm512_unpackhi_ps(c.v, d.v);
+  const __m512 r[4] = {_mm512_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0)), _mm512_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2)),
+                       _mm512_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0)), _mm512_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2))};
+  for (int j = 0; j < 4; ++j) {
+    rows[j] = _mm512_castps512_ps128(r[j]);
+    rows[j + 4] = _mm512_extractf32x4_ps(r[j], 1);
+    rows[j + 8] = _mm512_extractf32x4_ps(r[j], 2);
+    rows[j + 12] = _mm512_extractf32x4_ps(r[j], 3);
+  }
+}
+/// 16 packed xyz triples (192 bytes from p) as x, y, z vectors of lanes, and back: block b of
+/// a, b, c holds the 48 bytes of vertices 4b..4b+3, shuffled as in the 4-lane version.
+inline __m512 load_blocks(const float* p) noexcept { return four_blocks(p, p + 12, p + 24, p + 36); }
+inline void store_blocks(float* p, __m512 x) noexcept {
+  _mm_storeu_ps(p, _mm512_castps512_ps128(x));
+  _mm_storeu_ps(p + 12, _mm512_extractf32x4_ps(x, 1));
+  _mm_storeu_ps(p + 24, _mm512_extractf32x4_ps(x, 2));
+  _mm_storeu_ps(p + 36, _mm512_extractf32x4_ps(x, 3));
+}
+inline void load_packed3(const float* p, vf& x, vf& y, vf& z) noexcept {
+  const __m512 a = load_blocks(p), b = load_blocks(p + 4), c = load_blocks(p + 8);
+  x.v = _mm512_shuffle_ps(_mm512_shuffle_ps(a, a, _MM_SHUFFLE(3, 3, 0, 0)), _mm512_shuffle_ps(b, c, _MM_SHUFFLE(1, 1, 2, 2)), _MM_SHUFFLE(2, 0, 2, 0));
+  y.v = _mm512_shuffle_ps(_mm512_shuffle_ps(a, b, _MM_SHUFFLE(0, 0, 1, 1)), _mm512_shuffle_ps(b, c, _MM_SHUFFLE(2, 2, 3, 3)), _MM_SHUFFLE(2, 0, 2, 0));
+  z.v = _mm512_shuffle_ps(_mm512_shuffle_ps(a, b, _MM_SHUFFLE(1, 1, 2, 2)), _mm512_shuffle_ps(c, c, _MM_SHUFFLE(3, 3, 0, 0)), _MM_SHUFFLE(2, 0, 2, 0));
+}
+inline void store_packed3(float* p, vf x, vf y, vf z) noexcept {
+  store_blocks(p, _mm512_shuffle_ps(_mm512_shuffle_ps(x.v, y.v, _MM_SHUFFLE(0, 0, 0, 0)), _mm512_shuffle_ps(z.v, x.v, _MM_SHUFFLE(1, 1, 0, 0)), _MM_SHUFFLE(2, 0, 2, 0)));
+  store_blocks(p + 4, _mm512_shuffle_ps(_mm512_shuffle_ps(y.v, z.v, _MM_SHUFFLE(1, 1, 1, 1)), _mm512_shuffle_ps(x.v, y.v, _MM_SHUFFLE(2, 2, 2, 2)), _MM_SHUFFLE(2, 0, 2, 0)));
+  store_blocks(p + 8, _mm512_shuffle_ps(_mm512_shuffle_ps(z.v, x.v, _MM_SHUFFLE(3, 3, 2, 2)), _mm512_shuffle_ps(y.v, z.v, _MM_SHUFFLE(3, 3, 3, 3)), _MM_SHUFFLE(2, 0, 2, 0)));
+}
+#elif defined(__AVX2__)
 constexpr std::size_t lanes = 8;
 struct vf { __m256 v; };
 inline vf splat(float x) noexcept { return {_mm256_set1_ps(x)}; }
@@ -864,9 +956,15 @@ inline void store_packed3(float* p, vf x, vf y, vf z) noexcept {
 #endif
 
 inline vf operator-(vf a) noexcept { return splat(-0.0f) ^ a; }
+#if !(defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512DQ__))
+using vmask = vf;  // a lane mask: all bits set where true
+inline vf negate_where(vmask m, vf a) noexcept { return a ^ (m & splat(-0.0f)); }
+#endif
 /// Exactly the 12 bytes of x, y, z (never the fourth float: interleaved neighbours survive).
 inline void store3(float* p, __m128 v) noexcept {
-#if defined(__AVX__)
+#if defined(__AVX512VL__)
+  _mm_mask_storeu_ps(p, 0x7, v);
+#elif defined(__AVX__)
   _mm_maskstore_ps(p, _mm_setr_epi32(-1, -1, -1, 0), v);
 #else
   _mm_storel_pi(reinterpret_cast<__m64*>(p), v);
@@ -894,16 +992,16 @@ DUALQ_SKINNING_INLINE void lane_pointers(const strided_span<E>& s, std::size_t f
   const unsigned char* base = reinterpret_cast<const unsigned char*>(s.at(first));
   for (std::size_t l = 0; l < lanes; ++l) p[l] = reinterpret_cast<const float*>(base + (l < n ? l : n - 1) * s.stride_bytes);
 }
-/// The lane pointers of a 3-float attribute for 16-byte loads: directly when the 16 bytes from
-/// the group's last vertex stay inside the span and inside that vertex's stride or before the
-/// job's last vertex (so no byte of another job's vertices is read), else through copies in
-/// `scratch`.
+/// The lane pointers of a 3-float attribute for 16-byte loads: directly when the group does not
+/// hold the job's last vertex (the 4 bytes read past a vertex's attribute then belong to the
+/// job's next vertex, never to another job's, so concurrent ranges do not race), else through
+/// copies in `scratch`.
 template <class E>
 DUALQ_SKINNING_INLINE void readable_pointers(const strided_span<E>& s, std::size_t first, std::size_t n, std::size_t count,
                        float (*scratch)[4], const float** p) noexcept {
   lane_pointers(s, first, n, p);
   const std::size_t last = first + n - 1;
-  if (last * s.stride_bytes + 16 <= s.size_bytes && (last + 1 < count || s.stride_bytes >= 16)) return;
+  if (last + 1 < count && last * s.stride_bytes + 16 <= s.size_bytes) return;
   for (std::size_t l = 0; l < lanes; ++l) {
     std::memcpy(scratch[l], p[l], 3 * sizeof(float));
     scratch[l][3] = 0.0f;
@@ -919,9 +1017,9 @@ struct group {
   using index_type = std::remove_cv_t<std::remove_pointer_t<decltype(Job{}.joint_indices.data)>>;
   using weight_type = std::remove_cv_t<std::remove_pointer_t<decltype(Job{}.joint_weights.data)>>;
   std::size_t first, n;
-  alignas(32) float weight[8][lanes];
-  alignas(32) float weight_sum[lanes];
-  alignas(32) std::int32_t dominant[lanes];  // the dominant slot (largest weight, first on ties)
+  alignas(64) float weight[8][lanes];
+  alignas(64) float weight_sum[lanes];
+  alignas(64) std::int32_t dominant[lanes];  // the dominant slot (largest weight, first on ties)
   alignas(16) std::uint32_t offset[lanes][8];  // bytes from the palette start, slot by slot
   unsigned bad = 0;                            // lanes with a nonzero weight on an outside joint
 
@@ -1001,10 +1099,10 @@ struct group {
   const float* entry(const P* palette, std::size_t l, std::size_t i) const noexcept {
     return reinterpret_cast<const float*>(reinterpret_cast<const unsigned char*>(palette) + offset[l][i]);
   }
-  /// Usable weight sums: finite with Σw² ≥ 64 · min normal (weight_sum_error).
+  /// Usable weight sums: 1/max ≤ Σw ≤ max (weight_sum_error).
   unsigned usable_sums(vf sum) const noexcept {
-    const vf floor = splat(64.0f * std::numeric_limits<float>::min());
-    return mask_bits(less_equal(floor, sum * sum)) & mask_bits(less_equal(sum, splat(std::numeric_limits<float>::max())));
+    constexpr float largest = std::numeric_limits<float>::max();
+    return mask_bits(less_equal(splat(1.0f / largest), sum)) & mask_bits(less_equal(sum, splat(largest)));
   }
 };
 
@@ -1034,7 +1132,7 @@ DUALQ_SKINNING_INLINE void store_attribute(const strided_span<float>& s, std::si
   to_rows(v.x, v.y, v.z, v.z, rows);
   unsigned char* base = reinterpret_cast<unsigned char*>(s.at(first));
   for (std::size_t l = 0; l < lanes; ++l)
-    if (write & (1U << l)) store3(reinterpret_cast<float*>(base + l * s.stride_bytes), rows[l]);
+    if ((write & (1U << l)) != 0U) store3(reinterpret_cast<float*>(base + l * s.stride_bytes), rows[l]);
 }
 
 /// Moves the attributes of a group by per-lane maps and stores the lanes in `write`.
@@ -1063,7 +1161,7 @@ DUALQ_SKINNING_INLINE void store_group(const Job& job, const G& g, unsigned writ
     to_rows(t.x, t.y, t.z, handedness, rows);
     unsigned char* base = reinterpret_cast<unsigned char*>(job.out_tangents.at(g.first));
     for (std::size_t l = 0; l < lanes; ++l)
-      if (write & (1U << l)) _mm_storeu_ps(reinterpret_cast<float*>(base + l * job.out_tangents.stride_bytes), rows[l]);
+      if ((write & (1U << l)) != 0U) _mm_storeu_ps(reinterpret_cast<float*>(base + l * job.out_tangents.stride_bytes), rows[l]);
   }
 }
 
@@ -1086,7 +1184,8 @@ std::size_t skin_dqs(const Job& job, std::size_t first, std::size_t last) noexce
     load_soa4(pivot, 0, pr);
     vf b[8];
     for (vf& x : b) x = splat(0.0f);
-    const vf zero = splat(0.0f), sign = splat(-0.0f);
+    const vf zero = splat(0.0f);
+    const vf sum = load(g.weight_sum), inverse_sum = splat(1.0f) / sum;
     for (std::size_t i = 0; i < k; ++i) {
       const float* q[lanes];
       for (std::size_t l = 0; l < lanes; ++l) q[l] = g.entry(job.palette, l, i);
@@ -1094,14 +1193,11 @@ std::size_t skin_dqs(const Job& job, std::size_t first, std::size_t last) noexce
       load_soa4(q, 0, c);
       load_soa4(q, 4, c + 4);
       const vf dot = fma(c[3], pr[3], fma(c[2], pr[2], fma(c[1], pr[1], c[0] * pr[0])));
-      const vf w = load(g.weight[i]) ^ (less(dot, zero) & sign);
+      const vf w = negate_where(less(dot, zero), load(g.weight[i]) * inverse_sum);
       for (int m = 0; m < 8; ++m) b[m] = fma(w, c[m], b[m]);
     }
-    const vf sum = load(g.weight_sum);
     const vf n2 = fma(b[3], b[3], fma(b[2], b[2], fma(b[1], b[1], b[0] * b[0])));
-    const vf floor = splat(epsilon<float>) * sum;
-    const unsigned usable = g.usable_sums(sum) & mask_bits(less_equal(splat(std::numeric_limits<float>::min()), n2)) &
-                            mask_bits(less(floor * floor, n2)) &
+    const unsigned usable = g.usable_sums(sum) & mask_bits(less(splat(epsilon<float> * epsilon<float>), n2)) &
                             mask_bits(less_equal(n2, splat(std::numeric_limits<float>::max())));
     const unsigned valid = (1U << n) - 1U;
     const unsigned bad = (g.bad | ~usable) & valid;
@@ -1121,14 +1217,14 @@ std::size_t skin_dqs(const Job& job, std::size_t first, std::size_t last) noexce
         },
         [&](const vec3v& x) { return rotate(w, u, k2, x); });
     for (std::size_t l = 0; l < n; ++l)
-      if (bad & (1U << l)) { copy_vertex(job, v + l); ++bad_count; }
+      if ((bad & (1U << l)) != 0U) { copy_vertex(job, v + l); ++bad_count; }
   }
   return bad_count;
 }
 
-/// LBS of vertices [first, last) of a float job: per vertex Σ wᵢ Mᵢ in the 12-float row
-/// layout (array of structures, one register per pair of rows), then the blended matrices of
-/// a group transposed to structure of arrays for M p, M n, M t and the division by Σ wᵢ.
+/// LBS of vertices [first, last) of a float job: per vertex Σ (wᵢ/Σw) Mᵢ in the 12-float row
+/// layout (array of structures: rows 0-1 in one 256-bit register with AVX), then the blended
+/// matrices of a group transposed to structure of arrays for M p, M n and M t.
 template <class Job>
 std::size_t skin_lbs(const Job& job, std::size_t first, std::size_t last) noexcept {
   static_assert(sizeof(skinning_matrix<float>) == 12 * sizeof(float), "skinning_matrix<float> is 12 packed floats");
@@ -1137,25 +1233,46 @@ std::size_t skin_lbs(const Job& job, std::size_t first, std::size_t last) noexce
   alignas(32) float blended[lanes][12];
   for (std::size_t v = first; v < last; v += lanes) {
     const std::size_t n = last - v < lanes ? last - v : lanes;
-    const group<Job, skinning_matrix<float>> g(job, v, n);
+    group<Job, skinning_matrix<float>> g(job, v, n);
+    const vf sum = load(g.weight_sum), inverse_sum = splat(1.0f) / sum;
+    for (std::size_t i = 0; i < k; ++i) store(g.weight[i], load(g.weight[i]) * inverse_sum);
     for (std::size_t l = 0; l < lanes; ++l) {
+#if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512DQ__)
+      // All 12 floats in one 512-bit register (masked loads and store).
+      __m512 r = _mm512_setzero_ps();
+      for (std::size_t i = 0; i < k; ++i)
+        r = _mm512_fmadd_ps(_mm512_set1_ps(g.weight[i][l]), _mm512_maskz_loadu_ps(0x0FFF, g.entry(job.palette, l, i)), r);
+      _mm512_mask_storeu_ps(blended[l], 0x0FFF, r);
+#elif defined(__AVX__)
+      // Rows 0 and 1 in one 256-bit register, row 2 in a 128-bit one.
+      __m256 r01 = _mm256_setzero_ps();
+      __m128 r2 = _mm_setzero_ps();
+      for (std::size_t i = 0; i < k; ++i) {
+        const float* m = g.entry(job.palette, l, i);
+        const float w = g.weight[i][l];
+#if defined(__FMA__)
+        r01 = _mm256_fmadd_ps(_mm256_set1_ps(w), _mm256_loadu_ps(m), r01);
+        r2 = _mm_fmadd_ps(_mm_set1_ps(w), _mm_loadu_ps(m + 8), r2);
+#else
+        r01 = _mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(w), _mm256_loadu_ps(m)), r01);
+        r2 = _mm_add_ps(_mm_mul_ps(_mm_set1_ps(w), _mm_loadu_ps(m + 8)), r2);
+#endif
+      }
+      _mm256_storeu_ps(blended[l], r01);
+      _mm_store_ps(blended[l] + 8, r2);
+#else
       __m128 r0 = _mm_setzero_ps(), r1 = _mm_setzero_ps(), r2 = _mm_setzero_ps();
       for (std::size_t i = 0; i < k; ++i) {
         const float* m = g.entry(job.palette, l, i);
         const __m128 w = _mm_set1_ps(g.weight[i][l]);
-#if defined(__FMA__)
-        r0 = _mm_fmadd_ps(w, _mm_loadu_ps(m), r0);
-        r1 = _mm_fmadd_ps(w, _mm_loadu_ps(m + 4), r1);
-        r2 = _mm_fmadd_ps(w, _mm_loadu_ps(m + 8), r2);
-#else
         r0 = _mm_add_ps(_mm_mul_ps(w, _mm_loadu_ps(m)), r0);
         r1 = _mm_add_ps(_mm_mul_ps(w, _mm_loadu_ps(m + 4)), r1);
         r2 = _mm_add_ps(_mm_mul_ps(w, _mm_loadu_ps(m + 8)), r2);
-#endif
       }
       _mm_store_ps(blended[l], r0);
       _mm_store_ps(blended[l] + 4, r1);
       _mm_store_ps(blended[l] + 8, r2);
+#endif
     }
     const float* rows[lanes];
     for (std::size_t l = 0; l < lanes; ++l) rows[l] = blended[l];
@@ -1163,25 +1280,21 @@ std::size_t skin_lbs(const Job& job, std::size_t first, std::size_t last) noexce
     load_soa4(rows, 0, m);
     load_soa4(rows, 4, m + 4);
     load_soa4(rows, 8, m + 8);
-    const vf sum = load(g.weight_sum);
     const unsigned valid = (1U << n) - 1U;
     const unsigned bad = (g.bad | ~g.usable_sums(sum)) & valid;
-    const vf inverse_sum = splat(1.0f) / sum;
     const auto linear = [&](const vec3v& x) {
-      return vec3v{fma(m[2], x.z, fma(m[1], x.y, m[0] * x.x)) * inverse_sum,
-                   fma(m[6], x.z, fma(m[5], x.y, m[4] * x.x)) * inverse_sum,
-                   fma(m[10], x.z, fma(m[9], x.y, m[8] * x.x)) * inverse_sum};
+      return vec3v{fma(m[2], x.z, fma(m[1], x.y, m[0] * x.x)), fma(m[6], x.z, fma(m[5], x.y, m[4] * x.x)),
+                   fma(m[10], x.z, fma(m[9], x.y, m[8] * x.x))};
     };
     store_group(
         job, g, valid & ~bad,
         [&](const vec3v& p) {
-          return vec3v{fma(m[2], p.z, fma(m[1], p.y, fma(m[0], p.x, m[3]))) * inverse_sum,
-                       fma(m[6], p.z, fma(m[5], p.y, fma(m[4], p.x, m[7]))) * inverse_sum,
-                       fma(m[10], p.z, fma(m[9], p.y, fma(m[8], p.x, m[11]))) * inverse_sum};
+          return vec3v{fma(m[2], p.z, fma(m[1], p.y, fma(m[0], p.x, m[3]))), fma(m[6], p.z, fma(m[5], p.y, fma(m[4], p.x, m[7]))),
+                       fma(m[10], p.z, fma(m[9], p.y, fma(m[8], p.x, m[11])))};
         },
         linear);
     for (std::size_t l = 0; l < n; ++l)
-      if (bad & (1U << l)) { copy_vertex(job, v + l); ++bad_count; }
+      if ((bad & (1U << l)) != 0U) { copy_vertex(job, v + l); ++bad_count; }
   }
   return bad_count;
 }
