@@ -17,6 +17,8 @@ dualq_headers = files(
   'dualq/elements.hpp',
   'dualq/geometry.hpp',
   'dualq/glm.hpp',
+  'dualq/glsl.hpp',
+  'dualq/glsl/dualq.glsl',
   'dualq/interpolation.hpp',
   'dualq/io.hpp',
   'dualq/matrix.hpp',

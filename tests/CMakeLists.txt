@@ -228,3 +228,6 @@ find_package(Git QUIET)
 add_test(NAME repository_self_contained
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DGIT_EXECUTABLE=${GIT_EXECUTABLE}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_self_contained.cmake)
+
+# The GLSL companion: glslangValidator and llvmpipe tests (tests/glsl/CMakeLists.txt).
+add_subdirectory(glsl)
