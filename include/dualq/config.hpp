@@ -63,6 +63,23 @@ template <class T>
 constexpr bool is_normal_square(T x) noexcept {
   return x >= std::numeric_limits<T>::min() && x <= std::numeric_limits<T>::max();
 }
+/// 2^(e/2) for the largest binary exponent e of T (2^64 in float, 2^512 in double): sums of
+/// squares up to it have square roots whose products and quotients stay far inside the range.
+template <class T>
+constexpr T comfortable_square_limit() noexcept {
+  T x = T(1);
+  for (int k = 0; k < std::numeric_limits<T>::max_exponent / 2; ++k) x *= T(2);
+  return x;
+}
+/// The cheap range check of the fast paths of norms, inverses and renormalizations: a sum of
+/// squares in [2^(−e/2), 2^(e/2)]. For |q0|² and |q1|² both in it, |q0| and |q1| lie within
+/// 2^(±e/4), so q0·q1, |q1|/|q0| and |q1|/|q0|² are finite normal numbers and the direct
+/// formulas are exact to rounding. False for 0, NaN and ∞, so the rescaled path decides those.
+template <class T>
+constexpr bool is_comfortable_square(T x) noexcept {
+  constexpr T limit = comfortable_square_limit<T>();
+  return x >= T(1) / limit && x <= limit;
+}
 /// The power of two 2^k with 2^k ≤ max|c| < 2^(k+1) (k from frexp; it never overflows, even
 /// for max|c| near the largest finite value), or 0 when every c is 0, or the non-finite value
 /// when one is ∞/NaN. Dividing by it is exact, and leaves components of size < 2.
@@ -91,6 +108,33 @@ T scaled_norm(const T (&components)[N]) noexcept {
   }
   return scale * std::sqrt(sum);
 }
+/// True for a finite x (neither ±∞ nor NaN), usable in constant expressions.
+template <class T>
+constexpr bool is_finite_value(T x) noexcept {
+  return x >= -std::numeric_limits<T>::max() && x <= std::numeric_limits<T>::max();
+}
+/// eᵅ as a factor that never over- or underflows on its own: times(x, s) = eᵅ x 2ˢ is the
+/// direct product when s = 0 and eᵅ is a normal number, and otherwise 2^(k+j+s) (e^(α − k ln 2) x′)
+/// with k = round(α/ln 2) and x = 2ʲ x′ (frexp; scalbn is exact), so zero stays zero (never
+/// ∞ · 0 = NaN) and the result is ±∞ or 0 only where eᵅ x 2ˢ itself is beyond the range.
+/// The argument reduction runs in long double (k ln 2 to a few ε of T for every k used).
+template <class T>
+struct exp_factor {
+  T alpha, value;
+  explicit exp_factor(T exponent) noexcept : alpha(exponent), value(std::exp(exponent)) {}
+  T times(T x, int s = 0) const noexcept {
+    if (s == 0 && value >= std::numeric_limits<T>::min() && value <= std::numeric_limits<T>::max()) return value * x;
+    if (std::isnan(alpha) || x == T(0)) return std::isnan(alpha) ? alpha : x;
+    constexpr long double ln2 = 0.693147180559945309417232121458176568L;
+    // Beyond ±2 (e_max − e_min + digits) ln 2 every nonzero product is already ±∞ or 0.
+    constexpr long double bound = 2.0L * (std::numeric_limits<T>::max_exponent - std::numeric_limits<T>::min_exponent + std::numeric_limits<T>::digits) * ln2;
+    const long double a = std::fmax(-bound, std::fmin(bound, static_cast<long double>(alpha)));
+    const long double k = std::nearbyint(a / ln2);
+    int j = 0;
+    const T mantissa = std::frexp(x, &j);
+    return std::scalbn(static_cast<T>(std::exp(a - k * ln2)) * mantissa, static_cast<int>(k) + j + s);
+  }
+};
 }  // namespace detail
 
 /// Machine epsilon of T, spelled out once for tolerances.
@@ -104,6 +148,14 @@ template <class T>
 constexpr T default_tolerance = std::is_same<T, float>::value ? T(3.5e-4) : T(1.5e-8);
 
 }  // namespace dualq
+
+/// Marks the out-of-line slow path of a checked function (rescaling, rare inputs): kept out of
+/// the caller's fast path so that it does not cost registers or code size there.
+#if defined(__GNUC__) || defined(__clang__)
+#define DUALQ_SLOW_PATH [[gnu::cold, gnu::noinline]]
+#else
+#define DUALQ_SLOW_PATH
+#endif
 
 #ifndef DUALQ_ASSERT
 #ifdef NDEBUG

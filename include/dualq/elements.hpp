@@ -1,14 +1,18 @@
-// dualq/elements.hpp — the geometric element types as plain data (spec 1.3).
+// dualq/elements.hpp — the geometric element types as plain data (Goldman §1.3).
 //
 // The types live here, apart from geometry.hpp, so that dual_quaternion.hpp can build
 // rotations about lines without a circular include. Their embeddings into dual
 // quaternions, incidence, measure and intersections are in geometry.hpp.
 //
-//   point  (p; m)   ↔  m O + ε p     (the point p/m; a direction when m = 0)   spec 1.3.1
-//   vector v        ↔  ε v           (a vec3<T>)                               spec 1.3.1
-//   plane  (N; d)   ↔  N + ε d O     ({x : N·x + d = 0})                       spec 1.3.2
-//   line   (v, m)   ↔  v + ε m       (Plücker: m = p × v for p on the line)    spec 1.3.3
+//   point  (p; m)   ↔  m O + ε p     (the point p/m; a direction when m = 0)   Goldman §1.3.1
+//   vector v        ↔  ε v           (a vec3<T>)                               Goldman §1.3.1
+//   plane  (N; d)   ↔  N + ε d O     ({x : N·x + d = 0})                       Goldman §1.3.2
+//   line   (v, m)   ↔  v + ε m       (Plücker: m = p × v for p on the line)    Goldman §1.3.3
 #pragma once
+
+#include <cmath>
+#include <limits>
+#include <optional>
 
 #include "vec3.hpp"
 
@@ -33,7 +37,7 @@ struct point {
 };
 
 /// The plane {x : normal · x + offset = 0}. The normal points to the positive side; the
-/// sign of (normal, offset) is the orientation (spec 1.3.2). `normal` need not be unit.
+/// sign of (normal, offset) is the orientation (Goldman §1.3.2). `normal` need not be unit.
 template <class T>
 struct plane {
   vec3<T> normal;
@@ -48,7 +52,7 @@ struct plane {
 };
 
 /// A line in Plücker coordinates (direction v, moment m = p × v for any point p on it).
-/// Valid iff v · m = 0 and (v, m) ≠ 0; v = 0 is a line at infinity (spec 1.3.3).
+/// Valid iff v · m = 0 and (v, m) ≠ 0; v = 0 is a line at infinity (Goldman §1.3.3).
 /// `direction` need not be unit; a unit line has |v| = 1.
 template <class T>
 struct line {
@@ -72,4 +76,29 @@ template <class T> constexpr bool operator!=(const plane<T>& a, const plane<T>& 
 template <class T> constexpr bool operator==(const line<T>& a, const line<T>& b) noexcept { return a.direction == b.direction && a.moment == b.moment; }
 template <class T> constexpr bool operator!=(const line<T>& a, const line<T>& b) noexcept { return !(a == b); }
 
+// ---- unit lines (Goldman, §1.3.3) --------------------------------------------------------
+/// The unit line L/|v| = (v/|v|, m/|v|), with L̂² = −1, or empty when v = 0 (a line at
+/// infinity cannot be normalized) or |v| is not finite.                          (Goldman §1.3.3)
+template <class T>
+std::optional<line<T>> try_unit_line(const line<T>& l) noexcept {
+  // Divide by an exact power of two near |v| first, so that a subnormal or huge direction
+  // still gives |v̂| = 1 to rounding; empty also when the moment m/|v| is not representable.
+  const T components[3] = {l.direction.x, l.direction.y, l.direction.z};
+  const T scale = detail::power_of_two_scale(components);
+  if (!(scale > T(0)) || !(scale <= std::numeric_limits<T>::max())) return std::nullopt;
+  const vec3<T> v = l.direction / scale, m = l.moment / scale;
+  const T n = length(v);
+  const line<T> result{v / n, m / n};
+  if (!std::isfinite(result.moment.x) || !std::isfinite(result.moment.y) || !std::isfinite(result.moment.z))
+    return std::nullopt;
+  return result;
+}
+/// The unit line L/|v| = (v/|v|, m/|v|): same line, |v| = 1, L̂² = −1.         (Goldman §1.3.3)
+/// Precondition: v ≠ 0 (asserted; yields the line unchanged if the handler returns).
+template <class T>
+line<T> unit_line(const line<T>& l) noexcept {
+  const auto result = try_unit_line(l);
+  DUALQ_ASSERT(result.has_value(), "unit_line: line at infinity (v = 0) cannot be normalized");
+  return result ? *result : l;
+}
 }  // namespace dualq

@@ -13,6 +13,7 @@
 // Composition reads as the book writes it: (b * a) applies a first, then b.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -78,30 +79,61 @@ std::optional<dual_quaternion<T>> log_of_unit(const dual_quaternion<T>& q) noexc
 ///          i.e. exp ξ = (cos x, sinc(x) a) + ε (−sinc(x) (a·b), sinc(x) b + c(x) (a·b) a)
 ///          with sinc(x) = sin x / x and c(x) = (cos x − sinc x)/x²;
 ///   a = 0: exp(ε b) = O + ε b exactly (the same formula at x = 0: sinc = 1, c = −1/3).
-/// Both coefficients use their Taylor series near 0, so exp is smooth and NaN-free for
-/// every finite ξ. A pure ξ gives a unit dual quaternion. A scalar part α + ε β (not needed
-/// for rigid motions) is central and factors out: exp(α + ε β + ξ) = eᵅ (1 + ε β) exp ξ.
+/// Both coefficients use their Taylor series near 0, so exp is smooth; away from 0 it is
+/// evaluated with u = a/|a| as (cos x, sin x · u) + ε (−sin x (u·b), (sin x/x) b + (cos x −
+/// sinc x)(u·b) u), so neither |a|² nor a·b is formed and exp is NaN-free for every finite ξ
+/// (|a| is the rescaled length). A pure ξ gives a unit dual quaternion. A scalar part α + ε β
+/// (not needed for rigid motions) is central and factors out: exp(α + ε β + ξ) =
+/// eᵅ (1 + ε β) exp ξ, with eᵅ applied per component without overflowing on its own
+/// (detail::exp_factor): a component is ±∞ only where its exact value is beyond the range.
 template <class T>
 dual_quaternion<T> exp(const dual_quaternion<T>& xi) noexcept {
   const vec3<T> a = xi.real.vector();
-  const vec3<T> b = xi.dual.vector();
-  const T x2 = length_squared(a);
-  const T x = std::sqrt(x2);
+  // The dual part is linear in b: a huge b (|b|² or a·b beyond the range) is divided by an
+  // exact power of two 2^kb first and the dual part multiplied back at the end (scalbn).
+  const T b_components[3] = {xi.dual.x, xi.dual.y, xi.dual.z};
+  const T b_scale = detail::power_of_two_scale(b_components);
+  const int kb = b_scale > detail::comfortable_square_limit<T>() && b_scale <= std::numeric_limits<T>::max() ? std::ilogb(b_scale) : 0;
+  const vec3<T> b = kb == 0 ? xi.dual.vector() : xi.dual.vector() / b_scale;
+  // |a|, taken as the largest finite value where it overflows (components near the largest
+  // finite value: the phase of such an angle is far below the resolution of T anyway).
+  const T x = std::fmin(length(a), std::numeric_limits<T>::max());
   const T cos_x = std::cos(x);
-  // sin x / x: the series 1 − x²/6 + x⁴/120 − … has a remainder below ε for x < 1e-4.
-  const T sinc = x < T(1e-4) ? T(1) - x2 / T(6) : std::sin(x) / x;
-  // (cos x − sinc x)/x² = Σ_{k≥1} (−1)ᵏ 2k/(2k+1)! x^{2k−2} = −1/3 + x²/30 − x⁴/840 + …;
-  // below 1e-2 three terms leave a remainder < 1e-17. Above it the quotient's rounding error
-  // (≈ ε/x²) is multiplied by (a·b) a, of size ≤ x² |b|, so it stays at the rounding level.
-  const T c = x < T(1e-2) ? T(-1) / T(3) + x2 * (T(1) / T(30) - x2 / T(840))
-                          : (cos_x - sinc) / x2;
-  const T ab = dot(a, b);
-  const dual_quaternion<T> pure_exp{quaternion<T>::from_parts(cos_x, sinc * a),
-                                    quaternion<T>::from_parts(-sinc * ab, sinc * b + (c * ab) * a)};
+  dual_quaternion<T> pure_exp{};
+  if (x < T(1e-2)) {
+    const T x2 = x * x;
+    // sin x / x: the series 1 − x²/6 + x⁴/120 − … has a remainder below ε for x < 1e-4.
+    const T sinc = x < T(1e-4) ? T(1) - x2 / T(6) : std::sin(x) / x;
+    // (cos x − sinc x)/x² = Σ_{k≥1} (−1)ᵏ 2k/(2k+1)! x^{2k−2} = −1/3 + x²/30 − x⁴/840 + …;
+    // below 1e-2 three terms leave a remainder < 1e-17.
+    const T c = T(-1) / T(3) + x2 * (T(1) / T(30) - x2 / T(840));
+    const T ab = dot(a, b);
+    pure_exp = {quaternion<T>::from_parts(cos_x, sinc * a),
+                quaternion<T>::from_parts(-sinc * ab, sinc * b + (c * ab) * a)};
+  } else {
+    // The same formula with a = x u: sinc · a = sin x · u, sinc (a·b) = sin x (u·b),
+    // c (a·b) a = (cos x − sinc x)(u·b) u. The rounding error of cos x − sinc x (≈ ε) is
+    // multiplied by (u·b) u, of size ≤ |b|, so it stays at the rounding level.
+    const T sin_x = std::sin(x);
+    const auto unit = try_normalize(a);  // rescaled: unit even where |a| overflows
+    const vec3<T> u = unit ? *unit : a;   // (a NaN input stays NaN, no assertion)
+    const T ub = dot(u, b);
+    pure_exp = {quaternion<T>::from_parts(cos_x, sin_x * u),
+                quaternion<T>::from_parts(-sin_x * ub, (sin_x / x) * b + ((cos_x - sin_x / x) * ub) * u)};
+  }
   const T alpha = xi.real.w, beta = xi.dual.w;
-  if (alpha == T(0) && beta == T(0)) return pure_exp;
-  const T e = std::exp(alpha);
-  return dual_number<T>{e, e * beta} * pure_exp;
+  if (alpha == T(0) && beta == T(0)) {
+    if (kb != 0) pure_exp.dual = detail::scaled_by_power_of_two(pure_exp.dual, kb);
+    return pure_exp;
+  }
+  // eᵅ (1 + ε β) exp ξ: the dual part eᵅ (2^kb d′ + β p0) is formed as eᵅ 2ᵏ (2^(kb−k) d′ +
+  // (β/2ᵏ) p0) with 2ᵏ above both terms, so the sum cannot overflow before eᵅ is applied.
+  const int k = beta != T(0) && std::isfinite(beta) ? std::max(kb, std::ilogb(beta) + 1) : kb;
+  const detail::exp_factor<T> e(alpha);
+  const quaternion<T> p0 = pure_exp.real;
+  const quaternion<T> p1 = detail::scaled_by_power_of_two(pure_exp.dual, kb - k) + std::scalbn(beta, -k) * p0;
+  return {{e.times(p0.w), e.times(p0.x), e.times(p0.y), e.times(p0.z)},
+          {e.times(p1.w, k), e.times(p1.x, k), e.times(p1.y, k), e.times(p1.z, k)}};
 }
 
 // ---- log (spec 1.6.2) ----------------------------------------------------------------------
@@ -160,13 +192,16 @@ dual_quaternion<T> log(const dual_quaternion<T>& q) noexcept {
 ///   q̂ᵗ = cos(tθ̂/2) + sin(tθ̂/2) L̂ — the same axis, t θ and t d;  q̂ᵃ q̂ᵇ = q̂^{a+b};
 ///   (O + ε t/2)^s = O + ε s t/2 (pure translations scale);  q̂⁰ = O exactly.
 /// t outside [0, 1] extrapolates along the same screw. Empty where try_log is: q0 = 0, and the
-/// turn by 2π −O − ε t/2, whose powers are ambiguous (spec Appendix A).
+/// turn by 2π −O − ε t/2, whose powers are ambiguous (spec Appendix A); empty also where q̂ᵗ
+/// is not representable (|q0|ᵗ beyond the range of T, or t not finite).
 template <class T>
 std::optional<dual_quaternion<T>> try_pow(const dual_quaternion<T>& q,
                                           detail::interpolation_parameter_t<T> t) noexcept {
   const auto l = try_log(q);
   if (!l) return std::nullopt;
-  return exp(t * *l);
+  const dual_quaternion<T> result = exp(t * *l);
+  if (!detail::is_finite(result)) return std::nullopt;  // |q̂|ᵗ beyond the range, or t not finite
+  return result;
 }
 
 /// q̂ᵗ = exp(t log q̂) (see try_pow). Precondition: as log (asserted; yields the identity if
@@ -248,21 +283,42 @@ dual_quaternion<T> sclerp(const dual_quaternion<T>& a, const dual_quaternion<T>&
 
 // ---- dual quaternion linear blending (spec 1.6.3, DLB) -------------------------------------
 
-/// Dual quaternion linear blending (Kavan et al.; spec 1.6.3, 1.5.2) of `count` unit dual
-/// quaternions with real weights:
-///   blend = normalize(Σ wᵢ q̂ᵢ),  each q̂ᵢ replaced by −q̂ᵢ when q̂ᵢ.q0 · q̂₀.q0 < 0,
-/// i.e. sign-aligned to the first input, then renormalized (q̂/|q̂|, spec 1.5.2), so the result
-/// is a rigid motion. The weights need not sum to 1. Pure translations blend linearly; two
-/// screws about one axis with weights (1−t, t) give ScLERP at t = 0, ½, 1. Empty when the
-/// real part of the sum is zero (e.g. count = 0, all weights 0, or opposite rotations that
-/// cancel).
+namespace detail {
+/// The index of the dominant influence of a blend: the largest |weight|, the first of equal
+/// ones; `count` when every weight is zero (or NaN). Blends align signs to this input, so a
+/// zero-weight slot (skinning data pads with them) never decides the hemisphere.
+template <class T>
+std::size_t dominant_influence(const T* weights, std::size_t count) noexcept {
+  std::size_t dominant = count;
+  T largest = T(0);
+  for (std::size_t i = 0; i < count; ++i) {
+    const T magnitude = std::fabs(weights[i]);
+    const bool larger = magnitude > largest;  // selects, not a branch: random weights would mispredict it
+    largest = larger ? magnitude : largest;
+    dominant = larger ? i : dominant;
+  }
+  return dominant;
+}
+}  // namespace detail
+
+/// Dual quaternion linear blending (Kavan et al.; Goldman, §1.6.3, §1.5.2) of `count` unit
+/// dual quaternions with real weights:
+///   blend = normalize(Σ wᵢ q̂ᵢ),  each q̂ᵢ replaced by −q̂ᵢ when q̂ᵢ.q0 · q̂ₖ.q0 < 0,
+/// i.e. sign-aligned to the dominant influence q̂ₖ (the largest |wᵢ|, the first of equal ones),
+/// then renormalized (q̂/|q̂|, §1.5.2), so the result is a rigid motion. Inputs of weight 0 are
+/// ignored entirely: they neither choose the signs nor enter the sum. The weights need not sum
+/// to 1. Pure translations blend linearly; two screws about one axis with weights (1−t, t)
+/// give ScLERP at t = 0, ½, 1. Empty when the real part of the sum is zero (e.g. count = 0,
+/// all weights 0, or opposite rotations that cancel).
 template <class T>
 std::optional<dual_quaternion<T>> try_blend(const dual_quaternion<T>* dqs, const T* weights,
                                             std::size_t count) noexcept {
-  if (count == 0) return std::nullopt;
-  const quaternion<T> reference = dqs[0].real;
-  dual_quaternion<T> sum = weights[0] * dqs[0];
-  for (std::size_t i = 1; i < count; ++i) {
+  const std::size_t dominant = detail::dominant_influence(weights, count);
+  if (dominant == count) return std::nullopt;
+  const quaternion<T> reference = dqs[dominant].real;
+  dual_quaternion<T> sum = dual_quaternion<T>::zero();
+  for (std::size_t i = 0; i < count; ++i) {
+    if (weights[i] == T(0)) continue;
     const dual_quaternion<T>& q = dqs[i];
     const T w = dot(q.real, reference) < T(0) ? -weights[i] : weights[i];
     sum.real += w * q.real;

@@ -36,13 +36,15 @@ struct quaternion {
 
   /// The rotation by `angle` (radians, right-hand rule) about `axis` through the origin:
   ///   R = cos(θ/2) O + sin(θ/2) u,  u = axis/|axis|                            (spec 1.2.1)
-  /// Precondition: axis ≠ 0 (asserted; yields the identity if the handler returns).
+  /// Precondition: axis ≠ 0 and finite (asserted; yields the identity if the handler returns).
   static quaternion rotation(T angle, const vec3<T>& axis) noexcept {
-    const T n = length(axis);
-    DUALQ_ASSERT(n > T(0), "quaternion::rotation: zero axis");
-    if (!(n > T(0))) return identity();
-    const T s = std::sin(angle / T(2)) / n;
-    return {std::cos(angle / T(2)), s * axis.x, s * axis.y, s * axis.z};
+    // u = axis/|axis| rescaled (try_normalize): unit for subnormal axes, where sin/|axis|
+    // would overflow, and for huge ones, where |axis| itself would.
+    const auto u = try_normalize(axis);
+    DUALQ_ASSERT(u.has_value(), "quaternion::rotation: zero axis");
+    if (!u) return identity();
+    const T s = std::sin(angle / T(2));
+    return {std::cos(angle / T(2)), s * u->x, s * u->y, s * u->z};
   }
 
   constexpr quaternion& operator+=(const quaternion& b) noexcept { w += b.w; x += b.x; y += b.y; z += b.z; return *this; }
@@ -92,6 +94,8 @@ T norm(const quaternion<T>& q) noexcept {
 }
 
 namespace detail {
+/// Whether every component of q is finite.
+template <class T> bool is_finite(const quaternion<T>& q) noexcept { return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z); }
 /// q*/|q|² through q = s q′ with s an exact power of two: q⁻¹ = q′*/(s |q′|²). Empty for
 /// q = 0, a non-finite q, or an inverse that is not representable.
 template <class T>
@@ -101,8 +105,7 @@ std::optional<quaternion<T>> rescaled_inverse(const quaternion<T>& q) noexcept {
   if (!(scale > T(0)) || !(scale <= std::numeric_limits<T>::max())) return std::nullopt;
   const quaternion<T> unit_sized = q / scale;
   const quaternion<T> result = conjugate(unit_sized) / (scale * dot(unit_sized, unit_sized));
-  if (!std::isfinite(result.w) || !std::isfinite(result.x) || !std::isfinite(result.y) || !std::isfinite(result.z))
-    return std::nullopt;
+  if (!is_finite(result)) return std::nullopt;
   return result;
 }
 }  // namespace detail
@@ -162,13 +165,23 @@ constexpr vec3<T> rotate(const quaternion<T>& q, const vec3<T>& v) noexcept {
 // ---- exp, log, pow, slerp (spec 1.6.1) ----------------------------------------------------
 
 /// exp(m O + v) = eᵐ (cos|v| O + sin|v| v/|v|); exact power series, stable as |v| → 0.
+/// NaN-free for every finite q: |v| is the rescaled length (no overflow of |v|²), and eᵐ
+/// multiplies each component without overflowing on its own (detail::exp_factor), so a
+/// component is ±∞ only where its exact value is beyond the range of T.
 template <class T>
 quaternion<T> exp(const quaternion<T>& q) noexcept {
-  const T angle = length(q.vector());
-  const T e = std::exp(q.w);
-  // sin(a)/a, with its Taylor series where the quotient loses accuracy.
-  const T sinc = angle < T(1e-4) ? T(1) - angle * angle / T(6) : std::sin(angle) / angle;
-  return quaternion<T>::from_parts(e * std::cos(angle), (e * sinc) * q.vector());
+  // |v|, taken as the largest finite value where it overflows (components near the largest
+  // finite value: the phase of such an angle is far below the resolution of T anyway).
+  const T angle = std::fmin(length(q.vector()), std::numeric_limits<T>::max());
+  const detail::exp_factor<T> e(q.w);
+  if (angle < T(1e-4)) {  // sin(a)/a by its Taylor series, where the quotient loses accuracy
+    const T sinc = T(1) - angle * angle / T(6);
+    return {e.times(std::cos(angle)), e.times(sinc * q.x), e.times(sinc * q.y), e.times(sinc * q.z)};
+  }
+  const auto unit = try_normalize(q.vector());  // rescaled: unit even where |v| overflows
+  const vec3<T> u = unit ? *unit : q.vector();   // (a NaN input stays NaN, no assertion)
+  const T s = std::sin(angle);
+  return {e.times(std::cos(angle)), e.times(s * u.x), e.times(s * u.y), e.times(s * u.z)};
 }
 
 /// log q = log|q| O + atan2(|v|, m) v/|v|, empty when q = 0 or q is a negative real
@@ -176,13 +189,22 @@ quaternion<T> exp(const quaternion<T>& q) noexcept {
 template <class T>
 std::optional<quaternion<T>> try_log(const quaternion<T>& q) noexcept {
   const T n = norm(q);
-  if (!(n > T(0)) || !std::isfinite(n)) return std::nullopt;
+  if (!(n > T(0)) || !detail::is_finite(q)) return std::nullopt;
+  // log|q|; where |q| itself overflows (components near the largest finite value), as
+  // log|q/2ᵏ| + k log 2 with the exact power of two 2ᵏ ≤ max|qᵢ|.
+  T log_norm = std::log(n);
+  if (!std::isfinite(n)) {
+    const T components[4] = {q.w, q.x, q.y, q.z};
+    const T scale = detail::power_of_two_scale(components);
+    log_norm = std::log(norm(q / scale)) + std::log(scale);
+  }
   const T vector_length = length(q.vector());
   if (vector_length == T(0) && q.w < T(0)) return std::nullopt;
   const T angle = std::atan2(vector_length, q.w);
-  // angle / |v|, continuous as |v| → 0 with m > 0, where it tends to 1/m.
-  const T scale = vector_length > T(0) ? angle / vector_length : T(1) / q.w;
-  return quaternion<T>::from_parts(std::log(n), scale * q.vector());
+  // angle · v/|v| (|vᵢ/|v|| ≤ 1, so a subnormal |v| cannot overflow it), and 0 for v = 0,
+  // continuous as |v| → 0 with m > 0.
+  const vec3<T> vector_part = vector_length > T(0) ? angle * (q.vector() / vector_length) : vec3<T>::zero();
+  return quaternion<T>::from_parts(log_norm, vector_part);
 }
 /// log q = log|q| O + atan2(|v|, m) v/|v|. Precondition: q is neither 0 nor a negative
 /// real (asserted; yields 0 if the handler returns).
@@ -193,12 +215,15 @@ quaternion<T> log(const quaternion<T>& q) noexcept {
   return result ? *result : quaternion<T>::zero();
 }
 
-/// qᵗ = exp(t log q), empty where log is.
+/// qᵗ = exp(t log q), empty where log is and where qᵗ is not representable (|q|ᵗ beyond the
+/// range of T, or t not finite).
 template <class T>
 std::optional<quaternion<T>> try_pow(const quaternion<T>& q, detail::non_deduced_t<T> t) noexcept {
   const auto l = try_log(q);
   if (!l) return std::nullopt;
-  return exp(t * *l);
+  const quaternion<T> result = exp(t * *l);
+  if (!detail::is_finite(result)) return std::nullopt;
+  return result;
 }
 /// qᵗ = exp(t log q); for a unit q = cos(θ/2) + sin(θ/2)u it is cos(tθ/2) + sin(tθ/2)u.
 /// Precondition: as log (asserted; yields the identity if the handler returns).
@@ -211,15 +236,22 @@ quaternion<T> pow(const quaternion<T>& q, detail::non_deduced_t<T> t) noexcept {
 
 /// Spherical linear interpolation of unit quaternions on the shortest arc (spec 1.6.1):
 ///   slerp(p, q; t) = sin((1−t)φ)/sin φ · p + sin(tφ)/sin φ · q,  cos φ = p·q,
-/// with q replaced by −q when p·q < 0, and normalized lerp when φ < 1e-9 (sin φ/φ = 1 to
-/// double precision there). t outside [0, 1] extrapolates along the same great circle.
-/// Precondition: p, q unit.
+/// with q replaced by −q when p·q < 0, and the normalized lerp p + t (q − p) when φ < 1e-9
+/// (sin φ/φ = 1 to double precision there; written so that slerp(p, p; t) = p exactly for
+/// every t, where (1 − t) p + t p would cancel catastrophically for large t). t outside
+/// [0, 1] extrapolates along the same great circle; a NaN t gives NaN components (no
+/// assertion). Precondition: p, q unit.
 template <class T>
 quaternion<T> slerp(const quaternion<T>& p, quaternion<T> q, detail::non_deduced_t<T> t) noexcept {
   if (dot(p, q) < T(0)) q = -q;
   // φ = 2 atan2(|p − q|, |p + q|) is accurate for every φ, unlike acos(p·q) near 0.
   const T phi = T(2) * std::atan2(norm(p - q), norm(p + q));
-  if (phi < T(1e-9)) return normalize((T(1) - t) * p + t * q);
+  if (phi < T(1e-9)) {
+    // |p + t (q − p)| ≥ 1 for unit p, q and every real t: only a non-finite t makes it fail.
+    const quaternion<T> lerp = p + t * (q - p);
+    const auto unit = try_normalize(lerp);
+    return unit ? *unit : lerp;
+  }
   const T s = std::sin(phi);
   return (std::sin((T(1) - t) * phi) / s) * p + (std::sin(t * phi) / s) * q;
 }

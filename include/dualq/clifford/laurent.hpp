@@ -1,5 +1,5 @@
 // dualq/clifford/laurent.hpp — truncated Laurent polynomials in an infinitesimal ε
-// (spec Part II ch. 3 §1 "Coefficient ring", and "ε-bookkeeping").
+// (Goldman Part II ch. 3 §1 "Coefficient ring", and "ε-bookkeeping").
 //
 // The point model of Clifford algebra squares e0 to 1/ε, where ε is an infinitesimal: a
 // number that is not zero but smaller than every positive real. Its coefficients are
@@ -16,7 +16,7 @@
 //
 //   * ABOVE Hi the product is truncated: terms ε^k, k > Hi, are dropped. This is the ring
 //     R[ε, ε⁻¹] modulo ε^{Hi+1}, it is exact for everything of order ≤ Hi, and it is what
-//     the spec's ε-bookkeeping analysis shows to be harmless (infinitesimal terms never
+//     the ε-bookkeeping analysis of docs/infinitesimal.md shows to be harmless (infinitesimal terms never
 //     re-enter the standard part of a sandwich, a wedge or a duality).
 //   * BELOW Lo nothing may be dropped: a term ε^k, k < Lo, is an infinite quantity of higher
 //     order than the window can hold, and dropping it would silently change a finite
@@ -225,7 +225,7 @@ class laurent {
   /// a·b·ε^shift, with the whole product formed before it is shifted and truncated: so a term
   /// that a plain product would truncate above ε^Hi is kept when the shift brings it back into
   /// the window. The point model contracts e0² = 1/ε this way (shift −1), which makes rotors
-  /// work in the narrow window [0, 1] (spec II 3, ε-bookkeeping). Precondition: as for `*`,
+  /// work in the narrow window [0, 1] (Goldman Part II §3, ε-bookkeeping). Precondition: as for `*`,
   /// no nonzero term below ε^Lo (asserted; if the handler returns, it is dropped and flagged).
   friend constexpr laurent multiply_shifted(const laurent& a, const laurent& b, int shift) noexcept {
     bool lost = false;
@@ -298,7 +298,8 @@ constexpr std::optional<laurent<T, Lo2, Hi2>> try_window_cast(const laurent<T, L
 ///   b_0 = 1/a_0,  b_j = −(Σ_{i=1}^{j} a_i b_{j−i}) / a_0,
 /// and its coefficients up to ε^Hi need those of x up to ε^{Hi+2v}. So it exists exactly
 /// when x ≠ 0, v ≤ 0 (x is finite-nonzero in standard part, or infinite) and nothing was
-/// lost; an infinitesimal x (v > 0) has an infinite inverse whose terms are unknown.
+/// lost; an infinitesimal x (v > 0) has an infinite inverse whose terms are unknown. Empty
+/// also when a coefficient of the inverse is not representable (1/a_0 for a_0 = denorm_min).
 /// Example: 1/(1 + d²ε) = 1 − d²ε + d⁴ε² − … (the reflection versor, spec ch. 3 §3).
 template <class T, int Lo, int Hi>
 constexpr std::optional<laurent<T, Lo, Hi>> try_inverse(const laurent<T, Lo, Hi>& x) noexcept {
@@ -313,6 +314,7 @@ constexpr std::optional<laurent<T, Lo, Hi>> try_inverse(const laurent<T, Lo, Hi>
     T s = (j == 0) ? T(1) : T(0);
     for (int i = 1; i <= j; ++i) s -= x.coefficient(v + i) * b[j - i];
     b[j] = s / a0;
+    if (!dualq::detail::is_finite_value(b[j])) return std::nullopt;  // e.g. 1/denorm_min
     r.set_coefficient(j - v, b[j]);
   }
   return r;
