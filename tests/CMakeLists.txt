@@ -212,6 +212,16 @@ add_executable(drift_report support/drift_report.cpp)
 target_include_directories(drift_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(drift_report PRIVATE dualq::dualq dualq_warnings glm::glm)
 
+# The real-character tests (test_character.cpp) load Debian's assimp-testmodels with assimp,
+# through the example's loader (examples/character/asset.hpp). assimp is required: a missing
+# loader must be a configure error, never a silently skipped test (scripts/install-dependencies
+# installs libassimp-dev and assimp-testmodels).
+find_package(assimp REQUIRED)
+if(NOT EXISTS /usr/share/assimp/models/X/BCN_Epileptic.X)
+  message(FATAL_ERROR "test_character needs Debian's assimp-testmodels (/usr/share/assimp/models); run scripts/install-dependencies")
+endif()
+target_link_libraries(test_character PRIVATE assimp::assimp)
+
 # The repository stands on its own: no tracked file may name a path outside it or the planning
 # documents it was written from (the patterns are in the script). Needs git; fails without it.
 find_package(Git QUIET)
