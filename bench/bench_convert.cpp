@@ -2,7 +2,7 @@
 //
 //   to_mat4_1024/<T>/*     1024 unit dual quaternions to 4x4 matrices
 //     glm_mat3x4_cast        GLM's own dualquat → matrix (glm::mat3x4_cast), widened to a mat4
-//     dualq_to_mat4          to_mat4(q) (convert.hpp, spec 1.9.2)
+//     dualq_to_mat4          to_mat4(q) (convert.hpp, Goldman §1.9.2)
 //   from_mat4_1024/<T>/*   1024 rigid 4x4 matrices to unit dual quaternions
 //     glm_dualquat_cast      GLM's own matrix → dualquat (glm::dualquat_cast of the 3x4 rows),
 //                            no rigidity check

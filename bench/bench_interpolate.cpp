@@ -1,12 +1,12 @@
 // bench/bench_interpolate.cpp — interpolating and blending rigid motions: dualq against GLM.
 //
 //   sclerp_256/<T>/*   256 interpolations out[i] = interpolate(a[i], b[i], t[i]); the inputs
-//                      include the edge cases of spec 1.6 (identical ends, b = −a, pure
+//                      include the edge cases of Goldman §1.6 (identical ends, b = −a, pure
 //                      translations, a relative half turn, a relative turn of 1e-6 rad,
 //                      t = 0 and t = 1)
 //     glm_matrix_route   the ends as glm::mat4: decompose (quat_cast of the 3x3 block, the
 //                        translation column) → slerp + lerp → recompose (mat4_cast)
-//     dualq_sclerp       sclerp(a, b, t) (interpolation.hpp, spec 1.6.3)
+//     dualq_sclerp       sclerp(a, b, t) (interpolation.hpp, Goldman §1.6.3)
 //     dualq_batch        sclerp(batch a, batch b, t[lanes]) (batch.hpp): the same interpolations
 //                        lane-wise, 16 floats / 8 doubles per batch (inputs stored as batches)
 //     Both take the shortest arc and give the same rotation; the translations differ by

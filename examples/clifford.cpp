@@ -1,4 +1,4 @@
-// examples/clifford.cpp — one motion, three algebras (spec Part I, Part II ch. 2 and 3).
+// examples/clifford.cpp — one motion, three algebras (Goldman Part I, Part II ch. 2 and 3).
 //
 // The same screw motion and the same reflection applied to a point, a vector, a plane and a
 // line in

@@ -141,7 +141,7 @@ TEMPLATE_TEST_CASE("1.1 dual-number domain errors are reported, never NaN", "[ac
   using D = dualq::dual_number<T>;
   {
     assertion_probe probe;
-    const D r = dualq::sqrt(D{T(0), T(1)});  // spec: sqrt undefined at a = 0
+    const D r = dualq::sqrt(D{T(0), T(1)});  // sqrt is undefined at a = 0 (Goldman §1.1)
     CHECK(probe.failures() == assertion_probe::expected(1));
     CHECK(finite(r));
   }
@@ -701,7 +701,7 @@ TEMPLATE_TEST_CASE("1.7 perspective degenerate cases: vanishing plane, P = E, ey
     CHECK(probe.failures() == 0);
   }
   {
-    // P = E: the perspective image is the zero vector; spec: "detect it and return an error"
+    // P = E: the perspective image is the zero vector; the error policy: detect it and report it
     assertion_probe probe;
     const auto proj = dualq::perspective<T>::projection(eye, screen);
     const dualq::point<T> y = proj.apply(dualq::point<T>{eye});
@@ -1249,7 +1249,7 @@ TEMPLATE_TEST_CASE("point model has the plane model's names: rotor, motor, to/fr
   CHECK(near(dualq::from_screw(sp), ev::mot_screw + 2, tol));
 }
 
-TEMPLATE_TEST_CASE("more spec statements: mass-point distances, translation blending, wedge incidences", "[acceptance][1.3][1.6][II.2][II.3]", float, double) {
+TEMPLATE_TEST_CASE("more statements of the book: mass-point distances, translation blending, wedge incidences", "[acceptance][1.3][1.6][II.2][II.3]", float, double) {
   using T = TestType;
   using DQ = dualq::dual_quaternion<T>;
   const T tol = tolerance<T>(64 * 16);  // a few dozen roundings of values ≤ 8
@@ -1287,7 +1287,7 @@ TEMPLATE_TEST_CASE("more spec statements: mass-point distances, translation blen
 // =====================================================================================
 // The error-policy list (README "Errors"): each fast path asserts, each checked twin is empty
 // =====================================================================================
-TEMPLATE_TEST_CASE("spec 'throw' cases assert in the fast path and return finite fallbacks", "[acceptance][appendix-A]", float, double) {
+TEMPLATE_TEST_CASE("error-policy cases assert in the fast path and return finite fallbacks", "[acceptance][appendix-A]", float, double) {
   using T = TestType;
   using DQ = dualq::dual_quaternion<T>;
   using D = dualq::dual_number<T>;

@@ -162,7 +162,7 @@ TEMPLATE_TEST_CASE("batch: transform_points equals the point sandwich and GLM", 
     for (std::size_t i = 0; i < batch_lanes<T>; ++i) {
       const vec3<T> p = points.lane(i);
       CHECK(close(moved.lane(i), glm_apply(q[i], p), tol));
-      // The sandwich q (O + ε p) q† (spec 1.4.1), written out with the library's products.
+      // The sandwich q (O + ε p) q† (Goldman §1.4.1), written out with the library's products.
       const dual_quaternion<T> x{quaternion<T>::identity(), quaternion<T>::pure(p)};
       const auto y = q[i] * x * combined_conjugate(q[i]);
       CHECK(close(moved.lane(i), y.dual.vector() / y.real.w, tol));

@@ -1,4 +1,4 @@
-// Tests of dualq/convert.hpp (spec 1.9.2): dual quaternion ↔ 4x4 matrix against matrices
+// Tests of dualq/convert.hpp (Goldman §1.9.2): dual quaternion ↔ 4x4 matrix against matrices
 // built by GLM (glm::translate, glm::rotate, glm::mat4_cast), round trips up to sign with
 // 180° rotations, rejection of non-rigid matrices, the plane (M^{−T}) and 6x6 Plücker line
 // matrices, and agreement with GLM's own dual quaternion conversions.
@@ -78,7 +78,7 @@ TEMPLATE_TEST_CASE("to_mat4 is the GLM matrix of the motion", "[convert][glm]", 
   }
 }
 
-TEMPLATE_TEST_CASE("the columns of to_mat4 are the images of the basis vectors and of O (spec 1.9.2)", "[convert]", float, double) {
+TEMPLATE_TEST_CASE("the columns of to_mat4 are the images of the basis vectors and of O (Goldman §1.9.2)", "[convert]", float, double) {
   using T = TestType;
   random_source<T> rng(103);
   const T tol = T(32) * epsilon<T> * T(8);  // entries ≤ 8.7

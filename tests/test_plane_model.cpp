@@ -48,7 +48,7 @@ mv<T> random_mv(random_source<T>& rng, T range = T(1)) {
   return r;
 }
 
-// ---- dual-quaternion twins, written from spec Part I -------------------------------------
+// ---- dual-quaternion twins, written from Goldman Part I -------------------------------------
 /// q X q† (points, vectors, planes; Goldman §1.4.1)
 template <class T> dual_quaternion<T> dq_point_sandwich(const dual_quaternion<T>& q, const dual_quaternion<T>& x) { return q * x * combined_conjugate(q); }
 /// q L q* (lines; Goldman §1.4.1)
@@ -554,7 +554,7 @@ TEMPLATE_TEST_CASE("plane model builders take dualq's element types, and motor t
     const dualq::line<T> l = rng.any_line();
     const vec3<T> p = rng.vector(T(5));
     const T mass = rng.uniform(T(0.5), T(2));
-    // The coefficient patterns of spec II §5–6, written out independently of embed().
+    // The coefficient patterns of Goldman Part II §5–6, written out independently of embed().
     const mv<T> plane_x = pm::plane(a);
     CHECK(plane_x[bl::e0] == a.offset);
     CHECK(plane_x[bl::e1] == a.normal.x);

@@ -6,7 +6,7 @@
 // embed / extract maps of geometry.hpp), direct coordinate geometry (Cramer's rule, ray–plane
 // intersection), the same computation in a wider ε-window [−3, +3] without truncation, and a
 // genuine Cl(4,0) with e0 = f0/√ε for finite ε (the engine with plain double coefficients),
-// which converges to the standard parts at rate O(ε) (spec N05).
+// which converges to the standard parts at rate O(ε).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -83,7 +83,7 @@ mv<T> narrow(const clifford::multivector<laurent<T, Lo, Hi>, pm::metric>& x) {
 }
 
 /// The genuine Cl(4,0) in the basis e0 = f0/√ε for a finite ε = 10^−K: e0² = 1/ε = 10^K,
-/// with plain double coefficients (spec N05).
+/// with plain double coefficients.
 template <int K>
 struct finite_epsilon_metric {
   static constexpr int dimension = 4;

@@ -15,7 +15,7 @@
 using namespace dualq;
 using dualq::test::close;
 
-TEMPLATE_TEST_CASE("vec3 products and the cross-product identities (spec appendix X01)", "[vec3]", float, double) {
+TEMPLATE_TEST_CASE("vec3 products and the cross-product identities (Goldman, appendix)", "[vec3]", float, double) {
   using T = TestType;
   dualq::test::random_source<T> rng(401);
   const T tol = 32 * epsilon<T>;  // triple products of values ≤ 1

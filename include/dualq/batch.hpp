@@ -11,13 +11,13 @@
 // intrinsics are the square roots of normalize(batch) on x86 (see detail::sqrt_vector).
 //
 //   batch<T, N>          N dual quaternions, SoA; N = batch_lanes<T> (16 floats / 8 doubles)
-//   p * q                lane-wise product (spec 1.1), applies q first, then p
+//   p * q                lane-wise product (Goldman §1.1), applies q first, then p
 //   normalize(q)         lane-wise renormalization restoring |q0| = 1 and q0·q1 = 0 (1.5.2)
 //   vec3_batch<T, N>     N 3-vectors / points, SoA
-//   transform_points(q, p)   lane i of q moves point i of p: R p + t (spec 1.4.1)
+//   transform_points(q, p)   lane i of q moves point i of p: R p + t (Goldman §1.4.1)
 //   affine_motion<T>     x ↦ R x + t as a 3x4 matrix, built once from a unit q̂
 //   transform_points(q, in, out, count)   one motion applied to many points
-//   sclerp(a, b, t), pow(q, t)   lane-wise ScLERP and powers (spec 1.6.2, 1.6.3) on dualq's
+//   sclerp(a, b, t), pow(q, t)   lane-wise ScLERP and powers (Goldman §1.6.2, 1.6.3) on dualq's
 //                        own sin/cos and atan2 kernels (elementary.hpp), one t per lane or
 //                        one for all
 //
@@ -143,7 +143,7 @@ namespace detail {
 // quaternion, each of type V = T for one lane or a vector of lanes; the kernels below are
 // written once for both.
 
-/// The Hamilton product (spec 1.2.1), same expression order as operator*(quaternion, quaternion).
+/// The Hamilton product (Goldman §1.2.1), same expression order as operator*(quaternion, quaternion).
 template <class V>
 constexpr void hamilton(const V& aw, const V& ax, const V& ay, const V& az, const V& bw, const V& bx,
                         const V& by, const V& bz, V& w, V& x, V& y, V& z) noexcept {
@@ -153,7 +153,7 @@ constexpr void hamilton(const V& aw, const V& ax, const V& ay, const V& az, cons
   z = aw * bz + ax * by - ay * bx + az * bw;
 }
 
-/// p q = p0 q0 + ε (p0 q1 + p1 q0)  (spec 1.1)
+/// p q = p0 q0 + ε (p0 q1 + p1 q0)  (Goldman §1.1)
 template <class V>
 constexpr dual_quaternion_values<V> product(const dual_quaternion_values<V>& p,
                                             const dual_quaternion_values<V>& q) noexcept {
@@ -269,7 +269,7 @@ inline V sqrt_vector(const V& v) noexcept {
   return r;
 }
 
-/// The renormalization kernel (spec 1.5.2) given n2 = |q0|² and d = q0·q1, for V = T or a chunk:
+/// The renormalization kernel (Goldman §1.5.2) given n2 = |q0|² and d = q0·q1, for V = T or a chunk:
 ///   n̂ = q0/|q0| + ε (q1 − (d/|q0|²) q0)/|q0|.
 template <class V>
 inline dual_quaternion_values<V> renormalized(const dual_quaternion_values<V>& q, const V& inverse_n,
@@ -294,7 +294,7 @@ inline V real_dot_dual(const dual_quaternion_values<V>& q) noexcept {
 
 }  // namespace detail
 
-/// Lane-wise product (spec 1.1), written into `out`: lane i of `out` becomes p_i q_i =
+/// Lane-wise product (Goldman §1.1), written into `out`: lane i of `out` becomes p_i q_i =
 ///   p0 q0 + ε (p0 q1 + p1 q0),
 /// the motion that applies q_i first, then p_i. 88 flops per lane (48 mul + 40 add), no
 /// branches, no lane crossing. `out` may be `p` or `q` (all lanes are read before any is
@@ -378,7 +378,7 @@ batch<T, N> normalize(const batch<T, N>& q) noexcept {
   return r;
 }
 
-/// Lane-wise rigid motion of points (spec 1.4.1): lane i of the result is R_i p_i + t_i,
+/// Lane-wise rigid motion of points (Goldman §1.4.1): lane i of the result is R_i p_i + t_i,
 /// the point part of q_i (O + ε p_i) q_i†, in the closed form with q0 = (s, w) and
 /// t = 2 vec(q1 q0*):
 ///   p′ = p + 2 w × (w × p + s p) + t.
@@ -406,9 +406,9 @@ constexpr vec3_batch<T, N> transform_points(const batch<T, N>& q, const vec3_bat
 }
 
 /// The rigid motion x ↦ R x + t as a 3x4 affine matrix [R | t] (R row-major here: row r is
-/// rotation[r]), built once from a unit dual quaternion with R = rot(q0) (spec 1.2.1) and
-/// t = 2 vec(q1 q0*) (spec 1.4.1). Applying it costs 9 mul + 9 add per point against 18 mul
-/// + 15 add for the closed form (spec 1.9.1), which is why many points go through it.
+/// rotation[r]), built once from a unit dual quaternion with R = rot(q0) (Goldman §1.2.1) and
+/// t = 2 vec(q1 q0*) (Goldman §1.4.1). Applying it costs 9 mul + 9 add per point against 18 mul
+/// + 15 add for the closed form (Goldman §1.9.1), which is why many points go through it.
 template <class T>
 struct affine_motion {
   T rotation[3][3];
@@ -431,7 +431,7 @@ struct affine_motion {
   }
 };
 
-/// Moves `count` points by one unit dual quaternion: out[i] = R in[i] + t (spec 1.4.1),
+/// Moves `count` points by one unit dual quaternion: out[i] = R in[i] + t (Goldman §1.4.1),
 /// converting q once to its affine_motion and running a branch-free loop that the compiler
 /// vectorizes across points. `out` may equal `in` (in-place); other overlaps are not allowed.
 /// Precondition: q unit.
@@ -451,7 +451,7 @@ void transform_points(const dual_quaternion<T>& q, const vec3<T>* in, vec3<T>* o
   }
 }
 
-// ---- ScLERP and powers (spec 1.6.2, 1.6.3) -------------------------------------------------
+// ---- ScLERP and powers (Goldman §1.6.2, 1.6.3) -------------------------------------------------
 
 namespace detail {
 template <class V, class M>
@@ -499,7 +499,7 @@ void fill(T (&lanes)[N], T value) noexcept {
 }
 }  // namespace detail
 
-/// Lane-wise screw linear interpolation (spec 1.6.3), the batch twin of sclerp: lane i of the
+/// Lane-wise screw linear interpolation (Goldman §1.6.3), the batch twin of sclerp: lane i of the
 /// result is ScLERP(a_i, b_i; t_i) = a_i (a_i* b_i)^{t_i}, with the same shortest-path sign rule,
 /// the same evaluation from the nearer end (t = 0 gives a, t = 1 gives ±b exactly) and the
 /// same closed-form power (detail::power_of_unit) on dualq's sin/cos and atan2 kernels, so
@@ -539,11 +539,11 @@ batch<T, N> sclerp(const batch<T, N>& a, const batch<T, N>& b, detail::non_deduc
   return sclerp(a, b, lanes);
 }
 
-/// Lane-wise power q_i^{t_i} = exp(t_i log q_i) (spec 1.6.2), the batch twin of pow for unit
+/// Lane-wise power q_i^{t_i} = exp(t_i log q_i) (Goldman §1.6.2), the batch twin of pow for unit
 /// lanes: cos(tθ̂/2) + sin(tθ̂/2) L̂ in closed form (detail::power_of_unit, dualq's kernels),
 /// q⁰ = O exactly, pure translations scale, t outside [0, 1] extrapolates; lanes equal
 /// pow(q_i, t_i) up to rounding. Precondition: every lane unit and not the turn by 2π,
-/// −O − ε t/2 (whose powers are ambiguous, spec Appendix A); checked in debug builds only,
+/// −O − ε t/2 (whose powers are ambiguous, Goldman Appendix A); checked in debug builds only,
 /// where such a batch is computed lane by lane by the scalar pow (which asserts, renormalizes
 /// and yields the identity for the turn by 2π).
 template <class T, std::size_t N>

@@ -1,5 +1,5 @@
 // dualq/convert.hpp — dual quaternions ↔ 4x4 matrices, and the matrices of a rigid motion on
-// planes (4x4) and on lines (6x6 Plücker) (spec 1.9.2).
+// planes (4x4) and on lines (6x6 Plücker) (Goldman §1.9.2).
 //
 //   to_mat4(q)             [[R, t], [0, 1]],  R = to_mat3(q0),  t = 2 vec(q1 q0*)
 //   from_mat4(m)           q0 = Shepperd(R) (scalar ≥ 0),  q1 = ½ t q0;  empty if m is not rigid
@@ -26,7 +26,7 @@
 
 namespace dualq {
 
-/// The 4x4 matrix of the rigid motion x ↦ R x + t of a unit dual quaternion (spec 1.9.2):
+/// The 4x4 matrix of the rigid motion x ↦ R x + t of a unit dual quaternion (Goldman §1.9.2):
 ///   [[R, t], [0, 0, 0, 1]],  R = to_mat3(q0),  t = 2 vec(q1 q0*)
 /// Column-major like GLM: to_glm(to_mat4(q)) is glm::translate(t) * glm::mat4_cast(q0).
 /// q̂ and −q̂ give the same matrix.
@@ -80,7 +80,7 @@ DUALQ_ALWAYS_INLINE bool is_rigid(const mat4<T>& m, T tolerance = default_tolera
 }
 
 namespace detail {
-/// q0 = Shepperd(R), q1 = ½ t q0 for m = [[R, t], [0, 1]] (spec 1.9.2), no check, no
+/// q0 = Shepperd(R), q1 = ½ t q0 for m = [[R, t], [0, 1]] (Goldman §1.9.2), no check, no
 /// renormalization (unit to rounding when m is rigid to rounding).
 template <class T>
 DUALQ_ALWAYS_INLINE dual_quaternion<T> shepperd_motion(const mat4<T>& m) noexcept {
@@ -88,7 +88,7 @@ DUALQ_ALWAYS_INLINE dual_quaternion<T> shepperd_motion(const mat4<T>& m) noexcep
 }
 }  // namespace detail
 
-/// The unit dual quaternion of the rigid motion m = [[R, t], [0, 1]] (spec 1.9.2):
+/// The unit dual quaternion of the rigid motion m = [[R, t], [0, 1]] (Goldman §1.9.2):
 ///   q0 = Shepperd(R) (the representative with scalar part ≥ 0, renormalized),  q1 = ½ t q0
 /// or empty when m is not rigid within `tolerance` (see is_rigid). Round trips with to_mat4
 /// are exact up to rounding and the sign of q̂, 180° rotations included.
@@ -110,7 +110,7 @@ std::optional<dual_quaternion<T>> from_mat4(const mat4<T>& m, T tolerance = defa
 }
 
 /// The unit dual quaternion of a matrix the caller KNOWS is rigid, without the rigidity check
-/// of from_mat4 (the same formula: q0 = Shepperd(R), q1 = ½ t q0, spec 1.9.2, but without the
+/// of from_mat4 (the same formula: q0 = Shepperd(R), q1 = ½ t q0, Goldman §1.9.2, but without the
 /// renormalization of q0, which is unit to rounding for a rigid m): as cheap as GLM's
 /// unchecked dualquat_cast. For matrices of unknown origin use from_mat4.
 /// Precondition: m is rigid within the default tolerance (checked only in debug builds, by
@@ -126,7 +126,7 @@ dual_quaternion<T> from_rigid_mat4(const mat4<T>& m) noexcept {
   return detail::shepperd_motion(m);
 }
 
-/// The 4x4 matrix of the unit q̂ acting on planes (N; d) (spec 1.4.1, 1.9.2):
+/// The 4x4 matrix of the unit q̂ acting on planes (N; d) (Goldman §1.4.1, 1.9.2):
 ///   M^{−T} = [[R, 0], [−tᵀ R, 1]]   (M = to_mat4(q)),  so  (N; d) ↦ (R N; d − (R N)·t)
 /// — the same map as transform(q, plane). Precondition: q̂ unit (asserted in debug builds,
 /// as to_mat4).
@@ -143,7 +143,7 @@ mat4<T> to_plane_mat4(const dual_quaternion<T>& q) noexcept {
   return m;
 }
 
-/// The 6x6 Plücker matrix of the unit q̂ acting on lines (v; m) (spec 1.4.1, 1.9.2):
+/// The 6x6 Plücker matrix of the unit q̂ acting on lines (v; m) (Goldman §1.4.1, 1.9.2):
 ///   [[R, 0], [[t]× R, R]],  so  (v, m) ↦ (R v, R m + t × R v)
 /// — the same map as transform(q, line). Precondition: q̂ unit (asserted in debug builds).
 template <class T>

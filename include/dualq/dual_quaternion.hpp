@@ -1,4 +1,4 @@
-// dualq/dual_quaternion.hpp — dual quaternions q̂ = q0 + ε q1 (spec 1.2).
+// dualq/dual_quaternion.hpp — dual quaternions q̂ = q0 + ε q1 (Goldman §1.2).
 //
 // A dual quaternion is a pair of quaternions, or a quaternion with dual-number
 // coefficients. The product is Goldman's (1.1):
@@ -29,22 +29,22 @@ struct dual_quaternion {
   static constexpr dual_quaternion identity() noexcept { return {quaternion<T>::identity(), quaternion<T>::zero()}; }
   static constexpr dual_quaternion zero() noexcept { return {quaternion<T>::zero(), quaternion<T>::zero()}; }
 
-  /// The translation by t:  T_t = O + ε t/2                                    (spec 1.4.1)
+  /// The translation by t:  T_t = O + ε t/2                                    (Goldman §1.4.1)
   static constexpr dual_quaternion translation(const vec3<T>& t) noexcept {
     return {quaternion<T>::identity(), quaternion<T>::pure(T(0.5) * t)};
   }
   /// The rotation by `angle` about `axis` through the origin: cos(θ/2) + sin(θ/2) u, with
-  /// u = axis/|axis|                                                            (spec 1.4.1)
+  /// u = axis/|axis|                                                            (Goldman §1.4.1)
   /// Precondition: axis ≠ 0 (asserted).
   static dual_quaternion rotation(T angle, const vec3<T>& axis) noexcept {
     return {quaternion<T>::rotation(angle, axis), quaternion<T>::zero()};
   }
   /// The rotation by `angle` about the line `axis` (any position; direction need not be unit):
-  ///   T_a R T_a* = cos(θ/2) + sin(θ/2)(u + ε a × u) = cos(θ/2) + sin(θ/2) L̂     (spec 1.4.2)
+  ///   T_a R T_a* = cos(θ/2) + sin(θ/2)(u + ε a × u) = cos(θ/2) + sin(θ/2) L̂     (Goldman §1.4.2)
   /// with L̂ = (v + ε m)/|v| the unit axis line. Precondition: axis.direction ≠ 0 (asserted).
   static dual_quaternion rotation(T angle, const line<T>& axis) noexcept { return screw(angle, T(0), axis); }
   /// The screw motion: rotation by `angle` about `axis` together with a translation by
-  /// `distance` along its unit direction (they commute; spec 1.4.3, Chasles):
+  /// `distance` along its unit direction (they commute; Goldman §1.4.3, Chasles):
   ///   S = cos(θ̂/2) + sin(θ̂/2) L̂,  θ̂ = θ + ε d,  L̂ = u + ε m̂ (unit axis line)
   ///   q0 = cos(θ/2) + sin(θ/2) u,  q1 = −(d/2) sin(θ/2) + sin(θ/2) m̂ + (d/2) cos(θ/2) u
   /// Precondition: axis.direction ≠ 0, the axis finite and its unit moment representable
@@ -62,7 +62,7 @@ struct dual_quaternion {
             quaternion<T>::from_parts(-half_d * s, s * m + (half_d * c) * u)};
   }
   /// The rigid motion x ↦ R x + t (rotate first, then translate):
-  ///   T_t R = R + ε (t/2) R                                                    (spec 1.4.1)
+  ///   T_t R = R + ε (t/2) R                                                    (Goldman §1.4.1)
   /// Precondition: `rotation_part` is unit.
   static constexpr dual_quaternion from_rotation_translation(const quaternion<T>& rotation_part,
                                                             const vec3<T>& t) noexcept {
@@ -79,7 +79,7 @@ using dual_quaterniond = dual_quaternion<double>;
 using dualqf = dual_quaternion<float>;
 using dualqd = dual_quaternion<double>;
 
-// ---- algebra (spec 1.1, 1.2) ---------------------------------------------------------------
+// ---- algebra (Goldman §1.1, 1.2) ---------------------------------------------------------------
 template <class T> constexpr dual_quaternion<T> operator+(const dual_quaternion<T>& a, const dual_quaternion<T>& b) noexcept { return {a.real + b.real, a.dual + b.dual}; }
 template <class T> constexpr dual_quaternion<T> operator-(const dual_quaternion<T>& a, const dual_quaternion<T>& b) noexcept { return {a.real - b.real, a.dual - b.dual}; }
 template <class T> constexpr dual_quaternion<T> operator-(const dual_quaternion<T>& a) noexcept { return {-a.real, -a.dual}; }
@@ -105,7 +105,7 @@ template <class T> constexpr dual_quaternion<T>& operator*=(dual_quaternion<T>& 
 template <class T> constexpr bool operator==(const dual_quaternion<T>& a, const dual_quaternion<T>& b) noexcept { return a.real == b.real && a.dual == b.dual; }
 template <class T> constexpr bool operator!=(const dual_quaternion<T>& a, const dual_quaternion<T>& b) noexcept { return !(a == b); }
 
-// ---- the three conjugates (spec 1.2.2) -----------------------------------------------------
+// ---- the three conjugates (Goldman §1.2.2) -----------------------------------------------------
 /// q̂* = q0* + ε q1*: anti-automorphism, (p̂q̂)* = q̂* p̂*. Sandwiches lines; inverse of a unit q̂.
 template <class T> constexpr dual_quaternion<T> quaternion_conjugate(const dual_quaternion<T>& q) noexcept { return {conjugate(q.real), conjugate(q.dual)}; }
 /// q̂̄ = q0 − ε q1: automorphism, conj(p̂q̂) = p̂̄ q̂̄.
@@ -113,7 +113,7 @@ template <class T> constexpr dual_quaternion<T> dual_conjugate(const dual_quater
 /// q̂† = q0* − ε q1*: both at once, an anti-automorphism. Sandwiches points and planes.
 template <class T> constexpr dual_quaternion<T> combined_conjugate(const dual_quaternion<T>& q) noexcept { return {conjugate(q.real), -conjugate(q.dual)}; }
 
-// ---- dot product, norm, inverse (spec 1.2.3) -----------------------------------------------
+// ---- dot product, norm, inverse (Goldman §1.2.3) -----------------------------------------------
 /// p̂ · q̂ = (p̂ q̂* + q̂ p̂*)/2 = p0·q0 + (p0·q1 + p1·q0) ε, a dual number.
 template <class T>
 constexpr dual_number<T> dot(const dual_quaternion<T>& p, const dual_quaternion<T>& q) noexcept {
@@ -277,7 +277,7 @@ bool is_unit(const dual_quaternion<T>& q, T tolerance = default_tolerance<T>) no
   return std::fabs(dot(q.real, unit_sized)) <= tolerance * norm(unit_sized);
 }
 
-// ---- renormalization (spec 1.5.2) ----------------------------------------------------------
+// ---- renormalization (Goldman §1.5.2) ----------------------------------------------------------
 /// n̂ = q̂/|q̂| = q0/|q0| + ε (q1/|q0| − q0 (q0·q1)/|q0|³), or empty when q0 = 0, q̂ is not
 /// finite, or n̂ is not representable (a dual part |q1|/|q0| beyond the range of T). n̂ is
 /// unit, renormalization is idempotent, and n̂ moves points and planes exactly as q̂ does
@@ -301,7 +301,7 @@ dual_quaternion<T> normalize(const dual_quaternion<T>& q) noexcept {
   return result ? *result : dual_quaternion<T>::identity();
 }
 
-// ---- the parts of a rigid motion (spec 1.4.1) ----------------------------------------------
+// ---- the parts of a rigid motion (Goldman §1.4.1) ----------------------------------------------
 /// The rotation q0 of the motion x ↦ R x + t represented by the unit q̂ = T_t R.
 template <class T> constexpr quaternion<T> rotation_part(const dual_quaternion<T>& q) noexcept { return q.real; }
 /// The translation t = 2 vec(q1 q0*) of the motion x ↦ R x + t. Precondition: q̂ unit.

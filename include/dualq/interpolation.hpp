@@ -1,14 +1,14 @@
-// dualq/interpolation.hpp — screw linear interpolation and its tools (spec 1.6).
+// dualq/interpolation.hpp — screw linear interpolation and its tools (Goldman §1.6).
 //
-// A unit dual quaternion is a screw q̂ = cos(θ̂/2) + sin(θ̂/2) L̂ (θ̂ = θ + ε d, spec 1.4.3),
+// A unit dual quaternion is a screw q̂ = cos(θ̂/2) + sin(θ̂/2) L̂ (θ̂ = θ + ε d, Goldman §1.4.3),
 // so its logarithm is the pure dual quaternion (θ̂/2) L̂ and its powers turn the same axis
 // by a fraction of the angle and slide by the same fraction of the distance:
-//   log q̂ = (θ̂/2) L̂,   q̂ᵗ = exp(t log q̂) = cos(tθ̂/2) + sin(tθ̂/2) L̂          (spec 1.6.2)
-//   ScLERP(q̂0, q̂1; t) = q̂0 (q̂0* q̂1)ᵗ                                          (spec 1.6.3)
+//   log q̂ = (θ̂/2) L̂,   q̂ᵗ = exp(t log q̂) = cos(tθ̂/2) + sin(tθ̂/2) L̂          (Goldman §1.6.2)
+//   ScLERP(q̂0, q̂1; t) = q̂0 (q̂0* q̂1)ᵗ                                          (Goldman §1.6.3)
 // ScLERP moves at constant screw velocity along the screw that takes q̂0 to q̂1; every value
 // is a unit dual quaternion. blend() is Kavan's dual quaternion linear blending (DLB).
 //
-// slerp(p, q, t) for unit quaternions (spec 1.6.1) is the one in quaternion.hpp, together
+// slerp(p, q, t) for unit quaternions (Goldman §1.6.1) is the one in quaternion.hpp, together
 // with exp, log and pow of quaternions; this header makes them available as well.
 // Composition reads as the book writes it: (b * a) applies a first, then b.
 #pragma once
@@ -43,7 +43,7 @@ struct interpolation_parameter {
 template <class T>
 using interpolation_parameter_t = typename interpolation_parameter<T>::type;
 
-/// log of a q̂ taken as unit (not checked): (θ/2) u + ε ((d/2) u + (θ/2) m), spec 1.6.2.
+/// log of a q̂ taken as unit (not checked): (θ/2) u + ε ((d/2) u + (θ/2) m), Goldman §1.6.2.
 /// Empty for the rotation by 2π, q0 = −O (|vec q0| ≤ ε with scal q0 < 0).
 ///
 /// Written without dividing by sin(θ/2) alone: with w = vec q0, u = w/|w|, t/2 = vec(q1 q0*),
@@ -72,10 +72,10 @@ std::optional<dual_quaternion<T>> log_of_unit(const dual_quaternion<T>& q) noexc
 
 }  // namespace detail
 
-// ---- exp (spec 1.6.2) ----------------------------------------------------------------------
+// ---- exp (Goldman §1.6.2) ----------------------------------------------------------------------
 
 /// The exponential Σ ξᵏ/k! of a dual quaternion ξ = a + ε b (a, b the vector parts), in
-/// closed form (spec 1.6.2). With x = |a|:
+/// closed form (Goldman §1.6.2). With x = |a|:
 ///   a ≠ 0: θ/2 = |a|, u = a/|a|, d/2 = b·u, m = (b − (b·u)u)/|a|, exp ξ = cos(θ̂/2) + sin(θ̂/2) L̂,
 ///          i.e. exp ξ = (cos x, sinc(x) a) + ε (−sinc(x) (a·b), sinc(x) b + c(x) (a·b) a)
 ///          with sinc(x) = sin x / x and c(x) = (cos x − sinc x)/x²;
@@ -138,19 +138,19 @@ dual_quaternion<T> exp(const dual_quaternion<T>& xi) noexcept {
           {e.times(p1.w, k), e.times(p1.x, k), e.times(p1.y, k), e.times(p1.z, k)}};
 }
 
-// ---- log (spec 1.6.2) ----------------------------------------------------------------------
+// ---- log (Goldman §1.6.2) ----------------------------------------------------------------------
 
-/// The principal logarithm of q̂ with q0 ≠ 0 (spec 1.6.2). For a unit q̂ = cos(θ̂/2) + sin(θ̂/2) L̂
+/// The principal logarithm of q̂ with q0 ≠ 0 (Goldman §1.6.2). For a unit q̂ = cos(θ̂/2) + sin(θ̂/2) L̂
 /// (screw parameters θ ∈ [0, 2π), d, L̂ = u + ε m of to_screw):
 ///   log q̂ = (θ̂/2) L̂ = (θ/2) u + ε ((d/2) u + (θ/2) m),   exp(log q̂) = q̂,
 /// a pure dual quaternion; log(O + ε t/2) = ε t/2 (pure translation), log O = 0. It is
 /// computed without forming m, stable as θ → 0 (see detail::log_of_unit). A non-unit q̂
-/// factors as |q̂| n̂ with the central dual norm |q̂| = |q0| + ε (q0·q1)/|q0| (spec 1.5.2), and
+/// factors as |q̂| n̂ with the central dual norm |q̂| = |q0| + ε (q0·q1)/|q0| (Goldman §1.5.2), and
 /// log q̂ = log|q̂| + log n̂ = (log|q0| + ε (q0·q1)/|q0|²) + log n̂ (rounding-size scalar parts
 /// for a unit q̂). A q̂ whose |q0|² would under- or overflow is first scaled by an exact power
 /// of two (log 2ᵏ = k log 2 is added back), so every finite q0 ≠ 0, denormal ones included,
 /// has its log. Empty when q0 = 0 or is not finite, for the turn by 2π, n̂ = −O − ε t/2
-/// (|vec n0| ≤ ε, scal n0 < 0), whose axis is undetermined (spec Appendix A: negate it first),
+/// (|vec n0| ≤ ε, scal n0 < 0), whose axis is undetermined (Goldman Appendix A: negate it first),
 /// and when the result is not representable (a dual part beyond the range of T).
 template <class T>
 std::optional<dual_quaternion<T>> try_log(const dual_quaternion<T>& q) noexcept {
@@ -188,13 +188,13 @@ dual_quaternion<T> log(const dual_quaternion<T>& q) noexcept {
   return result ? *result : dual_quaternion<T>::zero();
 }
 
-// ---- pow (spec 1.6.2) ----------------------------------------------------------------------
+// ---- pow (Goldman §1.6.2) ----------------------------------------------------------------------
 
-/// q̂ᵗ = exp(t log q̂) for any real t (spec 1.6.2). For a unit q̂ with screw (θ, d, L̂):
+/// q̂ᵗ = exp(t log q̂) for any real t (Goldman §1.6.2). For a unit q̂ with screw (θ, d, L̂):
 ///   q̂ᵗ = cos(tθ̂/2) + sin(tθ̂/2) L̂ — the same axis, t θ and t d;  q̂ᵃ q̂ᵇ = q̂^{a+b};
 ///   (O + ε t/2)^s = O + ε s t/2 (pure translations scale);  q̂⁰ = O exactly.
 /// t outside [0, 1] extrapolates along the same screw. Empty where try_log is: q0 = 0, and the
-/// turn by 2π −O − ε t/2, whose powers are ambiguous (spec Appendix A); empty also where q̂ᵗ
+/// turn by 2π −O − ε t/2, whose powers are ambiguous (Goldman Appendix A); empty also where q̂ᵗ
 /// is not representable (|q0|ᵗ beyond the range of T, or t not finite).
 template <class T>
 std::optional<dual_quaternion<T>> try_pow(const dual_quaternion<T>& q,
@@ -219,7 +219,7 @@ namespace detail {
 
 /// q̂ᵗ for a q̂ taken as unit (not checked) that is not the turn by 2π (−O − ε t/2) — e.g. the
 /// relative motion of ScLERP after the sign rule, scal q0 ≥ 0 — in closed form, equal to
-/// exp(t log q̂) (spec 1.6.2) but with one atan2 and one sin/cos pair and no logarithm or
+/// exp(t log q̂) (Goldman §1.6.2) but with one atan2 and one sin/cos pair and no logarithm or
 /// exponential built. With q0 = (s, w), q1 = (s1, w1), r = |w|, φ = θ/2 = atan2(r, s),
 /// u = w/r, d/2 = u·(t/2) = s (u·w1) − s1 r:
 ///   q̂ᵗ = (cos tφ, sin tφ · u) + ε (−sin tφ · t d/2,  (sin tφ / r)(w1 − (u·w1) u) + cos tφ · t (d/2) u)
@@ -257,7 +257,7 @@ dual_quaternion<T> pow_of_unit_near(const dual_quaternion<T>& q, T t) noexcept {
   return from_values(power_of_unit(values_of(q), length(q.real.vector()), t));
 }
 
-/// ScLERP of two inputs taken as unit, with the shortest-path sign rule (spec 1.6.3).
+/// ScLERP of two inputs taken as unit, with the shortest-path sign rule (Goldman §1.6.3).
 /// Branch-free (random t and random relative signs would mispredict two branches per call):
 /// the sign is a factor ±1 and the nearer end is chosen by reference.
 template <class T>
@@ -276,9 +276,9 @@ dual_quaternion<T> sclerp_of_unit(const dual_quaternion<T>& a, const dual_quater
 
 }  // namespace detail
 
-// ---- ScLERP (spec 1.6.3) -------------------------------------------------------------------
+// ---- ScLERP (Goldman §1.6.3) -------------------------------------------------------------------
 
-/// Screw linear interpolation of the unit dual quaternions a and b (spec 1.6.3):
+/// Screw linear interpolation of the unit dual quaternions a and b (Goldman §1.6.3):
 ///   ScLERP(a, b; t) = a (a* b)ᵗ = (b a*)ᵗ a,
 /// with b replaced by −b when scal(real(a* b)) = a0·b0 < 0 (shortest path; at exactly 0, a
 /// relative rotation by π, b is kept). The motion turns about the fixed screw axis of a* b at
@@ -300,7 +300,7 @@ dual_quaternion<T> sclerp(const dual_quaternion<T>& a, const dual_quaternion<T>&
   return detail::sclerp_of_unit(*na, *nb, t);
 }
 
-// ---- dual quaternion linear blending (spec 1.6.3, DLB) -------------------------------------
+// ---- dual quaternion linear blending (Goldman §1.6.3, DLB) -------------------------------------
 
 namespace detail {
 /// The index of the dominant influence of a blend: the largest |weight|, the first of equal

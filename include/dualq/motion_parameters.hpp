@@ -168,8 +168,8 @@ twist<T> twist_of_unit(const dual_quaternion<T>& q) noexcept {
 }
 }  // namespace detail
 
-/// The exponential coordinates ξ = (θ u, θ m + d u) of the motion of the unit q̂ (spec
-/// 1.4.3, 1.6.2): twice the vector parts of log canonical_sign(q̂), so θ ∈ [0, π] and
+/// The exponential coordinates ξ = (θ u, θ m + d u) of the motion of the unit q̂ (Goldman
+/// §1.4.3, 1.6.2): twice the vector parts of log canonical_sign(q̂), so θ ∈ [0, π] and
 /// to_twist(−q̂) = to_twist(q̂) (a function of the motion, like pytransform3d's
 /// exponential_coordinates_from_transform). (θ, d, u + ε m) are the screw parameters of
 /// canonical_sign(q̂); a pure translation by t gives (0, t). At a half turn (θ = π) the sign
@@ -196,8 +196,8 @@ std::optional<twist<T>> try_to_twist(const dual_quaternion<T>& q, T tolerance = 
   return xi;
 }
 
-/// The unit dual quaternion of the twist ξ = (ω, v): exp(ξ/2) = exp(ω/2 + ε v/2) (spec
-/// 1.6.2), for every finite ξ (|ω| > π too: the long way round, a representative with
+/// The unit dual quaternion of the twist ξ = (ω, v): exp(ξ/2) = exp(ω/2 + ε v/2) (Goldman
+/// §1.6.2), for every finite ξ (|ω| > π too: the long way round, a representative with
 /// scal q0 < 0 beyond |ω| = π). from_twist(to_twist(q̂)) = canonical_sign(q̂);
 /// from_twist({0, t}) = the translation by t.
 template <class T>

@@ -104,7 +104,7 @@ constexpr T perspective_half_pi = T(1.5707963267948966192313216916397514L);
 /// Build it with projection(eye, plane) / pseudo(eye, plane) (asserting h ≠ 0) or with the
 /// checked twins try_projection / try_pseudo. The plane's normal need not be unit (it is
 /// normalized; its orientation is kept). Apply it to mass-points with apply / try_apply; the
-/// result is always the homogeneous mass-point of M/h (spec scaling, see the file comment).
+/// result is always the homogeneous mass-point of M/h (the scaling of the file comment).
 /// Trivially copyable value type.
 template <class T>
 class perspective {

@@ -1,4 +1,4 @@
-// dualq/quaternion.hpp — quaternions m O + v in Goldman's notation (spec 1.2.1).
+// dualq/quaternion.hpp — quaternions m O + v in Goldman's notation (Goldman §1.2.1).
 //
 // O is the identity ("the point at the origin"); a quaternion is stored scalar first,
 // {w, x, y, z} = w O + (x, y, z). The product is Hamilton's:
@@ -35,7 +35,7 @@ struct quaternion {
   static constexpr quaternion zero() noexcept { return {T(0), T(0), T(0), T(0)}; }
 
   /// The rotation by `angle` (radians, right-hand rule) about `axis` through the origin:
-  ///   R = cos(θ/2) O + sin(θ/2) u,  u = axis/|axis|                            (spec 1.2.1)
+  ///   R = cos(θ/2) O + sin(θ/2) u,  u = axis/|axis|                            (Goldman §1.2.1)
   /// Precondition: axis ≠ 0 and finite (asserted; yields the identity if the handler returns).
   static quaternion rotation(T angle, const vec3<T>& axis) noexcept {
     // u = axis/|axis| rescaled (try_normalize): unit for subnormal axes, where sin/|axis|
@@ -64,7 +64,7 @@ template <class T> constexpr quaternion<T> operator*(const quaternion<T>& a, det
 /// Division by a real. Precondition: s ≠ 0.
 template <class T> constexpr quaternion<T> operator/(const quaternion<T>& a, detail::non_deduced_t<T> s) noexcept { return {a.w / s, a.x / s, a.y / s, a.z / s}; }
 
-/// Hamilton product (spec 1.2.1): (m O + u)(n O + v) = (m n − u·v) O + m v + n u + u × v
+/// Hamilton product (Goldman §1.2.1): (m O + u)(n O + v) = (m n − u·v) O + m v + n u + u × v
 template <class T>
 constexpr quaternion<T> operator*(const quaternion<T>& a, const quaternion<T>& b) noexcept {
   return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
@@ -154,7 +154,7 @@ bool is_unit(const quaternion<T>& q, T tolerance = default_tolerance<T>) noexcep
 }
 
 /// The rotation of v by the unit quaternion q, v ↦ q v q*, in the closed form
-///   v′ = v + 2 w × (w × v + s v),  q = s O + w                             (spec 1.4.1)
+///   v′ = v + 2 w × (w × v + s v),  q = s O + w                             (Goldman §1.4.1)
 /// Precondition: q is unit (not checked here: this is the hot path).
 template <class T>
 constexpr vec3<T> rotate(const quaternion<T>& q, const vec3<T>& v) noexcept {
@@ -162,7 +162,7 @@ constexpr vec3<T> rotate(const quaternion<T>& q, const vec3<T>& v) noexcept {
   return v + T(2) * cross(w, cross(w, v) + q.w * v);
 }
 
-// ---- exp, log, pow, slerp (spec 1.6.1) ----------------------------------------------------
+// ---- exp, log, pow, slerp (Goldman §1.6.1) ----------------------------------------------------
 
 /// exp(m O + v) = eᵐ (cos|v| O + sin|v| v/|v|); exact power series, stable as |v| → 0.
 /// NaN-free for every finite q: |v| is the rescaled length (no overflow of |v|²), and eᵐ
@@ -185,7 +185,7 @@ quaternion<T> exp(const quaternion<T>& q) noexcept {
 }
 
 /// log q = log|q| O + atan2(|v|, m) v/|v|, empty when q = 0 or q is a negative real
-/// (q = −|q| O: the axis of the half-turn "by 2π" is not determined, spec Appendix A).
+/// (q = −|q| O: the axis of the half-turn "by 2π" is not determined, Goldman Appendix A).
 template <class T>
 std::optional<quaternion<T>> try_log(const quaternion<T>& q) noexcept {
   const T n = norm(q);
@@ -234,7 +234,7 @@ quaternion<T> pow(const quaternion<T>& q, detail::non_deduced_t<T> t) noexcept {
   return result ? *result : quaternion<T>::identity();
 }
 
-/// Spherical linear interpolation of unit quaternions on the shortest arc (spec 1.6.1):
+/// Spherical linear interpolation of unit quaternions on the shortest arc (Goldman §1.6.1):
 ///   slerp(p, q; t) = sin((1−t)φ)/sin φ · p + sin(tφ)/sin φ · q,  cos φ = p·q,
 /// with q replaced by −q when p·q < 0, and the normalized lerp p + t (q − p) when φ < 1e-9
 /// (sin φ/φ = 1 to double precision there; written so that slerp(p, p; t) = p exactly for
@@ -256,7 +256,7 @@ quaternion<T> slerp(const quaternion<T>& p, quaternion<T> q, detail::non_deduced
   return (std::sin((T(1) - t) * phi) / s) * p + (std::sin(t * phi) / s) * q;
 }
 
-// ---- 3x3 rotation matrices (spec 1.2.1) ---------------------------------------------------
+// ---- 3x3 rotation matrices (Goldman §1.2.1) ---------------------------------------------------
 
 /// The rotation matrix of a unit quaternion q = (w, x, y, z):
 ///   [[1−2(y²+z²), 2(xy−wz), 2(xz+wy)], [2(xy+wz), 1−2(x²+z²), 2(yz−wx)], [2(xz−wy), 2(yz+wx), 1−2(x²+y²)]]
@@ -273,7 +273,7 @@ constexpr mat3<T> to_mat3(const quaternion<T>& q) noexcept {
 
 /// The unit quaternion of a rotation matrix by Shepperd's method: branch on the largest of
 /// trace, R00, R11, R22 (never dividing by a small number), and return the representative
-/// with scalar part ≥ 0 (spec 1.2.1). Exact for 180° rotations.
+/// with scalar part ≥ 0 (Goldman §1.2.1). Exact for 180° rotations.
 /// Precondition: m is a rotation matrix (use try_from_mat3 to check).
 template <class T>
 DUALQ_ALWAYS_INLINE quaternion<T> from_mat3(const mat3<T>& m) noexcept {

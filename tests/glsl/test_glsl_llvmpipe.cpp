@@ -378,7 +378,7 @@ TEST_CASE("glsl: transform points vectors planes lines", "[glsl]") {
     input c{};
     c.unit = i % 2 == 0;
     c.q = random.rigid_motion(100);
-    if (!c.unit) c.q = random.uniform(0.5f, 2) * c.q + random.any_dual_quaternion(0.1f);  // any q (spec 1.5.2)
+    if (!c.unit) c.q = random.uniform(0.5f, 2) * c.q + random.any_dual_quaternion(0.1f);  // any q (Goldman §1.5.2)
     c.p = point<float>::with_mass(random.vector(100), i % 7 == 0 ? 0.0f : random.uniform(0.5f, 2));
     c.v = random.vector(10);
     c.pl = random.any_plane(100);

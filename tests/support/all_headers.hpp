@@ -34,7 +34,7 @@ constexpr bool all_value_types() {
 static_assert(all_value_types<float>(), "every float value type is trivially copyable and standard layout");
 static_assert(all_value_types<double>(), "every double value type is trivially copyable and standard layout");
 
-// ---- constexpr evaluation of the core operations (spec 1.2, 1.4.1) ---------------------------
+// ---- constexpr evaluation of the core operations (Goldman §1.2, 1.4.1) ---------------------------
 template <class T>
 constexpr bool core_operations_are_constexpr() {
   // Hamilton product: i j = k, j i = −k.

@@ -28,7 +28,7 @@
 //     checked twin that returns an empty optional instead.
 //
 // The standard part (ε → 0) of a finite x is c_0; x is infinite when a negative power
-// survives (spec: "Laurent.std() raises ArithmeticError"), which standard_part() asserts
+// survives, which standard_part() asserts
 // and try_standard_part() reports as an empty optional.
 //
 // Namespace: dualq::clifford (the coefficient ring of the Clifford engine).
@@ -42,7 +42,7 @@
 
 namespace dualq::clifford {
 
-/// The truncated Laurent polynomial Σ_{k=Lo}^{Hi} c_k ε^k in the infinitesimal ε (spec Part
+/// The truncated Laurent polynomial Σ_{k=Lo}^{Hi} c_k ε^k in the infinitesimal ε (Goldman Part
 /// II ch. 3 §1). A commutative ring: products are truncated above ε^Hi; a product term
 /// below ε^Lo is reported (see the header comment). Trivially copyable, constexpr.
 template <class T, int Lo, int Hi>
@@ -137,7 +137,7 @@ class laurent {
 
   /// The standard part st(x) = c_0 of a finite x: ε → 0, positive powers (infinitesimals)
   /// are dropped. Or empty when a negative power survives with |c_k| > tolerance (an
-  /// infinite quantity, spec ch. 3 "ε-bookkeeping") or a term was lost below the window.
+  /// infinite quantity, Goldman Part II ch. 3 "ε-bookkeeping") or a term was lost below the window.
   constexpr std::optional<T> try_standard_part(T tolerance = T(0)) const noexcept {
     if (!is_finite(tolerance)) return std::nullopt;
     return c_[-Lo];
@@ -300,7 +300,7 @@ constexpr std::optional<laurent<T, Lo2, Hi2>> try_window_cast(const laurent<T, L
 /// when x ≠ 0, v ≤ 0 (x is finite-nonzero in standard part, or infinite) and nothing was
 /// lost; an infinitesimal x (v > 0) has an infinite inverse whose terms are unknown. Empty
 /// also when a coefficient of the inverse is not representable (1/a_0 for a_0 = denorm_min).
-/// Example: 1/(1 + d²ε) = 1 − d²ε + d⁴ε² − … (the reflection versor, spec ch. 3 §3).
+/// Example: 1/(1 + d²ε) = 1 − d²ε + d⁴ε² − … (the reflection versor, Goldman Part II ch. 3 §3).
 template <class T, int Lo, int Hi>
 constexpr std::optional<laurent<T, Lo, Hi>> try_inverse(const laurent<T, Lo, Hi>& x) noexcept {
   if (x.lost_terms_below_window()) return std::nullopt;

@@ -8,7 +8,7 @@
 // so coefficients are Laurent polynomials in ε and results are read off as standard parts
 // (ε → 0) — Goldman's "infinitesimals must be discarded at the end".
 //
-// ε-bookkeeping (spec ch. 3 "ε-bookkeeping: the representation for the library"). Give the
+// ε-bookkeeping (Goldman Part II ch. 3 "ε-bookkeeping: the representation for the library"). Give the
 // term c εᵏ on a blade B the number g = k − f, f = 1 iff e0 ∈ B; then g(AB) = g(A) + g(B) +
 // f_A f_B. Geometric elements (plain coefficients) have g ∈ {−1, 0}; rotors and versors have
 // g ≥ 0 (every e0-blade carries ε). Hence in a sandwich, a wedge or the duality D no
@@ -619,7 +619,7 @@ bool all_coefficients_finite(const multivector<T>& x) noexcept {
 /// The pseudo-perspective for the eye E and the perspective plane S (Goldman Part II §3 §3, 1.7.4):
 ///   Pseudo(X) = T_F D(T_{N/h} D(T̃_F X T_F) T̃_{N/h}) T̃_F
 /// with point-model translators, the combinatorial D, unit N, h = (E − Q)·N and the foot
-/// F = E − hN. Each step keeps the standard part (exact, spec N10d). On points it is the
+/// F = E − hN. Each step keeps the standard part (exact). On points it is the
 /// 4x4 matrix M_pseudo/h: fixes S pointwise, sends E to infinity. Empty exactly when
 /// dualq::perspective<T>::try_pseudo is (h = 0 to working precision: eye on S; S has a zero
 /// normal), when X or a step has an infinite (1/ε) part (X is not a finite element, e.g. P·P),
