@@ -6,8 +6,9 @@
 //   from_mat4_1024/<T>/*   1024 rigid 4x4 matrices to unit dual quaternions
 //     glm_dualquat_cast      GLM's own matrix → dualquat (glm::dualquat_cast of the 3x4 rows),
 //                            no rigidity check
-//     dualq_from_mat4        from_mat4(m) → std::optional (checks rigidity first: |RᵀR − I|,
-//                            det R, bottom row), then Shepperd's method
+//     dualq_from_mat4        from_mat4(m), the asserting form (checks rigidity first in every
+//                            build: |RᵀR − I|, det R, bottom row, finiteness), then Shepperd's method
+//     dualq_try_from_mat4    try_from_mat4(m) → std::optional: the same check and formula
 //     dualq_from_rigid_mat4  from_rigid_mat4(m): the same without the check (matrices known
 //                            to be rigid), like glm_dualquat_cast
 #include <dualq/convert.hpp>
@@ -101,13 +102,29 @@ template <class T>
 void from_mat4_dualq(benchmark::State& state) {
   std::vector<mat4<T>> src;
   for (const auto& q : motions<T>()) src.push_back(from_glm(glm_matrix_of(q)));
-  std::vector<std::optional<dual_quaternion<T>>> dst(count);
+  std::vector<dual_quaternion<T>> dst(count);
   for (std::size_t i = 0; i < count; ++i) dst[i] = from_mat4(src[i]);
   std::vector<rigid12<T>> got;
-  for (const auto& q : dst) got.push_back(q ? to_rigid12(*q) : rigid12<T>{{NAN}});
+  for (const auto& q : dst) got.push_back(to_rigid12(q));
   if (!agree(state, max_difference(got, reference<T>()), convert_tolerance<T>, "dualq from_mat4 vs glm")) return;
   for (auto _ : state) {
     for (std::size_t i = 0; i < count; ++i) dst[i] = from_mat4(src[i]);
+    escape(dst);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * count));
+}
+
+template <class T>
+void try_from_mat4_dualq(benchmark::State& state) {
+  std::vector<mat4<T>> src;
+  for (const auto& q : motions<T>()) src.push_back(from_glm(glm_matrix_of(q)));
+  std::vector<std::optional<dual_quaternion<T>>> dst(count);
+  for (std::size_t i = 0; i < count; ++i) dst[i] = try_from_mat4(src[i]);
+  std::vector<rigid12<T>> got;
+  for (const auto& q : dst) got.push_back(q ? to_rigid12(*q) : rigid12<T>{{NAN}});
+  if (!agree(state, max_difference(got, reference<T>()), convert_tolerance<T>, "dualq try_from_mat4 vs glm")) return;
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < count; ++i) dst[i] = try_from_mat4(src[i]);
     escape(dst);
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * count));
@@ -135,6 +152,7 @@ void register_all() {
   add<T>("to_mat4_1024", "dualq_to_mat4", to_mat4_dualq<T>);
   add<T>("from_mat4_1024", "glm_dualquat_cast", from_mat4_glm<T>);
   add<T>("from_mat4_1024", "dualq_from_mat4", from_mat4_dualq<T>);
+  add<T>("from_mat4_1024", "dualq_try_from_mat4", try_from_mat4_dualq<T>);
   add<T>("from_mat4_1024", "dualq_from_rigid_mat4", from_rigid_mat4_dualq<T>);
 }
 

@@ -749,7 +749,7 @@ TEMPLATE_TEST_CASE("1.8 L8(R) rotates span{O,u} and span{v,w} by theta/2, L8(T) 
 // =====================================================================================
 // Goldman §1.9 — to_mat4 / from_mat4
 // =====================================================================================
-TEMPLATE_TEST_CASE("1.9 to_mat4 and from_mat4 (std::optional, empty when not rigid)", "[acceptance][1.9]", float, double) {
+TEMPLATE_TEST_CASE("1.9 to_mat4, from_mat4 and try_from_mat4 (empty when not rigid)", "[acceptance][1.9]", float, double) {
   using T = TestType;
   using DQ = dualq::dual_quaternion<T>;
   const T tol = tolerance<T>(64 * 8);  // a few roundings of values ≤ 4
@@ -757,31 +757,32 @@ TEMPLATE_TEST_CASE("1.9 to_mat4 and from_mat4 (std::optional, empty when not rig
   const DQ g = DQ8<T>(ev::conv_to_mat4);
   const dualq::mat4<T> m = dualq::to_mat4(g);
   CHECK(near_matrix(m, ev::conv_to_mat4 + 8, 4, tol));
-  const std::optional<DQ> back = dualq::from_mat4(m);
+  const std::optional<DQ> back = dualq::try_from_mat4(m);
   REQUIRE(back.has_value());
   CHECK(near_up_to_sign(*back, ev::conv_to_mat4, tol));
+  CHECK(dualq::from_mat4(m) == *back);  // the asserting form: the same value
   CHECK(back->real.w >= T(0));  // Shepperd: scalar part ≥ 0
   // 180-degree rotation round trip
   dualq::mat4<T> half{};
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) half(r, c) = T(ev::conv_half_turn[4 * r + c]);
-  const std::optional<DQ> h = dualq::from_mat4(half);
+  const std::optional<DQ> h = dualq::try_from_mat4(half);
   REQUIRE(h.has_value());
   CHECK(near_up_to_sign(*h, ev::conv_half_turn + 16, tol));
   CHECK(near_matrix(dualq::to_mat4(*h), ev::conv_half_turn, 4, tol));
   // not rigid: a scale, a shear, a projective row
   dualq::mat4<T> scale = m;
   for (int r = 0; r < 3; ++r) scale(r, 0) = scale(r, 0) * T(2);
-  CHECK_FALSE(dualq::from_mat4(scale).has_value());
+  CHECK_FALSE(dualq::try_from_mat4(scale).has_value());
   dualq::mat4<T> shear = half;
   shear(0, 1) = shear(0, 1) + T(0.5);
-  CHECK_FALSE(dualq::from_mat4(shear).has_value());
+  CHECK_FALSE(dualq::try_from_mat4(shear).has_value());
   dualq::mat4<T> projective = m;
   projective(3, 2) = T(0.25);
-  CHECK_FALSE(dualq::from_mat4(projective).has_value());
+  CHECK_FALSE(dualq::try_from_mat4(projective).has_value());
   dualq::mat4<T> mirror = half;
   for (int c = 0; c < 4; ++c) mirror(0, c) = -mirror(0, c);  // det −1
-  CHECK_FALSE(dualq::from_mat4(mirror).has_value());
+  CHECK_FALSE(dualq::try_from_mat4(mirror).has_value());
   CHECK(probe.failures() == 0);
 }
 
@@ -1208,8 +1209,8 @@ TEMPLATE_TEST_CASE("glm.hpp: to_glm / from_glm and the same action as glm matric
     for (int c = 0; c < 4; ++c) glm_entries[4 * r + c] = double(back(r, c));
   CHECK(near_matrix(dualq::to_mat4(q), glm_entries, 4, tol));
   CHECK(T(ref[3][0]) == back(0, 3));  // GLM column 3 = translation = m(0..2, 3)
-  // a rigid matrix built by GLM in T (float rounding included) is accepted by from_mat4
-  const std::optional<DQ> from_glm_matrix = dualq::from_mat4(back);
+  // a rigid matrix built by GLM in T (float rounding included) is accepted by try_from_mat4
+  const std::optional<DQ> from_glm_matrix = dualq::try_from_mat4(back);
   REQUIRE(from_glm_matrix.has_value());
   const DQ diff = *from_glm_matrix * dualq::quaternion_conjugate(q);  // ±identity when equal
   CHECK(near(std::fabs(diff.real.w), 1.0, tol));

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -98,7 +99,7 @@ TEMPLATE_TEST_CASE("the columns of to_mat4 are the images of the basis vectors a
   }
 }
 
-TEMPLATE_TEST_CASE("from_mat4 and to_mat4 round trip up to sign, 180 degree rotations included", "[convert]", float, double) {
+TEMPLATE_TEST_CASE("try_from_mat4 and to_mat4 round trip up to sign, 180 degree rotations included", "[convert]", float, double) {
   using T = TestType;
   random_source<T> rng(107);
   const T tol = T(64) * epsilon<T> * T(8);  // components ≤ 4.4 (½ t), Shepperd + products
@@ -106,7 +107,7 @@ TEMPLATE_TEST_CASE("from_mat4 and to_mat4 round trip up to sign, 180 degree rota
   SECTION("random motions") {
     for (int i = 0; i < random_cases; ++i) {
       const auto [q, m] = random_rigid(rng, rng.angle());
-      const auto back = from_mat4(from_glm(m));
+      const auto back = try_from_mat4(from_glm(m));
       REQUIRE(back.has_value());
       CHECK(close_up_to_sign(*back, q, tol));
       CHECK(back->real.w >= T(0));  // Shepperd's representative
@@ -132,7 +133,7 @@ TEMPLATE_TEST_CASE("from_mat4 and to_mat4 round trip up to sign, 180 degree rota
         m(k, k) = component == T(1) ? T(1) : T(-1);
       }
       m(0, 3) = t.x; m(1, 3) = t.y; m(2, 3) = t.z;
-      const auto back = from_mat4(m);
+      const auto back = try_from_mat4(m);
       REQUIRE(back.has_value());
       const auto expected = dual_quaternion<T>::from_rotation_translation(quaternion<T>::pure(axis), t);
       CHECK(close_up_to_sign(*back, expected, T(4) * epsilon<T>));  // exact up to a rounding
@@ -143,23 +144,28 @@ TEMPLATE_TEST_CASE("from_mat4 and to_mat4 round trip up to sign, 180 degree rota
     for (int i = 0; i < random_cases; ++i) {
       const T angle = (i % 2 == 0) ? test::pi<T> - rng.uniform(T(0), T(1e-3)) : rng.uniform(T(-1e-4), T(1e-4));
       const auto [q, m] = random_rigid(rng, angle);
-      const auto back = from_mat4(from_glm(m));
+      const auto back = try_from_mat4(from_glm(m));
       REQUIRE(back.has_value());
       CHECK(close_up_to_sign(*back, q, tol));
     }
   }
   SECTION("the identity") {
-    const auto back = from_mat4(mat4<T>::identity());
+    const auto back = try_from_mat4(mat4<T>::identity());
     REQUIRE(back.has_value());
     CHECK(*back == dual_quaternion<T>::identity());
+    CHECK(from_mat4(mat4<T>::identity()) == dual_quaternion<T>::identity());
   }
-  SECTION("from_mat4 and try_from_mat4 agree") {
+  SECTION("from_mat4 is try_from_mat4 on rigid matrices") {
+    assertion_probe probe;
     for (int i = 0; i < 100; ++i) {
       const auto [q, m] = random_rigid(rng, rng.angle());
       const mat4<T> ours = from_glm(m);
-      CHECK(*from_mat4(ours) == *try_from_mat4(ours));
-      CHECK(from_mat4(ours, T(1e-3)).has_value() == try_from_mat4(ours, T(1e-3)).has_value());
+      const auto checked = try_from_mat4(ours);
+      REQUIRE(checked.has_value());
+      CHECK(from_mat4(ours) == *checked);
+      CHECK(from_mat4(ours, T(1e-3)) == *try_from_mat4(ours, T(1e-3)));
     }
+    CHECK(probe.failures() == 0);
   }
 }
 
@@ -217,10 +223,10 @@ TEMPLATE_TEST_CASE("matrices that are not rigid motions are rejected", "[convert
     CHECK_FALSE(try_from_mat4(m).has_value());
     m = mat4<T>::identity();
     m(3, 0) = std::numeric_limits<T>::quiet_NaN();
-    CHECK_FALSE(from_mat4(m).has_value());
+    CHECK_FALSE(try_from_mat4(m).has_value());
   }
   SECTION("the zero matrix") {
-    CHECK_FALSE(from_mat4(mat4<T>::zero()).has_value());
+    CHECK_FALSE(try_from_mat4(mat4<T>::zero()).has_value());
   }
 }
 
@@ -273,7 +279,7 @@ TEMPLATE_TEST_CASE("agreement with GLM's dualquat conversions (mat3x4_cast is tr
     for (int c = 0; c < 3; ++c)
       for (int r = 0; r < 4; ++r) layout[c][r] = ours(static_cast<std::size_t>(c), static_cast<std::size_t>(r));
     const auto from_glm_cast = from_glm(glm::dualquat_cast(layout));
-    CHECK(close_up_to_sign(from_glm_cast, *from_mat4(ours), tol));
+    CHECK(close_up_to_sign(from_glm_cast, from_mat4(ours), tol));
     CHECK(close_up_to_sign(from_glm_cast, q, tol));
     // GLM's dualquat(rotation, translation) constructor is from_rotation_translation.
     const vec3<T> t = rng.vector(T(5));
@@ -293,17 +299,18 @@ TEMPLATE_TEST_CASE("agreement with GLM's dualquat conversions (mat3x4_cast is tr
 TEMPLATE_TEST_CASE("from_rigid_mat4 is from_mat4 without the check", "[convert]", float, double) {
   using T = TestType;
   random_source<T> rng(131);
-  // Shepperd + the translation product (components ≤ 4.4), as the round-trip test above; the
-  // checked path renormalizes q0, which moves it by a rounding of a unit quaternion.
+  // Shepperd + the translation product (components ≤ 4.4), as the round-trip test above. The
+  // checked and unchecked paths evaluate the same formula, so they agree exactly.
   const T tol = T(64) * epsilon<T> * T(8);
   for (int i = 0; i < random_cases; ++i) {
     const T angle = i % 3 == 0 ? test::pi<T> : rng.angle();  // half turns included
     const auto [q, m] = random_rigid(rng, angle);
     const mat4<T> ours = from_glm(m);
     const dual_quaternion<T> fast = from_rigid_mat4(ours);
-    const auto checked = from_mat4(ours);
+    const auto checked = try_from_mat4(ours);
     REQUIRE(checked.has_value());
-    CHECK(close(fast, *checked, tol));
+    CHECK(fast == *checked);
+    CHECK(fast == from_mat4(ours));
     CHECK(close_up_to_sign(fast, q, tol));
     CHECK(fast.real.w >= T(0));
     CHECK(is_unit(fast, T(16) * epsilon<T>));
@@ -322,5 +329,60 @@ TEMPLATE_TEST_CASE("from_rigid_mat4 is from_mat4 without the check", "[convert]"
 #else
     static_cast<void>(result);  // unchecked in release builds: any value
 #endif
+  }
+}
+
+TEMPLATE_TEST_CASE("from_mat4 asserts and try_from_mat4 is empty on non-rigid matrices", "[convert][errors]", float, double) {
+  using T = TestType;
+  random_source<T> rng(137);
+  const T nan = std::numeric_limits<T>::quiet_NaN();
+  // Fixed-seed rigid matrices built by GLM, translate(t) · mat4_cast(q): both forms give the
+  // motion q up to sign, and agree with GLM's dualquat_cast of the same matrix. Shepperd's
+  // method and the translation product on entries ≤ 8.7 (|t| ≤ 5√3): 64 roundings of size 8.
+  const T tol = T(64) * epsilon<T> * T(8);
+  for (int i = 0; i < random_cases; ++i) {
+    const auto [q, m] = random_rigid(rng, i % 4 == 0 ? test::pi<T> : rng.angle());
+    const mat4<T> ours = from_glm(m);
+    assertion_probe probe;
+    const auto checked = try_from_mat4(ours);
+    REQUIRE(checked.has_value());
+    const dual_quaternion<T> asserted = from_mat4(ours);
+    CHECK(probe.failures() == 0);
+    CHECK(asserted == *checked);
+    CHECK(close_up_to_sign(asserted, q, tol));
+    CHECK(close(to_mat4(asserted), ours, tol));
+    const glm_mat3x4<T> rows(glm::transpose(glm::mat<4, 3, T, glm::defaultp>(m)));
+    CHECK(close_up_to_sign(asserted, from_glm(glm::dualquat_cast(rows)), tol));
+  }
+  // Non-rigid matrices: a scaling, a reflection (det −1), a shear, a projective row, NaN and ∞
+  // entries in R, t and the bottom row, the zero matrix. try_from_mat4 is empty; from_mat4 reports
+  // a precondition failure (where DUALQ_ASSERT is active) and returns the identity in every
+  // build, because the check itself always runs.
+  const auto [q, m] = random_rigid(rng, rng.angle());
+  const mat4<T> rigid = from_glm(m);
+  std::vector<mat4<T>> bad;
+  bad.push_back(from_glm(m * glm::scale(glm_mat4<T>(T(1)), glm_vec3<T>(T(1.01)))));
+  bad.push_back(from_glm(m * glm::scale(glm_mat4<T>(T(1)), glm_vec3<T>(T(1), T(1), T(-1)))));
+  mat4<T> sheared = rigid;
+  sheared(0, 1) += T(0.01);
+  bad.push_back(sheared);
+  mat4<T> projective = rigid;
+  projective(3, 1) = T(0.25);
+  bad.push_back(projective);
+  for (std::size_t k = 0; k < 16; ++k) {
+    mat4<T> with_nan = rigid, with_inf = rigid;
+    with_nan.data[k] = nan;
+    with_inf.data[k] = -std::numeric_limits<T>::infinity();
+    bad.push_back(with_nan);
+    bad.push_back(with_inf);
+  }
+  bad.push_back(mat4<T>::zero());
+  for (const mat4<T>& b : bad) {
+    CHECK_FALSE(is_rigid(b));
+    CHECK_FALSE(try_from_mat4(b).has_value());
+    assertion_probe probe;
+    const dual_quaternion<T> fallback = from_mat4(b);
+    CHECK(probe.failures() == assertion_probe::expected(1));
+    CHECK(fallback == dual_quaternion<T>::identity());
   }
 }

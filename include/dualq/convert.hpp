@@ -2,8 +2,9 @@
 // planes (4x4) and on lines (6x6 Plücker) (Goldman §1.9.2).
 //
 //   to_mat4(q)             [[R, t], [0, 1]],  R = to_mat3(q0),  t = 2 vec(q1 q0*)
-//   from_mat4(m)           q0 = Shepperd(R) (scalar ≥ 0),  q1 = ½ t q0;  empty if m is not rigid
-//   try_from_mat4(m, tol)  the same (the checked-twin name of the error policy)
+//   from_mat4(m, tol)      q0 = Shepperd(R) (scalar ≥ 0),  q1 = ½ t q0;  precondition: m rigid
+//                          (asserted; the identity if the handler returns)
+//   try_from_mat4(m, tol)  the same as std::optional, empty if m is not rigid (or not finite)
 //   from_rigid_mat4(m)     the same formula without the check, for matrices known to be rigid
 //   to_plane_mat4(q)       M^{−T} = [[R, 0], [−tᵀ R, 1]]          acts on (N; d)
 //   to_line_mat6(q)        [[R, 0], [[t]× R, R]]                   acts on (v; m)
@@ -59,29 +60,35 @@ constexpr mat3<T> linear_block(const mat4<T>& m) noexcept {
 template <class T>
 constexpr vec3<T> translation_column(const mat4<T>& m) noexcept { return {m(0, 3), m(1, 3), m(2, 3)}; }
 
-/// True when m is a rigid motion [[R, t], [0, 1]] within `tolerance` (absolute, entrywise):
-///   the bottom row is (0, 0, 0, 1) (each entry within tolerance),
-///   R is a rotation: |RᵀR − I|∞ ≤ tolerance and det R > 0 (see is_rotation),
-///   t is finite.
-/// Scalings, shears, reflections (det R < 0) and projective rows fail. About 50 flops and
-/// one branch: every deviation goes into one maximum and one sum (NaN as soon as an entry is
-/// not finite; t − t is 0 for a finite t and NaN otherwise), see detail::orthogonality_defect.
+/// True when m is a rigid motion [[R, t], [0, 1]] within `tolerance` (absolute, entrywise),
+/// R = [c0 c1 c2] by columns:
+///   the bottom row is (0, 0, 0, 1),
+///   c0, c1 are orthonormal: | |c0|² − 1 |, | |c1|² − 1 |, |c0·c1| ≤ tolerance,
+///   c2 = c0 × c1 entrywise within tolerance (then c2 is unit and orthogonal to c0, c1 to first
+///   order, and det R = c2·(c0 × c1) ≈ +1: R is a rotation),
+///   every entry is finite.
+/// Scalings, shears, reflections (c0 × c1 = −c2), projective rows and NaN or infinite entries
+/// fail. About 40 flops and one predictable branch: the deviations go into one maximum, and
+/// into one sum that is NaN as soon as an entry is not finite (t − t is 0 for a finite t).
 template <class T>
 DUALQ_ALWAYS_INLINE bool is_rigid(const mat4<T>& m, T tolerance = default_tolerance<T>) noexcept {
   using detail::larger;
-  const mat3<T> r = linear_block(m);
+  const vec3<T> c0{m(0, 0), m(1, 0), m(2, 0)}, c1{m(0, 1), m(1, 1), m(2, 1)}, c2{m(0, 2), m(1, 2), m(2, 2)};
   const vec3<T> t = translation_column(m);
-  const detail::orthogonality_defect<T> defect(r);
+  const T g00 = dot(c0, c0) - T(1), g11 = dot(c1, c1) - T(1), g01 = dot(c0, c1);
+  const vec3<T> e = cross(c0, c1) - c2;
   const T corner = m(3, 3) - T(1);
-  const T largest = larger(larger(defect.largest, std::fabs(corner)),
-                           larger(larger(std::fabs(m(3, 0)), std::fabs(m(3, 1))), std::fabs(m(3, 2))));
-  const T sum = (defect.sum + corner) + ((m(3, 0) + m(3, 1)) + m(3, 2)) + ((t.x - t.x) + (t.y - t.y) + (t.z - t.z));
-  return largest <= tolerance && sum == sum && determinant(r) > T(0);
+  const T largest = larger(larger(larger(std::fabs(g00), std::fabs(g11)), larger(std::fabs(g01), std::fabs(corner))),
+                           larger(larger(larger(std::fabs(e.x), std::fabs(e.y)), std::fabs(e.z)),
+                                  larger(larger(std::fabs(m(3, 0)), std::fabs(m(3, 1))), std::fabs(m(3, 2)))));
+  const T sum = ((g00 + g11) + (g01 + corner)) + ((e.x + e.y) + e.z) + ((m(3, 0) + m(3, 1)) + m(3, 2)) +
+                ((t.x - t.x) + (t.y - t.y) + (t.z - t.z));
+  return largest <= tolerance && sum == sum;
 }
 
 namespace detail {
-/// q0 = Shepperd(R), q1 = ½ t q0 for m = [[R, t], [0, 1]] (Goldman §1.9.2), no check, no
-/// renormalization (unit to rounding when m is rigid to rounding).
+/// q0 = Shepperd(R), q1 = ½ t q0 for m = [[R, t], [0, 1]] (Goldman §1.9.2), no check. q0 is
+/// unit to rounding for every finite R (from_mat3 normalizes the row of 4 q qᵀ it picks).
 template <class T>
 DUALQ_ALWAYS_INLINE dual_quaternion<T> shepperd_motion(const mat4<T>& m) noexcept {
   return dual_quaternion<T>::from_rotation_translation(from_mat3(linear_block(m)), translation_column(m));
@@ -89,38 +96,43 @@ DUALQ_ALWAYS_INLINE dual_quaternion<T> shepperd_motion(const mat4<T>& m) noexcep
 }  // namespace detail
 
 /// The unit dual quaternion of the rigid motion m = [[R, t], [0, 1]] (Goldman §1.9.2):
-///   q0 = Shepperd(R) (the representative with scalar part ≥ 0, renormalized),  q1 = ½ t q0
-/// or empty when m is not rigid within `tolerance` (see is_rigid). Round trips with to_mat4
-/// are exact up to rounding and the sign of q̂, 180° rotations included.
+///   q0 = Shepperd(R) (the representative with scalar part ≥ 0, unit to rounding),  q1 = ½ t q0
+/// or empty when m is not rigid within `tolerance` (is_rigid: scalings, shears, reflections,
+/// projective rows, and every matrix with a NaN or infinite entry). Never engaged with a
+/// non-finite value. Round trips with to_mat4 are exact up to rounding and the sign of q̂,
+/// 180° rotations included. The check costs about 50 flops and one predictable branch.
 template <class T>
-std::optional<dual_quaternion<T>> try_from_mat4(const mat4<T>& m, T tolerance = default_tolerance<T>) noexcept {
+DUALQ_ALWAYS_INLINE std::optional<dual_quaternion<T>> try_from_mat4(const mat4<T>& m, T tolerance = default_tolerance<T>) noexcept {
   if (!is_rigid(m, tolerance)) return std::nullopt;
-  const quaternion<T> r = normalize(from_mat3(linear_block(m)));
-  return dual_quaternion<T>::from_rotation_translation(r, translation_column(m));
+  return detail::shepperd_motion(m);
 }
 
-/// The first name of try_from_mat4 (same semantics, same result): a matrix that is not
-/// a rigid motion within `tolerance` gives an empty optional. Both names exist because
-/// `from_mat4(m) → std::optional` came first while the error policy names checked
-/// twins `try_…`; from_mat4 simply calls try_from_mat4. The unchecked fast path, for
-/// matrices known to be rigid, is from_rigid_mat4.
+/// The unit dual quaternion of the rigid motion m = [[R, t], [0, 1]] (Goldman §1.9.2), the same
+/// as *try_from_mat4(m, tolerance).
+/// Precondition: m is rigid within `tolerance` (see is_rigid). Checked in every build (the check
+/// is the cheap is_rigid) and reported by DUALQ_ASSERT; if the handler returns (or assertions
+/// are off), a non-rigid m gives the identity, never a meaningless or NaN result. For matrices
+/// of unknown origin use try_from_mat4; for matrices known to be rigid, from_rigid_mat4 skips
+/// the check.
 template <class T>
-std::optional<dual_quaternion<T>> from_mat4(const mat4<T>& m, T tolerance = default_tolerance<T>) noexcept {
-  return try_from_mat4(m, tolerance);
+DUALQ_ALWAYS_INLINE dual_quaternion<T> from_mat4(const mat4<T>& m, T tolerance = default_tolerance<T>) noexcept {
+  const bool rigid = is_rigid(m, tolerance);
+  DUALQ_ASSERT(rigid, "from_mat4: the matrix is not a rigid motion (use try_from_mat4)");
+  return rigid ? detail::shepperd_motion(m) : dual_quaternion<T>::identity();
 }
 
-/// The unit dual quaternion of a matrix the caller KNOWS is rigid, without the rigidity check
-/// of from_mat4 (the same formula: q0 = Shepperd(R), q1 = ½ t q0, Goldman §1.9.2, but without the
-/// renormalization of q0, which is unit to rounding for a rigid m): as cheap as GLM's
-/// unchecked dualquat_cast. For matrices of unknown origin use from_mat4.
+/// The unchecked fast path: the unit dual quaternion of a matrix the caller KNOWS is rigid,
+/// without the rigidity check of from_mat4 (the same formula, q0 = Shepperd(R), q1 = ½ t q0,
+/// Goldman §1.9.2): as cheap as GLM's unchecked dualquat_cast. For matrices of unknown origin
+/// use try_from_mat4.
 /// Precondition: m is rigid within the default tolerance (checked only in debug builds, by
 /// DUALQ_ASSERT; the identity is returned if the handler returns). In release builds a
-/// non-rigid m gives a meaningless, possibly non-unit or NaN, result.
+/// non-rigid m gives a meaningless, possibly NaN, result.
 template <class T>
-dual_quaternion<T> from_rigid_mat4(const mat4<T>& m) noexcept {
+DUALQ_ALWAYS_INLINE dual_quaternion<T> from_rigid_mat4(const mat4<T>& m) noexcept {
 #ifndef NDEBUG
   const bool rigid = is_rigid(m);
-  DUALQ_ASSERT(rigid, "from_rigid_mat4: the matrix is not a rigid motion (use from_mat4)");
+  DUALQ_ASSERT(rigid, "from_rigid_mat4: the matrix is not a rigid motion (use try_from_mat4)");
   if (!rigid) return dual_quaternion<T>::identity();
 #endif
   return detail::shepperd_motion(m);

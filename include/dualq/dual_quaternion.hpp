@@ -63,10 +63,14 @@ struct dual_quaternion {
   }
   /// The rigid motion x ↦ R x + t (rotate first, then translate):
   ///   T_t R = R + ε (t/2) R                                                    (Goldman §1.4.1)
+  /// The product (t/2) R of the pure quaternion t/2 = 0 O + h and R = w O + v is written out
+  /// (Goldman §1.2.1 with a zero scalar part): (t/2) R = −h·v O + w h + h × v, 12 products.
   /// Precondition: `rotation_part` is unit.
   static constexpr dual_quaternion from_rotation_translation(const quaternion<T>& rotation_part,
                                                             const vec3<T>& t) noexcept {
-    return {rotation_part, quaternion<T>::pure(T(0.5) * t) * rotation_part};
+    const vec3<T> h = T(0.5) * t;
+    const vec3<T> v = rotation_part.vector();
+    return {rotation_part, quaternion<T>::from_parts(-dot(h, v), rotation_part.w * h + cross(h, v))};
   }
 
   constexpr dual_quaternion& operator+=(const dual_quaternion& b) noexcept { real += b.real; dual += b.dual; return *this; }

@@ -110,7 +110,7 @@ constexpr quaternion<T> canonical_sign(const quaternion<T>& q) noexcept {
 /// (q0.x, q0.y, q0.z), then — for q0 = 0, no motion — of (q1.w, q1.x, q1.y, q1.z), which is
 /// made positive. Idempotent, canonical_sign(−q̂) = canonical_sign(q̂) for every q̂ ≠ 0, and
 /// it is the same motion (transform and to_mat4 do not change). Shepperd's from_mat3 (and so
-/// from_mat4) returns scal q0 ≥ 0 as well. Near a half turn the choice of sign jumps; compare
+/// from_mat4, try_from_mat4) returns scal q0 ≥ 0 as well. Near a half turn the choice of sign jumps; compare
 /// motions with same_motion, not through canonical_sign.
 template <class T>
 constexpr dual_quaternion<T> canonical_sign(const dual_quaternion<T>& q) noexcept {

@@ -271,40 +271,30 @@ constexpr mat3<T> to_mat3(const quaternion<T>& q) noexcept {
   return m;
 }
 
-/// The unit quaternion of a rotation matrix by Shepperd's method: branch on the largest of
-/// trace, R00, R11, R22 (never dividing by a small number), and return the representative
-/// with scalar part ≥ 0 (Goldman §1.2.1). Exact for 180° rotations.
+/// The unit quaternion of a rotation matrix by Shepperd's method (Goldman §1.2.1). The rows of
+/// the symmetric matrix K = 4 q qᵀ are linear in the entries of m:
+///   K₀ = (1 + tr, m21 − m12, m02 − m20, m10 − m01) = 4w q,
+///   K₁ = (m21 − m12, 1 + m00 − m11 − m22, m01 + m10, m02 + m20) = 4x q,  K₂ = 4y q,  K₃ = 4z q.
+/// The row is K₀ when tr > 0 (then 4w² > 1), else the row of the largest diagonal entry of m
+/// (then its Kₖₖ = 4qₖ² ≥ 1), so q = ± Kₖ/|Kₖ| never divides by a small number: one square
+/// root, one division, and the representative with scalar part ≥ 0. Unit to rounding for every
+/// finite m; exact for 180° rotations.
 /// Precondition: m is a rotation matrix (use try_from_mat3 to check).
 template <class T>
 DUALQ_ALWAYS_INLINE quaternion<T> from_mat3(const mat3<T>& m) noexcept {
   const T m00 = m(0, 0), m11 = m(1, 1), m22 = m(2, 2);
   const T trace = m00 + m11 + m22;
-  // The case first: the first largest of trace, m00, m11, m22 (w, x, y, z), by conditional
-  // moves; then one square root and one division for all four cases.
-  int k = 0;
-  T largest = trace;
-  if (m00 > largest) { k = 1; largest = m00; }
-  if (m11 > largest) { k = 2; largest = m11; }
-  if (m22 > largest) k = 3;
-  // (2 q_k)²: 1 + trace, 1 + m00 − m11 − m22, 1 − m00 + m11 − m22, 1 − m00 − m11 + m22.
-  const T radicand = k == 0 ? T(1) + trace
-                     : k == 1 ? T(1) + m00 - m11 - m22
-                     : k == 2 ? T(1) - m00 + m11 - m22
-                              : T(1) - m00 - m11 + m22;
-  const T r = std::sqrt(radicand);  // = 2|q_k|
-  const T s = T(0.5) / r, h = T(0.5) * r;
   const T wx = m(2, 1) - m(1, 2), wy = m(0, 2) - m(2, 0), wz = m(1, 0) - m(0, 1);  // 4w·(x, y, z)
   const T xy = m(0, 1) + m(1, 0), xz = m(0, 2) + m(2, 0), yz = m(1, 2) + m(2, 1);  // 4xy, 4xz, 4yz
-  quaternion<T> q{};
-  switch (k) {
-    case 0: q = {h, wx * s, wy * s, wz * s}; break;
-    case 1: q = {wx * s, h, xy * s, xz * s}; break;
-    case 2: q = {wy * s, xy * s, h, yz * s}; break;
-    default: q = {wz * s, xz * s, yz * s, h}; break;
-  }
-  // The representative with scalar part ≥ 0 (w = −0 becomes +0 too): a multiplication by
-  // ±1 = copysign(1, w), a bit operation, not a branch.
-  return std::copysign(T(1), q.w) * q;
+  // Branches, as in GLM: for the repeated data of a skeleton they are predicted, and the
+  // selects of a branch-free variant cost more than the mispredictions (bench_convert).
+  quaternion<T> row{};
+  if (trace > T(0)) row = {T(1) + trace, wx, wy, wz};
+  else if (m00 >= m11 && m00 >= m22) row = {wx, T(1) + m00 - m11 - m22, xy, xz};
+  else if (m11 >= m22) row = {wy, xy, T(1) - m00 + m11 - m22, yz};
+  else row = {wz, xz, yz, T(1) - m00 - m11 + m22};
+  // ±1/|Kₖ| with the sign of the scalar part (w = −0 becomes +0 too): a bit operation.
+  return std::copysign(T(1) / std::sqrt(dot(row, row)), row.w) * row;
 }
 
 namespace detail {

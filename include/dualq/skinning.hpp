@@ -619,7 +619,7 @@ void build_palette(const dual_quaternion<T>* world, const dual_quaternion<T>* in
 }
 
 /// palette[j] = the unit dual quaternion of the 4x4 matrix world[j] · inverse_bind[j]
-/// (try_from_mat4, Goldman §1.9.2), or nothing written and the first joint whose product is not
+/// (from_mat4, Goldman §1.9.2), or nothing written and the first joint whose product is not
 /// finite (not_finite) or not rigid within `tolerance` (not_rigid: scale, shear, reflection).
 /// Bind and joint matrices may each carry scale as long as their product is rigid (the usual
 /// asset case at rest); for scale that survives the product use try_build_scaled_palette.
@@ -632,7 +632,8 @@ palette_result try_build_palette(const mat4<T>* world, const mat4<T>* inverse_bi
       if (!std::isfinite(v)) return {palette_error::not_finite, j};
     if (!is_rigid(m, tolerance)) return {palette_error::not_rigid, j};
   }
-  for (std::size_t j = 0; j < joint_count; ++j) palette[j] = *try_from_mat4(world[j] * inverse_bind[j], tolerance);
+  // Every product passed is_rigid above: from_mat4's precondition holds.
+  for (std::size_t j = 0; j < joint_count; ++j) palette[j] = from_mat4(world[j] * inverse_bind[j], tolerance);
   return {};
 }
 /// The rigid palette of 4x4 matrices (see try_build_palette). Precondition: every product is
