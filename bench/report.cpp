@@ -166,27 +166,38 @@ const std::vector<target>& targets() {
        "lanes are half as many per register and the double kernels are longer (12-term atan, 6-term "
        "sin/cos, 3-part reduction) with two vector divisions (atan2, 1/r) of 8 lanes each."},
       {"blend2_256", "dualq_blend", "glm_dualquat", 1.0, "2-motion blend vs GLM dualquat DLB",
-       "blend(range) runs the generic count loop: the dominant-influence search (a conditional "
-       "move), the zero-weight skip and the sign rule per input, then try_normalize, which restores "
-       "both unit conditions behind its range check (one sqrt, two divisions); GLM's DLB restores "
-       "|q0| = 1 only and checks nothing. Each blend is one dependent chain (weights, dominant "
-       "index, reference load, sums, norm) that independent calls overlap only partly."},
+       "blend(range) is inlined and runs the count loop: the dominant influence (its real part "
+       "chosen by selects, no index load; g++ still turns part of the selects into a branch on "
+       "the random weights), the zero-weight skip and the sign rule per input, then try_normalize, "
+       "which restores both unit conditions behind its range check (one sqrt, two divisions); "
+       "GLM's DLB restores |q0| = 1 only and checks nothing. Inlining and the selects gained about "
+       "10 % in double and lost about 10 % in float (g++ 12, bench_interpolate, interleaved runs)."},
       {"blend4_256", "dualq_blend", "glm_dualquat", 1.0, "4-motion blend vs GLM dualquat DLB",
        "As for 2 motions; with 4 inputs the fixed costs (the dominant search, the checked "
-       "renormalization) are shared by more work, so the ratio is closer to 1."},
+       "renormalization) are shared by more work, so the ratio is closer to 1 (double about 1.05)."},
       {"from_mat4_1024", "dualq_from_mat4", "glm_dualquat_cast", 2.0, "checked from_mat4 vs GLM dualquat_cast",
-       "from_mat4 checks rigidity (six Gram dot products, the bottom row, t finite, det R > 0: one "
-       "maximum, one sum, one branch), converts by Shepperd's method with one square root, "
-       "renormalizes q0 and returns an optional; GLM's dualquat_cast checks nothing."},
+       "from_mat4 (the asserting form; try_from_mat4 costs the same) checks rigidity in every "
+       "build: |c0|² − 1, |c1|² − 1, c0·c1, c0 × c1 − c2, the bottom row and t − t, about 40 flops "
+       "judged by one maximum, one sum and one branch, then converts by the same Shepperd row as "
+       "from_rigid_mat4. The check is scalar code (compilers do not vectorize it) of about the "
+       "size of the conversion itself; GLM's dualquat_cast checks nothing."},
       {"from_mat4_1024", "dualq_from_rigid_mat4", "glm_dualquat_cast", 1.0, "unchecked from_rigid_mat4 vs GLM dualquat_cast",
-       "The same Shepperd case selection and one square root as GLM's quat_cast, plus the "
-       "representative with scalar part >= 0 (a copysign multiply) and the product t q0 / 2; "
-       "the rest of the difference is not explained by the instruction counts."},
+       "The same case branches, one square root and one division as GLM's dualquat_cast, and the "
+       "product t q0 / 2 written out (12 products, as GLM); in addition the chosen row of 4 q qᵀ is "
+       "normalized (a 4-term dot product on the dependency chain before the square root) and the "
+       "representative with scalar part >= 0 is taken (a copysign multiply), so the result is unit "
+       "to rounding. A branch-free row select measured 40-80 % slower: the repeated benchmark data "
+       "lets the predictor learn GLM's and dualq's branches."},
       {"normalize_1024", "dualq_scalar", "glm_normalize", 1.0, "normalize (both conditions) vs glm::normalize",
        "dualq restores |q0| = 1 and q0·q1 = 0 (one sqrt, two divisions, ~30 flops) behind the range "
        "check that keeps every finite input exact (|q0|², |q1|²: four more FMAs and three compares); "
-       "GLM restores only the first and checks nothing (one sqrt, 8 divisions in two vector "
-       "instructions). The loop is throughput-bound on instruction count."},
+       "GLM restores only the first and checks nothing (one sqrt, 8 divisions in one vector "
+       "instruction, about 25 instructions a loop against about 55). The loop is throughput-bound "
+       "on instruction count, not on the divider: one division instead of two was measured (1/|q0| "
+       "= |q0| (1/|q0|²): float unchanged within 3 %, and not correctly rounded, which breaks exact "
+       "results such as -huge ↦ -1 of tests/test_edge_cases.cpp; (q0/|q0|)·(q1/|q0|) for the "
+       "projection: 40 % slower in float, a longer dependency chain), and so was a single "
+       "non-short-circuit range check (no change)."},
       {"normalize_1024", "dualq_batch", "glm_normalize", 1.0, "batch normalize (both conditions) vs glm::normalize",
        "The batch computes the square roots with one vector instruction per register of lanes."},
       {"skin_10k", "dualq_dqs_simd", "dualq_lbs_simd", 1.0, "DQS SIMD vs dualq SIMD LBS, 10k vertices in cache",
@@ -400,7 +411,8 @@ int main(int argc, char** argv) {
           "recompose (mat4_cast); `dualq_sclerp`: sclerp(a, b, t); `dualq_batch`: sclerp(batch, batch, t[lanes]) "
           "(batch.hpp, 16 floats / 8 doubles per batch, the inputs stored as batches).\n"
        << "- `to_mat4_1024`, `from_mat4_1024`: 1024 conversions between unit dual quaternions and rigid 4x4 "
-          "matrices. `glm_dualquat_cast` checks nothing; `dualq_from_mat4` checks rigidity (std::optional); "
+          "matrices. `glm_dualquat_cast` checks nothing; `dualq_from_mat4` checks rigidity (asserting form), "
+          "`dualq_try_from_mat4` the same as std::optional; "
           "`dualq_from_rigid_mat4` is the unchecked path for matrices known to be rigid.\n"
        << "- `blend2_256`, `blend4_256`: DLB of 2 or 4 motions. `glm_dualquat`: Σ wᵢ qᵢ sign-aligned, then "
           "glm::normalize; `glm_mat4_lbs`: linear blend skinning Σ wᵢ Mᵢ (not rigid; the usual matrix route).\n"

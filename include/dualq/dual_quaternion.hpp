@@ -184,17 +184,12 @@ rescaled_parts<T> rescale(const dual_quaternion<T>& q) noexcept {
   const int j = std::ilogb(real_scale), k = dual_scale > T(0) ? std::ilogb(dual_scale) : 0;
   return {scaled_by_power_of_two(q.real, -j), scaled_by_power_of_two(q.dual, -k), j, k, true};
 }
-/// The renormalization kernel n̂ = q0/|q0| + ε (q1 − (q0·q1)/|q0|² q0)/|q0| given n2 = |q0|²
-/// (Goldman §1.5.2): orthogonalize the dual part against q0, then scale both parts by 1/|q0|.
-/// One division and one square root, independent of each other (1/|q0|² and |q0|, so they
-/// overlap): 1/|q0| = |q0| · (1/|q0|²), and q0·q1 is formed meanwhile. The two unit
-/// conditions |n0| = 1 and n0·n1 = 0 hold to rounding.
+/// The renormalization kernel n̂ = q0/|q0| + ε (q1 − (q0·q1)/|q0|² q0)/|q0| given n2 = |q0|²:
+/// orthogonalize the dual part against q0, then scale both parts by 1/|q0|.
 template <class T>
 DUALQ_ALWAYS_INLINE dual_quaternion<T> renormalized(const dual_quaternion<T>& q, T n2) noexcept {
-  const T orthogonality = dot(q.real, q.dual);
-  const T inverse_n2 = T(1) / n2;
-  const T inverse_n = std::sqrt(n2) * inverse_n2;
-  const quaternion<T> dual = q.dual - (orthogonality * inverse_n2) * q.real;
+  const T inverse_n = T(1) / std::sqrt(n2);
+  const quaternion<T> dual = q.dual - (dot(q.real, q.dual) / n2) * q.real;
   return {inverse_n * q.real, inverse_n * dual};
 }
 /// q̂/|q̂| from the rescaled parts: n̂ = n0′ + ε 2^(k−j) n1′ with n0′ + ε n1′ the
@@ -202,9 +197,6 @@ DUALQ_ALWAYS_INLINE dual_quaternion<T> renormalized(const dual_quaternion<T>& q,
 /// beyond the range of T. The slow path of try_normalize and of normalize(batch).
 template <class T>
 DUALQ_SLOW_PATH std::optional<dual_quaternion<T>> rescaled_normalize(const dual_quaternion<T>& q) noexcept {
-  // A pure rotation (q1 = 0 exactly) with a comfortable |q0|²: the direct formula is exact.
-  const T n2 = dot(q.real, q.real);
-  if (has_comfortable_parts(q, n2, dot(q.dual, q.dual))) return renormalized(q, n2);
   const rescaled_parts<T> r = rescale(q);
   if (!r.valid) return std::nullopt;
   const dual_quaternion<T> unit_sized = renormalized(dual_quaternion<T>{r.real, r.dual}, dot(r.real, r.real));
@@ -298,20 +290,16 @@ bool is_unit(const dual_quaternion<T>& q, T tolerance = default_tolerance<T>) no
 /// taken when |q0|² and |q1|² pass one cheap range check (detail::has_comfortable_parts); every
 /// other finite q̂ with q0 ≠ 0 is renormalized on exactly rescaled parts
 /// (detail::rescaled_normalize), so the result is exact to rounding wherever it exists.
-/// The fast path's check is one predictable branch (both squares comfortable, evaluated without
-/// short-circuit); everything else, pure rotations with q1 = 0 included, goes to the out-of-line
-/// detail::rescaled_normalize, which takes the direct formula again where it is exact.
 template <class T>
-DUALQ_ALWAYS_INLINE std::optional<dual_quaternion<T>> try_normalize(const dual_quaternion<T>& q) noexcept {
+std::optional<dual_quaternion<T>> try_normalize(const dual_quaternion<T>& q) noexcept {
   const T n2 = dot(q.real, q.real);
-  const bool comfortable = detail::is_comfortable_square(n2) & detail::is_comfortable_square(dot(q.dual, q.dual));
-  if (comfortable) return detail::renormalized(q, n2);
+  if (detail::has_comfortable_parts(q, n2, dot(q.dual, q.dual))) return detail::renormalized(q, n2);
   return detail::rescaled_normalize(q);
 }
 /// The renormalized q̂/|q̂| (see try_normalize). Precondition: q0 ≠ 0, q̂ finite (asserted;
 /// yields the identity if the handler returns).
 template <class T>
-DUALQ_ALWAYS_INLINE dual_quaternion<T> normalize(const dual_quaternion<T>& q) noexcept {
+dual_quaternion<T> normalize(const dual_quaternion<T>& q) noexcept {
   const auto result = try_normalize(q);
   DUALQ_ASSERT(result.has_value(), "normalize(dual_quaternion): real part is zero");
   return result ? *result : dual_quaternion<T>::identity();
