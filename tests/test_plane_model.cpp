@@ -180,12 +180,12 @@ TEMPLATE_TEST_CASE("meets and joins agree with coordinate geometry", "[plane_mod
     const line<T> ab = pm::extract_line(pm::embed(a) ^ pm::embed(b));
     const vec3<T> x0 = cramer(a.normal, b.normal, dir, vec3<T>{-a.offset, -b.offset, T(0)});
     CHECK(close(ab, line<T>::from_point_direction(x0, dir), geo_tol));
-    CHECK(close(ab, pm::meet(a, b), tol));
+    CHECK(close(ab, intersect(a, b), tol));
     // a ∧ b ∧ c: the common point of three planes
     const point<T> abc = pm::extract_point(pm::embed(a) ^ pm::embed(b) ^ pm::embed(c));
     CHECK(close(abc.mass, det, tol));
     CHECK(close(position(abc), cramer(a.normal, b.normal, c.normal, vec3<T>{-a.offset, -b.offset, -c.offset}), geo_tol));
-    CHECK(close(abc, pm::meet(a, b, c), tol));
+    CHECK(close(abc, intersect(a, b, c), tol));
     // line ∧ plane: the point x0 + s v of L on c
     const line<T> l = rng.any_line();
     const T nv = dot(c.normal, l.direction);
@@ -195,22 +195,34 @@ TEMPLATE_TEST_CASE("meets and joins agree with coordinate geometry", "[plane_mod
       const point<T> lc = pm::extract_point(pm::embed(l) ^ pm::embed(c));
       CHECK(close(position(lc), hit, geo_tol));
       CHECK(close(pm::extract_point(pm::embed(c) ^ pm::embed(l)), lc, tol));  // L ∧ a = a ∧ L
-      CHECK(close(lc, pm::meet(l, c), tol));
+      CHECK(close(lc, intersect(l, c), tol));
     }
     // P ∨ Q: the line p → q; equals P & Q; typed join
     const point<T> p = rng.any_point(), q = rng.any_point();
     const mv<T> pq = pm::join(pm::embed(p), pm::embed(q));
     CHECK(close(pm::extract_line(pq), line<T>::through(position(p), position(q)), tol));
     CHECK(close_mv(pq, pm::embed(p) & pm::embed(q), T(0)));
-    CHECK(close(pm::extract_line(pq), pm::join(p, q), tol));
+    CHECK(close(pm::extract_line(pq), join(p, q), tol));
     const point<T> heavy_p = point<T>::with_mass(position(p), T(2)), heavy_q = point<T>::with_mass(position(q), T(-0.5));
-    CHECK(close(pm::extract_line(pm::join(pm::embed(heavy_p), pm::embed(heavy_q))), pm::join(heavy_p, heavy_q), scaled(tol, T(4))));
+    CHECK(close(pm::extract_line(pm::join(pm::embed(heavy_p), pm::embed(heavy_q))), join(heavy_p, heavy_q), scaled(tol, T(4))));
     // P ∨ L: the plane through P and L contains P and two points of L
     const mv<T> plane_pl = pm::join(pm::embed(p), pm::embed(l));
     const vec3<T> l0 = cross(l.direction, l.moment) / length_squared(l.direction);
     CHECK(std::fabs(pm::incidence(plane_pl, pm::embed(p))) <= scaled(tol, T(100)));
     CHECK(std::fabs(pm::incidence(plane_pl, pm::point(l0))) <= scaled(tol, T(100)));
     CHECK(std::fabs(pm::incidence(plane_pl, pm::point(l0 + l.direction))) <= scaled(tol, T(100)));
+    // ... and is oriented by the right-hand rule (direct geometry, Goldman §1.3.2): L runs
+    // from a = l0 to b = l0 + v (v = b − a, m = a × b), and the plane is a → b → x with
+    // N = (b − a) × (x − a), d = −N·a. So is L ∨ P, the regressive P & L and dualq::join; the
+    // duality formula D(D(P) ∧ D(L)) has the opposite sign.
+    const vec3<T> x1 = position(p);
+    const vec3<T> n_abx = cross(l.direction, x1 - l0);
+    const plane<T> abx{n_abx, -dot(n_abx, l0)};
+    const T orient_tol = scaled(256 * epsilon<T>, T(10));  // cross products of values ≤ ~10
+    CHECK(close(pm::extract_plane(pm::join(pm::point(x1), pm::embed(l))), abx, orient_tol));
+    CHECK(close(pm::extract_plane(pm::join(pm::embed(l), pm::point(x1))), abx, orient_tol));
+    CHECK(close(join(point<T>::at(x1), l), abx, orient_tol));
+    CHECK(close(pm::extract_plane(-pm::dual(pm::dual(pm::point(x1)) ^ pm::dual(pm::embed(l)))), abx, orient_tol));
   }
   CHECK(checked > random_cases / 4);
 }
@@ -226,24 +238,24 @@ TEMPLATE_TEST_CASE("incidence and distances of Goldman Part II §2.3", "[plane_m
     const mv<T> ap = pm::embed(a) ^ pm::point(p);
     CHECK(close_mv(ap, mv<T>::blade(bl::e0123, dot(a.normal, p) + a.offset), tol));
     CHECK(close_mv(pm::point(p) ^ pm::embed(a), -ap, tol));
-    CHECK(close(pm::signed_distance(pm::embed(a), pm::point(p)), dot(a.normal, p) + a.offset, tol));
-    CHECK(close(pm::signed_distance(pm::embed(a), pm::embed(point<T>::with_mass(p, T(3)))), dot(a.normal, p) + a.offset, tol));
-    CHECK(close(pm::signed_distance(T(2) * pm::embed(a), pm::point(p)), dot(a.normal, p) + a.offset, tol));
+    CHECK(close(pm::distance(pm::point(p), pm::embed(a)), dot(a.normal, p) + a.offset, tol));
+    CHECK(close(pm::distance(pm::embed(point<T>::with_mass(p, T(3))), pm::embed(a)), dot(a.normal, p) + a.offset, tol));
+    CHECK(close(pm::distance(T(2) * pm::embed(a), pm::point(p)), dot(a.normal, p) + a.offset, tol));
     // a point projected onto the plane lies on it; offsets do not
     const vec3<T> foot = p - (dot(a.normal, p) + a.offset) * a.normal;
-    CHECK(pm::point_on_plane(pm::point(foot), pm::embed(a), tol));
-    CHECK(!pm::point_on_plane(pm::point(foot + T(0.01) * a.normal), pm::embed(a), tol));
+    CHECK(pm::on(pm::point(foot), pm::embed(a), tol));
+    CHECK(!pm::on(pm::point(foot + T(0.01) * a.normal), pm::embed(a), tol));
     // a line through two points of the plane lies in it
     const vec3<T> along = normalize(cross(a.normal, rng.unit_vector()));
     const mv<T> in_plane = pm::join(pm::point(foot), pm::point(foot + along));
-    CHECK(pm::line_in_plane(in_plane, pm::embed(a), scaled(tol, T(10))));
-    CHECK(!pm::line_in_plane(pm::join(pm::point(foot), pm::point(foot + a.normal)), pm::embed(a), scaled(tol, T(10))));
+    CHECK(pm::on(in_plane, pm::embed(a), scaled(tol, T(10))));
+    CHECK(!pm::on(pm::join(pm::point(foot), pm::point(foot + a.normal)), pm::embed(a), scaled(tol, T(10))));
     // point on line
     const mv<T> lpq = pm::join(pm::point(p), pm::point(q));
     const T s = rng.uniform(T(-1), T(2));
-    CHECK(pm::point_on_line(pm::point(p + s * (q - p)), lpq, scaled(tol, T(100))));
+    CHECK(pm::on(pm::point(p + s * (q - p)), lpq, scaled(tol, T(100))));
     if (length(q - p) > T(0.5))
-      CHECK(!pm::point_on_line(pm::point(p + s * (q - p) + T(0.1) * normalize(cross(q - p, rng.unit_vector()))), lpq, scaled(tol, T(100))));
+      CHECK(!pm::on(pm::point(p + s * (q - p) + T(0.1) * normalize(cross(q - p, rng.unit_vector()))), lpq, scaled(tol, T(100))));
     // two lines: L1 ∧ L2 = (v1·m2 + v2·m1) e0123; intersecting lines are coplanar
     const line<T> l1 = rng.any_line(), l2 = rng.any_line();
     const mv<T> w = pm::embed(l1) ^ pm::embed(l2);
@@ -256,12 +268,12 @@ TEMPLATE_TEST_CASE("incidence and distances of Goldman Part II §2.3", "[plane_m
     CHECK(pm::is_line(m1, tol));
     CHECK(!pm::is_line(pm::line(vec3<T>::unit_x(), vec3<T>::unit_x()), tol));  // v·m = 1
     // distances
-    CHECK(close(pm::distance_point_point(pm::point(p), pm::point(q)), length(q - p), tol));
-    CHECK(close(pm::distance_point_point(pm::embed(point<T>::with_mass(p, T(-2))), pm::point(q)), length(q - p), tol));
+    CHECK(close(pm::distance(pm::point(p), pm::point(q)), length(q - p), tol));
+    CHECK(close(pm::distance(pm::embed(point<T>::with_mass(p, T(-2))), pm::point(q)), length(q - p), tol));
     const line<T> l = rng.any_line();
     const vec3<T> l0 = cross(l.direction, l.moment);  // unit direction: closest point to O
-    CHECK(close(pm::distance_point_line(pm::point(p), pm::embed(l)), length(cross(p - l0, l.direction)), tol));
-    CHECK(close(pm::distance_point_line(pm::point(p), T(3) * pm::embed(l)), length(cross(p - l0, l.direction)), tol));
+    CHECK(close(pm::distance(pm::point(p), pm::embed(l)), length(cross(p - l0, l.direction)), tol));
+    CHECK(close(pm::distance(pm::point(p), T(3) * pm::embed(l)), length(cross(p - l0, l.direction)), tol));
     const plane<T> b = rng.any_plane();
     CHECK(close(pm::plane_dot(pm::embed(a), pm::embed(b)), dot(a.normal, b.normal), tol));
   }
@@ -279,38 +291,38 @@ TEMPLATE_TEST_CASE("motions: translators, rotors, motors agree with dual quatern
     const plane<T> a = rng.any_plane();
     const line<T> l = rng.any_line();
     // points
-    const point<T> moved = pm::extract_point(pm::apply(r, pm::embed(x)));
+    const point<T> moved = pm::extract_point(clifford::sandwich(r, pm::embed(x)));
     CHECK(close(moved, extract_point(dq_point_sandwich(q, dq_embed_point(x))), tol));
     CHECK(close(position(moved), apply_glm(m, position(x)), tol));
     // planes
-    const plane<T> moved_plane = pm::extract_plane(pm::apply(r, pm::embed(a)));
+    const plane<T> moved_plane = pm::extract_plane(clifford::sandwich(r, pm::embed(a)));
     CHECK(close(moved_plane, extract_plane(dq_point_sandwich(q, dq_embed_plane(a))), tol));
     CHECK(close(moved_plane, apply_glm(m, a), tol));
     // lines: the image of two points of L (unit direction, so the image has unit direction)
-    const line<T> moved_line = pm::extract_line(pm::apply(r, pm::embed(l)));
+    const line<T> moved_line = pm::extract_line(clifford::sandwich(r, pm::embed(l)));
     CHECK(close(moved_line, extract_line(dq_line_sandwich(q, dq_embed_line(l))), tol));
     const vec3<T> l0 = cross(l.direction, l.moment);
     CHECK(close(moved_line, line<T>::through(apply_glm(m, l0), apply_glm(m, l0 + l.direction)), tol));
     // vectors: rotation only
     const vec3<T> v = rng.vector();
     const gvec4<T> gv = m * gvec4<T>(v.x, v.y, v.z, T(0));
-    CHECK(close(pm::extract_vector(pm::apply(r, pm::vector(v))), vec3<T>{gv.x, gv.y, gv.z}, tol));
-    CHECK(pm::apply(r, pm::vector(v))[bl::e123] == T(0));
+    CHECK(close(pm::extract_vector(clifford::sandwich(r, pm::vector(v))), vec3<T>{gv.x, gv.y, gv.z}, tol));
+    CHECK(clifford::sandwich(r, pm::vector(v))[bl::e123] == T(0));
 
     // translator, rotor about O, rotor about a line, motor — each against GLM
     const vec3<T> t = rng.vector(T(5)), axis = rng.unit_vector(), through = rng.vector(T(3));
     const T angle = rng.angle(), distance = rng.uniform(T(-3), T(3));
     const gmat4<T> id(T(1));
-    CHECK(close(pm::extract_point(pm::apply(pm::translator(t), pm::embed(x))), point<T>::at(position(x) + t), tol));
+    CHECK(close(pm::extract_point(clifford::sandwich(pm::translator(t), pm::embed(x))), point<T>::at(position(x) + t), tol));
     CHECK(close_mv(pm::translator(t), mv<T>::scalar(1) - T(0.5) * (mv<T>::blade(bl::e01, t.x) + mv<T>::blade(bl::e02, t.y) + mv<T>::blade(bl::e03, t.z)), T(0)));
-    CHECK(close(position(pm::extract_point(pm::apply(pm::rotor(angle, axis), pm::embed(x)))), apply_glm(glm::rotate(id, angle, g(axis)), position(x)), tol));
+    CHECK(close(position(pm::extract_point(clifford::sandwich(pm::rotor(angle, axis), pm::embed(x)))), apply_glm(glm::rotate(id, angle, g(axis)), position(x)), tol));
     const gmat4<T> about_line = glm::translate(glm::rotate(glm::translate(id, g(through)), angle, g(axis)), -g(through));
     const line<T> axis_line = line<T>::from_point_direction(through, T(2) * axis);  // non-unit direction on purpose
-    CHECK(close(position(pm::extract_point(pm::apply(pm::rotor(angle, axis_line), pm::embed(x)))), apply_glm(about_line, position(x)), tol));
+    CHECK(close(position(pm::extract_point(clifford::sandwich(pm::rotor(angle, axis_line), pm::embed(x)))), apply_glm(about_line, position(x)), tol));
     const gmat4<T> screw = glm::translate(id, g(distance * axis)) * about_line;
     const mv<T> s = pm::motor(angle, distance, axis_line);
-    CHECK(close(position(pm::extract_point(pm::apply(s, pm::embed(x)))), apply_glm(screw, position(x)), tol));
-    CHECK(close(pm::extract_plane(pm::apply(s, pm::embed(a))), apply_glm(screw, a), tol));
+    CHECK(close(position(pm::extract_point(clifford::sandwich(s, pm::embed(x)))), apply_glm(screw, position(x)), tol));
+    CHECK(close(pm::extract_plane(clifford::sandwich(s, pm::embed(a))), apply_glm(screw, a), tol));
     CHECK(close_mv(s, pm::from_dual_quaternion(dual_quaternion<T>::screw(angle, distance, axis_line)), T(0)));
     // the rotor about a line is φ of the DQ rotation about that line (Goldman §1.4.2)
     CHECK(close_mv(pm::rotor(angle, axis_line), pm::from_dual_quaternion(dual_quaternion<T>::rotation(angle, axis_line)), tol));
@@ -319,8 +331,8 @@ TEMPLATE_TEST_CASE("motions: translators, rotors, motors agree with dual quatern
     // composition: b * a applies a first
     const auto [q2, m2] = random_motion(rng);
     const mv<T> r2 = pm::from_dual_quaternion(q2);
-    CHECK(close(position(pm::extract_point(pm::apply(r2 * r, pm::embed(x)))), apply_glm(m2 * m, position(x)), scaled(tol, T(3))));
-    CHECK(close_mv(pm::apply(r2 * r, pm::embed(l)), pm::apply(r2, pm::apply(r, pm::embed(l))), scaled(tol, T(3))));
+    CHECK(close(position(pm::extract_point(clifford::sandwich(r2 * r, pm::embed(x)))), apply_glm(m2 * m, position(x)), scaled(tol, T(3))));
+    CHECK(close_mv(clifford::sandwich(r2 * r, pm::embed(l)), clifford::sandwich(r2, clifford::sandwich(r, pm::embed(l))), scaled(tol, T(3))));
   }
 }
 
@@ -352,9 +364,9 @@ TEMPLATE_TEST_CASE("reflections: sign table of Goldman Part II §3 against −Π
     const mv<T> ba = b * a;
     const mv<T> twin = pm::from_dual_quaternion(pi2 * quaternion_conjugate(pi));
     CHECK((close_mv(ba, twin, tol) || close_mv(ba, -twin, tol)));
-    CHECK(close_mv(pm::apply(ba, pm::embed(x)), pm::reflect(b, pm::reflect(a, pm::embed(x))), scaled(tol, T(2))));
-    CHECK(close_mv(pm::apply(ba, pm::embed(c)), pm::reflect(b, pm::reflect(a, pm::embed(c))), scaled(tol, T(2))));
-    CHECK(close_mv(pm::apply(ba, pm::embed(l)), pm::reflect(b, pm::reflect(a, pm::embed(l))), scaled(tol, T(2))));
+    CHECK(close_mv(clifford::sandwich(ba, pm::embed(x)), pm::reflect(b, pm::reflect(a, pm::embed(x))), scaled(tol, T(2))));
+    CHECK(close_mv(clifford::sandwich(ba, pm::embed(c)), pm::reflect(b, pm::reflect(a, pm::embed(c))), scaled(tol, T(2))));
+    CHECK(close_mv(clifford::sandwich(ba, pm::embed(l)), pm::reflect(b, pm::reflect(a, pm::embed(l))), scaled(tol, T(2))));
     // orthogonal projection (P + aPa)/2 = the foot of the perpendicular, mass kept
     const point<T> proj = pm::extract_point(pm::orthogonal_projection(pm::embed(mirror), pm::embed(x)));
     CHECK(close(position(proj), p - (dot(N, p) + mirror.offset) * N, tol));
@@ -466,28 +478,33 @@ TEMPLATE_TEST_CASE("typed fast paths equal the generic engine", "[plane_model][f
     const plane<T> a{rng.vector(T(2)), rng.uniform(T(-5), T(5))};
     const line<T> l = rng.any_line();
     const vec3<T> v = rng.vector(T(5));
-    CHECK(close(pm::apply(ma, x), pm::extract_point(pm::apply(ga, pm::embed(x))), tol));
-    CHECK(close(pm::apply(ma, a), pm::extract_plane(pm::apply(ga, pm::embed(a))), tol));
-    CHECK(close(pm::apply(ma, l), pm::extract_line(pm::apply(ga, pm::embed(l))), tol));
-    CHECK(close(pm::apply(ma, v), pm::extract_vector(pm::apply(ga, pm::vector(v))), tol));
+    CHECK(close(pm::transform(ma, x), pm::extract_point(clifford::sandwich(ga, pm::embed(x))), tol));
+    CHECK(close(pm::transform(ma, a), pm::extract_plane(clifford::sandwich(ga, pm::embed(a))), tol));
+    // lines need a unit motor (as dualq::transform of lines): mb
+    CHECK(close(pm::transform(mb, l), pm::extract_line(clifford::sandwich(gb, pm::embed(l))), tol));
+    CHECK(close(pm::transform(ma, v), pm::extract_vector(clifford::sandwich(ga, pm::vector(v))), tol));
     // the sandwich of an odd element stays pure grade 3 / grade 1, of a line pure grade 2
-    CHECK(close_mv(pm::apply(ga, pm::embed(x)), pm::embed(pm::apply(ma, x)), tol));
-    CHECK(close_mv(pm::apply(ga, pm::embed(a)), pm::embed(pm::apply(ma, a)), tol));
-    CHECK(close_mv(pm::apply(ga, pm::embed(l)), pm::embed(pm::apply(ma, l)), tol));
+    CHECK(close_mv(clifford::sandwich(ga, pm::embed(x)), pm::embed(pm::transform(ma, x)), tol));
+    CHECK(close_mv(clifford::sandwich(ga, pm::embed(a)), pm::embed(pm::transform(ma, a)), tol));
+    CHECK(close_mv(clifford::sandwich(gb, pm::embed(l)), pm::embed(pm::transform(mb, l)), tol));
+    // the multivector closed form: every grade at once, equal to the sandwich for a unit motor
+    const mv<T> mixed = pm::embed(x) + pm::embed(a) + pm::embed(l) + mv<T>::scalar(T(2)) + mv<T>::blade(bl::e0123, T(-3));
+    CHECK(close_mv(pm::transform(gb, mixed), clifford::sandwich(gb, mixed), tol));
+    CHECK(close_mv(pm::transform(ga, pm::embed(x) + pm::embed(a)), clifford::sandwich(ga, pm::embed(x) + pm::embed(a)), tol));
     // typed meets and joins
     const plane<T> b{rng.vector(T(2)), rng.uniform(T(-5), T(5))}, c{rng.vector(T(2)), rng.uniform(T(-5), T(5))};
     const point<T> y = point<T>::with_mass(rng.vector(T(5)), rng.uniform(T(-2), T(2)));
     const T mtol = scaled(64 * epsilon<T>, T(50));  // a few products of values ≤ 5
-    CHECK(close(pm::meet(a, b), pm::extract_line(pm::embed(a) ^ pm::embed(b)), mtol));
-    CHECK(close(pm::meet(a, b, c), pm::extract_point(pm::embed(a) ^ pm::embed(b) ^ pm::embed(c)), mtol));
-    CHECK(close(pm::meet(l, a), pm::extract_point(pm::embed(l) ^ pm::embed(a)), mtol));
-    CHECK(close(pm::join(x, y), pm::extract_line(pm::embed(x) & pm::embed(y)), mtol));
+    CHECK(close(intersect(a, b), pm::extract_line(pm::embed(a) ^ pm::embed(b)), mtol));
+    CHECK(close(intersect(a, b, c), pm::extract_point(pm::embed(a) ^ pm::embed(b) ^ pm::embed(c)), mtol));
+    CHECK(close(intersect(l, a), pm::extract_point(pm::embed(l) ^ pm::embed(a)), mtol));
+    CHECK(close(join(x, y), pm::extract_line(pm::embed(x) & pm::embed(y)), mtol));
     // typed motors built from the generic builders
     CHECK(pm::motor_value<T>::from_multivector(pm::translator(v)).to_multivector() == pm::translator(v));
   }
   // the fast path is constexpr
   constexpr pm::motor_value<double> id = pm::motor_value<double>::identity();
-  constexpr point<double> o = pm::apply(id, point<double>::at({1, 2, 3}));
+  constexpr point<double> o = pm::transform(id, point<double>::at({1, 2, 3}));
   static_assert(o.weighted_position.y == 2.0 && o.mass == 1.0, "identity motor fixes points");
 }
 
@@ -501,23 +518,23 @@ TEMPLATE_TEST_CASE("degenerate elements and checked twins (Goldman Appendix A)",
   // try_ twins are empty exactly on the degenerate inputs
   CHECK(!pm::try_reflector(at_infinity).has_value());
   CHECK(pm::try_reflector(pm::embed(plane<T>{{0, 0, 2}, 1})).has_value());
-  CHECK(!pm::try_signed_distance(at_infinity, somewhere).has_value());
-  CHECK(!pm::try_signed_distance(pm::embed(plane<T>{{0, 0, 1}, 1}), direction).has_value());
-  CHECK(pm::try_signed_distance(pm::embed(plane<T>{{0, 0, 1}, 1}), somewhere).has_value());
-  CHECK(!pm::try_distance_point_point(origin, direction).has_value());
-  CHECK(!pm::try_distance_point_point(direction, origin).has_value());
-  CHECK(pm::try_distance_point_point(origin, somewhere).has_value());
-  CHECK(!pm::try_distance_point_line(direction, z_axis).has_value());
-  CHECK(!pm::try_distance_point_line(somewhere, line_at_infinity).has_value());
-  CHECK(*pm::try_distance_point_line(somewhere, z_axis) == Approx(std::sqrt(T(5))));
+  CHECK(!pm::try_distance(at_infinity, somewhere).has_value());
+  CHECK(!pm::try_distance(pm::embed(plane<T>{{0, 0, 1}, 1}), direction).has_value());
+  CHECK(pm::try_distance(pm::embed(plane<T>{{0, 0, 1}, 1}), somewhere).has_value());
+  CHECK(!pm::try_distance(origin, direction).has_value());
+  CHECK(!pm::try_distance(direction, origin).has_value());
+  CHECK(pm::try_distance(origin, somewhere).has_value());
+  CHECK(!pm::try_distance(direction, z_axis).has_value());
+  CHECK(!pm::try_distance(somewhere, line_at_infinity).has_value());
+  CHECK(*pm::try_distance(somewhere, z_axis) == Approx(std::sqrt(T(5))));
   {
     assertion_probe probe;
     CHECK(pm::reflector(at_infinity) == at_infinity);                       // fallback: unchanged
     CHECK(pm::reflect(at_infinity, somewhere) == somewhere);                // fallback: unchanged
     CHECK(pm::orthogonal_projection(at_infinity, somewhere) == somewhere);  // fallback: unchanged
-    CHECK(pm::signed_distance(at_infinity, somewhere) == T(0));
-    CHECK(pm::distance_point_point(origin, direction) == T(0));
-    CHECK(pm::distance_point_line(somewhere, line_at_infinity) == T(0));
+    CHECK(pm::distance(at_infinity, somewhere) == T(0));
+    CHECK(pm::distance(origin, direction) == T(0));
+    CHECK(pm::distance(somewhere, line_at_infinity) == T(0));
     CHECK(pm::rotor(T(1), vec3<T>::zero()) == mv<T>::scalar(1));
     CHECK(pm::rotor(T(1), line<T>{vec3<T>::zero(), vec3<T>::unit_x()}) == mv<T>::scalar(1));
     CHECK(probe.failures() == assertion_probe::expected(8));
@@ -546,7 +563,7 @@ TEST_CASE("plane model printing", "[plane_model][io]") {
   CHECK(os.str() == "-3 e012 + 2 e013 - 1 e023 + 1 e123");
 }
 
-TEMPLATE_TEST_CASE("plane model builders take dualq's element types, and motor takes a dual quaternion", "[plane_model][names]", float, double) {
+TEMPLATE_TEST_CASE("plane model builders take dualq's element types", "[plane_model][names]", float, double) {
   using T = TestType;
   random_source<T> rng(2611);
   for (int i = 0; i < 100; ++i) {
@@ -567,7 +584,5 @@ TEMPLATE_TEST_CASE("plane model builders take dualq's element types, and motor t
     CHECK(point_x[bl::e012] == -mass * p.z);
     CHECK(pm::point(dualq::point<T>::at(p)) == pm::point(p));
     CHECK(pm::line(l) == pm::line(l.direction, l.moment));
-    const dual_quaternion<T> q = rng.rigid_motion();
-    CHECK(pm::motor(q) == pm::from_dual_quaternion(q));
   }
 }

@@ -190,12 +190,12 @@ TEMPLATE_TEST_CASE("point model: meets by the combinatorial duality (N07)", "[po
   for (int n = 0; n < random_cases; ++n) {
     const plane<T> a = rng.any_plane(), b = rng.any_plane(), c = rng.any_plane();
     // two planes: (N1 × N2, d1 N2 − d2 N1)
-    const line<T> l = pm::extract_line(pm::meet(pm::plane(a), pm::plane(b)));
+    const line<T> l = pm::extract_line(pm::intersect(pm::plane(a), pm::plane(b)));
     const T tol = 64 * epsilon<T>;  // two-term products of values ≤ 5
     CHECK(close(l.direction, cross(a.normal, b.normal), tol));
     CHECK(close(l.moment, a.offset * b.normal - b.offset * a.normal, 2 * tol));
     // three planes: the point solving the 3x3 system (Cramer's rule), as a mass-point
-    const point<T> x = pm::extract_point(pm::meet(pm::plane(a), pm::plane(b), pm::plane(c)));
+    const point<T> x = pm::extract_point(pm::intersect(pm::plane(a), pm::plane(b), pm::plane(c)));
     const T det = dot(a.normal, cross(b.normal, c.normal));
     if (std::fabs(det) > T(0.1)) {  // well-conditioned configurations only: the reference divides by det
       const vec3<T> cramer = (-a.offset * cross(b.normal, c.normal) - b.offset * cross(c.normal, a.normal) - c.offset * cross(a.normal, b.normal)) / det;
@@ -207,7 +207,7 @@ TEMPLATE_TEST_CASE("point model: meets by the combinatorial duality (N07)", "[po
     }
     // line and plane: the point of the line on the plane
     const line<T> k = rng.any_line();
-    const point<T> y = pm::extract_point(pm::meet(pm::line(k), pm::plane(c)));
+    const point<T> y = pm::extract_point(pm::intersect(pm::line(k), pm::plane(c)));
     if (std::fabs(dot(c.normal, k.direction)) > T(0.1)) {
       const vec3<T> on_line = cross(k.direction, k.moment) / length_squared(k.direction);  // closest to O
       const T s = -(dot(c.normal, on_line) + c.offset) / dot(c.normal, k.direction);
@@ -231,30 +231,30 @@ TEMPLATE_TEST_CASE("point model: incidence and distances (N06)", "[point_model]"
     const T tol = 256 * epsilon<T>;  // sums of products of values ≤ 5
     // P ∧ Π = (N·p + d) e0123
     CHECK(close(pm::incidence(pm::plane(pl), pm::point(p)), dot(pl.normal, p) + pl.offset, tol));
-    CHECK(close(pm::signed_distance(pm::plane(pl), pm::point(p)), distance(point<T>::at(p), pl), tol));
+    CHECK(close(pm::distance(pm::point(p), pm::plane(pl)), distance(point<T>::at(p), pl), tol));
     const T m = rng.uniform(T(0.5), T(2));
-    CHECK(close(pm::signed_distance(pm::plane(pl), pm::point(point<T>::with_mass(p, m))), distance(point<T>::at(p), pl), 4 * tol));
+    CHECK(close(pm::distance(pm::point(point<T>::with_mass(p, m)), pm::plane(pl)), distance(point<T>::at(p), pl), 4 * tol));
     // point on the line / off the line
     const vec3<T> dir = rng.unit_vector();
     const line<T> l = line<T>::from_point_direction(p, dir);
-    CHECK(pm::point_on_line(pm::point(p + T(0.8) * dir), pm::line(l)));
+    CHECK(pm::on(pm::point(p + T(0.8) * dir), pm::line(l)));
     const T off = distance(point<T>::at(x), l);
-    if (off > T(0.01)) CHECK(!pm::point_on_line(pm::point(x), pm::line(l)));
+    if (off > T(0.01)) CHECK(!pm::on(pm::point(x), pm::line(l)));
     // distance point–line from the e0-part of X ∧ L
-    CHECK(close(pm::distance_point_line(pm::point(x), pm::line(l)), off, 4 * tol));
+    CHECK(close(pm::distance(pm::point(x), pm::line(l)), off, 4 * tol));
     // point–point from (P − Q)² = |p − q|²
-    CHECK(close(pm::distance_point_point(pm::point(p), pm::point(x)), length(p - x), 4 * tol));
+    CHECK(close(pm::distance(pm::point(p), pm::point(x)), length(p - x), 4 * tol));
     // line in plane: D(L) ∧ D(Π) = 0
     const vec3<T> foot = -pl.offset * pl.normal;
     const vec3<T> along = cross(pl.normal, rng.unit_vector());
     if (length(along) > T(0.1)) {
       const line<T> in = line<T>::from_point_direction(foot, along);
-      CHECK(pm::line_in_plane(pm::line(in), pm::plane(pl)));
+      CHECK(pm::on(pm::line(in), pm::plane(pl)));
     }
-    if (std::fabs(dot(pl.normal, dir)) > T(0.01)) CHECK(!pm::line_in_plane(pm::line(l), pm::plane(pl)));
+    if (std::fabs(dot(pl.normal, dir)) > T(0.01)) CHECK(!pm::on(pm::line(l), pm::plane(pl)));
     // on_plane
-    CHECK(pm::point_on_plane(pm::point(foot), pm::plane(pl)));
-    if (std::fabs(dot(pl.normal, x) + pl.offset) > T(0.01)) CHECK(!pm::point_on_plane(pm::point(x), pm::plane(pl)));
+    CHECK(pm::on(pm::point(foot), pm::plane(pl)));
+    if (std::fabs(dot(pl.normal, x) + pl.offset) > T(0.01)) CHECK(!pm::on(pm::point(x), pm::plane(pl)));
     // L1 ∧ L2 = (v1·m2 + v2·m1) e0123
     const line<T> la = rng.any_line(), lb = rng.any_line();
     CHECK(close(pm::reciprocal_product(pm::line(la), pm::line(lb)), reciprocal_product(la, lb), 4 * tol));
@@ -265,8 +265,8 @@ TEMPLATE_TEST_CASE("point model: incidence and distances (N06)", "[point_model]"
     CHECK(!pm::is_line(pm::line(la.direction, la.direction), 4 * tol));  // v·m = |v|² = 1
     // the plane-model name embed() and the distances of mass-points
     CHECK(pm::embed(point<T>::with_mass(p, m)) == pm::point(point<T>::with_mass(p, m)));
-    CHECK(close(pm::distance_point_point(pm::point(point<T>::with_mass(p, m)), pm::point(point<T>::with_mass(x, m))), length(p - x), 16 * tol));
-    CHECK(close(pm::distance_point_line(pm::point(point<T>::with_mass(x, m)), pm::line(l)), off, 16 * tol));
+    CHECK(close(pm::distance(pm::point(point<T>::with_mass(p, m)), pm::point(point<T>::with_mass(x, m))), length(p - x), 16 * tol));
+    CHECK(close(pm::distance(pm::point(point<T>::with_mass(x, m)), pm::line(l)), off, 16 * tol));
   }
 }
 
@@ -296,12 +296,9 @@ TEMPLATE_TEST_CASE("point model: P P = 1/ε + |p|² is infinite, (P − Q)² is 
     CHECK(pppp[b4::scalar].lost_terms_below_window());
     CHECK(!pm::try_standard_part(pppp).has_value());
   }
-  // Unequal masses: e0 survives in P − Q and (P − Q)² is infinite.
-  {
-    assertion_probe probe;
-    pm::distance_point_point(pm::point(point<T>::with_mass(p, T(2))), pm::point(q));
-    CHECK(probe.failures() == assertion_probe::expected(1));
-  }
+  // Unequal masses: e0 survives in P − Q and (P − Q)² is infinite, but distance reads the
+  // points through D (dualq::distance): |p − q| all the same.
+  CHECK(close(pm::distance(pm::point(point<T>::with_mass(p, T(2))), pm::point(q)), length(p - q), 64 * epsilon<T> * T(10)));
 }
 
 TEMPLATE_TEST_CASE("point model: translators, rotors and motions vs GLM and dual quaternions (N04)", "[point_model]", float, double) {
@@ -329,7 +326,7 @@ TEMPLATE_TEST_CASE("point model: translators, rotors and motions vs GLM and dual
                 glm_apply(about, point<T>::at(p)), 2 * tol));
     // general motion χ(q̂): every element against GLM and against the DQ sandwiches
     const dual_quaternion<T> q = rng.rigid_motion();
-    const mv<T> mo = pm::motor(q);
+    const mv<T> mo = pm::from_dual_quaternion(q);
     const glm_mat4<T> g = glm_of(q);
     const point<T> mp = point<T>::with_mass(p, rng.uniform(T(-2), T(2)));
     const line<T> l = rng.any_line();
@@ -352,7 +349,7 @@ TEMPLATE_TEST_CASE("point model: translators, rotors and motions vs GLM and dual
     CHECK(close(pm::extract_point(pm::standard_part(sandwich(sc, pm::point(p)))), glm_apply(glm_screw(angle, distance_along, a, axis), point<T>::at(p)), 2 * tol));
     // composition: sandwich(b * a, x) applies a first, then b
     const dual_quaternion<T> q2 = rng.rigid_motion();
-    const mv<T> both = pm::motor(q2) * mo;
+    const mv<T> both = pm::from_dual_quaternion(q2) * mo;
     CHECK(close(pm::extract_point(pm::standard_part(sandwich(both, pm::point(p)))), glm_apply(glm_of(q2) * g, point<T>::at(p)), 4 * wtol));
   }
 }
@@ -362,29 +359,29 @@ TEMPLATE_TEST_CASE("point model: fast paths equal the generic ε computation", "
   random_source<T> rng(8080);
   for (int n = 0; n < random_cases; ++n) {
     const dual_quaternion<T> q = rng.rigid_motion();
-    const mv<T> mo = pm::motor(q);
+    const mv<T> mo = pm::from_dual_quaternion(q);
     const point<T> x = point<T>::with_mass(rng.vector(T(5)), rng.uniform(T(-2), T(2)));
     const vec3<T> v = rng.vector(T(5));
     const line<T> l = rng.any_line();
     const plane<T> pl = rng.any_plane();
     const T tol = 2048 * epsilon<T>;  // generic sandwich vs closed form, values ≤ 30
-    CHECK(close(pm::apply(mo, x), pm::extract_point(pm::standard_part(sandwich(mo, pm::point(x)))), tol));
-    CHECK(close(pm::apply(mo, v), pm::extract_vector(pm::standard_part(sandwich(mo, pm::vector(v)))), tol));
-    CHECK(close(pm::apply(mo, l), pm::extract_line(pm::standard_part(sandwich(mo, pm::line(l)))), tol));
-    CHECK(close(pm::apply(mo, pl), pm::extract_plane(pm::standard_part(sandwich(mo, pm::plane(pl)))), tol));
+    CHECK(close(pm::transform(mo, x), pm::extract_point(pm::standard_part(sandwich(mo, pm::point(x)))), tol));
+    CHECK(close(pm::transform(mo, v), pm::extract_vector(pm::standard_part(sandwich(mo, pm::vector(v)))), tol));
+    CHECK(close(pm::transform(mo, l), pm::extract_line(pm::standard_part(sandwich(mo, pm::line(l)))), tol));
+    CHECK(close(pm::transform(mo, pl), pm::extract_plane(pm::standard_part(sandwich(mo, pm::plane(pl)))), tol));
     // on a general multivector of all grades (plain coefficients)
     mv<T> any;
     for (unsigned i = 0; i < 16; ++i) any[i] = pm::scalar<T>(rng.uniform(T(-3), T(3)));
     const mv<T> fast = pm::transform(mo, any);
     CHECK(is_plain(fast));
     CHECK(close_standard(fast, pm::standard_part(sandwich(mo, any)), tol));
-    CHECK(pm::apply(mo, any) == pm::standard_part(sandwich(mo, any)));
+    CHECK(pm::sandwich(mo, any) == pm::standard_part(sandwich(mo, any)));
     // and against GLM (independent)
-    CHECK(close(pm::apply(mo, x), glm_apply(glm_of(q), x), tol));
+    CHECK(close(pm::transform(mo, x), glm_apply(glm_of(q), x), tol));
   }
   {
     assertion_probe probe;
-    pm::apply(pm::motor(T(2) * dual_quaternion<T>::identity()), point<T>::at({1, 2, 3}));
+    pm::transform(pm::from_dual_quaternion(T(2) * dual_quaternion<T>::identity()), point<T>::at({1, 2, 3}));
     CHECK(probe.failures() == assertion_probe::expected(1));  // non-unit motor
   }
 }
@@ -486,7 +483,7 @@ TEMPLATE_TEST_CASE("point model: ε-bookkeeping is exact (N10)", "[point_model]"
   using wide = clifford::multivector<laurent<T, -3, 3>, pm::metric>;
   for (int n = 0; n < random_cases / 4; ++n) {
     // (a) a single rotor sandwich, D and wedges stay in exponents [0, 1] (wide window)
-    const mv<T> mo = pm::motor(rng.rigid_motion());
+    const mv<T> mo = pm::from_dual_quaternion(rng.rigid_motion());
     const mv<T> pa = pm::point(rng.vector(T(3))), pb = pm::point(rng.vector(T(3))), pc = pm::point(rng.vector(T(3)));
     for (const mv<T>& x : {pa, pa ^ pb, pa ^ pb ^ pc, pm::vector(rng.vector(T(3)))}) {
       const wide y = sandwich(rewindow<-3, 3>(mo), rewindow<-3, 3>(x));
@@ -499,10 +496,10 @@ TEMPLATE_TEST_CASE("point model: ε-bookkeeping is exact (N10)", "[point_model]"
     // (b) a five-rotor chain and a pseudo-perspective: the narrow windows (rotor products
     // truncated above ε¹, elements truncated to ε⁰ after each step) give the standard part
     // of the untruncated wide-window computation
-    mv<T> chain = pm::motor(rng.rigid_motion());
+    mv<T> chain = pm::from_dual_quaternion(rng.rigid_motion());
     wide chain_wide = rewindow<-3, 3>(chain);
     for (int k = 0; k < 4; ++k) {
-      const mv<T> next = pm::motor(rng.rigid_motion(T(2)));
+      const mv<T> next = pm::from_dual_quaternion(rng.rigid_motion(T(2)));
       chain = chain * next;
       chain_wide = chain_wide * rewindow<-3, 3>(next);
     }
@@ -574,7 +571,7 @@ TEST_CASE("point model: a genuine Cl(4,0) with e0 = f0/√ε converges to the st
   const int cases = 200;
   for (int n = 0; n < cases; ++n) {
     const dual_quaternion<T> q = rng.rigid_motion(T(2));
-    const mv<T> mo = pm::motor(q);
+    const mv<T> mo = pm::from_dual_quaternion(q);
     const vec3<T> p = rng.vector(T(2)), p2 = rng.vector(T(2)), p3 = rng.vector(T(2));
     for (const mv<T>& x : {pm::point(p), pm::point(p) ^ pm::point(p2), pm::point(p) ^ pm::point(p2) ^ pm::point(p3)}) {
       const T e2 = finite_error(metric_1e2{}, 1e-2, mo, x);
@@ -591,7 +588,7 @@ TEST_CASE("point model: a genuine Cl(4,0) with e0 = f0/√ε converges to the st
   }
   CHECK(converging >= 3 * cases * 9 / 10);
   // the reference values of docs/infinitesimal.md: errors of the point p/m, ~4e-4, 4e-6, 4e-8
-  const mv<T> mo = pm::motor(dual_quaternion<T>::translation({0.7, -0.3, 0.5}) * dual_quaternion<T>::rotation(1.1, vec3<T>{0, 0, 1}));
+  const mv<T> mo = pm::from_dual_quaternion(dual_quaternion<T>::translation({0.7, -0.3, 0.5}) * dual_quaternion<T>::rotation(1.1, vec3<T>{0, 0, 1}));
   const T e2 = finite_error(metric_1e2{}, 1e-2, mo, pm::point(vec3<T>{0.3, 0.2, -0.4}));
   const T e6 = finite_error(metric_1e6{}, 1e-6, mo, pm::point(vec3<T>{0.3, 0.2, -0.4}));
   CHECK(e2 > 1e4 * e6 * 0.5);
@@ -625,7 +622,7 @@ TEMPLATE_TEST_CASE("point model: maps to and from the plane model", "[point_mode
     CHECK(pm::element_to_plane_model(pm::vector(p)) == plane_model::vector(p));
     // motors: φ(q) explicit (Goldman Part II §2.1), and the two models move elements the same way
     const dual_quaternion<T> q = rng.rigid_motion();
-    const pga phi_q = pm::motor_to_plane_model(pm::motor(q));
+    const pga phi_q = pm::motor_to_plane_model(pm::from_dual_quaternion(q));
     CHECK(phi_q[b4::scalar] == q.real.w);
     CHECK(phi_q[b4::e23] == -q.real.x);
     CHECK(phi_q[b4::e13] == q.real.y);
@@ -635,7 +632,7 @@ TEMPLATE_TEST_CASE("point model: maps to and from the plane model", "[point_mode
     const T tol = 1024 * epsilon<T>;  // two sandwiches of values ≤ 10
     for (const mv<T>& x : {pm::point(p), pm::plane(pl), pm::line(l)}) {
       const pga moved_in_plane_model = sandwich(phi_q, pm::element_to_plane_model(x));
-      const pga moved_in_point_model = pm::element_to_plane_model(pm::standard_part(sandwich(pm::motor(q), x)));
+      const pga moved_in_point_model = pm::element_to_plane_model(pm::standard_part(sandwich(pm::from_dual_quaternion(q), x)));
       bool same = true;
       for (unsigned i = 0; i < 16; ++i) same = same && std::fabs(moved_in_plane_model[i] - moved_in_point_model[i]) <= tol;
       CHECK(same);
@@ -665,19 +662,19 @@ TEMPLATE_TEST_CASE("point model: degenerate inputs and checked twins", "[point_m
   CHECK(tt[b4::scalar].coefficient(1) == length_squared(t) / T(4));
   CHECK(pm::to_dual_quaternion(tt) == dual_quaternion<T>::identity());
   // distances at infinity, unequal masses: the checked twins are empty exactly there
-  CHECK(!pm::try_signed_distance(pm::plane(plane<T>{{0, 0, 1}, T(0)}), pm::vector(vec3<T>{1, 0, 0})).has_value());
-  CHECK(!pm::try_signed_distance(pm::plane(vec3<T>::zero(), T(1)), pm::point(vec3<T>{1, 0, 0})).has_value());
-  CHECK(pm::try_signed_distance(pm::plane(plane<T>{{0, 0, 1}, T(0)}), pm::point(vec3<T>{1, 0, 3})) == T(3));
-  CHECK(!pm::try_distance_point_point(pm::point(vec3<T>{1, 0, 0}), pm::point(point<T>::with_mass({0, 0, 0}, T(2)))).has_value());
-  CHECK(!pm::try_distance_point_point(pm::vector(vec3<T>{1, 0, 0}), pm::vector(vec3<T>{0, 0, 0})).has_value());
-  CHECK(pm::try_distance_point_point(pm::point(vec3<T>{3, 0, 0}), pm::point(vec3<T>{0, 4, 0})) == T(5));
-  CHECK(!pm::try_distance_point_line(pm::vector(vec3<T>{1, 0, 0}), pm::line(vec3<T>{0, 0, 1}, vec3<T>::zero())).has_value());
-  CHECK(!pm::try_distance_point_line(pm::point(vec3<T>{1, 0, 0}), pm::line(vec3<T>::zero(), vec3<T>{0, 0, 1})).has_value());
-  CHECK(pm::try_distance_point_line(pm::point(vec3<T>{1, 0, 0}), pm::line(vec3<T>{0, 0, 1}, vec3<T>::zero())) == T(1));
+  CHECK(!pm::try_distance(pm::vector(vec3<T>{1, 0, 0}), pm::plane(plane<T>{{0, 0, 1}, T(0)})).has_value());
+  CHECK(!pm::try_distance(pm::point(vec3<T>{1, 0, 0}), pm::plane(vec3<T>::zero(), T(1))).has_value());
+  CHECK(pm::try_distance(pm::point(vec3<T>{1, 0, 3}), pm::plane(plane<T>{{0, 0, 1}, T(0)})) == T(3));
+  CHECK(pm::try_distance(pm::point(vec3<T>{1, 0, 0}), pm::point(point<T>::with_mass({0, 0, 0}, T(2)))) == T(1));  // unequal masses: |p − q|
+  CHECK(!pm::try_distance(pm::vector(vec3<T>{1, 0, 0}), pm::vector(vec3<T>{0, 0, 0})).has_value());
+  CHECK(pm::try_distance(pm::point(vec3<T>{3, 0, 0}), pm::point(vec3<T>{0, 4, 0})) == T(5));
+  CHECK(!pm::try_distance(pm::vector(vec3<T>{1, 0, 0}), pm::line(vec3<T>{0, 0, 1}, vec3<T>::zero())).has_value());
+  CHECK(!pm::try_distance(pm::point(vec3<T>{1, 0, 0}), pm::line(vec3<T>::zero(), vec3<T>{0, 0, 1})).has_value());
+  CHECK(pm::try_distance(pm::point(vec3<T>{1, 0, 0}), pm::line(vec3<T>{0, 0, 1}, vec3<T>::zero())) == T(1));
   {
     assertion_probe probe;
-    CHECK(pm::signed_distance(pm::plane(plane<T>{{0, 0, 1}, T(0)}), pm::vector(vec3<T>{1, 0, 0})) == T(0));
-    CHECK(pm::distance_point_line(pm::point(vec3<T>{1, 0, 0}), pm::line(vec3<T>::zero(), vec3<T>{0, 0, 1})) == T(0));
+    CHECK(pm::distance(pm::vector(vec3<T>{1, 0, 0}), pm::plane(plane<T>{{0, 0, 1}, T(0)})) == T(0));
+    CHECK(pm::distance(pm::point(vec3<T>{1, 0, 0}), pm::line(vec3<T>::zero(), vec3<T>{0, 0, 1})) == T(0));
     CHECK(probe.failures() == assertion_probe::expected(2));
   }
 }
@@ -697,13 +694,13 @@ TEMPLATE_TEST_CASE("point model: fixed values from the Python reference", "[poin
       quaternion<T>::rotation(T(0.9), vec3<T>{1, -2, 0.5}), vec3<T>{0.4, -1.2, 2.0});
   CHECK(close(q, dual_quaternion<T>{{T(0.9004471), T(0.18983452), T(-0.37966904), T(0.09491726)},
                                      {T(-0.36068559), T(0.50280811), T(-0.36941719), T(0.93841401)}}, T(1e-7)));  // printed to 8 digits
-  const mv<T> r = pm::motor(q);
+  const mv<T> r = pm::from_dual_quaternion(q);
   const mv<T> p = pm::point(vec3<T>{1, 2, -0.5}), qq = pm::point(vec3<T>{-0.3, 0.7, 1.1}), rr = pm::point(vec3<T>{2, -1, 0.25});
   const mv<T> l = p ^ qq, pl = p ^ qq ^ rr;
-  check_blades(pm::apply(r, p), {{b4::e0, 1.0}, {b4::e1, 0.787368520057266}, {b4::e2, 0.853574724136104}, {b4::e3, 2.939561856429883}});
-  check_blades(pm::apply(r, l), {{b4::e01, -1.528510268538475}, {b4::e02, -1.880016739263284}, {b4::e12, -0.175568266869689},
+  check_blades(pm::sandwich(r, p), {{b4::e0, 1.0}, {b4::e1, 0.787368520057266}, {b4::e2, 0.853574724136104}, {b4::e3, 2.939561856429883}});
+  check_blades(pm::sandwich(r, l), {{b4::e01, -1.528510268538475}, {b4::e02, -1.880016739263284}, {b4::e12, -0.175568266869689},
                                  {b4::e03, -0.263046419976186}, {b4::e13, 4.286036012154086}, {b4::e23, 5.301895720821872}});
-  check_blades(pm::apply(r, pl), {{b4::e012, 6.773959283195741}, {b4::e013, -0.292952382099411}, {b4::e023, -1.526074877399049}, {b4::e123, 18.96094575691257}});
+  check_blades(pm::sandwich(r, pl), {{b4::e012, 6.773959283195741}, {b4::e013, -0.292952382099411}, {b4::e023, -1.526074877399049}, {b4::e123, 18.96094575691257}});
   check_blades(pl, {{b4::e012, 5.2}, {b4::e013, -2.575}, {b4::e023, 3.825}, {b4::e123, 6.375}});
   const mv<T> v = pm::reflector(vec3<T>{0.3, 0.4, -1.0}, T(0.6) * length(vec3<T>{0.3, 0.4, -1.0}));  // reference: unit N, d = 0.6
   check_blades(pm::reflect(v, p), {{b4::e0, 1.0}, {b4::e1, -0.08999378875997}, {b4::e2, 0.54667494832004}, {b4::e3, 3.133312629199899}});
@@ -711,7 +708,7 @@ TEMPLATE_TEST_CASE("point model: fixed values from the Python reference", "[poin
   check_blades(pm::reflect(v, pl), {{b4::e012, 0.364}, {b4::e013, -4.5094}, {b4::e023, 5.2758}, {b4::e123, 3.130912578243304}});
   check_blades(pm::pseudo_perspective(vec3<T>{0.5, 0.2, 3.0}, vec3<T>{0, 0, -1}, vec3<T>{0.1, 0.2, 1.0}, p),
                {{b4::e0, 0.755501222493888}, {b4::e1, 0.972988706485039}, {b4::e2, 2.141576434974969}, {b4::e3, -0.281115380137385}});
-  check_blades(pm::meet(pm::plane(vec3<T>{1, 2, -1}, T(0.5)), pm::plane(vec3<T>{0, -1, 3}, T(-2))),
+  check_blades(pm::intersect(pm::plane(vec3<T>{1, 2, -1}, T(0.5)), pm::plane(vec3<T>{0, -1, 3}, T(-2))),
                {{b4::e01, 5.0}, {b4::e02, -3.0}, {b4::e12, -0.5}, {b4::e03, -1.0}, {b4::e13, -3.5}, {b4::e23, 2.0}});
 }
 
@@ -780,17 +777,17 @@ TEMPLATE_TEST_CASE("point model rotors: inverse, log, exp, sqrt through chi", "[
   const T tol = T(1024) * epsilon<T> * T(10);
   for (int i = 0; i < dualq::test::random_cases; ++i) {
     const dual_quaternion<T> q = rng.rigid_motion(3);
-    const mv<T> r = pm::motor(q);
+    const mv<T> r = pm::from_dual_quaternion(q);
     const point<T> x = rng.any_point(3);
-    const point<T> moved = pm::apply(r, x);
+    const point<T> moved = pm::transform(r, x);
     // R⁻¹ = χ(q̂⁻¹): R⁻¹ R has standard part 1, and R⁻¹ undoes R on points.
     const mv<T> r_inverse = pm::from_dual_quaternion(inverse(pm::to_dual_quaternion(r)));
     CHECK(close(pm::to_dual_quaternion(r_inverse * r), dual_quaternion<T>::identity(), tol));
-    CHECK(close(pm::apply(r_inverse, moved), x, tol));
+    CHECK(close(pm::transform(r_inverse, moved), x, tol));
     // exp(log R) = R and √R √R = R, on points (against the plane-model DQ side: transform).
     const mv<T> r_again = pm::from_dual_quaternion(exp(log(pm::to_dual_quaternion(r))));
-    CHECK(close(pm::apply(r_again, x), transform(q, x), tol));
+    CHECK(close(pm::transform(r_again, x), transform(q, x), tol));
     const mv<T> root = pm::from_dual_quaternion(pow(pm::to_dual_quaternion(r), T(0.5)));
-    CHECK(close(pm::apply(root, pm::apply(root, x)), transform(q, x), tol));
+    CHECK(close(pm::transform(root, pm::transform(root, x)), transform(q, x), tol));
   }
 }

@@ -197,11 +197,6 @@ struct multivector {
 
   /// The grade of the basis blade `mask` (number of basis vectors).
   static constexpr int grade_of(unsigned mask) noexcept { return detail::popcount(mask); }
-  /// e_mask² as a Scalar: σ(mask, mask) · Π g_i. Compile-time sign, run-time metric.
-  static constexpr Scalar blade_square(unsigned mask) noexcept {
-    const Scalar s = metric_factor(mask);
-    return detail::blade_tables<dimension>::sign[mask][mask] > 0 ? s : -s;
-  }
   /// Π_{i ∈ mask} g_i, the factor contributed by contracting the basis vectors of `mask`.
   static constexpr Scalar metric_factor(unsigned mask) noexcept {
     Scalar f = Scalar(1);
@@ -415,6 +410,19 @@ constexpr multivector<S, M> even_part(const multivector<S, M>& a) noexcept {
 /// Σ_{k odd} ⟨A⟩_k
 template <class S, class M>
 constexpr multivector<S, M> odd_part(const multivector<S, M>& a) noexcept { return a - even_part(a); }
+/// The grade k of A when every nonzero coefficient lies in grade k (A is a k-vector), −1
+/// when A is zero or mixes grades. The models use it to tell points, lines and planes apart.
+template <class S, class M>
+constexpr int homogeneous_grade(const multivector<S, M>& a) noexcept {
+  int k = -1;
+  for (unsigned i = 0; i < multivector<S, M>::blade_count; ++i) {
+    if (a.coefficients[i] == S(0)) continue;
+    const int g = multivector<S, M>::grade_of(i);
+    if (k >= 0 && g != k) return -1;
+    k = g;
+  }
+  return k;
+}
 
 // ---- complements and duality -------------------------------------------------------------
 /// Right complement: the linear map with e_b ∧ rc(e_b) = e_{all} on basis blades,

@@ -175,11 +175,11 @@ struct motor {
   static constexpr motor from_multivector(const multivector<T>& x) noexcept { return motor(motor_value<T>::from_multivector(x)); }
 
   /// m x m̃ (Goldman Part II §3), in the closed forms of plane_model.hpp; any even m, unit or not.
-  constexpr plane<T> operator()(const plane<T>& x) const noexcept { return plane<T>(plane_model::apply(value, x.value)); }
-  constexpr line<T> operator()(const line<T>& x) const noexcept { return line<T>(plane_model::apply(value, x.value)); }
-  constexpr point<T> operator()(const point<T>& x) const noexcept { return point<T>(plane_model::apply(value, x.value)); }
+  constexpr plane<T> operator()(const plane<T>& x) const noexcept { return plane<T>(plane_model::transform(value, x.value)); }
+  constexpr line<T> operator()(const line<T>& x) const noexcept { return line<T>(plane_model::transform(value, x.value)); }
+  constexpr point<T> operator()(const point<T>& x) const noexcept { return point<T>(plane_model::transform(value, x.value)); }
   constexpr direction<T> operator()(const direction<T>& x) const noexcept {
-    return direction<T>(plane_model::apply(value, x.value.weighted_position));
+    return direction<T>(plane_model::transform(value, x.value.weighted_position));
   }
   /// out[i] = m(in[i]) for i < count (klein's variadic call). Points and directions share
   /// the kernel of dualq::transform on ranges (motion.hpp): φ⁻¹(m) converted once to the 3x3
@@ -290,9 +290,9 @@ template <class T> constexpr line<T> operator!(const line<T>& a) noexcept { retu
 // =========================================================================================
 
 /// Meet a ∧ b of two planes: the line (N1 × N2, d1 N2 − d2 N1) (Goldman Part II §2.3).
-template <class T> constexpr line<T> operator^(const plane<T>& a, const plane<T>& b) noexcept { return line<T>(plane_model::meet(a.value, b.value)); }
+template <class T> constexpr line<T> operator^(const plane<T>& a, const plane<T>& b) noexcept { return line<T>(dualq::intersect(a.value, b.value)); }
 /// Meet of a line and a plane: their point (N·v mass, N × m − d v) (Goldman Part II §2.3); L ∧ a = a ∧ L.
-template <class T> constexpr point<T> operator^(const line<T>& l, const plane<T>& a) noexcept { return point<T>(plane_model::meet(l.value, a.value)); }
+template <class T> constexpr point<T> operator^(const line<T>& l, const plane<T>& a) noexcept { return point<T>(dualq::intersect(l.value, a.value)); }
 template <class T> constexpr point<T> operator^(const plane<T>& a, const line<T>& l) noexcept { return l ^ a; }
 /// a ∧ P = (N·p + d m) e0123: the e0123 coefficient (Goldman Part II §2.2); P ∧ a = −a ∧ P.
 template <class T> constexpr T operator^(const plane<T>& a, const point<T>& p) noexcept { return plane_model::incidence(a.to_multivector(), p.to_multivector()); }
@@ -301,10 +301,11 @@ template <class T> constexpr T operator^(const point<T>& p, const plane<T>& a) n
 template <class T> constexpr T operator^(const line<T>& a, const line<T>& b) noexcept { return plane_model::reciprocal_product(a.to_multivector(), b.to_multivector()); }
 
 /// Join P ∨ Q of two mass-points: the line (m1 q − m2 p, p × q), p → q for unit masses (Goldman Part II §2.4).
-template <class T> constexpr line<T> operator&(const point<T>& p, const point<T>& q) noexcept { return line<T>(plane_model::join(p.value, q.value)); }
-/// Join of a point and a line: their plane, D(D(P) ∧ D(L)) (Goldman Part II §2.4); P ∨ L = L ∨ P.
+template <class T> constexpr line<T> operator&(const point<T>& p, const point<T>& q) noexcept { return line<T>(dualq::detail::line_through_points(p.value, q.value)); }
+/// Join of a point and a line: their plane, dualq::join(P, L) = P & L (N = m + v × p for a unit
+/// mass, the right-hand rule of Goldman §1.3.2; Goldman Part II §2.4); P ∨ L = L ∨ P.
 template <class T> constexpr plane<T> operator&(const point<T>& p, const line<T>& l) noexcept {
-  return plane<T>::from_multivector(plane_model::join(p.to_multivector(), l.to_multivector()));
+  return plane<T>(dualq::detail::plane_through_line_point(l.value, p.value));
 }
 template <class T> constexpr plane<T> operator&(const line<T>& l, const point<T>& p) noexcept { return p & l; }
 

@@ -7,12 +7,14 @@
 //   point       (p; m)  ↦  m e123 − p1e023 + p2e013 − p3e012                  (Goldman Part II §2.2)
 //   line        (v, m)  ↦  v1e23 + v2e31 + v3e12 + m1e01 + m2e02 + m3e03       (Goldman Part II §2.3)
 //   motion      X ↦ R X R̃ for every grade, R = φ(q̂)                           (Goldman Part II §3)
-//   meet ∧, join P ∨ Q = D(D(P) ∧ D(Q)) = P & Q                              (Goldman Part II §2.3–2.4)
+//   intersect ∧, join P ∨ Q = P & Q (the regressive product)                   (Goldman Part II §2.3–2.4)
 //
 // Storage is the engine's bitmask order; e31 = −e13 (so a line's e13 coefficient is −v2).
 // The generic layer works on clifford::pga<T> (16 coefficients); the typed layer (the
-// dualq::point / plane / line element types and plane_model::motor) has closed forms for
-// the hot operations, each tested against the generic layer.
+// dualq::point / plane / line element types and plane_model::motor_value) has closed forms
+// for the hot operations — those of motion.hpp and geometry.hpp, reached through the
+// isomorphism φ (only sign flips and reorders) — each tested against the generic layer.
+// The verbs are the dual-quaternion ones: transform, intersect, join, on, distance.
 //
 // Composition reads right to left as the book writes it: sandwich(b * a, X) applies a
 // first, then b; the same holds for reflector(b) * reflector(a) and motor products.
@@ -25,6 +27,7 @@
 #include "../dual_quaternion.hpp"
 #include "../elements.hpp"
 #include "../geometry.hpp"
+#include "../motion.hpp"
 #include "../perspective.hpp"
 #include "../quaternion.hpp"
 #include "../vec3.hpp"
@@ -191,48 +194,35 @@ constexpr dualq::line<T> extract_line(const multivector<T>& x) noexcept {
 /// e02↔e31, e03↔e12, 1↔−e0123): points ↔ planes, (v, m) ↔ (m, v) on lines. An involution.
 template <class T> constexpr multivector<T> dual(const multivector<T>& x) noexcept { return clifford::dual(x); }
 
-/// The meet (intersection) a ∧ b: two planes give their line, a line and a plane give their
+/// The intersection (meet) a ∧ b: two planes give their line, a line and a plane give their
 /// point, three planes a ∧ b ∧ c their point                             (Goldman Part II §2.2–2.3)
-template <class T> constexpr multivector<T> meet(const multivector<T>& a, const multivector<T>& b) noexcept { return a ^ b; }
+template <class T> constexpr multivector<T> intersect(const multivector<T>& a, const multivector<T>& b) noexcept { return a ^ b; }
 
-/// The join P ∨ Q = D(D(P) ∧ D(Q)): two points give the line P → Q (v = q − p, m = p × q),
-/// a point and a line give their plane. Equals the regressive product P & Q (Goldman Part II §2.4)
+/// The join P ∨ Q, the regressive product P & Q: two points give the line P → Q (v = q − p,
+/// m = p × q for unit masses), a point and a line (either order) the plane through them
+/// oriented by the right-hand rule — for L through a then b, the plane a → b → p, N = m + v × p,
+/// d = −m·p, as dualq::join(P, L) and the plane of three points (Goldman §1.3.2). By the duality,
+/// P ∨ Q = D(D(P) ∧ D(Q)) for two points, while D(D(P) ∧ D(L)) = −(P ∨ L): the duality
+/// formula of Goldman Part II §2.4 gives a point and a line the opposite orientation.
 template <class T>
-constexpr multivector<T> join(const multivector<T>& p, const multivector<T>& q) noexcept {
-  return clifford::dual(clifford::dual(p) ^ clifford::dual(q));
-}
+constexpr multivector<T> join(const multivector<T>& p, const multivector<T>& q) noexcept { return p & q; }
 
 /// a ∧ P = (N·p + d m) e0123 for a plane a and a point P: the e0123 coefficient (Goldman Part II §2.2)
 template <class T>
 constexpr T incidence(const multivector<T>& a, const multivector<T>& p) noexcept { return (a ^ p)[blade::e0123]; }
 
-/// Whether the point P lies on the plane a: |(a ∧ P)_e0123| ≤ tol         (Goldman Part II §2.2)
+/// Whether X lies on Y, the relation chosen by the grades: the point X (grade 3) on the plane
+/// Y (grade 1) or on the line Y (grade 2), or the line X in the plane Y. The test of
+/// dualq::on on the elements read back (extract_point, extract_line, extract_plane), whose
+/// book forms here are a ∧ P = 0, D(P) ∧ D(L) = 0 and L ∧ a = 0 (Goldman Part II §2.2–2.3,
+/// Goldman §1.3.2–1.3.3). False for any other pair of grades (a zero or mixed X or Y).
 template <class T>
-bool point_on_plane(const multivector<T>& p, const multivector<T>& a, T tol = default_tolerance<T>) noexcept {
-  return std::fabs(incidence(a, p)) <= tol;
-}
-
-namespace detail {
-template <class T>
-T max_abs_coefficient(const multivector<T>& x) noexcept {
-  T m = T(0);
-  for (const T& c : x.coefficients) m = std::fmax(m, std::fabs(c));
-  return m;
-}
-}  // namespace detail
-
-/// Whether the line L lies in the plane a: L ∧ a = ψ(L ∩ a) = 0 (every coefficient ≤ tol)
-/// (Goldman Part II §2.3)
-template <class T>
-bool line_in_plane(const multivector<T>& l, const multivector<T>& a, T tol = default_tolerance<T>) noexcept {
-  return detail::max_abs_coefficient(l ^ a) <= tol;
-}
-
-/// Whether the point P lies on the line L: D(P) ∧ D(L) = 0 (every coefficient ≤ tol)
-/// (Goldman Part II §2.3)
-template <class T>
-bool point_on_line(const multivector<T>& p, const multivector<T>& l, T tol = default_tolerance<T>) noexcept {
-  return detail::max_abs_coefficient(clifford::dual(p) ^ clifford::dual(l)) <= tol;
+bool on(const multivector<T>& x, const multivector<T>& y, T tol = default_tolerance<T>) noexcept {
+  const int gx = clifford::homogeneous_grade(x), gy = clifford::homogeneous_grade(y);
+  if (gx == 3 && gy == 1) return dualq::on(extract_point(x), extract_plane(y), tol);
+  if (gx == 3 && gy == 2) return dualq::on(extract_point(x), extract_line(y), tol);
+  if (gx == 2 && gy == 1) return dualq::on(extract_line(x), extract_plane(y), tol);
+  return false;
 }
 
 /// L1 ∧ L2 = (v1·m2 + v2·m1) e0123 (the reciprocal product): the e0123 coefficient (Goldman Part II §2.3)
@@ -251,52 +241,27 @@ bool is_line(const multivector<T>& b, T tol = default_tolerance<T>) noexcept {
   return std::fabs((b ^ b)[blade::e0123]) <= tol;
 }
 
-/// Signed distance from the point P (mass m ≠ 0) to the plane a (N ≠ 0):
-/// (a ∧ P)_e0123 / (|N| m) = (N·p/m + d)/|N|. Empty when N = 0 or m = 0.  (Goldman Part II §2.3)
+/// The distance of dualq::try_distance between the point X (grade 3) and Y, chosen by the
+/// grade of Y: another point (|v| of X ∨ Y over the masses), a line (|N| of X ∨ Y over the
+/// mass and |v|) or a plane (signed, (a ∧ X)/(|N| m)); X and Y may be exchanged
+/// (Goldman Part II §2.3, Goldman §1.3.1–1.3.3). Empty when a mass is 0, the line has v = 0, the
+/// plane N = 0, the distance is not representable, or the grades are no such pair.
 template <class T>
-std::optional<T> try_signed_distance(const multivector<T>& a, const multivector<T>& p) noexcept {
-  const T n = length(extract_plane(a).normal), m = p[blade::e123];
-  if (!(n > T(0)) || m == T(0)) return std::nullopt;
-  return incidence(a, p) / (n * m);
+std::optional<T> try_distance(const multivector<T>& x, const multivector<T>& y) noexcept {
+  const int gx = clifford::homogeneous_grade(x), gy = clifford::homogeneous_grade(y);
+  if (gx != 3 && gy == 3) return try_distance(y, x);
+  if (gx != 3) return std::nullopt;
+  if (gy == 3) return dualq::try_distance(extract_point(x), extract_point(y));
+  if (gy == 2) return dualq::try_distance(extract_point(x), extract_line(y));
+  if (gy == 1) return dualq::try_distance(extract_point(x), extract_plane(y));
+  return std::nullopt;
 }
-/// Signed distance point–plane (see try_signed_distance). Precondition: N ≠ 0, m ≠ 0
-/// (asserted; yields 0 if the handler returns).
+/// The distance between X and Y (see try_distance). Precondition: as there (asserted; yields
+/// 0 if the handler returns).
 template <class T>
-T signed_distance(const multivector<T>& a, const multivector<T>& p) noexcept {
-  const std::optional<T> r = try_signed_distance(a, p);
-  DUALQ_ASSERT(r.has_value(), "plane_model::signed_distance: zero plane normal or point mass");
-  return r ? *r : T(0);
-}
-
-/// Distance between two points (masses m1, m2 ≠ 0): |v| of P ∨ Q divided by |m1 m2|.
-/// Empty when a mass is 0.                                                  (Goldman Part II §2.3)
-template <class T>
-std::optional<T> try_distance_point_point(const multivector<T>& p, const multivector<T>& q) noexcept {
-  const T mp = p[blade::e123], mq = q[blade::e123];
-  if (mp == T(0) || mq == T(0)) return std::nullopt;
-  return length(extract_line(join(p, q)).direction) / std::fabs(mp * mq);
-}
-/// Distance point–point (see try_). Precondition: masses ≠ 0 (asserted; 0 if the handler returns).
-template <class T>
-T distance_point_point(const multivector<T>& p, const multivector<T>& q) noexcept {
-  const std::optional<T> r = try_distance_point_point(p, q);
-  DUALQ_ASSERT(r.has_value(), "plane_model::distance_point_point: point of mass 0");
-  return r ? *r : T(0);
-}
-
-/// Distance from the point P (mass m ≠ 0) to the line L (v ≠ 0): |normal(P ∨ L)| / (|v| |m|).
-/// Empty when m = 0 or v = 0 (a line at infinity).                          (Goldman Part II §2.3)
-template <class T>
-std::optional<T> try_distance_point_line(const multivector<T>& p, const multivector<T>& l) noexcept {
-  const T m = p[blade::e123], v = length(extract_line(l).direction);
-  if (m == T(0) || !(v > T(0))) return std::nullopt;
-  return length(extract_plane(join(p, l)).normal) / (v * std::fabs(m));
-}
-/// Distance point–line (see try_). Precondition: m ≠ 0, v ≠ 0 (asserted; 0 if the handler returns).
-template <class T>
-T distance_point_line(const multivector<T>& p, const multivector<T>& l) noexcept {
-  const std::optional<T> r = try_distance_point_line(p, l);
-  DUALQ_ASSERT(r.has_value(), "plane_model::distance_point_line: point of mass 0 or line at infinity");
+T distance(const multivector<T>& x, const multivector<T>& y) noexcept {
+  const std::optional<T> r = try_distance(x, y);
+  DUALQ_ASSERT(r.has_value(), "plane_model::distance: a mass, line direction or plane normal is 0, or no point among the two");
   return r ? *r : T(0);
 }
 
@@ -308,9 +273,8 @@ constexpr T plane_dot(const multivector<T>& a, const multivector<T>& b) noexcept
 // Rotors, motors, reflectors (Goldman Part II §3)
 // =========================================================================================
 
-/// X ↦ R X R̃, the action of a rotor or motor on every grade                  (Goldman Part II §3)
-template <class T>
-constexpr multivector<T> apply(const multivector<T>& r, const multivector<T>& x) noexcept { return clifford::sandwich(r, x); }
+// The action of a rotor or motor R on every grade is the sandwich X ↦ R X R̃ of the engine,
+// clifford::sandwich(R, X) (Goldman Part II §3); transform(R, X) below is its closed form.
 
 /// The translator by t: φ(O + εt/2) = 1 − ½(t1e01 + t2e02 + t3e03) = 1 − e0 t/2. Moves
 /// points by +t                                                               (Goldman Part II §3)
@@ -348,10 +312,22 @@ template <class T>
 multivector<T> motor(T angle, T distance, const dualq::line<T>& axis) noexcept {
   return from_dual_quaternion(dual_quaternion<T>::screw(angle, distance, axis));
 }
-/// The motor of a rigid motion given as a dual quaternion: φ(q̂) (Goldman Part II §2.1), the same as
-/// from_dual_quaternion (and as point_model::motor).
+
+/// The motor R = φ(q̂) applied to every grade in closed form, through the isomorphism: the
+/// point, line and plane parts of X are read back as dualq's elements, moved by
+/// dualq::transform(q̂, ·) (motion.hpp, Goldman §1.4.1) and embedded again; the scalar and e0123
+/// parts are kept. Equals clifford::sandwich(R, X) for a unit motor R (tested), since
+/// φ(q̂) ψ(X) φ(q̂)~ = ψ(q̂ X q̂†) and φ(q̂) λ(L) φ(q̂)~ = λ(q̂ L q̂*) (Goldman Part II §2.2–2.3).
+/// Precondition: R unit when X has a line part (asserted by transform of lines).
 template <class T>
-constexpr multivector<T> motor(const dual_quaternion<T>& q) noexcept { return from_dual_quaternion(q); }
+multivector<T> transform(const multivector<T>& motor_r, const multivector<T>& x) noexcept {
+  const dual_quaternion<T> q = to_dual_quaternion(motor_r);
+  multivector<T> r = plane_model::embed(dualq::transform(q, extract_plane(x))) + plane_model::embed(dualq::transform(q, extract_point(x)));
+  if (!(clifford::grade(x, 2) == multivector<T>::zero())) r = r + plane_model::embed(dualq::transform(q, extract_line(x)));
+  r[blade::scalar] = x[blade::scalar];
+  r[blade::e0123] = x[blade::e0123];
+  return r;
+}
 
 /// The reflector of the plane a: a/|N| (a unit plane). Empty when N = 0 (the plane at
 /// infinity is no mirror)                                                      (Goldman Part II §3)
@@ -425,7 +401,7 @@ std::optional<multivector<T>> try_pseudo_perspective(const vec3<T>& eye, const v
   const multivector<T> to_foot = translator(map->foot()), shear = translator((T(1) / h) * n);
   const multivector<T> y = clifford::reverse(to_foot) * x * to_foot;  // translate by −F
   const multivector<T> z = clifford::dual(clifford::sandwich(shear, clifford::dual(y)));
-  const multivector<T> result = apply(to_foot, z);
+  const multivector<T> result = clifford::sandwich(to_foot, z);
   for (const T c : result.coefficients)
     if (!std::isfinite(c)) return std::nullopt;  // an image beyond the range of T
   return result;
@@ -449,8 +425,8 @@ std::optional<multivector<T>> try_perspective(const vec3<T>& eye, const vec3<T>&
                                               const vec3<T>& normal, const multivector<T>& p) noexcept {
   const std::optional<multivector<T>> y = try_pseudo_perspective(eye, through, normal, p);
   if (!y) return std::nullopt;
-  const vec3<T> n = normalize(normal);
-  const multivector<T> s = plane(n, -dot(n, through));
+  // the unit screen of dualq::perspective<T> (present: try_pseudo_perspective succeeded)
+  const multivector<T> s = plane_model::embed(dualq::perspective<T>::try_pseudo(eye, through, normal)->screen());
   return T(0.5) * (*y + s * *y * s);
 }
 /// Perspective (see try_perspective). Precondition: h ≠ 0, N ≠ 0 (asserted; P unchanged).
@@ -467,8 +443,8 @@ multivector<T> perspective(const vec3<T>& eye, const vec3<T>& through, const vec
 // =========================================================================================
 // Planes, points and lines use dualq's element types (plane<T>, point<T>, line<T>), whose
 // fields are exactly the plane-model coefficients listed at the top of this file. A motor
-// (even element) has its own type. Each closed form below equals the generic sandwich or
-// wedge on the embedded values (tests/test_plane_model.cpp) and costs a fraction of it.
+// (even element) has its own type. Each closed form below is motion.hpp's, equal to the
+// generic sandwich on the embedded values (tests/test_plane_model.cpp) at a fraction of its cost.
 
 /// An even element s + b1e23 + b2e31 + b3e12 + t1e01 + t2e02 + t3e03 + p e0123 of Cl(3,0,1):
 /// a motor when it is φ of a unit dual quaternion (s, b, t, p need not be normalized).
@@ -507,14 +483,6 @@ struct motor_value {
   }
 };
 
-namespace detail {
-// q0 = (s, w), pure v: q0 v q0* = (s² − w·w) v + 2 (w·v) w + 2 s (w × v)
-template <class T>
-constexpr vec3<T> conjugate_pure(T s, const vec3<T>& w, const vec3<T>& v) noexcept {
-  return (s * s - dot(w, w)) * v + (T(2) * dot(w, v)) * w + (T(2) * s) * cross(w, v);
-}
-}  // namespace detail
-
 /// The product a b of two even elements, the motor that applies b first, then a: the
 /// closed form of the geometric product on the 8 even coefficients, equal to
 /// φ(φ⁻¹(a) φ⁻¹(b)) (the DQ product, about 48 multiplications; Goldman Part II §2.1).
@@ -544,67 +512,30 @@ constexpr bool operator!=(const motor_value<T>& a, const motor_value<T>& b) noex
 template <class T>
 constexpr motor_value<T> reverse(const motor_value<T>& m) noexcept { return {m.scalar, -m.bivector, -m.ideal, m.pseudoscalar}; }
 
-/// M P M̃ for a mass-point (p; m) in closed form (any even M, not only unit ones): with
-/// q̂ = φ⁻¹(M) = (s, w) + ε(a, b),  m' = m|q0|²,  p' = q0 p q0* + 2m vec(q1 q0*),
-/// vec(q1 q0*) = s b − a w − b × w                                        (Goldman Part II §2.2, 3)
+/// M X M̃ for a mass-point, a vector, a plane or a line X, in the closed forms of motion.hpp:
+/// dualq::transform(φ⁻¹(M), X) (Goldman §1.4.1, 1.4.4, 1.4.5), since φ is an isomorphism and the
+/// element types hold exactly the plane-model coefficients (Goldman Part II §2.2–2.3). Any even M
+/// for points, vectors and planes (the sandwich is quadratic in M: a non-unit M scales the
+/// mass by |q0|²); M unit for lines (asserted by dualq::transform).
 template <class T>
-constexpr dualq::point<T> apply(const motor_value<T>& motor, const dualq::point<T>& x) noexcept {
-  const T s = motor.scalar, a = -motor.pseudoscalar;
-  const vec3<T> w = -motor.bivector, b = -motor.ideal;
-  const vec3<T> moved = detail::conjugate_pure(s, w, x.weighted_position);
-  const vec3<T> shift = s * b - a * w - cross(b, w);
-  return {moved + (T(2) * x.mass) * shift, x.mass * (s * s + dot(w, w))};
+constexpr dualq::point<T> transform(const motor_value<T>& motor, const dualq::point<T>& x) noexcept {
+  return dualq::transform(motor.to_dual_quaternion(), x);
 }
-/// M v M̃ for a vector (direction): the rotation part only (mass 0).
 template <class T>
-constexpr vec3<T> apply(const motor_value<T>& motor, const vec3<T>& v) noexcept {
-  return detail::conjugate_pure(motor.scalar, -motor.bivector, v);
+constexpr vec3<T> transform(const motor_value<T>& motor, const vec3<T>& v) noexcept {
+  return dualq::transform(motor.to_dual_quaternion(), v);
 }
-/// M a M̃ for a plane (N; d) in closed form: N' = q0 N q0*, d' = d|q0|² + 2 scal(q1 N q0*),
-/// scal(q1 N q0*) = −s b·N + a w·N + (b × N)·w                            (Goldman Part II §2.2, 3)
 template <class T>
-constexpr dualq::plane<T> apply(const motor_value<T>& motor, const dualq::plane<T>& x) noexcept {
-  const T s = motor.scalar, a = -motor.pseudoscalar;
-  const vec3<T> w = -motor.bivector, b = -motor.ideal;
-  const vec3<T>& n = x.normal;
-  return {detail::conjugate_pure(s, w, n),
-          x.offset * (s * s + dot(w, w)) + T(2) * (-s * dot(b, n) + a * dot(w, n) + dot(cross(b, n), w))};
+constexpr dualq::plane<T> transform(const motor_value<T>& motor, const dualq::plane<T>& x) noexcept {
+  return dualq::transform(motor.to_dual_quaternion(), x);
 }
-/// M L M̃ for a line (v, m) in closed form: v' = q0 v q0*, m' = q0 m q0* + 2 vec(q1 v q0*),
-/// with (c, u) = q1 v = (−b·v, a v + b × v):  vec(q1 v q0*) = −c w + s u − u × w  (Goldman Part II §2.3, 3)
 template <class T>
-constexpr dualq::line<T> apply(const motor_value<T>& motor, const dualq::line<T>& x) noexcept {
-  const T s = motor.scalar, a = -motor.pseudoscalar;
-  const vec3<T> w = -motor.bivector, b = -motor.ideal;
-  const T c = -dot(b, x.direction);
-  const vec3<T> u = a * x.direction + cross(b, x.direction);
-  return {detail::conjugate_pure(s, w, x.direction),
-          detail::conjugate_pure(s, w, x.moment) + T(2) * (s * u - c * w - cross(u, w))};
+dualq::line<T> transform(const motor_value<T>& motor, const dualq::line<T>& x) noexcept {
+  return dualq::transform(motor.to_dual_quaternion(), x);
 }
 
-/// a ∧ b for two planes: the line (N1 × N2, d1 N2 − d2 N1)                 (Goldman Part II §2.3, 1.3.3)
-template <class T>
-constexpr dualq::line<T> meet(const dualq::plane<T>& a, const dualq::plane<T>& b) noexcept {
-  return {cross(a.normal, b.normal), a.offset * b.normal - b.offset * a.normal};
-}
-/// L ∧ a for a line and a plane: the mass-point ((N·v); N × m − d v); mass 0 when L ∥ a,
-/// all zero when L lies in a                                                (Goldman Part II §2.3, 1.3.3)
-template <class T>
-constexpr dualq::point<T> meet(const dualq::line<T>& l, const dualq::plane<T>& a) noexcept {
-  return {cross(a.normal, l.moment) - a.offset * l.direction, dot(a.normal, l.direction)};
-}
-/// a ∧ b ∧ c for three planes: mass det[N1 N2 N3], weighted position
-/// −(d1 N2×N3 + d2 N3×N1 + d3 N1×N2)                                         (Goldman Part II §2.2, 1.3.3)
-template <class T>
-constexpr dualq::point<T> meet(const dualq::plane<T>& a, const dualq::plane<T>& b, const dualq::plane<T>& c) noexcept {
-  return {-(a.offset * cross(b.normal, c.normal) + b.offset * cross(c.normal, a.normal) + c.offset * cross(a.normal, b.normal)),
-          dot(a.normal, cross(b.normal, c.normal))};
-}
-/// P ∨ Q for two mass-points (p; m1), (q; m2): the line (m1 q − m2 p, p × q), i.e. p → q for
-/// unit masses                                                                (Goldman Part II §2.4)
-template <class T>
-constexpr dualq::line<T> join(const dualq::point<T>& p, const dualq::point<T>& q) noexcept {
-  return {p.mass * q.weighted_position - q.mass * p.weighted_position, cross(p.weighted_position, q.weighted_position)};
-}
+// The intersections and joins of dualq::plane / point / line are those of geometry.hpp
+// (dualq::intersect, dualq::join): the element types hold the plane-model coefficients, and
+// a ∧ b, L ∧ a, a ∧ b ∧ c, P ∨ Q of the embedded values equal them (tests/test_plane_model.cpp).
 
 }  // namespace dualq::plane_model

@@ -40,8 +40,9 @@
 #include "../vec3.hpp"
 #include "algebra.hpp"
 #include "laurent.hpp"
-#include "plane_model.hpp"
+#include "../motion.hpp"
 #include "../perspective.hpp"
+#include "plane_model.hpp"
 
 namespace dualq::point_model {
 
@@ -219,6 +220,36 @@ constexpr dualq::plane<T> extract_plane(const multivector<T>& x) noexcept {
 template <class T>
 constexpr multivector<T> dual(const multivector<T>& x) noexcept { return clifford::dual(x); }
 
+// ---- the map D to the plane model (Goldman Part II §3 §4–6) ---------------------------------------------
+/// A geometric element of the point model as the same element of the plane model Cl(3,0,1):
+/// the combinatorial D, blade by blade (Goldman Part II §3 §4–6: the multiplication tables are the same
+/// with points and planes exchanged). e0 + p ↦ e123 − p1e023 + p2e013 − p3e012 (the PGA
+/// point), d e123 − e0123 N ↦ N·e + d e0 (the PGA plane), and the line (v, m) ↦ the PGA line
+/// v·(e23, e31, e12) + m·(e01, e02, e03). Precondition: X finite (asserted).
+template <class T>
+constexpr clifford::pga<T> element_to_plane_model(const multivector<T>& x) noexcept {
+  const multivector<T> d = standard_part(dual(x));
+  clifford::pga<T> r;
+  for (unsigned i = 0; i < multivector<T>::blade_count; ++i) r.coefficients[i] = d.coefficients[i].coefficient(0);
+  return r;
+}
+/// The inverse of element_to_plane_model (D is an involution).
+template <class T>
+constexpr multivector<T> element_from_plane_model(const clifford::pga<T>& x) noexcept {
+  multivector<T> r;
+  for (unsigned i = 0; i < multivector<T>::blade_count; ++i) r.coefficients[i] = scalar<T>(x.coefficients[i]);
+  return dual(r);
+}
+namespace detail {
+/// element_to_plane_model(X), or empty when X has an infinite (1/ε) part.
+template <class T>
+std::optional<clifford::pga<T>> try_element_to_plane_model(const multivector<T>& x) noexcept {
+  if (!try_standard_part(x)) return std::nullopt;
+  return element_to_plane_model(x);
+}
+}  // namespace detail
+
+
 // ---- joins and meets (Goldman Part II §3 §2) ------------------------------------------------------------
 /// The line through P then Q: P ∧ Q = e0∧v + I3 m, v = q − p, m = p × q (unit masses).
 template <class T>
@@ -228,14 +259,14 @@ constexpr multivector<T> join(const multivector<T>& a, const multivector<T>& b) 
 /// and P∧u∧w = −pm_plane(u×w, −(u×w)·p); likewise P∧L = −pm_plane(plane through L and P).
 template <class T>
 constexpr multivector<T> join(const multivector<T>& a, const multivector<T>& b, const multivector<T>& c) noexcept { return a ^ b ^ c; }
-/// The meet by the combinatorial duality D (same table as the plane model, exact, no ε):
-///   meet(A, B) = D(D(A) ∧ D(B)).
+/// The intersection (meet) by the combinatorial duality D (same table as the plane model,
+/// exact, no ε):  intersect(A, B) = D(D(A) ∧ D(B)).
 /// Two planes give their line (N1 × N2, d1N2 − d2N1); a line and a plane give their point.
 template <class T>
-constexpr multivector<T> meet(const multivector<T>& a, const multivector<T>& b) noexcept { return dual(dual(a) ^ dual(b)); }
-/// Three planes meet in the point D(D(Π1) ∧ D(Π2) ∧ D(Π3)) (the DQ meet_three_planes).
+constexpr multivector<T> intersect(const multivector<T>& a, const multivector<T>& b) noexcept { return dual(dual(a) ^ dual(b)); }
+/// Three planes meet in the point D(D(Π1) ∧ D(Π2) ∧ D(Π3)) (dualq::intersect of three planes).
 template <class T>
-constexpr multivector<T> meet(const multivector<T>& a, const multivector<T>& b, const multivector<T>& c) noexcept {
+constexpr multivector<T> intersect(const multivector<T>& a, const multivector<T>& b, const multivector<T>& c) noexcept {
   return dual(dual(a) ^ dual(b) ^ dual(c));
 }
 
@@ -267,101 +298,34 @@ template <class T>
 bool is_line(const multivector<T>& b, T tol = default_tolerance<T>) noexcept {
   return std::fabs(standard_part((b ^ b)[blade::e0123])) <= tol;
 }
-/// Signed distance from the point P (mass m ≠ 0) to the plane Π (N ≠ 0):
-///   (P ∧ Π)_{e0123} / (m |N|) = (N·p/m + d)/|N|. Empty when m = 0 or N = 0.
+/// The distance between the point X (grade 1) and Y: another point, a line, or a plane
+/// (signed); X and Y may be exchanged. The plane model's try_distance (that is, dualq::try_distance)
+/// on the elements read through D (element_to_plane_model, exact). In the point model the
+/// point–point distance is also √st((P − Q)²)/|m| for equal masses m (Goldman Part II §3 §2): e0
+/// cancels in P − Q. Empty when a mass is 0, the line has v = 0, the plane N = 0, X or Y has
+/// an infinite (1/ε) part, the distance is not representable, or the grades are no such pair.
 template <class T>
-std::optional<T> try_signed_distance(const multivector<T>& plane_x, const multivector<T>& point_x) noexcept {
-  const T m = detail::st(point_x, blade::e0);
-  const T n = length(extract_plane(plane_x).normal);
-  if (m == T(0) || !(n > T(0))) return std::nullopt;
-  return incidence(plane_x, point_x) / (m * n);
+std::optional<T> try_distance(const multivector<T>& x, const multivector<T>& y) noexcept {
+  const auto px = detail::try_element_to_plane_model(x), py = detail::try_element_to_plane_model(y);
+  if (!px || !py) return std::nullopt;
+  return plane_model::try_distance(*px, *py);
 }
-/// Signed distance point–plane (see try_signed_distance). Precondition: m ≠ 0, N ≠ 0
-/// (asserted; yields 0 if the handler returns).
+/// The distance between X and Y (see try_distance). Precondition: as there (asserted; yields
+/// 0 if the handler returns).
 template <class T>
-T signed_distance(const multivector<T>& plane_x, const multivector<T>& point_x) noexcept {
-  const std::optional<T> r = try_signed_distance(plane_x, point_x);
-  DUALQ_ASSERT(r.has_value(), "point_model::signed_distance: point at infinity or plane with zero normal");
+T distance(const multivector<T>& x, const multivector<T>& y) noexcept {
+  const std::optional<T> r = try_distance(x, y);
+  DUALQ_ASSERT(r.has_value(), "point_model::distance: a mass, line direction or plane normal is 0, or no point among the two");
   return r ? *r : T(0);
 }
-/// Distance between two points of equal mass m ≠ 0: (P − Q)² = m²|p − q|² is finite because
-/// e0 cancels (Goldman Part II §3 §2), distance = √st((P − Q)²)/|m|. Empty when the masses differ
-/// (then e0 survives in P − Q and (P − Q)² = (m1 − m2)²/ε + … is infinite) or are 0.
+/// Whether X lies on Y: the point X (grade 1) on the line or plane Y, or the line X (grade 2)
+/// in the plane Y (grade 3); in the book's form P ∧ Π = 0, P ∧ L = 0, D(L) ∧ D(Π) = 0
+/// (Goldman Part II §3 §2). The plane model's on (dualq::on's tolerance) on the elements read
+/// through D. False for other grades, or when X or Y has an infinite (1/ε) part.
 template <class T>
-std::optional<T> try_distance_point_point(const multivector<T>& p, const multivector<T>& q) noexcept {
-  const T m = detail::st(p, blade::e0);
-  if (m == T(0)) return std::nullopt;
-  const multivector<T> d = p - q;
-  const std::optional<T> s = (d * d)[blade::scalar].try_standard_part();
-  if (!s) return std::nullopt;
-  return std::sqrt(std::fmax(T(0), *s)) / std::fabs(m);
-}
-/// Distance point–point (see try_distance_point_point). Precondition: equal masses ≠ 0
-/// (asserted; yields 0 if the handler returns).
-template <class T>
-T distance_point_point(const multivector<T>& p, const multivector<T>& q) noexcept {
-  const std::optional<T> r = try_distance_point_point(p, q);
-  DUALQ_ASSERT(r.has_value(), "point_model::distance_point_point: masses differ or are zero, (P - Q)^2 is infinite");
-  return r ? *r : T(0);
-}
-/// Distance from the point X (mass m ≠ 0) to the line L = (v, m_L), v ≠ 0: the e0-part of
-/// X ∧ L is I4 (m m_L − x × v) (the e023, e013, e012 coefficients), so the distance is
-/// |e0-part| / (|m| |v|). Computed with the unit line L/|v| (dualq::try_unit_line, rescaled,
-/// so a subnormal |v| loses nothing). Empty when m = 0, v = 0 (a line at infinity), X or L
-/// has an infinite (1/ε) part, or the distance is not representable.
-template <class T>
-std::optional<T> try_distance_point_line(const multivector<T>& point_x, const multivector<T>& line_x) noexcept {
-  const auto x = try_standard_part(point_x), l = try_standard_part(line_x);
-  if (!x || !l) return std::nullopt;
-  const T m = detail::st(*x, blade::e0);
-  const auto unit = try_unit_line(extract_line(*l));
-  if (m == T(0) || !unit) return std::nullopt;
-  const auto w = try_standard_part(*x ^ line(*unit));
-  if (!w) return std::nullopt;
-  const vec3<T> e0_part{detail::st(*w, blade::e023), detail::st(*w, blade::e013), detail::st(*w, blade::e012)};
-  const T result = length(e0_part) / std::fabs(m);
-  if (!std::isfinite(result)) return std::nullopt;
-  return result;
-}
-/// Distance point–line (see try_distance_point_line). Precondition: m ≠ 0, v ≠ 0 (asserted;
-/// yields 0 if the handler returns).
-template <class T>
-T distance_point_line(const multivector<T>& point_x, const multivector<T>& line_x) noexcept {
-  const std::optional<T> r = try_distance_point_line(point_x, line_x);
-  DUALQ_ASSERT(r.has_value(), "point_model::distance_point_line: point at infinity or line at infinity (zero direction)");
-  return r ? *r : T(0);
-}
-/// Whether the point lies on the plane: |P ∧ Π| ≤ tol·max(1, |m|)·max(1, |N|).
-template <class T>
-bool point_on_plane(const multivector<T>& point_x, const multivector<T>& plane_x, T tol = default_tolerance<T>) noexcept {
-  const T m = std::fabs(detail::st(point_x, blade::e0));
-  return std::fabs(incidence(plane_x, point_x)) <= tol * std::fmax(m, T(1)) * std::fmax(length(extract_plane(plane_x).normal), T(1));
-}
-/// Whether the point lies on the line: P ∧ L = 0 (Goldman Part II §3 §2), all four grade-3 standard
-/// coefficients within tol·max(1, |m|)·max(1, |v|, |m_L|)·max(1, |p|).
-template <class T>
-bool point_on_line(const multivector<T>& point_x, const multivector<T>& line_x, T tol = default_tolerance<T>) noexcept {
-  const multivector<T> w = point_x ^ line_x;
-  const dualq::line<T> l = extract_line(line_x);
-  const T scale = std::fmax(T(1), std::fabs(detail::st(point_x, blade::e0))) *
-                  std::fmax(T(1), std::fmax(length(l.direction), length(l.moment))) *
-                  std::fmax(T(1), length(extract_vector(point_x)));
-  for (unsigned mask : {blade::e012, blade::e013, blade::e023, blade::e123})
-    if (std::fabs(standard_part(w[mask])) > tol * scale) return false;
-  return true;
-}
-/// Whether the line lies in the plane: D(L) ∧ D(Π) = 0 (Goldman Part II §3 §2; their meet is the
-/// zero point), within tol times the sizes of L and Π.
-template <class T>
-bool line_in_plane(const multivector<T>& line_x, const multivector<T>& plane_x, T tol = default_tolerance<T>) noexcept {
-  const multivector<T> w = dual(line_x) ^ dual(plane_x);
-  const dualq::line<T> l = extract_line(line_x);
-  const dualq::plane<T> p = extract_plane(plane_x);
-  const T scale = std::fmax(T(1), std::fmax(length(l.direction), length(l.moment))) *
-                  std::fmax(T(1), std::fmax(length(p.normal), std::fabs(p.offset)));
-  for (unsigned mask : {blade::e012, blade::e013, blade::e023, blade::e123})
-    if (std::fabs(standard_part(w[mask])) > tol * scale) return false;
-  return true;
+bool on(const multivector<T>& x, const multivector<T>& y, T tol = default_tolerance<T>) noexcept {
+  const auto px = detail::try_element_to_plane_model(x), py = detail::try_element_to_plane_model(y);
+  return px && py && plane_model::on(*px, *py, tol);
 }
 
 // ---- rotors and the map χ from dual quaternions (Goldman Part II §3 §1, §3) -------------------------------
@@ -434,10 +398,6 @@ template <class T>
 multivector<T> rotor(T angle, const dualq::line<T>& axis) noexcept {
   return from_dual_quaternion(dual_quaternion<T>::rotation(angle, axis));
 }
-/// The general motion χ(q̂) of a unit dual quaternion q̂ (Goldman Part II §3 §3): acts on every grade
-/// by X ↦ R X R̃ (standard part), as q̂ X q̂† on points and planes and q̂ L q̂* on lines.
-template <class T>
-constexpr multivector<T> motor(const dual_quaternion<T>& q) noexcept { return from_dual_quaternion(q); }
 /// The screw motion χ(cos(θ̂/2) + sin(θ̂/2) L̂), θ̂ = angle + ε distance (Goldman §1.4.3).
 /// Precondition: axis.direction ≠ 0 (asserted).
 template <class T>
@@ -494,88 +454,59 @@ constexpr multivector<T> orthogonal_projection(const multivector<T>& v, const mu
 }
 
 // ---- fast paths: motors on elements in closed form (Goldman Part II §3 §3, Goldman §1.4.1) ---------------------
-/// st(R X R̃) for a unit motor R = χ(q̂) with the infinitesimals eliminated: with q̂ = T_t R_q
-/// (rotation R_q, translation t = 2 vec(q1 q0*)), grade by grade
-///   grade 1, m e0 + p:       m e0 + (R_q p + m t)
-///   grade 2, (v, m):         (R_q v, R_q m + t × R_q v)
-///   grade 3, (N; d):         (R_q N; d − (R_q N)·t)
-///   grades 0, 4:             unchanged.
-/// It equals standard_part(sandwich(R, X)) (tested). Reads only the standard part of X and
-/// the dual quaternion of R. Preconditions: R is a unit rotor (asserted), X is finite.
+namespace detail {
+/// The dual quaternion of the unit motor R (asserted unit).
 template <class T>
-multivector<T> transform(const multivector<T>& motor_r, const multivector<T>& x) noexcept {
+dual_quaternion<T> unit_motion(const multivector<T>& motor_r) noexcept {
   const dual_quaternion<T> q = to_dual_quaternion(motor_r);
-  DUALQ_ASSERT(is_unit(q), "point_model::apply/transform: the motor is not unit");
-  const quaternion<T>& rot = q.real;
-  const vec3<T> t = translation_part(q);
-  multivector<T> r;
-  detail::set(r, blade::scalar, detail::st(x, blade::scalar));
-  detail::set(r, blade::e0123, detail::st(x, blade::e0123));
-  // grade 1
-  const T m = detail::st(x, blade::e0);
-  const vec3<T> p = rotate(rot, vec3<T>{detail::st(x, blade::e1), detail::st(x, blade::e2), detail::st(x, blade::e3)}) + m * t;
-  detail::set(r, blade::e0, m);
-  detail::set(r, blade::e1, p.x);
-  detail::set(r, blade::e2, p.y);
-  detail::set(r, blade::e3, p.z);
-  // grade 2
-  const vec3<T> v = rotate(rot, vec3<T>{detail::st(x, blade::e01), detail::st(x, blade::e02), detail::st(x, blade::e03)});
-  const vec3<T> mo = rotate(rot, vec3<T>{detail::st(x, blade::e23), -detail::st(x, blade::e13), detail::st(x, blade::e12)}) + cross(t, v);
-  detail::set(r, blade::e01, v.x);
-  detail::set(r, blade::e02, v.y);
-  detail::set(r, blade::e03, v.z);
-  detail::set(r, blade::e23, mo.x);
-  detail::set(r, blade::e13, -mo.y);
-  detail::set(r, blade::e12, mo.z);
-  // grade 3
-  const vec3<T> n = rotate(rot, vec3<T>{-detail::st(x, blade::e023), detail::st(x, blade::e013), -detail::st(x, blade::e012)});
-  const T d = detail::st(x, blade::e123) - dot(n, t);
-  detail::set(r, blade::e123, d);
-  detail::set(r, blade::e023, -n.x);
-  detail::set(r, blade::e013, n.y);
-  detail::set(r, blade::e012, -n.z);
-  return r;
+  DUALQ_ASSERT(is_unit(q), "point_model::transform: the motor is not unit");
+  return q;
 }
+}  // namespace detail
+
 /// The geometric action of the rotor or motor R on X: the standard part of the sandwich,
-///   apply(R, X) = st(R X R̃),
+///   sandwich(R, X) = st(R X R̃),
 /// computed generically in the ε-window [−1, 1] (the book's formula; transform() is the
 /// closed form). Precondition: the result is finite (asserted), true for geometric X and
 /// rotors R (Goldman Part II §3 "ε-bookkeeping"). clifford::sandwich(R, X) keeps the ε terms.
 template <class T>
-constexpr multivector<T> apply(const multivector<T>& r, const multivector<T>& x) noexcept {
-  return standard_part(sandwich(r, x));
+constexpr multivector<T> sandwich(const multivector<T>& r, const multivector<T>& x) noexcept {
+  return standard_part(clifford::sandwich(r, x));
 }
 
-/// The mass-point moved by the unit motor R: st(R P R̃) = (R_q p + m t; m) (closed form).
+/// st(R X R̃) for a unit motor R = χ(q̂) in closed form, with the infinitesimals eliminated:
+/// with q̂ = T_t R_q (rotation R_q, translation t = 2 vec(q1 q0*)), grade by grade
+///   grade 1, m e0 + p:       m e0 + (R_q p + m t)
+///   grade 2, (v, m):         (R_q v, R_q m + t × R_q v)
+///   grade 3, (N; d):         (R_q N; d − (R_q N)·t)
+///   grades 0, 4:             unchanged
+/// — motion.hpp's dualq::transform(q̂, ·) (Goldman §1.4.1), reached through D and the plane
+/// model's transform (Goldman Part II §3 §4–6). It equals sandwich(R, X) (tested). Reads only the
+/// standard part of X and the dual quaternion of R. Preconditions: R is a unit rotor
+/// (asserted), X is finite.
 template <class T>
-dualq::point<T> apply(const multivector<T>& motor_r, const dualq::point<T>& x) noexcept {
-  const dual_quaternion<T> q = to_dual_quaternion(motor_r);
-  DUALQ_ASSERT(is_unit(q), "point_model::apply/transform: the motor is not unit");
-  return {rotate(q.real, x.weighted_position) + x.mass * translation_part(q), x.mass};
+multivector<T> transform(const multivector<T>& motor_r, const multivector<T>& x) noexcept {
+  const dual_quaternion<T> q = detail::unit_motion(motor_r);
+  return element_from_plane_model(plane_model::transform(plane_model::from_dual_quaternion(q), element_to_plane_model(x)));
 }
-/// The vector turned by the unit motor R: st(R v R̃) = R_q v (translations fix vectors).
+/// The mass-point, vector, line or plane X moved by the unit motor R: st(R X R̃) =
+/// dualq::transform(χ⁻¹(R), X) (motion.hpp's closed forms, Goldman §1.4.1). Precondition: R unit
+/// (asserted).
 template <class T>
-vec3<T> apply(const multivector<T>& motor_r, const vec3<T>& v) noexcept {
-  const dual_quaternion<T> q = to_dual_quaternion(motor_r);
-  DUALQ_ASSERT(is_unit(q), "point_model::apply/transform: the motor is not unit");
-  return rotate(q.real, v);
+dualq::point<T> transform(const multivector<T>& motor_r, const dualq::point<T>& x) noexcept {
+  return dualq::transform(detail::unit_motion(motor_r), x);
 }
-/// The line moved by the unit motor R: st(R L R̃) = (R_q v, R_q m + t × R_q v).
 template <class T>
-dualq::line<T> apply(const multivector<T>& motor_r, const dualq::line<T>& l) noexcept {
-  const dual_quaternion<T> q = to_dual_quaternion(motor_r);
-  DUALQ_ASSERT(is_unit(q), "point_model::apply/transform: the motor is not unit");
-  const vec3<T> t = translation_part(q);
-  const vec3<T> v = rotate(q.real, l.direction);
-  return {v, rotate(q.real, l.moment) + cross(t, v)};
+vec3<T> transform(const multivector<T>& motor_r, const vec3<T>& v) noexcept {
+  return dualq::transform(detail::unit_motion(motor_r), v);
 }
-/// The plane moved by the unit motor R: st(R Π R̃) = (R_q N; d − (R_q N)·t).
 template <class T>
-dualq::plane<T> apply(const multivector<T>& motor_r, const dualq::plane<T>& p) noexcept {
-  const dual_quaternion<T> q = to_dual_quaternion(motor_r);
-  DUALQ_ASSERT(is_unit(q), "point_model::apply/transform: the motor is not unit");
-  const vec3<T> n = rotate(q.real, p.normal);
-  return {n, p.offset - dot(n, translation_part(q))};
+dualq::line<T> transform(const multivector<T>& motor_r, const dualq::line<T>& l) noexcept {
+  return dualq::transform(detail::unit_motion(motor_r), l);
+}
+template <class T>
+dualq::plane<T> transform(const multivector<T>& motor_r, const dualq::plane<T>& p) noexcept {
+  return dualq::transform(detail::unit_motion(motor_r), p);
 }
 
 // ---- perspective and pseudo-perspective (Goldman Part II §3 §3, Goldman §1.7) ----------------------------------
@@ -636,11 +567,11 @@ std::optional<multivector<T>> try_pseudo_perspective(const vec3<T>& eye, const d
   if (!(detail::largest_coefficient(x) <= limit) || !(max_abs(setup->foot) <= limit) ||
       !(max_abs(setup->normal / setup->height) <= limit))
     return std::nullopt;
-  const auto moved = try_standard_part(sandwich(translator(-setup->foot), x));
+  const auto moved = try_standard_part(clifford::sandwich(translator(-setup->foot), x));
   if (!moved) return std::nullopt;
-  const auto sheared = try_standard_part(sandwich(translator(setup->normal / setup->height), dual(*moved)));
+  const auto sheared = try_standard_part(clifford::sandwich(translator(setup->normal / setup->height), dual(*moved)));
   if (!sheared) return std::nullopt;
-  const auto result = try_standard_part(sandwich(translator(setup->foot), dual(*sheared)));
+  const auto result = try_standard_part(clifford::sandwich(translator(setup->foot), dual(*sheared)));
   if (!result || !detail::all_coefficients_finite(*result)) return std::nullopt;
   return result;
 }
@@ -691,25 +622,6 @@ multivector<T> perspective(const vec3<T>& eye, const vec3<T>& through, const vec
 }
 
 // ---- maps to and from the plane model (Goldman Part II §3 §4–6) ---------------------------------------------
-/// A geometric element of the point model as the same element of the plane model Cl(3,0,1):
-/// the combinatorial D, blade by blade (Goldman Part II §3 §4–6: the multiplication tables are the same
-/// with points and planes exchanged). e0 + p ↦ e123 − p1e023 + p2e013 − p3e012 (the PGA
-/// point), d e123 − e0123 N ↦ N·e + d e0 (the PGA plane), and the line (v, m) ↦ the PGA line
-/// v·(e23, e31, e12) + m·(e01, e02, e03). Precondition: X finite (asserted).
-template <class T>
-constexpr clifford::pga<T> element_to_plane_model(const multivector<T>& x) noexcept {
-  const multivector<T> d = standard_part(dual(x));
-  clifford::pga<T> r;
-  for (unsigned i = 0; i < multivector<T>::blade_count; ++i) r.coefficients[i] = d.coefficients[i].coefficient(0);
-  return r;
-}
-/// The inverse of element_to_plane_model (D is an involution).
-template <class T>
-constexpr multivector<T> element_from_plane_model(const clifford::pga<T>& x) noexcept {
-  multivector<T> r;
-  for (unsigned i = 0; i < multivector<T>::blade_count; ++i) r.coefficients[i] = scalar<T>(x.coefficients[i]);
-  return dual(r);
-}
 /// A point-model rotor as the plane-model rotor of the same motion, through the dual
 /// quaternion: φ(χ⁻¹(R)) = plane_model::from_dual_quaternion(to_dual_quaternion(R)), with
 /// φ: O ↦ 1, i, j, k ↦ −e23, −e31, −e12, ε ↦ −e0123 (Goldman Part II §2.1). It is R with the ε of its
