@@ -88,14 +88,14 @@ int main() {
               q.real.z, q.dual.w, q.dual.x, q.dual.y, q.dual.z);
 
   std::printf("-- moved by the screw (DQ: transform; plane model: R X R~ on the multivector; point model: st(R X R~))\n");
-  row("point (1, 2, 3)", dualq::transform(q, p), plane_model::extract_point(plane_model::apply(motor, plane_model::embed(p))),
-      point_model::extract_point(point_model::apply(rotor, point_model::embed(p))));
-  row("vector (0, 1, -1)", dualq::transform(q, v), plane_model::extract_vector(plane_model::apply(motor, plane_model::embed(v))),
-      point_model::extract_vector(point_model::apply(rotor, point_model::embed(v))));
-  row("plane z = 1", dualq::transform(q, floor), plane_model::extract_plane(plane_model::apply(motor, plane_model::embed(floor))),
-      point_model::extract_plane(point_model::apply(rotor, point_model::embed(floor))));
-  row("line", dualq::transform(q, l), plane_model::extract_line(plane_model::apply(motor, plane_model::embed(l))),
-      point_model::extract_line(point_model::apply(rotor, point_model::embed(l))));
+  row("point (1, 2, 3)", dualq::transform(q, p), plane_model::extract_point(dualq::clifford::sandwich(motor, plane_model::embed(p))),
+      point_model::extract_point(point_model::sandwich(rotor, point_model::embed(p))));
+  row("vector (0, 1, -1)", dualq::transform(q, v), plane_model::extract_vector(dualq::clifford::sandwich(motor, plane_model::embed(v))),
+      point_model::extract_vector(point_model::sandwich(rotor, point_model::embed(v))));
+  row("plane z = 1", dualq::transform(q, floor), plane_model::extract_plane(dualq::clifford::sandwich(motor, plane_model::embed(floor))),
+      point_model::extract_plane(point_model::sandwich(rotor, point_model::embed(floor))));
+  row("line", dualq::transform(q, l), plane_model::extract_line(dualq::clifford::sandwich(motor, plane_model::embed(l))),
+      point_model::extract_line(point_model::sandwich(rotor, point_model::embed(l))));
 
   // The reflection in the plane x + y = 1 (normalized by each model).
   const dualq::plane<double> mirror{{1, 1, 0}, -1};
@@ -119,8 +119,8 @@ int main() {
       plane_model::extract_line(plane_model::join(plane_model::embed(p), plane_model::embed(r))),   // P ∨ Q
       point_model::extract_line(point_model::join(point_model::embed(p), point_model::embed(r))));  // P ∧ Q
   row("meet of two planes", dualq::intersect(floor, wall),
-      plane_model::extract_line(plane_model::meet(plane_model::embed(floor), plane_model::embed(wall))),   // a ∧ b
-      point_model::extract_line(point_model::meet(point_model::embed(floor), point_model::embed(wall))));  // D(D∧D)
+      plane_model::extract_line(plane_model::intersect(plane_model::embed(floor), plane_model::embed(wall))),   // a ∧ b
+      point_model::extract_line(point_model::intersect(point_model::embed(floor), point_model::embed(wall))));  // D(D∧D)
 
   const double tol = 64 * dualq::epsilon<double> * 8;  // a few dozen roundings on values of size ≤ 8
   const bool ok = worst < tol;

@@ -331,7 +331,7 @@ TEMPLATE_TEST_CASE("point-model checked twins never assert on infinite parts", "
   pm::multivector<T> l = pm::line(vec3<T>{T(1), T(0), T(0)}, vec3<T>{T(0), T(0), T(0)});
   l[clifford::blade4::e01].set_coefficient(-1, T(1));  // a 1/ε part: not a finite line
   assertion_probe probe;
-  CHECK_FALSE(pm::try_distance_point_line(p, l).has_value());
+  CHECK_FALSE(pm::try_distance(p, l).has_value());
   // P·P = e0² + … carries a 1/ε part (the point metric): not a finite element.
   const vec3<T> eye{T(0), T(0), T(5)};
   const dualq::plane<T> screen{vec3<T>::unit_z(), T(0)};
@@ -340,7 +340,7 @@ TEMPLATE_TEST_CASE("point-model checked twins never assert on infinite parts", "
   // A finite point is still mapped: the point (1, 2, 3) of unit mass, eye height 5.
   CHECK(pm::try_pseudo_perspective(eye, screen, p).has_value());
   // The unit-direction line along x through O: the point (1, 2, 3) is at √(2² + 3²) = √13.
-  const auto d = pm::try_distance_point_line(p, pm::line(vec3<T>{denorm<T>, T(0), T(0)}, vec3<T>::zero()));
+  const auto d = pm::try_distance(p, pm::line(vec3<T>{denorm<T>, T(0), T(0)}, vec3<T>::zero()));
   REQUIRE(d.has_value());
   CHECK(close(*d, std::sqrt(T(13)), T(4) * epsilon<T> * T(4)));
 }

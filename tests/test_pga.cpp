@@ -92,7 +92,7 @@ TEMPLATE_TEST_CASE("typed elements have the klein basis names", "[pga]", float, 
   CHECK((m.scalar() == 1 && m.e31() == 3 && m.e0123() == 8));
   random_source<T> rng(1701);
   const dual_quaternion<T> q = rng.rigid_motion();
-  CHECK(tp::motor<T>::from_dual_quaternion(q).to_multivector() == pm::motor(q));
+  CHECK(tp::motor<T>::from_dual_quaternion(q).to_multivector() == pm::from_dual_quaternion(q));
   CHECK(tp::motor<T>::from_dual_quaternion(q).to_dual_quaternion() == q);
   CHECK(tp::rotor<T>(T(0.7), vec3<T>{1, 2, 3}).to_multivector() == pm::rotor(T(0.7), vec3<T>{1, 2, 3}));
   CHECK(tp::translator<T>(vec3<T>{1, 2, 3}).to_multivector() == pm::translator(vec3<T>{1, 2, 3}));
@@ -135,14 +135,17 @@ TEMPLATE_TEST_CASE("typed products follow the grades and equal the engine", "[pg
     CHECK(close(p ^ a, (Pm ^ A)[bl::e0123], tol));
     CHECK(close(l ^ k, (Lm ^ Km)[bl::e0123], tol));
     CHECK(close_el(p & q, L::from_multivector(Pm & Qm), tol));
-    // The plane of a point and a line contains both (the engine's & has the opposite sign
-    // for grades 3 and 2; the join is D(D(P) ∧ D(L)), Goldman Part II §2.4).
+    // The plane of a point and a line contains both; klein's orientation D(D(P) ∧ D(L)) is the
+    // opposite of plane_model::join = the engine's P & L = dualq::join (the right-hand rule,
+    // Goldman §1.3.2, checked by direct geometry in tests/test_plane_model.cpp).
     const L line_k = random_line(rng);
     const P pl = p & line_k;
     CHECK(close(pl ^ p, T(0), T(4) * tol));
-    CHECK(pm::line_in_plane(line_k.to_multivector(), pl.to_multivector(), T(4) * tol));
+    CHECK(pm::on(line_k.to_multivector(), pl.to_multivector(), T(4) * tol));
     CHECK(close_el(line_k & p, pl, T(0)));
-    CHECK(close_el(pl, P::from_multivector(pm::join(Pm, line_k.to_multivector())), T(0)));
+    CHECK(close_el(pl, P::from_multivector(pm::dual(pm::dual(Pm) ^ pm::dual(line_k.to_multivector()))), tol));
+    CHECK(close_el(pl, -P::from_multivector(pm::join(Pm, line_k.to_multivector())), tol));
+    CHECK(close_el(pl, -P(join(p.value, line_k.value)), T(0)));
     CHECK(close(a | b, (A | B)[bl::scalar], tol));
     CHECK(close_el(a * b, M::from_multivector(A * B), tol));
     CHECK(close_el(l * k, M::from_multivector(Lm * Km), tol));

@@ -67,8 +67,8 @@ void check(dualq::fuzz::byte_reader& in) {
     const int power = static_cast<int>(in.choice(3)) - 1;
     l[blade].set_coefficient(power, in.extreme<T>());
   }
-  const auto d = pm::try_distance_point_line(a, l);
-  FUZZ_CHECK_ENGAGED_FINITE(d, "point-model try_distance_point_line");
+  const auto d = pm::try_distance(a, l);
+  FUZZ_CHECK_ENGAGED_FINITE(d, "point-model try_distance");
   const auto pp = pm::try_pseudo_perspective(eye, through, normal, a * a);
   FUZZ_CHECK(!pp || finite_laurent(*pp), "point-model pseudo-perspective of P*P engaged but not finite");
   const auto st = pm::try_standard_part(l);

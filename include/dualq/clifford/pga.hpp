@@ -174,9 +174,14 @@ struct motor {
   /// The even part of X.
   static constexpr motor from_multivector(const multivector<T>& x) noexcept { return motor(motor_value<T>::from_multivector(x)); }
 
-  /// m x m̃ (Goldman Part II §3), in the closed forms of plane_model.hpp; any even m, unit or not.
+  /// m x m̃ (Goldman Part II §3), any even m, unit or not (as klein): planes, points and
+  /// directions by the closed forms of motion.hpp (plane_model::transform); lines by motion.hpp's
+  /// dualq::transform_by_sandwich(φ⁻¹(m), L) = q̂ L q̂*, since dualq::transform of lines asks
+  /// for a unit q̂ (a non-unit m does not give a Plücker line).
   constexpr plane<T> operator()(const plane<T>& x) const noexcept { return plane<T>(plane_model::transform(value, x.value)); }
-  constexpr line<T> operator()(const line<T>& x) const noexcept { return line<T>(plane_model::transform(value, x.value)); }
+  constexpr line<T> operator()(const line<T>& x) const noexcept {
+    return line<T>(dualq::transform_by_sandwich(to_dual_quaternion(), x.value));
+  }
   constexpr point<T> operator()(const point<T>& x) const noexcept { return point<T>(plane_model::transform(value, x.value)); }
   constexpr direction<T> operator()(const direction<T>& x) const noexcept {
     return direction<T>(plane_model::transform(value, x.value.weighted_position));
@@ -302,10 +307,12 @@ template <class T> constexpr T operator^(const line<T>& a, const line<T>& b) noe
 
 /// Join P ∨ Q of two mass-points: the line (m1 q − m2 p, p × q), p → q for unit masses (Goldman Part II §2.4).
 template <class T> constexpr line<T> operator&(const point<T>& p, const point<T>& q) noexcept { return line<T>(dualq::detail::line_through_points(p.value, q.value)); }
-/// Join of a point and a line: their plane, dualq::join(P, L) = P & L (N = m + v × p for a unit
-/// mass, the right-hand rule of Goldman §1.3.2; Goldman Part II §2.4); P ∨ L = L ∨ P.
+/// Join of a point and a line: their plane with klein's orientation, klein's !(!P ^ !L) =
+/// D(D(P) ∧ D(L)) (Goldman Part II §2.4) = −dualq::join(P, L): klein orients the plane opposite
+/// to the right-hand rule of dualq::join and plane_model::join (N = m + v × p, Goldman §1.3.2;
+/// docs/pga.md). P ∨ L = L ∨ P.
 template <class T> constexpr plane<T> operator&(const point<T>& p, const line<T>& l) noexcept {
-  return plane<T>(dualq::detail::plane_through_line_point(l.value, p.value));
+  return -plane<T>(dualq::detail::plane_through_line_point(l.value, p.value));
 }
 template <class T> constexpr plane<T> operator&(const line<T>& l, const point<T>& p) noexcept { return p & l; }
 
