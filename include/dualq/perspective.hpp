@@ -405,8 +405,6 @@ class quaternion_perspective {
   quaternion<T> rotor() const noexcept { return rotor(angle_, normal_); }
   /// The canonical eye E_θ = cot θ N.
   vec3<T> canonical_eye() const noexcept { return (std::cos(angle_) / std::sin(angle_)) * normal_; }
-  /// The canonical screen S_θ : N·x + tan(θ/2) = 0.
-  plane<T> canonical_screen() const noexcept { return {normal_, std::tan(angle_ / T(2))}; }
 
   /// σ⁻¹(proj_{S_θ}(q σ(X) q)) for the mass-point X = (p; m), homogeneous (Goldman §1.7.1):
   ///   σ(p; m) = (λ p + m (E_θ − λ E); m),  λ = csc θ / h,

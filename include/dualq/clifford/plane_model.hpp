@@ -382,29 +382,35 @@ multivector<T> orthogonal_projection(const multivector<T>& a, const multivector<
 // Perspective and pseudo-perspective (Goldman Part II §3, Goldman §1.7)
 // =========================================================================================
 
-/// Pseudo-perspective from the eye E onto the plane S through Q with normal N (normalized
-/// here), on any element X (points in practice):
-///   Pseudo(X) = T_F D(T_{N/h} D(T̃_F X T_F) T̃_{N/h}) T̃_F,
-///   h = (E − Q)·N (eye height, ≠ 0), F = E − hN (the foot of the eye on S).
-/// On mass-points it is the matrix M_pseudo/h of Goldman §1.7.4: fixes S, sends E to infinity.
-/// Empty exactly when dualq::perspective<T>::try_pseudo is (h = 0 to working precision: eye
-/// on S; N = 0; 1/h overflows), and when the image is not representable.
+namespace detail {
+/// Pseudo(X) for the checked map of dualq::perspective<T> (its unit normal N, height h and foot
+/// F), or empty when the image is not representable.
 template <class T>
-std::optional<multivector<T>> try_pseudo_perspective(const vec3<T>& eye, const vec3<T>& through,
-                                                     const vec3<T>& normal, const multivector<T>& x) noexcept {
-  // The setup of dualq::perspective<T>: the same unit normal, height and foot, and the same
-  // rejection of heights within the rounding noise or with an overflowing 1/h.
-  const auto map = dualq::perspective<T>::try_pseudo(eye, through, normal);
-  if (!map) return std::nullopt;
-  const vec3<T> n = map->screen().normal;
-  const T h = map->height();
-  const multivector<T> to_foot = translator(map->foot()), shear = translator((T(1) / h) * n);
+std::optional<multivector<T>> pseudo_image(const dualq::perspective<T>& map, const multivector<T>& x) noexcept {
+  const multivector<T> to_foot = translator(map.foot()), shear = translator((T(1) / map.height()) * map.screen().normal);
   const multivector<T> y = clifford::reverse(to_foot) * x * to_foot;  // translate by −F
   const multivector<T> z = clifford::dual(clifford::sandwich(shear, clifford::dual(y)));
   const multivector<T> result = clifford::sandwich(to_foot, z);
   for (const T c : result.coefficients)
     if (!std::isfinite(c)) return std::nullopt;  // an image beyond the range of T
   return result;
+}
+}  // namespace detail
+
+/// Pseudo-perspective from the eye E onto the plane S through Q with normal N (normalized
+/// here), on any element X (points in practice):
+///   Pseudo(X) = T_F D(T_{N/h} D(T̃_F X T_F) T̃_{N/h}) T̃_F,
+///   h = (E − Q)·N (eye height, ≠ 0), F = E − hN (the foot of the eye on S).
+/// On mass-points it is the matrix M_pseudo/h of Goldman §1.7.4: fixes S, sends E to infinity.
+/// The map (unit N, h, F, and the rule "the eye lies on S") is dualq::perspective<T>'s: empty
+/// exactly when perspective<T>::try_pseudo is (h = 0 to working precision: eye on S; N = 0;
+/// a non-finite input; 1/h overflows), and when the image is not representable.
+template <class T>
+std::optional<multivector<T>> try_pseudo_perspective(const vec3<T>& eye, const vec3<T>& through,
+                                                     const vec3<T>& normal, const multivector<T>& x) noexcept {
+  const auto map = dualq::perspective<T>::try_pseudo(eye, through, normal);
+  if (!map) return std::nullopt;
+  return detail::pseudo_image(*map, x);
 }
 /// Pseudo-perspective (see try_pseudo_perspective). Precondition: h ≠ 0, N ≠ 0 (asserted;
 /// X unchanged if the handler returns).
@@ -419,14 +425,16 @@ multivector<T> pseudo_perspective(const vec3<T>& eye, const vec3<T>& through, co
 /// Perspective projection of the point P from E onto S: the orthogonal projection onto S
 /// of Pseudo(P), (Y + sYs)/2 with s = N·e − (N·Q)e0 unit. On mass-points it is M_persp/h of
 /// Goldman §1.7.3; a point on the plane through E parallel to S gets mass 0 (a vanishing
-/// direction, not divided), and P = E gives 0. Empty when h = 0 or N = 0.
+/// direction, not divided), and P = E gives 0. Empty exactly when
+/// dualq::perspective<T>::try_projection is (the same rule as try_pseudo_perspective).
 template <class T>
 std::optional<multivector<T>> try_perspective(const vec3<T>& eye, const vec3<T>& through,
                                               const vec3<T>& normal, const multivector<T>& p) noexcept {
-  const std::optional<multivector<T>> y = try_pseudo_perspective(eye, through, normal, p);
+  const auto map = dualq::perspective<T>::try_projection(eye, through, normal);
+  if (!map) return std::nullopt;
+  const std::optional<multivector<T>> y = detail::pseudo_image(*map, p);
   if (!y) return std::nullopt;
-  // the unit screen of dualq::perspective<T> (present: try_pseudo_perspective succeeded)
-  const multivector<T> s = plane_model::embed(dualq::perspective<T>::try_pseudo(eye, through, normal)->screen());
+  const multivector<T> s = plane_model::embed(map->screen());  // unit: perspective<T>'s screen
   return T(0.5) * (*y + s * *y * s);
 }
 /// Perspective (see try_perspective). Precondition: h ≠ 0, N ≠ 0 (asserted; P unchanged).

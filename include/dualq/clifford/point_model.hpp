@@ -511,21 +511,6 @@ dualq::plane<T> transform(const multivector<T>& motor_r, const dualq::plane<T>& 
 
 // ---- perspective and pseudo-perspective (Goldman Part II §3 §3, Goldman §1.7) ----------------------------------
 namespace detail {
-template <class T>
-struct perspective_setup {
-  vec3<T> normal;  // unit N
-  T offset;        // d/|N|
-  T height;        // h = (E − Q)·N = E·N + d
-  vec3<T> foot;    // F = E − h N
-};
-/// The setup of dualq::perspective<T> (the same normalization and the same rejection of
-/// heights within the rounding noise or with an overflowing 1/h), so both are empty alike.
-template <class T>
-std::optional<perspective_setup<T>> try_setup(const vec3<T>& eye, const dualq::plane<T>& s) noexcept {
-  const auto map = dualq::perspective<T>::try_pseudo(eye, s);
-  if (!map) return std::nullopt;
-  return perspective_setup<T>{map->screen().normal, map->screen().offset, map->height(), map->foot()};
-}
 /// The largest |coefficient| stored in x (NaN if one is NaN).
 template <class T>
 T largest_coefficient(const multivector<T>& x) noexcept {
@@ -545,6 +530,26 @@ bool all_coefficients_finite(const multivector<T>& x) noexcept {
       if (!std::isfinite(c.coefficient(k))) return false;
   return true;
 }
+/// Pseudo(X) for the checked map of dualq::perspective<T> (unit N, height h, foot F), or empty
+/// when X or a step has an infinite (1/ε) part or the image is not representable.
+template <class T>
+std::optional<multivector<T>> pseudo_image(const dualq::perspective<T>& map, const multivector<T>& x) noexcept {
+  // X with an infinite (1/ε) part is no finite element; its products would leave the window.
+  if (!try_standard_part(x)) return std::nullopt;
+  // The sandwiches multiply coordinates pairwise: beyond √max/16 a product overflows and the
+  // ∞ − ∞ = NaN terms would not cancel. Such inputs have no representable image here.
+  const T limit = std::sqrt(std::numeric_limits<T>::max()) / T(16);
+  const vec3<T> shear = map.screen().normal / map.height();
+  if (!(largest_coefficient(x) <= limit) || !(max_abs(map.foot()) <= limit) || !(max_abs(shear) <= limit))
+    return std::nullopt;
+  const auto moved = try_standard_part(clifford::sandwich(translator(-map.foot()), x));
+  if (!moved) return std::nullopt;
+  const auto sheared = try_standard_part(clifford::sandwich(translator(shear), dual(*moved)));
+  if (!sheared) return std::nullopt;
+  const auto result = try_standard_part(clifford::sandwich(translator(map.foot()), dual(*sheared)));
+  if (!result || !all_coefficients_finite(*result)) return std::nullopt;
+  return result;
+}
 }  // namespace detail
 
 /// The pseudo-perspective for the eye E and the perspective plane S (Goldman Part II §3 §3, 1.7.4):
@@ -558,22 +563,9 @@ bool all_coefficients_finite(const multivector<T>& x) noexcept {
 /// beyond √max/16, whose products in the sandwiches would overflow).
 template <class T>
 std::optional<multivector<T>> try_pseudo_perspective(const vec3<T>& eye, const dualq::plane<T>& s, const multivector<T>& x) noexcept {
-  const auto setup = detail::try_setup(eye, s);
-  // X with an infinite (1/ε) part is no finite element; its products would leave the window.
-  if (!setup || !try_standard_part(x)) return std::nullopt;
-  // The sandwiches multiply coordinates pairwise: beyond √max/16 a product overflows and the
-  // ∞ − ∞ = NaN terms would not cancel. Such inputs have no representable image here.
-  const T limit = std::sqrt(std::numeric_limits<T>::max()) / T(16);
-  if (!(detail::largest_coefficient(x) <= limit) || !(max_abs(setup->foot) <= limit) ||
-      !(max_abs(setup->normal / setup->height) <= limit))
-    return std::nullopt;
-  const auto moved = try_standard_part(clifford::sandwich(translator(-setup->foot), x));
-  if (!moved) return std::nullopt;
-  const auto sheared = try_standard_part(clifford::sandwich(translator(setup->normal / setup->height), dual(*moved)));
-  if (!sheared) return std::nullopt;
-  const auto result = try_standard_part(clifford::sandwich(translator(setup->foot), dual(*sheared)));
-  if (!result || !detail::all_coefficients_finite(*result)) return std::nullopt;
-  return result;
+  const auto map = dualq::perspective<T>::try_pseudo(eye, s);
+  if (!map) return std::nullopt;
+  return detail::pseudo_image(*map, x);
 }
 /// The pseudo-perspective (see try_pseudo_perspective). Precondition: the eye is not on S and
 /// S has a normal (asserted; if the handler returns, yields X's standard part).
@@ -589,9 +581,11 @@ multivector<T> pseudo_perspective(const vec3<T>& eye, const dualq::plane<T>& s, 
 /// P = E gives zero. Empty when h = 0 or S has a zero normal.
 template <class T>
 std::optional<multivector<T>> try_perspective(const vec3<T>& eye, const dualq::plane<T>& s, const multivector<T>& x) noexcept {
-  const auto y = try_pseudo_perspective(eye, s, x);
+  const auto map = dualq::perspective<T>::try_projection(eye, s);
+  if (!map) return std::nullopt;
+  const auto y = detail::pseudo_image(*map, x);
   if (!y) return std::nullopt;
-  return orthogonal_projection(reflector(s), *y);
+  return orthogonal_projection(reflector(map->screen()), *y);  // perspective<T>'s unit screen
 }
 /// The perspective projection (see try_perspective). Precondition: the eye is not on S
 /// (asserted; if the handler returns, yields X's standard part).
