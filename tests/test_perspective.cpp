@@ -12,6 +12,8 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <dualq/clifford/plane_model.hpp>
+#include <dualq/clifford/point_model.hpp>
 #include <dualq/glm.hpp>
 #include <dualq/perspective.hpp>
 
@@ -574,4 +576,91 @@ TEMPLATE_TEST_CASE("perspective: an eye 32 eps above the screen is rounding nois
     CHECK(perspective<T>::try_projection(high, screen).has_value());
     CHECK(perspective<T>::try_pseudo(high, screen).has_value());
   }
+}
+
+// ---- one rule for "the eye lies on the screen": the DQ map and both Clifford models ----------
+
+namespace {
+// The three perspectives of the scene (eye, screen through `through` with normal `normal`) on
+// the unit point p: whether each accepts the scene, and, when all do, that the images agree
+// with the ray–screen intersection of direct geometry, (hP − bE)/(h − b) with h = N̂·(E − Q),
+// b = N̂·(P − Q) (Goldman §1.7.3). `tol` bounds the affine images relative to the scene size.
+template <class T>
+bool check_three_perspectives_agree(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal,
+                                    const vec3<T>& p, T tol) {
+  namespace plm = dualq::plane_model;
+  namespace ptm = dualq::point_model;
+  const auto dq = perspective<T>::try_projection(eye, through, normal);
+  const auto dq_pseudo = perspective<T>::try_pseudo(eye, through, normal);
+  const auto in_plane_model = plm::try_perspective(eye, through, normal, plm::point(p));
+  const auto in_point_model = ptm::try_perspective(eye, through, normal, ptm::point(p));
+  const auto pseudo_plane_model = plm::try_pseudo_perspective(eye, through, normal, plm::point(p));
+  const auto pseudo_point_model = ptm::try_pseudo_perspective(eye, through, normal, ptm::point(p));
+  CHECK(dq.has_value() == dq_pseudo.has_value());
+  CHECK(in_plane_model.has_value() == dq.has_value());
+  CHECK(in_point_model.has_value() == dq.has_value());
+  CHECK(pseudo_plane_model.has_value() == dq.has_value());
+  CHECK(pseudo_point_model.has_value() == dq.has_value());
+  if (!dq || !in_plane_model || !in_point_model) return false;
+  const vec3<T> n = normalize(normal);
+  const T h = dot(n, eye - through), b = dot(n, p - through);
+  if (!(std::fabs(h - b) > T(0.1) * std::fabs(h))) return false;  // near the vanishing plane: a direction
+  const vec3<T> expected = (h * p - b * eye) / (h - b);
+  const T size = std::fmax(T(1), std::fmax(max_abs(eye), std::fmax(max_abs(through), max_abs(p))));
+  CHECK(close(affine(dq->apply(point<T>::at(p))), expected, tol * size));
+  CHECK(close(affine(plm::extract_point(*in_plane_model)), expected, tol * size));
+  CHECK(close(affine(ptm::extract_point(*in_point_model)), expected, tol * size));
+  return true;
+}
+}  // namespace
+
+TEMPLATE_TEST_CASE("perspective: DQ map, plane model and point model accept the same eyes and agree",
+                   "[perspective][plane_model][point_model]", float, double) {
+  using T = TestType;
+  random_source<T> rng(1713);
+  // Random scenes of size 10 with eyes at least 0.5 from the screen and points at least 10 % of
+  // h away from the vanishing plane: the images carry a few hundred roundings of values ≤ 10
+  // amplified by h/(h − b) ≤ 10.
+  const T tol = 4096 * epsilon<T>;
+  int compared = 0;
+  for (int n = 0; n < random_cases; ++n) {
+    const vec3<T> through = rng.vector(T(10)), normal = T(3) * rng.unit_vector();
+    const T height = (n % 2 ? T(1) : T(-1)) * rng.uniform(T(0.5), T(5));  // both sides of the screen
+    const vec3<T> eye = through + cross(normalize(normal), rng.vector(T(8))) + height * normalize(normal);
+    compared += check_three_perspectives_agree(eye, through, normal, rng.vector(T(10)), tol) ? 1 : 0;
+  }
+  CHECK(compared > random_cases / 2);
+  // Edge cases, scene size 1e3, screen z = 0 (d = 0): the rule is |h| ≤ 64 ε (|E|∞ + |d|).
+  const vec3<T> screen_point{T(-1000), T(500), T(0)}, up{T(0), T(0), T(2)};
+  const vec3<T> on_screen{T(300), T(-700), T(0)}, off_screen{T(250), T(-600), T(40)};
+  const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
+  const vec3<T> eyes[] = {
+      {T(1000), T(1000), T(1e-10)},   // 1e-13 · scale above the screen: accepted in double, noise in float
+      {T(1000), T(1000), T(0)},       // exactly on the screen
+      {T(1000), T(1000), -T(1e-10)},  // 1e-13 · scale below it
+      {T(1000), T(1000), T(0.1)},     // 1e-4 · scale: accepted in double and float
+      {T(1000), T(1000), T(50)},      // a regular eye
+      {inf, T(0), T(5)},              // non-finite eyes
+      {nan, T(0), T(5)},
+  };
+  // Images of points exactly on the screen are the points; off it, with the eye 1e-13·scale
+  // above, b/h ≈ 4e11 magnifies the roundings of the sandwiches — compare the on-screen point
+  // tightly and the off-screen one only for the regular eyes.
+  for (const vec3<T>& eye : eyes) {
+    static_cast<void>(check_three_perspectives_agree(eye, screen_point, up, on_screen, T(1e-3)));
+    if (std::fabs(eye.z) >= T(0.1)) CHECK(check_three_perspectives_agree(eye, screen_point, up, off_screen, tol));
+  }
+  // the expected verdicts of the rule itself
+  CHECK(perspective<T>::try_projection(eyes[0], screen_point, up).has_value() == std::is_same<T, double>::value);
+  CHECK(!perspective<T>::try_projection(eyes[1], screen_point, up).has_value());
+  CHECK(perspective<T>::try_projection(eyes[3], screen_point, up).has_value());
+  CHECK(!perspective<T>::try_projection(eyes[5], screen_point, up).has_value());
+  CHECK(!perspective<T>::try_projection(eyes[6], screen_point, up).has_value());
+  // degenerate and non-finite screens
+  const vec3<T> eye{T(1), T(2), T(3)};
+  for (const vec3<T>& normal : {vec3<T>::zero(), vec3<T>{nan, T(0), T(1)}, vec3<T>{inf, T(0), T(0)}}) {
+    CHECK(!check_three_perspectives_agree(eye, screen_point, normal, on_screen, T(1e-3)));
+    CHECK(!perspective<T>::try_projection(eye, screen_point, normal).has_value());
+  }
+  CHECK(!check_three_perspectives_agree(eye, vec3<T>{inf, T(0), T(0)}, up, on_screen, T(1e-3)));
 }
