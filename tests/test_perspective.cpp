@@ -646,7 +646,7 @@ TEMPLATE_TEST_CASE("perspective: DQ map, plane model and point model accept the 
   // Images of points exactly on the screen are the points; off it, with the eye 1e-13·scale
   // above, b/h ≈ 4e11 magnifies the roundings of the sandwiches — compare the on-screen point
   // tightly and the off-screen one only for the regular eyes.
-  for (const vec3<T>& eye : eyes) static_cast<void>(check_three_perspectives_agree(eye, screen_point, up, on_screen, T(1e-3)));
+  for (const vec3<T>& eye : eyes) static_cast<void>(check_three_perspectives_agree(eye, screen_point, up, on_screen, tol));
   for (const vec3<T>& eye : {eyes[3], eyes[4]}) CHECK(check_three_perspectives_agree(eye, screen_point, up, off_screen, tol));
   // the expected verdicts of the rule itself
   CHECK(perspective<T>::try_projection(eyes[0], screen_point, up).has_value() == std::is_same<T, double>::value);
