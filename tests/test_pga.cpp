@@ -15,29 +15,20 @@
 #include <dualq/motion_parameters.hpp>
 #include <dualq/screw.hpp>
 
-#include "support/approx.hpp"
-#include "support/assertion_probe.hpp"
-#include "support/random.hpp"
+#include "support/plane_model_support.hpp"
 
 using namespace dualq;
-namespace pm = dualq::plane_model;
 namespace tp = dualq::plane_model::typed;
-namespace bl = dualq::clifford::blade4;
 using dualq::test::assertion_probe;
 using dualq::test::close;
+using dualq::test::close_mv;
+using dualq::test::mv;
 using dualq::test::pi;
 using dualq::test::random_cases;
 using dualq::test::random_source;
 
 namespace {
-template <class T> using mv = clifford::pga<T>;
 
-template <class T>
-bool close_mv(const mv<T>& a, const mv<T>& b, T tol) {
-  for (unsigned i = 0; i < 16; ++i)
-    if (!(std::fabs(a[i] - b[i]) <= tol)) return false;
-  return true;
-}
 template <class X, class Y, class T = typename X::scalar_type>
 bool close_el(const X& a, const Y& b, T tol) { return close_mv(a.to_multivector(), b.to_multivector(), tol); }
 template <class T>

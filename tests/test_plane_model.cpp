@@ -17,29 +17,20 @@
 #include <dualq/geometry.hpp>
 #include <dualq/io.hpp>
 
-#include "support/approx.hpp"
-#include "support/assertion_probe.hpp"
-#include "support/random.hpp"
+#include "support/plane_model_support.hpp"
 
 using namespace dualq;
-namespace pm = dualq::plane_model;
-namespace bl = dualq::clifford::blade4;
 using dualq::test::assertion_probe;
 using dualq::test::close;
+using dualq::test::close_mv;
+using dualq::test::mv;
 using dualq::test::random_cases;
 using dualq::test::random_source;
 using dualq::test::scaled;
 
 namespace {
 
-template <class T> using mv = clifford::pga<T>;
 
-template <class T>
-bool close_mv(const mv<T>& a, const mv<T>& b, T tol) {
-  for (unsigned i = 0; i < 16; ++i)
-    if (!(std::fabs(a[i] - b[i]) <= tol)) return false;
-  return true;
-}
 
 template <class T>
 mv<T> random_mv(random_source<T>& rng, T range = T(1)) {
