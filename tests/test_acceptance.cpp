@@ -977,7 +977,7 @@ TEMPLATE_TEST_CASE("II.3 point model: point e0 + p, plane d e123 - e0123 N, line
   CHECK(near_laurent(v, 0, ev::pm_reflector, T(0)));
   CHECK(near_laurent(v, 1, ev::pm_reflector + 16, T(0)));
   CHECK(near_laurent(dualq::clifford::dual(x), 0, ev::pm_dual_point, T(0)));  // finding: no point_model::dual (plane_model::dual exists)
-  CHECK(near_laurent(ptm::meet(ptm::plane(V3<T>(ev::geo_planes), T(ev::geo_planes[3])),
+  CHECK(near_laurent(ptm::intersect(ptm::plane(V3<T>(ev::geo_planes), T(ev::geo_planes[3])),
                                ptm::plane(V3<T>(ev::geo_planes + 4), T(ev::geo_planes[7]))), 0, ev::pm_meet_planes, tol));
 }
 
@@ -994,11 +994,11 @@ TEMPLATE_TEST_CASE("II.3 point model: motors and reflections (-VXV points, +VXV 
   CHECK(near_laurent(ptm::standard_part(dualq::clifford::sandwich(motor, x)), 0, ev::pm_motor_point, tol));
   CHECK(near_laurent(ptm::standard_part(dualq::clifford::sandwich(motor, a)), 0, ev::pm_motor_plane, tol));
   CHECK(near_laurent(ptm::standard_part(dualq::clifford::sandwich(motor, l)), 0, ev::pm_motor_line, tol));
-  CHECK(near_laurent(ptm::apply(motor, x), 0, ev::pm_motor_point, tol));
-  CHECK(near_affine(ptm::extract_point(ptm::apply(motor, x)), ev::mot_screw_point, tol));
+  CHECK(near_laurent(ptm::sandwich(motor, x), 0, ev::pm_motor_point, tol));
+  CHECK(near_affine(ptm::extract_point(ptm::sandwich(motor, x)), ev::mot_screw_point, tol));
   // the translator fixes vectors
   const MV tr = ptm::translator(V3<T>(ev::mot_translation));
-  CHECK(near_laurent(ptm::apply(tr, ptm::vector(V3<T>(ev::mot_inputs + 3))), 0, ev::pm_translate_vector, tol));
+  CHECK(near_laurent(ptm::sandwich(tr, ptm::vector(V3<T>(ev::mot_inputs + 3))), 0, ev::pm_translate_vector, tol));
   const MV v = ptm::reflector(PL<T>(ev::geo_planes + 4));
   CHECK(near_laurent(ptm::reflect(v, x), 0, ev::pm_reflect_point, tol));
   CHECK(near_laurent(ptm::reflect(v, l), 0, ev::pm_reflect_line, tol));

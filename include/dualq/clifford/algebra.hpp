@@ -425,29 +425,27 @@ constexpr int homogeneous_grade(const multivector<S, M>& a) noexcept {
 }
 
 // ---- complements and duality -------------------------------------------------------------
+namespace detail {
+/// The complement of every blade b into b̄ = all xor b, with the sign σ(b, b̄) (right) or
+/// σ(b̄, b) (left) that makes e_b ∧ rc(e_b) = e_{all}, resp. lc(e_b) ∧ e_b = e_{all}.
+template <bool Right, class S, class M>
+constexpr multivector<S, M> complement(const multivector<S, M>& a) noexcept {
+  using mv = multivector<S, M>;
+  mv r;
+  for (unsigned i = 0; i < mv::blade_count; ++i) {
+    const unsigned c = mv::pseudoscalar_mask ^ i;
+    r.coefficients[c] = (Right ? reorder_sign(i, c) : reorder_sign(c, i)) > 0 ? a.coefficients[i] : -a.coefficients[i];
+  }
+  return r;
+}
+}  // namespace detail
 /// Right complement: the linear map with e_b ∧ rc(e_b) = e_{all} on basis blades,
 /// rc(e_b) = σ(b, b̄) e_{b̄} with b̄ = all xor b. Metric-free, exact for every Scalar.
 template <class S, class M>
-constexpr multivector<S, M> right_complement(const multivector<S, M>& a) noexcept {
-  using mv = multivector<S, M>;
-  mv r;
-  for (unsigned i = 0; i < mv::blade_count; ++i) {
-    const unsigned c = mv::pseudoscalar_mask ^ i;
-    r.coefficients[c] = detail::reorder_sign(i, c) > 0 ? a.coefficients[i] : -a.coefficients[i];
-  }
-  return r;
-}
+constexpr multivector<S, M> right_complement(const multivector<S, M>& a) noexcept { return detail::complement<true>(a); }
 /// Left complement: lc(e_b) ∧ e_b = e_{all}, lc(e_b) = σ(b̄, b) e_{b̄}. Inverse of right_complement.
 template <class S, class M>
-constexpr multivector<S, M> left_complement(const multivector<S, M>& a) noexcept {
-  using mv = multivector<S, M>;
-  mv r;
-  for (unsigned i = 0; i < mv::blade_count; ++i) {
-    const unsigned c = mv::pseudoscalar_mask ^ i;
-    r.coefficients[c] = detail::reorder_sign(c, i) > 0 ? a.coefficients[i] : -a.coefficients[i];
-  }
-  return r;
-}
+constexpr multivector<S, M> left_complement(const multivector<S, M>& a) noexcept { return detail::complement<false>(a); }
 
 /// Regressive product A ∨ B = lc(rc(A) ∧ rc(B)) (the join; see operator&).
 template <class S, class M>

@@ -246,6 +246,21 @@ std::optional<X> if_finite(const X& x) noexcept {
     if (!std::isfinite(c)) return std::nullopt;
   return x;
 }
+/// The dual quaternion of a motor (φ⁻¹) or of a line (λ⁻¹), and back (Goldman Part II §2.1, 2.3).
+template <class T> dual_quaternion<T> to_dq(const motor<T>& m) noexcept { return m.to_dual_quaternion(); }
+template <class T> dual_quaternion<T> to_dq(const line<T>& l) noexcept { return line_to_dual_quaternion(l.to_multivector()); }
+template <class T> void from_dq(const dual_quaternion<T>& q, motor<T>& out) noexcept { out = motor<T>::from_dual_quaternion(q); }
+template <class T> void from_dq(const dual_quaternion<T>& q, line<T>& out) noexcept { out = line<T>::from_multivector(line_from_dual_quaternion(q)); }
+/// f applied through the isomorphism: the element of f(φ⁻¹ x) (resp. λ⁻¹ for lines), empty when
+/// f is or the result is not finite. Result is the element type of x unless given.
+template <class R, class X, class F>
+std::optional<R> through_dual_quaternion(const X& x, F f) noexcept {
+  const auto q = f(to_dq(x));
+  if (!q) return std::nullopt;
+  R r;
+  from_dq(*q, r);
+  return if_finite(r);
+}
 }  // namespace detail
 
 template <class X, class = detail::enable_element<X>>
@@ -365,17 +380,13 @@ std::optional<point<T>> try_inverse(const point<T>& p) noexcept {
 /// dual quaternions.
 template <class T>
 std::optional<line<T>> try_inverse(const line<T>& l) noexcept {
-  const std::optional<dual_quaternion<T>> inverse_dq = dualq::try_inverse(line_to_dual_quaternion(l.to_multivector()));
-  if (!inverse_dq) return std::nullopt;
-  return detail::if_finite(line<T>::from_multivector(line_from_dual_quaternion(*inverse_dq)));
+  return detail::through_dual_quaternion<line<T>>(l, [](const dual_quaternion<T>& q) { return dualq::try_inverse(q); });
 }
 /// M⁻¹ = φ(q̂⁻¹), q̂ = φ⁻¹(M) (Goldman Part II §2.1; M̃ for a unit M), or empty when the real part
 /// (scalar and e23, e31, e12) is 0.
 template <class T>
 std::optional<motor<T>> try_inverse(const motor<T>& m) noexcept {
-  const std::optional<dual_quaternion<T>> inverse_dq = dualq::try_inverse(m.to_dual_quaternion());
-  if (!inverse_dq) return std::nullopt;
-  return detail::if_finite(motor<T>::from_dual_quaternion(*inverse_dq));
+  return detail::through_dual_quaternion<motor<T>>(m, [](const dual_quaternion<T>& q) { return dualq::try_inverse(q); });
 }
 /// x⁻¹ (see try_inverse). Precondition: x is invertible (asserted; x unchanged if the handler returns).
 template <class X, class = detail::enable_element<X>>
@@ -423,17 +434,13 @@ std::optional<direction<T>> try_normalize(const direction<T>& d) noexcept {
 /// v·m = 0 (klein's line normalization: a bivector becomes a line), or empty when v = 0.
 template <class T>
 std::optional<line<T>> try_normalize(const line<T>& l) noexcept {
-  const std::optional<dual_quaternion<T>> n = dualq::try_normalize(line_to_dual_quaternion(l.to_multivector()));
-  if (!n) return std::nullopt;
-  return detail::if_finite(line<T>::from_multivector(line_from_dual_quaternion(*n)));
+  return detail::through_dual_quaternion<line<T>>(l, [](const dual_quaternion<T>& q) { return dualq::try_normalize(q); });
 }
 /// M/√(M M̃) = φ(normalize(φ⁻¹ M)) (Goldman §1.5.2): a unit motor with the same action on
 /// points and planes, or empty when the real part is 0.
 template <class T>
 std::optional<motor<T>> try_normalize(const motor<T>& m) noexcept {
-  const std::optional<dual_quaternion<T>> n = dualq::try_normalize(m.to_dual_quaternion());
-  if (!n) return std::nullopt;
-  return detail::if_finite(motor<T>::from_dual_quaternion(*n));
+  return detail::through_dual_quaternion<motor<T>>(m, [](const dual_quaternion<T>& q) { return dualq::try_normalize(q); });
 }
 /// The normalized x (see try_normalize). Precondition: as there (asserted; x unchanged).
 template <class X, class = detail::enable_element<X>>
@@ -479,9 +486,7 @@ line<T> log(const motor<T>& m) noexcept {
 /// klein's normalize(1 + M) for a unit M. Empty where try_log is.
 template <class T>
 std::optional<motor<T>> try_sqrt(const motor<T>& m) noexcept {
-  const std::optional<dual_quaternion<T>> r = dualq::try_pow(m.to_dual_quaternion(), T(0.5));
-  if (!r) return std::nullopt;
-  return detail::if_finite(motor<T>::from_dual_quaternion(*r));
+  return detail::through_dual_quaternion<motor<T>>(m, [](const dual_quaternion<T>& q) { return dualq::try_pow(q, T(0.5)); });
 }
 /// √M (see try_sqrt). Precondition: as there (asserted; the identity if the handler returns).
 template <class T>
