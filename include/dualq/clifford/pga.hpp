@@ -18,8 +18,8 @@
 //
 // One formula in one place: these are views over dualq's element types (plane<T>, line<T>,
 // point<T>) and plane_model::motor_value<T>, whose fields are exactly the plane-model
-// coefficients. Meets, joins, motor products and sandwiches use the closed forms of
-// plane_model.hpp; the other products go through the multivector engine; inverse, normalize,
+// coefficients. Meets and joins are geometry.hpp's (dualq::intersect, dualq::join), sandwiches
+// motion.hpp's (through plane_model::transform), the motor product plane_model.hpp's; the other products go through the multivector engine; inverse, normalize,
 // exp, log and sqrt of lines and motors go through the isomorphism φ to the dual-quaternion
 // functions (Goldman Part II §2.1), where they are exact: φ is an algebra isomorphism of the even
 // subalgebra, and a line is the even element λ(v + ε m) = −φ(v + ε m).

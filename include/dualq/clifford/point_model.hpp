@@ -271,8 +271,8 @@ constexpr multivector<T> intersect(const multivector<T>& a, const multivector<T>
 }
 
 // ---- incidence and distances (Goldman Part II §3 §2) ------------------------------------------------------
-// Argument order as in the plane model (plane_model.hpp): incidence and signed_distance take
-// the plane first, the predicates the element that lies in the other first.
+// Argument order as in the plane model (plane_model.hpp): incidence takes the plane first;
+// on(X, Y) the element that lies in the other first; distance(X, Y) either order.
 
 /// The incidence number of the plane Π = (N; d) and the mass-point P = (p; m):
 ///   P ∧ Π = (N·p + d) m e0123 → returns its e0123 coefficient (N·p + d) m.
