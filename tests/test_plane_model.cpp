@@ -546,6 +546,19 @@ TEMPLATE_TEST_CASE("degenerate elements and checked twins (Goldman Appendix A)",
   CHECK(pm::extract_point(three).mass == T(0));
   // join of a point with itself is 0 (no line)
   CHECK(pm::join(somewhere, somewhere) == mv<T>::zero());
+  // on and distance pick the relation from the grades: other pairs are false / empty, and
+  // the arguments of distance may come in either order (direct geometry: (1, 2, 3) is √5 from
+  // the z axis and 2 above the plane z = 1)
+  const mv<T> z_is_1 = pm::embed(plane<T>{{0, 0, 1}, -1});
+  CHECK(!pm::on(z_is_1, somewhere));
+  CHECK(!pm::on(mv<T>::zero(), z_is_1));
+  CHECK(!pm::on(somewhere + z_axis, z_is_1));  // mixed grades
+  CHECK(pm::on(pm::point(vec3<T>{4, -1, 1}), z_is_1));
+  CHECK(!pm::try_distance(z_is_1, z_axis).has_value());
+  CHECK(!pm::try_distance(somewhere + z_axis, somewhere).has_value());
+  CHECK(*pm::try_distance(z_axis, somewhere) == Approx(std::sqrt(T(5))));
+  CHECK(*pm::try_distance(z_is_1, somewhere) == Approx(T(2)));
+  CHECK(*pm::try_distance(somewhere, z_is_1) == Approx(T(2)));
 }
 
 TEST_CASE("plane model printing", "[plane_model][io]") {

@@ -671,6 +671,11 @@ TEMPLATE_TEST_CASE("point model: degenerate inputs and checked twins", "[point_m
   CHECK(!pm::try_distance(pm::vector(vec3<T>{1, 0, 0}), pm::line(vec3<T>{0, 0, 1}, vec3<T>::zero())).has_value());
   CHECK(!pm::try_distance(pm::point(vec3<T>{1, 0, 0}), pm::line(vec3<T>::zero(), vec3<T>{0, 0, 1})).has_value());
   CHECK(pm::try_distance(pm::point(vec3<T>{1, 0, 0}), pm::line(vec3<T>{0, 0, 1}, vec3<T>::zero())) == T(1));
+  // the grades choose the relation (point 1, line 2, plane 3); other pairs are empty / false
+  CHECK(pm::try_distance(pm::line(vec3<T>{0, 0, 1}, vec3<T>::zero()), pm::point(vec3<T>{1, 0, 0})) == T(1));
+  CHECK(!pm::try_distance(pm::line(vec3<T>{0, 0, 1}, vec3<T>::zero()), pm::plane(plane<T>{{0, 0, 1}, T(0)})).has_value());
+  CHECK(pm::on(pm::line(vec3<T>{1, 0, 0}, vec3<T>::zero()), pm::plane(plane<T>{{0, 0, 1}, T(0)})));
+  CHECK(!pm::on(pm::plane(plane<T>{{0, 0, 1}, T(0)}), pm::point(vec3<T>{1, 0, 0})));
   {
     assertion_probe probe;
     CHECK(pm::distance(pm::vector(vec3<T>{1, 0, 0}), pm::plane(plane<T>{{0, 0, 1}, T(0)})) == T(0));
