@@ -414,14 +414,12 @@ std::optional<plane<T>> try_normalize(const plane<T>& a) noexcept {
   if (!n) return std::nullopt;
   return detail::if_finite(plane<T>(*n));
 }
-/// P/w (e123 = 1), or empty when w = 0 or the quotient is not finite.
+/// P/w (e123 = 1): dualq::try_affine, or empty when w = 0 or the quotient is not finite.
 template <class T>
 std::optional<point<T>> try_normalize(const point<T>& p) noexcept {
-  const T w = p.value.mass;
-  if (w == T(0)) return std::nullopt;
-  const vec3<T> x = p.value.weighted_position / w;
-  if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z)) return std::nullopt;
-  return detail::if_finite(point<T>(x));
+  const std::optional<vec3<T>> x = dualq::try_affine(p.value);
+  if (!x) return std::nullopt;
+  return detail::if_finite(point<T>(*x));
 }
 /// The unit direction v/|v|, or empty when v = 0.
 template <class T>

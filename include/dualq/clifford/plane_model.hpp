@@ -285,14 +285,11 @@ constexpr multivector<T> translator(const vec3<T>& t) noexcept {
 
 /// The rotor by `angle` about `axis` through O (axis ≠ 0, normalized here):
 /// cos(θ/2) − sin(θ/2)(u1e23 + u2e31 + u3e12) = φ(cos(θ/2) + sin(θ/2)u)     (Goldman Part II §3)
-/// Precondition: axis ≠ 0 (asserted; the identity if the handler returns).
+/// = φ(dual_quaternion::rotation(angle, axis)). Precondition: axis ≠ 0 (asserted by
+/// quaternion::rotation; the identity if the handler returns).
 template <class T>
 multivector<T> rotor(T angle, const vec3<T>& axis) noexcept {
-  const std::optional<vec3<T>> u = try_normalize(axis);
-  DUALQ_ASSERT(u.has_value(), "plane_model::rotor: zero axis");
-  if (!u) return multivector<T>::scalar(T(1));
-  const T c = std::cos(angle / T(2)), s = std::sin(angle / T(2));
-  return multivector<T>::scalar(c) - s * line(*u, vec3<T>::zero());
+  return from_dual_quaternion(dual_quaternion<T>::rotation(angle, axis));
 }
 
 /// The rotor by `angle` about the line `axis` (direction ≠ 0, any length):
