@@ -922,7 +922,7 @@ TEMPLATE_TEST_CASE("II.2 plane model: one sandwich for every grade, wedge meets,
   CHECK(near_mv(dualq::clifford::dual(x), ev::pga_dual_point, T(0)));
   CHECK(near_mv(dualq::clifford::dual(l), ev::pga_dual_line, T(0)));
   CHECK(near_mv(dualq::clifford::dual(MV::scalar(T(1))), ev::pga_dual_scalar, T(0)));
-  CHECK(near_mv(pm::dual(x), ev::pga_dual_point, T(0)));
+  CHECK(near_mv(pm::dual_of(x), ev::pga_dual_point, T(0)));
   CHECK(same_mv(dualq::clifford::dual(dualq::clifford::dual(l)), l, T(0)));  // an involution
   // products of two planes
   CHECK(near_mv(a * b, ev::pga_geometric_planes, tol));

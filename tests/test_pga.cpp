@@ -134,7 +134,7 @@ TEMPLATE_TEST_CASE("typed products follow the grades and equal the engine", "[pg
     CHECK(close(pl ^ p, T(0), T(4) * tol));
     CHECK(pm::on(line_k.to_multivector(), pl.to_multivector(), T(4) * tol));
     CHECK(close_el(line_k & p, pl, T(0)));
-    CHECK(close_el(pl, P::from_multivector(pm::dual(pm::dual(Pm) ^ pm::dual(line_k.to_multivector()))), tol));
+    CHECK(close_el(pl, P::from_multivector(pm::dual_of(pm::dual_of(Pm) ^ pm::dual_of(line_k.to_multivector()))), tol));
     CHECK(close_el(pl, -P::from_multivector(pm::join(Pm, line_k.to_multivector())), tol));
     CHECK(close_el(pl, -P(join(p.value, line_k.value)), T(0)));
     CHECK(close(a | b, (A | B)[bl::scalar], tol));

@@ -213,7 +213,7 @@ TEMPLATE_TEST_CASE("meets and joins agree with coordinate geometry", "[plane_mod
     CHECK(close(pm::extract_plane(pm::join(pm::point(x1), pm::embed(l))), abx, orient_tol));
     CHECK(close(pm::extract_plane(pm::join(pm::embed(l), pm::point(x1))), abx, orient_tol));
     CHECK(close(join(point<T>::at(x1), l), abx, orient_tol));
-    CHECK(close(pm::extract_plane(-pm::dual(pm::dual(pm::point(x1)) ^ pm::dual(pm::embed(l)))), abx, orient_tol));
+    CHECK(close(pm::extract_plane(-pm::dual_of(pm::dual_of(pm::point(x1)) ^ pm::dual_of(pm::embed(l)))), abx, orient_tol));
   }
   CHECK(checked > random_cases / 4);
 }
@@ -375,14 +375,14 @@ TEMPLATE_TEST_CASE("duality D agrees with the DQ duality D(q0 + εq1) = q1 + εq
     const line<T> l = rng.any_line();
     const dual_quaternion<T> q = rng.any_dual_quaternion();
     // ψ∘D∘ψ⁻¹ on odd elements: points ↔ planes
-    CHECK(close_mv(pm::dual(pm::embed(x)), pm::odd_from_dual_quaternion(dual_of(dq_embed_point(x))), tol));
-    CHECK(close_mv(pm::dual(pm::embed(a)), pm::odd_from_dual_quaternion(dual_of(dq_embed_plane(a))), tol));
-    CHECK(pm::extract_plane(pm::dual(pm::embed(x))) == plane<T>{x.weighted_position, x.mass});  // p·x + m = 0
+    CHECK(close_mv(pm::dual_of(pm::embed(x)), pm::odd_from_dual_quaternion(dual_of(dq_embed_point(x))), tol));
+    CHECK(close_mv(pm::dual_of(pm::embed(a)), pm::odd_from_dual_quaternion(dual_of(dq_embed_plane(a))), tol));
+    CHECK(pm::extract_plane(pm::dual_of(pm::embed(x))) == plane<T>{x.weighted_position, x.mass});  // p·x + m = 0
     // λ∘D∘λ⁻¹ on lines: (v, m) ↔ (m, v)
-    CHECK(pm::dual(pm::embed(l)) == pm::line_from_dual_quaternion(dual_of(dq_embed_line(l))));
-    CHECK(pm::extract_line(pm::dual(pm::embed(l))) == line<T>{l.moment, l.direction});
+    CHECK(pm::dual_of(pm::embed(l)) == pm::line_from_dual_quaternion(dual_of(dq_embed_line(l))));
+    CHECK(pm::extract_line(pm::dual_of(pm::embed(l))) == line<T>{l.moment, l.direction});
     // φ∘D∘φ⁻¹ on even elements
-    CHECK(pm::dual(pm::from_dual_quaternion(q)) == pm::from_dual_quaternion(dual_of(q)));
+    CHECK(pm::dual_of(pm::from_dual_quaternion(q)) == pm::from_dual_quaternion(dual_of(q)));
   }
 }
 

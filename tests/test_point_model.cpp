@@ -723,11 +723,11 @@ TEMPLATE_TEST_CASE("point_model::dual is the combinatorial duality D of the plan
   for (int i = 0; i < 100; ++i) {
     const vec3<T> p = rng.vector(T(5));
     // D(e0 + p) = e123 − e0123 p: the plane p·x + 1 = 0 (Goldman Part II ch. 3 §2).
-    const mv<T> d = pm::dual(pm::point(p));
+    const mv<T> d = pm::dual_of(pm::point(p));
     CHECK(pm::extract_plane(d).normal == p);
     CHECK(pm::extract_plane(d).offset == T(1));
-    CHECK(pm::dual(pm::dual(pm::point(p))) == pm::point(p));  // an involution
-    CHECK(pm::dual(pm::point(p)) == clifford::dual(pm::point(p)));
+    CHECK(pm::dual_of(pm::dual_of(pm::point(p))) == pm::point(p));  // an involution
+    CHECK(pm::dual_of(pm::point(p)) == clifford::dual(pm::point(p)));
   }
 }
 

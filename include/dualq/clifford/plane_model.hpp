@@ -191,8 +191,9 @@ constexpr dualq::line<T> extract_line(const multivector<T>& x) noexcept {
 // =========================================================================================
 
 /// The Goldman duality D of Goldman Part II §2.4 (e0↔e123, e1↔e032, e2↔e013, e3↔e021, e01↔e23,
-/// e02↔e31, e03↔e12, 1↔−e0123): points ↔ planes, (v, m) ↔ (m, v) on lines. An involution.
-template <class T> constexpr multivector<T> dual(const multivector<T>& x) noexcept { return clifford::dual(x); }
+/// e02↔e31, e03↔e12, 1↔−e0123): points ↔ planes, (v, m) ↔ (m, v) on lines. An involution; the
+/// image of dualq::dual_of (D(q0 + εq1) = q1 + εq0, Goldman §1.3.4) on the elements.
+template <class T> constexpr multivector<T> dual_of(const multivector<T>& x) noexcept { return clifford::dual(x); }
 
 /// The intersection (meet) a ∧ b: two planes give their line, a line and a plane give their
 /// point, three planes a ∧ b ∧ c their point                             (Goldman Part II §2.2–2.3)

@@ -217,8 +217,9 @@ constexpr dualq::plane<T> extract_plane(const multivector<T>& x) noexcept {
 
 /// The combinatorial duality D of Goldman Part II ch. 3 §2: the same blade table as the plane model,
 /// exact (no ε). D(e0 + p) = e123 − e0123 p, the plane p·x + 1 = 0; on lines v ↔ m.
+/// The image of dualq::dual_of on the elements (Goldman §1.3.4).
 template <class T>
-constexpr multivector<T> dual(const multivector<T>& x) noexcept { return clifford::dual(x); }
+constexpr multivector<T> dual_of(const multivector<T>& x) noexcept { return clifford::dual(x); }
 
 // ---- the map D to the plane model (Goldman Part II §3 §4–6) ---------------------------------------------
 /// A geometric element of the point model as the same element of the plane model Cl(3,0,1):
@@ -228,7 +229,7 @@ constexpr multivector<T> dual(const multivector<T>& x) noexcept { return cliffor
 /// v·(e23, e31, e12) + m·(e01, e02, e03). Precondition: X finite (asserted).
 template <class T>
 constexpr clifford::pga<T> element_to_plane_model(const multivector<T>& x) noexcept {
-  const multivector<T> d = standard_part(dual(x));
+  const multivector<T> d = standard_part(dual_of(x));
   clifford::pga<T> r;
   for (unsigned i = 0; i < multivector<T>::blade_count; ++i) r.coefficients[i] = d.coefficients[i].coefficient(0);
   return r;
@@ -238,7 +239,7 @@ template <class T>
 constexpr multivector<T> element_from_plane_model(const clifford::pga<T>& x) noexcept {
   multivector<T> r;
   for (unsigned i = 0; i < multivector<T>::blade_count; ++i) r.coefficients[i] = scalar<T>(x.coefficients[i]);
-  return dual(r);
+  return dual_of(r);
 }
 namespace detail {
 /// element_to_plane_model(X), or empty when X has an infinite (1/ε) part.
@@ -263,11 +264,11 @@ constexpr multivector<T> join(const multivector<T>& a, const multivector<T>& b, 
 /// exact, no ε):  intersect(A, B) = D(D(A) ∧ D(B)).
 /// Two planes give their line (N1 × N2, d1N2 − d2N1); a line and a plane give their point.
 template <class T>
-constexpr multivector<T> intersect(const multivector<T>& a, const multivector<T>& b) noexcept { return dual(dual(a) ^ dual(b)); }
+constexpr multivector<T> intersect(const multivector<T>& a, const multivector<T>& b) noexcept { return dual_of(dual_of(a) ^ dual_of(b)); }
 /// Three planes meet in the point D(D(Π1) ∧ D(Π2) ∧ D(Π3)) (dualq::intersect of three planes).
 template <class T>
 constexpr multivector<T> intersect(const multivector<T>& a, const multivector<T>& b, const multivector<T>& c) noexcept {
-  return dual(dual(a) ^ dual(b) ^ dual(c));
+  return dual_of(dual_of(a) ^ dual_of(b) ^ dual_of(c));
 }
 
 // ---- incidence and distances (Goldman Part II §3 §2) ------------------------------------------------------
@@ -544,9 +545,9 @@ std::optional<multivector<T>> pseudo_image(const dualq::perspective<T>& map, con
     return std::nullopt;
   const auto moved = try_standard_part(clifford::sandwich(translator(-map.foot()), x));
   if (!moved) return std::nullopt;
-  const auto sheared = try_standard_part(clifford::sandwich(translator(shear), dual(*moved)));
+  const auto sheared = try_standard_part(clifford::sandwich(translator(shear), dual_of(*moved)));
   if (!sheared) return std::nullopt;
-  const auto result = try_standard_part(clifford::sandwich(translator(map.foot()), dual(*sheared)));
+  const auto result = try_standard_part(clifford::sandwich(translator(map.foot()), dual_of(*sheared)));
   if (!result || !all_coefficients_finite(*result)) return std::nullopt;
   return result;
 }
