@@ -166,15 +166,16 @@ const std::vector<target>& targets() {
        "lanes are half as many per register and the double kernels are longer (12-term atan, 6-term "
        "sin/cos, 3-part reduction) with two vector divisions (atan2, 1/r) of 8 lanes each."},
       {"blend2_256", "dualq_blend", "glm_dualquat", 1.0, "2-motion blend vs GLM dualquat DLB",
-       "blend(range) is inlined and runs the count loop: the dominant influence (its real part "
-       "chosen by selects, no index load; g++ still turns part of the selects into a branch on "
-       "the random weights), the zero-weight skip and the sign rule per input, then try_normalize, "
-       "which restores both unit conditions behind its range check (one sqrt, two divisions); "
-       "GLM's DLB restores |q0| = 1 only and checks nothing. Inlining and the selects gained about "
-       "10 % in double and lost about 10 % in float (g++ 12, bench_interpolate, interleaved runs)."},
+       "blend(range) runs the generic count loop: the dominant-influence search (a conditional "
+       "move), the zero-weight skip and the sign rule per input, then try_normalize, which restores "
+       "both unit conditions behind its range check (one sqrt, two divisions); GLM's DLB restores "
+       "|q0| = 1 only and checks nothing. Each blend is one dependent chain (weights, dominant "
+       "index, reference load, sums, norm) that independent calls overlap only partly. Measured "
+       "and not kept: inlining the count loop and choosing the reference by selects instead of an "
+       "index (double within noise, float 2-5 % slower; g++ turns the selects into branches)."},
       {"blend4_256", "dualq_blend", "glm_dualquat", 1.0, "4-motion blend vs GLM dualquat DLB",
        "As for 2 motions; with 4 inputs the fixed costs (the dominant search, the checked "
-       "renormalization) are shared by more work, so the ratio is closer to 1 (double about 1.05)."},
+       "renormalization) are shared by more work, so the ratio is closer to 1."},
       {"from_mat4_1024", "dualq_from_mat4", "glm_dualquat_cast", 2.0, "checked from_mat4 vs GLM dualquat_cast",
        "from_mat4 (the asserting form; try_from_mat4 costs the same) checks rigidity in every "
        "build: |c0|² − 1, |c1|² − 1, c0·c1, c0 × c1 − c2, the bottom row and t − t, about 40 flops "

@@ -303,25 +303,21 @@ dual_quaternion<T> sclerp(const dual_quaternion<T>& a, const dual_quaternion<T>&
 // ---- dual quaternion linear blending (Goldman §1.6.3, DLB) -------------------------------------
 
 namespace detail {
-/// The real part q̂ₖ.q0 of the dominant influence of a blend: the largest |weight|, the first of
-/// equal ones, and that |weight| (0 when every weight is zero or NaN). Blends align signs to
-/// this input, so a zero-weight slot (skinning data pads with them) never decides the
-/// hemisphere. Chosen by selects of the components, not by a branch or an index: random
-/// weights would mispredict a branch, and an index would make the load wait for the compares.
+/// The index of the dominant influence of a blend: the largest |weight|, the first of equal
+/// ones; `count` when every weight is zero (or NaN). Blends align signs to this input, so a
+/// zero-weight slot (skinning data pads with them) never decides the hemisphere.
 template <class T>
-struct dominant_influence {
-  quaternion<T> real = quaternion<T>::zero();
-  T magnitude = T(0);
-  DUALQ_ALWAYS_INLINE dominant_influence(const dual_quaternion<T>* dqs, const T* weights, std::size_t count) noexcept {
-    for (std::size_t i = 0; i < count; ++i) {
-      const T m = std::fabs(weights[i]);
-      const bool larger = m > magnitude;
-      const quaternion<T>& q = dqs[i].real;
-      magnitude = larger ? m : magnitude;
-      real = {larger ? q.w : real.w, larger ? q.x : real.x, larger ? q.y : real.y, larger ? q.z : real.z};
-    }
+std::size_t dominant_influence(const T* weights, std::size_t count) noexcept {
+  std::size_t dominant = count;
+  T largest = T(0);
+  for (std::size_t i = 0; i < count; ++i) {
+    const T magnitude = std::fabs(weights[i]);
+    const bool larger = magnitude > largest;  // selects, not a branch: random weights would mispredict it
+    largest = larger ? magnitude : largest;
+    dominant = larger ? i : dominant;
   }
-};
+  return dominant;
+}
 }  // namespace detail
 
 /// Dual quaternion linear blending (Kavan et al.; Goldman, §1.6.3, §1.5.2) of `count` unit
@@ -334,11 +330,11 @@ struct dominant_influence {
 /// give ScLERP at t = 0, ½, 1. Empty when the real part of the sum is zero (e.g. count = 0,
 /// all weights 0, or opposite rotations that cancel).
 template <class T>
-DUALQ_ALWAYS_INLINE std::optional<dual_quaternion<T>> try_blend(const dual_quaternion<T>* dqs, const T* weights,
-                                                                std::size_t count) noexcept {
-  const detail::dominant_influence<T> dominant(dqs, weights, count);
-  if (!(dominant.magnitude > T(0))) return std::nullopt;
-  const quaternion<T>& reference = dominant.real;
+std::optional<dual_quaternion<T>> try_blend(const dual_quaternion<T>* dqs, const T* weights,
+                                            std::size_t count) noexcept {
+  const std::size_t dominant = detail::dominant_influence(weights, count);
+  if (dominant == count) return std::nullopt;
+  const quaternion<T> reference = dqs[dominant].real;
   dual_quaternion<T> sum = dual_quaternion<T>::zero();
   for (std::size_t i = 0; i < count; ++i) {
     if (weights[i] == T(0)) continue;
@@ -353,7 +349,7 @@ DUALQ_ALWAYS_INLINE std::optional<dual_quaternion<T>> try_blend(const dual_quate
 /// DLB (see try_blend). Precondition: the real part of the aligned weighted sum is not zero
 /// (asserted; yields the identity if the handler returns).
 template <class T>
-DUALQ_ALWAYS_INLINE dual_quaternion<T> blend(const dual_quaternion<T>* dqs, const T* weights, std::size_t count) noexcept {
+dual_quaternion<T> blend(const dual_quaternion<T>* dqs, const T* weights, std::size_t count) noexcept {
   const auto result = try_blend(dqs, weights, count);
   DUALQ_ASSERT(result.has_value(), "blend: the weighted sum has a zero real part");
   return result ? *result : dual_quaternion<T>::identity();
@@ -371,7 +367,7 @@ using contiguous_element_t = std::remove_cv_t<std::remove_pointer_t<decltype(std
 /// of as many weights (see try_blend). Empty also when the two sizes differ.
 template <class DualQuaternions, class Weights,
           class T = typename detail::dual_quaternion_scalar<detail::contiguous_element_t<DualQuaternions>>::type>
-DUALQ_ALWAYS_INLINE std::optional<dual_quaternion<T>> try_blend(const DualQuaternions& dqs, const Weights& weights) noexcept {
+std::optional<dual_quaternion<T>> try_blend(const DualQuaternions& dqs, const Weights& weights) noexcept {
   static_assert(std::is_same<detail::contiguous_element_t<Weights>, T>::value,
                 "blend: the weights must have the scalar type of the dual quaternions");
   if (std::size(dqs) != std::size(weights)) return std::nullopt;
@@ -381,7 +377,7 @@ DUALQ_ALWAYS_INLINE std::optional<dual_quaternion<T>> try_blend(const DualQuater
 /// equal sizes (asserted; if the handler returns, the shorter size is used).
 template <class DualQuaternions, class Weights,
           class T = typename detail::dual_quaternion_scalar<detail::contiguous_element_t<DualQuaternions>>::type>
-DUALQ_ALWAYS_INLINE dual_quaternion<T> blend(const DualQuaternions& dqs, const Weights& weights) noexcept {
+dual_quaternion<T> blend(const DualQuaternions& dqs, const Weights& weights) noexcept {
   static_assert(std::is_same<detail::contiguous_element_t<Weights>, T>::value,
                 "blend: the weights must have the scalar type of the dual quaternions");
   DUALQ_ASSERT(std::size(dqs) == std::size(weights), "blend: as many weights as dual quaternions are needed");
