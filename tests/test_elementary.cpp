@@ -28,6 +28,7 @@
 namespace {
 
 using dualq::detail::kernel_atan2;
+using dualq::detail::kernel_atan2_first_quadrant;
 using dualq::detail::kernel_sincos;
 
 #ifdef NDEBUG
@@ -187,6 +188,100 @@ double max_atan2_error(int count) {
   return worst;
 }
 
+/// The i-th input pair of the first-quadrant atan2 (y, x ≥ 0, max(x, y) in its domain): the
+/// parts of a unit quaternion (cos φ, sin φ) as ScLERP passes them, uniform pairs in [0, 1]²,
+/// log-uniform magnitudes (one part down to 2⁻¹⁵⁰, the other in the domain), ratios around
+/// tan(π/8) and 1 (the reduction switch and the octant swap).
+template <class T>
+void first_quadrant_input(dualq::test::random_source<T>& rng, int i, T& y, T& x) {
+  constexpr int low = std::numeric_limits<T>::min_exponent + std::numeric_limits<T>::digits;  // 2^digits · min
+  constexpr int high = std::numeric_limits<T>::max_exponent - 3;                             // ≤ max/4
+  switch (i % 4) {
+    case 0: {
+      const T phi = rng.uniform(T(0), dualq::test::pi<T> / T(2));
+      x = std::cos(phi);
+      y = std::sin(phi);
+      return;
+    }
+    case 1: y = rng.unit_interval(); x = T(0.5) + T(0.5) * rng.unit_interval(); break;
+    case 2: {
+      x = std::ldexp(T(1) + rng.unit_interval(), static_cast<int>(rng.uniform(T(low), T(high))));
+      y = std::ldexp(T(1) + rng.unit_interval(), static_cast<int>(rng.uniform(T(-150), T(0)))) * x;
+      break;
+    }
+    default: {
+      x = std::ldexp(T(1) + rng.unit_interval(), static_cast<int>(rng.uniform(T(low), T(high))));
+      const T ratio = rng.unit_interval() < T(0.5) ? T(0.41421356237309504880L) : T(1);
+      y = x * ratio * (T(1) + rng.uniform(T(-1e-3), T(1e-3)));
+      break;
+    }
+  }
+  if (rng.unit_interval() < T(0.5)) std::swap(x, y);
+}
+
+/// The first-quadrant atan2 against long double, and bit for bit against kernel_atan2.
+template <class T>
+double max_first_quadrant_error(int count, int& differing) {
+  dualq::test::random_source<T> rng(1707);
+  double worst = 0;
+  differing = 0;
+  for (int i = 0; i < count; ++i) {
+    T y, x;
+    first_quadrant_input(rng, i, y, x);
+    const T got = kernel_atan2_first_quadrant(y, x);
+    if (got != kernel_atan2(y, x)) ++differing;
+    const double e = ulp_error(got, std::atan2(static_cast<long double>(y), static_cast<long double>(x)));
+    if (e > worst) {
+      worst = e;
+      UNSCOPED_INFO("first-quadrant atan2 error " << e << " ulp at y = " << y << ", x = " << x << " (input " << i << ")");
+    }
+  }
+  // The edges of the domain: zeros (either sign bit), equal parts, the smallest and the
+  // largest admissible max(x, y), a subnormal beside 1.
+  const T small = std::ldexp(T(1), std::numeric_limits<T>::min_exponent + std::numeric_limits<T>::digits);
+  const T large = std::numeric_limits<T>::max() / T(4);
+  const T edges[][2] = {{T(0), T(1)}, {T(1), T(0)}, {-T(0), T(1)}, {T(1), -T(0)}, {T(1), T(1)}, {T(0), small},
+                        {small, T(0)}, {small, small}, {large, large}, {large, T(1)}, {T(1), large},
+                        {std::numeric_limits<T>::denorm_min(), T(1)}, {T(1), std::numeric_limits<T>::denorm_min()}};
+  for (const auto& e : edges) {
+    const T got = kernel_atan2_first_quadrant(e[0], e[1]);
+    INFO("atan2_first_quadrant(" << e[0] << ", " << e[1] << ") = " << got);
+    const long double reference = std::atan2(std::fabs(static_cast<long double>(e[0])), std::fabs(static_cast<long double>(e[1])));
+    CHECK(ulp_error(got, reference) <= bounds<T>::atan2);
+    worst = std::fmax(worst, ulp_error(got, reference));
+  }
+  return worst;
+}
+
+/// sincos_in_octant (the polynomials without the reduction) on [−π/4, π/4] against long double.
+template <class T>
+double max_octant_sincos_error(int count) {
+  dualq::test::random_source<T> rng(1708);
+  const T quarter = dualq::test::pi<T> / T(4);
+  double worst = 0;
+  for (int i = 0; i < count + 7; ++i) {
+    T x;
+    if (i >= count) {  // edges: ±0, the smallest subnormal, ±π/4 (rounded), just below π/4
+      const T edges[7] = {T(0), -T(0), std::numeric_limits<T>::denorm_min(), quarter, -quarter,
+                          std::nextafter(quarter, T(0)), std::numeric_limits<T>::min()};
+      x = edges[i - count];
+    } else if (i % 2 == 0) {
+      x = rng.uniform(-quarter, quarter);
+    } else {  // log-uniform magnitudes 2⁻⁴⁰ .. 1/2
+      x = std::ldexp(T(1) + rng.unit_interval(), static_cast<int>(rng.uniform(T(-40), T(-2))));
+      if (rng.unit_interval() < T(0.5)) x = -x;
+    }
+    const auto sc = dualq::detail::sincos_reduced(x);
+    const double e = std::fmax(ulp_error(sc.sin, std::sin(static_cast<long double>(x))),
+                               ulp_error(sc.cos, std::cos(static_cast<long double>(x))));
+    if (e > worst) {
+      worst = e;
+      UNSCOPED_INFO("octant sincos error " << e << " ulp at x = " << x << " (input " << i << ")");
+    }
+  }
+  return worst;
+}
+
 // The vector path as batch.hpp uses it: one native register (passing a wider vector by value
 // would change the ABI).
 #if defined(__AVX512F__)
@@ -255,6 +350,21 @@ TEMPLATE_TEST_CASE("atan2 kernel ulp", "[elementary]", float, double) {
   INFO("atan2 " << type_name<TestType> << ": max error " << worst << " ulp over " << samples << " inputs");
   CHECK(worst <= bounds<TestType>::atan2);
   check_atan2_edges<TestType>();
+}
+
+TEMPLATE_TEST_CASE("first-quadrant atan2 ulp", "[elementary]", float, double) {
+  int differing = 0;
+  const double worst = max_first_quadrant_error<TestType>(samples, differing);
+  INFO("first-quadrant atan2 " << type_name<TestType> << ": max error " << worst << " ulp over " << samples
+       << " inputs, " << differing << " differ from kernel_atan2");
+  CHECK(worst <= bounds<TestType>::atan2);
+  CHECK(differing == 0);
+}
+
+TEMPLATE_TEST_CASE("octant sincos ulp", "[elementary]", float, double) {
+  const double worst = max_octant_sincos_error<TestType>(samples);
+  INFO("octant sincos " << type_name<TestType> << ": max error " << worst << " ulp over " << samples << " inputs");
+  CHECK(worst <= bounds<TestType>::sincos);
 }
 
 TEMPLATE_TEST_CASE("elementary vector path", "[elementary]", float, double) {

@@ -469,11 +469,12 @@ template <class V>
 inline dual_quaternion_values<V> scaled_values(const V& s, const dual_quaternion_values<V>& q) noexcept {
   return {s * q.real_w, s * q.real_x, s * q.real_y, s * q.real_z, s * q.dual_w, s * q.dual_x, s * q.dual_y, s * q.dual_z};
 }
-/// q̂ᵗ of a chunk of unit lanes (detail::power_of_unit), with r = |vec q0| by the vector root.
-template <class V, class T>
+/// q̂ᵗ of a chunk of unit lanes (detail::power_of_unit in the given range), with r = |vec q0|
+/// by the vector root.
+template <class V, class T, power_range Range = power_range::any>
 inline dual_quaternion_values<V> chunk_power(const dual_quaternion_values<V>& q, const V& t) noexcept {
   const V r2 = q.real_x * q.real_x + q.real_y * q.real_y + q.real_z * q.real_z;
-  return power_of_unit(q, sqrt_vector<V, T>(r2), t);
+  return power_of_unit<Range>(q, sqrt_vector<V, T>(r2), t);
 }
 /// ScLERP of a chunk of unit lanes: the scalar sclerp_of_unit lane-wise, its two choices (the
 /// sign of b, the nearer end) as selections.
@@ -484,7 +485,12 @@ inline dual_quaternion_values<V> chunk_sclerp(const dual_quaternion_values<V>& a
   const dual_quaternion_values<V> b = scaled_values(select(a0_b0 < T(0), V{} - T(1), V{} + T(1)), b_in);
   const auto from_a = t <= T(0.5);
   const dual_quaternion_values<V> base = select_values(from_a, a, b), other = select_values(from_a, b, a);
-  return product(base, chunk_power<V, T>(product(conjugate_values(base), other), select(from_a, t, T(1) - t)));
+  const dual_quaternion_values<V> relative = product(conjugate_values(base), other);
+  const V t_near = select(from_a, t, T(1) - t);
+  // Every t of the chunk in [0, 1] (the usual case, one branch per chunk): the interpolation
+  // range of the power, as in the scalar sclerp_of_unit.
+  if (!any_lane(~(t_near >= T(0)))) return product(base, chunk_power<V, T, power_range::interpolation>(relative, t_near));
+  return product(base, chunk_power<V, T>(relative, t_near));
 }
 /// Whether every lane of q is unit (is_unit); checked in debug builds only.
 template <class T, std::size_t N>

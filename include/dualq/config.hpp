@@ -164,6 +164,13 @@ constexpr T default_tolerance = std::is_same<T, float>::value ? T(3.5e-4) : T(1.
 #else
 #define DUALQ_ALWAYS_INLINE inline
 #endif
+/// Inlines every call inside a hot function that is too big to be inlined itself (ScLERP: the
+/// two dual quaternion products stayed calls, measured in bench/bench_interpolate).
+#if defined(__GNUC__) || defined(__clang__)
+#define DUALQ_FLATTEN [[gnu::flatten]] inline
+#else
+#define DUALQ_FLATTEN inline
+#endif
 
 #ifndef DUALQ_ASSERT
 #ifdef NDEBUG

@@ -253,6 +253,27 @@ constexpr sin_cos_values<V> kernel_sincos(const V& x) noexcept {
 
 // ---- atan2 -----------------------------------------------------------------------------------
 
+/// atan(a/b) for 0 ≤ a ≤ b with b a positive normal number (b/2 exact), by the reduction and
+/// the polynomial of the header comment: when a ≥ b/2 (and a > 0) the angle is π/4 + atan z with
+/// z = (a − b)/(a + b) (a − b exact, Sterbenz), otherwise atan z with z = a/b; z ∈ [−1/3, 1/2].
+/// The two octant kernels below share it.
+template <class V, class M>
+struct reduced_atan {
+  V atan_z;   ///< atan z
+  M reduced;  ///< whether π/4 is to be added (a bool-like scalar or a lane mask)
+};
+template <class V>
+inline auto atan_of_ratio(const V& a, const V& b) noexcept {
+  using T = scalar_of<V>;
+  const auto reduce = (a >= T(0.5) * b) & (a > T(0));
+  const V numerator = select(reduce, a - b, a);
+  const V denominator = select(reduce, a + b, b);
+  // 0/b gives z = 0 (and 0/0, which kernel_atan2 passes for x = y = 0); a NaN numerator stays NaN.
+  const V z = select(numerator == T(0), V{}, numerator / denominator);
+  const V z2 = z * z;
+  return reduced_atan<V, decltype(reduce)>{z + (z * z2) * estrin(z2, elementary_constants<T>::atan_poly), reduce};
+}
+
 /// atan2(y, x) ∈ [−π, π] by dualq's kernel (see the header comment; ≤ 2 ulp, measured by
 /// tests/test_elementary.cpp), with the special values of std::atan2: atan2(±0, +0) = ±0,
 /// atan2(±0, −0) = ±π, atan2(±y, ±0) = ±π/2, atan2(±∞, +∞) = ±π/4, atan2(±∞, −∞) = ±3π/4,
@@ -277,25 +298,38 @@ inline V kernel_atan2(const V& y, const V& x) noexcept {
   const auto tiny = b < std::numeric_limits<T>::min() * up;
   a = select(tiny, up * a, a);
   b = select(tiny, up * b, b);
-  // a ≥ b/2: atan(a/b) = π/4 + atan((a − b)/(a + b)), with a − b exact (Sterbenz).
-  const auto reduce = (a >= T(0.5) * b) & (a > T(0));
-  const V numerator = select(reduce, a - b, a);
-  const V denominator = select(reduce, a + b, b);
-  // 0/0 (x = y = 0) and 0/b give z = 0; a NaN numerator stays NaN.
-  const V z = select(numerator == T(0), V{}, numerator / denominator);
-  const V z2 = z * z;
-  const V atan_z = z + (z * z2) * estrin(z2, C::atan_poly);
+  const auto ratio = atan_of_ratio(a, b);
   // angle = k π/4 + σ atan z: reduce → k = 1; swap → π/2 − angle; x < 0 → π − angle.
   const auto negative_x = sign_bit(x);
-  V k = select(reduce, V{} + T(1), V{});
+  V k = select(ratio.reduced, V{} + T(1), V{});
   k = select(swap, T(2) - k, k);
   k = select(negative_x, T(4) - k, k);
   const auto flip = swap ^ negative_x;
-  const V signed_atan = select(flip, -atan_z, atan_z);
+  const V signed_atan = select(flip, -ratio.atan_z, ratio.atan_z);
   const V angle = k * C::quarter_pi_hi + (signed_atan + k * C::quarter_pi_lo);
   const V result = select(sign_bit(y), -angle, angle);
   const auto nan = (x != x) | (y != y);
   return select(nan, x + y, result);
+}
+
+/// atan2(y, x) ∈ [0, π/2] for x, y ≥ 0 (their sign bits are ignored) with max(x, y) at least
+/// 2^digits times the smallest normal number and at most a quarter of the largest finite value,
+/// e.g. the parts of a unit quaternion: the first quadrant of kernel_atan2 without its special
+/// values, rescalings and sign fix-ups, and for these arguments bit for bit equal to it
+/// (tests/test_elementary.cpp checks both). Used where the caller knows the quadrant (ScLERP
+/// after the sign rule, detail::power_of_unit). V is T or a vector of T; branch-free.
+template <class V>
+inline V kernel_atan2_first_quadrant(const V& y, const V& x) noexcept {
+  using T = scalar_of<V>;
+  using C = elementary_constants<T>;
+  const V ax = abs_value(x), ay = abs_value(y);
+  const auto swap = ay > ax;
+  const auto ratio = atan_of_ratio(select(swap, ax, ay), select(swap, ay, ax));
+  // angle = k π/4 + σ atan z: reduce → k = 1; swap → π/2 − angle.
+  V k = select(ratio.reduced, V{} + T(1), V{});
+  k = select(swap, T(2) - k, k);
+  const V signed_atan = select(swap, -ratio.atan_z, ratio.atan_z);
+  return k * C::quarter_pi_hi + (signed_atan + k * C::quarter_pi_lo);
 }
 
 // ---- the switch: kernels or libm -----------------------------------------------------------
@@ -334,6 +368,29 @@ inline V atan2(const V& y, const V& x) noexcept {
   }
 #else
   return kernel_atan2(y, x);
+#endif
+}
+
+/// atan2(y, x) in the first quadrant as the library uses it: kernel_atan2_first_quadrant (same
+/// preconditions), or std::atan2 of |y|, |x| when DUALQ_USE_LIBM is defined.
+template <class V>
+inline V atan2_first_quadrant(const V& y, const V& x) noexcept {
+#ifdef DUALQ_USE_LIBM
+  return atan2(abs_value(y), abs_value(x));
+#else
+  return kernel_atan2_first_quadrant(y, x);
+#endif
+}
+
+/// sin x and cos x for |x| ≤ π/4 (a little more is harmless) as the library uses them: the
+/// polynomials of kernel_sincos without the reduction (sincos_reduced; for these x bit for bit
+/// kernel_sincos, as k = 0 there), or std::sin/std::cos when DUALQ_USE_LIBM is defined.
+template <class V>
+inline sin_cos_values<V> sincos_in_octant(const V& x) noexcept {
+#ifdef DUALQ_USE_LIBM
+  return sincos(x);
+#else
+  return sincos_reduced(x);
 #endif
 }
 

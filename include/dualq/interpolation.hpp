@@ -230,12 +230,22 @@ namespace detail {
 /// translations give O + ε t·(t/2) exactly. V is T or a vector of T (batch.hpp): every case
 /// is a lane-wise selection, no branch; two divisions (atan2, 1/r). The caller passes
 /// r = |w| (rescaled for a scalar, a vector square root for a batch).
-template <class V>
-inline dual_quaternion_values<V> power_of_unit(const dual_quaternion_values<V>& q, const V& r, const V& t) noexcept {
+///
+/// Range::any takes every t and either sign of s. Range::interpolation is the ScLERP case
+/// after the sign rule and the choice of the nearer end: s ≥ 0 and t ∈ [0, 1/2], so
+/// φ ∈ [0, π/2] and tφ ∈ [0, π/4]; there the first-quadrant atan2 and the sin/cos polynomials
+/// without the reduction give the same values (elementary.hpp) without the special-value,
+/// rescaling and quadrant work, which was half of the time of a scalar ScLERP.
+enum class power_range { any, interpolation };
+template <power_range Range = power_range::any, class V>
+DUALQ_ALWAYS_INLINE dual_quaternion_values<V> power_of_unit(const dual_quaternion_values<V>& q, const V& r, const V& t) noexcept {
   using T = scalar_of<V>;
   const V s = q.real_w, s1 = q.dual_w;
-  const V phi = detail::atan2(r, s);  // dualq's kernels (elementary.hpp)
-  const sin_cos_values<V> sc = detail::sincos(t * phi);
+  // sin tφ and cos tφ, φ = atan2(r, s), by dualq's kernels (elementary.hpp).
+  const sin_cos_values<V> sc = [&] {
+    if constexpr (Range == power_range::interpolation) return detail::sincos_in_octant(t * detail::atan2_first_quadrant(r, s));
+    else return detail::sincos(t * detail::atan2(r, s));
+  }();
   constexpr T smallest_axis = T(1) / comfortable_square_limit<T>();  // 2^(−e/2)
   const auto has_axis = r > smallest_axis;
   const V inverse_r = select(has_axis, T(1) / r, V{});  // beside the kernels, off their chain
@@ -252,26 +262,34 @@ inline dual_quaternion_values<V> power_of_unit(const dual_quaternion_values<V>& 
           sin_x_over_r * (q.dual_z - u_w1 * uz) + moment_scale * uz};
 }
 /// power_of_unit of one dual_quaternion (r = |vec q0|, rescaled: see length).
-template <class T>
-dual_quaternion<T> pow_of_unit_near(const dual_quaternion<T>& q, T t) noexcept {
-  return from_values(power_of_unit(values_of(q), length(q.real.vector()), t));
+template <power_range Range = power_range::any, class T>
+DUALQ_ALWAYS_INLINE dual_quaternion<T> pow_of_unit_near(const dual_quaternion<T>& q, T t) noexcept {
+  return from_values(power_of_unit<Range>(values_of(q), length(q.real.vector()), t));
 }
 
 /// ScLERP of two inputs taken as unit, with the shortest-path sign rule (Goldman §1.6.3).
-/// Branch-free (random t and random relative signs would mispredict two branches per call):
-/// the sign is a factor ±1 and the nearer end is chosen by reference.
+/// The sign is a factor ±1 and the nearer end is chosen by reference; g++ 12 compiles these
+/// two choices as branches, which random data would mispredict, but a copysign factor and a
+/// load by index measured 15 % slower on bench/bench_interpolate (whose 256 inputs repeat, so
+/// the predictor learns them), so the plain selections stay. The branch on t outside [0, 1]
+/// (extrapolation) is constant in an interpolation loop. Flattened: the products and kernels
+/// are inlined into it (they stayed calls, a quarter of the time).
 template <class T>
-dual_quaternion<T> sclerp_of_unit(const dual_quaternion<T>& a, const dual_quaternion<T>& b_in, T t) noexcept {
+DUALQ_FLATTEN dual_quaternion<T> sclerp_of_unit(const dual_quaternion<T>& a, const dual_quaternion<T>& b_in, T t) noexcept {
   // Shortest path: scal(real(a* b)) = a0 · b0; b becomes −b when it is negative (exactly).
   const dual_quaternion<T> b = (dot(a.real, b_in.real) < T(0) ? T(-1) : T(1)) * b_in;
   // a (a* b)ᵗ = b (b* a)^{1−t}: evaluate from the nearer end, so that t = 0 gives a and t = 1
   // gives b exactly (x⁰ = O exactly) and the rounding grows with the distance to that end.
   // After the sign rule scal(a0* b0) = scal(b0* a0) ≥ 0, so the relative motion is never the
-  // turn by 2π: the closed-form power of a motion with scal q0 ≥ 0 applies.
+  // turn by 2π: the closed-form power of a motion with scal q0 ≥ 0 applies, and for t in
+  // [0, 1] (the nearer-end parameter in [0, 1/2]) its interpolation range.
   const bool from_a = t <= T(0.5);
   const dual_quaternion<T>& base = from_a ? a : b;
   const dual_quaternion<T>& other = from_a ? b : a;
-  return base * pow_of_unit_near(quaternion_conjugate(base) * other, from_a ? t : T(1) - t);
+  const T t_near = from_a ? t : T(1) - t;  // exact (Sterbenz) for t in [1/2, 1]
+  const dual_quaternion<T> relative = quaternion_conjugate(base) * other;
+  if (t_near >= T(0)) return base * pow_of_unit_near<power_range::interpolation>(relative, t_near);  // t in [0, 1]
+  return base * pow_of_unit_near(relative, t_near);  // extrapolation, or t NaN
 }
 
 }  // namespace detail
