@@ -65,11 +65,16 @@ constexpr bool is_normal_square(T x) noexcept {
 }
 /// 2^(e/2) for the largest binary exponent e of T (2^64 in float, 2^512 in double): sums of
 /// squares up to it have square roots whose products and quotients stay far inside the range.
+/// (A constant: clang 14 does not fold the doubling loop where the call is not itself a
+/// constant expression, and ran its 512 doublings in every double is_unit, measured on ScLERP.)
 template <class T>
 constexpr T comfortable_square_limit() noexcept {
-  T x = T(1);
-  for (int k = 0; k < std::numeric_limits<T>::max_exponent / 2; ++k) x *= T(2);
-  return x;
+  constexpr T limit = [] {
+    T x = T(1);
+    for (int k = 0; k < std::numeric_limits<T>::max_exponent / 2; ++k) x *= T(2);
+    return x;
+  }();
+  return limit;
 }
 /// The cheap range check of the fast paths of norms, inverses and renormalizations: a sum of
 /// squares in [2^(−e/2), 2^(e/2)]. For |q0|² and |q1|² both in it, |q0| and |q1| lie within

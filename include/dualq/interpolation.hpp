@@ -199,11 +199,7 @@ dual_quaternion<T> log(const dual_quaternion<T>& q) noexcept {
 template <class T>
 std::optional<dual_quaternion<T>> try_pow(const dual_quaternion<T>& q,
                                           detail::interpolation_parameter_t<T> t) noexcept {
-  const auto l = try_log(q);
-  if (!l) return std::nullopt;
-  const dual_quaternion<T> result = exp(t * *l);
-  if (!detail::is_finite(result)) return std::nullopt;  // |q̂|ᵗ beyond the range, or t not finite
-  return result;
+  return detail::power_by_log(q, t);  // exp(t log q̂), checked as in quaternion.hpp
 }
 
 /// q̂ᵗ = exp(t log q̂) (see try_pow). Precondition: as log (asserted; yields the identity if

@@ -215,15 +215,27 @@ quaternion<T> log(const quaternion<T>& q) noexcept {
   return result ? *result : quaternion<T>::zero();
 }
 
+template <class T> struct dual_quaternion;  // dual_quaternion.hpp
+namespace detail {
+template <class T> bool is_finite(const dual_quaternion<T>& q) noexcept;  // dual_quaternion.hpp
+/// xᵗ = exp(t log x) for a quaternion or a dual quaternion x (its try_log and exp, found by
+/// argument-dependent lookup, and detail::is_finite): empty where try_log is, and where xᵗ is not
+/// representable (|x|ᵗ beyond the range of T, or t not finite). The one body of both try_pow.
+template <class Q, class T>
+std::optional<Q> power_by_log(const Q& x, T t) noexcept {
+  const auto l = try_log(x);
+  if (!l) return std::nullopt;
+  const Q result = exp(t * *l);
+  if (!is_finite(result)) return std::nullopt;
+  return result;
+}
+}  // namespace detail
+
 /// qᵗ = exp(t log q), empty where log is and where qᵗ is not representable (|q|ᵗ beyond the
 /// range of T, or t not finite).
 template <class T>
 std::optional<quaternion<T>> try_pow(const quaternion<T>& q, detail::non_deduced_t<T> t) noexcept {
-  const auto l = try_log(q);
-  if (!l) return std::nullopt;
-  const quaternion<T> result = exp(t * *l);
-  if (!detail::is_finite(result)) return std::nullopt;
-  return result;
+  return detail::power_by_log(q, t);
 }
 /// qᵗ = exp(t log q); for a unit q = cos(θ/2) + sin(θ/2)u it is cos(tθ/2) + sin(tθ/2)u.
 /// Precondition: as log (asserted; yields the identity if the handler returns).
