@@ -477,9 +477,10 @@ inline dual_quaternion_values<V> chunk_power(const dual_quaternion_values<V>& q,
   return power_of_unit<Range>(q, sqrt_vector<V, T>(r2), t);
 }
 /// ScLERP of a chunk of unit lanes: the scalar sclerp_of_unit lane-wise, its two choices (the
-/// sign of b, the nearer end) as selections.
+/// sign of b, the nearer end) as selections. Flattened: the two products stayed calls that
+/// passed 8 registers through memory each way (a fifth of the time of a double batch).
 template <class V, class T>
-inline dual_quaternion_values<V> chunk_sclerp(const dual_quaternion_values<V>& a, const dual_quaternion_values<V>& b_in,
+DUALQ_FLATTEN dual_quaternion_values<V> chunk_sclerp(const dual_quaternion_values<V>& a, const dual_quaternion_values<V>& b_in,
                                               const V& t) noexcept {
   const V a0_b0 = a.real_w * b_in.real_w + a.real_x * b_in.real_x + a.real_y * b_in.real_y + a.real_z * b_in.real_z;
   const dual_quaternion_values<V> b = scaled_values(select(a0_b0 < T(0), V{} - T(1), V{} + T(1)), b_in);
