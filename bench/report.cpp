@@ -154,17 +154,26 @@ const std::vector<target>& targets() {
        "At 24 MiB (float) of traffic per pass the loop is memory-bound; a miss beyond 10 % means the "
        "arithmetic no longer hides under the memory traffic."},
       {"sclerp_256", "dualq_sclerp", "glm_matrix_route", 0.5, "ScLERP vs the matrix route",
-       "One scalar ScLERP is one long dependency chain: a* b, |w| (sqrt), atan2 (a division and "
-       "a polynomial), sin/cos (Cody-Waite reduction and two polynomials), 1/r and a second "
-       "product, about 200 cycles of latency, and a loop of independent calls overlaps them only "
-       "partly (splitting the same work into three loops measured 2.4x faster). dualq's kernels "
-       "(elementary.hpp) replaced libm without changing the scalar time much: latency, not libm's "
-       "throughput, bounds it. The batch (next row) runs the same closed form for 16 floats / 8 "
-       "doubles at once and is the fast path for many interpolations."},
+       "The scalar ScLERP is now at ~1.05 (float) / ~1.03 (double) with g++ (was 1.8 / 1.6): for t in "
+       "[0, 1] it takes the first-quadrant atan2 and the unreduced sin/cos (the sign rule makes "
+       "phi <= pi/2, the nearer end t phi <= pi/4; same values, none of the special-value and "
+       "reduction work), and sclerp_of_unit is flattened (its two dual quaternion products were "
+       "calls). What is left is arithmetic, not overhead: two dual quaternion products (~80 "
+       "scalar FMA-type operations), a square root, two divisions, the atan and sin/cos "
+       "polynomials and two is_unit checks, ~200 scalar operations per call, i.e. ~100 cycles "
+       "on two FMA ports even with perfect overlap, against ~130 cycles for GLM's route; 0.5 "
+       "needs several interpolations per instruction, which is the batch (next row). Measured "
+       "and not kept: branch-free sign rule and nearer end (copysign, loads by index: 15 % "
+       "slower, the 256 repeating inputs are learned by the predictor), bit-mask selects in the "
+       "scalar kernels (35 % slower: GPR/vector moves), one fused reciprocal for atan2 and 1/r "
+       "(slower: the division then waits for both operands). clang 14: 1.17 / 1.17 (double was "
+       "9.5: comfortable_square_limit ran 512 doublings in every is_unit)."},
       {"sclerp_256", "dualq_batch", "glm_matrix_route", 0.2, "batch ScLERP vs the matrix route",
-       "sclerp(batch) evaluates the closed-form power on dualq's vector kernels, branch-free. Double "
-       "lanes are half as many per register and the double kernels are longer (12-term atan, 6-term "
-       "sin/cos, 3-part reduction) with two vector divisions (atan2, 1/r) of 8 lanes each."},
+       "Double is at the target (0.199-0.204 in interleaved runs, was 0.27; float 0.105): per 8 "
+       "lanes the batch runs one vector square root and two vector divisions, which share the "
+       "divider and take a quarter of the samples; the rest is the two products and the "
+       "polynomials (12-term atan, 6-term sin/cos). Flattening chunk_sclerp (its products "
+       "passed 8 registers through memory) and the interpolation-range kernels gave the gain."},
       {"blend2_256", "dualq_blend", "glm_dualquat", 1.0, "2-motion blend vs GLM dualquat DLB",
        "blend(range) runs the generic count loop: the dominant-influence search (a conditional "
        "move), the zero-weight skip and the sign rule per input, then try_normalize, which restores "
