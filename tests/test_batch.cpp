@@ -244,6 +244,15 @@ TEMPLATE_TEST_CASE("batch: sclerp equals the scalar sclerp lane by lane, edge ca
     // One t for every lane.
     const batch<T, N> half = sclerp(batch<T, N>::load(a.data()), batch<T, N>::load(b.data()), T(0.5));
     for (std::size_t i = 0; i < N; ++i) CHECK(close(half.lane(i), sclerp(a[i], b[i], T(0.5)), tol));
+    // Every t in [0, 1] (most random rounds above have a lane outside): the chunks take the
+    // interpolation-range kernels, as the scalar sclerp does for each lane.
+    T inside[N];
+    for (std::size_t i = 0; i < N; ++i) inside[i] = std::fmin(std::fmax(t[i], T(0)), T(1));
+    const batch<T, N> in_range = sclerp(batch<T, N>::load(a.data()), batch<T, N>::load(b.data()), inside);
+    for (std::size_t i = 0; i < N; ++i) {
+      INFO("lane " << i << ", t = " << inside[i]);
+      CHECK(close(in_range.lane(i), sclerp(a[i], b[i], inside[i]), tol));
+    }
   }
   SECTION("lane counts that are not a register multiple take the portable path") {
     std::vector<dual_quaternion<T>> a, b;

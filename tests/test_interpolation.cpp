@@ -129,6 +129,45 @@ TEMPLATE_TEST_CASE("sclerp: exact end points, constant screw velocity, extrapola
   }
 }
 
+TEMPLATE_TEST_CASE("sclerp for t in [0, 1] (first-quadrant kernels) equals a exp(t log(a* b))", "[interpolation][sclerp]", float, double) {
+  // For t in [0, 1] sclerp takes the first-quadrant atan2 and the unreduced sin/cos
+  // (interpolation.hpp, detail::power_range::interpolation); here it is compared with the
+  // power built from log and exp (Goldman §1.6.2), which shares neither kernel path, on random
+  // motions and on relative turns near the limits of that range: about π (φ → π/2, tφ → π/4
+  // at t = ½), 1e-6 rad, none (pure translations, identical ends). t = ½ and its neighbours
+  // switch the nearer end; t just outside [0, 1] takes the general kernels and must continue
+  // the same curve.
+  using T = TestType;
+  dualq::test::random_source<T> rng(1603);
+  const T tol = T(128) * epsilon<T> * T(10);  // as above: a few products and one exp/log on values ≤ 10
+  const T ts[] = {T(0), T(1e-30), T(0.125), std::nextafter(T(0.5), T(0)), T(0.5), std::nextafter(T(0.5), T(1)),
+                  T(0.875), std::nextafter(T(1), T(0)), T(1)};
+  for (int i = 0; i < dualq::test::random_cases; ++i) {
+    const dual_quaternion<T> a = rng.rigid_motion(5);
+    const vec3<T> axis = rng.unit_vector();
+    dual_quaternion<T> b = rng.rigid_motion(5);
+    switch (i % 6) {
+      case 1: b = dual_quaternion<T>::rotation(pi<T> - T(1e-3), axis) * a; break;
+      case 2: b = dual_quaternion<T>::rotation(T(1e-6), axis) * a; break;
+      case 3: b = dual_quaternion<T>::translation(rng.vector(T(2))) * a; break;
+      case 4: b = -a; break;
+      default: break;
+    }
+    const dual_quaternion<T> aligned = dot(a.real, b.real) < T(0) ? -b : b;
+    const dual_quaternion<T> relative = quaternion_conjugate(a) * aligned;
+    for (const T t : ts) {
+      INFO("case " << i << ", t = " << t);
+      const dual_quaternion<T> got = sclerp(a, b, t);
+      CHECK(all_finite(got));
+      CHECK(close(got, a * pow(relative, t), tol));
+    }
+    // Across the ends of [0, 1] the general kernels continue the same screw.
+    const T below = -T(1e-3), above = T(1) + T(1e-3);
+    CHECK(close(sclerp(a, b, below), a * pow(relative, below), tol));
+    CHECK(close(sclerp(a, b, above), a * pow(relative, above), tol));
+  }
+}
+
 TEMPLATE_TEST_CASE("sclerp agrees with the Python reference", "[interpolation][sclerp][reference]", double) {
   using T = TestType;
   // dq_screw(0.7, 1.3, unit([0.3, 1, −0.2]), [1, −2, 0.5]) and dq_screw(2.9, −0.4,
