@@ -20,6 +20,11 @@
 //               k ∈ {0, …, 4} (π/4 split in two so that k·π/4 is exact), and the sign of y
 //               is copied. Every IEEE special case of std::atan2 (±0, ±∞, NaN) is reproduced.
 //
+//   Two restrictions for callers that know their range (ScLERP with t ∈ [0, 1]: φ ∈ [0, π/2],
+//   tφ ∈ [0, π/4]): kernel_atan2_first_quadrant (x, y ≥ 0, no special values; bit for bit
+//   kernel_atan2 there) and sincos_reduced (|x| ≤ π/4, no reduction), switched by
+//   atan2_first_quadrant and sincos_in_octant.
+//
 // S, C and A are Chebyshev (near-minimax) fits of (sin r − r)/r³, (cos r − 1 + r²/2)/r⁴ and
 // (atan z − z)/z³ in u = r² (resp. z²) on [0, (π/4)²] (resp. [0, 1/4]), computed with
 // mpmath at 50 digits (tests/support/fit_elementary.py) and rounded to T. Degrees: float
