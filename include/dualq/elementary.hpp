@@ -261,7 +261,7 @@ constexpr sin_cos_values<V> kernel_sincos(const V& x) noexcept {
 /// atan(a/b) for 0 ≤ a ≤ b with b a positive normal number (b/2 exact), by the reduction and
 /// the polynomial of the header comment: when a ≥ b/2 (and a > 0) the angle is π/4 + atan z with
 /// z = (a − b)/(a + b) (a − b exact, Sterbenz), otherwise atan z with z = a/b; z ∈ [−1/3, 1/2].
-/// The two octant kernels below share it.
+/// first_quadrant_parts builds on it.
 template <class V, class M>
 struct reduced_atan {
   V atan_z;   ///< atan z
@@ -279,6 +279,25 @@ inline auto atan_of_ratio(const V& a, const V& b) noexcept {
   return reduced_atan<V, decltype(reduce)>{z + (z * z2) * estrin(z2, elementary_constants<T>::atan_poly), reduce};
 }
 
+/// The angle of (ax, ay) in the first quadrant (ax, ay ≥ 0, max(ax, ay) a normal number whose
+/// half is exact and below a quarter of the largest value) as k π/4 + σ atan z, in parts:
+/// reduce → k = 1; ay > ax (swap, the ratio inverted) → π/2 − angle, i.e. k = 2 − k, σ = −1.
+/// Both atan2 kernels finish from it.
+template <class V>
+struct octant_parts {
+  V k;            ///< 0, 1 or 2
+  V signed_atan;  ///< σ atan z
+};
+template <class V>
+inline octant_parts<V> first_quadrant_parts(const V& ax, const V& ay) noexcept {
+  using T = scalar_of<V>;
+  const auto swap = ay > ax;
+  const auto ratio = atan_of_ratio(select(swap, ax, ay), select(swap, ay, ax));
+  V k = select(ratio.reduced, V{} + T(1), V{});
+  k = select(swap, T(2) - k, k);
+  return {k, select(swap, -ratio.atan_z, ratio.atan_z)};
+}
+
 /// atan2(y, x) ∈ [−π, π] by dualq's kernel (see the header comment; ≤ 2 ulp, measured by
 /// tests/test_elementary.cpp), with the special values of std::atan2: atan2(±0, +0) = ±0,
 /// atan2(±0, −0) = ±π, atan2(±y, ±0) = ±π/2, atan2(±∞, +∞) = ±π/4, atan2(±∞, −∞) = ±3π/4,
@@ -287,30 +306,25 @@ template <class V>
 inline V kernel_atan2(const V& y, const V& x) noexcept {
   using T = scalar_of<V>;
   using C = elementary_constants<T>;
-  const V ax = abs_value(x), ay = abs_value(y);
-  const auto swap = ay > ax;
-  V a = select(swap, ax, ay);  // min(|x|, |y|)
-  V b = select(swap, ay, ax);  // max(|x|, |y|)
-  const auto both_infinite = a == std::numeric_limits<T>::infinity();
-  a = select(both_infinite, V{} + T(1), a);
-  b = select(both_infinite, V{} + T(1), b);
+  V ax = abs_value(x), ay = abs_value(y);
+  const auto both_infinite = (ax == std::numeric_limits<T>::infinity()) & (ay == std::numeric_limits<T>::infinity());
+  ax = select(both_infinite, V{} + T(1), ax);
+  ay = select(both_infinite, V{} + T(1), ay);
   // Rescale both by an exact power of two (the ratio is kept): a + b must not overflow, and
   // b/2 must not lose a bit as a subnormal (the reduction test would fail).
+  const V b = select(ay > ax, ay, ax);  // max(|x|, |y|)
   const auto huge = b > std::numeric_limits<T>::max() / T(4);
-  a = select(huge, T(0.25) * a, a);
-  b = select(huge, T(0.25) * b, b);
+  ax = select(huge, T(0.25) * ax, ax);
+  ay = select(huge, T(0.25) * ay, ay);
   constexpr T up = T(1ull << std::numeric_limits<T>::digits);
   const auto tiny = b < std::numeric_limits<T>::min() * up;
-  a = select(tiny, up * a, a);
-  b = select(tiny, up * b, b);
-  const auto ratio = atan_of_ratio(a, b);
-  // angle = k π/4 + σ atan z: reduce → k = 1; swap → π/2 − angle; x < 0 → π − angle.
+  ax = select(tiny, up * ax, ax);
+  ay = select(tiny, up * ay, ay);
+  // The first-quadrant angle k π/4 + σ atan z; x < 0 → π − angle.
+  const octant_parts<V> parts = first_quadrant_parts(ax, ay);
   const auto negative_x = sign_bit(x);
-  V k = select(ratio.reduced, V{} + T(1), V{});
-  k = select(swap, T(2) - k, k);
-  k = select(negative_x, T(4) - k, k);
-  const auto flip = swap ^ negative_x;
-  const V signed_atan = select(flip, -ratio.atan_z, ratio.atan_z);
+  const V k = select(negative_x, T(4) - parts.k, parts.k);
+  const V signed_atan = select(negative_x, -parts.signed_atan, parts.signed_atan);
   const V angle = k * C::quarter_pi_hi + (signed_atan + k * C::quarter_pi_lo);
   const V result = select(sign_bit(y), -angle, angle);
   const auto nan = (x != x) | (y != y);
@@ -325,16 +339,9 @@ inline V kernel_atan2(const V& y, const V& x) noexcept {
 /// after the sign rule, detail::power_of_unit). V is T or a vector of T; branch-free.
 template <class V>
 inline V kernel_atan2_first_quadrant(const V& y, const V& x) noexcept {
-  using T = scalar_of<V>;
-  using C = elementary_constants<T>;
-  const V ax = abs_value(x), ay = abs_value(y);
-  const auto swap = ay > ax;
-  const auto ratio = atan_of_ratio(select(swap, ax, ay), select(swap, ay, ax));
-  // angle = k π/4 + σ atan z: reduce → k = 1; swap → π/2 − angle.
-  V k = select(ratio.reduced, V{} + T(1), V{});
-  k = select(swap, T(2) - k, k);
-  const V signed_atan = select(swap, -ratio.atan_z, ratio.atan_z);
-  return k * C::quarter_pi_hi + (signed_atan + k * C::quarter_pi_lo);
+  using C = elementary_constants<scalar_of<V>>;
+  const octant_parts<V> parts = first_quadrant_parts(abs_value(x), abs_value(y));
+  return parts.k * C::quarter_pi_hi + (parts.signed_atan + parts.k * C::quarter_pi_lo);
 }
 
 // ---- the switch: kernels or libm -----------------------------------------------------------
