@@ -307,7 +307,7 @@ inline V kernel_atan2(const V& y, const V& x) noexcept {
   using T = scalar_of<V>;
   using C = elementary_constants<T>;
   V ax = abs_value(x), ay = abs_value(y);
-  const auto both_infinite = (ax == std::numeric_limits<T>::infinity()) & (ay == std::numeric_limits<T>::infinity());
+  const auto both_infinite = select(ay > ax, ax, ay) == std::numeric_limits<T>::infinity();  // min(|x|, |y|) = ∞
   ax = select(both_infinite, V{} + T(1), ax);
   ay = select(both_infinite, V{} + T(1), ay);
   // Rescale both by an exact power of two (the ratio is kept): a + b must not overflow, and
