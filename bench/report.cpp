@@ -166,10 +166,10 @@ const std::vector<target>& targets() {
        "and not kept: branch-free sign rule and nearer end (copysign, loads by index: 15 % "
        "slower, the 256 repeating inputs are learned by the predictor), bit-mask selects in the "
        "scalar kernels (35 % slower: GPR/vector moves), one fused reciprocal for atan2 and 1/r "
-       "(slower: the division then waits for both operands). clang 14: 1.17 / 1.17 (double was "
-       "9.5: comfortable_square_limit ran 512 doublings in every is_unit)."},
+       "(slower: the division then waits for both operands). clang 14 (SSE2 preset): 1.21 / 1.16, was 1.68 / 9.2 (double "
+       "comfortable_square_limit ran 512 doublings in every is_unit)."},
       {"sclerp_256", "dualq_batch", "glm_matrix_route", 0.2, "batch ScLERP vs the matrix route",
-       "Double is at the target (0.199-0.204 in interleaved runs, was 0.27; float 0.105): per 8 "
+       "Double is at the target (0.196-0.204 in three runs, was 0.27; float 0.105, was 0.16): per 8 "
        "lanes the batch runs one vector square root and two vector divisions, which share the "
        "divider and take a quarter of the samples; the rest is the two products and the "
        "polynomials (12-term atan, 6-term sin/cos). Flattening chunk_sclerp (its products "
