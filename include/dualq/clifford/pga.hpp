@@ -18,8 +18,8 @@
 //
 // One formula in one place: these are views over dualq's element types (plane<T>, line<T>,
 // point<T>) and plane_model::motor_value<T>, whose fields are exactly the plane-model
-// coefficients. Meets, joins, motor products and sandwiches use the closed forms of
-// plane_model.hpp; the other products go through the multivector engine; inverse, normalize,
+// coefficients. Meets and joins are geometry.hpp's (dualq::intersect, dualq::join), sandwiches
+// motion.hpp's (through plane_model::transform), the motor product plane_model.hpp's; the other products go through the multivector engine; inverse, normalize,
 // exp, log and sqrt of lines and motors go through the isomorphism φ to the dual-quaternion
 // functions (Goldman Part II §2.1), where they are exact: φ is an algebra isomorphism of the even
 // subalgebra, and a line is the even element λ(v + ε m) = −φ(v + ε m).
@@ -174,12 +174,17 @@ struct motor {
   /// The even part of X.
   static constexpr motor from_multivector(const multivector<T>& x) noexcept { return motor(motor_value<T>::from_multivector(x)); }
 
-  /// m x m̃ (Goldman Part II §3), in the closed forms of plane_model.hpp; any even m, unit or not.
-  constexpr plane<T> operator()(const plane<T>& x) const noexcept { return plane<T>(plane_model::apply(value, x.value)); }
-  constexpr line<T> operator()(const line<T>& x) const noexcept { return line<T>(plane_model::apply(value, x.value)); }
-  constexpr point<T> operator()(const point<T>& x) const noexcept { return point<T>(plane_model::apply(value, x.value)); }
+  /// m x m̃ (Goldman Part II §3), any even m, unit or not (as klein): planes, points and
+  /// directions by the closed forms of motion.hpp (plane_model::transform); lines by motion.hpp's
+  /// dualq::transform_by_sandwich(φ⁻¹(m), L) = q̂ L q̂*, since dualq::transform of lines asks
+  /// for a unit q̂ (a non-unit m does not give a Plücker line).
+  constexpr plane<T> operator()(const plane<T>& x) const noexcept { return plane<T>(plane_model::transform(value, x.value)); }
+  constexpr line<T> operator()(const line<T>& x) const noexcept {
+    return line<T>(dualq::transform_by_sandwich(to_dual_quaternion(), x.value));
+  }
+  constexpr point<T> operator()(const point<T>& x) const noexcept { return point<T>(plane_model::transform(value, x.value)); }
   constexpr direction<T> operator()(const direction<T>& x) const noexcept {
-    return direction<T>(plane_model::apply(value, x.value.weighted_position));
+    return direction<T>(plane_model::transform(value, x.value.weighted_position));
   }
   /// out[i] = m(in[i]) for i < count (klein's variadic call). Points and directions share
   /// the kernel of dualq::transform on ranges (motion.hpp): φ⁻¹(m) converted once to the 3x3
@@ -241,6 +246,21 @@ std::optional<X> if_finite(const X& x) noexcept {
     if (!std::isfinite(c)) return std::nullopt;
   return x;
 }
+/// The dual quaternion of a motor (φ⁻¹) or of a line (λ⁻¹), and back (Goldman Part II §2.1, 2.3).
+template <class T> dual_quaternion<T> to_dq(const motor<T>& m) noexcept { return m.to_dual_quaternion(); }
+template <class T> dual_quaternion<T> to_dq(const line<T>& l) noexcept { return line_to_dual_quaternion(l.to_multivector()); }
+template <class T> void from_dq(const dual_quaternion<T>& q, motor<T>& out) noexcept { out = motor<T>::from_dual_quaternion(q); }
+template <class T> void from_dq(const dual_quaternion<T>& q, line<T>& out) noexcept { out = line<T>::from_multivector(line_from_dual_quaternion(q)); }
+/// f applied through the isomorphism: the element of f(φ⁻¹ x) (resp. λ⁻¹ for lines), empty when
+/// f is or the result is not finite. Result is the element type of x unless given.
+template <class R, class X, class F>
+std::optional<R> through_dual_quaternion(const X& x, F f) noexcept {
+  const auto q = f(to_dq(x));
+  if (!q) return std::nullopt;
+  R r;
+  from_dq(*q, r);
+  return if_finite(r);
+}
 }  // namespace detail
 
 template <class X, class = detail::enable_element<X>>
@@ -290,9 +310,9 @@ template <class T> constexpr line<T> operator!(const line<T>& a) noexcept { retu
 // =========================================================================================
 
 /// Meet a ∧ b of two planes: the line (N1 × N2, d1 N2 − d2 N1) (Goldman Part II §2.3).
-template <class T> constexpr line<T> operator^(const plane<T>& a, const plane<T>& b) noexcept { return line<T>(plane_model::meet(a.value, b.value)); }
+template <class T> constexpr line<T> operator^(const plane<T>& a, const plane<T>& b) noexcept { return line<T>(dualq::intersect(a.value, b.value)); }
 /// Meet of a line and a plane: their point (N·v mass, N × m − d v) (Goldman Part II §2.3); L ∧ a = a ∧ L.
-template <class T> constexpr point<T> operator^(const line<T>& l, const plane<T>& a) noexcept { return point<T>(plane_model::meet(l.value, a.value)); }
+template <class T> constexpr point<T> operator^(const line<T>& l, const plane<T>& a) noexcept { return point<T>(dualq::intersect(l.value, a.value)); }
 template <class T> constexpr point<T> operator^(const plane<T>& a, const line<T>& l) noexcept { return l ^ a; }
 /// a ∧ P = (N·p + d m) e0123: the e0123 coefficient (Goldman Part II §2.2); P ∧ a = −a ∧ P.
 template <class T> constexpr T operator^(const plane<T>& a, const point<T>& p) noexcept { return plane_model::incidence(a.to_multivector(), p.to_multivector()); }
@@ -301,10 +321,13 @@ template <class T> constexpr T operator^(const point<T>& p, const plane<T>& a) n
 template <class T> constexpr T operator^(const line<T>& a, const line<T>& b) noexcept { return plane_model::reciprocal_product(a.to_multivector(), b.to_multivector()); }
 
 /// Join P ∨ Q of two mass-points: the line (m1 q − m2 p, p × q), p → q for unit masses (Goldman Part II §2.4).
-template <class T> constexpr line<T> operator&(const point<T>& p, const point<T>& q) noexcept { return line<T>(plane_model::join(p.value, q.value)); }
-/// Join of a point and a line: their plane, D(D(P) ∧ D(L)) (Goldman Part II §2.4); P ∨ L = L ∨ P.
+template <class T> constexpr line<T> operator&(const point<T>& p, const point<T>& q) noexcept { return line<T>(dualq::detail::line_through_points(p.value, q.value)); }
+/// Join of a point and a line: their plane with klein's orientation, klein's !(!P ^ !L) =
+/// D(D(P) ∧ D(L)) (Goldman Part II §2.4) = −dualq::join(P, L): klein orients the plane opposite
+/// to the right-hand rule of dualq::join and plane_model::join (N = m + v × p, Goldman §1.3.2;
+/// docs/pga.md). P ∨ L = L ∨ P.
 template <class T> constexpr plane<T> operator&(const point<T>& p, const line<T>& l) noexcept {
-  return plane<T>::from_multivector(plane_model::join(p.to_multivector(), l.to_multivector()));
+  return -plane<T>(dualq::detail::plane_through_line_point(l.value, p.value));
 }
 template <class T> constexpr plane<T> operator&(const line<T>& l, const point<T>& p) noexcept { return p & l; }
 
@@ -357,17 +380,13 @@ std::optional<point<T>> try_inverse(const point<T>& p) noexcept {
 /// dual quaternions.
 template <class T>
 std::optional<line<T>> try_inverse(const line<T>& l) noexcept {
-  const std::optional<dual_quaternion<T>> inverse_dq = dualq::try_inverse(line_to_dual_quaternion(l.to_multivector()));
-  if (!inverse_dq) return std::nullopt;
-  return detail::if_finite(line<T>::from_multivector(line_from_dual_quaternion(*inverse_dq)));
+  return detail::through_dual_quaternion<line<T>>(l, [](const dual_quaternion<T>& q) { return dualq::try_inverse(q); });
 }
 /// M⁻¹ = φ(q̂⁻¹), q̂ = φ⁻¹(M) (Goldman Part II §2.1; M̃ for a unit M), or empty when the real part
 /// (scalar and e23, e31, e12) is 0.
 template <class T>
 std::optional<motor<T>> try_inverse(const motor<T>& m) noexcept {
-  const std::optional<dual_quaternion<T>> inverse_dq = dualq::try_inverse(m.to_dual_quaternion());
-  if (!inverse_dq) return std::nullopt;
-  return detail::if_finite(motor<T>::from_dual_quaternion(*inverse_dq));
+  return detail::through_dual_quaternion<motor<T>>(m, [](const dual_quaternion<T>& q) { return dualq::try_inverse(q); });
 }
 /// x⁻¹ (see try_inverse). Precondition: x is invertible (asserted; x unchanged if the handler returns).
 template <class X, class = detail::enable_element<X>>
@@ -395,14 +414,12 @@ std::optional<plane<T>> try_normalize(const plane<T>& a) noexcept {
   if (!n) return std::nullopt;
   return detail::if_finite(plane<T>(*n));
 }
-/// P/w (e123 = 1), or empty when w = 0 or the quotient is not finite.
+/// P/w (e123 = 1): dualq::try_affine, or empty when w = 0 or the quotient is not finite.
 template <class T>
 std::optional<point<T>> try_normalize(const point<T>& p) noexcept {
-  const T w = p.value.mass;
-  if (w == T(0)) return std::nullopt;
-  const vec3<T> x = p.value.weighted_position / w;
-  if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z)) return std::nullopt;
-  return detail::if_finite(point<T>(x));
+  const std::optional<vec3<T>> x = dualq::try_affine(p.value);
+  if (!x) return std::nullopt;
+  return detail::if_finite(point<T>(*x));
 }
 /// The unit direction v/|v|, or empty when v = 0.
 template <class T>
@@ -415,17 +432,13 @@ std::optional<direction<T>> try_normalize(const direction<T>& d) noexcept {
 /// v·m = 0 (klein's line normalization: a bivector becomes a line), or empty when v = 0.
 template <class T>
 std::optional<line<T>> try_normalize(const line<T>& l) noexcept {
-  const std::optional<dual_quaternion<T>> n = dualq::try_normalize(line_to_dual_quaternion(l.to_multivector()));
-  if (!n) return std::nullopt;
-  return detail::if_finite(line<T>::from_multivector(line_from_dual_quaternion(*n)));
+  return detail::through_dual_quaternion<line<T>>(l, [](const dual_quaternion<T>& q) { return dualq::try_normalize(q); });
 }
 /// M/√(M M̃) = φ(normalize(φ⁻¹ M)) (Goldman §1.5.2): a unit motor with the same action on
 /// points and planes, or empty when the real part is 0.
 template <class T>
 std::optional<motor<T>> try_normalize(const motor<T>& m) noexcept {
-  const std::optional<dual_quaternion<T>> n = dualq::try_normalize(m.to_dual_quaternion());
-  if (!n) return std::nullopt;
-  return detail::if_finite(motor<T>::from_dual_quaternion(*n));
+  return detail::through_dual_quaternion<motor<T>>(m, [](const dual_quaternion<T>& q) { return dualq::try_normalize(q); });
 }
 /// The normalized x (see try_normalize). Precondition: as there (asserted; x unchanged).
 template <class X, class = detail::enable_element<X>>
@@ -471,9 +484,7 @@ line<T> log(const motor<T>& m) noexcept {
 /// klein's normalize(1 + M) for a unit M. Empty where try_log is.
 template <class T>
 std::optional<motor<T>> try_sqrt(const motor<T>& m) noexcept {
-  const std::optional<dual_quaternion<T>> r = dualq::try_pow(m.to_dual_quaternion(), T(0.5));
-  if (!r) return std::nullopt;
-  return detail::if_finite(motor<T>::from_dual_quaternion(*r));
+  return detail::through_dual_quaternion<motor<T>>(m, [](const dual_quaternion<T>& q) { return dualq::try_pow(q, T(0.5)); });
 }
 /// √M (see try_sqrt). Precondition: as there (asserted; the identity if the handler returns).
 template <class T>
