@@ -355,12 +355,12 @@ TEMPLATE_TEST_CASE("dual number inverse/atan2 of tiny real parts (a² underflows
 
 TEMPLATE_TEST_CASE("lines with small directions normalize to unit lines", "[edge][line]", float, double) {
   using T = TestType;
-  // |v|² must stay normal (|v| > √min): then unit_line, screw and rotation about the line are
+  // |v|² must stay normal (|v| > √min): then normalize(line), screw and rotation about the line are
   // exact. v = 0 exactly is the line at infinity: empty / assert.
   for (const T size : {T(1e-6), T(1e-12), T(1e-18)}) {
     INFO("|v| = " << size);
     const line<T> l{{size, T(0), T(0)}, {T(0), size * T(2), T(0)}};
-    const auto u = try_unit_line(l);
+    const auto u = try_normalize(l);
     REQUIRE(u.has_value());
     CHECK(std::fabs(length(u->direction) - T(1)) <= T(4) * epsilon<T>);
     CHECK(close(u->moment, vec3<T>{T(0), T(2), T(0)}, T(4) * epsilon<T>));
@@ -369,17 +369,17 @@ TEMPLATE_TEST_CASE("lines with small directions normalize to unit lines", "[edge
     CHECK(close(q, dual_quaternion<T>::screw(T(1), T(0.5), *u), T(8) * epsilon<T>));
   }
   const line<T> at_infinity{vec3<T>::zero(), {T(1), T(0), T(0)}};
-  CHECK_FALSE(try_unit_line(at_infinity).has_value());
+  CHECK_FALSE(try_normalize(at_infinity).has_value());
   assertion_probe probe;
   CHECK(dual_quaternion<T>::screw(T(1), T(1), at_infinity) == dual_quaternion<T>::identity());
-  CHECK(unit_line(at_infinity) == at_infinity);
+  CHECK(normalize(at_infinity) == at_infinity);
   CHECK(probe.failures() == assertion_probe::expected(2));
 }
 
 TEMPLATE_TEST_CASE("lines with a direction of size 1e-20 and 1e-30", "[edge][line][finding]", float, double) {
   // Finding F3: length() squares the direction. In float |v| = 1e-20 gives a subnormal |v|² and
-  // try_unit_line returns a direction with | |u| − 1 | ≈ 2.6e-6 (22 ε); |v| = 1e-30 gives |v|² = 0:
-  // try_unit_line is empty and dual_quaternion::screw / rotation(angle, line) ASSERT "zero
+  // try_normalize returns a direction with | |u| − 1 | ≈ 2.6e-6 (22 ε); |v| = 1e-30 gives |v|² = 0:
+  // try_normalize is empty and dual_quaternion::screw / rotation(angle, line) ASSERT "zero
   // direction" for a nonzero direction (and return the identity). Same for
   // quaternion::rotation(angle, axis) with a tiny axis. Double is fine at these sizes (its
   // limit is |v| ≈ 1e-154).
@@ -387,7 +387,7 @@ TEMPLATE_TEST_CASE("lines with a direction of size 1e-20 and 1e-30", "[edge][lin
   for (const T size : {T(1e-20), T(1e-30)}) {
     INFO("|v| = " << size);
     const line<T> l{{size, T(0), T(0)}, {T(0), size, T(0)}};
-    const auto u = try_unit_line(l);
+    const auto u = try_normalize(l);
     CHECK(u.has_value());
     if (u) CHECK(std::fabs(length(u->direction) - T(1)) <= T(4) * epsilon<T>);
     assertion_probe probe;
@@ -551,9 +551,9 @@ TEMPLATE_TEST_CASE("components near the largest finite value and subnormal line 
   CHECK(close(length(*try_normalize(vec3<T>{huge, huge, T(0)})), T(1), 2 * epsilon<T>));
   // A line whose direction is subnormal: the unit line is exactly unit (rescaled first).
   const T tiny = std::numeric_limits<T>::denorm_min();
-  const auto l = try_unit_line(line<T>{{T(3) * tiny, T(4) * tiny, T(0)}, vec3<T>::zero()});
+  const auto l = try_normalize(line<T>{{T(3) * tiny, T(4) * tiny, T(0)}, vec3<T>::zero()});
   REQUIRE(l.has_value());
   CHECK(close(l->direction, vec3<T>{T(0.6), T(0.8), T(0)}, 2 * epsilon<T>));
   // The moment of a unit line must be representable: m/|v| overflowing gives empty.
-  CHECK_FALSE(try_unit_line(line<T>{{tiny, T(0), T(0)}, {T(0), huge, T(0)}}).has_value());
+  CHECK_FALSE(try_normalize(line<T>{{tiny, T(0), T(0)}, {T(0), huge, T(0)}}).has_value());
 }

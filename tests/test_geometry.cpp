@@ -441,7 +441,7 @@ TEMPLATE_TEST_CASE("unit lines: L/|v|, L^2 = -1, lines at infinity cannot be nor
   for (int i = 0; i < random_cases; ++i) {
     const vec3<T> a = rng.vector(T(5)), b = rng.vector(T(5));
     const line<T> l = line<T>::through(a, b);
-    const line<T> u = unit_line(l);
+    const line<T> u = normalize(l);
     CHECK(close(length(u.direction), T(1), 4 * eps<T>));  // one rounding in the division, one in the length
     const ld inverse_length = 1 / wnorm(wide(l.direction));
     CHECK(close(u.moment, vec3<T>{T(l.moment.x * inverse_length), T(l.moment.y * inverse_length), T(l.moment.z * inverse_length)},
@@ -449,15 +449,20 @@ TEMPLATE_TEST_CASE("unit lines: L/|v|, L^2 = -1, lines at infinity cannot be nor
     // L̂² = −1 with the dual-quaternion product (Goldman §1.3.3).
     const dual_quaternion<T> square = embed(u) * embed(u);
     CHECK(close(square, -dual_quaternion<T>::identity(), 16 * eps<T> * T(50)));  // v̂·m̂ ≈ 0 up to |m̂| ≤ 50 roundings
-    CHECK(normalize(l) == u);
     CHECK(*try_normalize(l) == u);
-    CHECK(*try_unit_line(l) == u);
   }
   const line<T> at_infinity{vec3<T>::zero(), {T(0), T(0), T(2)}};
-  CHECK_FALSE(try_unit_line(at_infinity).has_value());
   CHECK_FALSE(try_normalize(at_infinity).has_value());
+  // Non-finite lines have no unit line: a NaN or ∞ anywhere (a NaN in the direction among
+  // finite components once slipped past the power-of-two scale), or m/|v| beyond the range.
+  const T nan = std::numeric_limits<T>::quiet_NaN(), inf = std::numeric_limits<T>::infinity();
+  CHECK_FALSE(try_normalize(line<T>{{nan, T(1), T(2)}, vec3<T>::zero()}).has_value());
+  CHECK_FALSE(try_normalize(line<T>{{T(1), nan, T(0)}, vec3<T>::zero()}).has_value());
+  CHECK_FALSE(try_normalize(line<T>{{T(1), T(0), T(0)}, {T(0), inf, T(0)}}).has_value());
+  CHECK_FALSE(try_normalize(line<T>{{std::numeric_limits<T>::denorm_min(), T(0), T(0)}, {T(0), std::numeric_limits<T>::max(), T(0)}}).has_value());
+  CHECK_FALSE(try_normalize(plane<T>{{nan, T(1), T(0)}, T(0)}).has_value());
   assertion_probe probe;
-  CHECK(unit_line(at_infinity) == at_infinity);  // documented fallback: unchanged
+  CHECK(normalize(at_infinity) == at_infinity);  // documented fallback: unchanged
   CHECK(probe.failures() == assertion_probe::expected(1));
 }
 
@@ -489,7 +494,7 @@ TEMPLATE_TEST_CASE("dual angle theta + eps d: sign convention against the 2x2 cl
     CHECK(close(angle->dual, T(d_true), dtol));
     CHECK(close(distance(l1, l2), T(std::fabs(d_true)), dtol));
     // Unit lines: L̂1·L̂2 = cos(θ + ε d) = cos θ − d sin θ ε (dual-quaternion dot product).
-    const line<T> u1 = unit_line(l1), u2 = unit_line(l2);
+    const line<T> u1 = normalize(l1), u2 = normalize(l2);
     const dual_number<T> cosine = dot(embed(u1), embed(u2));
     CHECK(close(cosine, cos(dual_number<T>{T(theta_true), T(d_true)}), T(64 * eps<T> * T(20) / sine)));  // ε part: −d sin θ, with d's conditioning 1/sin θ
     CHECK(close(reciprocal_product(u1, u2), T(-d_true * std::sin(theta_true)), 64 * eps<T> * T(20)));  // recip of the unit lines: products of size ≤ 20
@@ -654,7 +659,7 @@ TEMPLATE_TEST_CASE("line of two planes = vector part of Pi1 conj(Pi2), it lies o
   CHECK(parallel.direction == vec3<T>::zero());
   CHECK(parallel.moment == T(11) * p.normal);  // d1 N2 − d2 N1 = 6N + 5N
   CHECK(intersect(p, plane<T>{T(2) * p.normal, T(2) * p.offset}) == line<T>{vec3<T>::zero(), vec3<T>::zero()});
-  CHECK_FALSE(try_unit_line(parallel).has_value());
+  CHECK_FALSE(try_normalize(parallel).has_value());
 }
 
 TEMPLATE_TEST_CASE("line-plane meet (N.v) O + eps (N x m - d v)", "[geometry][intersect]", float, double) {

@@ -9,6 +9,10 @@
 //   returns a defined value (documented next to each function), never undefined behaviour.
 // * Failures that depend on data have a checked twin try_xxx() returning std::optional.
 // * No function throws; every header compiles with -fno-exceptions -fno-rtti.
+//
+// It also holds the one `detail` toolbox the other headers share: non_deduced_t, the
+// power-of-two rescaling of norms (power_of_two_scale, is_usable_scale, scaled_norm,
+// rescaled_unit), the range checks before squaring, is_finite, and the constants pi and ln2.
 #pragma once
 
 #include <cmath>
@@ -16,6 +20,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <optional>
 #include <type_traits>
 
 namespace dualq {
@@ -88,7 +93,8 @@ T power_of_two_scale(const T (&components)[N]) noexcept {
   T largest = T(0);
   for (const T c : components) {
     const T a = c < T(0) ? -c : c;
-    if (!(a <= largest)) largest = a;  // also propagates NaN
+    if (a != a) return a;  // NaN: no scale
+    if (a > largest) largest = a;
   }
   if (largest == T(0) || !(largest <= std::numeric_limits<T>::max())) return largest;
   int exponent = 0;
@@ -108,11 +114,29 @@ T scaled_norm(const T (&components)[N]) noexcept {
   }
   return scale * std::sqrt(sum);
 }
-/// True for a finite x (neither ±∞ nor NaN), usable in constant expressions.
-template <class T>
-constexpr bool is_finite_value(T x) noexcept {
+/// Whether a scale from power_of_two_scale can be divided by: positive and finite (false for
+/// 0, ∞ and NaN). The guard of every rescaled slow path (normalizations, inverses, logs).
+template <class T> constexpr bool is_usable_scale(T scale) noexcept { return scale > T(0) && scale <= std::numeric_limits<T>::max(); }
+/// x / |x| on exactly rescaled components, the slow path of every normalize: x′ = x/2ᵏ with
+/// 2ᵏ = power_of_two_scale(components) (exact), then x′/√(x′·x′) (now a normal number).
+/// Empty for x = 0 or a non-finite x. V is vec3<T> or quaternion<T> (dot found by ADL).
+template <class V, class T, std::size_t N>
+std::optional<V> rescaled_unit(const V& x, const T (&components)[N]) noexcept {
+  const T scale = power_of_two_scale(components);
+  if (!is_usable_scale(scale)) return std::nullopt;
+  const V unit_sized = x / scale;
+  return unit_sized / std::sqrt(dot(unit_sized, unit_sized));
+}
+/// True for a finite x (neither ±∞ nor NaN), usable in constant expressions. The overloads
+/// for vec3, quaternion and dual_quaternion (beside those types) test every component.
+template <class T, class = std::enable_if_t<std::is_floating_point<T>::value>>
+constexpr bool is_finite(T x) noexcept {
   return x >= -std::numeric_limits<T>::max() && x <= std::numeric_limits<T>::max();
 }
+/// The constants of the library, each written once in long double and rounded to T:
+/// π (Goldman's angles: a full turn is 2π) and ln 2 (the power-of-two argument reductions).
+template <class T> constexpr T pi = T(3.141592653589793238462643383279502884L);
+template <class T> constexpr T ln2 = T(0.693147180559945309417232121458176568L);
 /// eᵅ as a factor that never over- or underflows on its own: times(x, s) = eᵅ x 2ˢ is the
 /// direct product when s = 0 and eᵅ is a normal number, and otherwise 2^(k+j+s) (e^(α − k ln 2) x′)
 /// with k = round(α/ln 2) and x = 2ʲ x′ (frexp; scalbn is exact), so zero stays zero (never
@@ -125,14 +149,14 @@ struct exp_factor {
   T times(T x, int s = 0) const noexcept {
     if (s == 0 && value >= std::numeric_limits<T>::min() && value <= std::numeric_limits<T>::max()) return value * x;
     if (std::isnan(alpha) || x == T(0)) return std::isnan(alpha) ? alpha : x;
-    constexpr long double ln2 = 0.693147180559945309417232121458176568L;
+    constexpr long double log_two = ln2<long double>;
     // Beyond ±2 (e_max − e_min + digits) ln 2 every nonzero product is already ±∞ or 0.
-    constexpr long double bound = 2.0L * (std::numeric_limits<T>::max_exponent - std::numeric_limits<T>::min_exponent + std::numeric_limits<T>::digits) * ln2;
+    constexpr long double bound = 2.0L * (std::numeric_limits<T>::max_exponent - std::numeric_limits<T>::min_exponent + std::numeric_limits<T>::digits) * log_two;
     const long double a = std::fmax(-bound, std::fmin(bound, static_cast<long double>(alpha)));
-    const long double k = std::nearbyint(a / ln2);
+    const long double k = std::nearbyint(a / log_two);
     int j = 0;
     const T mantissa = std::frexp(x, &j);
-    return std::scalbn(static_cast<T>(std::exp(a - k * ln2)) * mantissa, static_cast<int>(k) + j + s);
+    return std::scalbn(static_cast<T>(std::exp(a - k * log_two)) * mantissa, static_cast<int>(k) + j + s);
   }
 };
 }  // namespace detail

@@ -62,7 +62,7 @@ template <class T>
 constexpr std::optional<dual_number<T>> try_inverse(const dual_number<T>& a) noexcept {
   if (a.real == T(0)) return std::nullopt;
   const dual_number<T> r{T(1) / a.real, -(a.dual / a.real) / a.real};  // never forms a², which may underflow
-  if (!detail::is_finite_value(r.real) || !detail::is_finite_value(r.dual)) return std::nullopt;
+  if (!detail::is_finite(r.real) || !detail::is_finite(r.dual)) return std::nullopt;
   return r;
 }
 /// 1/(a + bε) = 1/a − (b/a²) ε. Precondition: a ≠ 0 (asserted; yields {0, 0} if the handler returns).

@@ -50,8 +50,8 @@ struct dual_quaternion {
   /// Precondition: axis.direction ≠ 0, the axis finite and its unit moment representable
   /// (asserted; yields the identity if the handler returns).
   static dual_quaternion screw(T angle, T distance, const line<T>& axis) noexcept {
-    // The unit axis line (try_unit_line, rescaled: exact for subnormal and huge directions).
-    const auto unit = try_unit_line(axis);
+    // The unit axis line (try_normalize, rescaled: exact for subnormal and huge directions).
+    const auto unit = try_normalize(axis);
     DUALQ_ASSERT(unit.has_value(), "dual_quaternion::screw/rotation: axis line has zero direction");
     if (!unit) return identity();
     const vec3<T> u = unit->direction;
@@ -76,8 +76,6 @@ struct dual_quaternion {
 
 using dual_quaternionf = dual_quaternion<float>;
 using dual_quaterniond = dual_quaternion<double>;
-using dualqf = dual_quaternion<float>;
-using dualqd = dual_quaternion<double>;
 
 // ---- algebra (Goldman §1.1, 1.2) ---------------------------------------------------------------
 template <class T> constexpr dual_quaternion<T> operator+(const dual_quaternion<T>& a, const dual_quaternion<T>& b) noexcept { return {a.real + b.real, a.dual + b.dual}; }
@@ -146,7 +144,6 @@ T real_part_scale(const dual_quaternion<T>& q) noexcept {
   const T components[4] = {q.real.w, q.real.x, q.real.y, q.real.z};
   return power_of_two_scale(components);
 }
-template <class T> bool is_usable_scale(T scale) noexcept { return scale > T(0) && scale <= std::numeric_limits<T>::max(); }
 /// Whether the direct formulas of the norm, inverse and renormalization are exact to rounding
 /// for q with n2 = |q0|², d2 = |q1|²: both in the comfortable range (is_comfortable_square),
 /// or q1 = 0 exactly (pure rotations; an underflowed d2 = 0 of a tiny q1 ≠ 0 does not count).

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <utility>
 
 #include "vec3.hpp"
 
@@ -76,29 +77,61 @@ template <class T> constexpr bool operator!=(const plane<T>& a, const plane<T>& 
 template <class T> constexpr bool operator==(const line<T>& a, const line<T>& b) noexcept { return a.direction == b.direction && a.moment == b.moment; }
 template <class T> constexpr bool operator!=(const line<T>& a, const line<T>& b) noexcept { return !(a == b); }
 
-// ---- unit lines (Goldman, §1.3.3) --------------------------------------------------------
-/// The unit line L/|v| = (v/|v|, m/|v|), with L̂² = −1, or empty when v = 0 (a line at
-/// infinity cannot be normalized) or |v| is not finite.                          (Goldman §1.3.3)
-template <class T>
-std::optional<line<T>> try_unit_line(const line<T>& l) noexcept {
-  // Divide by an exact power of two near |v| first, so that a subnormal or huge direction
-  // still gives |v̂| = 1 to rounding; empty also when the moment m/|v| is not representable.
-  const T components[3] = {l.direction.x, l.direction.y, l.direction.z};
-  const T scale = detail::power_of_two_scale(components);
-  if (!(scale > T(0)) || !(scale <= std::numeric_limits<T>::max())) return std::nullopt;
-  const vec3<T> v = l.direction / scale, m = l.moment / scale;
-  const T n = length(v);
-  const line<T> result{v / n, m / n};
-  if (!std::isfinite(result.moment.x) || !std::isfinite(result.moment.y) || !std::isfinite(result.moment.z))
-    return std::nullopt;
-  return result;
+// ---- unit lines and planes (Goldman §1.3.2, 1.3.3) ------------------------------------------
+
+namespace detail {
+/// (v/|v|, c/|v|), the division shared by unit lines (c = m) and unit planes (c = d), in two
+/// exact steps: v and c divided by the power of two 2ᵏ ≤ max|vᵢ| < 2ᵏ⁺¹ first, so that a
+/// subnormal or huge v still gives |v̂| = 1 to rounding, then by |v/2ᵏ|. Empty when v = 0, v
+/// is not finite, or c/|v| is not finite (not representable, or c not finite).
+template <class T, class C>
+std::optional<std::pair<vec3<T>, C>> divided_by_length(const vec3<T>& v, const C& c) noexcept {
+  const T components[3] = {v.x, v.y, v.z};
+  const T scale = power_of_two_scale(components);
+  if (!is_usable_scale(scale)) return std::nullopt;
+  const vec3<T> unit_sized = v / scale;
+  const T n = length(unit_sized);
+  const C companion = (c / scale) / n;
+  if (!is_finite(companion)) return std::nullopt;
+  return std::pair<vec3<T>, C>{unit_sized / n, companion};
 }
-/// The unit line L/|v| = (v/|v|, m/|v|): same line, |v| = 1, L̂² = −1.         (Goldman §1.3.3)
-/// Precondition: v ≠ 0 (asserted; yields the line unchanged if the handler returns).
+}  // namespace detail
+
+/// The unit line L/|v| = (v/|v|, m/|v|), the same line with |v| = 1 and L̂² = −1, or empty
+/// when v = 0 (a line at infinity cannot be normalized), the line is not finite, or m/|v| is
+/// not representable. Exact to rounding for subnormal and huge directions. (Goldman §1.3.3)
 template <class T>
-line<T> unit_line(const line<T>& l) noexcept {
-  const auto result = try_unit_line(l);
-  DUALQ_ASSERT(result.has_value(), "unit_line: line at infinity (v = 0) cannot be normalized");
+std::optional<line<T>> try_normalize(const line<T>& l) noexcept {
+  const auto divided = detail::divided_by_length(l.direction, l.moment);
+  if (!divided) return std::nullopt;
+  return line<T>{divided->first, divided->second};
+}
+/// The unit line L/|v| (see try_normalize). Precondition: v ≠ 0 and a finite line
+/// (asserted; yields the line unchanged if the handler returns).                (Goldman §1.3.3)
+template <class T>
+line<T> normalize(const line<T>& l) noexcept {
+  const auto result = try_normalize(l);
+  DUALQ_ASSERT(result.has_value(), "normalize(line): line at infinity (v = 0) cannot be normalized");
   return result ? *result : l;
+}
+
+/// The plane with a unit normal, (N; d)/|N| — the same plane, oriented the same way, so that
+/// (N·p + d) is the signed distance (Goldman §1.3.2) and reflections may use it (Goldman §1.4.6:
+/// "normalize Π first"). Rescaled by a power of two first, so a subnormal or huge normal
+/// still gives |N̂| = 1 to rounding. Empty when N = 0 (e.g. the plane at infinity εO), when
+/// an input is not finite, or when d/|N| is not representable.
+template <class T>
+std::optional<plane<T>> try_normalize(const plane<T>& p) noexcept {
+  const auto divided = detail::divided_by_length(p.normal, p.offset);
+  if (!divided) return std::nullopt;
+  return plane<T>{divided->first, divided->second};
+}
+/// The plane with a unit normal (see try_normalize). Precondition: N ≠ 0 and finite input
+/// (asserted; yields the plane unchanged if the handler returns).
+template <class T>
+plane<T> normalize(const plane<T>& p) noexcept {
+  const auto result = try_normalize(p);
+  DUALQ_ASSERT(result.has_value(), "normalize(plane): zero or non-finite normal");
+  return result ? *result : p;
 }
 }  // namespace dualq

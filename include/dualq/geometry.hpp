@@ -69,13 +69,6 @@ template <class T> constexpr point<T> dual_of(const plane<T>& p) noexcept { retu
 /// at infinity and back.                                                          (Goldman §1.3.4)
 template <class T> constexpr line<T> dual_of(const line<T>& l) noexcept { return {l.moment, l.direction}; }
 
-namespace detail {
-/// The type T in a non-deduced context, so that `on(point_f, plane_f, 1e-3)` compiles.
-template <class T> struct geometry_scalar { using type = T; };
-template <class T> using geometry_scalar_t = typename geometry_scalar<T>::type;
-template <class T> bool geometry_finite(const vec3<T>& v) noexcept { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-}  // namespace detail
-
 // ---- points (Goldman §1.3.1) -------------------------------------------------------------------
 /// The mass m of the mass-point m O + ε p: 0 for a point at infinity (a vector). (Goldman §1.3.1)
 template <class T> constexpr T mass(const point<T>& x) noexcept { return x.mass; }
@@ -83,10 +76,10 @@ template <class T> constexpr T mass(const point<T>& x) noexcept { return x.mass;
 /// The affine position p/m of the mass-point (p; m), or empty when |m| ≤ tolerance (default 0:
 /// empty exactly for points at infinity) or when p/m is not finite (overflow).   (Goldman §1.3.1)
 template <class T>
-std::optional<vec3<T>> try_affine(const point<T>& x, detail::geometry_scalar_t<T> tolerance = T(0)) noexcept {
+std::optional<vec3<T>> try_affine(const point<T>& x, detail::non_deduced_t<T> tolerance = T(0)) noexcept {
   if (!(std::fabs(x.mass) > tolerance)) return std::nullopt;
   const vec3<T> position = x.weighted_position / x.mass;
-  if (!detail::geometry_finite(position)) return std::nullopt;
+  if (!detail::is_finite(position)) return std::nullopt;
   return position;
 }
 /// The affine position p/m of the mass-point (p; m). The only place a point is divided by its
@@ -128,7 +121,7 @@ T distance(const point<T>& a, const point<T>& b) noexcept {
 ///                                      within the angle tolerance; every point at infinity
 ///                                      lies on the plane at infinity N = 0).
 template <class T>
-bool on(const point<T>& x, const plane<T>& p, detail::geometry_scalar_t<T> tolerance = default_tolerance<T>) noexcept {
+bool on(const point<T>& x, const plane<T>& p, detail::non_deduced_t<T> tolerance = default_tolerance<T>) noexcept {
   const T residual = std::fabs(dot(p.normal, x.weighted_position) + p.offset * x.mass);
   const T scale = x.mass != T(0) ? std::fabs(x.mass) : length(x.weighted_position);
   return residual <= tolerance * length(p.normal) * scale;
@@ -206,7 +199,7 @@ constexpr plane<T> join(const point<T>& a, const point<T>& b, const point<T>& c)
 /// cancel in them (the sine of the angle at the points, for equal masses).        (Goldman §1.3.2)
 template <class T>
 std::optional<plane<T>> try_join(const point<T>& a, const point<T>& b, const point<T>& c,
-                                 detail::geometry_scalar_t<T> tolerance = default_tolerance<T>) noexcept {
+                                 detail::non_deduced_t<T> tolerance = default_tolerance<T>) noexcept {
   const plane<T> result = detail::plane_through_points(a, b, c);
   const vec3<T>& p = a.weighted_position;
   const vec3<T>& q = b.weighted_position;
@@ -244,7 +237,7 @@ template <class T> constexpr plane<T> join(const point<T>& x, const line<T>& l) 
 /// line: N and d vanish within `tolerance` times the size of their terms.         (Goldman §1.3.2)
 template <class T>
 std::optional<plane<T>> try_join(const line<T>& l, const point<T>& x,
-                                 detail::geometry_scalar_t<T> tolerance = default_tolerance<T>) noexcept {
+                                 detail::non_deduced_t<T> tolerance = default_tolerance<T>) noexcept {
   const plane<T> result = detail::plane_through_line_point(l, x);
   const T p = length(x.weighted_position);
   const T m = length(l.moment);
@@ -256,7 +249,7 @@ std::optional<plane<T>> try_join(const line<T>& l, const point<T>& x,
 /// The same as try_join(l, x), arguments in the other order.
 template <class T>
 std::optional<plane<T>> try_join(const point<T>& x, const line<T>& l,
-                                 detail::geometry_scalar_t<T> tolerance = default_tolerance<T>) noexcept {
+                                 detail::non_deduced_t<T> tolerance = default_tolerance<T>) noexcept {
   return try_join(l, x, tolerance);
 }
 
@@ -278,7 +271,7 @@ constexpr line<T> join(const point<T>& a, const point<T>& b) noexcept {
 /// within `tolerance` times the size of their terms.                             (Goldman §1.3.3)
 template <class T>
 std::optional<line<T>> try_join(const point<T>& a, const point<T>& b,
-                                detail::geometry_scalar_t<T> tolerance = default_tolerance<T>) noexcept {
+                                detail::non_deduced_t<T> tolerance = default_tolerance<T>) noexcept {
   const line<T> result = detail::line_through_points(a, b);
   const T p = length(a.weighted_position);
   const T q = length(b.weighted_position);
@@ -294,7 +287,7 @@ std::optional<line<T>> try_join(const point<T>& a, const point<T>& b,
 /// and otherwise, relative (angular) for elements at infinity,
 ///   |p × v − w m| ≤ tolerance·(|p||v| + |w||m|)  and  |p·m| ≤ tolerance·|p||m|.
 template <class T>
-bool on(const point<T>& x, const line<T>& l, detail::geometry_scalar_t<T> tolerance = default_tolerance<T>) noexcept {
+bool on(const point<T>& x, const line<T>& l, detail::non_deduced_t<T> tolerance = default_tolerance<T>) noexcept {
   const vec3<T> residual = cross(x.weighted_position, l.direction) - x.mass * l.moment;
   const T v = length(l.direction);
   if (x.mass != T(0) && v > T(0)) return length(residual) <= tolerance * std::fabs(x.mass) * v;
@@ -311,7 +304,7 @@ bool on(const point<T>& x, const line<T>& l, detail::geometry_scalar_t<T> tolera
 /// and otherwise (a line or plane at infinity), relative:
 ///   |N·v| ≤ tolerance·|N||v|  and  |N × m − d v| ≤ tolerance·(|N||m| + |d||v|).
 template <class T>
-bool on(const line<T>& l, const plane<T>& p, detail::geometry_scalar_t<T> tolerance = default_tolerance<T>) noexcept {
+bool on(const line<T>& l, const plane<T>& p, detail::non_deduced_t<T> tolerance = default_tolerance<T>) noexcept {
   const T n = length(p.normal);
   const T v = length(l.direction);
   if (!(std::fabs(dot(p.normal, l.direction)) <= tolerance * n * v)) return false;
@@ -324,11 +317,11 @@ bool on(const line<T>& l, const plane<T>& p, detail::geometry_scalar_t<T> tolera
 /// Distance from the mass-point (p; w) to the line (v, m):  |p × v − w m|/(|w||v|), i.e.
 /// |p × v − m|/|v| for a unit mass, or empty when v = 0 (a line at infinity) or w = 0 (a point
 /// at infinity).                                                                 (Goldman §1.3.3)
-/// Computed on the unit line (v̂, m̂) = (v, m)/|v| (try_unit_line, rescaled), so a subnormal
+/// Computed on the unit line (v̂, m̂) = (v, m)/|v| (try_normalize, rescaled), so a subnormal
 /// or huge direction loses nothing: |p × v̂ − w m̂|/|w|.
 template <class T>
 std::optional<T> try_distance(const point<T>& x, const line<T>& l) noexcept {
-  const auto unit = try_unit_line(l);
+  const auto unit = try_normalize(l);
   if (!unit || x.mass == T(0)) return std::nullopt;
   const T result = length(cross(x.weighted_position, unit->direction) - x.mass * unit->moment) / std::fabs(x.mass);
   if (!std::isfinite(result)) return std::nullopt;
@@ -349,13 +342,13 @@ template <class T> T distance(const line<T>& l, const point<T>& x) noexcept { re
 
 /// The point of the line (v, m) nearest the origin, v × m/|v|² (unit mass), or empty when
 /// v = 0 (a line at infinity) or the point is not representable. Computed on the unit line
-/// (try_unit_line, rescaled) as v̂ × m̂, so |v|² never under- or overflows.         (Goldman §1.3.3)
+/// (try_normalize, rescaled) as v̂ × m̂, so |v|² never under- or overflows.         (Goldman §1.3.3)
 template <class T>
 std::optional<point<T>> try_closest_point_to_origin(const line<T>& l) noexcept {
-  const auto unit = try_unit_line(l);
+  const auto unit = try_normalize(l);
   if (!unit) return std::nullopt;
   const vec3<T> position = cross(unit->direction, unit->moment);
-  if (!detail::geometry_finite(position)) return std::nullopt;
+  if (!detail::is_finite(position)) return std::nullopt;
   return point<T>::at(position);
 }
 /// The point of the line (v, m) nearest the origin, v × m/|v|², with mass 1.   (Goldman §1.3.3)
@@ -368,35 +361,6 @@ point<T> closest_point_to_origin(const line<T>& l) noexcept {
   return result ? *result : point<T>{cross(l.direction, l.moment), length_squared(l.direction)};
 }
 
-/// The plane with a unit normal, (N; d)/|N| — the same plane, oriented the same way, so that
-/// (N·p + d) is the signed distance (Goldman §1.3.2) and reflections may use it (Goldman §1.4.6:
-/// "normalize Π first"). Rescaled by a power of two first, so a subnormal or huge normal
-/// still gives |N̂| = 1 to rounding. Empty when N = 0 (e.g. the plane at infinity εO), when
-/// an input is not finite, or when d/|N| is not representable.
-template <class T>
-std::optional<plane<T>> try_normalize(const plane<T>& p) noexcept {
-  const T components[3] = {p.normal.x, p.normal.y, p.normal.z};
-  const T scale = detail::power_of_two_scale(components);
-  if (!(scale > T(0)) || !(scale <= std::numeric_limits<T>::max()) || !std::isfinite(p.offset)) return std::nullopt;
-  const vec3<T> n = p.normal / scale;
-  const T length_of_n = length(n);
-  const plane<T> result{n / length_of_n, (p.offset / scale) / length_of_n};
-  if (!std::isfinite(result.offset)) return std::nullopt;
-  return result;
-}
-/// The plane with a unit normal (see try_normalize). Precondition: N ≠ 0 and finite input
-/// (asserted; yields the plane unchanged if the handler returns).
-template <class T>
-plane<T> normalize(const plane<T>& p) noexcept {
-  const auto result = try_normalize(p);
-  DUALQ_ASSERT(result.has_value(), "normalize(plane): zero or non-finite normal");
-  return result ? *result : p;
-}
-
-/// The unit line L/|v|, the same as unit_line(l) (the library-wide name).
-template <class T> std::optional<line<T>> try_normalize(const line<T>& l) noexcept { return try_unit_line(l); }
-/// The unit line L/|v|, the same as unit_line(l). Precondition: v ≠ 0 (asserted).
-template <class T> line<T> normalize(const line<T>& l) noexcept { return unit_line(l); }
 
 /// The reciprocal product v1·m2 + v2·m1 of two lines: the ε part of L1·L2 (Goldman §1.2.3). It
 /// vanishes exactly when the lines are coplanar (meet or are parallel).          (Goldman §1.3.3)
@@ -427,12 +391,12 @@ T geometry_parallel_line_distance(const line<T>& a, const line<T>& b) noexcept {
 ///       n = v1 × v2/|v1 × v2| (the foot on L2 minus the foot on L1, dotted with n).
 /// (Goldman §1.3.3; near-parallel lines are cut off at the tolerance because d is ill-conditioned
 /// there: its relative error is ε/sin θ.)
-/// Computed on the unit lines (try_unit_line, rescaled), so tiny or huge directions lose
+/// Computed on the unit lines (try_normalize, rescaled), so tiny or huge directions lose
 /// nothing: θ = atan2(|v̂1 × v̂2|, v̂1·v̂2), d = −(v̂1·m̂2 + v̂2·m̂1)/|v̂1 × v̂2|.
 template <class T>
 std::optional<dual_number<T>> try_dual_angle(const line<T>& a, const line<T>& b,
-                                             detail::geometry_scalar_t<T> tolerance = default_tolerance<T>) noexcept {
-  const auto ua = try_unit_line(a), ub = try_unit_line(b);
+                                             detail::non_deduced_t<T> tolerance = default_tolerance<T>) noexcept {
+  const auto ua = try_normalize(a), ub = try_normalize(b);
   if (!ua || !ub) return std::nullopt;
   const T sine = length(cross(ua->direction, ub->direction));
   if (!(sine > tolerance)) return std::nullopt;
@@ -461,11 +425,11 @@ dual_number<T> dual_angle(const line<T>& a, const line<T>& b) noexcept {
 ///   |c2 × v1 − m1|/|v1|, c2 = v2 × m2/|v2|²               for parallel lines,
 /// the parallel branch taken when |v1 × v2| ≤ default_tolerance·|v1||v2| (the same cut as
 /// dual_angle; there both formulas agree to O(√ε·size)). Computed on the unit lines
-/// (try_unit_line, rescaled), so tiny or huge directions lose nothing; empty also when a
+/// (try_normalize, rescaled), so tiny or huge directions lose nothing; empty also when a
 /// unit line or the distance is not representable.                               (Goldman §1.3.3)
 template <class T>
 std::optional<T> try_distance(const line<T>& a, const line<T>& b) noexcept {
-  const auto ua = try_unit_line(a), ub = try_unit_line(b);
+  const auto ua = try_normalize(a), ub = try_normalize(b);
   if (!ua || !ub) return std::nullopt;
   const T result = detail::geometry_directions_parallel(ua->direction, ub->direction, default_tolerance<T>)
                        ? detail::geometry_parallel_line_distance(*ua, *ub)

@@ -35,14 +35,6 @@ namespace dualq {
 
 namespace detail {
 
-/// Keeps a parameter out of template argument deduction, so pow(qf, 0.5) picks T = float.
-template <class T>
-struct interpolation_parameter {
-  using type = T;
-};
-template <class T>
-using interpolation_parameter_t = typename interpolation_parameter<T>::type;
-
 /// log of a q̂ taken as unit (not checked): (θ/2) u + ε ((d/2) u + (θ/2) m), Goldman §1.6.2.
 /// Empty for the rotation by 2π, q0 = −O (|vec q0| ≤ ε with scal q0 < 0).
 ///
@@ -170,7 +162,7 @@ std::optional<dual_quaternion<T>> try_log(const dual_quaternion<T>& q) noexcept 
   if (!normalized) return std::nullopt;
   auto result = detail::log_of_unit(*normalized);
   if (!result) return std::nullopt;
-  const T log2 = T(0.693147180559945309417232121458176568L);
+  const T log2 = detail::ln2<T>;
   result->real.w += T(0.5) * std::log(n2) + T(shift) * log2;  // log|q0|
   result->dual.w += dot(scaled.real, scaled.dual) / n2;        // (q0·q1)/|q0|²
   for (const T x : {result->real.x, result->real.y, result->real.z, result->real.w,
@@ -198,7 +190,7 @@ dual_quaternion<T> log(const dual_quaternion<T>& q) noexcept {
 /// is not representable (|q0|ᵗ beyond the range of T, or t not finite).
 template <class T>
 std::optional<dual_quaternion<T>> try_pow(const dual_quaternion<T>& q,
-                                          detail::interpolation_parameter_t<T> t) noexcept {
+                                          detail::non_deduced_t<T> t) noexcept {
   const auto l = try_log(q);
   if (!l) return std::nullopt;
   const dual_quaternion<T> result = exp(t * *l);
@@ -209,7 +201,7 @@ std::optional<dual_quaternion<T>> try_pow(const dual_quaternion<T>& q,
 /// q̂ᵗ = exp(t log q̂) (see try_pow). Precondition: as log (asserted; yields the identity if
 /// the handler returns).
 template <class T>
-dual_quaternion<T> pow(const dual_quaternion<T>& q, detail::interpolation_parameter_t<T> t) noexcept {
+dual_quaternion<T> pow(const dual_quaternion<T>& q, detail::non_deduced_t<T> t) noexcept {
   const auto result = try_pow(q, t);
   DUALQ_ASSERT(result.has_value(), "pow(dual_quaternion): real part is zero, or a turn by 2 pi (negate first)");
   return result ? *result : dual_quaternion<T>::identity();
@@ -290,7 +282,7 @@ dual_quaternion<T> sclerp_of_unit(const dual_quaternion<T>& a, const dual_quater
 /// interpolated, and a is returned when a real part is zero).
 template <class T>
 dual_quaternion<T> sclerp(const dual_quaternion<T>& a, const dual_quaternion<T>& b,
-                          detail::interpolation_parameter_t<T> t) noexcept {
+                          detail::non_deduced_t<T> t) noexcept {
   const bool unit = is_unit(a) && is_unit(b);
   DUALQ_ASSERT(unit, "sclerp: the end points are not unit dual quaternions");
   if (unit) return detail::sclerp_of_unit(a, b, t);
@@ -390,7 +382,7 @@ dual_quaternion<T> blend(const DualQuaternions& dqs, const Weights& weights) noe
 template <class T>
 std::optional<dual_quaternion<T>> try_blend(
     std::initializer_list<dual_quaternion<T>> dqs,
-    std::initializer_list<detail::interpolation_parameter_t<T>> weights) noexcept {
+    std::initializer_list<detail::non_deduced_t<T>> weights) noexcept {
   if (dqs.size() != weights.size()) return std::nullopt;
   return try_blend(dqs.begin(), weights.begin(), dqs.size());
 }
@@ -398,7 +390,7 @@ std::optional<dual_quaternion<T>> try_blend(
 /// (asserted; if the handler returns, the shorter length is used).
 template <class T>
 dual_quaternion<T> blend(std::initializer_list<dual_quaternion<T>> dqs,
-                         std::initializer_list<detail::interpolation_parameter_t<T>> weights) noexcept {
+                         std::initializer_list<detail::non_deduced_t<T>> weights) noexcept {
   DUALQ_ASSERT(dqs.size() == weights.size(), "blend: as many weights as dual quaternions are needed");
   const std::size_t count = dqs.size() < weights.size() ? dqs.size() : weights.size();
   return blend(dqs.begin(), weights.begin(), count);

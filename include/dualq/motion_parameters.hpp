@@ -40,8 +40,7 @@ template <class T>
 quaternion<T> unit_sized_rotation(const quaternion<T>& q0) noexcept {
   const T components[4] = {q0.w, q0.x, q0.y, q0.z};
   const T scale = power_of_two_scale(components);
-  if (!(scale > T(0)) || !(scale <= std::numeric_limits<T>::max())) return q0;
-  return q0 / scale;
+  return is_usable_scale(scale) ? q0 / scale : q0;
 }
 /// Whether x is negative, or zero with the first nonzero of `rest` negative: the tie-break
 /// of canonical_sign. NaN counts as neither (comparisons are false).

@@ -93,9 +93,6 @@ bool perspective_height_is_degenerate(T height, T eye_size, T offset, T min_heig
          !std::isfinite(T(1) / height);
 }
 
-template <class T>
-constexpr T perspective_half_pi = T(1.5707963267948966192313216916397514L);
-
 }  // namespace detail
 
 /// A perspective projection or a pseudo-perspective from an eye E onto a plane S
@@ -206,8 +203,8 @@ class perspective {
   constexpr std::optional<point<T>> try_apply(const point<T>& x) const noexcept {
     if (image_is_zero(x)) return std::nullopt;
     const point<T> result = image(x);
-    if (!detail::is_finite_value(result.weighted_position.x) || !detail::is_finite_value(result.weighted_position.y) ||
-        !detail::is_finite_value(result.weighted_position.z) || !detail::is_finite_value(result.mass))
+    if (!detail::is_finite(result.weighted_position.x) || !detail::is_finite(result.weighted_position.y) ||
+        !detail::is_finite(result.weighted_position.z) || !detail::is_finite(result.mass))
       return std::nullopt;
     return result;
   }
@@ -260,7 +257,7 @@ class perspective {
     const vec3<T> normal = unit_screen->normal;
     const T offset = unit_screen->offset;
     const T height = dot(normal, eye) + offset;
-    if (detail::perspective_height_is_degenerate(height, abs_max(eye), offset, min_height)) return std::nullopt;
+    if (detail::perspective_height_is_degenerate(height, max_abs(eye), offset, min_height)) return std::nullopt;
     return perspective(k, eye, normal, offset, height);
   }
 
@@ -288,15 +285,11 @@ class perspective {
     if (kind_ == kind::pseudo)
       return x.mass == T(0) && x.weighted_position == vec3<T>::zero();
     const vec3<T> r = x.weighted_position - x.mass * eye_;
-    const T scale = abs_max(x.weighted_position) + abs_of(x.mass) * abs_max(eye_);
-    return abs_max(r) <= T(8) * epsilon<T> * scale;
+    const T scale = max_abs(x.weighted_position) + abs_of(x.mass) * max_abs(eye_);
+    return max_abs(r) <= T(8) * epsilon<T> * scale;
   }
 
   static constexpr T abs_of(T v) noexcept { return v < T(0) ? -v : v; }
-  static constexpr T abs_max(const vec3<T>& v) noexcept {
-    const T a = abs_of(v.x), b = abs_of(v.y), c = abs_of(v.z);
-    return a > b ? (a > c ? a : c) : (b > c ? b : c);
-  }
   static constexpr void store_column(mat4<T>& m, std::size_t j, const point<T>& p) noexcept {
     m(0, j) = p.weighted_position.x;
     m(1, j) = p.weighted_position.y;
@@ -359,7 +352,7 @@ class quaternion_perspective {
   /// (θ = denorm_min has csc θ = ∞).
   static std::optional<quaternion_perspective> try_canonical(T angle, const vec3<T>& normal) noexcept {
     const std::optional<vec3<T>> n = try_normalize(normal);
-    if (!n || !(angle > T(0)) || !(angle < T(2) * detail::perspective_half_pi<T>) || std::sin(angle) <= T(0))
+    if (!n || !(angle > T(0)) || !(angle < detail::pi<T>) || std::sin(angle) <= T(0))
       return std::nullopt;
     const T cot = std::cos(angle) / std::sin(angle), csc = T(1) / std::sin(angle);
     if (!std::isfinite(cot) || !std::isfinite(csc)) return std::nullopt;
@@ -369,16 +362,16 @@ class quaternion_perspective {
   static quaternion_perspective canonical(T angle, const vec3<T>& normal) noexcept {
     auto made = try_canonical(angle, normal);
     DUALQ_ASSERT(made.has_value(), "quaternion_perspective::canonical: need angle in (0, pi) and a nonzero normal");
-    return made ? *made : *try_canonical(detail::perspective_half_pi<T>, vec3<T>::unit_z());
+    return made ? *made : *try_canonical(detail::pi<T> / T(2), vec3<T>::unit_z());
   }
 
   /// The perspective from `eye` onto `screen` in general position through the similarity σ
   /// (Goldman §1.7.1), with the rotation angle θ ∈ (0, π) (default π/2: E ↦ O, S ↦ N·x = −1).
   /// Empty when perspective<T>::try_projection(eye, screen) is, or θ ∉ (0, π).
   static std::optional<quaternion_perspective> try_general(const vec3<T>& eye, const plane<T>& screen,
-                                                           T angle = detail::perspective_half_pi<T>) noexcept {
+                                                           T angle = detail::pi<T> / T(2)) noexcept {
     const auto dq_form = perspective<T>::try_projection(eye, screen);
-    if (!dq_form || !(angle > T(0)) || !(angle < T(2) * detail::perspective_half_pi<T>) || std::sin(angle) <= T(0))
+    if (!dq_form || !(angle > T(0)) || !(angle < detail::pi<T>) || std::sin(angle) <= T(0))
       return std::nullopt;
     const T h = dq_form->height();
     const vec3<T> n = h > T(0) ? dq_form->screen().normal : -dq_form->screen().normal;  // h > 0
@@ -387,10 +380,10 @@ class quaternion_perspective {
   /// try_general; precondition as try_general (asserted; falls back to the canonical θ = π/2,
   /// N = e_z placement).
   static quaternion_perspective general(const vec3<T>& eye, const plane<T>& screen,
-                                        T angle = detail::perspective_half_pi<T>) noexcept {
+                                        T angle = detail::pi<T> / T(2)) noexcept {
     auto made = try_general(eye, screen, angle);
     DUALQ_ASSERT(made.has_value(), "quaternion_perspective::general: eye on the screen, zero normal, or angle not in (0, pi)");
-    return made ? *made : *try_canonical(detail::perspective_half_pi<T>, vec3<T>::unit_z());
+    return made ? *made : *try_canonical(detail::pi<T> / T(2), vec3<T>::unit_z());
   }
 
   constexpr T angle() const noexcept { return angle_; }

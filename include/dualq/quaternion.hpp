@@ -95,14 +95,14 @@ T norm(const quaternion<T>& q) noexcept {
 
 namespace detail {
 /// Whether every component of q is finite.
-template <class T> bool is_finite(const quaternion<T>& q) noexcept { return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z); }
+template <class T> constexpr bool is_finite(const quaternion<T>& q) noexcept { return is_finite(q.w) && is_finite(q.vector()); }
 /// q*/|q|² through q = s q′ with s an exact power of two: q⁻¹ = q′*/(s |q′|²). Empty for
 /// q = 0, a non-finite q, or an inverse that is not representable.
 template <class T>
 std::optional<quaternion<T>> rescaled_inverse(const quaternion<T>& q) noexcept {
   const T components[4] = {q.w, q.x, q.y, q.z};
   const T scale = power_of_two_scale(components);
-  if (!(scale > T(0)) || !(scale <= std::numeric_limits<T>::max())) return std::nullopt;
+  if (!is_usable_scale(scale)) return std::nullopt;
   const quaternion<T> unit_sized = q / scale;
   const quaternion<T> result = conjugate(unit_sized) / (scale * dot(unit_sized, unit_sized));
   if (!is_finite(result)) return std::nullopt;
@@ -135,10 +135,7 @@ std::optional<quaternion<T>> try_normalize(const quaternion<T>& q) noexcept {
   const T n2 = dot(q, q);
   if (detail::is_normal_square(n2)) return q / std::sqrt(n2);
   const T components[4] = {q.w, q.x, q.y, q.z};
-  const T scale = detail::power_of_two_scale(components);
-  if (!(scale > T(0)) || !(scale <= std::numeric_limits<T>::max())) return std::nullopt;
-  const quaternion<T> unit_sized = q / scale;
-  return unit_sized / std::sqrt(dot(unit_sized, unit_sized));
+  return detail::rescaled_unit(q, components);
 }
 /// q/|q|. Precondition: q ≠ 0 and finite (asserted; yields q if the handler returns).
 template <class T>

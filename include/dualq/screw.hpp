@@ -57,7 +57,7 @@ constexpr T pure_translation_threshold = epsilon<T>;
 /// The extraction of Goldman §1.4.3 for a q̂ that is unit (not checked here).
 template <class T>
 screw_parameters<T> screw_of_unit(const dual_quaternion<T>& q) noexcept {
-  const T full_turn = T(6.283185307179586476925286766559005768L);
+  const T full_turn = T(2) * detail::pi<T>;
   const T s = q.real.w;
   const vec3<T> w = q.real.vector();
   const T w_length = length(w);
@@ -135,14 +135,11 @@ dual_number<T> screw_dual_angle(const dual_quaternion<T>& q) noexcept {
 /// identity).
 template <class T>
 dual_quaternion<T> from_screw(const dual_number<T>& dual_angle, const line<T>& axis) noexcept {
-  // |v| through the largest component first, so that tiny or huge directions (whose |v|²
-  // would under- or overflow) still normalize exactly.
-  const T largest = max_abs(axis.direction);
-  DUALQ_ASSERT(largest > T(0), "from_screw: axis line has zero direction");
-  if (!(largest > T(0))) return dual_quaternion<T>::identity();
-  const vec3<T> v = axis.direction / largest, m = axis.moment / largest;
-  const T n = length(v);
-  const dual_quaternion<T> unit_axis{quaternion<T>::pure(v / n), quaternion<T>::pure(m / n)};
+  // The unit axis (try_normalize rescales first: exact for tiny or huge directions).
+  const std::optional<line<T>> unit = try_normalize(axis);
+  DUALQ_ASSERT(unit.has_value(), "from_screw: axis line has zero direction");
+  if (!unit) return dual_quaternion<T>::identity();
+  const dual_quaternion<T> unit_axis{quaternion<T>::pure(unit->direction), quaternion<T>::pure(unit->moment)};
   const dual_number<T> half = dual_angle * T(0.5);
   const dual_number<T> c = cos(half);
   const dual_quaternion<T> scalar_part{{c.real, T(0), T(0), T(0)}, {c.dual, T(0), T(0), T(0)}};

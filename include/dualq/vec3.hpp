@@ -76,10 +76,7 @@ std::optional<vec3<T>> try_normalize(const vec3<T>& a) noexcept {
   const T n2 = dot(a, a);
   if (detail::is_normal_square(n2)) return a / std::sqrt(n2);
   const T components[3] = {a.x, a.y, a.z};
-  const T scale = detail::power_of_two_scale(components);
-  if (!(scale > T(0)) || !(scale <= std::numeric_limits<T>::max())) return std::nullopt;
-  const vec3<T> unit_sized = a / scale;
-  return unit_sized / std::sqrt(dot(unit_sized, unit_sized));
+  return detail::rescaled_unit(a, components);
 }
 
 /// a / |a|. Precondition: a ≠ 0 and finite (asserted; if the handler returns, yields a).
@@ -90,7 +87,18 @@ vec3<T> normalize(const vec3<T>& a) noexcept {
   return result ? *result : a;
 }
 
-/// Largest absolute component, the ∞-norm: used by tolerances that scale with the input.
-template <class T> T max_abs(const vec3<T>& a) noexcept { return std::fmax(std::fabs(a.x), std::fmax(std::fabs(a.y), std::fabs(a.z))); }
+/// Largest absolute component, the ∞-norm max(|a.x|, |a.y|, |a.z|): used by tolerances that
+/// scale with the input. NaN when a component is NaN (so range checks on it fail).
+template <class T>
+constexpr T max_abs(const vec3<T>& a) noexcept {
+  const T x = a.x < T(0) ? -a.x : a.x, y = a.y < T(0) ? -a.y : a.y, z = a.z < T(0) ? -a.z : a.z;
+  if (x != x || y != y || z != z) return x + y + z;
+  return x > y ? (x > z ? x : z) : (y > z ? y : z);
+}
+
+namespace detail {
+/// Whether every component of v is finite.
+template <class T> constexpr bool is_finite(const vec3<T>& v) noexcept { return is_finite(v.x) && is_finite(v.y) && is_finite(v.z); }
+}  // namespace detail
 
 }  // namespace dualq

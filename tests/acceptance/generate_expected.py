@@ -217,7 +217,7 @@ Lpar = ref.dq_line(ref.qv(L1.q0) * 2.0, np.cross(p3, ref.qv(L1.q0) * 2.0))
 row("geo_parallel_line", ln(Lpar), "line through p3 parallel to line12")
 row("geo_dist_parallel", [ref.dist_lines(L1, Lpar)])
 th, dd = ref.line_dual_angle(L1, L2)
-A, Bq = ref.unit_line(L1), ref.unit_line(L2)
+A, Bq = ref.normalize_line(L1), ref.normalize_line(L2)
 row("geo_dual_angle", [th, dd, A.dot(Bq)],
     "theta in [0, pi], signed d along v1 x v2, dual dot of the unit lines = cos(theta) - d sin(theta) eps")
 row("geo_line_planes12", ln(ref.line_two_planes(Pi1, Pi2)), "intersect(plane1, plane2) = (N1 x N2, d1 N2 - d2 N1)")

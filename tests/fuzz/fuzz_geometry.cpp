@@ -66,7 +66,7 @@ void check(dualq::fuzz::byte_reader& in) {
   const auto ps = try_distance(point<T>::at(x), s), ps2 = try_distance(point<T>::at(x), ss);
   FUZZ_CHECK_ENGAGED_FINITE(ps2, "try_distance(point, plane)");
   FUZZ_CHECK(ps && ps2 && std::fabs(*ps - *ps2) <= tol, "point-plane distance changed by scaling: %g vs %g", static_cast<double>(*ps), static_cast<double>(*ps2));
-  const auto u = try_unit_line(sa);
+  const auto u = try_normalize(sa);
   FUZZ_CHECK(u && std::fabs(length(u->direction) - T(1)) <= T(4) * eps, "unit line of a scaled line");
 
   // Arbitrary extreme inputs: empty or finite, never asserting.
@@ -83,8 +83,8 @@ void check(dualq::fuzz::byte_reader& in) {
   FUZZ_CHECK_ENGAGED_FINITE(w4, "try_distance(point, line) of extreme inputs");
   const auto w5 = try_distance(wild_x, wild_s);
   FUZZ_CHECK_ENGAGED_FINITE(w5, "try_distance(point, plane) of extreme inputs");
-  const auto w6 = try_unit_line(wild_a);
-  FUZZ_CHECK_ENGAGED_FINITE(w6, "try_unit_line of an extreme line");
+  const auto w6 = try_normalize(wild_a);
+  FUZZ_CHECK_ENGAGED_FINITE(w6, "try_normalize of an extreme line");
   const auto w7 = try_normalize(wild_s);
   FUZZ_CHECK_ENGAGED_FINITE(w7, "try_normalize(plane) of an extreme plane");
   const auto w8 = try_distance(wild_x, point<T>{in.extreme_vector<T>(), in.extreme<T>()});

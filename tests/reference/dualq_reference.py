@@ -475,7 +475,7 @@ def dist_point_line(L, p):
     return float(np.linalg.norm(np.cross(vec3(p), v) - m) / np.linalg.norm(v))
 
 
-def unit_line(L):
+def normalize_line(L):
     """Goldman §1.3.3: the unit line L/|v| (|v| = 0, a line at infinity, is rejected)."""
     v, m = line_coords(L)
     n = np.linalg.norm(v)
@@ -507,7 +507,7 @@ def line_dual_angle(L1, L2):
     Returns (theta, d): theta in [0, pi] is the angle of v1 and v2, read with atan2 from the
     dual cosine and |v1 x v2| (the real vector part of (L1 L2 - L2 L1)/2); d is the signed
     distance from L1 to L2 along v1 x v2.  Parallel lines are rejected."""
-    A, B = unit_line(L1), unit_line(L2)
+    A, B = normalize_line(L1), normalize_line(L2)
     c = A.dot(B)
     C = (A * B - B * A) * 0.5
     s = np.linalg.norm(qv(C.q0))

@@ -20,18 +20,18 @@ int main() {
     }
   };
   // Valid input: identical results in every mode.
-  const dualqd q = dualqd::from_rotation_translation(quaterniond::rotation(0.7, {1, 2, 3}), {1, -2, 0.5});
+  const dual_quaterniond q = dual_quaterniond::from_rotation_translation(quaterniond::rotation(0.7, {1, 2, 3}), {1, -2, 0.5});
   expect(is_unit(q), "rotation x translation is unit");
   expect(try_normalize(2.0 * q).has_value(), "try_normalize of 2q");
   expect(try_from_mat4(to_mat4(q)).has_value(), "try_from_mat4 round trip");
   expect(try_log(q).has_value(), "try_log");
   // Degenerate input that does not rely on NaN/Inf: empty in every mode.
-  expect(!try_normalize(dualqd{quaterniond::zero(), quaterniond::identity()}).has_value(), "q0 = 0 empty");
-  expect(!try_inverse(dualqd::zero()).has_value(), "inverse of 0 empty");
+  expect(!try_normalize(dual_quaterniond{quaterniond::zero(), quaterniond::identity()}).has_value(), "q0 = 0 empty");
+  expect(!try_inverse(dual_quaterniond::zero()).has_value(), "inverse of 0 empty");
   // Non-finite input: with -ffinite-math-only the behaviour is outside the compiler's model.
   // Report it instead of asserting.
   volatile double infinity = std::numeric_limits<double>::infinity();
-  const dualqd huge{{infinity, 0, 0, 0}, {0, 0, 0, 0}};
+  const dual_quaterniond huge{{infinity, 0, 0, 0}, {0, 0, 0, 0}};
   const bool rejected = !try_normalize(huge).has_value();
 #if defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__
   std::printf("all_headers: -ffinite-math-only: try_normalize(inf) %s (not guaranteed in this mode)\n",

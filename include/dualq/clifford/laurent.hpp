@@ -314,7 +314,7 @@ constexpr std::optional<laurent<T, Lo, Hi>> try_inverse(const laurent<T, Lo, Hi>
     T s = (j == 0) ? T(1) : T(0);
     for (int i = 1; i <= j; ++i) s -= x.coefficient(v + i) * b[j - i];
     b[j] = s / a0;
-    if (!dualq::detail::is_finite_value(b[j])) return std::nullopt;  // e.g. 1/denorm_min
+    if (!dualq::detail::is_finite(b[j])) return std::nullopt;  // e.g. 1/denorm_min
     r.set_coefficient(j - v, b[j]);
   }
   return r;

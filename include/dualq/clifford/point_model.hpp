@@ -306,7 +306,7 @@ T distance_point_point(const multivector<T>& p, const multivector<T>& q) noexcep
 }
 /// Distance from the point X (mass m ≠ 0) to the line L = (v, m_L), v ≠ 0: the e0-part of
 /// X ∧ L is I4 (m m_L − x × v) (the e023, e013, e012 coefficients), so the distance is
-/// |e0-part| / (|m| |v|). Computed with the unit line L/|v| (dualq::try_unit_line, rescaled,
+/// |e0-part| / (|m| |v|). Computed with the unit line L/|v| (dualq::try_normalize, rescaled,
 /// so a subnormal |v| loses nothing). Empty when m = 0, v = 0 (a line at infinity), X or L
 /// has an infinite (1/ε) part, or the distance is not representable.
 template <class T>
@@ -314,7 +314,7 @@ std::optional<T> try_distance_point_line(const multivector<T>& point_x, const mu
   const auto x = try_standard_part(point_x), l = try_standard_part(line_x);
   if (!x || !l) return std::nullopt;
   const T m = detail::st(*x, blade::e0);
-  const auto unit = try_unit_line(extract_line(*l));
+  const auto unit = dualq::try_normalize(extract_line(*l));
   if (m == T(0) || !unit) return std::nullopt;
   const auto w = try_standard_part(*x ^ line(*unit));
   if (!w) return std::nullopt;
