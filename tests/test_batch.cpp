@@ -191,6 +191,43 @@ TEMPLATE_TEST_CASE("transform_points(q, in, out, n): one motion, many points, in
   CHECK(close(a.translation, translation_part(q), tol));
 }
 
+TEMPLATE_TEST_CASE("one 3x4 kernel: transform_points, the range transform and transform agree", "[batch][motion]", float, double) {
+  using T = TestType;
+  random_source<T> rng(109);
+  // transform_points(q, in, out, n) and the range transform of unit-mass points run the same
+  // kernel (affine_motion::apply, S p + 1·t): identical bits. The single-element transform
+  // uses the closed form q0 p q0* + t instead; both are R p + t to a dozen roundings of values
+  // ≤ 20 (|p| ≤ 5√3, |t| ≤ 5√3), hence 64 ε · 20 as in the tests above.
+  const T tol = 64 * epsilon<T> * 20;
+  for (std::size_t count : {std::size_t(0), std::size_t(1), std::size_t(3), std::size_t(17), std::size_t(1001)}) {
+    const auto q = rng.rigid_motion(T(5));
+    std::vector<vec3<T>> in(count), out(count), vectors_out(count);
+    std::vector<point<T>> points(count), points_out(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      in[i] = rng.vector(T(5));
+      points[i] = point<T>::at(in[i]);
+    }
+    transform_points(q, in.data(), out.data(), count);
+    transform(q, points, points_out);
+    transform(q, in, vectors_out);  // vec3 elements are vectors: rotated only
+    const affine_motion<T> a = affine_motion<T>::from(q);
+    for (std::size_t i = 0; i < count; ++i) {
+      CHECK(points_out[i].weighted_position == out[i]);
+      CHECK(out[i] == a.apply(in[i]));
+      CHECK(vectors_out[i] == a.rotate(in[i]));
+      CHECK(close(out[i], affine(transform(q, points[i])), tol));
+      CHECK(close(out[i], glm_apply(q, in[i]), tol));
+      // R v: the point motion minus the translation, against the single-vector transform.
+      CHECK(close(vectors_out[i], transform(q, in[i]), tol));
+    }
+  }
+  // A non-unit q̂ (scaled by 3): S = 9 R, exactly the sandwich's |q0|² R (values ≤ 9·20).
+  const auto q = rng.rigid_motion(T(5));
+  const dual_quaternion<T> scaled = T(3) * q;
+  const vec3<T> v = rng.vector(T(5));
+  CHECK(close(affine_motion<T>::from(scaled).rotate(v), transform(scaled, v), T(9) * tol));
+}
+
 namespace {
 /// Inputs of the batch interpolation tests: random motions with every edge case of
 /// docs/reliability.md in some lane (identical ends, b = −a, pure translations, a relative

@@ -15,7 +15,7 @@
 //   normalize(q)         lane-wise renormalization restoring |q0| = 1 and q0·q1 = 0 (1.5.2)
 //   vec3_batch<T, N>     N 3-vectors / points, SoA
 //   transform_points(q, p)   lane i of q moves point i of p: R p + t (Goldman §1.4.1)
-//   affine_motion<T>     x ↦ R x + t as a 3x4 matrix, built once from a unit q̂
+//   affine_motion<T>     x ↦ R x + t as a 3x4 matrix, built once from q̂ (motion.hpp, included)
 //   transform_points(q, in, out, count)   one motion applied to many points
 //   sclerp(a, b, t), pow(q, t)   lane-wise ScLERP and powers (Goldman §1.6.2, 1.6.3) on dualq's
 //                        own sin/cos and atan2 kernels (elementary.hpp), one t per lane or
@@ -35,6 +35,7 @@
 #include "dual_quaternion.hpp"
 #include "elementary.hpp"
 #include "interpolation.hpp"
+#include "motion.hpp"
 #include "quaternion.hpp"
 #include "vec3.hpp"
 
@@ -379,76 +380,29 @@ batch<T, N> normalize(const batch<T, N>& q) noexcept {
 }
 
 /// Lane-wise rigid motion of points (Goldman §1.4.1): lane i of the result is R_i p_i + t_i,
-/// the point part of q_i (O + ε p_i) q_i†, in the closed form with q0 = (s, w) and
-/// t = 2 vec(q1 q0*):
-///   p′ = p + 2 w × (w × p + s p) + t.
+/// the point part of q_i (O + ε p_i) q_i†, in the closed form rotate(q0, p) + t with
+/// t = translation_part(q̂) = 2 vec(q1 q0*):
+///   p′ = p + 2 w × (w × p + s p) + t,   q0 = (s, w).
 /// Precondition: every lane of q is unit (not checked: this is the hot path).
 template <class T, std::size_t N>
 constexpr vec3_batch<T, N> transform_points(const batch<T, N>& q, const vec3_batch<T, N>& p) noexcept {
   vec3_batch<T, N> r{};
   for (std::size_t i = 0; i < N; ++i) {
-    const T s = q.real.w[i], wx = q.real.x[i], wy = q.real.y[i], wz = q.real.z[i];
-    const T dw = q.dual.w[i], dx = q.dual.x[i], dy = q.dual.y[i], dz = q.dual.z[i];
-    // t = 2 vec(q1 q0*), q0* = (s, −w): vec = −dw w + s d − d × w.
-    const T tx = T(2) * (-dw * wx + s * dx - (dy * wz - dz * wy));
-    const T ty = T(2) * (-dw * wy + s * dy - (dz * wx - dx * wz));
-    const T tz = T(2) * (-dw * wz + s * dz - (dx * wy - dy * wx));
-    const T px = p.x[i], py = p.y[i], pz = p.z[i];
-    // u = w × p + s p
-    const T ux = wy * pz - wz * py + s * px;
-    const T uy = wz * px - wx * pz + s * py;
-    const T uz = wx * py - wy * px + s * pz;
-    r.x[i] = px + T(2) * (wy * uz - wz * uy) + tx;
-    r.y[i] = py + T(2) * (wz * ux - wx * uz) + ty;
-    r.z[i] = pz + T(2) * (wx * uy - wy * ux) + tz;
+    const dual_quaternion<T> motion = q.lane(i);
+    r.set_lane(i, rotate(motion.real, p.lane(i)) + translation_part(motion));
   }
   return r;
 }
 
-/// The rigid motion x ↦ R x + t as a 3x4 affine matrix [R | t] (R row-major here: row r is
-/// rotation[r]), built once from a unit dual quaternion with R = rot(q0) (Goldman §1.2.1) and
-/// t = 2 vec(q1 q0*) (Goldman §1.4.1). Applying it costs 9 mul + 9 add per point against 18 mul
-/// + 15 add for the closed form (Goldman §1.9.1), which is why many points go through it.
-template <class T>
-struct affine_motion {
-  T rotation[3][3];
-  vec3<T> translation;
-
-  /// [rot(q0) | 2 vec(q1 q0*)]. Precondition: q unit.
-  static constexpr affine_motion from(const dual_quaternion<T>& q) noexcept {
-    const mat3<T> r = to_mat3(q.real);
-    affine_motion a{};
-    for (std::size_t row = 0; row < 3; ++row)
-      for (std::size_t col = 0; col < 3; ++col) a.rotation[row][col] = r(row, col);
-    a.translation = translation_part(q);
-    return a;
-  }
-  /// R p + t.
-  constexpr vec3<T> apply(const vec3<T>& p) const noexcept {
-    return {rotation[0][0] * p.x + rotation[0][1] * p.y + rotation[0][2] * p.z + translation.x,
-            rotation[1][0] * p.x + rotation[1][1] * p.y + rotation[1][2] * p.z + translation.y,
-            rotation[2][0] * p.x + rotation[2][1] * p.y + rotation[2][2] * p.z + translation.z};
-  }
-};
-
 /// Moves `count` points by one unit dual quaternion: out[i] = R in[i] + t (Goldman §1.4.1),
-/// converting q once to its affine_motion and running a branch-free loop that the compiler
-/// vectorizes across points. `out` may equal `in` (in-place); other overlaps are not allowed.
-/// Precondition: q unit.
+/// converting q once to its affine_motion (motion.hpp, the kernel of the range transform of
+/// points too) and running a branch-free loop that the compiler vectorizes across points.
+/// `out` may equal `in` (in-place); other overlaps are not allowed. Precondition: q unit.
 template <class T>
 void transform_points(const dual_quaternion<T>& q, const vec3<T>* in, vec3<T>* out,
                       std::size_t count) noexcept {
   const affine_motion<T> a = affine_motion<T>::from(q);
-  const T r00 = a.rotation[0][0], r01 = a.rotation[0][1], r02 = a.rotation[0][2];
-  const T r10 = a.rotation[1][0], r11 = a.rotation[1][1], r12 = a.rotation[1][2];
-  const T r20 = a.rotation[2][0], r21 = a.rotation[2][1], r22 = a.rotation[2][2];
-  const T tx = a.translation.x, ty = a.translation.y, tz = a.translation.z;
-  for (std::size_t i = 0; i < count; ++i) {
-    const T x = in[i].x, y = in[i].y, z = in[i].z;
-    out[i].x = r00 * x + r01 * y + r02 * z + tx;
-    out[i].y = r10 * x + r11 * y + r12 * z + ty;
-    out[i].z = r20 * x + r21 * y + r22 * z + tz;
-  }
+  for (std::size_t i = 0; i < count; ++i) out[i] = a.apply(in[i]);
 }
 
 // ---- ScLERP and powers (Goldman §1.6.2, 1.6.3) -------------------------------------------------

@@ -137,6 +137,36 @@ constexpr line<T> transform_by_sandwich(const dual_quaternion<T>& q, const line<
 
 // ---- applying a motion to many elements ---------------------------------------------------
 
+/// The motion of positions p ↦ S p + t as a 3x4 affine matrix [S | t] (S row-major here: row
+/// r is rotation[r]), built once from q̂: S is the matrix of v ↦ q0 v q0* (rot(q0) for a unit q̂,
+/// Goldman §1.2.1; |q0|² rot(q0/|q0|) otherwise, exactly the sandwich) and t = 2 vec(q1 q0*)
+/// (Goldman §1.4.1). Applying it costs 9 mul + 9 add per point against 18 mul + 15 add for
+/// the closed form (Goldman §1.9.1). The one kernel of every array form: the range transform
+/// of points and vectors below and transform_points(q, in, out, count) (batch.hpp).
+template <class T>
+struct affine_motion {
+  T rotation[3][3];
+  vec3<T> translation;
+
+  /// [S | 2 vec(q1 q0*)] with S = conjugation matrix of q0 (rot(q0) for a unit q̂).
+  static constexpr affine_motion from(const dual_quaternion<T>& q) noexcept {
+    const mat3<T> s = detail::conjugation_matrix(q.real);
+    affine_motion a{};
+    for (std::size_t row = 0; row < 3; ++row)
+      for (std::size_t col = 0; col < 3; ++col) a.rotation[row][col] = s(row, col);
+    a.translation = translation_part(q);
+    return a;
+  }
+  /// S v: the vector v moved (translations do not move vectors).
+  constexpr vec3<T> rotate(const vec3<T>& v) const noexcept {
+    return {rotation[0][0] * v.x + rotation[0][1] * v.y + rotation[0][2] * v.z,
+            rotation[1][0] * v.x + rotation[1][1] * v.y + rotation[1][2] * v.z,
+            rotation[2][0] * v.x + rotation[2][1] * v.y + rotation[2][2] * v.z};
+  }
+  /// S p + t: the position p moved (R p + t for a unit q̂).
+  constexpr vec3<T> apply(const vec3<T>& p) const noexcept { return rotate(p) + translation; }
+};
+
 namespace detail {
 /// A motion prepared for a batch of one element type: by default one transform per element.
 template <class T, class Element>
@@ -145,25 +175,24 @@ struct batch_motion {
   explicit batch_motion(const dual_quaternion<T>& motion) noexcept : q(motion) {}
   Element operator()(const Element& x) const noexcept { return transform(q, x); }
 };
-/// Points: q̂ converted once to the 3x3 matrix S of p ↦ q0 p q0*, t = 2 vec(q1 q0*) and
-/// |q0|²; then each point costs 12 multiplications: (S p + m t; |q0|² m).
+/// Points: q̂ converted once to its affine_motion [S | t] and |q0|²; then each point costs
+/// 12 multiplications: (S p + m t; |q0|² m).
 template <class T>
 struct batch_motion<T, point<T>> {
-  mat3<T> s;
-  vec3<T> t;
+  affine_motion<T> a;
   T mass_scale;
   explicit batch_motion(const dual_quaternion<T>& q) noexcept
-      : s(conjugation_matrix(q.real)), t(translation_part(q)), mass_scale(norm_squared(q.real)) {}
+      : a(affine_motion<T>::from(q)), mass_scale(norm_squared(q.real)) {}
   point<T> operator()(const point<T>& x) const noexcept {
-    return {s * x.weighted_position + x.mass * t, mass_scale * x.mass};
+    return {a.rotate(x.weighted_position) + x.mass * a.translation, mass_scale * x.mass};
   }
 };
-/// Vectors: q̂ converted once to the 3x3 matrix of v ↦ q0 v q0*.
+/// Vectors: q̂ converted once to its affine_motion; each vector is S v.
 template <class T>
 struct batch_motion<T, vec3<T>> {
-  mat3<T> s;
-  explicit batch_motion(const dual_quaternion<T>& q) noexcept : s(conjugation_matrix(q.real)) {}
-  vec3<T> operator()(const vec3<T>& v) const noexcept { return s * v; }
+  affine_motion<T> a;
+  explicit batch_motion(const dual_quaternion<T>& q) noexcept : a(affine_motion<T>::from(q)) {}
+  vec3<T> operator()(const vec3<T>& v) const noexcept { return a.rotate(v); }
 };
 
 template <class T, class Element>
@@ -182,7 +211,7 @@ using range_element = std::remove_cv_t<std::remove_reference_t<decltype(*std::be
 /// Moves every element of [first, last) by q̂ and writes the results to out, like
 /// std::transform: *out++ = transform(q, *first++). Returns the end of the output.
 /// The element type (point, vec3, plane or line of T) is the iterators' value type. Points
-/// and vectors convert q̂ once to a 3x3 matrix (and t, |q0|²), which gives the same values
+/// and vectors convert q̂ once to its affine_motion (and |q0|²), which gives the same values
 /// as the single-element transform up to rounding. out may equal first (in place).
 /// Preconditions: as the single-element transform (unit q̂ for lines, asserted per line);
 /// out has room for last − first elements.
