@@ -198,3 +198,24 @@ constexpr T default_tolerance = std::is_same<T, float>::value ? T(3.5e-4) : T(1.
                : ::dualq::detail::assertion_failed(#condition, message, __FILE__, __LINE__))
 #endif
 #endif
+
+namespace dualq {
+namespace detail {
+/// The fast twin of a try_ function (the error policy above): *result when it is engaged;
+/// otherwise the precondition failed: DUALQ_ASSERT(message), and if the handler returns, the
+/// documented `fallback`. The message names the function (the file and line reported are
+/// these). Usage: `return detail::asserted_value(try_normalize(a), a, "normalize(vec3): ...");`
+template <class X>
+constexpr X asserted_value(const std::optional<X>& result, const non_deduced_t<X>& fallback, const char* message) noexcept {
+  DUALQ_ASSERT(result.has_value(), message);
+  static_cast<void>(message);  // unused when DUALQ_ASSERT is compiled out (NDEBUG)
+  return result ? *result : fallback;
+}
+/// x, or empty when x is not finite: the last step of a try_ function that computes a scalar.
+template <class T>
+constexpr std::optional<T> finite_or_empty(T x) noexcept {
+  if (!is_finite(x)) return std::nullopt;
+  return x;
+}
+}  // namespace detail
+}  // namespace dualq

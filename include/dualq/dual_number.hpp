@@ -170,9 +170,7 @@ std::optional<dual_number<T>> try_atan2(const dual_number<T>& y, const dual_numb
 /// Precondition: (x0, y0) ≠ 0 (asserted; yields {0, 0} otherwise).
 template <class T>
 dual_number<T> atan2(const dual_number<T>& y, const dual_number<T>& x) noexcept {
-  const auto result = try_atan2(y, x);
-  DUALQ_ASSERT(result.has_value(), "atan2(dual_number): both real parts are zero");
-  return result ? *result : dual_number<T>{T(0), T(0)};
+  return detail::asserted_value(try_atan2(y, x), dual_number<T>{T(0), T(0)}, "atan2(dual_number): both real parts are zero");
 }
 
 namespace detail {
@@ -193,9 +191,7 @@ std::optional<dual_number<T>> try_pow(const dual_number<T>& x, detail::non_deduc
 /// (a + bε)^r = aʳ + r a^{r−1} b ε. Precondition: a > 0, or r an integer (r ≥ 1 when a = 0).
 template <class T>
 dual_number<T> pow(const dual_number<T>& x, detail::non_deduced_t<T> r) noexcept {
-  const auto result = try_pow(x, r);
-  DUALQ_ASSERT(result.has_value(), "pow(dual_number, r): base outside the domain of the exponent");
-  return result ? *result : dual_number<T>{T(0), T(0)};
+  return detail::asserted_value(try_pow(x, r), dual_number<T>{T(0), T(0)}, "pow(dual_number, r): base outside the domain of the exponent");
 }
 /// x^y = exp(y · log x) with a dual exponent, empty unless x.real > 0.
 template <class T>
@@ -207,9 +203,7 @@ std::optional<dual_number<T>> try_pow(const dual_number<T>& x, const dual_number
 /// x^y = exp(y · log x). Precondition: x.real > 0 (asserted; yields {0, 0} otherwise).
 template <class T>
 dual_number<T> pow(const dual_number<T>& x, const dual_number<T>& y) noexcept {
-  const auto result = try_pow(x, y);
-  DUALQ_ASSERT(result.has_value(), "pow(dual_number, dual_number): base real part must be > 0");
-  return result ? *result : dual_number<T>{T(0), T(0)};
+  return detail::asserted_value(try_pow(x, y), dual_number<T>{T(0), T(0)}, "pow(dual_number, dual_number): base real part must be > 0");
 }
 
 }  // namespace dualq

@@ -110,9 +110,7 @@ std::optional<line<T>> try_normalize(const line<T>& l) noexcept {
 /// (asserted; yields the line unchanged if the handler returns).                (Goldman §1.3.3)
 template <class T>
 line<T> normalize(const line<T>& l) noexcept {
-  const auto result = try_normalize(l);
-  DUALQ_ASSERT(result.has_value(), "normalize(line): line at infinity (v = 0) cannot be normalized");
-  return result ? *result : l;
+  return detail::asserted_value(try_normalize(l), l, "normalize(line): line at infinity (v = 0) cannot be normalized");
 }
 
 /// The plane with a unit normal, (N; d)/|N| — the same plane, oriented the same way, so that
@@ -130,8 +128,6 @@ std::optional<plane<T>> try_normalize(const plane<T>& p) noexcept {
 /// (asserted; yields the plane unchanged if the handler returns).
 template <class T>
 plane<T> normalize(const plane<T>& p) noexcept {
-  const auto result = try_normalize(p);
-  DUALQ_ASSERT(result.has_value(), "normalize(plane): zero or non-finite normal");
-  return result ? *result : p;
+  return detail::asserted_value(try_normalize(p), p, "normalize(plane): zero or non-finite normal");
 }
 }  // namespace dualq

@@ -98,19 +98,15 @@ vec3<T> affine(const point<T>& x) noexcept {
 template <class T>
 std::optional<T> try_distance(const point<T>& a, const point<T>& b) noexcept {
   if (a.mass == T(0) || b.mass == T(0)) return std::nullopt;
-  const T result = a.mass == b.mass ? length(b.weighted_position - a.weighted_position) / std::fabs(a.mass)
-                                    : length(b.weighted_position / b.mass - a.weighted_position / a.mass);
-  if (!std::isfinite(result)) return std::nullopt;
-  return result;
+  return detail::finite_or_empty<T>(a.mass == b.mass ? length(b.weighted_position - a.weighted_position) / std::fabs(a.mass)
+                                                     : length(b.weighted_position / b.mass - a.weighted_position / a.mass));
 }
 /// Euclidean distance |q/n − p/m| of two mass-points; |q − p| for unit masses, the length of
 /// the ε part of P* Q = O + ε(q − p).                                        (Goldman §1.2.3, 1.3.1)
 /// Precondition: both masses ≠ 0 (asserted; yields 0 if the handler returns).
 template <class T>
 T distance(const point<T>& a, const point<T>& b) noexcept {
-  const auto result = try_distance(a, b);
-  DUALQ_ASSERT(result.has_value(), "distance(point, point): a point is at infinity (mass 0)");
-  return result ? *result : T(0);
+  return detail::asserted_value(try_distance(a, b), T(0), "distance(point, point): a point is at infinity (mass 0)");
 }
 
 // ---- planes (Goldman §1.3.2) -------------------------------------------------------------------
@@ -136,18 +132,14 @@ template <class T>
 std::optional<T> try_distance(const point<T>& x, const plane<T>& p) noexcept {
   const auto unit = try_normalize(p);
   if (!unit || x.mass == T(0)) return std::nullopt;
-  const T result = (dot(unit->normal, x.weighted_position) + unit->offset * x.mass) / x.mass;
-  if (!std::isfinite(result)) return std::nullopt;
-  return result;
+  return detail::finite_or_empty<T>((dot(unit->normal, x.weighted_position) + unit->offset * x.mass) / x.mass);
 }
 /// Signed distance (N·p + d m)/(|N| m) from the mass-point (p; m) to the plane (N; d); for a
 /// unit mass (N·p + d)/|N|, positive on the side the normal points to.            (Goldman §1.3.2)
 /// Precondition: |N| ≠ 0 and m ≠ 0 (asserted; yields 0 if the handler returns).
 template <class T>
 T distance(const point<T>& x, const plane<T>& p) noexcept {
-  const auto result = try_distance(x, p);
-  DUALQ_ASSERT(result.has_value(), "distance(point, plane): plane normal is zero or point is at infinity");
-  return result ? *result : T(0);
+  return detail::asserted_value(try_distance(x, p), T(0), "distance(point, plane): plane normal is zero or point is at infinity");
 }
 /// The same signed distance as distance(x, p), arguments in the other order.
 template <class T> std::optional<T> try_distance(const plane<T>& p, const point<T>& x) noexcept { return try_distance(x, p); }
@@ -323,17 +315,13 @@ template <class T>
 std::optional<T> try_distance(const point<T>& x, const line<T>& l) noexcept {
   const auto unit = try_normalize(l);
   if (!unit || x.mass == T(0)) return std::nullopt;
-  const T result = length(cross(x.weighted_position, unit->direction) - x.mass * unit->moment) / std::fabs(x.mass);
-  if (!std::isfinite(result)) return std::nullopt;
-  return result;
+  return detail::finite_or_empty<T>(length(cross(x.weighted_position, unit->direction) - x.mass * unit->moment) / std::fabs(x.mass));
 }
 /// Distance |p × v − w m|/(|w||v|) from the mass-point (p; w) to the line (v, m). (Goldman §1.3.3)
 /// Precondition: v ≠ 0 and w ≠ 0 (asserted; yields 0 if the handler returns).
 template <class T>
 T distance(const point<T>& x, const line<T>& l) noexcept {
-  const auto result = try_distance(x, l);
-  DUALQ_ASSERT(result.has_value(), "distance(point, line): line at infinity (v = 0) or point at infinity");
-  return result ? *result : T(0);
+  return detail::asserted_value(try_distance(x, l), T(0), "distance(point, line): line at infinity (v = 0) or point at infinity");
 }
 /// The same distance as distance(x, l), arguments in the other order.
 template <class T> std::optional<T> try_distance(const line<T>& l, const point<T>& x) noexcept { return try_distance(x, l); }
@@ -356,9 +344,7 @@ std::optional<point<T>> try_closest_point_to_origin(const line<T>& l) noexcept {
 /// (v × m; |v|²), the all-zero point for a line at infinity).
 template <class T>
 point<T> closest_point_to_origin(const line<T>& l) noexcept {
-  const auto result = try_closest_point_to_origin(l);
-  DUALQ_ASSERT(result.has_value(), "closest_point_to_origin(line): line at infinity (v = 0)");
-  return result ? *result : point<T>{cross(l.direction, l.moment), length_squared(l.direction)};
+  return detail::asserted_value(try_closest_point_to_origin(l), point<T>{cross(l.direction, l.moment), length_squared(l.direction)}, "closest_point_to_origin(line): line at infinity (v = 0)");
 }
 
 
@@ -431,20 +417,16 @@ template <class T>
 std::optional<T> try_distance(const line<T>& a, const line<T>& b) noexcept {
   const auto ua = try_normalize(a), ub = try_normalize(b);
   if (!ua || !ub) return std::nullopt;
-  const T result = detail::geometry_directions_parallel(ua->direction, ub->direction, default_tolerance<T>)
-                       ? detail::geometry_parallel_line_distance(*ua, *ub)
-                       : std::fabs(reciprocal_product(*ua, *ub)) / length(cross(ua->direction, ub->direction));
-  if (!std::isfinite(result)) return std::nullopt;
-  return result;
+  return detail::finite_or_empty<T>(detail::geometry_directions_parallel(ua->direction, ub->direction, default_tolerance<T>)
+                                        ? detail::geometry_parallel_line_distance(*ua, *ub)
+                                        : std::fabs(reciprocal_product(*ua, *ub)) / length(cross(ua->direction, ub->direction)));
 }
 /// Distance between two lines: |v1·m2 + v2·m1|/|v1 × v2|, or for parallel lines the distance
 /// from a point of L2 to L1 (see try_distance(line, line)).                      (Goldman §1.3.3)
 /// Precondition: v1, v2 ≠ 0 (asserted; yields 0 if the handler returns).
 template <class T>
 T distance(const line<T>& a, const line<T>& b) noexcept {
-  const auto result = try_distance(a, b);
-  DUALQ_ASSERT(result.has_value(), "distance(line, line): a line at infinity (v = 0)");
-  return result ? *result : T(0);
+  return detail::asserted_value(try_distance(a, b), T(0), "distance(line, line): a line at infinity (v = 0)");
 }
 
 // ---- intersections: dual Plücker coordinates (Goldman §1.3.3) -----------------------------------

@@ -8,6 +8,9 @@
 // the same real/dual split as dual_quaternion (GLM's dual part is also ½ t q0).
 #pragma once
 
+#include <cstddef>
+#include <type_traits>
+
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 #define GLM_ENABLE_EXPERIMENTAL
@@ -29,33 +32,19 @@ constexpr quaternion<T> from_glm(const glm::qua<T, Q>& q) noexcept { return {q.w
 template <class T>
 constexpr glm::qua<T, glm::defaultp> to_glm(const quaternion<T>& q) noexcept { return glm::qua<T, glm::defaultp>(q.w, q.x, q.y, q.z); }
 
-template <class T, glm::qualifier Q>
-constexpr mat3<T> from_glm(const glm::mat<3, 3, T, Q>& g) noexcept {
-  mat3<T> m{};
-  for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) m(static_cast<std::size_t>(r), static_cast<std::size_t>(c)) = g[c][r];
+/// 3x3 and 4x4 matrices: both sides column-major, g[c][r] = m(r, c).
+template <glm::length_t N, class T, glm::qualifier Q, class = std::enable_if_t<N == 3 || N == 4>>
+constexpr square_matrix<T, std::size_t(N)> from_glm(const glm::mat<N, N, T, Q>& g) noexcept {
+  square_matrix<T, std::size_t(N)> m{};
+  for (glm::length_t c = 0; c < N; ++c)
+    for (glm::length_t r = 0; r < N; ++r) m(static_cast<std::size_t>(r), static_cast<std::size_t>(c)) = g[c][r];
   return m;
 }
-template <class T>
-constexpr glm::mat<3, 3, T, glm::defaultp> to_glm(const mat3<T>& m) noexcept {
-  glm::mat<3, 3, T, glm::defaultp> g(T(1));
-  for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) g[c][r] = m(static_cast<std::size_t>(r), static_cast<std::size_t>(c));
-  return g;
-}
-
-template <class T, glm::qualifier Q>
-constexpr mat4<T> from_glm(const glm::mat<4, 4, T, Q>& g) noexcept {
-  mat4<T> m{};
-  for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r) m(static_cast<std::size_t>(r), static_cast<std::size_t>(c)) = g[c][r];
-  return m;
-}
-template <class T>
-constexpr glm::mat<4, 4, T, glm::defaultp> to_glm(const mat4<T>& m) noexcept {
-  glm::mat<4, 4, T, glm::defaultp> g(T(1));
-  for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r) g[c][r] = m(static_cast<std::size_t>(r), static_cast<std::size_t>(c));
+template <class T, std::size_t N, class = std::enable_if_t<N == 3 || N == 4>>
+constexpr glm::mat<glm::length_t(N), glm::length_t(N), T, glm::defaultp> to_glm(const square_matrix<T, N>& m) noexcept {
+  glm::mat<glm::length_t(N), glm::length_t(N), T, glm::defaultp> g(T(1));
+  for (std::size_t c = 0; c < N; ++c)
+    for (std::size_t r = 0; r < N; ++r) g[static_cast<glm::length_t>(c)][static_cast<glm::length_t>(r)] = m(r, c);
   return g;
 }
 

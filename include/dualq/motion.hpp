@@ -112,27 +112,38 @@ line<T> transform(const dual_quaternion<T>& q, const line<T>& x) noexcept {
 
 // ---- applying a motion: the literal sandwiches (Goldman §1.4.1) --------------------------------
 
-/// The point sandwich evaluated as dual quaternion products: extract(q̂ (m O + ε p) q̂†).
-/// Equal to transform(q, x) for every q̂ (the reference the closed form is tested against).
+namespace detail {
+/// Whether Element is one of the elements a motion moves: point, vec3, plane or line of T.
+template <class T, class Element>
+struct is_motion_element
+    : std::integral_constant<bool, std::is_same<Element, point<T>>::value ||
+                                       std::is_same<Element, vec3<T>>::value ||
+                                       std::is_same<Element, plane<T>>::value ||
+                                       std::is_same<Element, line<T>>::value> {};
+
+/// The element of x's type read off a dual quaternion: extract_point, extract_vector,
+/// extract_plane or extract_line (geometry.hpp).
+template <class T> constexpr point<T> extract_like(const point<T>&, const dual_quaternion<T>& q) noexcept { return extract_point(q); }
+template <class T> constexpr vec3<T> extract_like(const vec3<T>&, const dual_quaternion<T>& q) noexcept { return extract_vector(q); }
+template <class T> constexpr plane<T> extract_like(const plane<T>&, const dual_quaternion<T>& q) noexcept { return extract_plane(q); }
+template <class T> constexpr line<T> extract_like(const line<T>&, const dual_quaternion<T>& q) noexcept { return extract_line(q); }
+/// The right factor of the sandwich that moves x (Goldman §1.4.1): q̂† for points, vectors and
+/// planes, q̂* for lines.
+template <class T, class Element>
+constexpr dual_quaternion<T> sandwich_conjugate(const dual_quaternion<T>& q, const Element&) noexcept { return combined_conjugate(q); }
 template <class T>
-constexpr point<T> transform_by_sandwich(const dual_quaternion<T>& q, const point<T>& x) noexcept {
-  return extract_point(q * embed(x) * combined_conjugate(q));
-}
-/// The vector sandwich q̂ (ε v) q̂† as dual quaternion products.
-template <class T>
-constexpr vec3<T> transform_by_sandwich(const dual_quaternion<T>& q, const vec3<T>& v) noexcept {
-  return extract_vector(q * embed(v) * combined_conjugate(q));
-}
-/// The plane sandwich q̂ (N + ε d) q̂† as dual quaternion products.
-template <class T>
-constexpr plane<T> transform_by_sandwich(const dual_quaternion<T>& q, const plane<T>& x) noexcept {
-  return extract_plane(q * embed(x) * combined_conjugate(q));
-}
-/// The line sandwich q̂ (v + ε m) q̂* as dual quaternion products. No precondition: this is
-/// the literal formula, for any q̂ (it yields a Plücker line only for a unit q̂, Goldman §1.5.2).
-template <class T>
-constexpr line<T> transform_by_sandwich(const dual_quaternion<T>& q, const line<T>& x) noexcept {
-  return extract_line(q * embed(x) * quaternion_conjugate(q));
+constexpr dual_quaternion<T> sandwich_conjugate(const dual_quaternion<T>& q, const line<T>&) noexcept { return quaternion_conjugate(q); }
+}  // namespace detail
+
+/// The sandwich evaluated as dual quaternion products: extract(q̂ X q̂†) for a point
+/// X = m O + ε p, a vector ε v and a plane N + ε d, extract(q̂ L q̂*) for a line L = v + ε m.
+/// Equal to transform(q, x) for every q̂ (the reference the closed forms are tested against).
+/// No precondition: this is the literal formula, for any q̂ (it yields a Plücker line only
+/// for a unit q̂, Goldman §1.5.2).
+template <class T, class Element,
+          class = std::enable_if_t<detail::is_motion_element<T, Element>::value>>
+constexpr Element transform_by_sandwich(const dual_quaternion<T>& q, const Element& x) noexcept {
+  return detail::extract_like(x, q * embed(x) * detail::sandwich_conjugate(q, x));
 }
 
 // ---- applying a motion to many elements ---------------------------------------------------
@@ -194,13 +205,6 @@ struct batch_motion<T, vec3<T>> {
   explicit batch_motion(const dual_quaternion<T>& q) noexcept : a(affine_motion<T>::from(q)) {}
   vec3<T> operator()(const vec3<T>& v) const noexcept { return a.rotate(v); }
 };
-
-template <class T, class Element>
-struct is_motion_element
-    : std::integral_constant<bool, std::is_same<Element, point<T>>::value ||
-                                       std::is_same<Element, vec3<T>>::value ||
-                                       std::is_same<Element, plane<T>>::value ||
-                                       std::is_same<Element, line<T>>::value> {};
 
 template <class Iterator>
 using iterator_element = std::remove_cv_t<typename std::iterator_traits<Iterator>::value_type>;
@@ -297,46 +301,28 @@ std::optional<line<T>> try_reflect(const plane<T>& mirror, const line<T>& x) noe
 template <class T, class Element,
           class = std::enable_if_t<detail::is_motion_element<T, Element>::value>>
 Element reflect(const plane<T>& mirror, const Element& x) noexcept {
-  const std::optional<Element> result = try_reflect(mirror, x);
-  DUALQ_ASSERT(result.has_value(), "reflect: the mirror plane has a zero normal");
-  return result ? *result : x;
+  return detail::asserted_value(try_reflect(mirror, x), x, "reflect: the mirror plane has a zero normal");
 }
+
+namespace detail {
+/// The reflection sandwiches in the unit plane p (Goldman §1.4.6): −p X* p for points, vectors
+/// and planes, p L̄ p̄ for lines, as dual quaternion products.
+template <class T, class Element>
+Element reflection_sandwich(const dual_quaternion<T>& p, const Element& x) noexcept { return extract_like(x, -(p * quaternion_conjugate(embed(x)) * p)); }
+template <class T>
+line<T> reflection_sandwich(const dual_quaternion<T>& p, const line<T>& x) noexcept { return extract_line(p * dual_conjugate(embed(x)) * dual_conjugate(p)); }
+}  // namespace detail
 
 /// The reflection sandwiches evaluated as dual quaternion products with the unit plane
 /// Π = N/|N| + ε d/|N| (Goldman §1.4.6): −Π X* Π for points, vectors and planes, Π L̄ Π̄ for
 /// lines. Equal to reflect(mirror, x); the reference its closed forms are tested against.
 /// Precondition: mirror.normal ≠ 0 (asserted; if the handler returns, x is returned unchanged).
-template <class T>
-point<T> reflect_by_sandwich(const plane<T>& mirror, const point<T>& x) noexcept {
+template <class T, class Element,
+          class = std::enable_if_t<detail::is_motion_element<T, Element>::value>>
+Element reflect_by_sandwich(const plane<T>& mirror, const Element& x) noexcept {
   const auto u = try_normalize(mirror);
   DUALQ_ASSERT(u.has_value(), "reflect_by_sandwich: the mirror plane has a zero normal");
-  if (!u) return x;
-  const dual_quaternion<T> p = embed(*u);
-  return extract_point(-(p * quaternion_conjugate(embed(x)) * p));
-}
-template <class T>
-vec3<T> reflect_by_sandwich(const plane<T>& mirror, const vec3<T>& x) noexcept {
-  const auto u = try_normalize(mirror);
-  DUALQ_ASSERT(u.has_value(), "reflect_by_sandwich: the mirror plane has a zero normal");
-  if (!u) return x;
-  const dual_quaternion<T> p = embed(*u);
-  return extract_vector(-(p * quaternion_conjugate(embed(x)) * p));
-}
-template <class T>
-plane<T> reflect_by_sandwich(const plane<T>& mirror, const plane<T>& x) noexcept {
-  const auto u = try_normalize(mirror);
-  DUALQ_ASSERT(u.has_value(), "reflect_by_sandwich: the mirror plane has a zero normal");
-  if (!u) return x;
-  const dual_quaternion<T> p = embed(*u);
-  return extract_plane(-(p * quaternion_conjugate(embed(x)) * p));
-}
-template <class T>
-line<T> reflect_by_sandwich(const plane<T>& mirror, const line<T>& x) noexcept {
-  const auto u = try_normalize(mirror);
-  DUALQ_ASSERT(u.has_value(), "reflect_by_sandwich: the mirror plane has a zero normal");
-  if (!u) return x;
-  const dual_quaternion<T> p = embed(*u);
-  return extract_line(p * dual_conjugate(embed(x)) * dual_conjugate(p));
+  return u ? detail::reflection_sandwich(embed(*u), x) : x;
 }
 
 /// The rigid motion "reflect in `first`, then in `second`" (Goldman §1.4.6):
@@ -358,9 +344,7 @@ std::optional<dual_quaternion<T>> try_reflection_composition(const plane<T>& fir
 /// identity if the handler returns).
 template <class T>
 dual_quaternion<T> reflection_composition(const plane<T>& first, const plane<T>& second) noexcept {
-  const auto result = try_reflection_composition(first, second);
-  DUALQ_ASSERT(result.has_value(), "reflection_composition: a mirror plane has a zero normal");
-  return result ? *result : dual_quaternion<T>::identity();
+  return detail::asserted_value(try_reflection_composition(first, second), dual_quaternion<T>::identity(), "reflection_composition: a mirror plane has a zero normal");
 }
 
 // ---- eight dimensions (Goldman §1.2.1, 1.5.1) -------------------------------------------------

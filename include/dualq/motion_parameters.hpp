@@ -177,12 +177,8 @@ twist<T> twist_of_unit(const dual_quaternion<T>& q) noexcept {
 /// 0 for q0 = 0).
 template <class T>
 twist<T> to_twist(const dual_quaternion<T>& q) noexcept {
-  const bool unit = is_unit(q);
-  DUALQ_ASSERT(unit, "to_twist: dual quaternion is not unit");
-  if (unit) return detail::twist_of_unit(q);
-  const std::optional<dual_quaternion<T>> n = try_normalize(q);
-  if (!n) return {vec3<T>::zero(), vec3<T>::zero()};
-  return detail::twist_of_unit(*n);
+  return detail::of_unit(q, detail::twist_of_unit<T>, twist<T>{vec3<T>::zero(), vec3<T>::zero()},
+                         "to_twist: dual quaternion is not unit");
 }
 /// to_twist(q̂), or empty when q̂ is not unit within `tolerance` (see is_unit) or the twist is
 /// not representable (|v| ≈ |t| beyond the range of T: a dual part near the largest T).
@@ -211,12 +207,12 @@ dual_quaternion<T> from_twist(const twist<T>& xi) noexcept {
 /// Precondition: s.axis.direction ≠ 0 (asserted; S = (0, 0) if the handler returns).
 template <class T>
 twist<T> screw_axis(const screw_parameters<T>& s) noexcept {
-  const std::optional<vec3<T>> u = try_normalize(s.axis.direction);
-  DUALQ_ASSERT(u.has_value(), "screw_axis: axis line has zero direction");
-  if (!u) return {vec3<T>::zero(), vec3<T>::zero()};
-  if (s.angle == T(0)) return {vec3<T>::zero(), *u};
-  const vec3<T> m = s.axis.moment / length(s.axis.direction);
-  return {*u, m + (s.distance / s.angle) * *u};
+  const std::optional<line<T>> axis = try_normalize(s.axis);
+  DUALQ_ASSERT(axis.has_value(), "screw_axis: axis line has zero direction");
+  if (!axis) return {vec3<T>::zero(), vec3<T>::zero()};
+  const vec3<T>& u = axis->direction;
+  if (s.angle == T(0)) return {vec3<T>::zero(), u};
+  return {u, axis->moment + (s.distance / s.angle) * u};
 }
 
 /// The pitch h = d/θ of the screw s (slide per radian), or empty for θ = 0 (a pure

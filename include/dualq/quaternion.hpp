@@ -123,9 +123,7 @@ template <class T>
 constexpr quaternion<T> inverse(const quaternion<T>& q) noexcept {
   const T n2 = norm_squared(q);
   if (detail::is_normal_square(n2)) return conjugate(q) / n2;
-  const auto result = detail::rescaled_inverse(q);
-  DUALQ_ASSERT(result.has_value(), "inverse(quaternion): zero quaternion");
-  return result ? *result : quaternion<T>::zero();
+  return detail::asserted_value(detail::rescaled_inverse(q), quaternion<T>::zero(), "inverse(quaternion): zero quaternion");
 }
 
 /// q/|q|, or empty when |q| = 0 or q is not finite. Exact to rounding for every finite
@@ -140,9 +138,7 @@ std::optional<quaternion<T>> try_normalize(const quaternion<T>& q) noexcept {
 /// q/|q|. Precondition: q ≠ 0 and finite (asserted; yields q if the handler returns).
 template <class T>
 quaternion<T> normalize(const quaternion<T>& q) noexcept {
-  const auto result = try_normalize(q);
-  DUALQ_ASSERT(result.has_value(), "normalize(quaternion): zero quaternion");
-  return result ? *result : q;
+  return detail::asserted_value(try_normalize(q), q, "normalize(quaternion): zero quaternion");
 }
 /// | |q| − 1 | ≤ tolerance
 template <class T>
@@ -207,9 +203,7 @@ std::optional<quaternion<T>> try_log(const quaternion<T>& q) noexcept {
 /// real (asserted; yields 0 if the handler returns).
 template <class T>
 quaternion<T> log(const quaternion<T>& q) noexcept {
-  const auto result = try_log(q);
-  DUALQ_ASSERT(result.has_value(), "log(quaternion): zero or negative real quaternion");
-  return result ? *result : quaternion<T>::zero();
+  return detail::asserted_value(try_log(q), quaternion<T>::zero(), "log(quaternion): zero or negative real quaternion");
 }
 
 /// qᵗ = exp(t log q), empty where log is and where qᵗ is not representable (|q|ᵗ beyond the
@@ -226,9 +220,7 @@ std::optional<quaternion<T>> try_pow(const quaternion<T>& q, detail::non_deduced
 /// Precondition: as log (asserted; yields the identity if the handler returns).
 template <class T>
 quaternion<T> pow(const quaternion<T>& q, detail::non_deduced_t<T> t) noexcept {
-  const auto result = try_pow(q, t);
-  DUALQ_ASSERT(result.has_value(), "pow(quaternion): zero or negative real quaternion");
-  return result ? *result : quaternion<T>::identity();
+  return detail::asserted_value(try_pow(q, t), quaternion<T>::identity(), "pow(quaternion): zero or negative real quaternion");
 }
 
 /// Spherical linear interpolation of unit quaternions on the shortest arc (Goldman §1.6.1):

@@ -81,6 +81,19 @@ screw_parameters<T> screw_of_unit(const dual_quaternion<T>& q) noexcept {
   return {angle, distance, {u, moment}};
 }
 
+/// f(q̂) for a function f defined on unit dual quaternions (the fast path of to_screw,
+/// to_twist): when q̂ is not unit, DUALQ_ASSERT(message) and, if the handler returns,
+/// f(normalize(q̂)), or `fallback` when q0 = 0 (no motion is represented).
+template <class T, class F, class R>
+R of_unit(const dual_quaternion<T>& q, F f, const R& fallback, const char* message) noexcept {
+  const bool unit = is_unit(q);
+  DUALQ_ASSERT(unit, message);
+  static_cast<void>(message);  // unused when DUALQ_ASSERT is compiled out (NDEBUG)
+  if (unit) return f(q);
+  const auto normalized = try_normalize(q);
+  return normalized ? f(*normalized) : fallback;
+}
+
 }  // namespace detail
 
 /// The screw parameters of the unit dual quaternion q̂ = q0 + ε q1, q0 = (s, w),
@@ -94,12 +107,8 @@ screw_parameters<T> screw_of_unit(const dual_quaternion<T>& q) noexcept {
 /// returned, and the identity screw {0, 0, ((0,0,1), 0)} when q0 = 0).
 template <class T>
 screw_parameters<T> to_screw(const dual_quaternion<T>& q) noexcept {
-  const bool unit = is_unit(q);
-  DUALQ_ASSERT(unit, "to_screw: dual quaternion is not unit");
-  if (unit) return detail::screw_of_unit(q);
-  const auto normalized = try_normalize(q);
-  if (!normalized) return {T(0), T(0), {vec3<T>::unit_z(), vec3<T>::zero()}};
-  return detail::screw_of_unit(*normalized);
+  return detail::of_unit(q, detail::screw_of_unit<T>, screw_parameters<T>{T(0), T(0), {vec3<T>::unit_z(), vec3<T>::zero()}},
+                         "to_screw: dual quaternion is not unit");
 }
 
 /// to_screw(q̂), or empty when q̂ is not unit within `tolerance` (see is_unit; this includes

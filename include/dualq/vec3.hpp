@@ -82,9 +82,7 @@ std::optional<vec3<T>> try_normalize(const vec3<T>& a) noexcept {
 /// a / |a|. Precondition: a ≠ 0 and finite (asserted; if the handler returns, yields a).
 template <class T>
 vec3<T> normalize(const vec3<T>& a) noexcept {
-  const auto result = try_normalize(a);
-  DUALQ_ASSERT(result.has_value(), "normalize(vec3): zero vector");
-  return result ? *result : a;
+  return detail::asserted_value(try_normalize(a), a, "normalize(vec3): zero vector");
 }
 
 /// Largest absolute component, the ∞-norm max(|a.x|, |a.y|, |a.z|): used by tolerances that
