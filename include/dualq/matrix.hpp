@@ -48,6 +48,16 @@ using mat3d = mat3<double>;
 using mat4f = mat4<float>;
 using mat4d = mat4<double>;
 
+namespace detail {
+/// Whether every entry of m is finite.
+template <class T, std::size_t N>
+constexpr bool is_finite(const square_matrix<T, N>& m) noexcept {
+  for (const T v : m.data)
+    if (!is_finite(v)) return false;
+  return true;
+}
+}  // namespace detail
+
 /// Matrix product (A B)(i, j) = Σ_k A(i, k) B(k, j): apply B first, then A.
 template <class T, std::size_t N>
 constexpr square_matrix<T, N> operator*(const square_matrix<T, N>& a, const square_matrix<T, N>& b) noexcept {

@@ -535,7 +535,7 @@ template <class T>
 bool palette_entry_usable(const skinning_matrix<T>& m) noexcept {
   for (const auto& row : m.rows)
     for (const T v : row)
-      if (!std::isfinite(v)) return false;
+      if (!is_finite(v)) return false;
   return true;
 }
 template <class Job>
@@ -555,7 +555,7 @@ skinning_result check_job(const Job& job) noexcept {
   for (std::size_t j = 0; j < job.palette_size; ++j) {
     bool usable = palette_entry_usable(job.palette[j]);
     if (job.palette_scale != nullptr)
-      for (const auto v : job.palette_scale[j].data) usable = usable && std::isfinite(v);
+      usable = usable && is_finite(job.palette_scale[j]);
     if (!usable) return {skinning_error::invalid_palette, 0, j};
   }
   for (std::size_t v = 0; v < job.vertex_count; ++v) {
@@ -594,6 +594,37 @@ void skin(const skinning_job<Palette, JointIndex, Weight>& job) noexcept {
 
 // ---- palettes ---------------------------------------------------------------------------------
 
+namespace detail {
+/// The two phases of every palette builder, so that nothing is half-written on failure:
+/// joint(j, false) checks joint j and returns its error (writing nothing), and only when every
+/// joint passes, joint(j, true) writes each entry.
+template <class Joint>
+palette_result build_every_joint(std::size_t joint_count, const Joint& joint) noexcept {
+  for (std::size_t j = 0; j < joint_count; ++j) {
+    const palette_error e = joint(j, false);
+    if (e != palette_error::none) return {e, j};
+  }
+  for (std::size_t j = 0; j < joint_count; ++j) static_cast<void>(joint(j, true));
+  return {};
+}
+/// not_finite, not_affine (bottom row not (0, 0, 0, 1) within tolerance) or none for the
+/// product m = world · inverse_bind of a joint.
+template <class T>
+palette_error affine_product_error(const mat4<T>& m, T tolerance) noexcept {
+  if (!is_finite(m)) return palette_error::not_finite;
+  if (!(std::fabs(m(3, 0)) <= tolerance && std::fabs(m(3, 1)) <= tolerance && std::fabs(m(3, 2)) <= tolerance &&
+        std::fabs(m(3, 3) - T(1)) <= tolerance))
+    return palette_error::not_affine;
+  return palette_error::none;
+}
+/// The asserting twin of a palette builder: DUALQ_ASSERT(message) on failure (nothing written).
+inline void assert_palette(const palette_result& r, const char* message) noexcept {
+  DUALQ_ASSERT(static_cast<bool>(r), message);
+  static_cast<void>(r);
+  static_cast<void>(message);
+}
+}  // namespace detail
+
 /// palette[j] = normalize(world[j] * inverse_bind[j]) for j < joint_count (Goldman §1.4:
 /// the inverse bind pose applies first; §1.5.2 renormalization removes the rounding of the
 /// product), or nothing written and the first joint whose world or inverse bind motion is not
@@ -601,21 +632,20 @@ void skin(const skinning_job<Palette, JointIndex, Weight>& job) noexcept {
 template <class T>
 palette_result try_build_palette(const dual_quaternion<T>* world, const dual_quaternion<T>* inverse_bind,
                                  std::size_t joint_count, dual_quaternion<T>* palette) noexcept {
-  for (std::size_t j = 0; j < joint_count; ++j) {
-    if (!detail::is_finite(world[j]) || !detail::is_finite(inverse_bind[j])) return {palette_error::not_finite, j};
-    if (!is_unit(world[j]) || !is_unit(inverse_bind[j])) return {palette_error::not_unit, j};
-  }
-  for (std::size_t j = 0; j < joint_count; ++j) palette[j] = normalize(world[j] * inverse_bind[j]);
-  return {};
+  return detail::build_every_joint(joint_count, [&](std::size_t j, bool write) {
+    if (!detail::is_finite(world[j]) || !detail::is_finite(inverse_bind[j])) return palette_error::not_finite;
+    if (!is_unit(world[j]) || !is_unit(inverse_bind[j])) return palette_error::not_unit;
+    if (write) palette[j] = normalize(world[j] * inverse_bind[j]);
+    return palette_error::none;
+  });
 }
 /// palette[j] = normalize(world[j] * inverse_bind[j]) (see try_build_palette). Precondition:
 /// the inputs are finite unit dual quaternions (asserted; if the handler returns, nothing is written).
 template <class T>
 void build_palette(const dual_quaternion<T>* world, const dual_quaternion<T>* inverse_bind,
                    std::size_t joint_count, dual_quaternion<T>* palette) noexcept {
-  const palette_result r = try_build_palette(world, inverse_bind, joint_count, palette);
-  DUALQ_ASSERT(static_cast<bool>(r), "build_palette: a joint's motion is not a finite unit dual quaternion");
-  static_cast<void>(r);
+  detail::assert_palette(try_build_palette(world, inverse_bind, joint_count, palette),
+                         "build_palette: a joint's motion is not a finite unit dual quaternion");
 }
 
 /// palette[j] = the unit dual quaternion of the 4x4 matrix world[j] · inverse_bind[j]
@@ -626,23 +656,21 @@ void build_palette(const dual_quaternion<T>* world, const dual_quaternion<T>* in
 template <class T>
 palette_result try_build_palette(const mat4<T>* world, const mat4<T>* inverse_bind, std::size_t joint_count,
                                  dual_quaternion<T>* palette, T tolerance = default_tolerance<T>) noexcept {
-  for (std::size_t j = 0; j < joint_count; ++j) {
+  return detail::build_every_joint(joint_count, [&](std::size_t j, bool write) {
     const mat4<T> m = world[j] * inverse_bind[j];
-    for (const T v : m.data)
-      if (!std::isfinite(v)) return {palette_error::not_finite, j};
-    if (!is_rigid(m, tolerance)) return {palette_error::not_rigid, j};
-  }
-  for (std::size_t j = 0; j < joint_count; ++j) palette[j] = *try_from_mat4(world[j] * inverse_bind[j], tolerance);
-  return {};
+    if (!detail::is_finite(m)) return palette_error::not_finite;
+    if (!is_rigid(m, tolerance)) return palette_error::not_rigid;
+    if (write) palette[j] = *try_from_mat4(m, tolerance);
+    return palette_error::none;
+  });
 }
 /// The rigid palette of 4x4 matrices (see try_build_palette). Precondition: every product is
 /// rigid (asserted; if the handler returns, nothing is written).
 template <class T>
 void build_palette(const mat4<T>* world, const mat4<T>* inverse_bind, std::size_t joint_count,
                    dual_quaternion<T>* palette, T tolerance = default_tolerance<T>) noexcept {
-  const palette_result r = try_build_palette(world, inverse_bind, joint_count, palette, tolerance);
-  DUALQ_ASSERT(static_cast<bool>(r), "build_palette: world * inverse_bind is not rigid (see try_build_scaled_palette)");
-  static_cast<void>(r);
+  detail::assert_palette(try_build_palette(world, inverse_bind, joint_count, palette, tolerance),
+                         "build_palette: world * inverse_bind is not rigid (see try_build_scaled_palette)");
 }
 
 /// The LBS palette: palette[j] = the top three rows of world[j] · inverse_bind[j], or nothing
@@ -651,25 +679,20 @@ void build_palette(const mat4<T>* world, const mat4<T>* inverse_bind, std::size_
 template <class T>
 palette_result try_build_palette(const mat4<T>* world, const mat4<T>* inverse_bind, std::size_t joint_count,
                                  skinning_matrix<T>* palette, T tolerance = default_tolerance<T>) noexcept {
-  for (std::size_t j = 0; j < joint_count; ++j) {
+  return detail::build_every_joint(joint_count, [&](std::size_t j, bool write) {
     const mat4<T> m = world[j] * inverse_bind[j];
-    for (const T v : m.data)
-      if (!std::isfinite(v)) return {palette_error::not_finite, j};
-    if (!(std::fabs(m(3, 0)) <= tolerance && std::fabs(m(3, 1)) <= tolerance && std::fabs(m(3, 2)) <= tolerance &&
-          std::fabs(m(3, 3) - T(1)) <= tolerance))
-      return {palette_error::not_affine, j};
-  }
-  for (std::size_t j = 0; j < joint_count; ++j) palette[j] = skinning_matrix<T>::from(world[j] * inverse_bind[j]);
-  return {};
+    const palette_error e = detail::affine_product_error(m, tolerance);
+    if (e == palette_error::none && write) palette[j] = skinning_matrix<T>::from(m);
+    return e;
+  });
 }
 /// The LBS palette (see try_build_palette). Precondition: every product is affine (asserted;
 /// if the handler returns, nothing is written).
 template <class T>
 void build_palette(const mat4<T>* world, const mat4<T>* inverse_bind, std::size_t joint_count,
                    skinning_matrix<T>* palette, T tolerance = default_tolerance<T>) noexcept {
-  const palette_result r = try_build_palette(world, inverse_bind, joint_count, palette, tolerance);
-  DUALQ_ASSERT(static_cast<bool>(r), "build_palette: world * inverse_bind is not affine");
-  static_cast<void>(r);
+  detail::assert_palette(try_build_palette(world, inverse_bind, joint_count, palette, tolerance),
+                         "build_palette: world * inverse_bind is not affine");
 }
 
 namespace detail {
@@ -679,8 +702,7 @@ namespace detail {
 /// does not settle within 64 steps (condition number beyond about 1e7 float / 1e15 double).
 template <class T>
 bool polar_decomposition(const mat3<T>& a, mat3<T>& rotation, mat3<T>& stretch) noexcept {
-  for (const T v : a.data)
-    if (!std::isfinite(v)) return false;
+  if (!is_finite(a)) return false;
   mat3<T> x = a;
   for (int step = 0; step < 64; ++step) {
     const T det = determinant(x);
@@ -712,26 +734,18 @@ template <class T>
 palette_result try_build_scaled_palette(const mat4<T>* world, const mat4<T>* inverse_bind, std::size_t joint_count,
                                         dual_quaternion<T>* palette, mat3<T>* scale,
                                         T tolerance = default_tolerance<T>) noexcept {
-  const auto split = [&](std::size_t j, dual_quaternion<T>& q, mat3<T>& s) -> palette_error {
+  return detail::build_every_joint(joint_count, [&](std::size_t j, bool write) {
     const mat4<T> m = world[j] * inverse_bind[j];
-    for (const T v : m.data)
-      if (!std::isfinite(v)) return palette_error::not_finite;
-    if (!(std::fabs(m(3, 0)) <= tolerance && std::fabs(m(3, 1)) <= tolerance && std::fabs(m(3, 2)) <= tolerance &&
-          std::fabs(m(3, 3) - T(1)) <= tolerance))
-      return palette_error::not_affine;
-    mat3<T> r{};
+    const palette_error e = detail::affine_product_error(m, tolerance);
+    if (e != palette_error::none) return e;
+    mat3<T> r{}, s{};
     if (!detail::polar_decomposition(linear_block(m), r, s)) return palette_error::singular;
-    q = dual_quaternion<T>::from_rotation_translation(normalize(from_mat3(r)), translation_column(m));
+    if (write) {
+      palette[j] = dual_quaternion<T>::from_rotation_translation(normalize(from_mat3(r)), translation_column(m));
+      scale[j] = s;
+    }
     return palette_error::none;
-  };
-  for (std::size_t j = 0; j < joint_count; ++j) {
-    dual_quaternion<T> q{};
-    mat3<T> s{};
-    const palette_error e = split(j, q, s);
-    if (e != palette_error::none) return {e, j};
-  }
-  for (std::size_t j = 0; j < joint_count; ++j) split(j, palette[j], scale[j]);
-  return {};
+  });
 }
 /// Kavan's two-phase palette (see try_build_scaled_palette). Precondition: every product is
 /// affine with a non-singular, non-reflecting 3x3 block (asserted; if the handler returns,
@@ -739,9 +753,8 @@ palette_result try_build_scaled_palette(const mat4<T>* world, const mat4<T>* inv
 template <class T>
 void build_scaled_palette(const mat4<T>* world, const mat4<T>* inverse_bind, std::size_t joint_count,
                           dual_quaternion<T>* palette, mat3<T>* scale, T tolerance = default_tolerance<T>) noexcept {
-  const palette_result r = try_build_scaled_palette(world, inverse_bind, joint_count, palette, scale, tolerance);
-  DUALQ_ASSERT(static_cast<bool>(r), "build_scaled_palette: world * inverse_bind is singular, a reflection or not affine");
-  static_cast<void>(r);
+  detail::assert_palette(try_build_scaled_palette(world, inverse_bind, joint_count, palette, scale, tolerance),
+                         "build_scaled_palette: world * inverse_bind is singular, a reflection or not affine");
 }
 
 // ---- the kernels ------------------------------------------------------------------------------
