@@ -1,5 +1,7 @@
-// dualq/dualq.hpp — the umbrella header: everything except the optional glm.hpp (which
-// includes GLM) and the opt-in batch.hpp (SIMD batches) and skinning.hpp (SIMD skinning).
+// dualq/dualq.hpp — the umbrella header: every header of include/dualq (elementary.hpp and
+// clifford/io.hpp through the others) except four: glm.hpp (optional, includes GLM),
+// batch.hpp and skinning.hpp (opt-in, may include <immintrin.h>) and glsl.hpp (the GLSL
+// source text). docs/architecture.md says the same.
 #pragma once
 
 #include "config.hpp"
