@@ -13,7 +13,6 @@
 #include <cmath>
 #include <limits>
 #include <optional>
-#include <utility>
 
 #include "vec3.hpp"
 
@@ -80,12 +79,12 @@ template <class T> constexpr bool operator!=(const line<T>& a, const line<T>& b)
 // ---- unit lines and planes (Goldman §1.3.2, 1.3.3) ------------------------------------------
 
 namespace detail {
-/// (v/|v|, c/|v|), the division shared by unit lines (c = m) and unit planes (c = d), in two
+/// Element{v/|v|, c/|v|}, the division shared by unit lines (c = m) and unit planes (c = d), in two
 /// exact steps: v and c divided by the power of two 2ᵏ ≤ max|vᵢ| < 2ᵏ⁺¹ first, so that a
 /// subnormal or huge v still gives |v̂| = 1 to rounding, then by |v/2ᵏ|. Empty when v = 0, v
 /// is not finite, or c/|v| is not finite (not representable, or c not finite).
-template <class T, class C>
-std::optional<std::pair<vec3<T>, C>> divided_by_length(const vec3<T>& v, const C& c) noexcept {
+template <class Element, class T, class C>
+std::optional<Element> divided_by_length(const vec3<T>& v, const C& c) noexcept {
   const T components[3] = {v.x, v.y, v.z};
   const T scale = power_of_two_scale(components);
   if (!is_usable_scale(scale)) return std::nullopt;
@@ -93,7 +92,7 @@ std::optional<std::pair<vec3<T>, C>> divided_by_length(const vec3<T>& v, const C
   const T n = length(unit_sized);
   const C companion = (c / scale) / n;
   if (!is_finite(companion)) return std::nullopt;
-  return std::pair<vec3<T>, C>{unit_sized / n, companion};
+  return Element{unit_sized / n, companion};
 }
 }  // namespace detail
 
@@ -102,9 +101,7 @@ std::optional<std::pair<vec3<T>, C>> divided_by_length(const vec3<T>& v, const C
 /// not representable. Exact to rounding for subnormal and huge directions. (Goldman §1.3.3)
 template <class T>
 std::optional<line<T>> try_normalize(const line<T>& l) noexcept {
-  const auto divided = detail::divided_by_length(l.direction, l.moment);
-  if (!divided) return std::nullopt;
-  return line<T>{divided->first, divided->second};
+  return detail::divided_by_length<line<T>>(l.direction, l.moment);
 }
 /// The unit line L/|v| (see try_normalize). Precondition: v ≠ 0 and a finite line
 /// (asserted; yields the line unchanged if the handler returns).                (Goldman §1.3.3)
@@ -120,9 +117,7 @@ line<T> normalize(const line<T>& l) noexcept {
 /// an input is not finite, or when d/|N| is not representable.
 template <class T>
 std::optional<plane<T>> try_normalize(const plane<T>& p) noexcept {
-  const auto divided = detail::divided_by_length(p.normal, p.offset);
-  if (!divided) return std::nullopt;
-  return plane<T>{divided->first, divided->second};
+  return detail::divided_by_length<plane<T>>(p.normal, p.offset);
 }
 /// The plane with a unit normal (see try_normalize). Precondition: N ≠ 0 and finite input
 /// (asserted; yields the plane unchanged if the handler returns).
