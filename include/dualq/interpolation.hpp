@@ -162,8 +162,7 @@ std::optional<dual_quaternion<T>> try_log(const dual_quaternion<T>& q) noexcept 
   if (!normalized) return std::nullopt;
   auto result = detail::log_of_unit(*normalized);
   if (!result) return std::nullopt;
-  const T log2 = detail::ln2<T>;
-  result->real.w += T(0.5) * std::log(n2) + T(shift) * log2;  // log|q0|
+  result->real.w += T(0.5) * std::log(n2) + T(shift) * detail::ln2<T>;  // log|q0|
   result->dual.w += dot(scaled.real, scaled.dual) / n2;        // (q0·q1)/|q0|²
   for (const T x : {result->real.x, result->real.y, result->real.z, result->real.w,
                     result->dual.x, result->dual.y, result->dual.z, result->dual.w})

@@ -203,8 +203,7 @@ class perspective {
   constexpr std::optional<point<T>> try_apply(const point<T>& x) const noexcept {
     if (image_is_zero(x)) return std::nullopt;
     const point<T> result = image(x);
-    if (!detail::is_finite(result.weighted_position.x) || !detail::is_finite(result.weighted_position.y) ||
-        !detail::is_finite(result.weighted_position.z) || !detail::is_finite(result.mass))
+    if (!detail::is_finite(result.weighted_position) || !detail::is_finite(result.mass))
       return std::nullopt;
     return result;
   }
