@@ -57,7 +57,7 @@ constexpr T pure_translation_threshold = epsilon<T>;
 /// The extraction of Goldman §1.4.3 for a q̂ that is unit (not checked here).
 template <class T>
 screw_parameters<T> screw_of_unit(const dual_quaternion<T>& q) noexcept {
-  const T full_turn = T(6.283185307179586476925286766559005768L);
+  const T full_turn = T(2) * detail::pi<T>;
   const T s = q.real.w;
   const vec3<T> w = q.real.vector();
   const T w_length = length(w);
@@ -81,6 +81,19 @@ screw_parameters<T> screw_of_unit(const dual_quaternion<T>& q) noexcept {
   return {angle, distance, {u, moment}};
 }
 
+/// f(q̂) for a function f defined on unit dual quaternions (the fast path of to_screw,
+/// to_twist): when q̂ is not unit, DUALQ_ASSERT(message) and, if the handler returns,
+/// f(normalize(q̂)), or `fallback` when q0 = 0 (no motion is represented).
+template <class T, class F, class R>
+R of_unit(const dual_quaternion<T>& q, F f, const R& fallback, const char* message) noexcept {
+  const bool unit = is_unit(q);
+  DUALQ_ASSERT(unit, message);
+  static_cast<void>(message);  // unused when DUALQ_ASSERT is compiled out (NDEBUG)
+  if (unit) return f(q);
+  const auto normalized = try_normalize(q);
+  return normalized ? f(*normalized) : fallback;
+}
+
 }  // namespace detail
 
 /// The screw parameters of the unit dual quaternion q̂ = q0 + ε q1, q0 = (s, w),
@@ -94,12 +107,8 @@ screw_parameters<T> screw_of_unit(const dual_quaternion<T>& q) noexcept {
 /// returned, and the identity screw {0, 0, ((0,0,1), 0)} when q0 = 0).
 template <class T>
 screw_parameters<T> to_screw(const dual_quaternion<T>& q) noexcept {
-  const bool unit = is_unit(q);
-  DUALQ_ASSERT(unit, "to_screw: dual quaternion is not unit");
-  if (unit) return detail::screw_of_unit(q);
-  const auto normalized = try_normalize(q);
-  if (!normalized) return {T(0), T(0), {vec3<T>::unit_z(), vec3<T>::zero()}};
-  return detail::screw_of_unit(*normalized);
+  return detail::of_unit(q, detail::screw_of_unit<T>, screw_parameters<T>{T(0), T(0), {vec3<T>::unit_z(), vec3<T>::zero()}},
+                         "to_screw: dual quaternion is not unit");
 }
 
 /// to_screw(q̂), or empty when q̂ is not unit within `tolerance` (see is_unit; this includes
@@ -135,14 +144,11 @@ dual_number<T> screw_dual_angle(const dual_quaternion<T>& q) noexcept {
 /// identity).
 template <class T>
 dual_quaternion<T> from_screw(const dual_number<T>& dual_angle, const line<T>& axis) noexcept {
-  // |v| through the largest component first, so that tiny or huge directions (whose |v|²
-  // would under- or overflow) still normalize exactly.
-  const T largest = max_abs(axis.direction);
-  DUALQ_ASSERT(largest > T(0), "from_screw: axis line has zero direction");
-  if (!(largest > T(0))) return dual_quaternion<T>::identity();
-  const vec3<T> v = axis.direction / largest, m = axis.moment / largest;
-  const T n = length(v);
-  const dual_quaternion<T> unit_axis{quaternion<T>::pure(v / n), quaternion<T>::pure(m / n)};
+  // The unit axis (try_normalize rescales first: exact for tiny or huge directions).
+  const std::optional<line<T>> unit = try_normalize(axis);
+  DUALQ_ASSERT(unit.has_value(), "from_screw: axis line has zero direction");
+  if (!unit) return dual_quaternion<T>::identity();
+  const dual_quaternion<T> unit_axis{quaternion<T>::pure(unit->direction), quaternion<T>::pure(unit->moment)};
   const dual_number<T> half = dual_angle * T(0.5);
   const dual_number<T> c = cos(half);
   const dual_quaternion<T> scalar_part{{c.real, T(0), T(0), T(0)}, {c.dual, T(0), T(0), T(0)}};
