@@ -95,14 +95,14 @@ T norm(const quaternion<T>& q) noexcept {
 
 namespace detail {
 /// Whether every component of q is finite.
-template <class T> bool is_finite(const quaternion<T>& q) noexcept { return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z); }
+template <class T> constexpr bool is_finite(const quaternion<T>& q) noexcept { return is_finite(q.w) && is_finite(q.vector()); }
 /// q*/|q|² through q = s q′ with s an exact power of two: q⁻¹ = q′*/(s |q′|²). Empty for
 /// q = 0, a non-finite q, or an inverse that is not representable.
 template <class T>
 std::optional<quaternion<T>> rescaled_inverse(const quaternion<T>& q) noexcept {
   const T components[4] = {q.w, q.x, q.y, q.z};
   const T scale = power_of_two_scale(components);
-  if (!(scale > T(0)) || !(scale <= std::numeric_limits<T>::max())) return std::nullopt;
+  if (!is_usable_scale(scale)) return std::nullopt;
   const quaternion<T> unit_sized = q / scale;
   const quaternion<T> result = conjugate(unit_sized) / (scale * dot(unit_sized, unit_sized));
   if (!is_finite(result)) return std::nullopt;
@@ -123,9 +123,7 @@ template <class T>
 constexpr quaternion<T> inverse(const quaternion<T>& q) noexcept {
   const T n2 = norm_squared(q);
   if (detail::is_normal_square(n2)) return conjugate(q) / n2;
-  const auto result = detail::rescaled_inverse(q);
-  DUALQ_ASSERT(result.has_value(), "inverse(quaternion): zero quaternion");
-  return result ? *result : quaternion<T>::zero();
+  return detail::asserted_value(detail::rescaled_inverse(q), quaternion<T>::zero(), "inverse(quaternion): zero quaternion");
 }
 
 /// q/|q|, or empty when |q| = 0 or q is not finite. Exact to rounding for every finite
@@ -135,17 +133,12 @@ std::optional<quaternion<T>> try_normalize(const quaternion<T>& q) noexcept {
   const T n2 = dot(q, q);
   if (detail::is_normal_square(n2)) return q / std::sqrt(n2);
   const T components[4] = {q.w, q.x, q.y, q.z};
-  const T scale = detail::power_of_two_scale(components);
-  if (!(scale > T(0)) || !(scale <= std::numeric_limits<T>::max())) return std::nullopt;
-  const quaternion<T> unit_sized = q / scale;
-  return unit_sized / std::sqrt(dot(unit_sized, unit_sized));
+  return detail::rescaled_unit(q, components);
 }
 /// q/|q|. Precondition: q ≠ 0 and finite (asserted; yields q if the handler returns).
 template <class T>
 quaternion<T> normalize(const quaternion<T>& q) noexcept {
-  const auto result = try_normalize(q);
-  DUALQ_ASSERT(result.has_value(), "normalize(quaternion): zero quaternion");
-  return result ? *result : q;
+  return detail::asserted_value(try_normalize(q), q, "normalize(quaternion): zero quaternion");
 }
 /// | |q| − 1 | ≤ tolerance
 template <class T>
@@ -210,28 +203,36 @@ std::optional<quaternion<T>> try_log(const quaternion<T>& q) noexcept {
 /// real (asserted; yields 0 if the handler returns).
 template <class T>
 quaternion<T> log(const quaternion<T>& q) noexcept {
-  const auto result = try_log(q);
-  DUALQ_ASSERT(result.has_value(), "log(quaternion): zero or negative real quaternion");
-  return result ? *result : quaternion<T>::zero();
+  return detail::asserted_value(try_log(q), quaternion<T>::zero(), "log(quaternion): zero or negative real quaternion");
 }
+
+template <class T> struct dual_quaternion;  // dual_quaternion.hpp
+namespace detail {
+template <class T> bool is_finite(const dual_quaternion<T>& q) noexcept;  // dual_quaternion.hpp
+/// xᵗ = exp(t log x) for a quaternion or a dual quaternion x (its try_log and exp, found by
+/// argument-dependent lookup, and detail::is_finite): empty where try_log is, and where xᵗ is not
+/// representable (|x|ᵗ beyond the range of T, or t not finite). The one body of both try_pow.
+template <class Q, class T>
+std::optional<Q> power_by_log(const Q& x, T t) noexcept {
+  const auto l = try_log(x);
+  if (!l) return std::nullopt;
+  const Q result = exp(t * *l);
+  if (!is_finite(result)) return std::nullopt;
+  return result;
+}
+}  // namespace detail
 
 /// qᵗ = exp(t log q), empty where log is and where qᵗ is not representable (|q|ᵗ beyond the
 /// range of T, or t not finite).
 template <class T>
 std::optional<quaternion<T>> try_pow(const quaternion<T>& q, detail::non_deduced_t<T> t) noexcept {
-  const auto l = try_log(q);
-  if (!l) return std::nullopt;
-  const quaternion<T> result = exp(t * *l);
-  if (!detail::is_finite(result)) return std::nullopt;
-  return result;
+  return detail::power_by_log(q, t);
 }
 /// qᵗ = exp(t log q); for a unit q = cos(θ/2) + sin(θ/2)u it is cos(tθ/2) + sin(tθ/2)u.
 /// Precondition: as log (asserted; yields the identity if the handler returns).
 template <class T>
 quaternion<T> pow(const quaternion<T>& q, detail::non_deduced_t<T> t) noexcept {
-  const auto result = try_pow(q, t);
-  DUALQ_ASSERT(result.has_value(), "pow(quaternion): zero or negative real quaternion");
-  return result ? *result : quaternion<T>::identity();
+  return detail::asserted_value(try_pow(q, t), quaternion<T>::identity(), "pow(quaternion): zero or negative real quaternion");
 }
 
 /// Spherical linear interpolation of unit quaternions on the shortest arc (Goldman §1.6.1):
