@@ -138,9 +138,11 @@ constexpr T determinant(const mat3<T>& a) noexcept {
 template <class T>
 constexpr mat3<T> cross_matrix(const vec3<T>& v) noexcept {
   mat3<T> m = mat3<T>::zero();
+  // clang-format off
   m(0, 1) = -v.z; m(0, 2) = v.y;
   m(1, 0) = v.z;  m(1, 2) = -v.x;
   m(2, 0) = -v.y; m(2, 1) = v.x;
+  // clang-format on
   return m;
 }
 

@@ -52,9 +52,11 @@ constexpr mat3<T> conjugation_matrix(const quaternion<T>& q) noexcept {
   const T w = q.w, x = q.x, y = q.y, z = q.z;
   const T ww = w * w, xx = x * x, yy = y * y, zz = z * z;
   mat3<T> m{};
+  // clang-format off
   m(0, 0) = ww + xx - yy - zz;   m(0, 1) = T(2) * (x * y - w * z); m(0, 2) = T(2) * (x * z + w * y);
   m(1, 0) = T(2) * (x * y + w * z); m(1, 1) = ww - xx + yy - zz;   m(1, 2) = T(2) * (y * z - w * x);
   m(2, 0) = T(2) * (x * z - w * y); m(2, 1) = T(2) * (y * z + w * x); m(2, 2) = ww - xx - yy + zz;
+  // clang-format on
   return m;
 }
 }  // namespace detail
@@ -348,10 +350,12 @@ template <class T>
 constexpr mat4<T> left_matrix(const quaternion<T>& q) noexcept {
   const T m = q.w, a = q.x, b = q.y, c = q.z;
   mat4<T> r{};
+  // clang-format off
   r(0, 0) = m; r(0, 1) = -a; r(0, 2) = -b; r(0, 3) = -c;
   r(1, 0) = a; r(1, 1) = m;  r(1, 2) = -c; r(1, 3) = b;
   r(2, 0) = b; r(2, 1) = c;  r(2, 2) = m;  r(2, 3) = -a;
   r(3, 0) = c; r(3, 1) = -b; r(3, 2) = a;  r(3, 3) = m;
+  // clang-format on
   return r;
 }
 /// R(q), the 4x4 matrix of x ↦ x q on (w, x, y, z) (Goldman §1.2.1):
@@ -360,10 +364,12 @@ template <class T>
 constexpr mat4<T> right_matrix(const quaternion<T>& q) noexcept {
   const T m = q.w, a = q.x, b = q.y, c = q.z;
   mat4<T> r{};
+  // clang-format off
   r(0, 0) = m; r(0, 1) = -a; r(0, 2) = -b; r(0, 3) = -c;
   r(1, 0) = a; r(1, 1) = m;  r(1, 2) = c;  r(1, 3) = -b;
   r(2, 0) = b; r(2, 1) = -c; r(2, 2) = m;  r(2, 3) = a;
   r(3, 0) = c; r(3, 1) = b;  r(3, 2) = -a; r(3, 3) = m;
+  // clang-format on
   return r;
 }
 

@@ -265,9 +265,11 @@ template <class T>
 constexpr mat3<T> to_mat3(const quaternion<T>& q) noexcept {
   const T w = q.w, x = q.x, y = q.y, z = q.z;
   mat3<T> m{};
+  // clang-format off
   m(0, 0) = T(1) - T(2) * (y * y + z * z); m(0, 1) = T(2) * (x * y - w * z);         m(0, 2) = T(2) * (x * z + w * y);
   m(1, 0) = T(2) * (x * y + w * z);         m(1, 1) = T(1) - T(2) * (x * x + z * z); m(1, 2) = T(2) * (y * z - w * x);
   m(2, 0) = T(2) * (x * z - w * y);         m(2, 1) = T(2) * (y * z + w * x);         m(2, 2) = T(1) - T(2) * (x * x + y * y);
+  // clang-format on
   return m;
 }
 
