@@ -231,3 +231,12 @@ add_test(NAME repository_self_contained
 
 # The GLSL companion: glslangValidator and llvmpipe tests (tests/glsl/CMakeLists.txt).
 add_subdirectory(glsl)
+
+# [[nodiscard]] is on the pure functions: dropping the results of normalize(q) and
+# try_normalize(q) does not compile under -Werror=unused-result, and the same source using them
+# does (tests/compile_fail/check_nodiscard.cmake; the compiler of this build).
+add_test(NAME nodiscard_normalize
+  COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
+          -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/nodiscard_normalize.cpp
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/nodiscard_normalize
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/check_nodiscard.cmake)
