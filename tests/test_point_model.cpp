@@ -299,7 +299,7 @@ TEMPLATE_TEST_CASE("point model: P P = 1/ε + |p|² is infinite, (P − Q)² is 
   // Unequal masses: e0 survives in P − Q and (P − Q)² is infinite.
   {
     assertion_probe probe;
-    pm::distance_point_point(pm::point(point<T>::with_mass(p, T(2))), pm::point(q));
+    static_cast<void>(pm::distance_point_point(pm::point(point<T>::with_mass(p, T(2))), pm::point(q)));  // dropped: only the assertion is watched
     CHECK(probe.failures() == assertion_probe::expected(1));
   }
 }
@@ -384,7 +384,7 @@ TEMPLATE_TEST_CASE("point model: fast paths equal the generic ε computation", "
   }
   {
     assertion_probe probe;
-    pm::apply(pm::motor(T(2) * dual_quaternion<T>::identity()), point<T>::at({1, 2, 3}));
+    static_cast<void>(pm::apply(pm::motor(T(2) * dual_quaternion<T>::identity()), point<T>::at({1, 2, 3})));  // dropped: only the assertion is watched
     CHECK(probe.failures() == assertion_probe::expected(1));  // non-unit motor
   }
 }
@@ -467,7 +467,7 @@ TEMPLATE_TEST_CASE("point model: pseudo-perspective and perspective (N09)", "[po
   CHECK(!pm::try_perspective(on_s, s, pm::point(vec3<T>{1, 1, 1})).has_value());
   {
     assertion_probe probe;
-    pm::perspective(on_s, s, pm::point(vec3<T>{1, 1, 1}));
+    static_cast<void>(pm::perspective(on_s, s, pm::point(vec3<T>{1, 1, 1})));  // dropped: only the assertion is watched
     CHECK(probe.failures() == assertion_probe::expected(1));
   }
   // P on the plane through E parallel to S: a direction (mass 0), never a division
@@ -656,7 +656,7 @@ TEMPLATE_TEST_CASE("point model: degenerate inputs and checked twins", "[point_m
   CHECK(pm::try_to_dual_quaternion(pm::translator(vec3<T>{1, 2, 3})).has_value());
   {
     assertion_probe probe;
-    pm::to_dual_quaternion(v);
+    static_cast<void>(pm::to_dual_quaternion(v));  // dropped: only the assertion is watched
     CHECK(probe.failures() == assertion_probe::expected(1));
   }
   // a product of translators carries an extra ε|t|²/4 on the scalar, dropped by χ⁻¹
