@@ -381,7 +381,7 @@ TEMPLATE_TEST_CASE("point model: fast paths equal the generic ε computation", "
   }
   {
     assertion_probe probe;
-    pm::transform(pm::from_dual_quaternion(T(2) * dual_quaternion<T>::identity()), point<T>::at({1, 2, 3}));
+    static_cast<void>(pm::transform(pm::from_dual_quaternion(T(2) * dual_quaternion<T>::identity()), point<T>::at({1, 2, 3})));  // dropped: only the assertion is watched
     CHECK(probe.failures() == assertion_probe::expected(1));  // non-unit motor
   }
 }
@@ -464,7 +464,7 @@ TEMPLATE_TEST_CASE("point model: pseudo-perspective and perspective (N09)", "[po
   CHECK(!pm::try_perspective(on_s, s, pm::point(vec3<T>{1, 1, 1})).has_value());
   {
     assertion_probe probe;
-    pm::perspective(on_s, s, pm::point(vec3<T>{1, 1, 1}));
+    static_cast<void>(pm::perspective(on_s, s, pm::point(vec3<T>{1, 1, 1})));  // dropped: only the assertion is watched
     CHECK(probe.failures() == assertion_probe::expected(1));
   }
   // P on the plane through E parallel to S: a direction (mass 0), never a division
@@ -653,7 +653,7 @@ TEMPLATE_TEST_CASE("point model: degenerate inputs and checked twins", "[point_m
   CHECK(pm::try_to_dual_quaternion(pm::translator(vec3<T>{1, 2, 3})).has_value());
   {
     assertion_probe probe;
-    pm::to_dual_quaternion(v);
+    static_cast<void>(pm::to_dual_quaternion(v));  // dropped: only the assertion is watched
     CHECK(probe.failures() == assertion_probe::expected(1));
   }
   // a product of translators carries an extra ε|t|²/4 on the scalar, dropped by χ⁻¹
