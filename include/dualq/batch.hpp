@@ -79,7 +79,7 @@ struct vec3_batch {
   static constexpr std::size_t lanes = N;
 
   /// Lanes 0..N−1 from `in[0..N)`.
-  static constexpr vec3_batch load(const vec3<T>* in) noexcept {
+  [[nodiscard]] static constexpr vec3_batch load(const vec3<T>* in) noexcept {
     vec3_batch b{};
     for (std::size_t i = 0; i < N; ++i) { b.x[i] = in[i].x; b.y[i] = in[i].y; b.z[i] = in[i].z; }
     return b;
@@ -89,7 +89,7 @@ struct vec3_batch {
     for (std::size_t i = 0; i < N; ++i) out[i] = {x[i], y[i], z[i]};
   }
   /// Lane i as a vec3. Precondition: i < N.
-  constexpr vec3<T> lane(std::size_t i) const noexcept { return {x[i], y[i], z[i]}; }
+  [[nodiscard]] constexpr vec3<T> lane(std::size_t i) const noexcept { return {x[i], y[i], z[i]}; }
   /// Sets lane i. Precondition: i < N.
   constexpr void set_lane(std::size_t i, const vec3<T>& v) noexcept { x[i] = v.x; y[i] = v.y; z[i] = v.z; }
 };
@@ -107,15 +107,15 @@ struct batch {
   static constexpr std::size_t lanes = N;
 
   /// Every lane equal to q.
-  static constexpr batch broadcast(const dual_quaternion<T>& q) noexcept {
+  [[nodiscard]] static constexpr batch broadcast(const dual_quaternion<T>& q) noexcept {
     batch b{};
     for (std::size_t i = 0; i < N; ++i) b.set_lane(i, q);
     return b;
   }
   /// Every lane the identity motion O.
-  static constexpr batch identity() noexcept { return broadcast(dual_quaternion<T>::identity()); }
+  [[nodiscard]] static constexpr batch identity() noexcept { return broadcast(dual_quaternion<T>::identity()); }
   /// Lanes 0..N−1 from `in[0..N)` (array of structures → structure of arrays).
-  static constexpr batch load(const dual_quaternion<T>* in) noexcept {
+  [[nodiscard]] static constexpr batch load(const dual_quaternion<T>* in) noexcept {
     batch b{};
     for (std::size_t i = 0; i < N; ++i) b.set_lane(i, in[i]);
     return b;
@@ -125,7 +125,7 @@ struct batch {
     for (std::size_t i = 0; i < N; ++i) out[i] = lane(i);
   }
   /// Lane i as a dual_quaternion. Precondition: i < N.
-  constexpr dual_quaternion<T> lane(std::size_t i) const noexcept {
+  [[nodiscard]] constexpr dual_quaternion<T> lane(std::size_t i) const noexcept {
     return {{real.w[i], real.x[i], real.y[i], real.z[i]}, {dual.w[i], dual.x[i], dual.y[i], dual.z[i]}};
   }
   /// Sets lane i to q. Precondition: i < N.
@@ -156,7 +156,7 @@ constexpr void hamilton(const V& aw, const V& ax, const V& ay, const V& az, cons
 
 /// p q = p0 q0 + ε (p0 q1 + p1 q0)  (Goldman §1.1)
 template <class V>
-constexpr dual_quaternion_values<V> product(const dual_quaternion_values<V>& p,
+[[nodiscard]] constexpr dual_quaternion_values<V> product(const dual_quaternion_values<V>& p,
                                             const dual_quaternion_values<V>& q) noexcept {
   dual_quaternion_values<V> r{};
   hamilton(p.real_w, p.real_x, p.real_y, p.real_z, q.real_w, q.real_x, q.real_y, q.real_z,
@@ -172,7 +172,7 @@ constexpr dual_quaternion_values<V> product(const dual_quaternion_values<V>& p,
 }
 
 template <class T, std::size_t N>
-constexpr dual_quaternion_values<T> lane_values(const batch<T, N>& b, std::size_t i) noexcept {
+[[nodiscard]] constexpr dual_quaternion_values<T> lane_values(const batch<T, N>& b, std::size_t i) noexcept {
   return {b.real.w[i], b.real.x[i], b.real.y[i], b.real.z[i], b.dual.w[i], b.dual.x[i], b.dual.y[i], b.dual.z[i]};
 }
 template <class T, std::size_t N>
@@ -211,7 +211,7 @@ using chunk = simd_chunk<T, N, false>;
 #endif
 
 template <class V, class T>
-inline V load_vector(const T* from) noexcept {
+[[nodiscard]] inline V load_vector(const T* from) noexcept {
   V v;
   std::memcpy(&v, from, sizeof v);
   return v;
@@ -222,7 +222,7 @@ inline void store_vector(T* to, const V& v) noexcept {
 }
 /// The chunk of lanes [first, first + lanes of V) of b.
 template <class V, class T, std::size_t N>
-inline dual_quaternion_values<V> load_values(const batch<T, N>& b, std::size_t first) noexcept {
+[[nodiscard]] inline dual_quaternion_values<V> load_values(const batch<T, N>& b, std::size_t first) noexcept {
   return {load_vector<V>(b.real.w + first), load_vector<V>(b.real.x + first),
           load_vector<V>(b.real.y + first), load_vector<V>(b.real.z + first),
           load_vector<V>(b.dual.w + first), load_vector<V>(b.dual.x + first),
@@ -241,7 +241,7 @@ inline void store_values(batch<T, N>& b, std::size_t first, const dual_quaternio
 /// -fno-math-errno: it must be able to set errno); elsewhere it is std::sqrt lane by lane.
 /// Precondition: every lane ≥ 0 or NaN (callers check the lanes; no errno is ever needed).
 template <class V, class T>
-inline V sqrt_vector(const V& v) noexcept {
+[[nodiscard]] inline V sqrt_vector(const V& v) noexcept {
 #if defined(DUALQ_BATCH_VECTOR_BYTES) && (defined(__x86_64__) || defined(__i386__)) && defined(__SSE2__)
   constexpr bool single = std::is_same<T, float>::value;
 #if defined(__AVX512F__)
@@ -273,7 +273,7 @@ inline V sqrt_vector(const V& v) noexcept {
 /// The renormalization kernel (Goldman §1.5.2) given n2 = |q0|² and d = q0·q1, for V = T or a chunk:
 ///   n̂ = q0/|q0| + ε (q1 − (d/|q0|²) q0)/|q0|.
 template <class V>
-inline dual_quaternion_values<V> renormalized(const dual_quaternion_values<V>& q, const V& inverse_n,
+[[nodiscard]] inline dual_quaternion_values<V> renormalized(const dual_quaternion_values<V>& q, const V& inverse_n,
                                               const V& d) noexcept {
   const V projection = d * (inverse_n * inverse_n);  // (q0·q1)/|q0|²
   return {inverse_n * q.real_w, inverse_n * q.real_x, inverse_n * q.real_y, inverse_n * q.real_z,
@@ -281,15 +281,15 @@ inline dual_quaternion_values<V> renormalized(const dual_quaternion_values<V>& q
           inverse_n * (q.dual_y - projection * q.real_y), inverse_n * (q.dual_z - projection * q.real_z)};
 }
 template <class V>
-inline V real_norm_squared(const dual_quaternion_values<V>& q) noexcept {
+[[nodiscard]] inline V real_norm_squared(const dual_quaternion_values<V>& q) noexcept {
   return q.real_w * q.real_w + q.real_x * q.real_x + q.real_y * q.real_y + q.real_z * q.real_z;
 }
 template <class V>
-inline V dual_norm_squared(const dual_quaternion_values<V>& q) noexcept {
+[[nodiscard]] inline V dual_norm_squared(const dual_quaternion_values<V>& q) noexcept {
   return q.dual_w * q.dual_w + q.dual_x * q.dual_x + q.dual_y * q.dual_y + q.dual_z * q.dual_z;
 }
 template <class V>
-inline V real_dot_dual(const dual_quaternion_values<V>& q) noexcept {
+[[nodiscard]] inline V real_dot_dual(const dual_quaternion_values<V>& q) noexcept {
   return q.real_w * q.dual_w + q.real_x * q.dual_x + q.real_y * q.dual_y + q.real_z * q.dual_z;
 }
 
@@ -317,7 +317,7 @@ inline void multiply(const batch<T, N>& p, const batch<T, N>& q, batch<T, N>& ou
 }
 /// Lane-wise product p * q (see multiply): applies q first, then p, lane by lane.
 template <class T, std::size_t N>
-inline batch<T, N> operator*(const batch<T, N>& p, const batch<T, N>& q) noexcept {
+[[nodiscard]] inline batch<T, N> operator*(const batch<T, N>& p, const batch<T, N>& q) noexcept {
   batch<T, N> r;
   multiply(p, q, r);
   return r;
@@ -338,7 +338,7 @@ inline batch<T, N>& operator*=(batch<T, N>& p, const batch<T, N>& q) noexcept {
 /// Precondition: every lane has q0 ≠ 0 and is finite (asserted once for the batch; a failing
 /// lane becomes the identity if the handler returns, the other lanes are unaffected).
 template <class T, std::size_t N>
-batch<T, N> normalize(const batch<T, N>& q) noexcept {
+[[nodiscard]] batch<T, N> normalize(const batch<T, N>& q) noexcept {
   batch<T, N> r;
   using chunk = detail::chunk<T, N>;
   if constexpr (chunk::available) {
@@ -385,7 +385,7 @@ batch<T, N> normalize(const batch<T, N>& q) noexcept {
 ///   p′ = p + 2 w × (w × p + s p) + t,   q0 = (s, w).
 /// Precondition: every lane of q is unit (not checked: this is the hot path).
 template <class T, std::size_t N>
-constexpr vec3_batch<T, N> transform_points(const batch<T, N>& q, const vec3_batch<T, N>& p) noexcept {
+[[nodiscard]] constexpr vec3_batch<T, N> transform_points(const batch<T, N>& q, const vec3_batch<T, N>& p) noexcept {
   vec3_batch<T, N> r{};
   for (std::size_t i = 0; i < N; ++i) {
     const dual_quaternion<T> motion = q.lane(i);
@@ -409,24 +409,24 @@ void transform_points(const dual_quaternion<T>& q, const vec3<T>* in, vec3<T>* o
 
 namespace detail {
 template <class V, class M>
-inline dual_quaternion_values<V> select_values(const M& m, const dual_quaternion_values<V>& a,
+[[nodiscard]] inline dual_quaternion_values<V> select_values(const M& m, const dual_quaternion_values<V>& a,
                                                const dual_quaternion_values<V>& b) noexcept {
   return {select(m, a.real_w, b.real_w), select(m, a.real_x, b.real_x), select(m, a.real_y, b.real_y),
           select(m, a.real_z, b.real_z), select(m, a.dual_w, b.dual_w), select(m, a.dual_x, b.dual_x),
           select(m, a.dual_y, b.dual_y), select(m, a.dual_z, b.dual_z)};
 }
 template <class V>
-inline dual_quaternion_values<V> conjugate_values(const dual_quaternion_values<V>& q) noexcept {
+[[nodiscard]] inline dual_quaternion_values<V> conjugate_values(const dual_quaternion_values<V>& q) noexcept {
   return {q.real_w, -q.real_x, -q.real_y, -q.real_z, q.dual_w, -q.dual_x, -q.dual_y, -q.dual_z};
 }
 template <class V>
-inline dual_quaternion_values<V> scaled_values(const V& s, const dual_quaternion_values<V>& q) noexcept {
+[[nodiscard]] inline dual_quaternion_values<V> scaled_values(const V& s, const dual_quaternion_values<V>& q) noexcept {
   return {s * q.real_w, s * q.real_x, s * q.real_y, s * q.real_z, s * q.dual_w, s * q.dual_x, s * q.dual_y, s * q.dual_z};
 }
 /// q̂ᵗ of a chunk of unit lanes (detail::power_of_unit in the given range), with r = |vec q0|
 /// by the vector root.
 template <class V, class T, power_range Range = power_range::any>
-inline dual_quaternion_values<V> chunk_power(const dual_quaternion_values<V>& q, const V& t) noexcept {
+[[nodiscard]] inline dual_quaternion_values<V> chunk_power(const dual_quaternion_values<V>& q, const V& t) noexcept {
   const V r2 = q.real_x * q.real_x + q.real_y * q.real_y + q.real_z * q.real_z;
   return power_of_unit<Range>(q, sqrt_vector<V, T>(r2), t);
 }
@@ -434,7 +434,7 @@ inline dual_quaternion_values<V> chunk_power(const dual_quaternion_values<V>& q,
 /// sign of b, the nearer end) as selections. Flattened: the two products stayed calls that
 /// passed 8 registers through memory each way (a fifth of the time of a double batch).
 template <class V, class T>
-DUALQ_FLATTEN dual_quaternion_values<V> chunk_sclerp(const dual_quaternion_values<V>& a, const dual_quaternion_values<V>& b_in,
+[[nodiscard]] DUALQ_FLATTEN dual_quaternion_values<V> chunk_sclerp(const dual_quaternion_values<V>& a, const dual_quaternion_values<V>& b_in,
                                               const V& t) noexcept {
   const V a0_b0 = a.real_w * b_in.real_w + a.real_x * b_in.real_x + a.real_y * b_in.real_y + a.real_z * b_in.real_z;
   const dual_quaternion_values<V> b = scaled_values(select(a0_b0 < T(0), V{} - T(1), V{} + T(1)), b_in);
@@ -449,7 +449,7 @@ DUALQ_FLATTEN dual_quaternion_values<V> chunk_sclerp(const dual_quaternion_value
 }
 /// Whether every lane of q is unit (is_unit); checked in debug builds only.
 template <class T, std::size_t N>
-bool all_lanes_unit(const batch<T, N>& q) noexcept {
+[[nodiscard]] bool all_lanes_unit(const batch<T, N>& q) noexcept {
   bool all = true;
   for (std::size_t i = 0; i < N; ++i) all = all && is_unit(q.lane(i));
   return all;
@@ -471,7 +471,7 @@ void fill(T (&lanes)[N], T value) noexcept {
 /// batch with a non-unit lane is interpolated lane by lane by the scalar sclerp, which
 /// asserts and interpolates the renormalizations).
 template <class T, std::size_t N>
-batch<T, N> sclerp(const batch<T, N>& a, const batch<T, N>& b, const T (&t)[N]) noexcept {
+[[nodiscard]] batch<T, N> sclerp(const batch<T, N>& a, const batch<T, N>& b, const T (&t)[N]) noexcept {
   batch<T, N> r;
   using chunk = detail::chunk<T, N>;
 #ifndef NDEBUG
@@ -494,7 +494,7 @@ batch<T, N> sclerp(const batch<T, N>& a, const batch<T, N>& b, const T (&t)[N]) 
 }
 /// Lane-wise ScLERP(a_i, b_i; t) with one t for every lane (see sclerp(a, b, t[N])).
 template <class T, std::size_t N>
-batch<T, N> sclerp(const batch<T, N>& a, const batch<T, N>& b, detail::non_deduced_t<T> t) noexcept {
+[[nodiscard]] batch<T, N> sclerp(const batch<T, N>& a, const batch<T, N>& b, detail::non_deduced_t<T> t) noexcept {
   T lanes[N];
   detail::fill(lanes, t);
   return sclerp(a, b, lanes);
@@ -508,7 +508,7 @@ batch<T, N> sclerp(const batch<T, N>& a, const batch<T, N>& b, detail::non_deduc
 /// where such a batch is computed lane by lane by the scalar pow (which asserts, renormalizes
 /// and yields the identity for the turn by 2π).
 template <class T, std::size_t N>
-batch<T, N> pow(const batch<T, N>& q, const T (&t)[N]) noexcept {
+[[nodiscard]] batch<T, N> pow(const batch<T, N>& q, const T (&t)[N]) noexcept {
   batch<T, N> r;
   using chunk = detail::chunk<T, N>;
 #ifndef NDEBUG
@@ -532,7 +532,7 @@ batch<T, N> pow(const batch<T, N>& q, const T (&t)[N]) noexcept {
 }
 /// Lane-wise power q_i^t with one t for every lane (see pow(q, t[N])).
 template <class T, std::size_t N>
-batch<T, N> pow(const batch<T, N>& q, detail::non_deduced_t<T> t) noexcept {
+[[nodiscard]] batch<T, N> pow(const batch<T, N>& q, detail::non_deduced_t<T> t) noexcept {
   T lanes[N];
   detail::fill(lanes, t);
   return pow(q, lanes);

@@ -65,7 +65,7 @@ template <class T> using non_deduced_t = typename type_identity<T>::type;
 /// fast path of a norm is exact to rounding. False for 0, subnormals, ∞ and NaN, where the
 /// norm is recomputed on rescaled components (see scaled_norm).
 template <class T>
-constexpr bool is_normal_square(T x) noexcept {
+[[nodiscard]] constexpr bool is_normal_square(T x) noexcept {
   return x >= std::numeric_limits<T>::min() && x <= std::numeric_limits<T>::max();
 }
 /// 2^(e/2) for the largest binary exponent e of T (2^64 in float, 2^512 in double): sums of
@@ -73,7 +73,7 @@ constexpr bool is_normal_square(T x) noexcept {
 /// (A constant: clang 14 does not fold the doubling loop where the call is not itself a
 /// constant expression, and ran its 512 doublings in every double is_unit, measured on ScLERP.)
 template <class T>
-constexpr T comfortable_square_limit() noexcept {
+[[nodiscard]] constexpr T comfortable_square_limit() noexcept {
   constexpr T limit = [] {
     T x = T(1);
     for (int k = 0; k < std::numeric_limits<T>::max_exponent / 2; ++k) x *= T(2);
@@ -86,7 +86,7 @@ constexpr T comfortable_square_limit() noexcept {
 /// 2^(±e/4), so q0·q1, |q1|/|q0| and |q1|/|q0|² are finite normal numbers and the direct
 /// formulas are exact to rounding. False for 0, NaN and ∞, so the rescaled path decides those.
 template <class T>
-constexpr bool is_comfortable_square(T x) noexcept {
+[[nodiscard]] constexpr bool is_comfortable_square(T x) noexcept {
   constexpr T limit = comfortable_square_limit<T>();
   return x >= T(1) / limit && x <= limit;
 }
@@ -94,7 +94,7 @@ constexpr bool is_comfortable_square(T x) noexcept {
 /// for max|c| near the largest finite value), or 0 when every c is 0, or the non-finite value
 /// when one is ∞/NaN. Dividing by it is exact, and leaves components of size < 2.
 template <class T, std::size_t N>
-T power_of_two_scale(const T (&components)[N]) noexcept {
+[[nodiscard]] T power_of_two_scale(const T (&components)[N]) noexcept {
   T largest = T(0);
   for (const T c : components) {
     const T a = c < T(0) ? -c : c;
@@ -109,7 +109,7 @@ T power_of_two_scale(const T (&components)[N]) noexcept {
 /// √(Σ cᵢ²) without overflow or underflow of the squares (like std::hypot): rescales by
 /// an exact power of two. Used by every norm when the fast Σ cᵢ² is not a normal number.
 template <class T, std::size_t N>
-T scaled_norm(const T (&components)[N]) noexcept {
+[[nodiscard]] T scaled_norm(const T (&components)[N]) noexcept {
   const T scale = power_of_two_scale(components);
   if (scale == T(0) || !(scale <= std::numeric_limits<T>::max())) return scale < T(0) ? -scale : scale;
   T sum = T(0);
@@ -121,12 +121,12 @@ T scaled_norm(const T (&components)[N]) noexcept {
 }
 /// Whether a scale from power_of_two_scale can be divided by: positive and finite (false for
 /// 0, ∞ and NaN). The guard of every rescaled slow path (normalizations, inverses, logs).
-template <class T> constexpr bool is_usable_scale(T scale) noexcept { return scale > T(0) && scale <= std::numeric_limits<T>::max(); }
+template <class T> [[nodiscard]] constexpr bool is_usable_scale(T scale) noexcept { return scale > T(0) && scale <= std::numeric_limits<T>::max(); }
 /// x / |x| on exactly rescaled components, the slow path of every normalize: x′ = x/2ᵏ with
 /// 2ᵏ = power_of_two_scale(components) (exact), then x′/√(x′·x′) (now a normal number).
 /// Empty for x = 0 or a non-finite x. V is vec3<T> or quaternion<T> (dot found by ADL).
 template <class V, class T, std::size_t N>
-std::optional<V> rescaled_unit(const V& x, const T (&components)[N]) noexcept {
+[[nodiscard]] std::optional<V> rescaled_unit(const V& x, const T (&components)[N]) noexcept {
   const T scale = power_of_two_scale(components);
   if (!is_usable_scale(scale)) return std::nullopt;
   const V unit_sized = x / scale;
@@ -135,7 +135,7 @@ std::optional<V> rescaled_unit(const V& x, const T (&components)[N]) noexcept {
 /// True for a finite x (neither ±∞ nor NaN), usable in constant expressions. The overloads
 /// for vec3, quaternion and dual_quaternion (beside those types) test every component.
 template <class T, class = std::enable_if_t<std::is_floating_point<T>::value>>
-constexpr bool is_finite(T x) noexcept {
+[[nodiscard]] constexpr bool is_finite(T x) noexcept {
   return x >= -std::numeric_limits<T>::max() && x <= std::numeric_limits<T>::max();
 }
 /// The constants of the library, each written once in long double and rounded to T:
@@ -151,7 +151,7 @@ template <class T>
 struct exp_factor {
   T alpha, value;
   explicit exp_factor(T exponent) noexcept : alpha(exponent), value(std::exp(exponent)) {}
-  T times(T x, int s = 0) const noexcept {
+  [[nodiscard]] T times(T x, int s = 0) const noexcept {
     if (s == 0 && value >= std::numeric_limits<T>::min() && value <= std::numeric_limits<T>::max()) return value * x;
     if (std::isnan(alpha) || x == T(0)) return std::isnan(alpha) ? alpha : x;
     constexpr long double log_two = ln2<long double>;
@@ -218,14 +218,14 @@ namespace detail {
 /// documented `fallback`. The message names the function (the file and line reported are
 /// these). Usage: `return detail::asserted_value(try_normalize(a), a, "normalize(vec3): ...");`
 template <class X>
-constexpr X asserted_value(const std::optional<X>& result, const non_deduced_t<X>& fallback, const char* message) noexcept {
+[[nodiscard]] constexpr X asserted_value(const std::optional<X>& result, const non_deduced_t<X>& fallback, const char* message) noexcept {
   DUALQ_ASSERT(result.has_value(), message);
   static_cast<void>(message);  // unused when DUALQ_ASSERT is compiled out (NDEBUG)
   return result ? *result : fallback;
 }
 /// x, or empty when x is not finite: the last step of a try_ function that computes a scalar.
 template <class T>
-constexpr std::optional<T> finite_or_empty(T x) noexcept {
+[[nodiscard]] constexpr std::optional<T> finite_or_empty(T x) noexcept {
   if (!is_finite(x)) return std::nullopt;
   return x;
 }

@@ -35,7 +35,7 @@ namespace dualq {
 /// formula is evaluated on the non-unit q̂, whose 3x3 block is then not orthogonal —
 /// normalize first).
 template <class T>
-mat4<T> to_mat4(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] mat4<T> to_mat4(const dual_quaternion<T>& q) noexcept {
   DUALQ_ASSERT(is_unit(q), "to_mat4: the dual quaternion is not unit; normalize it first");
   const mat3<T> r = to_mat3(q.real);
   const vec3<T> t = translation_part(q);
@@ -50,7 +50,7 @@ mat4<T> to_mat4(const dual_quaternion<T>& q) noexcept {
 
 /// The upper-left 3x3 block of a 4x4 matrix.
 template <class T>
-constexpr mat3<T> linear_block(const mat4<T>& m) noexcept {
+[[nodiscard]] constexpr mat3<T> linear_block(const mat4<T>& m) noexcept {
   mat3<T> r{};
   for (std::size_t i = 0; i < 3; ++i)
     for (std::size_t j = 0; j < 3; ++j) r(i, j) = m(i, j);
@@ -58,7 +58,7 @@ constexpr mat3<T> linear_block(const mat4<T>& m) noexcept {
 }
 /// The translation column (m(0,3), m(1,3), m(2,3)) of a 4x4 matrix.
 template <class T>
-constexpr vec3<T> translation_column(const mat4<T>& m) noexcept { return {m(0, 3), m(1, 3), m(2, 3)}; }
+[[nodiscard]] constexpr vec3<T> translation_column(const mat4<T>& m) noexcept { return {m(0, 3), m(1, 3), m(2, 3)}; }
 
 /// True when m is a rigid motion [[R, t], [0, 1]] within `tolerance` (absolute, entrywise),
 /// R = [c0 c1 c2] by columns:
@@ -71,7 +71,7 @@ constexpr vec3<T> translation_column(const mat4<T>& m) noexcept { return {m(0, 3
 /// fail. About 40 flops and one predictable branch: the deviations go into one maximum, and
 /// into one sum that is NaN as soon as an entry is not finite (t − t is 0 for a finite t).
 template <class T>
-DUALQ_ALWAYS_INLINE bool is_rigid(const mat4<T>& m, T tolerance = default_tolerance<T>) noexcept {
+[[nodiscard]] DUALQ_ALWAYS_INLINE bool is_rigid(const mat4<T>& m, T tolerance = default_tolerance<T>) noexcept {
   using detail::larger;
   const vec3<T> c0{m(0, 0), m(1, 0), m(2, 0)}, c1{m(0, 1), m(1, 1), m(2, 1)}, c2{m(0, 2), m(1, 2), m(2, 2)};
   const vec3<T> t = translation_column(m);
@@ -90,7 +90,7 @@ namespace detail {
 /// q0 = Shepperd(R), q1 = ½ t q0 for m = [[R, t], [0, 1]] (Goldman §1.9.2), no check. q0 is
 /// unit to rounding for every finite R (from_mat3 normalizes the row of 4 q qᵀ it picks).
 template <class T>
-DUALQ_ALWAYS_INLINE dual_quaternion<T> shepperd_motion(const mat4<T>& m) noexcept {
+[[nodiscard]] DUALQ_ALWAYS_INLINE dual_quaternion<T> shepperd_motion(const mat4<T>& m) noexcept {
   return dual_quaternion<T>::from_rotation_translation(from_mat3(linear_block(m)), translation_column(m));
 }
 }  // namespace detail
@@ -102,7 +102,7 @@ DUALQ_ALWAYS_INLINE dual_quaternion<T> shepperd_motion(const mat4<T>& m) noexcep
 /// non-finite value. Round trips with to_mat4 are exact up to rounding and the sign of q̂,
 /// 180° rotations included. The check costs about 50 flops and one predictable branch.
 template <class T>
-DUALQ_ALWAYS_INLINE std::optional<dual_quaternion<T>> try_from_mat4(const mat4<T>& m, T tolerance = default_tolerance<T>) noexcept {
+[[nodiscard]] DUALQ_ALWAYS_INLINE std::optional<dual_quaternion<T>> try_from_mat4(const mat4<T>& m, T tolerance = default_tolerance<T>) noexcept {
   if (!is_rigid(m, tolerance)) return std::nullopt;
   return detail::shepperd_motion(m);
 }
@@ -115,7 +115,7 @@ DUALQ_ALWAYS_INLINE std::optional<dual_quaternion<T>> try_from_mat4(const mat4<T
 /// of unknown origin use try_from_mat4; for matrices known to be rigid, from_rigid_mat4 skips
 /// the check.
 template <class T>
-DUALQ_ALWAYS_INLINE dual_quaternion<T> from_mat4(const mat4<T>& m, T tolerance = default_tolerance<T>) noexcept {
+[[nodiscard]] DUALQ_ALWAYS_INLINE dual_quaternion<T> from_mat4(const mat4<T>& m, T tolerance = default_tolerance<T>) noexcept {
   const bool rigid = is_rigid(m, tolerance);
   DUALQ_ASSERT(rigid, "from_mat4: the matrix is not a rigid motion (use try_from_mat4)");
   return rigid ? detail::shepperd_motion(m) : dual_quaternion<T>::identity();
@@ -129,7 +129,7 @@ DUALQ_ALWAYS_INLINE dual_quaternion<T> from_mat4(const mat4<T>& m, T tolerance =
 /// DUALQ_ASSERT; the identity is returned if the handler returns). In release builds a
 /// non-rigid m gives a meaningless, possibly NaN, result.
 template <class T>
-DUALQ_ALWAYS_INLINE dual_quaternion<T> from_rigid_mat4(const mat4<T>& m) noexcept {
+[[nodiscard]] DUALQ_ALWAYS_INLINE dual_quaternion<T> from_rigid_mat4(const mat4<T>& m) noexcept {
 #ifndef NDEBUG
   const bool rigid = is_rigid(m);
   DUALQ_ASSERT(rigid, "from_rigid_mat4: the matrix is not a rigid motion (use try_from_mat4)");
@@ -143,7 +143,7 @@ DUALQ_ALWAYS_INLINE dual_quaternion<T> from_rigid_mat4(const mat4<T>& m) noexcep
 /// — the same map as transform(q, plane). Precondition: q̂ unit (asserted in debug builds,
 /// as to_mat4).
 template <class T>
-mat4<T> to_plane_mat4(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] mat4<T> to_plane_mat4(const dual_quaternion<T>& q) noexcept {
   DUALQ_ASSERT(is_unit(q), "to_plane_mat4: the dual quaternion is not unit; normalize it first");
   const mat3<T> r = to_mat3(q.real);
   const vec3<T> t = translation_part(q);
@@ -159,7 +159,7 @@ mat4<T> to_plane_mat4(const dual_quaternion<T>& q) noexcept {
 ///   [[R, 0], [[t]× R, R]],  so  (v, m) ↦ (R v, R m + t × R v)
 /// — the same map as transform(q, line). Precondition: q̂ unit (asserted in debug builds).
 template <class T>
-square_matrix<T, 6> to_line_mat6(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] square_matrix<T, 6> to_line_mat6(const dual_quaternion<T>& q) noexcept {
   DUALQ_ASSERT(is_unit(q), "to_line_mat6: the dual quaternion is not unit; normalize it first");
   const mat3<T> r = to_mat3(q.real);
   const mat3<T> tr = cross_matrix(translation_part(q)) * r;
@@ -181,7 +181,7 @@ square_matrix<T, 6> to_line_mat6(const dual_quaternion<T>& q) noexcept {
 /// M (p; m): a 4x4 matrix applied to the homogeneous column of a mass-point. The result is
 /// homogeneous too (never divided by its mass).
 template <class T>
-constexpr point<T> operator*(const mat4<T>& m, const point<T>& x) noexcept {
+[[nodiscard]] constexpr point<T> operator*(const mat4<T>& m, const point<T>& x) noexcept {
   const vec3<T>& p = x.weighted_position;
   return {{m(0, 0) * p.x + m(0, 1) * p.y + m(0, 2) * p.z + m(0, 3) * x.mass,
            m(1, 0) * p.x + m(1, 1) * p.y + m(1, 2) * p.z + m(1, 3) * x.mass,
@@ -190,7 +190,7 @@ constexpr point<T> operator*(const mat4<T>& m, const point<T>& x) noexcept {
 }
 /// M (N; d): a 4x4 matrix applied to the coordinate column of a plane (use to_plane_mat4).
 template <class T>
-constexpr plane<T> operator*(const mat4<T>& m, const plane<T>& x) noexcept {
+[[nodiscard]] constexpr plane<T> operator*(const mat4<T>& m, const plane<T>& x) noexcept {
   const vec3<T>& n = x.normal;
   return {{m(0, 0) * n.x + m(0, 1) * n.y + m(0, 2) * n.z + m(0, 3) * x.offset,
            m(1, 0) * n.x + m(1, 1) * n.y + m(1, 2) * n.z + m(1, 3) * x.offset,
@@ -199,7 +199,7 @@ constexpr plane<T> operator*(const mat4<T>& m, const plane<T>& x) noexcept {
 }
 /// M (v; m): a 6x6 matrix applied to the Plücker column of a line (use to_line_mat6).
 template <class T>
-constexpr line<T> operator*(const square_matrix<T, 6>& m, const line<T>& x) noexcept {
+[[nodiscard]] constexpr line<T> operator*(const square_matrix<T, 6>& m, const line<T>& x) noexcept {
   const T in[6] = {x.direction.x, x.direction.y, x.direction.z, x.moment.x, x.moment.y, x.moment.z};
   T out[6] = {};
   for (std::size_t j = 0; j < 6; ++j)

@@ -29,37 +29,37 @@ using dual_numberf = dual_number<float>;
 using dual_numberd = dual_number<double>;
 
 // ---- arithmetic (Goldman §1.1) --------------------------------------------------------------
-template <class T> constexpr dual_number<T> operator+(const dual_number<T>& a, const dual_number<T>& b) noexcept { return {a.real + b.real, a.dual + b.dual}; }
-template <class T> constexpr dual_number<T> operator-(const dual_number<T>& a, const dual_number<T>& b) noexcept { return {a.real - b.real, a.dual - b.dual}; }
-template <class T> constexpr dual_number<T> operator-(const dual_number<T>& a) noexcept { return {-a.real, -a.dual}; }
+template <class T> [[nodiscard]] constexpr dual_number<T> operator+(const dual_number<T>& a, const dual_number<T>& b) noexcept { return {a.real + b.real, a.dual + b.dual}; }
+template <class T> [[nodiscard]] constexpr dual_number<T> operator-(const dual_number<T>& a, const dual_number<T>& b) noexcept { return {a.real - b.real, a.dual - b.dual}; }
+template <class T> [[nodiscard]] constexpr dual_number<T> operator-(const dual_number<T>& a) noexcept { return {-a.real, -a.dual}; }
 /// (a + bε)(x + yε) = ax + (ay + bx)ε
-template <class T> constexpr dual_number<T> operator*(const dual_number<T>& a, const dual_number<T>& b) noexcept { return {a.real * b.real, a.real * b.dual + a.dual * b.real}; }
-template <class T> constexpr dual_number<T> operator+(const dual_number<T>& a, detail::non_deduced_t<T> s) noexcept { return {a.real + s, a.dual}; }
-template <class T> constexpr dual_number<T> operator+(detail::non_deduced_t<T> s, const dual_number<T>& a) noexcept { return {s + a.real, a.dual}; }
-template <class T> constexpr dual_number<T> operator-(const dual_number<T>& a, detail::non_deduced_t<T> s) noexcept { return {a.real - s, a.dual}; }
-template <class T> constexpr dual_number<T> operator-(detail::non_deduced_t<T> s, const dual_number<T>& a) noexcept { return {s - a.real, -a.dual}; }
-template <class T> constexpr dual_number<T> operator*(const dual_number<T>& a, detail::non_deduced_t<T> s) noexcept { return {a.real * s, a.dual * s}; }
-template <class T> constexpr dual_number<T> operator*(detail::non_deduced_t<T> s, const dual_number<T>& a) noexcept { return {s * a.real, s * a.dual}; }
+template <class T> [[nodiscard]] constexpr dual_number<T> operator*(const dual_number<T>& a, const dual_number<T>& b) noexcept { return {a.real * b.real, a.real * b.dual + a.dual * b.real}; }
+template <class T> [[nodiscard]] constexpr dual_number<T> operator+(const dual_number<T>& a, detail::non_deduced_t<T> s) noexcept { return {a.real + s, a.dual}; }
+template <class T> [[nodiscard]] constexpr dual_number<T> operator+(detail::non_deduced_t<T> s, const dual_number<T>& a) noexcept { return {s + a.real, a.dual}; }
+template <class T> [[nodiscard]] constexpr dual_number<T> operator-(const dual_number<T>& a, detail::non_deduced_t<T> s) noexcept { return {a.real - s, a.dual}; }
+template <class T> [[nodiscard]] constexpr dual_number<T> operator-(detail::non_deduced_t<T> s, const dual_number<T>& a) noexcept { return {s - a.real, -a.dual}; }
+template <class T> [[nodiscard]] constexpr dual_number<T> operator*(const dual_number<T>& a, detail::non_deduced_t<T> s) noexcept { return {a.real * s, a.dual * s}; }
+template <class T> [[nodiscard]] constexpr dual_number<T> operator*(detail::non_deduced_t<T> s, const dual_number<T>& a) noexcept { return {s * a.real, s * a.dual}; }
 /// Division by a real. Precondition: s ≠ 0.
-template <class T> constexpr dual_number<T> operator/(const dual_number<T>& a, detail::non_deduced_t<T> s) noexcept { return {a.real / s, a.dual / s}; }
+template <class T> [[nodiscard]] constexpr dual_number<T> operator/(const dual_number<T>& a, detail::non_deduced_t<T> s) noexcept { return {a.real / s, a.dual / s}; }
 
 /// Exact equality of both parts.
-template <class T> constexpr bool operator==(const dual_number<T>& a, const dual_number<T>& b) noexcept { return a.real == b.real && a.dual == b.dual; }
-template <class T> constexpr bool operator!=(const dual_number<T>& a, const dual_number<T>& b) noexcept { return !(a == b); }
+template <class T> [[nodiscard]] constexpr bool operator==(const dual_number<T>& a, const dual_number<T>& b) noexcept { return a.real == b.real && a.dual == b.dual; }
+template <class T> [[nodiscard]] constexpr bool operator!=(const dual_number<T>& a, const dual_number<T>& b) noexcept { return !(a == b); }
 /// Lexicographic order (real part first, then dual part). Dual numbers are not an ordered
 /// field; this order is what "a is smaller to first order" means, e.g. for sorting.
-template <class T> constexpr bool operator<(const dual_number<T>& a, const dual_number<T>& b) noexcept { return a.real < b.real || (a.real == b.real && a.dual < b.dual); }
-template <class T> constexpr bool operator>(const dual_number<T>& a, const dual_number<T>& b) noexcept { return b < a; }
-template <class T> constexpr bool operator<=(const dual_number<T>& a, const dual_number<T>& b) noexcept { return !(b < a); }
-template <class T> constexpr bool operator>=(const dual_number<T>& a, const dual_number<T>& b) noexcept { return !(a < b); }
+template <class T> [[nodiscard]] constexpr bool operator<(const dual_number<T>& a, const dual_number<T>& b) noexcept { return a.real < b.real || (a.real == b.real && a.dual < b.dual); }
+template <class T> [[nodiscard]] constexpr bool operator>(const dual_number<T>& a, const dual_number<T>& b) noexcept { return b < a; }
+template <class T> [[nodiscard]] constexpr bool operator<=(const dual_number<T>& a, const dual_number<T>& b) noexcept { return !(b < a); }
+template <class T> [[nodiscard]] constexpr bool operator>=(const dual_number<T>& a, const dual_number<T>& b) noexcept { return !(a < b); }
 
 /// The dual conjugate a − b ε.
-template <class T> constexpr dual_number<T> conjugate(const dual_number<T>& a) noexcept { return {a.real, -a.dual}; }
+template <class T> [[nodiscard]] constexpr dual_number<T> conjugate(const dual_number<T>& a) noexcept { return {a.real, -a.dual}; }
 
 /// 1/(a + bε) = 1/a − (b/a²) ε, or empty when a = 0 (bε is a zero divisor) or the inverse
 /// is not representable (1/a or b/a² beyond the range of T, as for a = denorm_min).
 template <class T>
-constexpr std::optional<dual_number<T>> try_inverse(const dual_number<T>& a) noexcept {
+[[nodiscard]] constexpr std::optional<dual_number<T>> try_inverse(const dual_number<T>& a) noexcept {
   if (a.real == T(0)) return std::nullopt;
   const dual_number<T> r{T(1) / a.real, -(a.dual / a.real) / a.real};  // never forms a², which may underflow
   if (!detail::is_finite(r.real) || !detail::is_finite(r.dual)) return std::nullopt;
@@ -67,40 +67,40 @@ constexpr std::optional<dual_number<T>> try_inverse(const dual_number<T>& a) noe
 }
 /// 1/(a + bε) = 1/a − (b/a²) ε. Precondition: a ≠ 0 (asserted; yields {0, 0} if the handler returns).
 template <class T>
-constexpr dual_number<T> inverse(const dual_number<T>& a) noexcept {
+[[nodiscard]] constexpr dual_number<T> inverse(const dual_number<T>& a) noexcept {
   DUALQ_ASSERT(a.real != T(0), "inverse(dual_number): real part is zero");
   if (a.real == T(0)) return {T(0), T(0)};
   return {T(1) / a.real, -(a.dual / a.real) / a.real};
 }
 /// (a + bε)/(x + yε) = (a + bε)·(1/(x + yε)). Precondition: x ≠ 0.
-template <class T> constexpr dual_number<T> operator/(const dual_number<T>& a, const dual_number<T>& b) noexcept { return a * inverse(b); }
+template <class T> [[nodiscard]] constexpr dual_number<T> operator/(const dual_number<T>& a, const dual_number<T>& b) noexcept { return a * inverse(b); }
 /// s/(x + yε). Precondition: x ≠ 0.
-template <class T> constexpr dual_number<T> operator/(detail::non_deduced_t<T> s, const dual_number<T>& b) noexcept { return s * inverse(b); }
+template <class T> [[nodiscard]] constexpr dual_number<T> operator/(detail::non_deduced_t<T> s, const dual_number<T>& b) noexcept { return s * inverse(b); }
 
 // ---- functions: f(a + bε) = f(a) + b f′(a) ε (Goldman §1.1 table) ---------------------------
 
 /// √(a + bε) = √a + b/(2√a) ε, empty unless a > 0.
 template <class T>
-std::optional<dual_number<T>> try_sqrt(const dual_number<T>& x) noexcept {
+[[nodiscard]] std::optional<dual_number<T>> try_sqrt(const dual_number<T>& x) noexcept {
   if (!(x.real > T(0))) return std::nullopt;
   const T r = std::sqrt(x.real);
   return dual_number<T>{r, x.dual / (T(2) * r)};
 }
 /// √(a + bε) = √a + b/(2√a) ε. Precondition: a > 0 (asserted; yields {√max(a,0), 0} otherwise).
 template <class T>
-dual_number<T> sqrt(const dual_number<T>& x) noexcept {
+[[nodiscard]] dual_number<T> sqrt(const dual_number<T>& x) noexcept {
   DUALQ_ASSERT(x.real > T(0), "sqrt(dual_number): real part must be > 0");
   if (!(x.real > T(0))) return {std::sqrt(std::fmax(x.real, T(0))), T(0)};
   const T r = std::sqrt(x.real);
   return {r, x.dual / (T(2) * r)};
 }
 /// sin(a + bε) = sin a + b cos a ε
-template <class T> dual_number<T> sin(const dual_number<T>& x) noexcept { return {std::sin(x.real), x.dual * std::cos(x.real)}; }
+template <class T> [[nodiscard]] dual_number<T> sin(const dual_number<T>& x) noexcept { return {std::sin(x.real), x.dual * std::cos(x.real)}; }
 /// cos(a + bε) = cos a − b sin a ε
-template <class T> dual_number<T> cos(const dual_number<T>& x) noexcept { return {std::cos(x.real), -x.dual * std::sin(x.real)}; }
+template <class T> [[nodiscard]] dual_number<T> cos(const dual_number<T>& x) noexcept { return {std::cos(x.real), -x.dual * std::sin(x.real)}; }
 /// tan(a + bε) = tan a + b/cos²a ε, empty when cos a = 0.
 template <class T>
-std::optional<dual_number<T>> try_tan(const dual_number<T>& x) noexcept {
+[[nodiscard]] std::optional<dual_number<T>> try_tan(const dual_number<T>& x) noexcept {
   const T c = std::cos(x.real);
   if (c == T(0)) return std::nullopt;
   return dual_number<T>{std::tan(x.real), x.dual / (c * c)};
@@ -108,36 +108,36 @@ std::optional<dual_number<T>> try_tan(const dual_number<T>& x) noexcept {
 /// tan(a + bε) = tan a + b/cos²a ε. Precondition: cos a ≠ 0 (never exactly 0 for a
 /// floating-point a, so in practice total; asserted).
 template <class T>
-dual_number<T> tan(const dual_number<T>& x) noexcept {
+[[nodiscard]] dual_number<T> tan(const dual_number<T>& x) noexcept {
   const T c = std::cos(x.real);
   DUALQ_ASSERT(c != T(0), "tan(dual_number): cos(real part) is zero");
   if (c == T(0)) return {std::tan(x.real), T(0)};
   return {std::tan(x.real), x.dual / (c * c)};
 }
 /// exp(a + bε) = eᵃ + b eᵃ ε
-template <class T> dual_number<T> exp(const dual_number<T>& x) noexcept { const T e = std::exp(x.real); return {e, x.dual * e}; }
+template <class T> [[nodiscard]] dual_number<T> exp(const dual_number<T>& x) noexcept { const T e = std::exp(x.real); return {e, x.dual * e}; }
 /// log(a + bε) = log a + (b/a) ε, empty unless a > 0.
 template <class T>
-std::optional<dual_number<T>> try_log(const dual_number<T>& x) noexcept {
+[[nodiscard]] std::optional<dual_number<T>> try_log(const dual_number<T>& x) noexcept {
   if (!(x.real > T(0))) return std::nullopt;
   return dual_number<T>{std::log(x.real), x.dual / x.real};
 }
 /// log(a + bε) = log a + (b/a) ε. Precondition: a > 0 (asserted; yields {0, 0} otherwise).
 template <class T>
-dual_number<T> log(const dual_number<T>& x) noexcept {
+[[nodiscard]] dual_number<T> log(const dual_number<T>& x) noexcept {
   DUALQ_ASSERT(x.real > T(0), "log(dual_number): real part must be > 0");
   if (!(x.real > T(0))) return {T(0), T(0)};
   return {std::log(x.real), x.dual / x.real};
 }
 /// acos(a + bε) = acos a − b/√(1 − a²) ε, empty unless |a| < 1.
 template <class T>
-std::optional<dual_number<T>> try_acos(const dual_number<T>& x) noexcept {
+[[nodiscard]] std::optional<dual_number<T>> try_acos(const dual_number<T>& x) noexcept {
   if (!(std::fabs(x.real) < T(1))) return std::nullopt;
   return dual_number<T>{std::acos(x.real), -x.dual / std::sqrt(T(1) - x.real * x.real)};
 }
 /// acos(a + bε) = acos a − b/√(1 − a²) ε. Precondition: |a| < 1 (asserted; clamps and yields a zero dual part otherwise).
 template <class T>
-dual_number<T> acos(const dual_number<T>& x) noexcept {
+[[nodiscard]] dual_number<T> acos(const dual_number<T>& x) noexcept {
   DUALQ_ASSERT(std::fabs(x.real) < T(1), "acos(dual_number): |real part| must be < 1");
   if (!(std::fabs(x.real) < T(1))) return {std::acos(std::fmax(T(-1), std::fmin(T(1), x.real))), T(0)};
   return {std::acos(x.real), -x.dual / std::sqrt(T(1) - x.real * x.real)};
@@ -146,7 +146,7 @@ dual_number<T> acos(const dual_number<T>& x) noexcept {
 /// (x0, y0) = 0 or the derivative is not representable; rescaled where the direct formula
 /// would over- or underflow.
 template <class T>
-std::optional<dual_number<T>> try_atan2(const dual_number<T>& y, const dual_number<T>& x) noexcept {
+[[nodiscard]] std::optional<dual_number<T>> try_atan2(const dual_number<T>& y, const dual_number<T>& x) noexcept {
   if (x.real == T(0) && y.real == T(0)) return std::nullopt;
   const T r2 = x.real * x.real + y.real * y.real;
   if (detail::is_normal_square(r2)) {
@@ -169,18 +169,18 @@ std::optional<dual_number<T>> try_atan2(const dual_number<T>& y, const dual_numb
 /// atan2(y0 + y1ε, x0 + x1ε) = atan2(y0, x0) + (x0 y1 − y0 x1)/(x0² + y0²) ε.
 /// Precondition: (x0, y0) ≠ 0 (asserted; yields {0, 0} otherwise).
 template <class T>
-dual_number<T> atan2(const dual_number<T>& y, const dual_number<T>& x) noexcept {
+[[nodiscard]] dual_number<T> atan2(const dual_number<T>& y, const dual_number<T>& x) noexcept {
   return detail::asserted_value(try_atan2(y, x), dual_number<T>{T(0), T(0)}, "atan2(dual_number): both real parts are zero");
 }
 
 namespace detail {
-template <class T> bool is_integer(T r) noexcept { return std::isfinite(r) && std::floor(r) == r; }
+template <class T> [[nodiscard]] bool is_integer(T r) noexcept { return std::isfinite(r) && std::floor(r) == r; }
 }  // namespace detail
 
 /// (a + bε)^r = aʳ + r a^{r−1} b ε for a real exponent r. Empty when a ≤ 0 and r is not an
 /// integer, or a = 0 and r < 1 (the derivative r a^{r−1} is infinite or undefined there).
 template <class T>
-std::optional<dual_number<T>> try_pow(const dual_number<T>& x, detail::non_deduced_t<T> r) noexcept {
+[[nodiscard]] std::optional<dual_number<T>> try_pow(const dual_number<T>& x, detail::non_deduced_t<T> r) noexcept {
   if (x.real > T(0) || (detail::is_integer(r) && (x.real != T(0) || r >= T(1)))) {
     const T derivative = (r == T(0)) ? T(0) : r * std::pow(x.real, r - T(1));
     return dual_number<T>{std::pow(x.real, r), x.dual * derivative};
@@ -190,19 +190,19 @@ std::optional<dual_number<T>> try_pow(const dual_number<T>& x, detail::non_deduc
 }
 /// (a + bε)^r = aʳ + r a^{r−1} b ε. Precondition: a > 0, or r an integer (r ≥ 1 when a = 0).
 template <class T>
-dual_number<T> pow(const dual_number<T>& x, detail::non_deduced_t<T> r) noexcept {
+[[nodiscard]] dual_number<T> pow(const dual_number<T>& x, detail::non_deduced_t<T> r) noexcept {
   return detail::asserted_value(try_pow(x, r), dual_number<T>{T(0), T(0)}, "pow(dual_number, r): base outside the domain of the exponent");
 }
 /// x^y = exp(y · log x) with a dual exponent, empty unless x.real > 0.
 template <class T>
-std::optional<dual_number<T>> try_pow(const dual_number<T>& x, const dual_number<T>& y) noexcept {
+[[nodiscard]] std::optional<dual_number<T>> try_pow(const dual_number<T>& x, const dual_number<T>& y) noexcept {
   const auto l = try_log(x);
   if (!l) return std::nullopt;
   return exp(y * *l);
 }
 /// x^y = exp(y · log x). Precondition: x.real > 0 (asserted; yields {0, 0} otherwise).
 template <class T>
-dual_number<T> pow(const dual_number<T>& x, const dual_number<T>& y) noexcept {
+[[nodiscard]] dual_number<T> pow(const dual_number<T>& x, const dual_number<T>& y) noexcept {
   return detail::asserted_value(try_pow(x, y), dual_number<T>{T(0), T(0)}, "pow(dual_number, dual_number): base real part must be > 0");
 }
 

@@ -23,33 +23,33 @@ struct dual_quaternion {
   quaternion<T> dual;
 
   /// The scalar part q0.w + ε q1.w, a dual number.
-  constexpr dual_number<T> scalar() const noexcept { return {real.w, dual.w}; }
+  [[nodiscard]] constexpr dual_number<T> scalar() const noexcept { return {real.w, dual.w}; }
 
   /// The identity motion O.
-  static constexpr dual_quaternion identity() noexcept { return {quaternion<T>::identity(), quaternion<T>::zero()}; }
-  static constexpr dual_quaternion zero() noexcept { return {quaternion<T>::zero(), quaternion<T>::zero()}; }
+  [[nodiscard]] static constexpr dual_quaternion identity() noexcept { return {quaternion<T>::identity(), quaternion<T>::zero()}; }
+  [[nodiscard]] static constexpr dual_quaternion zero() noexcept { return {quaternion<T>::zero(), quaternion<T>::zero()}; }
 
   /// The translation by t:  T_t = O + ε t/2                                    (Goldman §1.4.1)
-  static constexpr dual_quaternion translation(const vec3<T>& t) noexcept {
+  [[nodiscard]] static constexpr dual_quaternion translation(const vec3<T>& t) noexcept {
     return {quaternion<T>::identity(), quaternion<T>::pure(T(0.5) * t)};
   }
   /// The rotation by `angle` about `axis` through the origin: cos(θ/2) + sin(θ/2) u, with
   /// u = axis/|axis|                                                            (Goldman §1.4.1)
   /// Precondition: axis ≠ 0 (asserted).
-  static dual_quaternion rotation(T angle, const vec3<T>& axis) noexcept {
+  [[nodiscard]] static dual_quaternion rotation(T angle, const vec3<T>& axis) noexcept {
     return {quaternion<T>::rotation(angle, axis), quaternion<T>::zero()};
   }
   /// The rotation by `angle` about the line `axis` (any position; direction need not be unit):
   ///   T_a R T_a* = cos(θ/2) + sin(θ/2)(u + ε a × u) = cos(θ/2) + sin(θ/2) L̂     (Goldman §1.4.2)
   /// with L̂ = (v + ε m)/|v| the unit axis line. Precondition: axis.direction ≠ 0 (asserted).
-  static dual_quaternion rotation(T angle, const line<T>& axis) noexcept { return screw(angle, T(0), axis); }
+  [[nodiscard]] static dual_quaternion rotation(T angle, const line<T>& axis) noexcept { return screw(angle, T(0), axis); }
   /// The screw motion: rotation by `angle` about `axis` together with a translation by
   /// `distance` along its unit direction (they commute; Goldman §1.4.3, Chasles):
   ///   S = cos(θ̂/2) + sin(θ̂/2) L̂,  θ̂ = θ + ε d,  L̂ = u + ε m̂ (unit axis line)
   ///   q0 = cos(θ/2) + sin(θ/2) u,  q1 = −(d/2) sin(θ/2) + sin(θ/2) m̂ + (d/2) cos(θ/2) u
   /// Precondition: axis.direction ≠ 0, the axis finite and its unit moment representable
   /// (asserted; yields the identity if the handler returns).
-  static dual_quaternion screw(T angle, T distance, const line<T>& axis) noexcept {
+  [[nodiscard]] static dual_quaternion screw(T angle, T distance, const line<T>& axis) noexcept {
     // The unit axis line (try_normalize, rescaled: exact for subnormal and huge directions).
     const auto unit = try_normalize(axis);
     DUALQ_ASSERT(unit.has_value(), "dual_quaternion::screw/rotation: axis line has zero direction");
@@ -66,7 +66,7 @@ struct dual_quaternion {
   /// The product (t/2) R of the pure quaternion t/2 = 0 O + h and R = w O + v is written out
   /// (Goldman §1.2.1 with a zero scalar part): (t/2) R = −h·v O + w h + h × v, 12 products.
   /// Precondition: `rotation_part` is unit.
-  static constexpr dual_quaternion from_rotation_translation(const quaternion<T>& rotation_part,
+  [[nodiscard]] static constexpr dual_quaternion from_rotation_translation(const quaternion<T>& rotation_part,
                                                             const vec3<T>& t) noexcept {
     const vec3<T> h = T(0.5) * t;
     const vec3<T> v = rotation_part.vector();
@@ -82,48 +82,48 @@ using dual_quaternionf = dual_quaternion<float>;
 using dual_quaterniond = dual_quaternion<double>;
 
 // ---- algebra (Goldman §1.1, 1.2) ---------------------------------------------------------------
-template <class T> constexpr dual_quaternion<T> operator+(const dual_quaternion<T>& a, const dual_quaternion<T>& b) noexcept { return {a.real + b.real, a.dual + b.dual}; }
-template <class T> constexpr dual_quaternion<T> operator-(const dual_quaternion<T>& a, const dual_quaternion<T>& b) noexcept { return {a.real - b.real, a.dual - b.dual}; }
-template <class T> constexpr dual_quaternion<T> operator-(const dual_quaternion<T>& a) noexcept { return {-a.real, -a.dual}; }
-template <class T> constexpr dual_quaternion<T> operator*(detail::non_deduced_t<T> s, const dual_quaternion<T>& a) noexcept { return {s * a.real, s * a.dual}; }
-template <class T> constexpr dual_quaternion<T> operator*(const dual_quaternion<T>& a, detail::non_deduced_t<T> s) noexcept { return {s * a.real, s * a.dual}; }
+template <class T> [[nodiscard]] constexpr dual_quaternion<T> operator+(const dual_quaternion<T>& a, const dual_quaternion<T>& b) noexcept { return {a.real + b.real, a.dual + b.dual}; }
+template <class T> [[nodiscard]] constexpr dual_quaternion<T> operator-(const dual_quaternion<T>& a, const dual_quaternion<T>& b) noexcept { return {a.real - b.real, a.dual - b.dual}; }
+template <class T> [[nodiscard]] constexpr dual_quaternion<T> operator-(const dual_quaternion<T>& a) noexcept { return {-a.real, -a.dual}; }
+template <class T> [[nodiscard]] constexpr dual_quaternion<T> operator*(detail::non_deduced_t<T> s, const dual_quaternion<T>& a) noexcept { return {s * a.real, s * a.dual}; }
+template <class T> [[nodiscard]] constexpr dual_quaternion<T> operator*(const dual_quaternion<T>& a, detail::non_deduced_t<T> s) noexcept { return {s * a.real, s * a.dual}; }
 /// Division by a real. Precondition: s ≠ 0.
-template <class T> constexpr dual_quaternion<T> operator/(const dual_quaternion<T>& a, detail::non_deduced_t<T> s) noexcept { return {a.real / s, a.dual / s}; }
+template <class T> [[nodiscard]] constexpr dual_quaternion<T> operator/(const dual_quaternion<T>& a, detail::non_deduced_t<T> s) noexcept { return {a.real / s, a.dual / s}; }
 /// (a + bε)(q0 + ε q1) = a q0 + ε (a q1 + b q0); dual numbers are central.
 template <class T>
-constexpr dual_quaternion<T> operator*(const dual_number<T>& d, const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] constexpr dual_quaternion<T> operator*(const dual_number<T>& d, const dual_quaternion<T>& q) noexcept {
   return {d.real * q.real, d.real * q.dual + d.dual * q.real};
 }
 template <class T>
-constexpr dual_quaternion<T> operator*(const dual_quaternion<T>& q, const dual_number<T>& d) noexcept { return d * q; }
+[[nodiscard]] constexpr dual_quaternion<T> operator*(const dual_quaternion<T>& q, const dual_number<T>& d) noexcept { return d * q; }
 
 /// (1.1): (p0 + ε p1)(q0 + ε q1) = p0 q0 + ε (p0 q1 + p1 q0). Applies q first, then p.
 template <class T>
-constexpr dual_quaternion<T> operator*(const dual_quaternion<T>& p, const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] constexpr dual_quaternion<T> operator*(const dual_quaternion<T>& p, const dual_quaternion<T>& q) noexcept {
   return {p.real * q.real, p.real * q.dual + p.dual * q.real};
 }
 template <class T> constexpr dual_quaternion<T>& operator*=(dual_quaternion<T>& a, const dual_quaternion<T>& b) noexcept { return a = a * b; }
 
-template <class T> constexpr bool operator==(const dual_quaternion<T>& a, const dual_quaternion<T>& b) noexcept { return a.real == b.real && a.dual == b.dual; }
-template <class T> constexpr bool operator!=(const dual_quaternion<T>& a, const dual_quaternion<T>& b) noexcept { return !(a == b); }
+template <class T> [[nodiscard]] constexpr bool operator==(const dual_quaternion<T>& a, const dual_quaternion<T>& b) noexcept { return a.real == b.real && a.dual == b.dual; }
+template <class T> [[nodiscard]] constexpr bool operator!=(const dual_quaternion<T>& a, const dual_quaternion<T>& b) noexcept { return !(a == b); }
 
 // ---- the three conjugates (Goldman §1.2.2) -----------------------------------------------------
 /// q̂* = q0* + ε q1*: anti-automorphism, (p̂q̂)* = q̂* p̂*. Sandwiches lines; inverse of a unit q̂.
-template <class T> constexpr dual_quaternion<T> quaternion_conjugate(const dual_quaternion<T>& q) noexcept { return {conjugate(q.real), conjugate(q.dual)}; }
+template <class T> [[nodiscard]] constexpr dual_quaternion<T> quaternion_conjugate(const dual_quaternion<T>& q) noexcept { return {conjugate(q.real), conjugate(q.dual)}; }
 /// q̂̄ = q0 − ε q1: automorphism, conj(p̂q̂) = p̂̄ q̂̄.
-template <class T> constexpr dual_quaternion<T> dual_conjugate(const dual_quaternion<T>& q) noexcept { return {q.real, -q.dual}; }
+template <class T> [[nodiscard]] constexpr dual_quaternion<T> dual_conjugate(const dual_quaternion<T>& q) noexcept { return {q.real, -q.dual}; }
 /// q̂† = q0* − ε q1*: both at once, an anti-automorphism. Sandwiches points and planes.
-template <class T> constexpr dual_quaternion<T> combined_conjugate(const dual_quaternion<T>& q) noexcept { return {conjugate(q.real), -conjugate(q.dual)}; }
+template <class T> [[nodiscard]] constexpr dual_quaternion<T> combined_conjugate(const dual_quaternion<T>& q) noexcept { return {conjugate(q.real), -conjugate(q.dual)}; }
 
 // ---- dot product, norm, inverse (Goldman §1.2.3) -----------------------------------------------
 /// p̂ · q̂ = (p̂ q̂* + q̂ p̂*)/2 = p0·q0 + (p0·q1 + p1·q0) ε, a dual number.
 template <class T>
-constexpr dual_number<T> dot(const dual_quaternion<T>& p, const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] constexpr dual_number<T> dot(const dual_quaternion<T>& p, const dual_quaternion<T>& q) noexcept {
   return {dot(p.real, q.real), dot(p.real, q.dual) + dot(p.dual, q.real)};
 }
 /// |q̂|² = q̂ q̂* = |q0|² + 2 (q0·q1) ε
 template <class T>
-constexpr dual_number<T> norm_squared(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] constexpr dual_number<T> norm_squared(const dual_quaternion<T>& q) noexcept {
   return {dot(q.real, q.real), T(2) * dot(q.real, q.dual)};
 }
 namespace detail {
@@ -134,17 +134,17 @@ struct dual_quaternion_values {
   V real_w, real_x, real_y, real_z, dual_w, dual_x, dual_y, dual_z;
 };
 template <class T>
-constexpr dual_quaternion_values<T> values_of(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] constexpr dual_quaternion_values<T> values_of(const dual_quaternion<T>& q) noexcept {
   return {q.real.w, q.real.x, q.real.y, q.real.z, q.dual.w, q.dual.x, q.dual.y, q.dual.z};
 }
 template <class T>
-constexpr dual_quaternion<T> from_values(const dual_quaternion_values<T>& v) noexcept {
+[[nodiscard]] constexpr dual_quaternion<T> from_values(const dual_quaternion_values<T>& v) noexcept {
   return {{v.real_w, v.real_x, v.real_y, v.real_z}, {v.dual_w, v.dual_x, v.dual_y, v.dual_z}};
 }
-template <class T> bool is_finite(const dual_quaternion<T>& q) noexcept { return is_finite(q.real) && is_finite(q.dual); }
+template <class T> [[nodiscard]] bool is_finite(const dual_quaternion<T>& q) noexcept { return is_finite(q.real) && is_finite(q.dual); }
 /// The exact power of two nearest above max|q0ᵢ| (0 for q0 = 0, non-finite for a non-finite q0).
 template <class T>
-T real_part_scale(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] T real_part_scale(const dual_quaternion<T>& q) noexcept {
   const T components[4] = {q.real.w, q.real.x, q.real.y, q.real.z};
   return power_of_two_scale(components);
 }
@@ -152,13 +152,13 @@ T real_part_scale(const dual_quaternion<T>& q) noexcept {
 /// for q with n2 = |q0|², d2 = |q1|²: both in the comfortable range (is_comfortable_square),
 /// or q1 = 0 exactly (pure rotations; an underflowed d2 = 0 of a tiny q1 ≠ 0 does not count).
 template <class T>
-constexpr bool has_comfortable_parts(const dual_quaternion<T>& q, T n2, T d2) noexcept {
+[[nodiscard]] constexpr bool has_comfortable_parts(const dual_quaternion<T>& q, T n2, T d2) noexcept {
   return is_comfortable_square(n2) &&
          (is_comfortable_square(d2) || (d2 == T(0) && q.dual.w == T(0) && q.dual.x == T(0) && q.dual.y == T(0) && q.dual.z == T(0)));
 }
 /// 2ᵏ q, exact (std::scalbn per component; over- and underflows only if the result does).
 template <class T>
-quaternion<T> scaled_by_power_of_two(const quaternion<T>& q, int k) noexcept {
+[[nodiscard]] quaternion<T> scaled_by_power_of_two(const quaternion<T>& q, int k) noexcept {
   return {std::scalbn(q.w, k), std::scalbn(q.x, k), std::scalbn(q.y, k), std::scalbn(q.z, k)};
 }
 /// q̂ = 2ʲ q0′ + ε 2ᵏ q1′ with max|q0′ᵢ| and max|q1′ᵢ| in [1, 2) (q1′ = 0 and k = 0 when
@@ -173,7 +173,7 @@ struct rescaled_parts {
   bool valid;
 };
 template <class T>
-rescaled_parts<T> rescale(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] rescaled_parts<T> rescale(const dual_quaternion<T>& q) noexcept {
   const T dual_components[4] = {q.dual.w, q.dual.x, q.dual.y, q.dual.z};
   const T real_scale = real_part_scale(q), dual_scale = power_of_two_scale(dual_components);
   if (!is_usable_scale(real_scale) || !(dual_scale <= std::numeric_limits<T>::max()))
@@ -184,7 +184,7 @@ rescaled_parts<T> rescale(const dual_quaternion<T>& q) noexcept {
 /// The renormalization kernel n̂ = q0/|q0| + ε (q1 − (q0·q1)/|q0|² q0)/|q0| given n2 = |q0|²:
 /// orthogonalize the dual part against q0, then scale both parts by 1/|q0|.
 template <class T>
-DUALQ_ALWAYS_INLINE dual_quaternion<T> renormalized(const dual_quaternion<T>& q, T n2) noexcept {
+[[nodiscard]] DUALQ_ALWAYS_INLINE dual_quaternion<T> renormalized(const dual_quaternion<T>& q, T n2) noexcept {
   const T inverse_n = T(1) / std::sqrt(n2);
   const quaternion<T> dual = q.dual - (dot(q.real, q.dual) / n2) * q.real;
   return {inverse_n * q.real, inverse_n * dual};
@@ -193,7 +193,7 @@ DUALQ_ALWAYS_INLINE dual_quaternion<T> renormalized(const dual_quaternion<T>& q,
 /// renormalization of q0′ + ε q1′. Empty when q0 = 0, q̂ is not finite, or the dual part is
 /// beyond the range of T. The slow path of try_normalize and of normalize(batch).
 template <class T>
-DUALQ_SLOW_PATH std::optional<dual_quaternion<T>> rescaled_normalize(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] DUALQ_SLOW_PATH std::optional<dual_quaternion<T>> rescaled_normalize(const dual_quaternion<T>& q) noexcept {
   const rescaled_parts<T> r = rescale(q);
   if (!r.valid) return std::nullopt;
   const dual_quaternion<T> unit_sized = renormalized(dual_quaternion<T>{r.real, r.dual}, dot(r.real, r.real));
@@ -207,7 +207,7 @@ DUALQ_SLOW_PATH std::optional<dual_quaternion<T>> rescaled_normalize(const dual_
 /// is not representable). Outside the comfortable range (see detail::has_comfortable_parts) it is
 /// computed on exactly rescaled parts: |q̂| = 2ʲ |q0′| + ε 2ᵏ (q0′·q1′)/|q0′|.
 template <class T>
-std::optional<dual_number<T>> try_norm(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] std::optional<dual_number<T>> try_norm(const dual_quaternion<T>& q) noexcept {
   const T n2 = dot(q.real, q.real);
   if (detail::has_comfortable_parts(q, n2, dot(q.dual, q.dual))) {
     const T n = std::sqrt(n2);
@@ -222,7 +222,7 @@ std::optional<dual_number<T>> try_norm(const dual_quaternion<T>& q) noexcept {
 }
 /// |q̂| = |q0| + (q0·q1)/|q0| ε. Precondition: q0 ≠ 0 (asserted; yields {0, 0} otherwise).
 template <class T>
-dual_number<T> norm(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] dual_number<T> norm(const dual_quaternion<T>& q) noexcept {
   const auto result = try_norm(q);
   DUALQ_ASSERT(result.has_value(), "norm(dual_quaternion): real part is zero");
   return result ? *result : dual_number<T>{T(0), T(0)};
@@ -233,7 +233,7 @@ dual_number<T> norm(const dual_quaternion<T>& q) noexcept {
 /// representable. Outside the comfortable range (see detail::has_comfortable_parts) it is computed
 /// on exactly rescaled parts: q̂⁻¹ = 2⁻ʲ q0′⁻¹ − ε 2^(k−2j) q0′⁻¹ q1′ q0′⁻¹.
 template <class T>
-constexpr std::optional<dual_quaternion<T>> try_inverse(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] constexpr std::optional<dual_quaternion<T>> try_inverse(const dual_quaternion<T>& q) noexcept {
   const T n2 = norm_squared(q.real);
   if (detail::has_comfortable_parts(q, n2, norm_squared(q.dual))) {
     const quaternion<T> inverse_real = conjugate(q.real) / n2;
@@ -251,7 +251,7 @@ constexpr std::optional<dual_quaternion<T>> try_inverse(const dual_quaternion<T>
 /// q̂⁻¹ = q0⁻¹ − ε q0⁻¹ q1 q0⁻¹. For a unit q̂ prefer quaternion_conjugate (equal, cheaper).
 /// Precondition: q0 ≠ 0 (asserted; yields 0 if the handler returns).
 template <class T>
-constexpr dual_quaternion<T> inverse(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] constexpr dual_quaternion<T> inverse(const dual_quaternion<T>& q) noexcept {
   const auto result = try_inverse(q);
   DUALQ_ASSERT(result.has_value(), "inverse(dual_quaternion): real part is zero");
   return result ? *result : dual_quaternion<T>::zero();
@@ -263,7 +263,7 @@ constexpr dual_quaternion<T> inverse(const dual_quaternion<T>& q) noexcept {
 /// correctly rounded motions with large translations. It compares squares only where they
 /// cannot overflow (|q1|² ≤ 2^(e/2)); beyond, q1 is divided by an exact power of two first.
 template <class T>
-bool is_unit(const dual_quaternion<T>& q, T tolerance = default_tolerance<T>) noexcept {
+[[nodiscard]] bool is_unit(const dual_quaternion<T>& q, T tolerance = default_tolerance<T>) noexcept {
   if (!(std::fabs(dot(q.real, q.real) - T(1)) <= T(2) * tolerance)) return false;
   const T orthogonality = dot(q.real, q.dual);
   const T dual_size_squared = dot(q.dual, q.dual);
@@ -288,7 +288,7 @@ bool is_unit(const dual_quaternion<T>& q, T tolerance = default_tolerance<T>) no
 /// other finite q̂ with q0 ≠ 0 is renormalized on exactly rescaled parts
 /// (detail::rescaled_normalize), so the result is exact to rounding wherever it exists.
 template <class T>
-std::optional<dual_quaternion<T>> try_normalize(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] std::optional<dual_quaternion<T>> try_normalize(const dual_quaternion<T>& q) noexcept {
   const T n2 = dot(q.real, q.real);
   if (detail::has_comfortable_parts(q, n2, dot(q.dual, q.dual))) return detail::renormalized(q, n2);
   return detail::rescaled_normalize(q);
@@ -296,7 +296,7 @@ std::optional<dual_quaternion<T>> try_normalize(const dual_quaternion<T>& q) noe
 /// The renormalized q̂/|q̂| (see try_normalize). Precondition: q0 ≠ 0, q̂ finite (asserted;
 /// yields the identity if the handler returns).
 template <class T>
-dual_quaternion<T> normalize(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] dual_quaternion<T> normalize(const dual_quaternion<T>& q) noexcept {
   const auto result = try_normalize(q);
   DUALQ_ASSERT(result.has_value(), "normalize(dual_quaternion): real part is zero");
   return result ? *result : dual_quaternion<T>::identity();
@@ -304,10 +304,10 @@ dual_quaternion<T> normalize(const dual_quaternion<T>& q) noexcept {
 
 // ---- the parts of a rigid motion (Goldman §1.4.1) ----------------------------------------------
 /// The rotation q0 of the motion x ↦ R x + t represented by the unit q̂ = T_t R.
-template <class T> constexpr quaternion<T> rotation_part(const dual_quaternion<T>& q) noexcept { return q.real; }
+template <class T> [[nodiscard]] constexpr quaternion<T> rotation_part(const dual_quaternion<T>& q) noexcept { return q.real; }
 /// The translation t = 2 vec(q1 q0*) of the motion x ↦ R x + t. Precondition: q̂ unit.
 template <class T>
-constexpr vec3<T> translation_part(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] constexpr vec3<T> translation_part(const dual_quaternion<T>& q) noexcept {
   return T(2) * (q.dual * conjugate(q.real)).vector();
 }
 

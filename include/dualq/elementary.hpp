@@ -69,7 +69,7 @@ struct lanes_of<V, false> {
 template <class V> using scalar_of = typename lanes_of<V>::scalar;
 
 template <class To, class From>
-inline To bit_cast_value(const From& from) noexcept {
+[[nodiscard]] inline To bit_cast_value(const From& from) noexcept {
   static_assert(sizeof(To) == sizeof(From), "bit_cast_value: sizes differ");
   To to;
   std::memcpy(&to, &from, sizeof to);
@@ -78,7 +78,7 @@ inline To bit_cast_value(const From& from) noexcept {
 
 /// m ? a : b, lane by lane (m a bool for scalars, a comparison mask for vectors).
 template <class V, class M>
-constexpr V select(const M& m, const V& a, const V& b) noexcept {
+[[nodiscard]] constexpr V select(const M& m, const V& a, const V& b) noexcept {
   if constexpr (lanes_of<V>::is_vector) {
     using I = typename lanes_of<V>::mask;
     return bit_cast_value<V>((bit_cast_value<I>(a) & m) | (bit_cast_value<I>(b) & ~m));
@@ -88,7 +88,7 @@ constexpr V select(const M& m, const V& a, const V& b) noexcept {
 }
 /// Lane-wise sign bit (true for −0 and negative NaNs too).
 template <class V>
-inline typename lanes_of<V>::mask sign_bit(const V& v) noexcept {
+[[nodiscard]] inline typename lanes_of<V>::mask sign_bit(const V& v) noexcept {
   if constexpr (lanes_of<V>::is_vector) {
     using I = typename lanes_of<V>::mask;
     return bit_cast_value<I>(v) < 0;
@@ -98,7 +98,7 @@ inline typename lanes_of<V>::mask sign_bit(const V& v) noexcept {
 }
 /// Lane-wise |v| (clears the sign bit).
 template <class V>
-inline V abs_value(const V& v) noexcept {
+[[nodiscard]] inline V abs_value(const V& v) noexcept {
   if constexpr (lanes_of<V>::is_vector) {
     using I = typename lanes_of<V>::mask;
     return bit_cast_value<V>(bit_cast_value<I>(v) & ~bit_cast_value<I>(-V{}));
@@ -108,7 +108,7 @@ inline V abs_value(const V& v) noexcept {
 }
 /// True when any lane of m is set.
 template <class M>
-constexpr bool any_lane(const M& m) noexcept {
+[[nodiscard]] constexpr bool any_lane(const M& m) noexcept {
   if constexpr (std::is_same<M, bool>::value) {
     return m;
   } else {
@@ -122,7 +122,7 @@ constexpr bool any_lane(const M& m) noexcept {
 /// of those with u², u⁴, …: about log2(N) multiply-adds deep instead of N − 1, which is what
 /// bounds a single interpolation (a dependency chain). Fully unrolled for a constant N.
 template <class V, class T, std::size_t N>
-constexpr V estrin(const V& u, const T (&c)[N]) noexcept {
+[[nodiscard]] constexpr V estrin(const V& u, const T (&c)[N]) noexcept {
   V terms[N] = {};
   for (std::size_t i = 0; i < N; ++i) terms[i] = V{} + c[i];
   V power = u;
@@ -134,7 +134,7 @@ constexpr V estrin(const V& u, const T (&c)[N]) noexcept {
 }
 /// c[0] + u (c[1] + u (… + u c[N−1])), Horner's scheme.
 template <class V, class T, std::size_t N>
-constexpr V horner(const V& u, const T (&c)[N]) noexcept {
+[[nodiscard]] constexpr V horner(const V& u, const T (&c)[N]) noexcept {
   V p = V{} + c[N - 1];
   for (std::size_t i = N - 1; i-- > 0;) p = p * u + c[i];
   return p;
@@ -191,7 +191,7 @@ struct sin_cos_values {
 /// constant expressions for a scalar |x| ≤ the reduction limit.
 /// sin r and cos r for |r| ≤ π/4 (a little more is harmless): the two polynomials.
 template <class V>
-constexpr sin_cos_values<V> sincos_reduced(const V& r) noexcept {
+[[nodiscard]] constexpr sin_cos_values<V> sincos_reduced(const V& r) noexcept {
   using T = scalar_of<V>;
   using C = elementary_constants<T>;
   const V r2 = r * r;
@@ -199,7 +199,7 @@ constexpr sin_cos_values<V> sincos_reduced(const V& r) noexcept {
 }
 /// r = x − k·π/2 (Cody–Waite: exact products k·part, telescoping differences).
 template <class V>
-constexpr V reduce_half_pi(const V& x, const V& k) noexcept {
+[[nodiscard]] constexpr V reduce_half_pi(const V& x, const V& k) noexcept {
   using C = elementary_constants<scalar_of<V>>;
   V r = x;
   for (const auto part : C::half_pi) r = r - k * part;
@@ -207,7 +207,7 @@ constexpr V reduce_half_pi(const V& x, const V& k) noexcept {
 }
 /// round(x·2/π), half away from zero (no rounding-mode or fast-math tricks).
 template <class V>
-constexpr V quadrant_rounding(const V& x) noexcept {
+[[nodiscard]] constexpr V quadrant_rounding(const V& x) noexcept {
   using T = scalar_of<V>;
   const V scaled = x * elementary_constants<T>::two_over_pi;
   return scaled + select(scaled < T(0), V{} - T(0.5), V{} + T(0.5));
@@ -218,7 +218,7 @@ constexpr V quadrant_rounding(const V& x) noexcept {
 /// ±∞ and NaN lanes are computed by std::sin/std::cos. sin(±0) = ±0, cos(±0) = 1. Usable in
 /// constant expressions for a scalar |x| ≤ the reduction limit.
 template <class V>
-constexpr sin_cos_values<V> kernel_sincos(const V& x) noexcept {
+[[nodiscard]] constexpr sin_cos_values<V> kernel_sincos(const V& x) noexcept {
   using T = scalar_of<V>;
   using C = elementary_constants<T>;
 #if defined(__GNUC__) || defined(__clang__)
@@ -268,7 +268,7 @@ struct reduced_atan {
   M reduced;  ///< whether π/4 is to be added (a bool-like scalar or a lane mask)
 };
 template <class V>
-inline auto atan_of_ratio(const V& a, const V& b) noexcept {
+[[nodiscard]] inline auto atan_of_ratio(const V& a, const V& b) noexcept {
   using T = scalar_of<V>;
   const auto reduce = (a >= T(0.5) * b) & (a > T(0));
   const V numerator = select(reduce, a - b, a);
@@ -289,7 +289,7 @@ struct octant_parts {
   V signed_atan;  ///< σ atan z
 };
 template <class V>
-inline octant_parts<V> first_quadrant_parts(const V& ax, const V& ay) noexcept {
+[[nodiscard]] inline octant_parts<V> first_quadrant_parts(const V& ax, const V& ay) noexcept {
   using T = scalar_of<V>;
   const auto swap = ay > ax;
   const auto ratio = atan_of_ratio(select(swap, ax, ay), select(swap, ay, ax));
@@ -303,7 +303,7 @@ inline octant_parts<V> first_quadrant_parts(const V& ax, const V& ay) noexcept {
 /// atan2(±0, −0) = ±π, atan2(±y, ±0) = ±π/2, atan2(±∞, +∞) = ±π/4, atan2(±∞, −∞) = ±3π/4,
 /// NaN in, NaN out. V is T or a vector of T; branch-free.
 template <class V>
-inline V kernel_atan2(const V& y, const V& x) noexcept {
+[[nodiscard]] inline V kernel_atan2(const V& y, const V& x) noexcept {
   using T = scalar_of<V>;
   using C = elementary_constants<T>;
   V ax = abs_value(x), ay = abs_value(y);
@@ -338,7 +338,7 @@ inline V kernel_atan2(const V& y, const V& x) noexcept {
 /// (tests/test_elementary.cpp checks both). Used where the caller knows the quadrant (ScLERP
 /// after the sign rule, detail::power_of_unit). V is T or a vector of T; branch-free.
 template <class V>
-inline V kernel_atan2_first_quadrant(const V& y, const V& x) noexcept {
+[[nodiscard]] inline V kernel_atan2_first_quadrant(const V& y, const V& x) noexcept {
   using C = elementary_constants<scalar_of<V>>;
   const octant_parts<V> parts = first_quadrant_parts(abs_value(x), abs_value(y));
   return parts.k * C::quarter_pi_hi + (parts.signed_atan + parts.k * C::quarter_pi_lo);
@@ -349,7 +349,7 @@ inline V kernel_atan2_first_quadrant(const V& y, const V& x) noexcept {
 /// sin x and cos x as the library uses them: kernel_sincos, or std::sin/std::cos lane by lane
 /// when DUALQ_USE_LIBM is defined.
 template <class V>
-inline sin_cos_values<V> sincos(const V& x) noexcept {
+[[nodiscard]] inline sin_cos_values<V> sincos(const V& x) noexcept {
 #ifdef DUALQ_USE_LIBM
   if constexpr (lanes_of<V>::is_vector) {
     sin_cos_values<V> out{};
@@ -369,7 +369,7 @@ inline sin_cos_values<V> sincos(const V& x) noexcept {
 /// atan2(y, x) as the library uses it: kernel_atan2, or std::atan2 lane by lane when
 /// DUALQ_USE_LIBM is defined.
 template <class V>
-inline V atan2(const V& y, const V& x) noexcept {
+[[nodiscard]] inline V atan2(const V& y, const V& x) noexcept {
 #ifdef DUALQ_USE_LIBM
   if constexpr (lanes_of<V>::is_vector) {
     V out{};
@@ -386,7 +386,7 @@ inline V atan2(const V& y, const V& x) noexcept {
 /// atan2(y, x) in the first quadrant as the library uses it: kernel_atan2_first_quadrant (same
 /// preconditions), or std::atan2 of |y|, |x| when DUALQ_USE_LIBM is defined.
 template <class V>
-inline V atan2_first_quadrant(const V& y, const V& x) noexcept {
+[[nodiscard]] inline V atan2_first_quadrant(const V& y, const V& x) noexcept {
 #ifdef DUALQ_USE_LIBM
   return atan2(abs_value(y), abs_value(x));
 #else
@@ -398,7 +398,7 @@ inline V atan2_first_quadrant(const V& y, const V& x) noexcept {
 /// polynomials of kernel_sincos without the reduction (sincos_reduced; for these x bit for bit
 /// kernel_sincos, as k = 0 there), or std::sin/std::cos when DUALQ_USE_LIBM is defined.
 template <class V>
-inline sin_cos_values<V> sincos_in_octant(const V& x) noexcept {
+[[nodiscard]] inline sin_cos_values<V> sincos_in_octant(const V& x) noexcept {
 #ifdef DUALQ_USE_LIBM
   return sincos(x);
 #else

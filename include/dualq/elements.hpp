@@ -27,13 +27,13 @@ struct point {
   T mass = T(1);              ///< m: the O part of m O + ε p
 
   /// The ordinary point at `position` (mass 1).
-  static constexpr point at(const vec3<T>& position) noexcept { return {position, T(1)}; }
+  [[nodiscard]] static constexpr point at(const vec3<T>& position) noexcept { return {position, T(1)}; }
   /// The point at infinity in `direction` (mass 0).
-  static constexpr point at_infinity(const vec3<T>& direction) noexcept { return {direction, T(0)}; }
+  [[nodiscard]] static constexpr point at_infinity(const vec3<T>& direction) noexcept { return {direction, T(0)}; }
   /// The point `position` carrying mass m: homogeneous (m·position; m).
-  static constexpr point with_mass(const vec3<T>& position, T m) noexcept { return {m * position, m}; }
+  [[nodiscard]] static constexpr point with_mass(const vec3<T>& position, T m) noexcept { return {m * position, m}; }
 
-  constexpr bool is_at_infinity() const noexcept { return mass == T(0); }
+  [[nodiscard]] constexpr bool is_at_infinity() const noexcept { return mass == T(0); }
 };
 
 /// The plane {x : normal · x + offset = 0}. The normal points to the positive side; the
@@ -44,11 +44,11 @@ struct plane {
   T offset;
 
   /// The plane through `through` with normal N: (N; −N·Q), the DQ N − ε(N·Q).
-  static constexpr plane from_point_normal(const vec3<T>& through, const vec3<T>& normal) noexcept {
+  [[nodiscard]] static constexpr plane from_point_normal(const vec3<T>& through, const vec3<T>& normal) noexcept {
     return {normal, -dot(normal, through)};
   }
   /// εO: the plane at infinity (normal 0, offset 1).
-  static constexpr plane at_infinity() noexcept { return {vec3<T>::zero(), T(1)}; }
+  [[nodiscard]] static constexpr plane at_infinity() noexcept { return {vec3<T>::zero(), T(1)}; }
 };
 
 /// A line in Plücker coordinates (direction v, moment m = p × v for any point p on it).
@@ -60,21 +60,21 @@ struct line {
   vec3<T> moment;
 
   /// The line through p with direction v: (v, p × v).
-  static constexpr line from_point_direction(const vec3<T>& p, const vec3<T>& v) noexcept {
+  [[nodiscard]] static constexpr line from_point_direction(const vec3<T>& p, const vec3<T>& v) noexcept {
     return {v, cross(p, v)};
   }
   /// The line through p then q: (q − p, p × q).
-  static constexpr line through(const vec3<T>& p, const vec3<T>& q) noexcept {
+  [[nodiscard]] static constexpr line through(const vec3<T>& p, const vec3<T>& q) noexcept {
     return {q - p, cross(p, q)};
   }
 };
 
-template <class T> constexpr bool operator==(const point<T>& a, const point<T>& b) noexcept { return a.weighted_position == b.weighted_position && a.mass == b.mass; }
-template <class T> constexpr bool operator!=(const point<T>& a, const point<T>& b) noexcept { return !(a == b); }
-template <class T> constexpr bool operator==(const plane<T>& a, const plane<T>& b) noexcept { return a.normal == b.normal && a.offset == b.offset; }
-template <class T> constexpr bool operator!=(const plane<T>& a, const plane<T>& b) noexcept { return !(a == b); }
-template <class T> constexpr bool operator==(const line<T>& a, const line<T>& b) noexcept { return a.direction == b.direction && a.moment == b.moment; }
-template <class T> constexpr bool operator!=(const line<T>& a, const line<T>& b) noexcept { return !(a == b); }
+template <class T> [[nodiscard]] constexpr bool operator==(const point<T>& a, const point<T>& b) noexcept { return a.weighted_position == b.weighted_position && a.mass == b.mass; }
+template <class T> [[nodiscard]] constexpr bool operator!=(const point<T>& a, const point<T>& b) noexcept { return !(a == b); }
+template <class T> [[nodiscard]] constexpr bool operator==(const plane<T>& a, const plane<T>& b) noexcept { return a.normal == b.normal && a.offset == b.offset; }
+template <class T> [[nodiscard]] constexpr bool operator!=(const plane<T>& a, const plane<T>& b) noexcept { return !(a == b); }
+template <class T> [[nodiscard]] constexpr bool operator==(const line<T>& a, const line<T>& b) noexcept { return a.direction == b.direction && a.moment == b.moment; }
+template <class T> [[nodiscard]] constexpr bool operator!=(const line<T>& a, const line<T>& b) noexcept { return !(a == b); }
 
 // ---- unit lines and planes (Goldman §1.3.2, 1.3.3) ------------------------------------------
 
@@ -84,7 +84,7 @@ namespace detail {
 /// subnormal or huge v still gives |v̂| = 1 to rounding, then by |v/2ᵏ|. Empty when v = 0, v
 /// is not finite, or c/|v| is not finite (not representable, or c not finite).
 template <class Element, class T, class C>
-std::optional<Element> divided_by_length(const vec3<T>& v, const C& c) noexcept {
+[[nodiscard]] std::optional<Element> divided_by_length(const vec3<T>& v, const C& c) noexcept {
   const T components[3] = {v.x, v.y, v.z};
   const T scale = power_of_two_scale(components);
   if (!is_usable_scale(scale)) return std::nullopt;
@@ -100,13 +100,13 @@ std::optional<Element> divided_by_length(const vec3<T>& v, const C& c) noexcept 
 /// when v = 0 (a line at infinity cannot be normalized), the line is not finite, or m/|v| is
 /// not representable. Exact to rounding for subnormal and huge directions. (Goldman §1.3.3)
 template <class T>
-std::optional<line<T>> try_normalize(const line<T>& l) noexcept {
+[[nodiscard]] std::optional<line<T>> try_normalize(const line<T>& l) noexcept {
   return detail::divided_by_length<line<T>>(l.direction, l.moment);
 }
 /// The unit line L/|v| (see try_normalize). Precondition: v ≠ 0 and a finite line
 /// (asserted; yields the line unchanged if the handler returns).                (Goldman §1.3.3)
 template <class T>
-line<T> normalize(const line<T>& l) noexcept {
+[[nodiscard]] line<T> normalize(const line<T>& l) noexcept {
   return detail::asserted_value(try_normalize(l), l, "normalize(line): line at infinity (v = 0) cannot be normalized");
 }
 
@@ -116,13 +116,13 @@ line<T> normalize(const line<T>& l) noexcept {
 /// still gives |N̂| = 1 to rounding. Empty when N = 0 (e.g. the plane at infinity εO), when
 /// an input is not finite, or when d/|N| is not representable.
 template <class T>
-std::optional<plane<T>> try_normalize(const plane<T>& p) noexcept {
+[[nodiscard]] std::optional<plane<T>> try_normalize(const plane<T>& p) noexcept {
   return detail::divided_by_length<plane<T>>(p.normal, p.offset);
 }
 /// The plane with a unit normal (see try_normalize). Precondition: N ≠ 0 and finite input
 /// (asserted; yields the plane unchanged if the handler returns).
 template <class T>
-plane<T> normalize(const plane<T>& p) noexcept {
+[[nodiscard]] plane<T> normalize(const plane<T>& p) noexcept {
   return detail::asserted_value(try_normalize(p), p, "normalize(plane): zero or non-finite normal");
 }
 }  // namespace dualq

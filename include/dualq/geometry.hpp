@@ -34,49 +34,49 @@ namespace dualq {
 
 // ---- embeddings (Goldman §1.3) -----------------------------------------------------------------
 /// The mass-point (p; m) as m O + ε p.
-template <class T> constexpr dual_quaternion<T> embed(const point<T>& x) noexcept { return {{x.mass, T(0), T(0), T(0)}, quaternion<T>::pure(x.weighted_position)}; }
+template <class T> [[nodiscard]] constexpr dual_quaternion<T> embed(const point<T>& x) noexcept { return {{x.mass, T(0), T(0), T(0)}, quaternion<T>::pure(x.weighted_position)}; }
 /// The vector v as ε v (a point at infinity: mass 0).
-template <class T> constexpr dual_quaternion<T> embed(const vec3<T>& v) noexcept { return {quaternion<T>::zero(), quaternion<T>::pure(v)}; }
+template <class T> [[nodiscard]] constexpr dual_quaternion<T> embed(const vec3<T>& v) noexcept { return {quaternion<T>::zero(), quaternion<T>::pure(v)}; }
 /// The plane (N; d) as N + ε d O.
-template <class T> constexpr dual_quaternion<T> embed(const plane<T>& p) noexcept { return {quaternion<T>::pure(p.normal), {p.offset, T(0), T(0), T(0)}}; }
+template <class T> [[nodiscard]] constexpr dual_quaternion<T> embed(const plane<T>& p) noexcept { return {quaternion<T>::pure(p.normal), {p.offset, T(0), T(0), T(0)}}; }
 /// The line (v, m) as v + ε m.
-template <class T> constexpr dual_quaternion<T> embed(const line<T>& l) noexcept { return {quaternion<T>::pure(l.direction), quaternion<T>::pure(l.moment)}; }
+template <class T> [[nodiscard]] constexpr dual_quaternion<T> embed(const line<T>& l) noexcept { return {quaternion<T>::pure(l.direction), quaternion<T>::pure(l.moment)}; }
 
 /// m O + ε p ↦ the mass-point (p; m). Reads only the components a point has.
-template <class T> constexpr point<T> extract_point(const dual_quaternion<T>& q) noexcept { return {q.dual.vector(), q.real.w}; }
+template <class T> [[nodiscard]] constexpr point<T> extract_point(const dual_quaternion<T>& q) noexcept { return {q.dual.vector(), q.real.w}; }
 /// ε v ↦ v.
-template <class T> constexpr vec3<T> extract_vector(const dual_quaternion<T>& q) noexcept { return q.dual.vector(); }
+template <class T> [[nodiscard]] constexpr vec3<T> extract_vector(const dual_quaternion<T>& q) noexcept { return q.dual.vector(); }
 /// N + ε d O ↦ the plane (N; d).
-template <class T> constexpr plane<T> extract_plane(const dual_quaternion<T>& q) noexcept { return {q.real.vector(), q.dual.w}; }
+template <class T> [[nodiscard]] constexpr plane<T> extract_plane(const dual_quaternion<T>& q) noexcept { return {q.real.vector(), q.dual.w}; }
 /// v + ε m ↦ the line (v, m).
-template <class T> constexpr line<T> extract_line(const dual_quaternion<T>& q) noexcept { return {q.real.vector(), q.dual.vector()}; }
+template <class T> [[nodiscard]] constexpr line<T> extract_line(const dual_quaternion<T>& q) noexcept { return {q.real.vector(), q.dual.vector()}; }
 
 // ---- duality (Goldman §1.3.4) ------------------------------------------------------------------
 /// D(q0 + ε q1) = q1 + ε q0: a linear involution of R⁸ (not multiplicative). It swaps
 /// points and planes and (v, m) ↔ (m, v) on lines, commutes with rotations about O, and
 /// not with translations — the origin of perspective (Goldman §1.7.2).
-template <class T> constexpr dual_quaternion<T> dual_of(const dual_quaternion<T>& q) noexcept { return {q.dual, q.real}; }
+template <class T> [[nodiscard]] constexpr dual_quaternion<T> dual_of(const dual_quaternion<T>& q) noexcept { return {q.dual, q.real}; }
 
 /// D(m O + ε p) = p + ε m O: the mass-point (p; m) ↦ the plane p·x + m = 0, its polar plane
 /// with respect to the imaginary sphere x·x = −1. The origin O ↦ the plane at infinity εO.
 /// Equals extract_plane(dual_of(embed(x))).                                       (Goldman §1.3.4)
-template <class T> constexpr plane<T> dual_of(const point<T>& x) noexcept { return {x.weighted_position, x.mass}; }
+template <class T> [[nodiscard]] constexpr plane<T> dual_of(const point<T>& x) noexcept { return {x.weighted_position, x.mass}; }
 /// D(N + ε d O) = d O + ε N: the plane (N; d) ↦ the mass-point (N; d), i.e. the point N/d
 /// (the direction N at infinity when d = 0). Equals extract_point(dual_of(embed(p))).
 /// D(Π)·D(P) = P·Π: incidence is preserved.                                       (Goldman §1.3.4)
-template <class T> constexpr point<T> dual_of(const plane<T>& p) noexcept { return {p.normal, p.offset}; }
+template <class T> [[nodiscard]] constexpr point<T> dual_of(const plane<T>& p) noexcept { return {p.normal, p.offset}; }
 /// D(v + ε m) = m + ε v: the line (v, m) ↦ the line (m, v). A line through O becomes a line
 /// at infinity and back.                                                          (Goldman §1.3.4)
-template <class T> constexpr line<T> dual_of(const line<T>& l) noexcept { return {l.moment, l.direction}; }
+template <class T> [[nodiscard]] constexpr line<T> dual_of(const line<T>& l) noexcept { return {l.moment, l.direction}; }
 
 // ---- points (Goldman §1.3.1) -------------------------------------------------------------------
 /// The mass m of the mass-point m O + ε p: 0 for a point at infinity (a vector). (Goldman §1.3.1)
-template <class T> constexpr T mass(const point<T>& x) noexcept { return x.mass; }
+template <class T> [[nodiscard]] constexpr T mass(const point<T>& x) noexcept { return x.mass; }
 
 /// The affine position p/m of the mass-point (p; m), or empty when |m| ≤ tolerance (default 0:
 /// empty exactly for points at infinity) or when p/m is not finite (overflow).   (Goldman §1.3.1)
 template <class T>
-std::optional<vec3<T>> try_affine(const point<T>& x, detail::non_deduced_t<T> tolerance = T(0)) noexcept {
+[[nodiscard]] std::optional<vec3<T>> try_affine(const point<T>& x, detail::non_deduced_t<T> tolerance = T(0)) noexcept {
   if (!(std::fabs(x.mass) > tolerance)) return std::nullopt;
   const vec3<T> position = x.weighted_position / x.mass;
   if (!detail::is_finite(position)) return std::nullopt;
@@ -86,7 +86,7 @@ std::optional<vec3<T>> try_affine(const point<T>& x, detail::non_deduced_t<T> to
 /// mass; everything else stays homogeneous.                                       (Goldman §1.3.1)
 /// Precondition: m ≠ 0 (asserted; if the handler returns, yields the direction p unchanged).
 template <class T>
-vec3<T> affine(const point<T>& x) noexcept {
+[[nodiscard]] vec3<T> affine(const point<T>& x) noexcept {
   DUALQ_ASSERT(x.mass != T(0), "affine(point): mass is zero (a point at infinity)");
   if (x.mass == T(0)) return x.weighted_position;
   return x.weighted_position / x.mass;
@@ -96,7 +96,7 @@ vec3<T> affine(const point<T>& x) noexcept {
 /// For unit masses this is the length of the ε part of P* Q = O + ε(q − p). (Goldman §1.2.3, 1.3.1)
 /// Empty also when the distance is not representable (or an input is not finite).
 template <class T>
-std::optional<T> try_distance(const point<T>& a, const point<T>& b) noexcept {
+[[nodiscard]] std::optional<T> try_distance(const point<T>& a, const point<T>& b) noexcept {
   if (a.mass == T(0) || b.mass == T(0)) return std::nullopt;
   return detail::finite_or_empty<T>(a.mass == b.mass ? length(b.weighted_position - a.weighted_position) / std::fabs(a.mass)
                                                      : length(b.weighted_position / b.mass - a.weighted_position / a.mass));
@@ -105,7 +105,7 @@ std::optional<T> try_distance(const point<T>& a, const point<T>& b) noexcept {
 /// the ε part of P* Q = O + ε(q − p).                                        (Goldman §1.2.3, 1.3.1)
 /// Precondition: both masses ≠ 0 (asserted; yields 0 if the handler returns).
 template <class T>
-T distance(const point<T>& a, const point<T>& b) noexcept {
+[[nodiscard]] T distance(const point<T>& a, const point<T>& b) noexcept {
   return detail::asserted_value(try_distance(a, b), T(0), "distance(point, point): a point is at infinity (mass 0)");
 }
 
@@ -117,7 +117,7 @@ T distance(const point<T>& a, const point<T>& b) noexcept {
 ///                                      within the angle tolerance; every point at infinity
 ///                                      lies on the plane at infinity N = 0).
 template <class T>
-bool on(const point<T>& x, const plane<T>& p, detail::non_deduced_t<T> tolerance = default_tolerance<T>) noexcept {
+[[nodiscard]] bool on(const point<T>& x, const plane<T>& p, detail::non_deduced_t<T> tolerance = default_tolerance<T>) noexcept {
   const T residual = std::fabs(dot(p.normal, x.weighted_position) + p.offset * x.mass);
   const T scale = x.mass != T(0) ? std::fabs(x.mass) : length(x.weighted_position);
   return residual <= tolerance * length(p.normal) * scale;
@@ -129,7 +129,7 @@ bool on(const point<T>& x, const plane<T>& p, detail::non_deduced_t<T> tolerance
 /// Computed on the unit plane (N̂; d̂) = (N; d)/|N| (try_normalize, rescaled), so a subnormal
 /// or huge normal loses nothing: (N̂·p + d̂ m)/m.
 template <class T>
-std::optional<T> try_distance(const point<T>& x, const plane<T>& p) noexcept {
+[[nodiscard]] std::optional<T> try_distance(const point<T>& x, const plane<T>& p) noexcept {
   const auto unit = try_normalize(p);
   if (!unit || x.mass == T(0)) return std::nullopt;
   return detail::finite_or_empty<T>((dot(unit->normal, x.weighted_position) + unit->offset * x.mass) / x.mass);
@@ -138,19 +138,19 @@ std::optional<T> try_distance(const point<T>& x, const plane<T>& p) noexcept {
 /// unit mass (N·p + d)/|N|, positive on the side the normal points to.            (Goldman §1.3.2)
 /// Precondition: |N| ≠ 0 and m ≠ 0 (asserted; yields 0 if the handler returns).
 template <class T>
-T distance(const point<T>& x, const plane<T>& p) noexcept {
+[[nodiscard]] T distance(const point<T>& x, const plane<T>& p) noexcept {
   return detail::asserted_value(try_distance(x, p), T(0), "distance(point, plane): plane normal is zero or point is at infinity");
 }
 /// The same signed distance as distance(x, p), arguments in the other order.
-template <class T> std::optional<T> try_distance(const plane<T>& p, const point<T>& x) noexcept { return try_distance(x, p); }
+template <class T> [[nodiscard]] std::optional<T> try_distance(const plane<T>& p, const point<T>& x) noexcept { return try_distance(x, p); }
 /// The same signed distance as distance(x, p), arguments in the other order.
-template <class T> T distance(const plane<T>& p, const point<T>& x) noexcept { return distance(x, p); }
+template <class T> [[nodiscard]] T distance(const plane<T>& p, const point<T>& x) noexcept { return distance(x, p); }
 
 // The unchecked joins shared by join (which asserts on an exactly degenerate result) and
 // try_join (which reports a nearly degenerate one).
 namespace detail {
 template <class T>
-constexpr plane<T> plane_through_points(const point<T>& a, const point<T>& b, const point<T>& c) noexcept {
+[[nodiscard]] constexpr plane<T> plane_through_points(const point<T>& a, const point<T>& b, const point<T>& c) noexcept {
   const vec3<T>& p = a.weighted_position;
   const vec3<T>& q = b.weighted_position;
   const vec3<T>& r = c.weighted_position;
@@ -161,11 +161,11 @@ constexpr plane<T> plane_through_points(const point<T>& a, const point<T>& b, co
   return {a.mass * cross(q, r) + b.mass * cross(r, p) + c.mass * cross(p, q), -dot(p, cross(q, r))};
 }
 template <class T>
-constexpr plane<T> plane_through_line_point(const line<T>& l, const point<T>& x) noexcept {
+[[nodiscard]] constexpr plane<T> plane_through_line_point(const line<T>& l, const point<T>& x) noexcept {
   return {x.mass * l.moment + cross(l.direction, x.weighted_position), -dot(l.moment, x.weighted_position)};
 }
 template <class T>
-constexpr line<T> line_through_points(const point<T>& a, const point<T>& b) noexcept {
+[[nodiscard]] constexpr line<T> line_through_points(const point<T>& a, const point<T>& b) noexcept {
   return {a.mass * b.weighted_position - b.mass * a.weighted_position, cross(a.weighted_position, b.weighted_position)};
 }
 }  // namespace detail
@@ -180,7 +180,7 @@ constexpr line<T> line_through_points(const point<T>& a, const point<T>& b) noex
 /// Precondition: the points are not collinear (Goldman §1.3.2 "throw"): an exactly zero result is
 /// asserted and returned as the homogeneous answer; try_join detects near-collinear points.
 template <class T>
-constexpr plane<T> join(const point<T>& a, const point<T>& b, const point<T>& c) noexcept {
+[[nodiscard]] constexpr plane<T> join(const point<T>& a, const point<T>& b, const point<T>& c) noexcept {
   const plane<T> result = detail::plane_through_points(a, b, c);
   DUALQ_ASSERT(!(result.normal == vec3<T>::zero() && result.offset == T(0)),
                "join(point, point, point): collinear points span no plane (use try_join)");
@@ -190,7 +190,7 @@ constexpr plane<T> join(const point<T>& a, const point<T>& b, const point<T>& c)
 /// (or two coincide): N and d vanish within `tolerance` times the size of the products that
 /// cancel in them (the sine of the angle at the points, for equal masses).        (Goldman §1.3.2)
 template <class T>
-std::optional<plane<T>> try_join(const point<T>& a, const point<T>& b, const point<T>& c,
+[[nodiscard]] std::optional<plane<T>> try_join(const point<T>& a, const point<T>& b, const point<T>& c,
                                  detail::non_deduced_t<T> tolerance = default_tolerance<T>) noexcept {
   const plane<T> result = detail::plane_through_points(a, b, c);
   const vec3<T>& p = a.weighted_position;
@@ -217,18 +217,18 @@ std::optional<plane<T>> try_join(const point<T>& a, const point<T>& b, const poi
 /// divides: p on L gives N = 0, d = 0 (no unique plane). Precondition: p is not on L (an
 /// exactly zero result is asserted and returned; try_join detects points near L).
 template <class T>
-constexpr plane<T> join(const line<T>& l, const point<T>& x) noexcept {
+[[nodiscard]] constexpr plane<T> join(const line<T>& l, const point<T>& x) noexcept {
   const plane<T> result = detail::plane_through_line_point(l, x);
   DUALQ_ASSERT(!(result.normal == vec3<T>::zero() && result.offset == T(0)),
                "join(line, point): the point lies on the line (use try_join)");
   return result;
 }
 /// The same plane as join(l, x), arguments in the other order.
-template <class T> constexpr plane<T> join(const point<T>& x, const line<T>& l) noexcept { return join(l, x); }
+template <class T> [[nodiscard]] constexpr plane<T> join(const point<T>& x, const line<T>& l) noexcept { return join(l, x); }
 /// The plane through a line and a point (see join(l, x)), or empty when the point lies on the
 /// line: N and d vanish within `tolerance` times the size of their terms.         (Goldman §1.3.2)
 template <class T>
-std::optional<plane<T>> try_join(const line<T>& l, const point<T>& x,
+[[nodiscard]] std::optional<plane<T>> try_join(const line<T>& l, const point<T>& x,
                                  detail::non_deduced_t<T> tolerance = default_tolerance<T>) noexcept {
   const plane<T> result = detail::plane_through_line_point(l, x);
   const T p = length(x.weighted_position);
@@ -240,7 +240,7 @@ std::optional<plane<T>> try_join(const line<T>& l, const point<T>& x,
 }
 /// The same as try_join(l, x), arguments in the other order.
 template <class T>
-std::optional<plane<T>> try_join(const point<T>& x, const line<T>& l,
+[[nodiscard]] std::optional<plane<T>> try_join(const point<T>& x, const line<T>& l,
                                  detail::non_deduced_t<T> tolerance = default_tolerance<T>) noexcept {
   return try_join(l, x, tolerance);
 }
@@ -253,7 +253,7 @@ std::optional<plane<T>> try_join(const point<T>& x, const line<T>& l,
 /// line (Goldman Appendix A). Precondition: the points differ (an exactly zero result is asserted
 /// and returned; try_join detects nearly coincident points).
 template <class T>
-constexpr line<T> join(const point<T>& a, const point<T>& b) noexcept {
+[[nodiscard]] constexpr line<T> join(const point<T>& a, const point<T>& b) noexcept {
   const line<T> result = detail::line_through_points(a, b);
   DUALQ_ASSERT(!(result.direction == vec3<T>::zero() && result.moment == vec3<T>::zero()),
                "join(point, point): coincident points span no line (use try_join)");
@@ -262,7 +262,7 @@ constexpr line<T> join(const point<T>& a, const point<T>& b) noexcept {
 /// The line through two points (see join(a, b)), or empty when they coincide: v and m vanish
 /// within `tolerance` times the size of their terms.                             (Goldman §1.3.3)
 template <class T>
-std::optional<line<T>> try_join(const point<T>& a, const point<T>& b,
+[[nodiscard]] std::optional<line<T>> try_join(const point<T>& a, const point<T>& b,
                                 detail::non_deduced_t<T> tolerance = default_tolerance<T>) noexcept {
   const line<T> result = detail::line_through_points(a, b);
   const T p = length(a.weighted_position);
@@ -279,7 +279,7 @@ std::optional<line<T>> try_join(const point<T>& a, const point<T>& b,
 /// and otherwise, relative (angular) for elements at infinity,
 ///   |p × v − w m| ≤ tolerance·(|p||v| + |w||m|)  and  |p·m| ≤ tolerance·|p||m|.
 template <class T>
-bool on(const point<T>& x, const line<T>& l, detail::non_deduced_t<T> tolerance = default_tolerance<T>) noexcept {
+[[nodiscard]] bool on(const point<T>& x, const line<T>& l, detail::non_deduced_t<T> tolerance = default_tolerance<T>) noexcept {
   const vec3<T> residual = cross(x.weighted_position, l.direction) - x.mass * l.moment;
   const T v = length(l.direction);
   if (x.mass != T(0) && v > T(0)) return length(residual) <= tolerance * std::fabs(x.mass) * v;
@@ -296,7 +296,7 @@ bool on(const point<T>& x, const line<T>& l, detail::non_deduced_t<T> tolerance 
 /// and otherwise (a line or plane at infinity), relative:
 ///   |N·v| ≤ tolerance·|N||v|  and  |N × m − d v| ≤ tolerance·(|N||m| + |d||v|).
 template <class T>
-bool on(const line<T>& l, const plane<T>& p, detail::non_deduced_t<T> tolerance = default_tolerance<T>) noexcept {
+[[nodiscard]] bool on(const line<T>& l, const plane<T>& p, detail::non_deduced_t<T> tolerance = default_tolerance<T>) noexcept {
   const T n = length(p.normal);
   const T v = length(l.direction);
   if (!(std::fabs(dot(p.normal, l.direction)) <= tolerance * n * v)) return false;
@@ -312,7 +312,7 @@ bool on(const line<T>& l, const plane<T>& p, detail::non_deduced_t<T> tolerance 
 /// Computed on the unit line (v̂, m̂) = (v, m)/|v| (try_normalize, rescaled), so a subnormal
 /// or huge direction loses nothing: |p × v̂ − w m̂|/|w|.
 template <class T>
-std::optional<T> try_distance(const point<T>& x, const line<T>& l) noexcept {
+[[nodiscard]] std::optional<T> try_distance(const point<T>& x, const line<T>& l) noexcept {
   const auto unit = try_normalize(l);
   if (!unit || x.mass == T(0)) return std::nullopt;
   return detail::finite_or_empty<T>(length(cross(x.weighted_position, unit->direction) - x.mass * unit->moment) / std::fabs(x.mass));
@@ -320,19 +320,19 @@ std::optional<T> try_distance(const point<T>& x, const line<T>& l) noexcept {
 /// Distance |p × v − w m|/(|w||v|) from the mass-point (p; w) to the line (v, m). (Goldman §1.3.3)
 /// Precondition: v ≠ 0 and w ≠ 0 (asserted; yields 0 if the handler returns).
 template <class T>
-T distance(const point<T>& x, const line<T>& l) noexcept {
+[[nodiscard]] T distance(const point<T>& x, const line<T>& l) noexcept {
   return detail::asserted_value(try_distance(x, l), T(0), "distance(point, line): line at infinity (v = 0) or point at infinity");
 }
 /// The same distance as distance(x, l), arguments in the other order.
-template <class T> std::optional<T> try_distance(const line<T>& l, const point<T>& x) noexcept { return try_distance(x, l); }
+template <class T> [[nodiscard]] std::optional<T> try_distance(const line<T>& l, const point<T>& x) noexcept { return try_distance(x, l); }
 /// The same distance as distance(x, l), arguments in the other order.
-template <class T> T distance(const line<T>& l, const point<T>& x) noexcept { return distance(x, l); }
+template <class T> [[nodiscard]] T distance(const line<T>& l, const point<T>& x) noexcept { return distance(x, l); }
 
 /// The point of the line (v, m) nearest the origin, v × m/|v|² (unit mass), or empty when
 /// v = 0 (a line at infinity) or the point is not representable. Computed on the unit line
 /// (try_normalize, rescaled) as v̂ × m̂, so |v|² never under- or overflows.         (Goldman §1.3.3)
 template <class T>
-std::optional<point<T>> try_closest_point_to_origin(const line<T>& l) noexcept {
+[[nodiscard]] std::optional<point<T>> try_closest_point_to_origin(const line<T>& l) noexcept {
   const auto unit = try_normalize(l);
   if (!unit) return std::nullopt;
   const vec3<T> position = cross(unit->direction, unit->moment);
@@ -343,7 +343,7 @@ std::optional<point<T>> try_closest_point_to_origin(const line<T>& l) noexcept {
 /// Precondition: v ≠ 0 (asserted; if the handler returns, yields the homogeneous
 /// (v × m; |v|²), the all-zero point for a line at infinity).
 template <class T>
-point<T> closest_point_to_origin(const line<T>& l) noexcept {
+[[nodiscard]] point<T> closest_point_to_origin(const line<T>& l) noexcept {
   return detail::asserted_value(try_closest_point_to_origin(l), point<T>{cross(l.direction, l.moment), length_squared(l.direction)}, "closest_point_to_origin(line): line at infinity (v = 0)");
 }
 
@@ -351,19 +351,19 @@ point<T> closest_point_to_origin(const line<T>& l) noexcept {
 /// The reciprocal product v1·m2 + v2·m1 of two lines: the ε part of L1·L2 (Goldman §1.2.3). It
 /// vanishes exactly when the lines are coplanar (meet or are parallel).          (Goldman §1.3.3)
 template <class T>
-constexpr T reciprocal_product(const line<T>& a, const line<T>& b) noexcept {
+[[nodiscard]] constexpr T reciprocal_product(const line<T>& a, const line<T>& b) noexcept {
   return dot(a.direction, b.moment) + dot(b.direction, a.moment);
 }
 
 namespace detail {
 /// Whether two nonzero directions are parallel within `tolerance` on the sine of their angle.
 template <class T>
-bool geometry_directions_parallel(const vec3<T>& a, const vec3<T>& b, T tolerance) noexcept {
+[[nodiscard]] bool geometry_directions_parallel(const vec3<T>& a, const vec3<T>& b, T tolerance) noexcept {
   return length(cross(a, b)) <= tolerance * length(a) * length(b);
 }
 /// Distance between parallel lines: from the point of b nearest O to the line a. v ≠ 0 for both.
 template <class T>
-T geometry_parallel_line_distance(const line<T>& a, const line<T>& b) noexcept {
+[[nodiscard]] T geometry_parallel_line_distance(const line<T>& a, const line<T>& b) noexcept {
   const vec3<T> c = cross(b.direction, b.moment) / length_squared(b.direction);
   return length(cross(c, a.direction) - a.moment) / length(a.direction);
 }
@@ -380,7 +380,7 @@ T geometry_parallel_line_distance(const line<T>& a, const line<T>& b) noexcept {
 /// Computed on the unit lines (try_normalize, rescaled), so tiny or huge directions lose
 /// nothing: θ = atan2(|v̂1 × v̂2|, v̂1·v̂2), d = −(v̂1·m̂2 + v̂2·m̂1)/|v̂1 × v̂2|.
 template <class T>
-std::optional<dual_number<T>> try_dual_angle(const line<T>& a, const line<T>& b,
+[[nodiscard]] std::optional<dual_number<T>> try_dual_angle(const line<T>& a, const line<T>& b,
                                              detail::non_deduced_t<T> tolerance = default_tolerance<T>) noexcept {
   const auto ua = try_normalize(a), ub = try_normalize(b);
   if (!ua || !ub) return std::nullopt;
@@ -397,7 +397,7 @@ std::optional<dual_number<T>> try_dual_angle(const line<T>& a, const line<T>& b,
 /// (asserted; if the handler returns, yields {θ, distance(l1, l2)} for parallel lines — θ = 0
 /// or π, any d satisfies the dot relation there — and {0, 0} for a zero direction).
 template <class T>
-dual_number<T> dual_angle(const line<T>& a, const line<T>& b) noexcept {
+[[nodiscard]] dual_number<T> dual_angle(const line<T>& a, const line<T>& b) noexcept {
   const auto result = try_dual_angle(a, b);
   DUALQ_ASSERT(result.has_value(), "dual_angle: parallel lines or a line at infinity (v = 0)");
   if (result) return *result;
@@ -414,7 +414,7 @@ dual_number<T> dual_angle(const line<T>& a, const line<T>& b) noexcept {
 /// (try_normalize, rescaled), so tiny or huge directions lose nothing; empty also when a
 /// unit line or the distance is not representable.                               (Goldman §1.3.3)
 template <class T>
-std::optional<T> try_distance(const line<T>& a, const line<T>& b) noexcept {
+[[nodiscard]] std::optional<T> try_distance(const line<T>& a, const line<T>& b) noexcept {
   const auto ua = try_normalize(a), ub = try_normalize(b);
   if (!ua || !ub) return std::nullopt;
   return detail::finite_or_empty<T>(detail::geometry_directions_parallel(ua->direction, ub->direction, default_tolerance<T>)
@@ -425,7 +425,7 @@ std::optional<T> try_distance(const line<T>& a, const line<T>& b) noexcept {
 /// from a point of L2 to L1 (see try_distance(line, line)).                      (Goldman §1.3.3)
 /// Precondition: v1, v2 ≠ 0 (asserted; yields 0 if the handler returns).
 template <class T>
-T distance(const line<T>& a, const line<T>& b) noexcept {
+[[nodiscard]] T distance(const line<T>& a, const line<T>& b) noexcept {
   return detail::asserted_value(try_distance(a, b), T(0), "distance(line, line): a line at infinity (v = 0)");
 }
 
@@ -435,7 +435,7 @@ T distance(const line<T>& a, const line<T>& b) noexcept {
 /// the vector part of Π1 Π̄2. Parallel planes give a line at infinity (v = 0, m ∥ N);
 /// coincident planes give the all-zero (v, m).                                    (Goldman §1.3.3)
 template <class T>
-constexpr line<T> intersect(const plane<T>& a, const plane<T>& b) noexcept {
+[[nodiscard]] constexpr line<T> intersect(const plane<T>& a, const plane<T>& b) noexcept {
   return {cross(a.normal, b.normal), a.offset * b.normal - b.offset * a.normal};
 }
 
@@ -444,11 +444,11 @@ constexpr line<T> intersect(const plane<T>& a, const plane<T>& b) noexcept {
 /// Never divides: a line parallel to the plane gives mass 0 (the point at infinity in the
 /// direction of the line, or the all-zero point when the line lies in the plane). (Goldman §1.3.3)
 template <class T>
-constexpr point<T> intersect(const line<T>& l, const plane<T>& p) noexcept {
+[[nodiscard]] constexpr point<T> intersect(const line<T>& l, const plane<T>& p) noexcept {
   return {cross(p.normal, l.moment) - p.offset * l.direction, dot(p.normal, l.direction)};
 }
 /// The same meet as intersect(l, p), arguments in the other order.
-template <class T> constexpr point<T> intersect(const plane<T>& p, const line<T>& l) noexcept { return intersect(l, p); }
+template <class T> [[nodiscard]] constexpr point<T> intersect(const plane<T>& p, const line<T>& l) noexcept { return intersect(l, p); }
 
 /// The meet of three planes, a mass-point:
 ///   mass det[N1 N2 N3] = N1·(N2 × N3),  position −(d1 N2 × N3 + d2 N3 × N1 + d3 N1 × N2).
@@ -456,7 +456,7 @@ template <class T> constexpr point<T> intersect(const plane<T>& p, const line<T>
 /// infinity along the common direction) or the all-zero point (a pencil through one line).
 /// (Goldman §1.3.3)
 template <class T>
-constexpr point<T> intersect(const plane<T>& a, const plane<T>& b, const plane<T>& c) noexcept {
+[[nodiscard]] constexpr point<T> intersect(const plane<T>& a, const plane<T>& b, const plane<T>& c) noexcept {
   const vec3<T> bc = cross(b.normal, c.normal);
   const vec3<T> ca = cross(c.normal, a.normal);
   const vec3<T> ab = cross(a.normal, b.normal);

@@ -44,7 +44,7 @@ namespace detail {
 /// where (θ/2)/sin(θ/2) → 1 as θ → 0, so the dual part tends to t/2 (the pure translation
 /// log ε t/2) continuously, and the huge axis moment m of a small rotation never appears.
 template <class T>
-std::optional<dual_quaternion<T>> log_of_unit(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] std::optional<dual_quaternion<T>> log_of_unit(const dual_quaternion<T>& q) noexcept {
   const T s = q.real.w;
   const vec3<T> w = q.real.vector();
   const T w_length = length(w);
@@ -80,7 +80,7 @@ std::optional<dual_quaternion<T>> log_of_unit(const dual_quaternion<T>& q) noexc
 /// eᵅ (1 + ε β) exp ξ, with eᵅ applied per component without overflowing on its own
 /// (detail::exp_factor): a component is ±∞ only where its exact value is beyond the range.
 template <class T>
-dual_quaternion<T> exp(const dual_quaternion<T>& xi) noexcept {
+[[nodiscard]] dual_quaternion<T> exp(const dual_quaternion<T>& xi) noexcept {
   const vec3<T> a = xi.real.vector();
   // The dual part is linear in b: a huge b (|b|² or a·b beyond the range) is divided by an
   // exact power of two 2^kb first and the dual part multiplied back at the end (scalbn).
@@ -145,7 +145,7 @@ dual_quaternion<T> exp(const dual_quaternion<T>& xi) noexcept {
 /// (|vec n0| ≤ ε, scal n0 < 0), whose axis is undetermined (Goldman Appendix A: negate it first),
 /// and when the result is not representable (a dual part beyond the range of T).
 template <class T>
-std::optional<dual_quaternion<T>> try_log(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] std::optional<dual_quaternion<T>> try_log(const dual_quaternion<T>& q) noexcept {
   const T largest = std::fmax(std::fmax(std::fabs(q.real.w), std::fabs(q.real.x)),
                               std::fmax(std::fabs(q.real.y), std::fabs(q.real.z)));
   if (!(largest > T(0)) || !std::isfinite(largest)) return std::nullopt;
@@ -173,7 +173,7 @@ std::optional<dual_quaternion<T>> try_log(const dual_quaternion<T>& q) noexcept 
 /// log q̂ (see try_log). Precondition: q0 ≠ 0 and q̂ is not a turn by 2π (−O − ε t/2)
 /// (asserted; yields 0 if the handler returns).
 template <class T>
-dual_quaternion<T> log(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] dual_quaternion<T> log(const dual_quaternion<T>& q) noexcept {
   const auto result = try_log(q);
   DUALQ_ASSERT(result.has_value(), "log(dual_quaternion): real part is zero, or a turn by 2 pi (negate first)");
   return result ? *result : dual_quaternion<T>::zero();
@@ -188,7 +188,7 @@ dual_quaternion<T> log(const dual_quaternion<T>& q) noexcept {
 /// turn by 2π −O − ε t/2, whose powers are ambiguous (Goldman Appendix A); empty also where q̂ᵗ
 /// is not representable (|q0|ᵗ beyond the range of T, or t not finite).
 template <class T>
-std::optional<dual_quaternion<T>> try_pow(const dual_quaternion<T>& q,
+[[nodiscard]] std::optional<dual_quaternion<T>> try_pow(const dual_quaternion<T>& q,
                                           detail::non_deduced_t<T> t) noexcept {
   return detail::power_by_log(q, t);  // exp(t log q̂), checked as in quaternion.hpp
 }
@@ -196,7 +196,7 @@ std::optional<dual_quaternion<T>> try_pow(const dual_quaternion<T>& q,
 /// q̂ᵗ = exp(t log q̂) (see try_pow). Precondition: as log (asserted; yields the identity if
 /// the handler returns).
 template <class T>
-dual_quaternion<T> pow(const dual_quaternion<T>& q, detail::non_deduced_t<T> t) noexcept {
+[[nodiscard]] dual_quaternion<T> pow(const dual_quaternion<T>& q, detail::non_deduced_t<T> t) noexcept {
   const auto result = try_pow(q, t);
   DUALQ_ASSERT(result.has_value(), "pow(dual_quaternion): real part is zero, or a turn by 2 pi (negate first)");
   return result ? *result : dual_quaternion<T>::identity();
@@ -225,7 +225,7 @@ namespace detail {
 /// rescaling and quadrant work, which was half of the time of a scalar ScLERP.
 enum class power_range { any, interpolation };
 template <power_range Range = power_range::any, class V>
-DUALQ_ALWAYS_INLINE dual_quaternion_values<V> power_of_unit(const dual_quaternion_values<V>& q, const V& r, const V& t) noexcept {
+[[nodiscard]] DUALQ_ALWAYS_INLINE dual_quaternion_values<V> power_of_unit(const dual_quaternion_values<V>& q, const V& r, const V& t) noexcept {
   using T = scalar_of<V>;
   const V s = q.real_w, s1 = q.dual_w;
   // sin tφ and cos tφ, φ = atan2(r, s), by dualq's kernels (elementary.hpp).
@@ -250,7 +250,7 @@ DUALQ_ALWAYS_INLINE dual_quaternion_values<V> power_of_unit(const dual_quaternio
 }
 /// power_of_unit of one dual_quaternion (r = |vec q0|, rescaled: see length).
 template <power_range Range = power_range::any, class T>
-DUALQ_ALWAYS_INLINE dual_quaternion<T> pow_of_unit_near(const dual_quaternion<T>& q, T t) noexcept {
+[[nodiscard]] DUALQ_ALWAYS_INLINE dual_quaternion<T> pow_of_unit_near(const dual_quaternion<T>& q, T t) noexcept {
   return from_values(power_of_unit<Range>(values_of(q), length(q.real.vector()), t));
 }
 
@@ -262,7 +262,7 @@ DUALQ_ALWAYS_INLINE dual_quaternion<T> pow_of_unit_near(const dual_quaternion<T>
 /// (extrapolation) is constant in an interpolation loop. Flattened: the products and kernels
 /// are inlined into it (they stayed calls, a quarter of the time).
 template <class T>
-DUALQ_FLATTEN dual_quaternion<T> sclerp_of_unit(const dual_quaternion<T>& a, const dual_quaternion<T>& b_in, T t) noexcept {
+[[nodiscard]] DUALQ_FLATTEN dual_quaternion<T> sclerp_of_unit(const dual_quaternion<T>& a, const dual_quaternion<T>& b_in, T t) noexcept {
   // Shortest path: scal(real(a* b)) = a0 · b0; b becomes −b when it is negative (exactly).
   const dual_quaternion<T> b = (dot(a.real, b_in.real) < T(0) ? T(-1) : T(1)) * b_in;
   // a (a* b)ᵗ = b (b* a)^{1−t}: evaluate from the nearer end, so that t = 0 gives a and t = 1
@@ -294,7 +294,7 @@ DUALQ_FLATTEN dual_quaternion<T> sclerp_of_unit(const dual_quaternion<T>& a, con
 /// Precondition: a, b unit (asserted; if the handler returns, their renormalizations are
 /// interpolated, and a is returned when a real part is zero).
 template <class T>
-dual_quaternion<T> sclerp(const dual_quaternion<T>& a, const dual_quaternion<T>& b,
+[[nodiscard]] dual_quaternion<T> sclerp(const dual_quaternion<T>& a, const dual_quaternion<T>& b,
                           detail::non_deduced_t<T> t) noexcept {
   const bool unit = is_unit(a) && is_unit(b);
   DUALQ_ASSERT(unit, "sclerp: the end points are not unit dual quaternions");
@@ -312,7 +312,7 @@ namespace detail {
 /// ones; `count` when every weight is zero (or NaN). Blends align signs to this input, so a
 /// zero-weight slot (skinning data pads with them) never decides the hemisphere.
 template <class T>
-std::size_t dominant_influence(const T* weights, std::size_t count) noexcept {
+[[nodiscard]] std::size_t dominant_influence(const T* weights, std::size_t count) noexcept {
   std::size_t dominant = count;
   T largest = T(0);
   for (std::size_t i = 0; i < count; ++i) {
@@ -335,7 +335,7 @@ std::size_t dominant_influence(const T* weights, std::size_t count) noexcept {
 /// give ScLERP at t = 0, ½, 1. Empty when the real part of the sum is zero (e.g. count = 0,
 /// all weights 0, or opposite rotations that cancel).
 template <class T>
-std::optional<dual_quaternion<T>> try_blend(const dual_quaternion<T>* dqs, const T* weights,
+[[nodiscard]] std::optional<dual_quaternion<T>> try_blend(const dual_quaternion<T>* dqs, const T* weights,
                                             std::size_t count) noexcept {
   const std::size_t dominant = detail::dominant_influence(weights, count);
   if (dominant == count) return std::nullopt;
@@ -354,7 +354,7 @@ std::optional<dual_quaternion<T>> try_blend(const dual_quaternion<T>* dqs, const
 /// DLB (see try_blend). Precondition: the real part of the aligned weighted sum is not zero
 /// (asserted; yields the identity if the handler returns).
 template <class T>
-dual_quaternion<T> blend(const dual_quaternion<T>* dqs, const T* weights, std::size_t count) noexcept {
+[[nodiscard]] dual_quaternion<T> blend(const dual_quaternion<T>* dqs, const T* weights, std::size_t count) noexcept {
   const auto result = try_blend(dqs, weights, count);
   DUALQ_ASSERT(result.has_value(), "blend: the weighted sum has a zero real part");
   return result ? *result : dual_quaternion<T>::identity();
@@ -372,7 +372,7 @@ using contiguous_element_t = std::remove_cv_t<std::remove_pointer_t<decltype(std
 /// of as many weights (see try_blend). Empty also when the two sizes differ.
 template <class DualQuaternions, class Weights,
           class T = typename detail::dual_quaternion_scalar<detail::contiguous_element_t<DualQuaternions>>::type>
-std::optional<dual_quaternion<T>> try_blend(const DualQuaternions& dqs, const Weights& weights) noexcept {
+[[nodiscard]] std::optional<dual_quaternion<T>> try_blend(const DualQuaternions& dqs, const Weights& weights) noexcept {
   static_assert(std::is_same<detail::contiguous_element_t<Weights>, T>::value,
                 "blend: the weights must have the scalar type of the dual quaternions");
   if (std::size(dqs) != std::size(weights)) return std::nullopt;
@@ -382,7 +382,7 @@ std::optional<dual_quaternion<T>> try_blend(const DualQuaternions& dqs, const We
 /// equal sizes (asserted; if the handler returns, the shorter size is used).
 template <class DualQuaternions, class Weights,
           class T = typename detail::dual_quaternion_scalar<detail::contiguous_element_t<DualQuaternions>>::type>
-dual_quaternion<T> blend(const DualQuaternions& dqs, const Weights& weights) noexcept {
+[[nodiscard]] dual_quaternion<T> blend(const DualQuaternions& dqs, const Weights& weights) noexcept {
   static_assert(std::is_same<detail::contiguous_element_t<Weights>, T>::value,
                 "blend: the weights must have the scalar type of the dual quaternions");
   DUALQ_ASSERT(std::size(dqs) == std::size(weights), "blend: as many weights as dual quaternions are needed");
@@ -393,7 +393,7 @@ dual_quaternion<T> blend(const DualQuaternions& dqs, const Weights& weights) noe
 /// DLB of listed motions and weights, e.g. blend({a, b}, {0.25, 0.75}) (see try_blend).
 /// Empty also when the two lists differ in length.
 template <class T>
-std::optional<dual_quaternion<T>> try_blend(
+[[nodiscard]] std::optional<dual_quaternion<T>> try_blend(
     std::initializer_list<dual_quaternion<T>> dqs,
     std::initializer_list<detail::non_deduced_t<T>> weights) noexcept {
   if (dqs.size() != weights.size()) return std::nullopt;
@@ -402,7 +402,7 @@ std::optional<dual_quaternion<T>> try_blend(
 /// DLB of listed motions and weights (see blend). Precondition: the lists have equal length
 /// (asserted; if the handler returns, the shorter length is used).
 template <class T>
-dual_quaternion<T> blend(std::initializer_list<dual_quaternion<T>> dqs,
+[[nodiscard]] dual_quaternion<T> blend(std::initializer_list<dual_quaternion<T>> dqs,
                          std::initializer_list<detail::non_deduced_t<T>> weights) noexcept {
   DUALQ_ASSERT(dqs.size() == weights.size(), "blend: as many weights as dual quaternions are needed");
   const std::size_t count = dqs.size() < weights.size() ? dqs.size() : weights.size();

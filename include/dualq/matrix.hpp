@@ -22,18 +22,18 @@ struct square_matrix {
 
   /// Element in row `row`, column `col`.
   constexpr T& operator()(std::size_t row, std::size_t col) noexcept { return data[col * N + row]; }
-  constexpr const T& operator()(std::size_t row, std::size_t col) const noexcept { return data[col * N + row]; }
+  [[nodiscard]] constexpr const T& operator()(std::size_t row, std::size_t col) const noexcept { return data[col * N + row]; }
 
   /// Column `col` as N contiguous numbers, so that m[col][row] reads like GLM's m[col][row].
   constexpr T* operator[](std::size_t col) noexcept { return data + col * N; }
-  constexpr const T* operator[](std::size_t col) const noexcept { return data + col * N; }
+  [[nodiscard]] constexpr const T* operator[](std::size_t col) const noexcept { return data + col * N; }
 
-  static constexpr square_matrix zero() noexcept {
+  [[nodiscard]] static constexpr square_matrix zero() noexcept {
     square_matrix m{};
     for (std::size_t i = 0; i < N * N; ++i) m.data[i] = T(0);
     return m;
   }
-  static constexpr square_matrix identity() noexcept {
+  [[nodiscard]] static constexpr square_matrix identity() noexcept {
     square_matrix m = zero();
     for (std::size_t i = 0; i < N; ++i) m(i, i) = T(1);
     return m;
@@ -51,7 +51,7 @@ using mat4d = mat4<double>;
 namespace detail {
 /// Whether every entry of m is finite.
 template <class T, std::size_t N>
-constexpr bool is_finite(const square_matrix<T, N>& m) noexcept {
+[[nodiscard]] constexpr bool is_finite(const square_matrix<T, N>& m) noexcept {
   for (const T v : m.data)
     if (!is_finite(v)) return false;
   return true;
@@ -60,7 +60,7 @@ constexpr bool is_finite(const square_matrix<T, N>& m) noexcept {
 
 /// Matrix product (A B)(i, j) = Σ_k A(i, k) B(k, j): apply B first, then A.
 template <class T, std::size_t N>
-constexpr square_matrix<T, N> operator*(const square_matrix<T, N>& a, const square_matrix<T, N>& b) noexcept {
+[[nodiscard]] constexpr square_matrix<T, N> operator*(const square_matrix<T, N>& a, const square_matrix<T, N>& b) noexcept {
   square_matrix<T, N> c = square_matrix<T, N>::zero();
   for (std::size_t j = 0; j < N; ++j)
     for (std::size_t k = 0; k < N; ++k)
@@ -68,35 +68,35 @@ constexpr square_matrix<T, N> operator*(const square_matrix<T, N>& a, const squa
   return c;
 }
 template <class T, std::size_t N>
-constexpr square_matrix<T, N> operator+(const square_matrix<T, N>& a, const square_matrix<T, N>& b) noexcept {
+[[nodiscard]] constexpr square_matrix<T, N> operator+(const square_matrix<T, N>& a, const square_matrix<T, N>& b) noexcept {
   square_matrix<T, N> c{};
   for (std::size_t i = 0; i < N * N; ++i) c.data[i] = a.data[i] + b.data[i];
   return c;
 }
 template <class T, std::size_t N>
-constexpr square_matrix<T, N> operator-(const square_matrix<T, N>& a, const square_matrix<T, N>& b) noexcept {
+[[nodiscard]] constexpr square_matrix<T, N> operator-(const square_matrix<T, N>& a, const square_matrix<T, N>& b) noexcept {
   square_matrix<T, N> c{};
   for (std::size_t i = 0; i < N * N; ++i) c.data[i] = a.data[i] - b.data[i];
   return c;
 }
 template <class T, std::size_t N>
-constexpr square_matrix<T, N> operator*(detail::non_deduced_t<T> s, const square_matrix<T, N>& a) noexcept {
+[[nodiscard]] constexpr square_matrix<T, N> operator*(detail::non_deduced_t<T> s, const square_matrix<T, N>& a) noexcept {
   square_matrix<T, N> c{};
   for (std::size_t i = 0; i < N * N; ++i) c.data[i] = s * a.data[i];
   return c;
 }
 template <class T, std::size_t N>
-constexpr bool operator==(const square_matrix<T, N>& a, const square_matrix<T, N>& b) noexcept {
+[[nodiscard]] constexpr bool operator==(const square_matrix<T, N>& a, const square_matrix<T, N>& b) noexcept {
   for (std::size_t i = 0; i < N * N; ++i)
     if (a.data[i] != b.data[i]) return false;
   return true;
 }
 template <class T, std::size_t N>
-constexpr bool operator!=(const square_matrix<T, N>& a, const square_matrix<T, N>& b) noexcept { return !(a == b); }
+[[nodiscard]] constexpr bool operator!=(const square_matrix<T, N>& a, const square_matrix<T, N>& b) noexcept { return !(a == b); }
 
 /// Aᵀ
 template <class T, std::size_t N>
-constexpr square_matrix<T, N> transpose(const square_matrix<T, N>& a) noexcept {
+[[nodiscard]] constexpr square_matrix<T, N> transpose(const square_matrix<T, N>& a) noexcept {
   square_matrix<T, N> t{};
   for (std::size_t i = 0; i < N; ++i)
     for (std::size_t j = 0; j < N; ++j) t(i, j) = a(j, i);
@@ -105,7 +105,7 @@ constexpr square_matrix<T, N> transpose(const square_matrix<T, N>& a) noexcept {
 
 /// M v for a 3x3 matrix.
 template <class T>
-constexpr vec3<T> operator*(const mat3<T>& m, const vec3<T>& v) noexcept {
+[[nodiscard]] constexpr vec3<T> operator*(const mat3<T>& m, const vec3<T>& v) noexcept {
   return {m(0, 0) * v.x + m(0, 1) * v.y + m(0, 2) * v.z,
           m(1, 0) * v.x + m(1, 1) * v.y + m(1, 2) * v.z,
           m(2, 0) * v.x + m(2, 1) * v.y + m(2, 2) * v.z};
@@ -113,7 +113,7 @@ constexpr vec3<T> operator*(const mat3<T>& m, const vec3<T>& v) noexcept {
 
 /// det A by Gaussian elimination with partial pivoting (any N).
 template <class T, std::size_t N>
-constexpr T determinant(square_matrix<T, N> a) noexcept {
+[[nodiscard]] constexpr T determinant(square_matrix<T, N> a) noexcept {
   T det = T(1);
   for (std::size_t c = 0; c < N; ++c) {
     std::size_t pivot = c;
@@ -138,7 +138,7 @@ constexpr T determinant(square_matrix<T, N> a) noexcept {
 
 /// det A of a 3x3 matrix in closed form: the triple product col0 · (col1 × col2).
 template <class T>
-constexpr T determinant(const mat3<T>& a) noexcept {
+[[nodiscard]] constexpr T determinant(const mat3<T>& a) noexcept {
   return a(0, 0) * (a(1, 1) * a(2, 2) - a(2, 1) * a(1, 2)) -
          a(1, 0) * (a(0, 1) * a(2, 2) - a(2, 1) * a(0, 2)) +
          a(2, 0) * (a(0, 1) * a(1, 2) - a(1, 1) * a(0, 2));
@@ -146,7 +146,7 @@ constexpr T determinant(const mat3<T>& a) noexcept {
 
 /// The cross-product matrix [v]×, with [v]× w = v × w.
 template <class T>
-constexpr mat3<T> cross_matrix(const vec3<T>& v) noexcept {
+[[nodiscard]] constexpr mat3<T> cross_matrix(const vec3<T>& v) noexcept {
   mat3<T> m = mat3<T>::zero();
   // clang-format off
   m(0, 1) = -v.z; m(0, 2) = v.y;

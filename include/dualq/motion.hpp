@@ -41,14 +41,14 @@ namespace detail {
 /// q v q* for any quaternion q = s O + w (not only unit ones):
 ///   q v q* = |q|² v + 2 w × (w × v + s v)   (= |q|² R v, R the rotation of q/|q|)
 template <class T>
-constexpr vec3<T> conjugate_vector(const quaternion<T>& q, const vec3<T>& v) noexcept {
+[[nodiscard]] constexpr vec3<T> conjugate_vector(const quaternion<T>& q, const vec3<T>& v) noexcept {
   const vec3<T> w = q.vector();
   return norm_squared(q) * v + T(2) * cross(w, cross(w, v) + q.w * v);
 }
 /// The 3x3 matrix of v ↦ q v q* for any quaternion q = (w, x, y, z): to_mat3(q) with
 /// |q|² in place of 1 on the diagonal, so that it is exact for non-unit q as well.
 template <class T>
-constexpr mat3<T> conjugation_matrix(const quaternion<T>& q) noexcept {
+[[nodiscard]] constexpr mat3<T> conjugation_matrix(const quaternion<T>& q) noexcept {
   const T w = q.w, x = q.x, y = q.y, z = q.z;
   const T ww = w * w, xx = x * x, yy = y * y, zz = z * z;
   mat3<T> m{};
@@ -71,7 +71,7 @@ constexpr mat3<T> conjugation_matrix(const quaternion<T>& q) noexcept {
 /// moves points projectively exactly as normalize(q̂) does, with the mass scaled by |q0|²
 /// (Goldman §1.5.2, Appendix A). For a unit q̂ the mass is m|q0|² = m up to rounding.
 template <class T>
-constexpr point<T> transform(const dual_quaternion<T>& q, const point<T>& x) noexcept {
+[[nodiscard]] constexpr point<T> transform(const dual_quaternion<T>& q, const point<T>& x) noexcept {
   return {detail::conjugate_vector(q.real, x.weighted_position) + x.mass * translation_part(q),
           norm_squared(q.real) * x.mass};
 }
@@ -80,7 +80,7 @@ constexpr point<T> transform(const dual_quaternion<T>& q, const point<T>& x) noe
 /// (translations do not move vectors). For any q̂ the result is |q0|² R v, exactly the
 /// sandwich.
 template <class T>
-constexpr vec3<T> transform(const dual_quaternion<T>& q, const vec3<T>& v) noexcept {
+[[nodiscard]] constexpr vec3<T> transform(const dual_quaternion<T>& q, const vec3<T>& v) noexcept {
   return detail::conjugate_vector(q.real, v);
 }
 
@@ -91,7 +91,7 @@ constexpr vec3<T> transform(const dual_quaternion<T>& q, const vec3<T>& v) noexc
 /// non-unit q̂ the result is |q0|² times the plane moved by normalize(q̂) — the same plane,
 /// exactly the sandwich (Goldman §1.5.2).
 template <class T>
-constexpr plane<T> transform(const dual_quaternion<T>& q, const plane<T>& x) noexcept {
+[[nodiscard]] constexpr plane<T> transform(const dual_quaternion<T>& q, const plane<T>& x) noexcept {
   return {detail::conjugate_vector(q.real, x.normal),
           norm_squared(q.real) * x.offset -
               T(2) * dot(x.normal, (conjugate(q.real) * q.dual).vector())};
@@ -105,7 +105,7 @@ constexpr plane<T> transform(const dual_quaternion<T>& q, const plane<T>& x) noe
 /// give a Plücker line, v·m ≠ 0 — renormalize first, Goldman §1.5.2). If the handler returns,
 /// the result is the sandwich q̂ L q̂* of the non-unit q̂ (finite, not a motion of the line).
 template <class T>
-line<T> transform(const dual_quaternion<T>& q, const line<T>& x) noexcept {
+[[nodiscard]] line<T> transform(const dual_quaternion<T>& q, const line<T>& x) noexcept {
   DUALQ_ASSERT(is_unit(q), "transform(line): the dual quaternion is not unit; normalize it first");
   return {detail::conjugate_vector(q.real, x.direction),
           detail::conjugate_vector(q.real, x.moment) +
@@ -125,16 +125,16 @@ struct is_motion_element
 
 /// The element of x's type read off a dual quaternion: extract_point, extract_vector,
 /// extract_plane or extract_line (geometry.hpp).
-template <class T> constexpr point<T> extract_like(const point<T>&, const dual_quaternion<T>& q) noexcept { return extract_point(q); }
-template <class T> constexpr vec3<T> extract_like(const vec3<T>&, const dual_quaternion<T>& q) noexcept { return extract_vector(q); }
-template <class T> constexpr plane<T> extract_like(const plane<T>&, const dual_quaternion<T>& q) noexcept { return extract_plane(q); }
-template <class T> constexpr line<T> extract_like(const line<T>&, const dual_quaternion<T>& q) noexcept { return extract_line(q); }
+template <class T> [[nodiscard]] constexpr point<T> extract_like(const point<T>&, const dual_quaternion<T>& q) noexcept { return extract_point(q); }
+template <class T> [[nodiscard]] constexpr vec3<T> extract_like(const vec3<T>&, const dual_quaternion<T>& q) noexcept { return extract_vector(q); }
+template <class T> [[nodiscard]] constexpr plane<T> extract_like(const plane<T>&, const dual_quaternion<T>& q) noexcept { return extract_plane(q); }
+template <class T> [[nodiscard]] constexpr line<T> extract_like(const line<T>&, const dual_quaternion<T>& q) noexcept { return extract_line(q); }
 /// The right factor of the sandwich that moves x (Goldman §1.4.1): q̂† for points, vectors and
 /// planes, q̂* for lines.
 template <class T, class Element>
-constexpr dual_quaternion<T> sandwich_conjugate(const dual_quaternion<T>& q, const Element&) noexcept { return combined_conjugate(q); }
+[[nodiscard]] constexpr dual_quaternion<T> sandwich_conjugate(const dual_quaternion<T>& q, const Element&) noexcept { return combined_conjugate(q); }
 template <class T>
-constexpr dual_quaternion<T> sandwich_conjugate(const dual_quaternion<T>& q, const line<T>&) noexcept { return quaternion_conjugate(q); }
+[[nodiscard]] constexpr dual_quaternion<T> sandwich_conjugate(const dual_quaternion<T>& q, const line<T>&) noexcept { return quaternion_conjugate(q); }
 }  // namespace detail
 
 /// The sandwich evaluated as dual quaternion products: extract(q̂ X q̂†) for a point
@@ -144,7 +144,7 @@ constexpr dual_quaternion<T> sandwich_conjugate(const dual_quaternion<T>& q, con
 /// for a unit q̂, Goldman §1.5.2).
 template <class T, class Element,
           class = std::enable_if_t<detail::is_motion_element<T, Element>::value>>
-constexpr Element transform_by_sandwich(const dual_quaternion<T>& q, const Element& x) noexcept {
+[[nodiscard]] constexpr Element transform_by_sandwich(const dual_quaternion<T>& q, const Element& x) noexcept {
   return detail::extract_like(x, q * embed(x) * detail::sandwich_conjugate(q, x));
 }
 
@@ -162,7 +162,7 @@ struct affine_motion {
   vec3<T> translation;
 
   /// [S | 2 vec(q1 q0*)] with S = conjugation matrix of q0 (rot(q0) for a unit q̂).
-  static constexpr affine_motion from(const dual_quaternion<T>& q) noexcept {
+  [[nodiscard]] static constexpr affine_motion from(const dual_quaternion<T>& q) noexcept {
     const mat3<T> s = detail::conjugation_matrix(q.real);
     affine_motion a{};
     for (std::size_t row = 0; row < 3; ++row)
@@ -171,13 +171,13 @@ struct affine_motion {
     return a;
   }
   /// S v: the vector v moved (translations do not move vectors).
-  constexpr vec3<T> rotate(const vec3<T>& v) const noexcept {
+  [[nodiscard]] constexpr vec3<T> rotate(const vec3<T>& v) const noexcept {
     return {rotation[0][0] * v.x + rotation[0][1] * v.y + rotation[0][2] * v.z,
             rotation[1][0] * v.x + rotation[1][1] * v.y + rotation[1][2] * v.z,
             rotation[2][0] * v.x + rotation[2][1] * v.y + rotation[2][2] * v.z};
   }
   /// S p + t: the position p moved (R p + t for a unit q̂).
-  constexpr vec3<T> apply(const vec3<T>& p) const noexcept { return rotate(p) + translation; }
+  [[nodiscard]] constexpr vec3<T> apply(const vec3<T>& p) const noexcept { return rotate(p) + translation; }
 };
 
 namespace detail {
@@ -186,7 +186,7 @@ template <class T, class Element>
 struct batch_motion {
   dual_quaternion<T> q;
   explicit batch_motion(const dual_quaternion<T>& motion) noexcept : q(motion) {}
-  Element operator()(const Element& x) const noexcept { return transform(q, x); }
+  [[nodiscard]] Element operator()(const Element& x) const noexcept { return transform(q, x); }
 };
 /// Points: q̂ converted once to its affine_motion [S | t] and |q0|²; then each point costs
 /// 12 multiplications: (S p + m t; |q0|² m).
@@ -196,7 +196,7 @@ struct batch_motion<T, point<T>> {
   T mass_scale;
   explicit batch_motion(const dual_quaternion<T>& q) noexcept
       : a(affine_motion<T>::from(q)), mass_scale(norm_squared(q.real)) {}
-  point<T> operator()(const point<T>& x) const noexcept {
+  [[nodiscard]] point<T> operator()(const point<T>& x) const noexcept {
     return {a.rotate(x.weighted_position) + x.mass * a.translation, mass_scale * x.mass};
   }
 };
@@ -205,7 +205,7 @@ template <class T>
 struct batch_motion<T, vec3<T>> {
   affine_motion<T> a;
   explicit batch_motion(const dual_quaternion<T>& q) noexcept : a(affine_motion<T>::from(q)) {}
-  vec3<T> operator()(const vec3<T>& v) const noexcept { return a.rotate(v); }
+  [[nodiscard]] vec3<T> operator()(const vec3<T>& v) const noexcept { return a.rotate(v); }
 };
 
 template <class Iterator>
@@ -258,7 +258,7 @@ void transform(const dual_quaternion<T>& q, const InputRange& points_in, OutputR
 ///   X ↦ −Π X* Π,  i.e.  (p; m) ↦ (p − 2 (N·p + d m) N; m)   (|N| = 1; the mass is kept)
 /// or empty when Π has a zero (or non-finite) normal.
 template <class T>
-std::optional<point<T>> try_reflect(const plane<T>& mirror, const point<T>& x) noexcept {
+[[nodiscard]] std::optional<point<T>> try_reflect(const plane<T>& mirror, const point<T>& x) noexcept {
   const auto u = try_normalize(mirror);
   if (!u) return std::nullopt;
   return point<T>{x.weighted_position - (T(2) * (dot(u->normal, x.weighted_position) + u->offset * x.mass)) * u->normal,
@@ -267,7 +267,7 @@ std::optional<point<T>> try_reflect(const plane<T>& mirror, const point<T>& x) n
 /// The mirror image of the vector v in the plane Π: −Π (ε v)* Π = ε (v − 2 (N·v) N), or
 /// empty when Π has a zero normal. Only the orientation of Π matters, not its offset.
 template <class T>
-std::optional<vec3<T>> try_reflect(const plane<T>& mirror, const vec3<T>& v) noexcept {
+[[nodiscard]] std::optional<vec3<T>> try_reflect(const plane<T>& mirror, const vec3<T>& v) noexcept {
   const auto u = try_normalize(mirror);
   if (!u) return std::nullopt;
   return v - (T(2) * dot(u->normal, v)) * u->normal;
@@ -277,7 +277,7 @@ std::optional<vec3<T>> try_reflect(const plane<T>& mirror, const vec3<T>& v) noe
 /// (the mirrored normal; the image contains the mirrored points), or empty when Π has a
 /// zero normal.
 template <class T>
-std::optional<plane<T>> try_reflect(const plane<T>& mirror, const plane<T>& x) noexcept {
+[[nodiscard]] std::optional<plane<T>> try_reflect(const plane<T>& mirror, const plane<T>& x) noexcept {
   const auto u = try_normalize(mirror);
   if (!u) return std::nullopt;
   const T c = T(2) * dot(u->normal, x.normal);
@@ -288,7 +288,7 @@ std::optional<plane<T>> try_reflect(const plane<T>& mirror, const plane<T>& x) n
 /// (the mirrored direction, and the moment of the mirrored line), or empty when Π has a
 /// zero normal.
 template <class T>
-std::optional<line<T>> try_reflect(const plane<T>& mirror, const line<T>& x) noexcept {
+[[nodiscard]] std::optional<line<T>> try_reflect(const plane<T>& mirror, const line<T>& x) noexcept {
   const auto u = try_normalize(mirror);
   if (!u) return std::nullopt;
   const vec3<T>& n = u->normal;
@@ -302,7 +302,7 @@ std::optional<line<T>> try_reflect(const plane<T>& mirror, const line<T>& x) noe
 /// Precondition: mirror.normal ≠ 0 (asserted; if the handler returns, x is returned unchanged).
 template <class T, class Element,
           class = std::enable_if_t<detail::is_motion_element<T, Element>::value>>
-Element reflect(const plane<T>& mirror, const Element& x) noexcept {
+[[nodiscard]] Element reflect(const plane<T>& mirror, const Element& x) noexcept {
   return detail::asserted_value(try_reflect(mirror, x), x, "reflect: the mirror plane has a zero normal");
 }
 
@@ -310,9 +310,9 @@ namespace detail {
 /// The reflection sandwiches in the unit plane p (Goldman §1.4.6): −p X* p for points, vectors
 /// and planes, p L̄ p̄ for lines, as dual quaternion products.
 template <class T, class Element>
-Element reflection_sandwich(const dual_quaternion<T>& p, const Element& x) noexcept { return extract_like(x, -(p * quaternion_conjugate(embed(x)) * p)); }
+[[nodiscard]] Element reflection_sandwich(const dual_quaternion<T>& p, const Element& x) noexcept { return extract_like(x, -(p * quaternion_conjugate(embed(x)) * p)); }
 template <class T>
-line<T> reflection_sandwich(const dual_quaternion<T>& p, const line<T>& x) noexcept { return extract_line(p * dual_conjugate(embed(x)) * dual_conjugate(p)); }
+[[nodiscard]] line<T> reflection_sandwich(const dual_quaternion<T>& p, const line<T>& x) noexcept { return extract_line(p * dual_conjugate(embed(x)) * dual_conjugate(p)); }
 }  // namespace detail
 
 /// The reflection sandwiches evaluated as dual quaternion products with the unit plane
@@ -321,7 +321,7 @@ line<T> reflection_sandwich(const dual_quaternion<T>& p, const line<T>& x) noexc
 /// Precondition: mirror.normal ≠ 0 (asserted; if the handler returns, x is returned unchanged).
 template <class T, class Element,
           class = std::enable_if_t<detail::is_motion_element<T, Element>::value>>
-Element reflect_by_sandwich(const plane<T>& mirror, const Element& x) noexcept {
+[[nodiscard]] Element reflect_by_sandwich(const plane<T>& mirror, const Element& x) noexcept {
   const auto u = try_normalize(mirror);
   DUALQ_ASSERT(u.has_value(), "reflect_by_sandwich: the mirror plane has a zero normal");
   return u ? detail::reflection_sandwich(embed(*u), x) : x;
@@ -334,7 +334,7 @@ Element reflect_by_sandwich(const plane<T>& mirror, const Element& x) noexcept {
 /// N2; parallel planes with the same normal N give the translation by 2 (d1 − d2) N.
 /// Empty when either plane has a zero (or non-finite) normal.
 template <class T>
-std::optional<dual_quaternion<T>> try_reflection_composition(const plane<T>& first,
+[[nodiscard]] std::optional<dual_quaternion<T>> try_reflection_composition(const plane<T>& first,
                                                              const plane<T>& second) noexcept {
   const auto u1 = try_normalize(first);
   const auto u2 = try_normalize(second);
@@ -345,7 +345,7 @@ std::optional<dual_quaternion<T>> try_reflection_composition(const plane<T>& fir
 /// try_reflection_composition). Precondition: both normals ≠ 0 (asserted; yields the
 /// identity if the handler returns).
 template <class T>
-dual_quaternion<T> reflection_composition(const plane<T>& first, const plane<T>& second) noexcept {
+[[nodiscard]] dual_quaternion<T> reflection_composition(const plane<T>& first, const plane<T>& second) noexcept {
   return detail::asserted_value(try_reflection_composition(first, second), dual_quaternion<T>::identity(), "reflection_composition: a mirror plane has a zero normal");
 }
 
@@ -360,7 +360,7 @@ dual_quaternion<T> reflection_composition(const plane<T>& first, const plane<T>&
 /// L(q), the 4x4 matrix of x ↦ q x on (w, x, y, z) (Goldman §1.2.1):
 ///   [[m, −a, −b, −c], [a, m, −c, b], [b, c, m, −a], [c, −b, a, m]],  q = (m, a, b, c)
 template <class T>
-constexpr mat4<T> left_matrix(const quaternion<T>& q) noexcept {
+[[nodiscard]] constexpr mat4<T> left_matrix(const quaternion<T>& q) noexcept {
   const T m = q.w, a = q.x, b = q.y, c = q.z;
   mat4<T> r{};
   // clang-format off
@@ -374,7 +374,7 @@ constexpr mat4<T> left_matrix(const quaternion<T>& q) noexcept {
 /// R(q), the 4x4 matrix of x ↦ x q on (w, x, y, z) (Goldman §1.2.1):
 ///   [[m, −a, −b, −c], [a, m, c, −b], [b, −c, m, a], [c, b, −a, m]],  q = (m, a, b, c)
 template <class T>
-constexpr mat4<T> right_matrix(const quaternion<T>& q) noexcept {
+[[nodiscard]] constexpr mat4<T> right_matrix(const quaternion<T>& q) noexcept {
   const T m = q.w, a = q.x, b = q.y, c = q.z;
   mat4<T> r{};
   // clang-format off
@@ -389,7 +389,7 @@ constexpr mat4<T> right_matrix(const quaternion<T>& q) noexcept {
 namespace detail {
 /// The 8x8 block matrix [[a, 0], [c, d]] of 4x4 blocks.
 template <class T>
-constexpr mat8<T> lower_block_matrix(const mat4<T>& a, const mat4<T>& c, const mat4<T>& d) noexcept {
+[[nodiscard]] constexpr mat8<T> lower_block_matrix(const mat4<T>& a, const mat4<T>& c, const mat4<T>& d) noexcept {
   mat8<T> r = mat8<T>::zero();
   for (std::size_t i = 0; i < 4; ++i)
     for (std::size_t j = 0; j < 4; ++j) {
@@ -401,7 +401,7 @@ constexpr mat8<T> lower_block_matrix(const mat4<T>& a, const mat4<T>& c, const m
 }
 /// L8(q̂) R8(p̂) from its 4x4 blocks: [[L0 P0, 0], [L1 P0 + L0 P1, L0 P0]].
 template <class T>
-constexpr mat8<T> left_right_product(const dual_quaternion<T>& q, const dual_quaternion<T>& p) noexcept {
+[[nodiscard]] constexpr mat8<T> left_right_product(const dual_quaternion<T>& q, const dual_quaternion<T>& p) noexcept {
   const mat4<T> l0 = left_matrix(q.real), l1 = left_matrix(q.dual);
   const mat4<T> p0 = right_matrix(p.real), p1 = right_matrix(p.dual);
   const mat4<T> diagonal = l0 * p0;
@@ -412,33 +412,33 @@ constexpr mat8<T> left_right_product(const dual_quaternion<T>& q, const dual_qua
 /// L8(q̂), the 8x8 matrix of x̂ ↦ q̂ x̂ in the basis (x0 | x1) (Goldman §1.5.1):
 ///   [[L(q0), 0], [L(q1), L(q0)]]
 template <class T>
-constexpr mat8<T> left_matrix(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] constexpr mat8<T> left_matrix(const dual_quaternion<T>& q) noexcept {
   const mat4<T> l0 = left_matrix(q.real);
   return detail::lower_block_matrix(l0, left_matrix(q.dual), l0);
 }
 /// R8(q̂), the 8x8 matrix of x̂ ↦ x̂ q̂ in the basis (x0 | x1) (Goldman §1.5.1):
 ///   [[R(q0), 0], [R(q1), R(q0)]]
 template <class T>
-constexpr mat8<T> right_matrix(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] constexpr mat8<T> right_matrix(const dual_quaternion<T>& q) noexcept {
   const mat4<T> r0 = right_matrix(q.real);
   return detail::lower_block_matrix(r0, right_matrix(q.dual), r0);
 }
 /// The point/plane sandwich X ↦ q̂ X q̂† as an 8x8 matrix, L8(q̂) R8(q̂†) (Goldman §1.5.1).
 /// For a unit q̂: MᵀGM = G, MᵀJM = J, det M = 1 (a linear isometry of the dual dot product).
 template <class T>
-constexpr mat8<T> isometry8(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] constexpr mat8<T> isometry8(const dual_quaternion<T>& q) noexcept {
   return detail::left_right_product(q, combined_conjugate(q));
 }
 /// The line sandwich L ↦ q̂ L q̂* as an 8x8 matrix, L8(q̂) R8(q̂*) (Goldman §1.5.1); the same
 /// isometry properties as isometry8 for a unit q̂.
 template <class T>
-constexpr mat8<T> line_isometry8(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] constexpr mat8<T> line_isometry8(const dual_quaternion<T>& q) noexcept {
   return detail::left_right_product(q, quaternion_conjugate(q));
 }
 
 /// M x̂: the 8x8 matrix applied to the dual quaternion as the 8-vector (x0 | x1).
 template <class T>
-constexpr dual_quaternion<T> operator*(const mat8<T>& m, const dual_quaternion<T>& x) noexcept {
+[[nodiscard]] constexpr dual_quaternion<T> operator*(const mat8<T>& m, const dual_quaternion<T>& x) noexcept {
   const T in[8] = {x.real.w, x.real.x, x.real.y, x.real.z, x.dual.w, x.dual.x, x.dual.y, x.dual.z};
   T out[8] = {};
   for (std::size_t j = 0; j < 8; ++j)
@@ -447,7 +447,7 @@ constexpr dual_quaternion<T> operator*(const mat8<T>& m, const dual_quaternion<T
 }
 /// M q: the 4x4 matrix applied to the quaternion as the 4-vector (w, x, y, z).
 template <class T>
-constexpr quaternion<T> operator*(const mat4<T>& m, const quaternion<T>& q) noexcept {
+[[nodiscard]] constexpr quaternion<T> operator*(const mat4<T>& m, const quaternion<T>& q) noexcept {
   const T in[4] = {q.w, q.x, q.y, q.z};
   T out[4] = {};
   for (std::size_t j = 0; j < 4; ++j)

@@ -37,7 +37,7 @@ namespace detail {
 /// 0 or not finite): the angle and the axis are scale-invariant, and the rescaled |vec q0|
 /// neither under- nor overflows.
 template <class T>
-quaternion<T> unit_sized_rotation(const quaternion<T>& q0) noexcept {
+[[nodiscard]] quaternion<T> unit_sized_rotation(const quaternion<T>& q0) noexcept {
   const T components[4] = {q0.w, q0.x, q0.y, q0.z};
   const T scale = power_of_two_scale(components);
   return is_usable_scale(scale) ? q0 / scale : q0;
@@ -45,7 +45,7 @@ quaternion<T> unit_sized_rotation(const quaternion<T>& q0) noexcept {
 /// Whether x is negative, or zero with the first nonzero of `rest` negative: the tie-break
 /// of canonical_sign. NaN counts as neither (comparisons are false).
 template <class T, std::size_t N>
-constexpr bool is_negative_first(T x, const T (&rest)[N]) noexcept {
+[[nodiscard]] constexpr bool is_negative_first(T x, const T (&rest)[N]) noexcept {
   if (x < T(0)) return true;
   if (x > T(0)) return false;
   for (const T c : rest) {
@@ -63,14 +63,14 @@ constexpr bool is_negative_first(T x, const T (&rest)[N]) noexcept {
 /// −q has the angle 2π − θ about −u (the same rotation). Scale-invariant (q is rescaled by a
 /// power of two first, so subnormal and huge q work); q = 0 gives 0.
 template <class T>
-T rotation_angle(const quaternion<T>& q) noexcept {
+[[nodiscard]] T rotation_angle(const quaternion<T>& q) noexcept {
   const quaternion<T> r = detail::unit_sized_rotation(q);
   return T(2) * std::atan2(length(r.vector()), r.w);
 }
 /// The unit rotation axis u = vec q/|vec q| of the quaternion q (right-hand rule with
 /// rotation_angle(q)), or (0, 0, 1) when |vec q| ≤ ε |q| (no rotation to resolve). −q gives −u.
 template <class T>
-vec3<T> rotation_axis(const quaternion<T>& q) noexcept {
+[[nodiscard]] vec3<T> rotation_axis(const quaternion<T>& q) noexcept {
   const quaternion<T> r = detail::unit_sized_rotation(q);
   const vec3<T> w = r.vector();
   const T w_length = length(w);
@@ -85,14 +85,14 @@ vec3<T> rotation_axis(const quaternion<T>& q) noexcept {
 /// rotation_angle(canonical_sign(q̂)) ∈ [0, π] is the angle of the motion itself.
 /// Scale-invariant: any q0 ≠ 0 gives the angle of normalize(q̂); q0 = 0 gives 0.
 template <class T>
-T rotation_angle(const dual_quaternion<T>& q) noexcept { return rotation_angle(q.real); }
+[[nodiscard]] T rotation_angle(const dual_quaternion<T>& q) noexcept { return rotation_angle(q.real); }
 
 /// The unit direction of the rotation axis of q̂, rotation_axis(q0) = vec q0/|vec q0|, or
 /// (0, 0, 1) when |vec q0| ≤ ε |q0| (no rotation to resolve, as in to_screw, and as DQ
 /// Robotics' rotation_axis()). For θ ≠ 0 it equals to_screw(q̂).axis.direction; the axis line
 /// through its points is to_screw(q̂).axis. −q̂ gives −u. Scale-invariant like rotation_angle.
 template <class T>
-vec3<T> rotation_axis(const dual_quaternion<T>& q) noexcept { return rotation_axis(q.real); }
+[[nodiscard]] vec3<T> rotation_axis(const dual_quaternion<T>& q) noexcept { return rotation_axis(q.real); }
 
 // ---- the sign of the representative ---------------------------------------------------------
 
@@ -100,7 +100,7 @@ vec3<T> rotation_axis(const dual_quaternion<T>& q) noexcept { return rotation_ax
 /// q.w = 0 (a half turn) the first nonzero of (x, y, z) is made positive. Idempotent;
 /// canonical_sign(−q) = canonical_sign(q) for every q with a nonzero component.
 template <class T>
-constexpr quaternion<T> canonical_sign(const quaternion<T>& q) noexcept {
+[[nodiscard]] constexpr quaternion<T> canonical_sign(const quaternion<T>& q) noexcept {
   const T rest[3] = {q.x, q.y, q.z};
   return detail::is_negative_first(q.w, rest) ? -q : q;
 }
@@ -112,7 +112,7 @@ constexpr quaternion<T> canonical_sign(const quaternion<T>& q) noexcept {
 /// from_mat4, try_from_mat4) returns scal q0 ≥ 0 as well. Near a half turn the choice of sign jumps; compare
 /// motions with same_motion, not through canonical_sign.
 template <class T>
-constexpr dual_quaternion<T> canonical_sign(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] constexpr dual_quaternion<T> canonical_sign(const dual_quaternion<T>& q) noexcept {
   const T rest[7] = {q.real.x, q.real.y, q.real.z, q.dual.w, q.dual.x, q.dual.y, q.dual.z};
   return detail::is_negative_first(q.real.w, rest) ? -q : q;
 }
@@ -123,7 +123,7 @@ constexpr dual_quaternion<T> canonical_sign(const dual_quaternion<T>& q) noexcep
 /// because |q1| = |t|/2); false when a component is not finite. For unit inputs; two non-unit multiples of one motion (2q̂ and q̂)
 /// compare unequal — normalize first.
 template <class T>
-bool same_motion(const dual_quaternion<T>& a, const dual_quaternion<T>& b,
+[[nodiscard]] bool same_motion(const dual_quaternion<T>& a, const dual_quaternion<T>& b,
                  T tolerance = default_tolerance<T>) noexcept {
   const T ca[8] = {a.real.w, a.real.x, a.real.y, a.real.z, a.dual.w, a.dual.x, a.dual.y, a.dual.z};
   const T cb[8] = {b.real.w, b.real.x, b.real.y, b.real.z, b.dual.w, b.dual.x, b.dual.y, b.dual.z};
@@ -153,14 +153,14 @@ struct twist {
 using twistf = twist<float>;
 using twistd = twist<double>;
 
-template <class T> constexpr bool operator==(const twist<T>& a, const twist<T>& b) noexcept { return a.angular == b.angular && a.linear == b.linear; }
-template <class T> constexpr bool operator!=(const twist<T>& a, const twist<T>& b) noexcept { return !(a == b); }
-template <class T> constexpr twist<T> operator*(detail::non_deduced_t<T> s, const twist<T>& a) noexcept { return {s * a.angular, s * a.linear}; }
+template <class T> [[nodiscard]] constexpr bool operator==(const twist<T>& a, const twist<T>& b) noexcept { return a.angular == b.angular && a.linear == b.linear; }
+template <class T> [[nodiscard]] constexpr bool operator!=(const twist<T>& a, const twist<T>& b) noexcept { return !(a == b); }
+template <class T> [[nodiscard]] constexpr twist<T> operator*(detail::non_deduced_t<T> s, const twist<T>& a) noexcept { return {s * a.angular, s * a.linear}; }
 
 namespace detail {
 /// 2 · the vector parts of log of a unit q̂ with scal q0 ≥ 0 (never the turn by 2π).
 template <class T>
-twist<T> twist_of_unit(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] twist<T> twist_of_unit(const dual_quaternion<T>& q) noexcept {
   const std::optional<dual_quaternion<T>> l = log_of_unit(canonical_sign(q));
   if (!l) return {vec3<T>::zero(), vec3<T>::zero()};  // unreachable: scal q0 ≥ 0 after canonical_sign
   return {T(2) * l->real.vector(), T(2) * l->dual.vector()};
@@ -176,14 +176,14 @@ twist<T> twist_of_unit(const dual_quaternion<T>& q) noexcept {
 /// Precondition: q̂ unit (asserted; if the handler returns, the twist of normalize(q̂), and
 /// 0 for q0 = 0).
 template <class T>
-twist<T> to_twist(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] twist<T> to_twist(const dual_quaternion<T>& q) noexcept {
   return detail::of_unit(q, detail::twist_of_unit<T>, twist<T>{vec3<T>::zero(), vec3<T>::zero()},
                          "to_twist: dual quaternion is not unit");
 }
 /// to_twist(q̂), or empty when q̂ is not unit within `tolerance` (see is_unit) or the twist is
 /// not representable (|v| ≈ |t| beyond the range of T: a dual part near the largest T).
 template <class T>
-std::optional<twist<T>> try_to_twist(const dual_quaternion<T>& q, T tolerance = default_tolerance<T>) noexcept {
+[[nodiscard]] std::optional<twist<T>> try_to_twist(const dual_quaternion<T>& q, T tolerance = default_tolerance<T>) noexcept {
   if (!is_unit(q, tolerance)) return std::nullopt;
   const twist<T> xi = detail::twist_of_unit(q);
   for (const T c : {xi.angular.x, xi.angular.y, xi.angular.z, xi.linear.x, xi.linear.y, xi.linear.z})
@@ -196,7 +196,7 @@ std::optional<twist<T>> try_to_twist(const dual_quaternion<T>& q, T tolerance = 
 /// scal q0 < 0 beyond |ω| = π). from_twist(to_twist(q̂)) = canonical_sign(q̂);
 /// from_twist({0, t}) = the translation by t.
 template <class T>
-dual_quaternion<T> from_twist(const twist<T>& xi) noexcept {
+[[nodiscard]] dual_quaternion<T> from_twist(const twist<T>& xi) noexcept {
   return exp(dual_quaternion<T>{quaternion<T>::pure(T(0.5) * xi.angular), quaternion<T>::pure(T(0.5) * xi.linear)});
 }
 
@@ -206,7 +206,7 @@ dual_quaternion<T> from_twist(const twist<T>& xi) noexcept {
 /// so that the twist is θ S for θ ≠ 0 and d S for θ = 0. The axis is normalized here.
 /// Precondition: s.axis.direction ≠ 0 (asserted; S = (0, 0) if the handler returns).
 template <class T>
-twist<T> screw_axis(const screw_parameters<T>& s) noexcept {
+[[nodiscard]] twist<T> screw_axis(const screw_parameters<T>& s) noexcept {
   const std::optional<line<T>> axis = try_normalize(s.axis);
   DUALQ_ASSERT(axis.has_value(), "screw_axis: axis line has zero direction");
   if (!axis) return {vec3<T>::zero(), vec3<T>::zero()};
@@ -218,7 +218,7 @@ twist<T> screw_axis(const screw_parameters<T>& s) noexcept {
 /// The pitch h = d/θ of the screw s (slide per radian), or empty for θ = 0 (a pure
 /// translation: infinite pitch; pytransform3d returns h = ∞ there).
 template <class T>
-std::optional<T> try_pitch(const screw_parameters<T>& s) noexcept {
+[[nodiscard]] std::optional<T> try_pitch(const screw_parameters<T>& s) noexcept {
   if (s.angle == T(0)) return std::nullopt;
   return s.distance / s.angle;
 }

@@ -51,7 +51,7 @@ namespace detail {
 /// The point/plane sandwich X ↦ q X q† (Goldman §1.4.1), written out for the perspective
 /// construction.
 template <class T>
-constexpr dual_quaternion<T> perspective_point_sandwich(const dual_quaternion<T>& q,
+[[nodiscard]] constexpr dual_quaternion<T> perspective_point_sandwich(const dual_quaternion<T>& q,
                                                         const dual_quaternion<T>& x) noexcept {
   return q * x * combined_conjugate(q);
 }
@@ -59,7 +59,7 @@ constexpr dual_quaternion<T> perspective_point_sandwich(const dual_quaternion<T>
 /// The dual translation D∘T_t∘D: X ↦ D(T_t D(X) T_t†); on mass-points
 /// m O + ε p ↦ (m − t·p) O + ε p (Goldman §1.7.2).
 template <class T>
-constexpr dual_quaternion<T> perspective_dual_translation(const vec3<T>& t,
+[[nodiscard]] constexpr dual_quaternion<T> perspective_dual_translation(const vec3<T>& t,
                                                           const dual_quaternion<T>& x) noexcept {
   return dual_of(perspective_point_sandwich(dual_quaternion<T>::translation(t), dual_of(x)));
 }
@@ -67,7 +67,7 @@ constexpr dual_quaternion<T> perspective_dual_translation(const vec3<T>& t,
 /// Orthogonal projection of a mass-point onto the plane S = N + ε d O with unit N:
 ///   proj_S(X) = (X − S X* S)/2  (Goldman §1.4.6, 1.7.3). Mass is kept.
 template <class T>
-constexpr dual_quaternion<T> perspective_orthogonal_projection(const dual_quaternion<T>& s,
+[[nodiscard]] constexpr dual_quaternion<T> perspective_orthogonal_projection(const dual_quaternion<T>& s,
                                                                const dual_quaternion<T>& x) noexcept {
   return T(0.5) * (x - s * quaternion_conjugate(x) * s);
 }
@@ -82,12 +82,12 @@ constexpr dual_quaternion<T> perspective_orthogonal_projection(const dual_quater
 /// normal (a tiny or huge normal would make N·Q under- or overflow and h meaningless); the
 /// normal as given when it has no direction (the builders then reject it).
 template <class T>
-plane<T> perspective_screen_through(const vec3<T>& through, const vec3<T>& normal) noexcept {
+[[nodiscard]] plane<T> perspective_screen_through(const vec3<T>& through, const vec3<T>& normal) noexcept {
   const std::optional<vec3<T>> unit = try_normalize(normal);
   return plane<T>::from_point_normal(through, unit ? *unit : normal);
 }
 template <class T>
-bool perspective_height_is_degenerate(T height, T eye_size, T offset, T min_height) noexcept {
+[[nodiscard]] bool perspective_height_is_degenerate(T height, T eye_size, T offset, T min_height) noexcept {
   const T noise = T(64) * epsilon<T> * (eye_size + std::fabs(offset));
   return !(std::fabs(height) > noise) || !(std::fabs(height) > min_height) || !std::isfinite(height) ||
          !std::isfinite(T(1) / height);
@@ -118,12 +118,12 @@ class perspective {
   /// the normalized plane (N; d): the rounding noise of coordinates of the scene's size. So
   /// an eye 1e-12 from a plane near the unit cube is accepted in double (and the projection
   /// is accurate there), rejected in float.
-  static std::optional<perspective> try_projection(const vec3<T>& eye, const plane<T>& screen,
+  [[nodiscard]] static std::optional<perspective> try_projection(const vec3<T>& eye, const plane<T>& screen,
                                                    T min_height = T(0)) noexcept {
     return make(kind::projection, eye, screen, min_height);
   }
   /// As try_projection, the screen given by a point `through` on it and a normal `normal`.
-  static std::optional<perspective> try_projection(const vec3<T>& eye, const vec3<T>& through,
+  [[nodiscard]] static std::optional<perspective> try_projection(const vec3<T>& eye, const vec3<T>& through,
                                                    const vec3<T>& normal, T min_height = T(0)) noexcept {
     return make(kind::projection, eye, screen_through(through, normal), min_height);
   }
@@ -132,51 +132,51 @@ class perspective {
   /// handler returns, yields the map from the eye moved to height 1 above its foot on the
   /// normalized screen (a zero or non-finite normal is replaced by e_z, offset 0; a
   /// non-finite eye by O): finite and defined, never NaN.
-  static perspective projection(const vec3<T>& eye, const plane<T>& screen) noexcept {
+  [[nodiscard]] static perspective projection(const vec3<T>& eye, const plane<T>& screen) noexcept {
     return make_or_fallback(kind::projection, eye, screen, "perspective::projection: eye on the screen plane (h = 0) or zero screen normal");
   }
   /// As projection(eye, screen), the screen given by a point on it and a normal.
-  static perspective projection(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal) noexcept {
+  [[nodiscard]] static perspective projection(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal) noexcept {
     return projection(eye, screen_through(through, normal));
   }
 
   /// The pseudo-perspective from `eye` onto `screen` (Goldman §1.7.4), or empty exactly when
   /// try_projection is.
-  static std::optional<perspective> try_pseudo(const vec3<T>& eye, const plane<T>& screen,
+  [[nodiscard]] static std::optional<perspective> try_pseudo(const vec3<T>& eye, const plane<T>& screen,
                                                T min_height = T(0)) noexcept {
     return make(kind::pseudo, eye, screen, min_height);
   }
   /// As try_pseudo, the screen given by a point on it and a normal.
-  static std::optional<perspective> try_pseudo(const vec3<T>& eye, const vec3<T>& through,
+  [[nodiscard]] static std::optional<perspective> try_pseudo(const vec3<T>& eye, const vec3<T>& through,
                                                const vec3<T>& normal, T min_height = T(0)) noexcept {
     return make(kind::pseudo, eye, screen_through(through, normal), min_height);
   }
   /// The pseudo-perspective Pseudo = T_F ∘ D ∘ T_{N/h} ∘ D ∘ T_{−F} (Goldman §1.7.4).
   /// Precondition: as projection (asserted; the same fallback, with kind pseudo).
   /// det(to_mat4()) = 1: all factors are translations and the shear D∘T∘D.
-  static perspective pseudo(const vec3<T>& eye, const plane<T>& screen) noexcept {
+  [[nodiscard]] static perspective pseudo(const vec3<T>& eye, const plane<T>& screen) noexcept {
     return make_or_fallback(kind::pseudo, eye, screen, "perspective::pseudo: eye on the screen plane (h = 0) or zero screen normal");
   }
   /// As pseudo(eye, screen), the screen given by a point on it and a normal.
-  static perspective pseudo(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal) noexcept {
+  [[nodiscard]] static perspective pseudo(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal) noexcept {
     return pseudo(eye, screen_through(through, normal));
   }
 
   // ---- data -------------------------------------------------------------------------------
 
-  constexpr kind type() const noexcept { return kind_; }
-  constexpr bool is_pseudo() const noexcept { return kind_ == kind::pseudo; }
+  [[nodiscard]] constexpr kind type() const noexcept { return kind_; }
+  [[nodiscard]] constexpr bool is_pseudo() const noexcept { return kind_ == kind::pseudo; }
   /// The eye E.
-  constexpr vec3<T> eye() const noexcept { return eye_; }
+  [[nodiscard]] constexpr vec3<T> eye() const noexcept { return eye_; }
   /// The screen S with unit normal N and offset d = −N·Q (orientation as given).
-  constexpr plane<T> screen() const noexcept { return {normal_, offset_}; }
+  [[nodiscard]] constexpr plane<T> screen() const noexcept { return {normal_, offset_}; }
   /// The signed eye height h = (E − Q)·N = N·E + d.
-  constexpr T height() const noexcept { return height_; }
+  [[nodiscard]] constexpr T height() const noexcept { return height_; }
   /// The foot of the eye on the screen, F = E − h N.
-  constexpr vec3<T> foot() const noexcept { return foot_; }
+  [[nodiscard]] constexpr vec3<T> foot() const noexcept { return foot_; }
   /// The point the images are aimed from: E for the projection, F for the pseudo-perspective
   /// (the closed forms are X − (b/h)·center, see apply).
-  constexpr vec3<T> center() const noexcept { return kind_ == kind::projection ? eye_ : foot_; }
+  [[nodiscard]] constexpr vec3<T> center() const noexcept { return kind_ == kind::projection ? eye_ : foot_; }
 
   // ---- application (closed forms, the fast path) ------------------------------------------
 
@@ -187,20 +187,20 @@ class perspective {
   /// the plane through E parallel to S) gets mass 0: its image is a direction.
   /// Precondition: the image is not the zero vector, i.e. for the projection X is not the
   /// eye (asserted; see try_apply). If the handler returns, yields that (zero) image.
-  constexpr point<T> apply(const point<T>& x) const noexcept {
+  [[nodiscard]] constexpr point<T> apply(const point<T>& x) const noexcept {
     DUALQ_ASSERT(!image_is_zero(x), "perspective::apply: the eye (or the zero vector) has no image");
     return image(x);
   }
   /// The image of the direction v, i.e. of the point at infinity (v; 0): for the projection
   /// its vanishing point on S (mass −N·v/h; a direction again when v ∥ S).
   /// Precondition: v ≠ 0 (asserted; yields the zero image).
-  constexpr point<T> apply(const vec3<T>& direction) const noexcept { return apply(point<T>::at_infinity(direction)); }
+  [[nodiscard]] constexpr point<T> apply(const vec3<T>& direction) const noexcept { return apply(point<T>::at_infinity(direction)); }
   /// The image of X as apply, or empty when it is the zero homogeneous vector: for the
   /// projection, exactly when X represents the eye, |p − m E|∞ ≤ 8 ε (|p|∞ + |m| |E|∞)
   /// (this includes X = 0); for the pseudo-perspective (nonsingular) only when X = 0. Empty
   /// also when the image is not representable (b/h beyond the range of T: a point far from
   /// the screen seen from an eye very close to it).
-  constexpr std::optional<point<T>> try_apply(const point<T>& x) const noexcept {
+  [[nodiscard]] constexpr std::optional<point<T>> try_apply(const point<T>& x) const noexcept {
     if (image_is_zero(x)) return std::nullopt;
     const point<T> result = image(x);
     if (!detail::is_finite(result.weighted_position) || !detail::is_finite(result.mass))
@@ -213,7 +213,7 @@ class perspective {
   ///   M_persp/h = [[I − E Nᵀ/h, (N·Q) E/h], [−Nᵀ/h, N·E/h]]  (projection, rank 3) or
   ///   M_pseudo/h = [[I − F Nᵀ/h, (N·Q) F/h], [−Nᵀ/h, N·E/h]] (pseudo, nonsingular),
   /// with N·Q = −d. Multiply by h() for the classical matrices of Goldman §1.7.3/1.7.4.
-  constexpr mat4<T> to_mat4() const noexcept {
+  [[nodiscard]] constexpr mat4<T> to_mat4() const noexcept {
     mat4<T> m = mat4<T>::zero();
     const vec3<T> columns[3] = {vec3<T>::unit_x(), vec3<T>::unit_y(), vec3<T>::unit_z()};
     for (std::size_t j = 0; j < 3; ++j) store_column(m, j, image(point<T>::at_infinity(columns[j])));
@@ -228,7 +228,7 @@ class perspective {
   ///   (Y − S Y* S)/2 with S = N + ε d O = N − ε(N·Q)              (projection)
   /// where T_t = O + ε t/2 and D(q0 + ε q1) = q1 + ε q0. Equals embed(apply(extract_point(X)))
   /// up to rounding; slower (about a dozen dual quaternion products). Never asserts.
-  constexpr dual_quaternion<T> apply_by_construction(const dual_quaternion<T>& x) const noexcept {
+  [[nodiscard]] constexpr dual_quaternion<T> apply_by_construction(const dual_quaternion<T>& x) const noexcept {
     const dual_quaternion<T> to_foot = dual_quaternion<T>::translation(foot_);
     const dual_quaternion<T> from_foot = dual_quaternion<T>::translation(-foot_);
     const dual_quaternion<T> moved = detail::perspective_point_sandwich(from_foot, x);
@@ -238,19 +238,19 @@ class perspective {
     return detail::perspective_orthogonal_projection(embed(screen()), pseudo_image);
   }
   /// apply_by_construction on a mass-point: extract_point(apply_by_construction(embed(x))).
-  constexpr point<T> apply_by_construction(const point<T>& x) const noexcept {
+  [[nodiscard]] constexpr point<T> apply_by_construction(const point<T>& x) const noexcept {
     return extract_point(apply_by_construction(embed(x)));
   }
 
  private:
-  static plane<T> screen_through(const vec3<T>& through, const vec3<T>& normal) noexcept {
+  [[nodiscard]] static plane<T> screen_through(const vec3<T>& through, const vec3<T>& normal) noexcept {
     return detail::perspective_screen_through(through, normal);
   }
   constexpr perspective(kind k, const vec3<T>& eye, const vec3<T>& normal, T offset, T height) noexcept
       : kind_(k), eye_(eye), normal_(normal), offset_(offset), height_(height),
         inverse_height_(T(1) / height), foot_(eye - height * normal) {}
 
-  static std::optional<perspective> make(kind k, const vec3<T>& eye, const plane<T>& screen, T min_height) noexcept {
+  [[nodiscard]] static std::optional<perspective> make(kind k, const vec3<T>& eye, const plane<T>& screen, T min_height) noexcept {
     const std::optional<plane<T>> unit_screen = try_normalize(screen);
     if (!unit_screen || !std::isfinite(length(eye))) return std::nullopt;
     const vec3<T> normal = unit_screen->normal;
@@ -260,7 +260,7 @@ class perspective {
     return perspective(k, eye, normal, offset, height);
   }
 
-  static perspective make_or_fallback(kind k, const vec3<T>& eye, const plane<T>& screen, const char* message) noexcept {
+  [[nodiscard]] static perspective make_or_fallback(kind k, const vec3<T>& eye, const plane<T>& screen, const char* message) noexcept {
     const std::optional<perspective> made = make(k, eye, screen, T(0));
     static_cast<void>(message);  // unused when DUALQ_ASSERT is compiled out (NDEBUG)
     DUALQ_ASSERT(made.has_value(), message);
@@ -275,12 +275,12 @@ class perspective {
     return perspective(k, foot + normal, normal, offset, T(1));
   }
 
-  constexpr point<T> image(const point<T>& x) const noexcept {
+  [[nodiscard]] constexpr point<T> image(const point<T>& x) const noexcept {
     const T ratio = (dot(normal_, x.weighted_position) + x.mass * offset_) * inverse_height_;  // b/h
     return {x.weighted_position - ratio * center(), x.mass - ratio};
   }
 
-  constexpr bool image_is_zero(const point<T>& x) const noexcept {
+  [[nodiscard]] constexpr bool image_is_zero(const point<T>& x) const noexcept {
     if (kind_ == kind::pseudo)
       return x.mass == T(0) && x.weighted_position == vec3<T>::zero();
     const vec3<T> r = x.weighted_position - x.mass * eye_;
@@ -288,7 +288,7 @@ class perspective {
     return max_abs(r) <= T(8) * epsilon<T> * scale;
   }
 
-  static constexpr T abs_of(T v) noexcept { return v < T(0) ? -v : v; }
+  [[nodiscard]] static constexpr T abs_of(T v) noexcept { return v < T(0) ? -v : v; }
   static constexpr void store_column(mat4<T>& m, std::size_t j, const point<T>& p) noexcept {
     m(0, j) = p.weighted_position.x;
     m(1, j) = p.weighted_position.y;
@@ -326,14 +326,14 @@ template <class T>
 class quaternion_perspective {
  public:
   /// The rotor q = cos(θ/2) O + sin(θ/2) N for a unit N (not normalized here).
-  static quaternion<T> rotor(T angle, const vec3<T>& unit_normal) noexcept {
+  [[nodiscard]] static quaternion<T> rotor(T angle, const vec3<T>& unit_normal) noexcept {
     return quaternion<T>::from_parts(std::cos(angle / T(2)), std::sin(angle / T(2)) * unit_normal);
   }
   /// x ↦ q x q (Goldman §1.7.1).
-  static constexpr quaternion<T> sandwich(const quaternion<T>& q, const quaternion<T>& x) noexcept { return q * x * q; }
+  [[nodiscard]] static constexpr quaternion<T> sandwich(const quaternion<T>& q, const quaternion<T>& x) noexcept { return q * x * q; }
   /// The orthogonal 4x4 matrix of x ↦ q x q on columns (p; m), q = rotor(θ, N), unit N:
   ///   [[I + (cos θ − 1) N Nᵀ, sin θ N], [−sin θ Nᵀ, cos θ]]      (Goldman §1.7.1)
-  static mat4<T> rotation_matrix(T angle, const vec3<T>& unit_normal) noexcept {
+  [[nodiscard]] static mat4<T> rotation_matrix(T angle, const vec3<T>& unit_normal) noexcept {
     const T c = std::cos(angle), s = std::sin(angle);
     const T n[3] = {unit_normal.x, unit_normal.y, unit_normal.z};
     mat4<T> m = mat4<T>::identity();
@@ -349,7 +349,7 @@ class quaternion_perspective {
   /// The canonical placement (Goldman §1.7.1): eye E_θ = cot θ N, screen S_θ : N·x = −tan(θ/2),
   /// or empty unless θ ∈ (0, π), N ≠ 0 (N is normalized) and cot θ, csc θ are representable
   /// (θ = denorm_min has csc θ = ∞).
-  static std::optional<quaternion_perspective> try_canonical(T angle, const vec3<T>& normal) noexcept {
+  [[nodiscard]] static std::optional<quaternion_perspective> try_canonical(T angle, const vec3<T>& normal) noexcept {
     const std::optional<vec3<T>> n = try_normalize(normal);
     if (!n || !(angle > T(0)) || !(angle < detail::pi<T>) || std::sin(angle) <= T(0))
       return std::nullopt;
@@ -358,7 +358,7 @@ class quaternion_perspective {
     return quaternion_perspective(angle, *n, cot * *n, csc);
   }
   /// try_canonical; precondition θ ∈ (0, π), N ≠ 0 (asserted; falls back to θ = π/2, N = e_z).
-  static quaternion_perspective canonical(T angle, const vec3<T>& normal) noexcept {
+  [[nodiscard]] static quaternion_perspective canonical(T angle, const vec3<T>& normal) noexcept {
     auto made = try_canonical(angle, normal);
     DUALQ_ASSERT(made.has_value(), "quaternion_perspective::canonical: need angle in (0, pi) and a nonzero normal");
     return made ? *made : *try_canonical(detail::pi<T> / T(2), vec3<T>::unit_z());
@@ -367,7 +367,7 @@ class quaternion_perspective {
   /// The perspective from `eye` onto `screen` in general position through the similarity σ
   /// (Goldman §1.7.1), with the rotation angle θ ∈ (0, π) (default π/2: E ↦ O, S ↦ N·x = −1).
   /// Empty when perspective<T>::try_projection(eye, screen) is, or θ ∉ (0, π).
-  static std::optional<quaternion_perspective> try_general(const vec3<T>& eye, const plane<T>& screen,
+  [[nodiscard]] static std::optional<quaternion_perspective> try_general(const vec3<T>& eye, const plane<T>& screen,
                                                            T angle = detail::pi<T> / T(2)) noexcept {
     const auto dq_form = perspective<T>::try_projection(eye, screen);
     if (!dq_form || !(angle > T(0)) || !(angle < detail::pi<T>) || std::sin(angle) <= T(0))
@@ -378,25 +378,25 @@ class quaternion_perspective {
   }
   /// try_general; precondition as try_general (asserted; falls back to the canonical θ = π/2,
   /// N = e_z placement).
-  static quaternion_perspective general(const vec3<T>& eye, const plane<T>& screen,
+  [[nodiscard]] static quaternion_perspective general(const vec3<T>& eye, const plane<T>& screen,
                                         T angle = detail::pi<T> / T(2)) noexcept {
     auto made = try_general(eye, screen, angle);
     DUALQ_ASSERT(made.has_value(), "quaternion_perspective::general: eye on the screen, zero normal, or angle not in (0, pi)");
     return made ? *made : *try_canonical(detail::pi<T> / T(2), vec3<T>::unit_z());
   }
 
-  constexpr T angle() const noexcept { return angle_; }
+  [[nodiscard]] constexpr T angle() const noexcept { return angle_; }
   /// The unit normal N, oriented so that the eye is on its positive side (h > 0).
-  constexpr vec3<T> normal() const noexcept { return normal_; }
-  constexpr vec3<T> eye() const noexcept { return eye_; }
+  [[nodiscard]] constexpr vec3<T> normal() const noexcept { return normal_; }
+  [[nodiscard]] constexpr vec3<T> eye() const noexcept { return eye_; }
   /// h = (E − Q)·N > 0.
-  constexpr T height() const noexcept { return height_; }
+  [[nodiscard]] constexpr T height() const noexcept { return height_; }
   /// The screen N·x + d = 0 (unit N as normal()).
-  constexpr plane<T> screen() const noexcept { return {normal_, height_ - dot(normal_, eye_)}; }
+  [[nodiscard]] constexpr plane<T> screen() const noexcept { return {normal_, height_ - dot(normal_, eye_)}; }
   /// q = cos(θ/2) O + sin(θ/2) N.
-  quaternion<T> rotor() const noexcept { return rotor(angle_, normal_); }
+  [[nodiscard]] quaternion<T> rotor() const noexcept { return rotor(angle_, normal_); }
   /// The canonical eye E_θ = cot θ N.
-  vec3<T> canonical_eye() const noexcept { return (std::cos(angle_) / std::sin(angle_)) * normal_; }
+  [[nodiscard]] vec3<T> canonical_eye() const noexcept { return (std::cos(angle_) / std::sin(angle_)) * normal_; }
 
   /// σ⁻¹(proj_{S_θ}(q σ(X) q)) for the mass-point X = (p; m), homogeneous (Goldman §1.7.1):
   ///   σ(p; m) = (λ p + m (E_θ − λ E); m),  λ = csc θ / h,
@@ -404,7 +404,7 @@ class quaternion_perspective {
   ///   σ⁻¹(z; μ) = ((z − μ E_θ)/λ + μ E; μ).
   /// Equals perspective<T>::projection(eye, screen).apply(X) (M_persp/h) up to rounding; the
   /// eye itself maps to the zero vector here (no assertion: this is the construction).
-  point<T> apply(const point<T>& x) const noexcept {
+  [[nodiscard]] point<T> apply(const point<T>& x) const noexcept {
     const T s = std::sin(angle_);
     const T lambda = T(1) / (s * height_);
     const vec3<T> e_theta = canonical_eye();
@@ -419,7 +419,7 @@ class quaternion_perspective {
 
   /// The 4x4 matrix of apply (columns: images of ε e_x, ε e_y, ε e_z, O): equal to
   /// perspective<T>::projection(eye, screen).to_mat4() = M_persp/h.
-  mat4<T> to_mat4() const noexcept {
+  [[nodiscard]] mat4<T> to_mat4() const noexcept {
     mat4<T> m = mat4<T>::zero();
     const point<T> columns[4] = {point<T>::at_infinity(vec3<T>::unit_x()), point<T>::at_infinity(vec3<T>::unit_y()),
                                  point<T>::at_infinity(vec3<T>::unit_z()), point<T>::at(vec3<T>::zero())};

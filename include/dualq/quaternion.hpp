@@ -20,24 +20,24 @@ struct quaternion {
   T w, x, y, z;
 
   /// The scalar ("mass") part m of m O + v.
-  constexpr T scalar() const noexcept { return w; }
+  [[nodiscard]] constexpr T scalar() const noexcept { return w; }
   /// The vector part v of m O + v.
-  constexpr vec3<T> vector() const noexcept { return {x, y, z}; }
+  [[nodiscard]] constexpr vec3<T> vector() const noexcept { return {x, y, z}; }
 
   /// m O + v from its two parts.
-  static constexpr quaternion from_parts(T scalar_part, const vec3<T>& vector_part) noexcept {
+  [[nodiscard]] static constexpr quaternion from_parts(T scalar_part, const vec3<T>& vector_part) noexcept {
     return {scalar_part, vector_part.x, vector_part.y, vector_part.z};
   }
   /// The pure quaternion 0 O + v.
-  static constexpr quaternion pure(const vec3<T>& v) noexcept { return {T(0), v.x, v.y, v.z}; }
+  [[nodiscard]] static constexpr quaternion pure(const vec3<T>& v) noexcept { return {T(0), v.x, v.y, v.z}; }
   /// O = 1.
-  static constexpr quaternion identity() noexcept { return {T(1), T(0), T(0), T(0)}; }
-  static constexpr quaternion zero() noexcept { return {T(0), T(0), T(0), T(0)}; }
+  [[nodiscard]] static constexpr quaternion identity() noexcept { return {T(1), T(0), T(0), T(0)}; }
+  [[nodiscard]] static constexpr quaternion zero() noexcept { return {T(0), T(0), T(0), T(0)}; }
 
   /// The rotation by `angle` (radians, right-hand rule) about `axis` through the origin:
   ///   R = cos(θ/2) O + sin(θ/2) u,  u = axis/|axis|                            (Goldman §1.2.1)
   /// Precondition: axis ≠ 0 and finite (asserted; yields the identity if the handler returns).
-  static quaternion rotation(T angle, const vec3<T>& axis) noexcept {
+  [[nodiscard]] static quaternion rotation(T angle, const vec3<T>& axis) noexcept {
     // u = axis/|axis| rescaled (try_normalize): unit for subnormal axes, where sin/|axis|
     // would overflow, and for huge ones, where |axis| itself would.
     const auto u = try_normalize(axis);
@@ -56,17 +56,17 @@ using quaternionf = quaternion<float>;
 using quaterniond = quaternion<double>;
 
 // ---- algebra -------------------------------------------------------------------------------
-template <class T> constexpr quaternion<T> operator+(const quaternion<T>& a, const quaternion<T>& b) noexcept { return {a.w + b.w, a.x + b.x, a.y + b.y, a.z + b.z}; }
-template <class T> constexpr quaternion<T> operator-(const quaternion<T>& a, const quaternion<T>& b) noexcept { return {a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z}; }
-template <class T> constexpr quaternion<T> operator-(const quaternion<T>& a) noexcept { return {-a.w, -a.x, -a.y, -a.z}; }
-template <class T> constexpr quaternion<T> operator*(detail::non_deduced_t<T> s, const quaternion<T>& a) noexcept { return {s * a.w, s * a.x, s * a.y, s * a.z}; }
-template <class T> constexpr quaternion<T> operator*(const quaternion<T>& a, detail::non_deduced_t<T> s) noexcept { return {s * a.w, s * a.x, s * a.y, s * a.z}; }
+template <class T> [[nodiscard]] constexpr quaternion<T> operator+(const quaternion<T>& a, const quaternion<T>& b) noexcept { return {a.w + b.w, a.x + b.x, a.y + b.y, a.z + b.z}; }
+template <class T> [[nodiscard]] constexpr quaternion<T> operator-(const quaternion<T>& a, const quaternion<T>& b) noexcept { return {a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z}; }
+template <class T> [[nodiscard]] constexpr quaternion<T> operator-(const quaternion<T>& a) noexcept { return {-a.w, -a.x, -a.y, -a.z}; }
+template <class T> [[nodiscard]] constexpr quaternion<T> operator*(detail::non_deduced_t<T> s, const quaternion<T>& a) noexcept { return {s * a.w, s * a.x, s * a.y, s * a.z}; }
+template <class T> [[nodiscard]] constexpr quaternion<T> operator*(const quaternion<T>& a, detail::non_deduced_t<T> s) noexcept { return {s * a.w, s * a.x, s * a.y, s * a.z}; }
 /// Division by a real. Precondition: s ≠ 0.
-template <class T> constexpr quaternion<T> operator/(const quaternion<T>& a, detail::non_deduced_t<T> s) noexcept { return {a.w / s, a.x / s, a.y / s, a.z / s}; }
+template <class T> [[nodiscard]] constexpr quaternion<T> operator/(const quaternion<T>& a, detail::non_deduced_t<T> s) noexcept { return {a.w / s, a.x / s, a.y / s, a.z / s}; }
 
 /// Hamilton product (Goldman §1.2.1): (m O + u)(n O + v) = (m n − u·v) O + m v + n u + u × v
 template <class T>
-constexpr quaternion<T> operator*(const quaternion<T>& a, const quaternion<T>& b) noexcept {
+[[nodiscard]] constexpr quaternion<T> operator*(const quaternion<T>& a, const quaternion<T>& b) noexcept {
   return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
           a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
           a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
@@ -74,19 +74,19 @@ constexpr quaternion<T> operator*(const quaternion<T>& a, const quaternion<T>& b
 }
 template <class T> constexpr quaternion<T>& operator*=(quaternion<T>& a, const quaternion<T>& b) noexcept { return a = a * b; }
 
-template <class T> constexpr bool operator==(const quaternion<T>& a, const quaternion<T>& b) noexcept { return a.w == b.w && a.x == b.x && a.y == b.y && a.z == b.z; }
-template <class T> constexpr bool operator!=(const quaternion<T>& a, const quaternion<T>& b) noexcept { return !(a == b); }
+template <class T> [[nodiscard]] constexpr bool operator==(const quaternion<T>& a, const quaternion<T>& b) noexcept { return a.w == b.w && a.x == b.x && a.y == b.y && a.z == b.z; }
+template <class T> [[nodiscard]] constexpr bool operator!=(const quaternion<T>& a, const quaternion<T>& b) noexcept { return !(a == b); }
 
 /// q* = m O − v
-template <class T> constexpr quaternion<T> conjugate(const quaternion<T>& q) noexcept { return {q.w, -q.x, -q.y, -q.z}; }
+template <class T> [[nodiscard]] constexpr quaternion<T> conjugate(const quaternion<T>& q) noexcept { return {q.w, -q.x, -q.y, -q.z}; }
 /// p · q = (p q* + q p*)/2 = m n + u · v
-template <class T> constexpr T dot(const quaternion<T>& p, const quaternion<T>& q) noexcept { return p.w * q.w + p.x * q.x + p.y * q.y + p.z * q.z; }
+template <class T> [[nodiscard]] constexpr T dot(const quaternion<T>& p, const quaternion<T>& q) noexcept { return p.w * q.w + p.x * q.x + p.y * q.y + p.z * q.z; }
 /// |q|² = q q* = m² + |v|²
-template <class T> constexpr T norm_squared(const quaternion<T>& q) noexcept { return dot(q, q); }
+template <class T> [[nodiscard]] constexpr T norm_squared(const quaternion<T>& q) noexcept { return dot(q, q); }
 /// |q| = √(q q*), without overflow or underflow of the squares (rescaled by a power of two
 /// when q·q is not a normal number, so |q| = 1e-30 or 1e30 in float is exact to rounding).
 template <class T>
-T norm(const quaternion<T>& q) noexcept {
+[[nodiscard]] T norm(const quaternion<T>& q) noexcept {
   const T n2 = dot(q, q);
   if (detail::is_normal_square(n2)) return std::sqrt(n2);
   const T components[4] = {q.w, q.x, q.y, q.z};
@@ -95,11 +95,11 @@ T norm(const quaternion<T>& q) noexcept {
 
 namespace detail {
 /// Whether every component of q is finite.
-template <class T> constexpr bool is_finite(const quaternion<T>& q) noexcept { return is_finite(q.w) && is_finite(q.vector()); }
+template <class T> [[nodiscard]] constexpr bool is_finite(const quaternion<T>& q) noexcept { return is_finite(q.w) && is_finite(q.vector()); }
 /// q*/|q|² through q = s q′ with s an exact power of two: q⁻¹ = q′*/(s |q′|²). Empty for
 /// q = 0, a non-finite q, or an inverse that is not representable.
 template <class T>
-std::optional<quaternion<T>> rescaled_inverse(const quaternion<T>& q) noexcept {
+[[nodiscard]] std::optional<quaternion<T>> rescaled_inverse(const quaternion<T>& q) noexcept {
   const T components[4] = {q.w, q.x, q.y, q.z};
   const T scale = power_of_two_scale(components);
   if (!is_usable_scale(scale)) return std::nullopt;
@@ -113,14 +113,14 @@ std::optional<quaternion<T>> rescaled_inverse(const quaternion<T>& q) noexcept {
 /// q⁻¹ = q*/|q|², or empty when q = 0 (or the inverse is not representable). Where |q|²
 /// under- or overflows, it is computed on rescaled components.
 template <class T>
-constexpr std::optional<quaternion<T>> try_inverse(const quaternion<T>& q) noexcept {
+[[nodiscard]] constexpr std::optional<quaternion<T>> try_inverse(const quaternion<T>& q) noexcept {
   const T n2 = norm_squared(q);
   if (detail::is_normal_square(n2)) return conjugate(q) / n2;
   return detail::rescaled_inverse(q);
 }
 /// q⁻¹ = q*/|q|². Precondition: q ≠ 0 (asserted; yields 0 if the handler returns).
 template <class T>
-constexpr quaternion<T> inverse(const quaternion<T>& q) noexcept {
+[[nodiscard]] constexpr quaternion<T> inverse(const quaternion<T>& q) noexcept {
   const T n2 = norm_squared(q);
   if (detail::is_normal_square(n2)) return conjugate(q) / n2;
   return detail::asserted_value(detail::rescaled_inverse(q), quaternion<T>::zero(), "inverse(quaternion): zero quaternion");
@@ -129,7 +129,7 @@ constexpr quaternion<T> inverse(const quaternion<T>& q) noexcept {
 /// q/|q|, or empty when |q| = 0 or q is not finite. Exact to rounding for every finite
 /// q ≠ 0, including subnormal and huge components (rescaled by a power of two first).
 template <class T>
-std::optional<quaternion<T>> try_normalize(const quaternion<T>& q) noexcept {
+[[nodiscard]] std::optional<quaternion<T>> try_normalize(const quaternion<T>& q) noexcept {
   const T n2 = dot(q, q);
   if (detail::is_normal_square(n2)) return q / std::sqrt(n2);
   const T components[4] = {q.w, q.x, q.y, q.z};
@@ -137,12 +137,12 @@ std::optional<quaternion<T>> try_normalize(const quaternion<T>& q) noexcept {
 }
 /// q/|q|. Precondition: q ≠ 0 and finite (asserted; yields q if the handler returns).
 template <class T>
-quaternion<T> normalize(const quaternion<T>& q) noexcept {
+[[nodiscard]] quaternion<T> normalize(const quaternion<T>& q) noexcept {
   return detail::asserted_value(try_normalize(q), q, "normalize(quaternion): zero quaternion");
 }
 /// | |q| − 1 | ≤ tolerance
 template <class T>
-bool is_unit(const quaternion<T>& q, T tolerance = default_tolerance<T>) noexcept {
+[[nodiscard]] bool is_unit(const quaternion<T>& q, T tolerance = default_tolerance<T>) noexcept {
   return std::fabs(norm_squared(q) - T(1)) <= T(2) * tolerance;
 }
 
@@ -150,7 +150,7 @@ bool is_unit(const quaternion<T>& q, T tolerance = default_tolerance<T>) noexcep
 ///   v′ = v + 2 w × (w × v + s v),  q = s O + w                             (Goldman §1.4.1)
 /// Precondition: q is unit (not checked here: this is the hot path).
 template <class T>
-constexpr vec3<T> rotate(const quaternion<T>& q, const vec3<T>& v) noexcept {
+[[nodiscard]] constexpr vec3<T> rotate(const quaternion<T>& q, const vec3<T>& v) noexcept {
   const vec3<T> w = q.vector();
   return v + T(2) * cross(w, cross(w, v) + q.w * v);
 }
@@ -162,7 +162,7 @@ constexpr vec3<T> rotate(const quaternion<T>& q, const vec3<T>& v) noexcept {
 /// multiplies each component without overflowing on its own (detail::exp_factor), so a
 /// component is ±∞ only where its exact value is beyond the range of T.
 template <class T>
-quaternion<T> exp(const quaternion<T>& q) noexcept {
+[[nodiscard]] quaternion<T> exp(const quaternion<T>& q) noexcept {
   // |v|, taken as the largest finite value where it overflows (components near the largest
   // finite value: the phase of such an angle is far below the resolution of T anyway).
   const T angle = std::fmin(length(q.vector()), std::numeric_limits<T>::max());
@@ -180,7 +180,7 @@ quaternion<T> exp(const quaternion<T>& q) noexcept {
 /// log q = log|q| O + atan2(|v|, m) v/|v|, empty when q = 0 or q is a negative real
 /// (q = −|q| O: the axis of the half-turn "by 2π" is not determined, Goldman Appendix A).
 template <class T>
-std::optional<quaternion<T>> try_log(const quaternion<T>& q) noexcept {
+[[nodiscard]] std::optional<quaternion<T>> try_log(const quaternion<T>& q) noexcept {
   const T n = norm(q);
   if (!(n > T(0)) || !detail::is_finite(q)) return std::nullopt;
   // log|q|; where |q| itself overflows (components near the largest finite value), as
@@ -202,18 +202,18 @@ std::optional<quaternion<T>> try_log(const quaternion<T>& q) noexcept {
 /// log q = log|q| O + atan2(|v|, m) v/|v|. Precondition: q is neither 0 nor a negative
 /// real (asserted; yields 0 if the handler returns).
 template <class T>
-quaternion<T> log(const quaternion<T>& q) noexcept {
+[[nodiscard]] quaternion<T> log(const quaternion<T>& q) noexcept {
   return detail::asserted_value(try_log(q), quaternion<T>::zero(), "log(quaternion): zero or negative real quaternion");
 }
 
 template <class T> struct dual_quaternion;  // dual_quaternion.hpp
 namespace detail {
-template <class T> bool is_finite(const dual_quaternion<T>& q) noexcept;  // dual_quaternion.hpp
+template <class T> [[nodiscard]] bool is_finite(const dual_quaternion<T>& q) noexcept;  // dual_quaternion.hpp
 /// xᵗ = exp(t log x) for a quaternion or a dual quaternion x (its try_log and exp, found by
 /// argument-dependent lookup, and detail::is_finite): empty where try_log is, and where xᵗ is not
 /// representable (|x|ᵗ beyond the range of T, or t not finite). The one body of both try_pow.
 template <class Q, class T>
-std::optional<Q> power_by_log(const Q& x, T t) noexcept {
+[[nodiscard]] std::optional<Q> power_by_log(const Q& x, T t) noexcept {
   const auto l = try_log(x);
   if (!l) return std::nullopt;
   const Q result = exp(t * *l);
@@ -225,13 +225,13 @@ std::optional<Q> power_by_log(const Q& x, T t) noexcept {
 /// qᵗ = exp(t log q), empty where log is and where qᵗ is not representable (|q|ᵗ beyond the
 /// range of T, or t not finite).
 template <class T>
-std::optional<quaternion<T>> try_pow(const quaternion<T>& q, detail::non_deduced_t<T> t) noexcept {
+[[nodiscard]] std::optional<quaternion<T>> try_pow(const quaternion<T>& q, detail::non_deduced_t<T> t) noexcept {
   return detail::power_by_log(q, t);
 }
 /// qᵗ = exp(t log q); for a unit q = cos(θ/2) + sin(θ/2)u it is cos(tθ/2) + sin(tθ/2)u.
 /// Precondition: as log (asserted; yields the identity if the handler returns).
 template <class T>
-quaternion<T> pow(const quaternion<T>& q, detail::non_deduced_t<T> t) noexcept {
+[[nodiscard]] quaternion<T> pow(const quaternion<T>& q, detail::non_deduced_t<T> t) noexcept {
   return detail::asserted_value(try_pow(q, t), quaternion<T>::identity(), "pow(quaternion): zero or negative real quaternion");
 }
 
@@ -243,7 +243,7 @@ quaternion<T> pow(const quaternion<T>& q, detail::non_deduced_t<T> t) noexcept {
 /// [0, 1] extrapolates along the same great circle; a NaN t gives NaN components (no
 /// assertion). Precondition: p, q unit.
 template <class T>
-quaternion<T> slerp(const quaternion<T>& p, quaternion<T> q, detail::non_deduced_t<T> t) noexcept {
+[[nodiscard]] quaternion<T> slerp(const quaternion<T>& p, quaternion<T> q, detail::non_deduced_t<T> t) noexcept {
   if (dot(p, q) < T(0)) q = -q;
   // φ = 2 atan2(|p − q|, |p + q|) is accurate for every φ, unlike acos(p·q) near 0.
   const T phi = T(2) * std::atan2(norm(p - q), norm(p + q));
@@ -263,7 +263,7 @@ quaternion<T> slerp(const quaternion<T>& p, quaternion<T> q, detail::non_deduced
 ///   [[1−2(y²+z²), 2(xy−wz), 2(xz+wy)], [2(xy+wz), 1−2(x²+z²), 2(yz−wx)], [2(xz−wy), 2(yz+wx), 1−2(x²+y²)]]
 /// Precondition: q unit (a non-unit q gives a non-orthogonal matrix).
 template <class T>
-constexpr mat3<T> to_mat3(const quaternion<T>& q) noexcept {
+[[nodiscard]] constexpr mat3<T> to_mat3(const quaternion<T>& q) noexcept {
   const T w = q.w, x = q.x, y = q.y, z = q.z;
   mat3<T> m{};
   // clang-format off
@@ -284,7 +284,7 @@ constexpr mat3<T> to_mat3(const quaternion<T>& q) noexcept {
 /// finite m; exact for 180° rotations.
 /// Precondition: m is a rotation matrix (use try_from_mat3 to check).
 template <class T>
-DUALQ_ALWAYS_INLINE quaternion<T> from_mat3(const mat3<T>& m) noexcept {
+[[nodiscard]] DUALQ_ALWAYS_INLINE quaternion<T> from_mat3(const mat3<T>& m) noexcept {
   const T m00 = m(0, 0), m11 = m(1, 1), m22 = m(2, 2);
   const T trace = m00 + m11 + m22;
   const T wx = m(2, 1) - m(1, 2), wy = m(0, 2) - m(2, 0), wz = m(1, 0) - m(0, 1);  // 4w·(x, y, z)
@@ -302,7 +302,7 @@ DUALQ_ALWAYS_INLINE quaternion<T> from_mat3(const mat3<T>& m) noexcept {
 
 namespace detail {
 /// max(a, b) as one MAXSS/MAXSD (b when either is NaN; NaNs are caught by the sums below).
-template <class T> constexpr T larger(T a, T b) noexcept { return a > b ? a : b; }
+template <class T> [[nodiscard]] constexpr T larger(T a, T b) noexcept { return a > b ? a : b; }
 /// The entries of MᵀM − I on and above the diagonal (MᵀM is symmetric: the six dot products
 /// cᵢ·cⱼ, i ≤ j, of the columns cᵢ of M, 18 mul + 12 add), reduced to their largest
 /// magnitude and their sum (NaN when an entry of M is NaN or ±∞), in pairs: short
@@ -324,14 +324,14 @@ struct orthogonality_defect {
 /// True when m is a rotation within `tolerance`: |MᵀM − I|∞ ≤ tolerance and det M > 0.
 /// About 40 flops and one branch (detail::orthogonality_defect).
 template <class T>
-bool is_rotation(const mat3<T>& m, T tolerance = default_tolerance<T>) noexcept {
+[[nodiscard]] bool is_rotation(const mat3<T>& m, T tolerance = default_tolerance<T>) noexcept {
   const detail::orthogonality_defect<T> defect(m);
   return defect.largest <= tolerance && defect.sum == defect.sum && determinant(m) > T(0);
 }
 
 /// from_mat3(m), or empty when m is not a rotation within `tolerance` (see is_rotation).
 template <class T>
-std::optional<quaternion<T>> try_from_mat3(const mat3<T>& m, T tolerance = default_tolerance<T>) noexcept {
+[[nodiscard]] std::optional<quaternion<T>> try_from_mat3(const mat3<T>& m, T tolerance = default_tolerance<T>) noexcept {
   if (!is_rotation(m, tolerance)) return std::nullopt;
   return normalize(from_mat3(m));
 }

@@ -37,9 +37,9 @@ struct screw_parameters {
   line<T> axis;   ///< L̂ = u + ε m, Plücker coordinates (unit u from to_screw)
 
   /// The dual angle θ̂ = θ + ε d of the screw (Goldman §1.4.3).
-  constexpr dual_number<T> dual_angle() const noexcept { return {angle, distance}; }
+  [[nodiscard]] constexpr dual_number<T> dual_angle() const noexcept { return {angle, distance}; }
   /// The point of the axis closest to the origin, a = u × m (Goldman §1.3.3, for a unit u).
-  constexpr vec3<T> axis_point() const noexcept { return cross(axis.direction, axis.moment); }
+  [[nodiscard]] constexpr vec3<T> axis_point() const noexcept { return cross(axis.direction, axis.moment); }
 };
 
 using screw_parametersf = screw_parameters<float>;
@@ -56,7 +56,7 @@ constexpr T pure_translation_threshold = epsilon<T>;
 
 /// The extraction of Goldman §1.4.3 for a q̂ that is unit (not checked here).
 template <class T>
-screw_parameters<T> screw_of_unit(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] screw_parameters<T> screw_of_unit(const dual_quaternion<T>& q) noexcept {
   const T full_turn = T(2) * detail::pi<T>;
   const T s = q.real.w;
   const vec3<T> w = q.real.vector();
@@ -85,7 +85,7 @@ screw_parameters<T> screw_of_unit(const dual_quaternion<T>& q) noexcept {
 /// to_twist): when q̂ is not unit, DUALQ_ASSERT(message) and, if the handler returns,
 /// f(normalize(q̂)), or `fallback` when q0 = 0 (no motion is represented).
 template <class T, class F, class R>
-R of_unit(const dual_quaternion<T>& q, F f, const R& fallback, const char* message) noexcept {
+[[nodiscard]] R of_unit(const dual_quaternion<T>& q, F f, const R& fallback, const char* message) noexcept {
   const bool unit = is_unit(q);
   DUALQ_ASSERT(unit, message);
   static_cast<void>(message);  // unused when DUALQ_ASSERT is compiled out (NDEBUG)
@@ -106,7 +106,7 @@ R of_unit(const dual_quaternion<T>& q, F f, const R& fallback, const char* messa
 /// Precondition: q̂ unit (asserted; if the handler returns, the screw of normalize(q̂) is
 /// returned, and the identity screw {0, 0, ((0,0,1), 0)} when q0 = 0).
 template <class T>
-screw_parameters<T> to_screw(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] screw_parameters<T> to_screw(const dual_quaternion<T>& q) noexcept {
   return detail::of_unit(q, detail::screw_of_unit<T>, screw_parameters<T>{T(0), T(0), {vec3<T>::unit_z(), vec3<T>::zero()}},
                          "to_screw: dual quaternion is not unit");
 }
@@ -114,7 +114,7 @@ screw_parameters<T> to_screw(const dual_quaternion<T>& q) noexcept {
 /// to_screw(q̂), or empty when q̂ is not unit within `tolerance` (see is_unit; this includes
 /// q0 = 0, where no motion is represented).
 template <class T>
-std::optional<screw_parameters<T>> try_to_screw(const dual_quaternion<T>& q,
+[[nodiscard]] std::optional<screw_parameters<T>> try_to_screw(const dual_quaternion<T>& q,
                                                 T tolerance = default_tolerance<T>) noexcept {
   if (!is_unit(q, tolerance)) return std::nullopt;
   return detail::screw_of_unit(q);
@@ -125,14 +125,14 @@ std::optional<screw_parameters<T>> try_to_screw(const dual_quaternion<T>& q,
 /// i.e. dual_quaternion<T>::screw(s.angle, s.distance, s.axis). from_screw(to_screw(q̂)) == q̂
 /// (same sign). Precondition: s.axis.direction ≠ 0 (asserted; yields the identity).
 template <class T>
-dual_quaternion<T> from_screw(const screw_parameters<T>& s) noexcept {
+[[nodiscard]] dual_quaternion<T> from_screw(const screw_parameters<T>& s) noexcept {
   return dual_quaternion<T>::screw(s.angle, s.distance, s.axis);
 }
 
 /// The dual angle θ̂ = θ + ε d of the unit q̂ (Goldman §1.4.3): to_screw(q̂).dual_angle().
 /// Precondition: as to_screw.
 template <class T>
-dual_number<T> screw_dual_angle(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] dual_number<T> screw_dual_angle(const dual_quaternion<T>& q) noexcept {
   return to_screw(q).dual_angle();
 }
 
@@ -143,7 +143,7 @@ dual_number<T> screw_dual_angle(const dual_quaternion<T>& q) noexcept {
 /// Equal to from_screw({θ, d, axis}). Precondition: axis.direction ≠ 0 (asserted; yields the
 /// identity).
 template <class T>
-dual_quaternion<T> from_screw(const dual_number<T>& dual_angle, const line<T>& axis) noexcept {
+[[nodiscard]] dual_quaternion<T> from_screw(const dual_number<T>& dual_angle, const line<T>& axis) noexcept {
   // The unit axis (try_normalize rescales first: exact for tiny or huge directions).
   const std::optional<line<T>> unit = try_normalize(axis);
   DUALQ_ASSERT(unit.has_value(), "from_screw: axis line has zero direction");

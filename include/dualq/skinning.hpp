@@ -100,11 +100,11 @@ struct strided_span {
   std::size_t stride_bytes = 0;
 
   /// `count` packed elements of `components` values each (stride = components · sizeof(E)).
-  static constexpr strided_span packed(E* first, std::size_t count, std::size_t components) noexcept {
+  [[nodiscard]] static constexpr strided_span packed(E* first, std::size_t count, std::size_t components) noexcept {
     return {first, count * components * sizeof(E), components * sizeof(E)};
   }
   /// Element i: a pointer to its first component. Precondition: inside the span (not checked).
-  E* at(std::size_t i) const noexcept {
+  [[nodiscard]] E* at(std::size_t i) const noexcept {
     using byte = std::conditional_t<std::is_const<E>::value, const unsigned char, unsigned char>;
     return reinterpret_cast<E*>(reinterpret_cast<byte*>(data) + i * stride_bytes);
   }
@@ -119,14 +119,14 @@ struct skinning_matrix {
   T rows[3][4];
 
   /// The top three rows of a 4x4 matrix (its bottom row is dropped: see try_build_palette).
-  static constexpr skinning_matrix from(const mat4<T>& m) noexcept {
+  [[nodiscard]] static constexpr skinning_matrix from(const mat4<T>& m) noexcept {
     skinning_matrix s{};
     for (std::size_t r = 0; r < 3; ++r)
       for (std::size_t c = 0; c < 4; ++c) s.rows[r][c] = m(r, c);
     return s;
   }
   /// [R | t] of the unit dual quaternion q (to_mat4, Goldman §1.9.2). Precondition: q unit.
-  static skinning_matrix from(const dual_quaternion<T>& q) noexcept { return from(to_mat4(q)); }
+  [[nodiscard]] static skinning_matrix from(const dual_quaternion<T>& q) noexcept { return from(to_mat4(q)); }
 };
 
 // ---- results of the checked entry points ------------------------------------------------------
@@ -220,12 +220,12 @@ struct skinning_job {
   /// non-null palette with palette_size ≥ 1 (and ≤ 65536), palette_scale null for LBS, every
   /// present span aligned, with stride ≥ its element size and size_bytes for vertex_count
   /// elements, normals and tangents in and out both present or both absent.
-  bool validate() const noexcept;
+  [[nodiscard]] bool validate() const noexcept;
 
   /// The job restricted to vertices [first, first + count): every span advanced by first
   /// elements. Skinning the ranges of a partition gives bit-identical output to one job.
   /// Precondition: first + count ≤ vertex_count (asserted; the range is clamped otherwise).
-  skinning_job range(std::size_t first, std::size_t count) const noexcept;
+  [[nodiscard]] skinning_job range(std::size_t first, std::size_t count) const noexcept;
 };
 
 template <class T, class JointIndex = std::uint16_t, class Weight = T>
@@ -236,7 +236,7 @@ using lbs_job = skinning_job<skinning_matrix<T>, JointIndex, Weight>;
 namespace detail {
 
 template <class E>
-bool span_fits(const strided_span<E>& s, std::size_t count, std::size_t components) noexcept {
+[[nodiscard]] bool span_fits(const strided_span<E>& s, std::size_t count, std::size_t components) noexcept {
   if (s.data == nullptr) return false;
   if (reinterpret_cast<std::uintptr_t>(s.data) % alignof(E) != 0 || s.stride_bytes % alignof(E) != 0) return false;
   const std::size_t element = components * sizeof(E);
@@ -246,7 +246,7 @@ bool span_fits(const strided_span<E>& s, std::size_t count, std::size_t componen
   return (count - 1) * s.stride_bytes + element <= s.size_bytes;
 }
 template <class E>
-strided_span<E> advanced(const strided_span<E>& s, std::size_t first) noexcept {
+[[nodiscard]] strided_span<E> advanced(const strided_span<E>& s, std::size_t first) noexcept {
   if (s.data == nullptr) return s;
   const std::size_t offset = first * s.stride_bytes;
   strided_span<E> r = s;
@@ -257,15 +257,15 @@ strided_span<E> advanced(const strided_span<E>& s, std::size_t first) noexcept {
 
 /// A weight as the palette's scalar: floats as they are, unorm8/16 as their integer value.
 template <class T, class Weight>
-constexpr T weight_value(Weight w) noexcept { return static_cast<T>(w); }
+[[nodiscard]] constexpr T weight_value(Weight w) noexcept { return static_cast<T>(w); }
 
-template <class T> bool finite3(const T* v) noexcept { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
-template <class T> constexpr vec3<T> load3(const T* v) noexcept { return {v[0], v[1], v[2]}; }
+template <class T> [[nodiscard]] bool finite3(const T* v) noexcept { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+template <class T> [[nodiscard]] constexpr vec3<T> load3(const T* v) noexcept { return {v[0], v[1], v[2]}; }
 template <class T> constexpr void store3(T* out, const vec3<T>& v) noexcept { out[0] = v.x; out[1] = v.y; out[2] = v.z; }
 
 /// The cofactor matrix cof(A) = det(A) A⁻ᵀ, columns (a1×a2, a2×a0, a0×a1) of the columns aᵢ.
 template <class T>
-constexpr mat3<T> cofactor(const mat3<T>& a) noexcept {
+[[nodiscard]] constexpr mat3<T> cofactor(const mat3<T>& a) noexcept {
   const vec3<T> a0{a(0, 0), a(1, 0), a(2, 0)}, a1{a(0, 1), a(1, 1), a(2, 1)}, a2{a(0, 2), a(1, 2), a(2, 2)};
   const vec3<T> c[3] = {cross(a1, a2), cross(a2, a0), cross(a0, a1)};
   mat3<T> m{};
@@ -284,7 +284,7 @@ struct vertex_influences {
 };
 
 template <class Job>
-vertex_influences<typename Job::scalar> gather_influences(const Job& job, std::size_t v) noexcept {
+[[nodiscard]] vertex_influences<typename Job::scalar> gather_influences(const Job& job, std::size_t v) noexcept {
   using T = typename Job::scalar;
   vertex_influences<T> in{};
   const auto* indices = job.joint_indices.at(v);
@@ -308,7 +308,7 @@ vertex_influences<typename Job::scalar> gather_influences(const Job& job, std::s
 /// by their sum first changes nothing after normalization and keeps b of size ≤ 1 + |t|/2, so
 /// huge weights cannot overflow it). Joints are in range, the sum usable (weight_sum_error).
 template <class T>
-dual_quaternion<T> aligned_sum(const dual_quaternion<T>* palette, const vertex_influences<T>& in) noexcept {
+[[nodiscard]] dual_quaternion<T> aligned_sum(const dual_quaternion<T>* palette, const vertex_influences<T>& in) noexcept {
   const quaternion<T> pivot = palette[in.joint[in.dominant]].real;
   const T inverse_sum = T(1) / in.weight_sum;
   dual_quaternion<T> b = dual_quaternion<T>::zero();
@@ -324,7 +324,7 @@ dual_quaternion<T> aligned_sum(const dual_quaternion<T>* palette, const vertex_i
 /// Whether the weight sum of a vertex is usable (each weight finite and ≥ 0 is checked by the
 /// caller): finite (else invalid_weight), and ≥ 1/max so that 1/Σw is finite (else zero_weights).
 template <class T>
-skinning_error weight_sum_error(T sum) noexcept {
+[[nodiscard]] skinning_error weight_sum_error(T sum) noexcept {
   if (!(sum <= std::numeric_limits<T>::max())) return skinning_error::invalid_weight;
   if (!(sum >= T(1) / std::numeric_limits<T>::max())) return skinning_error::zero_weights;
   return skinning_error::none;
@@ -332,7 +332,7 @@ skinning_error weight_sum_error(T sum) noexcept {
 /// |b.real|² of the sum with normalized weights is usable: above ε² and finite
 /// (skinning_error::antipodal).
 template <class T>
-bool usable_real_norm(T n2) noexcept {
+[[nodiscard]] bool usable_real_norm(T n2) noexcept {
   return n2 > epsilon<T> * epsilon<T> && n2 <= std::numeric_limits<T>::max();
 }
 
@@ -340,27 +340,27 @@ bool usable_real_norm(T n2) noexcept {
 template <class T>
 struct rigid_blend {
   dual_quaternion<T> c;
-  vec3<T> move_point(const vec3<T>& p) const noexcept { return rotate(c.real, p) + translation_part(c); }
-  vec3<T> move_vector(const vec3<T>& n) const noexcept { return rotate(c.real, n); }
+  [[nodiscard]] vec3<T> move_point(const vec3<T>& p) const noexcept { return rotate(c.real, p) + translation_part(c); }
+  [[nodiscard]] vec3<T> move_vector(const vec3<T>& n) const noexcept { return rotate(c.real, n); }
 };
 
 /// The LBS blend M = Σ wᵢ Mᵢ / Σ wᵢ.
 template <class T>
 struct matrix_blend {
   skinning_matrix<T> m;
-  vec3<T> move_vector(const vec3<T>& n) const noexcept {
+  [[nodiscard]] vec3<T> move_vector(const vec3<T>& n) const noexcept {
     return {m.rows[0][0] * n.x + m.rows[0][1] * n.y + m.rows[0][2] * n.z,
             m.rows[1][0] * n.x + m.rows[1][1] * n.y + m.rows[1][2] * n.z,
             m.rows[2][0] * n.x + m.rows[2][1] * n.y + m.rows[2][2] * n.z};
   }
-  vec3<T> move_point(const vec3<T>& p) const noexcept {
+  [[nodiscard]] vec3<T> move_point(const vec3<T>& p) const noexcept {
     return move_vector(p) + vec3<T>{m.rows[0][3], m.rows[1][3], m.rows[2][3]};
   }
 };
 
 /// v rescaled to length |reference| (identity when v = 0 or either length is not usable).
 template <class T>
-vec3<T> with_length_of(const vec3<T>& v, const vec3<T>& reference) noexcept {
+[[nodiscard]] vec3<T> with_length_of(const vec3<T>& v, const vec3<T>& reference) noexcept {
   const T lv = length(v);
   if (!(lv > T(0)) || !std::isfinite(lv)) return v;
   return (length(reference) / lv) * v;
@@ -368,7 +368,7 @@ vec3<T> with_length_of(const vec3<T>& v, const vec3<T>& reference) noexcept {
 
 /// Per-vertex checks of try_skin, in order: joints, weights, attributes, cancellation.
 template <class Job>
-skinning_result check_vertex(const Job& job, std::size_t v) noexcept {
+[[nodiscard]] skinning_result check_vertex(const Job& job, std::size_t v) noexcept {
   using T = typename Job::scalar;
   const auto* indices = job.joint_indices.at(v);
   const auto* weights = job.joint_weights.at(v);
@@ -490,7 +490,7 @@ std::size_t skin_scalar(const Job& job, std::size_t first, std::size_t last) noe
 }  // namespace detail
 
 template <class Palette, class JointIndex, class Weight>
-bool skinning_job<Palette, JointIndex, Weight>::validate() const noexcept {
+[[nodiscard]] bool skinning_job<Palette, JointIndex, Weight>::validate() const noexcept {
   if (influence_count < 1 || influence_count > 8) return false;
   if (palette == nullptr || palette_size < 1 || palette_size > 65536) return false;
   if (!std::is_same<Palette, dual_quaternion<scalar>>::value && palette_scale != nullptr) return false;
@@ -510,7 +510,7 @@ bool skinning_job<Palette, JointIndex, Weight>::validate() const noexcept {
 }
 
 template <class Palette, class JointIndex, class Weight>
-skinning_job<Palette, JointIndex, Weight> skinning_job<Palette, JointIndex, Weight>::range(
+[[nodiscard]] skinning_job<Palette, JointIndex, Weight> skinning_job<Palette, JointIndex, Weight>::range(
     std::size_t first, std::size_t count) const noexcept {
   DUALQ_ASSERT(first <= vertex_count && count <= vertex_count - first, "skinning_job::range: outside the job");
   if (first > vertex_count) first = vertex_count;
@@ -530,9 +530,9 @@ skinning_job<Palette, JointIndex, Weight> skinning_job<Palette, JointIndex, Weig
 
 namespace detail {
 template <class T>
-bool palette_entry_usable(const dual_quaternion<T>& q) noexcept { return is_finite(q) && is_unit(q); }
+[[nodiscard]] bool palette_entry_usable(const dual_quaternion<T>& q) noexcept { return is_finite(q) && is_unit(q); }
 template <class T>
-bool palette_entry_usable(const skinning_matrix<T>& m) noexcept {
+[[nodiscard]] bool palette_entry_usable(const skinning_matrix<T>& m) noexcept {
   for (const auto& row : m.rows)
     for (const T v : row)
       if (!is_finite(v)) return false;
@@ -550,7 +550,7 @@ std::size_t skin_dispatch(const Job& job) noexcept;
 namespace detail {
 /// Every check of try_skin, in order: layout, palette, vertices.
 template <class Job>
-skinning_result check_job(const Job& job) noexcept {
+[[nodiscard]] skinning_result check_job(const Job& job) noexcept {
   if (!job.validate()) return {skinning_error::invalid_job, 0, 0};
   for (std::size_t j = 0; j < job.palette_size; ++j) {
     bool usable = palette_entry_usable(job.palette[j]);
@@ -567,7 +567,7 @@ skinning_result check_job(const Job& job) noexcept {
 }  // namespace detail
 
 template <class Palette, class JointIndex, class Weight>
-skinning_result try_skin(const skinning_job<Palette, JointIndex, Weight>& job) noexcept {
+[[nodiscard]] skinning_result try_skin(const skinning_job<Palette, JointIndex, Weight>& job) noexcept {
   const skinning_result r = detail::check_job(job);
   if (r) detail::skin_dispatch(job);
   return r;
@@ -599,7 +599,7 @@ namespace detail {
 /// joint(j, false) checks joint j and returns its error (writing nothing), and only when every
 /// joint passes, joint(j, true) writes each entry.
 template <class Joint>
-palette_result build_every_joint(std::size_t joint_count, const Joint& joint) noexcept {
+[[nodiscard]] palette_result build_every_joint(std::size_t joint_count, const Joint& joint) noexcept {
   for (std::size_t j = 0; j < joint_count; ++j) {
     const palette_error e = joint(j, false);
     if (e != palette_error::none) return {e, j};
@@ -610,7 +610,7 @@ palette_result build_every_joint(std::size_t joint_count, const Joint& joint) no
 /// not_finite, not_affine (bottom row not (0, 0, 0, 1) within tolerance) or none for the
 /// product m = world · inverse_bind of a joint.
 template <class T>
-palette_error affine_product_error(const mat4<T>& m, T tolerance) noexcept {
+[[nodiscard]] palette_error affine_product_error(const mat4<T>& m, T tolerance) noexcept {
   if (!is_finite(m)) return palette_error::not_finite;
   if (!(std::fabs(m(3, 0)) <= tolerance && std::fabs(m(3, 1)) <= tolerance && std::fabs(m(3, 2)) <= tolerance &&
         std::fabs(m(3, 3) - T(1)) <= tolerance))
@@ -779,25 +779,25 @@ namespace simd {
 constexpr std::size_t lanes = 16;
 struct vf { __m512 v; };
 struct vmask { __mmask16 m; };
-inline vf splat(float x) noexcept { return {_mm512_set1_ps(x)}; }
-inline vf load(const float* p) noexcept { return {_mm512_loadu_ps(p)}; }
+[[nodiscard]] inline vf splat(float x) noexcept { return {_mm512_set1_ps(x)}; }
+[[nodiscard]] inline vf load(const float* p) noexcept { return {_mm512_loadu_ps(p)}; }
 inline void store(float* p, vf a) noexcept { _mm512_storeu_ps(p, a.v); }
 inline void store_integers(std::int32_t* p, vf a) noexcept { _mm512_storeu_si512(p, _mm512_cvttps_epi32(a.v)); }
-inline vf operator+(vf a, vf b) noexcept { return {_mm512_add_ps(a.v, b.v)}; }
-inline vf operator-(vf a, vf b) noexcept { return {_mm512_sub_ps(a.v, b.v)}; }
-inline vf operator*(vf a, vf b) noexcept { return {_mm512_mul_ps(a.v, b.v)}; }
-inline vf operator/(vf a, vf b) noexcept { return {_mm512_div_ps(a.v, b.v)}; }
-inline vf operator^(vf a, vf b) noexcept { return {_mm512_xor_ps(a.v, b.v)}; }
-inline vf maximum(vf a, vf b) noexcept { return {_mm512_max_ps(a.v, b.v)}; }
-inline vf fma(vf a, vf b, vf c) noexcept { return {_mm512_fmadd_ps(a.v, b.v, c.v)}; }
-inline vmask less(vf a, vf b) noexcept { return {_mm512_cmp_ps_mask(a.v, b.v, _CMP_LT_OQ)}; }
-inline vmask less_equal(vf a, vf b) noexcept { return {_mm512_cmp_ps_mask(a.v, b.v, _CMP_LE_OQ)}; }
-inline unsigned mask_bits(vmask m) noexcept { return static_cast<unsigned>(m.m); }
-inline vf select(vmask m, vf a, vf b) noexcept { return {_mm512_mask_blend_ps(m.m, b.v, a.v)}; }
-inline vf negate_where(vmask m, vf a) noexcept { return {_mm512_mask_xor_ps(a.v, m.m, a.v, _mm512_set1_ps(-0.0f))}; }
+[[nodiscard]] inline vf operator+(vf a, vf b) noexcept { return {_mm512_add_ps(a.v, b.v)}; }
+[[nodiscard]] inline vf operator-(vf a, vf b) noexcept { return {_mm512_sub_ps(a.v, b.v)}; }
+[[nodiscard]] inline vf operator*(vf a, vf b) noexcept { return {_mm512_mul_ps(a.v, b.v)}; }
+[[nodiscard]] inline vf operator/(vf a, vf b) noexcept { return {_mm512_div_ps(a.v, b.v)}; }
+[[nodiscard]] inline vf operator^(vf a, vf b) noexcept { return {_mm512_xor_ps(a.v, b.v)}; }
+[[nodiscard]] inline vf maximum(vf a, vf b) noexcept { return {_mm512_max_ps(a.v, b.v)}; }
+[[nodiscard]] inline vf fma(vf a, vf b, vf c) noexcept { return {_mm512_fmadd_ps(a.v, b.v, c.v)}; }
+[[nodiscard]] inline vmask less(vf a, vf b) noexcept { return {_mm512_cmp_ps_mask(a.v, b.v, _CMP_LT_OQ)}; }
+[[nodiscard]] inline vmask less_equal(vf a, vf b) noexcept { return {_mm512_cmp_ps_mask(a.v, b.v, _CMP_LE_OQ)}; }
+[[nodiscard]] inline unsigned mask_bits(vmask m) noexcept { return static_cast<unsigned>(m.m); }
+[[nodiscard]] inline vf select(vmask m, vf a, vf b) noexcept { return {_mm512_mask_blend_ps(m.m, b.v, a.v)}; }
+[[nodiscard]] inline vf negate_where(vmask m, vf a) noexcept { return {_mm512_mask_xor_ps(a.v, m.m, a.v, _mm512_set1_ps(-0.0f))}; }
 /// Four consecutive floats at each of the 16 lane pointers (+ offset) as 4 vectors of lanes:
 /// 128-bit block b of register j holds lane j + 4b, then a 4x4 transpose inside each block.
-inline __m512 four_blocks(const float* a, const float* b, const float* c, const float* d) noexcept {
+[[nodiscard]] inline __m512 four_blocks(const float* a, const float* b, const float* c, const float* d) noexcept {
   return _mm512_insertf32x4(_mm512_insertf32x4(_mm512_insertf32x4(_mm512_castps128_ps512(_mm_loadu_ps(a)), _mm_loadu_ps(b), 1),
                                                _mm_loadu_ps(c), 2),
                             _mm_loadu_ps(d), 3);
@@ -828,7 +828,7 @@ inline void to_rows(vf a, vf b, vf c, vf d, __m128* rows) noexcept {
 }
 /// 16 packed xyz triples (192 bytes from p) as x, y, z vectors of lanes, and back: block b of
 /// a, b, c holds the 48 bytes of vertices 4b..4b+3, shuffled as in the 4-lane version.
-inline __m512 load_blocks(const float* p) noexcept { return four_blocks(p, p + 12, p + 24, p + 36); }
+[[nodiscard]] inline __m512 load_blocks(const float* p) noexcept { return four_blocks(p, p + 12, p + 24, p + 36); }
 inline void store_blocks(float* p, __m512 x) noexcept {
   _mm_storeu_ps(p, _mm512_castps512_ps128(x));
   _mm_storeu_ps(p + 12, _mm512_extractf32x4_ps(x, 1));
@@ -849,25 +849,25 @@ inline void store_packed3(float* p, vf x, vf y, vf z) noexcept {
 #elif defined(__AVX2__)
 constexpr std::size_t lanes = 8;
 struct vf { __m256 v; };
-inline vf splat(float x) noexcept { return {_mm256_set1_ps(x)}; }
-inline vf load(const float* p) noexcept { return {_mm256_load_ps(p)}; }
-inline vf operator+(vf a, vf b) noexcept { return {_mm256_add_ps(a.v, b.v)}; }
-inline vf operator-(vf a, vf b) noexcept { return {_mm256_sub_ps(a.v, b.v)}; }
-inline vf operator*(vf a, vf b) noexcept { return {_mm256_mul_ps(a.v, b.v)}; }
-inline vf operator/(vf a, vf b) noexcept { return {_mm256_div_ps(a.v, b.v)}; }
-inline vf operator&(vf a, vf b) noexcept { return {_mm256_and_ps(a.v, b.v)}; }
-inline vf operator^(vf a, vf b) noexcept { return {_mm256_xor_ps(a.v, b.v)}; }
-inline vf sqrt(vf a) noexcept { return {_mm256_sqrt_ps(a.v)}; }
-inline vf less(vf a, vf b) noexcept { return {_mm256_cmp_ps(a.v, b.v, _CMP_LT_OQ)}; }
-inline vf less_equal(vf a, vf b) noexcept { return {_mm256_cmp_ps(a.v, b.v, _CMP_LE_OQ)}; }
-inline unsigned mask_bits(vf m) noexcept { return static_cast<unsigned>(_mm256_movemask_ps(m.v)); }
+[[nodiscard]] inline vf splat(float x) noexcept { return {_mm256_set1_ps(x)}; }
+[[nodiscard]] inline vf load(const float* p) noexcept { return {_mm256_load_ps(p)}; }
+[[nodiscard]] inline vf operator+(vf a, vf b) noexcept { return {_mm256_add_ps(a.v, b.v)}; }
+[[nodiscard]] inline vf operator-(vf a, vf b) noexcept { return {_mm256_sub_ps(a.v, b.v)}; }
+[[nodiscard]] inline vf operator*(vf a, vf b) noexcept { return {_mm256_mul_ps(a.v, b.v)}; }
+[[nodiscard]] inline vf operator/(vf a, vf b) noexcept { return {_mm256_div_ps(a.v, b.v)}; }
+[[nodiscard]] inline vf operator&(vf a, vf b) noexcept { return {_mm256_and_ps(a.v, b.v)}; }
+[[nodiscard]] inline vf operator^(vf a, vf b) noexcept { return {_mm256_xor_ps(a.v, b.v)}; }
+[[nodiscard]] inline vf sqrt(vf a) noexcept { return {_mm256_sqrt_ps(a.v)}; }
+[[nodiscard]] inline vf less(vf a, vf b) noexcept { return {_mm256_cmp_ps(a.v, b.v, _CMP_LT_OQ)}; }
+[[nodiscard]] inline vf less_equal(vf a, vf b) noexcept { return {_mm256_cmp_ps(a.v, b.v, _CMP_LE_OQ)}; }
+[[nodiscard]] inline unsigned mask_bits(vf m) noexcept { return static_cast<unsigned>(_mm256_movemask_ps(m.v)); }
 inline void store(float* p, vf a) noexcept { _mm256_store_ps(p, a.v); }
 inline void store_integers(std::int32_t* p, vf a) noexcept { _mm256_store_si256(reinterpret_cast<__m256i*>(p), _mm256_cvttps_epi32(a.v)); }
-inline vf maximum(vf a, vf b) noexcept { return {_mm256_max_ps(a.v, b.v)}; }
+[[nodiscard]] inline vf maximum(vf a, vf b) noexcept { return {_mm256_max_ps(a.v, b.v)}; }
 /// mask ? a : b, lane by lane
-inline vf select(vf mask, vf a, vf b) noexcept { return {_mm256_blendv_ps(b.v, a.v, mask.v)}; }
+[[nodiscard]] inline vf select(vf mask, vf a, vf b) noexcept { return {_mm256_blendv_ps(b.v, a.v, mask.v)}; }
 /// a·b + c
-inline vf fma(vf a, vf b, vf c) noexcept {
+[[nodiscard]] inline vf fma(vf a, vf b, vf c) noexcept {
 #if defined(__FMA__)
   return {_mm256_fmadd_ps(a.v, b.v, c.v)};
 #else
@@ -924,23 +924,23 @@ inline void store_packed3(float* p, vf x, vf y, vf z) noexcept {
 #else
 constexpr std::size_t lanes = 4;
 struct vf { __m128 v; };
-inline vf splat(float x) noexcept { return {_mm_set1_ps(x)}; }
-inline vf load(const float* p) noexcept { return {_mm_load_ps(p)}; }
-inline vf operator+(vf a, vf b) noexcept { return {_mm_add_ps(a.v, b.v)}; }
-inline vf operator-(vf a, vf b) noexcept { return {_mm_sub_ps(a.v, b.v)}; }
-inline vf operator*(vf a, vf b) noexcept { return {_mm_mul_ps(a.v, b.v)}; }
-inline vf operator/(vf a, vf b) noexcept { return {_mm_div_ps(a.v, b.v)}; }
-inline vf operator&(vf a, vf b) noexcept { return {_mm_and_ps(a.v, b.v)}; }
-inline vf operator^(vf a, vf b) noexcept { return {_mm_xor_ps(a.v, b.v)}; }
-inline vf sqrt(vf a) noexcept { return {_mm_sqrt_ps(a.v)}; }
-inline vf less(vf a, vf b) noexcept { return {_mm_cmplt_ps(a.v, b.v)}; }
-inline vf less_equal(vf a, vf b) noexcept { return {_mm_cmple_ps(a.v, b.v)}; }
-inline unsigned mask_bits(vf m) noexcept { return static_cast<unsigned>(_mm_movemask_ps(m.v)); }
+[[nodiscard]] inline vf splat(float x) noexcept { return {_mm_set1_ps(x)}; }
+[[nodiscard]] inline vf load(const float* p) noexcept { return {_mm_load_ps(p)}; }
+[[nodiscard]] inline vf operator+(vf a, vf b) noexcept { return {_mm_add_ps(a.v, b.v)}; }
+[[nodiscard]] inline vf operator-(vf a, vf b) noexcept { return {_mm_sub_ps(a.v, b.v)}; }
+[[nodiscard]] inline vf operator*(vf a, vf b) noexcept { return {_mm_mul_ps(a.v, b.v)}; }
+[[nodiscard]] inline vf operator/(vf a, vf b) noexcept { return {_mm_div_ps(a.v, b.v)}; }
+[[nodiscard]] inline vf operator&(vf a, vf b) noexcept { return {_mm_and_ps(a.v, b.v)}; }
+[[nodiscard]] inline vf operator^(vf a, vf b) noexcept { return {_mm_xor_ps(a.v, b.v)}; }
+[[nodiscard]] inline vf sqrt(vf a) noexcept { return {_mm_sqrt_ps(a.v)}; }
+[[nodiscard]] inline vf less(vf a, vf b) noexcept { return {_mm_cmplt_ps(a.v, b.v)}; }
+[[nodiscard]] inline vf less_equal(vf a, vf b) noexcept { return {_mm_cmple_ps(a.v, b.v)}; }
+[[nodiscard]] inline unsigned mask_bits(vf m) noexcept { return static_cast<unsigned>(_mm_movemask_ps(m.v)); }
 inline void store(float* p, vf a) noexcept { _mm_store_ps(p, a.v); }
 inline void store_integers(std::int32_t* p, vf a) noexcept { _mm_store_si128(reinterpret_cast<__m128i*>(p), _mm_cvttps_epi32(a.v)); }
-inline vf maximum(vf a, vf b) noexcept { return {_mm_max_ps(a.v, b.v)}; }
-inline vf select(vf mask, vf a, vf b) noexcept { return {_mm_or_ps(_mm_and_ps(mask.v, a.v), _mm_andnot_ps(mask.v, b.v))}; }
-inline vf fma(vf a, vf b, vf c) noexcept {
+[[nodiscard]] inline vf maximum(vf a, vf b) noexcept { return {_mm_max_ps(a.v, b.v)}; }
+[[nodiscard]] inline vf select(vf mask, vf a, vf b) noexcept { return {_mm_or_ps(_mm_and_ps(mask.v, a.v), _mm_andnot_ps(mask.v, b.v))}; }
+[[nodiscard]] inline vf fma(vf a, vf b, vf c) noexcept {
 #if defined(__FMA__)
   return {_mm_fmadd_ps(a.v, b.v, c.v)};
 #else
@@ -972,10 +972,10 @@ inline void store_packed3(float* p, vf x, vf y, vf z) noexcept {
 }
 #endif
 
-inline vf operator-(vf a) noexcept { return splat(-0.0f) ^ a; }
+[[nodiscard]] inline vf operator-(vf a) noexcept { return splat(-0.0f) ^ a; }
 #if !(defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512DQ__))
 using vmask = vf;  // a lane mask: all bits set where true
-inline vf negate_where(vmask m, vf a) noexcept { return a ^ (m & splat(-0.0f)); }
+[[nodiscard]] inline vf negate_where(vmask m, vf a) noexcept { return a ^ (m & splat(-0.0f)); }
 #endif
 /// Exactly the 12 bytes of x, y, z (never the fourth float: interleaved neighbours survive).
 inline void store3(float* p, __m128 v) noexcept {
@@ -990,12 +990,12 @@ inline void store3(float* p, __m128 v) noexcept {
 }
 
 struct vec3v { vf x, y, z; };
-inline vec3v cross(const vec3v& a, const vec3v& b) noexcept {
+[[nodiscard]] inline vec3v cross(const vec3v& a, const vec3v& b) noexcept {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 /// rotate(c0, v) = v + 2 u′×(u′×v + w′ v) for c0 = (w′, u′) = (w, u)/n, written with the
 /// unnormalized (w, u) and k2 = 2/n² (quaternion.hpp, Goldman §1.4.1).
-inline vec3v rotate(vf w, const vec3v& u, vf k2, const vec3v& v) noexcept {
+[[nodiscard]] inline vec3v rotate(vf w, const vec3v& u, vf k2, const vec3v& v) noexcept {
   const vec3v c = cross(u, v);
   const vec3v a{fma(w, v.x, c.x), fma(w, v.y, c.y), fma(w, v.z, c.z)};
   const vec3v r = cross(u, a);
@@ -1041,7 +1041,7 @@ struct group {
   unsigned bad = 0;                            // lanes with a nonzero weight on an outside joint
 
   /// Byte offsets j · sizeof(P) of 4 joint indices (32-bit lanes).
-  static __m128i scaled(__m128i j) noexcept {
+  [[nodiscard]] static __m128i scaled(__m128i j) noexcept {
     static_assert(sizeof(P) == 32 || sizeof(P) == 48, "float palette entries are 8 or 12 floats");
     if (sizeof(P) == 32) return _mm_slli_epi32(j, 5);
     return _mm_add_epi32(_mm_slli_epi32(j, 5), _mm_slli_epi32(j, 4));
@@ -1113,11 +1113,11 @@ struct group {
     }
   }
   /// The palette entry of slot i in lane l (joint 0 for an outside joint).
-  const float* entry(const P* palette, std::size_t l, std::size_t i) const noexcept {
+  [[nodiscard]] const float* entry(const P* palette, std::size_t l, std::size_t i) const noexcept {
     return reinterpret_cast<const float*>(reinterpret_cast<const unsigned char*>(palette) + offset[l][i]);
   }
   /// Usable weight sums: 1/max ≤ Σw ≤ max (weight_sum_error).
-  unsigned usable_sums(vf sum) const noexcept {
+  [[nodiscard]] unsigned usable_sums(vf sum) const noexcept {
     constexpr float largest = std::numeric_limits<float>::max();
     return mask_bits(less_equal(splat(1.0f / largest), sum)) & mask_bits(less_equal(sum, splat(largest)));
   }
@@ -1126,7 +1126,7 @@ struct group {
 /// A 3-float attribute of a group as x, y, z vectors of lanes: one block of packed triples
 /// (stride 12, full group), else 16-byte loads per lane (readable_pointers).
 template <class E>
-DUALQ_SKINNING_INLINE vec3v load_attribute(const strided_span<E>& s, std::size_t first, std::size_t n, std::size_t count) noexcept {
+[[nodiscard]] DUALQ_SKINNING_INLINE vec3v load_attribute(const strided_span<E>& s, std::size_t first, std::size_t n, std::size_t count) noexcept {
   vf in[4];
   if (s.stride_bytes == 3 * sizeof(float) && n == lanes) {
     load_packed3(s.at(first), in[0], in[1], in[2]);

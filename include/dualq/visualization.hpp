@@ -54,7 +54,7 @@ struct plane8 {
 
 namespace detail {
 template <class T>
-rotation_frame<T> visualization_frame(const quaternion<T>& q0) noexcept {
+[[nodiscard]] rotation_frame<T> visualization_frame(const quaternion<T>& q0) noexcept {
   const vec3<T> vector_part = q0.vector();
   const T sine_length = length(vector_part);
   const vec3<T> u = sine_length > T(0) ? vector_part / sine_length : vec3<T>::unit_z();
@@ -69,55 +69,55 @@ rotation_frame<T> visualization_frame(const quaternion<T>& q0) noexcept {
 /// The frame (u, v, w) and angle θ of the unit quaternion q0 (see rotation_frame; Goldman §1.8).
 /// Precondition: q0 is unit (asserted; the frame of q0/|q0| is returned, e_z/θ = 0 for q0 = 0).
 template <class T>
-rotation_frame<T> rotation_frame_of(const quaternion<T>& q0) noexcept {
+[[nodiscard]] rotation_frame<T> rotation_frame_of(const quaternion<T>& q0) noexcept {
   DUALQ_ASSERT(is_unit(q0), "rotation_frame_of: the quaternion is not unit");
   const T n = norm(q0);
   return detail::visualization_frame(n > T(0) ? q0 / n : q0);
 }
 /// rotation_frame_of(q̂.real). Precondition: q̂.real unit (asserted).
 template <class T>
-rotation_frame<T> rotation_frame_of(const dual_quaternion<T>& q) noexcept { return rotation_frame_of(q.real); }
+[[nodiscard]] rotation_frame<T> rotation_frame_of(const dual_quaternion<T>& q) noexcept { return rotation_frame_of(q.real); }
 
 /// The four mutually orthogonal planes of R⁸ (Goldman §1.8), in this order:
 ///   span{O, u}, span{v, w}, ε span{O, u}, ε span{v, w}.
 /// Their eight basis vectors are an orthonormal basis of R⁸.
 template <class T>
-constexpr std::array<plane8<T>, 4> invariant_planes(const rotation_frame<T>& frame) noexcept {
+[[nodiscard]] constexpr std::array<plane8<T>, 4> invariant_planes(const rotation_frame<T>& frame) noexcept {
   const quaternion<T> o = quaternion<T>::identity(), u = quaternion<T>::pure(frame.axis),
                       v = quaternion<T>::pure(frame.v), w = quaternion<T>::pure(frame.w), zero = quaternion<T>::zero();
   return {{{{o, zero}, {u, zero}}, {{v, zero}, {w, zero}}, {{zero, o}, {zero, u}}, {{zero, v}, {zero, w}}}};
 }
 /// invariant_planes(rotation_frame_of(q̂)). Precondition: q̂.real unit (asserted).
 template <class T>
-std::array<plane8<T>, 4> invariant_planes(const dual_quaternion<T>& q) noexcept { return invariant_planes(rotation_frame_of(q)); }
+[[nodiscard]] std::array<plane8<T>, 4> invariant_planes(const dual_quaternion<T>& q) noexcept { return invariant_planes(rotation_frame_of(q)); }
 
 /// The Euclidean dot product of R⁸, x0·y0 + x1·y1 (not the dual dot product of Goldman §1.2.3).
 template <class T>
-constexpr T dot8(const dual_quaternion<T>& x, const dual_quaternion<T>& y) noexcept { return dot(x.real, y.real) + dot(x.dual, y.dual); }
+[[nodiscard]] constexpr T dot8(const dual_quaternion<T>& x, const dual_quaternion<T>& y) noexcept { return dot(x.real, y.real) + dot(x.dual, y.dual); }
 
 /// The coordinates (x·first, x·second) of the orthogonal projection of x onto the plane:
 /// how x is drawn in that plane.
 template <class T>
-constexpr std::array<T, 2> plane_coordinates(const plane8<T>& plane, const dual_quaternion<T>& x) noexcept {
+[[nodiscard]] constexpr std::array<T, 2> plane_coordinates(const plane8<T>& plane, const dual_quaternion<T>& x) noexcept {
   return {dot8(plane.first, x), dot8(plane.second, x)};
 }
 
 /// The rotation angles of x̂ ↦ R x̂ (L8(R)) on the four planes: {θ/2, θ/2, θ/2, θ/2} (Goldman §1.8).
 template <class T>
-constexpr std::array<T, 4> left_multiplication_angles(const rotation_frame<T>& frame) noexcept {
+[[nodiscard]] constexpr std::array<T, 4> left_multiplication_angles(const rotation_frame<T>& frame) noexcept {
   const T half = frame.angle / T(2);
   return {half, half, half, half};
 }
 /// The rotation angles of x̂ ↦ x̂ R (R8(R)) on the four planes: {θ/2, −θ/2, θ/2, −θ/2}.
 template <class T>
-constexpr std::array<T, 4> right_multiplication_angles(const rotation_frame<T>& frame) noexcept {
+[[nodiscard]] constexpr std::array<T, 4> right_multiplication_angles(const rotation_frame<T>& frame) noexcept {
   const T half = frame.angle / T(2);
   return {half, -half, half, -half};
 }
 /// The rotation angles of the sandwiches X ↦ R X R† and L ↦ R L R* (equal for a rotation
 /// R, whose dual part is 0) on the four planes: {0, θ, 0, θ}.
 template <class T>
-constexpr std::array<T, 4> sandwich_angles(const rotation_frame<T>& frame) noexcept {
+[[nodiscard]] constexpr std::array<T, 4> sandwich_angles(const rotation_frame<T>& frame) noexcept {
   return {T(0), frame.angle, T(0), frame.angle};
 }
 
@@ -126,7 +126,7 @@ constexpr std::array<T, 4> sandwich_angles(const rotation_frame<T>& frame) noexc
 ///   [[I, 0], [L(t/2), I]],  (x0 | x1) ↦ (x0 | x1 + (t/2) x0).
 /// M − I ≠ 0 for t ≠ 0 and (M − I)² = 0.
 template <class T>
-constexpr mat8<T> translation_left_shear(const vec3<T>& t) noexcept {
+[[nodiscard]] constexpr mat8<T> translation_left_shear(const vec3<T>& t) noexcept {
   return left_matrix(dual_quaternion<T>::translation(t));
 }
 /// isometry8(T_t) (motion.hpp), the 8x8 matrix of the point/plane sandwich X ↦ T_t X T_t†
@@ -134,7 +134,7 @@ constexpr mat8<T> translation_left_shear(const vec3<T>& t) noexcept {
 ///   [[I, 0], [L(t/2) + R(t/2), I]],  (x0 | x1) ↦ (x0 | x1 + (t x0 + x0 t)/2),
 /// with (t x0 + x0 t)/2 = (−t·vec x0, (scal x0) t); so m O + ε p ↦ m O + ε (p + m t).
 template <class T>
-constexpr mat8<T> translation_sandwich_shear(const vec3<T>& t) noexcept {
+[[nodiscard]] constexpr mat8<T> translation_sandwich_shear(const vec3<T>& t) noexcept {
   return isometry8(dual_quaternion<T>::translation(t));
 }
 
@@ -158,7 +158,7 @@ struct dual_quaternion_picture {
 /// Precondition: q̂ is unit (asserted; a non-unit q̂ is pictured as given, with the frame of
 /// q0/|q0|).
 template <class T>
-dual_quaternion_picture<T> visualize(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] dual_quaternion_picture<T> visualize(const dual_quaternion<T>& q) noexcept {
   DUALQ_ASSERT(is_unit(q), "visualize: the dual quaternion is not unit");
   dual_quaternion_picture<T> picture{};
   const T n = norm(q.real);

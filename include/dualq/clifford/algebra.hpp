@@ -56,13 +56,13 @@ namespace dualq::clifford {
 
 // ---- bit helpers (compile time) ----------------------------------------------------------
 namespace detail {
-constexpr int popcount(unsigned x) noexcept {
+[[nodiscard]] constexpr int popcount(unsigned x) noexcept {
   int n = 0;
   while (x != 0u) { n += static_cast<int>(x & 1u); x >>= 1u; }
   return n;
 }
 /// σ(a, b): the sign of reordering e_a e_b into ascending order, (−1)^{#{i ∈ a, j ∈ b, i > j}}.
-constexpr int reorder_sign(unsigned a, unsigned b) noexcept {
+[[nodiscard]] constexpr int reorder_sign(unsigned a, unsigned b) noexcept {
   int swaps = 0;
   a >>= 1u;
   while (a != 0u) { swaps += popcount(a & b); a >>= 1u; }
@@ -76,14 +76,14 @@ struct has_contracted_product<
     Metric, S, std::void_t<decltype(Metric::template contracted_product<S>(0u, std::declval<const S&>(), std::declval<const S&>()))>>
     : std::true_type {};
 /// (−1)^{k(k−1)/2}: the sign that reverse() puts on a grade-k blade.
-constexpr int reverse_sign(int k) noexcept { return ((k * (k - 1) / 2) & 1) != 0 ? -1 : 1; }
+[[nodiscard]] constexpr int reverse_sign(int k) noexcept { return ((k * (k - 1) / 2) & 1) != 0 ? -1 : 1; }
 
 template <int N>
 struct blade_tables {
   static constexpr unsigned count = 1u << N;
   static constexpr unsigned full = count - 1u;
   using table = std::array<std::array<signed char, count>, count>;
-  static constexpr table make_sign() noexcept {
+  [[nodiscard]] static constexpr table make_sign() noexcept {
     table t{};
     for (unsigned a = 0; a < count; ++a)
       for (unsigned b = 0; b < count; ++b) t[a][b] = static_cast<signed char>(reorder_sign(a, b));
@@ -97,7 +97,7 @@ struct blade_tables {
 namespace detail {
 /// Whether blade a precedes blade b in the canonical order: lower grade first; for equal
 /// grades the index lists are compared lexicographically (the lowest differing bit decides).
-constexpr bool canonical_less(unsigned a, unsigned b) noexcept {
+[[nodiscard]] constexpr bool canonical_less(unsigned a, unsigned b) noexcept {
   if (popcount(a) != popcount(b)) return popcount(a) < popcount(b);
   const unsigned diff = a ^ b;
   const unsigned lowest = diff & (~diff + 1u);
@@ -108,7 +108,7 @@ constexpr bool canonical_less(unsigned a, unsigned b) noexcept {
 /// The canonical display order of the 2ⁿ blades: by grade, then lexicographically by
 /// index list (1, e0, e1, e2, e3, e01, e02, e03, e12, e13, e23, e012, … for n = 4).
 template <int N>
-constexpr std::array<unsigned, (1u << N)> canonical_blade_order() noexcept {
+[[nodiscard]] constexpr std::array<unsigned, (1u << N)> canonical_blade_order() noexcept {
   std::array<unsigned, (1u << N)> order{};
   for (unsigned m = 0; m < (1u << N); ++m) {  // insertion sort
     unsigned k = m;
@@ -123,16 +123,16 @@ constexpr std::array<unsigned, (1u << N)> canonical_blade_order() noexcept {
 struct plane_model_metric {
   static constexpr int dimension = 4;
   static constexpr int first_index = 0;
-  static constexpr bool squares_to_zero(int bit) noexcept { return bit == 0; }
-  template <class S> static constexpr S square(int bit) noexcept { return bit == 0 ? S(0) : S(1); }
+  [[nodiscard]] static constexpr bool squares_to_zero(int bit) noexcept { return bit == 0; }
+  template <class S> [[nodiscard]] static constexpr S square(int bit) noexcept { return bit == 0 ? S(0) : S(1); }
 };
 
 /// The Euclidean algebra Cl(3,0) (Goldman Part II ch. 1): e1² = e2² = e3² = 1; bit i ↔ e_{i+1}.
 struct euclidean3_metric {
   static constexpr int dimension = 3;
   static constexpr int first_index = 1;
-  static constexpr bool squares_to_zero(int) noexcept { return false; }
-  template <class S> static constexpr S square(int) noexcept { return S(1); }
+  [[nodiscard]] static constexpr bool squares_to_zero(int) noexcept { return false; }
+  template <class S> [[nodiscard]] static constexpr S square(int) noexcept { return S(1); }
 };
 
 /// Blade bitmasks of the four-dimensional algebras (plane model, point model): bit i ↔ e_i.
@@ -168,44 +168,44 @@ struct multivector {
 
   /// An array of blade_count copies of s.
   template <std::size_t... I>
-  static constexpr std::array<Scalar, blade_count> filled(const Scalar& s, std::index_sequence<I...>) noexcept {
+  [[nodiscard]] static constexpr std::array<Scalar, blade_count> filled(const Scalar& s, std::index_sequence<I...>) noexcept {
     return {{(static_cast<void>(I), s)...}};
   }
 
-  static constexpr multivector zero() noexcept { return multivector(); }
+  [[nodiscard]] static constexpr multivector zero() noexcept { return multivector(); }
   /// s · 1
-  static constexpr multivector scalar(const Scalar& s) noexcept { return blade(0u, s); }
+  [[nodiscard]] static constexpr multivector scalar(const Scalar& s) noexcept { return blade(0u, s); }
   /// s · e_mask (mask a bitmask < blade_count; other bits are ignored)
-  static constexpr multivector blade(unsigned mask, const Scalar& s = Scalar(1)) noexcept {
+  [[nodiscard]] static constexpr multivector blade(unsigned mask, const Scalar& s = Scalar(1)) noexcept {
     multivector r;
     r.coefficients[mask & pseudoscalar_mask] = s;
     return r;
   }
   /// s · e_{first_index + bit}. Precondition: 0 ≤ bit < dimension (asserted, as
   /// vec3::operator[]; yields zero otherwise, never a shift past the width of unsigned).
-  static constexpr multivector basis_vector(int bit, const Scalar& s = Scalar(1)) noexcept {
+  [[nodiscard]] static constexpr multivector basis_vector(int bit, const Scalar& s = Scalar(1)) noexcept {
     DUALQ_ASSERT(bit >= 0 && bit < dimension, "multivector::basis_vector: index out of range");
     if (bit < 0 || bit >= dimension) return multivector();
     return blade(1u << static_cast<unsigned>(bit), s);
   }
   /// The unit pseudoscalar e_{all} (e0123 for the four-dimensional models, e123 for Cl(3,0)).
-  static constexpr multivector pseudoscalar() noexcept { return blade(pseudoscalar_mask); }
+  [[nodiscard]] static constexpr multivector pseudoscalar() noexcept { return blade(pseudoscalar_mask); }
 
   constexpr Scalar& operator[](unsigned mask) noexcept { return coefficients[mask & pseudoscalar_mask]; }
-  constexpr const Scalar& operator[](unsigned mask) const noexcept { return coefficients[mask & pseudoscalar_mask]; }
-  constexpr const Scalar& scalar_part() const noexcept { return coefficients[0]; }
+  [[nodiscard]] constexpr const Scalar& operator[](unsigned mask) const noexcept { return coefficients[mask & pseudoscalar_mask]; }
+  [[nodiscard]] constexpr const Scalar& scalar_part() const noexcept { return coefficients[0]; }
 
   /// The grade of the basis blade `mask` (number of basis vectors).
-  static constexpr int grade_of(unsigned mask) noexcept { return detail::popcount(mask); }
+  [[nodiscard]] static constexpr int grade_of(unsigned mask) noexcept { return detail::popcount(mask); }
   /// Π_{i ∈ mask} g_i, the factor contributed by contracting the basis vectors of `mask`.
-  static constexpr Scalar metric_factor(unsigned mask) noexcept {
+  [[nodiscard]] static constexpr Scalar metric_factor(unsigned mask) noexcept {
     Scalar f = Scalar(1);
     for (int i = 0; i < dimension; ++i)
       if (((mask >> static_cast<unsigned>(i)) & 1u) != 0u) f = f * Metric::template square<Scalar>(i);
     return f;
   }
   /// Bitmask of the basis vectors with e_i² = 0 (known at compile time).
-  static constexpr unsigned null_mask() noexcept {
+  [[nodiscard]] static constexpr unsigned null_mask() noexcept {
     unsigned m = 0;
     for (int i = 0; i < dimension; ++i)
       if (Metric::squares_to_zero(i)) m |= 1u << static_cast<unsigned>(i);
@@ -220,7 +220,7 @@ struct multivector {
   /// model shifts ε exponents instead of multiplying by 1/ε, so narrow windows work); without
   /// it the metric factor multiplies a first.
   template <class Keep>
-  static constexpr multivector product(const multivector& a, const multivector& b, Keep keep) noexcept {
+  [[nodiscard]] static constexpr multivector product(const multivector& a, const multivector& b, Keep keep) noexcept {
     constexpr unsigned nulls = null_mask();
     multivector r;
     if constexpr (detail::has_contracted_product<Metric, Scalar>::value) {
@@ -262,48 +262,48 @@ struct multivector {
     return *this;
   }
 
-  friend constexpr multivector operator+(multivector a, const multivector& b) noexcept { return a += b; }
-  friend constexpr multivector operator-(multivector a, const multivector& b) noexcept { return a -= b; }
-  friend constexpr multivector operator-(const multivector& a) noexcept {
+  [[nodiscard]] friend constexpr multivector operator+(multivector a, const multivector& b) noexcept { return a += b; }
+  [[nodiscard]] friend constexpr multivector operator-(multivector a, const multivector& b) noexcept { return a -= b; }
+  [[nodiscard]] friend constexpr multivector operator-(const multivector& a) noexcept {
     multivector r;
     for (unsigned i = 0; i < blade_count; ++i) r.coefficients[i] = -a.coefficients[i];
     return r;
   }
   /// s A (every coefficient times s, s on the left).
-  friend constexpr multivector operator*(const Scalar& s, const multivector& a) noexcept {
+  [[nodiscard]] friend constexpr multivector operator*(const Scalar& s, const multivector& a) noexcept {
     multivector r;
     for (unsigned i = 0; i < blade_count; ++i) r.coefficients[i] = s * a.coefficients[i];
     return r;
   }
   /// A s (every coefficient times s, s on the right).
-  friend constexpr multivector operator*(const multivector& a, const Scalar& s) noexcept {
+  [[nodiscard]] friend constexpr multivector operator*(const multivector& a, const Scalar& s) noexcept {
     multivector r;
     for (unsigned i = 0; i < blade_count; ++i) r.coefficients[i] = a.coefficients[i] * s;
     return r;
   }
   /// Geometric product AB = Σ A_a B_b σ(a,b) Π_{a∧b} g_i e_{a xor b}        (Goldman Part II ch. 1)
-  friend constexpr multivector operator*(const multivector& a, const multivector& b) noexcept {
+  [[nodiscard]] friend constexpr multivector operator*(const multivector& a, const multivector& b) noexcept {
     return product(a, b, [](unsigned, unsigned) { return true; });
   }
   /// Outer product A∧B = Σ ⟨A_r B_s⟩_{r+s}: blade pairs with no common vector (Goldman Part II ch. 1)
-  friend constexpr multivector operator^(const multivector& a, const multivector& b) noexcept {
+  [[nodiscard]] friend constexpr multivector operator^(const multivector& a, const multivector& b) noexcept {
     return product(a, b, [](unsigned i, unsigned j) { return (i & j) == 0u; });
   }
   /// Inner product A|B = Σ_{r,s} ⟨A_r B_s⟩_{|r−s|} (symmetric; includes grade 0, so
   /// s|B = sB). This is the `|` of kingdon and ganja. See hestenes_dot (r, s > 0 only)
   /// and left_contraction for the others.                                    (Goldman Part II ch. 1)
-  friend constexpr multivector operator|(const multivector& a, const multivector& b) noexcept {
+  [[nodiscard]] friend constexpr multivector operator|(const multivector& a, const multivector& b) noexcept {
     return product(a, b, [](unsigned i, unsigned j) {
       const int d = grade_of(i) - grade_of(j);
       return grade_of(i ^ j) == (d < 0 ? -d : d);
     });
   }
-  friend constexpr bool operator==(const multivector& a, const multivector& b) noexcept {
+  [[nodiscard]] friend constexpr bool operator==(const multivector& a, const multivector& b) noexcept {
     for (unsigned i = 0; i < blade_count; ++i)
       if (!(a.coefficients[i] == b.coefficients[i])) return false;
     return true;
   }
-  friend constexpr bool operator!=(const multivector& a, const multivector& b) noexcept { return !(a == b); }
+  [[nodiscard]] friend constexpr bool operator!=(const multivector& a, const multivector& b) noexcept { return !(a == b); }
 };
 
 /// Cl(3,0,1) with real coefficients: the plane model (Goldman Part II ch. 2).
@@ -313,24 +313,24 @@ template <class T> using cl3 = multivector<T, euclidean3_metric>;
 
 // ---- products by name --------------------------------------------------------------------
 /// AB (Goldman Part II ch. 1)
-template <class S, class M> constexpr multivector<S, M> geometric_product(const multivector<S, M>& a, const multivector<S, M>& b) noexcept { return a * b; }
+template <class S, class M> [[nodiscard]] constexpr multivector<S, M> geometric_product(const multivector<S, M>& a, const multivector<S, M>& b) noexcept { return a * b; }
 /// A∧B = Σ ⟨A_r B_s⟩_{r+s} (Goldman Part II ch. 1)
-template <class S, class M> constexpr multivector<S, M> outer(const multivector<S, M>& a, const multivector<S, M>& b) noexcept { return a ^ b; }
+template <class S, class M> [[nodiscard]] constexpr multivector<S, M> outer(const multivector<S, M>& a, const multivector<S, M>& b) noexcept { return a ^ b; }
 /// A|B = Σ ⟨A_r B_s⟩_{|r−s|}, grade 0 included (Goldman Part II ch. 1)
-template <class S, class M> constexpr multivector<S, M> inner(const multivector<S, M>& a, const multivector<S, M>& b) noexcept { return a | b; }
+template <class S, class M> [[nodiscard]] constexpr multivector<S, M> inner(const multivector<S, M>& a, const multivector<S, M>& b) noexcept { return a | b; }
 /// Left contraction A⌋B = Σ ⟨A_r B_s⟩_{s−r} (zero when r > s): blade pairs a ⊆ b.
 template <class S, class M>
-constexpr multivector<S, M> left_contraction(const multivector<S, M>& a, const multivector<S, M>& b) noexcept {
+[[nodiscard]] constexpr multivector<S, M> left_contraction(const multivector<S, M>& a, const multivector<S, M>& b) noexcept {
   return multivector<S, M>::product(a, b, [](unsigned i, unsigned j) { return (i & j) == i; });
 }
 /// Right contraction A⌊B = Σ ⟨A_r B_s⟩_{r−s} (zero when s > r): blade pairs b ⊆ a.
 template <class S, class M>
-constexpr multivector<S, M> right_contraction(const multivector<S, M>& a, const multivector<S, M>& b) noexcept {
+[[nodiscard]] constexpr multivector<S, M> right_contraction(const multivector<S, M>& a, const multivector<S, M>& b) noexcept {
   return multivector<S, M>::product(a, b, [](unsigned i, unsigned j) { return (i & j) == j; });
 }
 /// Hestenes inner product A·B = Σ_{r,s>0} ⟨A_r B_s⟩_{|r−s|} (scalars give 0)  (Goldman Part II ch. 1)
 template <class S, class M>
-constexpr multivector<S, M> hestenes_dot(const multivector<S, M>& a, const multivector<S, M>& b) noexcept {
+[[nodiscard]] constexpr multivector<S, M> hestenes_dot(const multivector<S, M>& a, const multivector<S, M>& b) noexcept {
   return multivector<S, M>::product(a, b, [](unsigned i, unsigned j) {
     const int d = detail::popcount(i) - detail::popcount(j);
     return i != 0u && j != 0u && detail::popcount(i ^ j) == (d < 0 ? -d : d);
@@ -338,14 +338,14 @@ constexpr multivector<S, M> hestenes_dot(const multivector<S, M>& a, const multi
 }
 /// Scalar product ⟨AB⟩₀ as a multivector of grade 0.
 template <class S, class M>
-constexpr multivector<S, M> scalar_product(const multivector<S, M>& a, const multivector<S, M>& b) noexcept {
+[[nodiscard]] constexpr multivector<S, M> scalar_product(const multivector<S, M>& a, const multivector<S, M>& b) noexcept {
   return multivector<S, M>::product(a, b, [](unsigned i, unsigned j) { return i == j; });
 }
 
 // ---- sign maps ---------------------------------------------------------------------------
 namespace detail {
 template <class S, class M, class SignOf>
-constexpr multivector<S, M> signed_copy(const multivector<S, M>& a, SignOf sign_of) noexcept {
+[[nodiscard]] constexpr multivector<S, M> signed_copy(const multivector<S, M>& a, SignOf sign_of) noexcept {
   multivector<S, M> r;
   for (unsigned i = 0; i < multivector<S, M>::blade_count; ++i)
     r.coefficients[i] = sign_of(i) > 0 ? a.coefficients[i] : -a.coefficients[i];
@@ -355,17 +355,17 @@ constexpr multivector<S, M> signed_copy(const multivector<S, M>& a, SignOf sign_
 
 /// Reverse Ã: grade k gets (−1)^{k(k−1)/2}. Anti-automorphism: (AB)~ = B̃Ã  (Goldman Part II ch. 1)
 template <class S, class M>
-constexpr multivector<S, M> reverse(const multivector<S, M>& a) noexcept {
+[[nodiscard]] constexpr multivector<S, M> reverse(const multivector<S, M>& a) noexcept {
   return detail::signed_copy(a, [](unsigned i) { return detail::reverse_sign(detail::popcount(i)); });
 }
 /// Grade involution Â: grade k gets (−1)^k. Automorphism                       (Goldman Part II ch. 1)
 template <class S, class M>
-constexpr multivector<S, M> involute(const multivector<S, M>& a) noexcept {
+[[nodiscard]] constexpr multivector<S, M> involute(const multivector<S, M>& a) noexcept {
   return detail::signed_copy(a, [](unsigned i) { return (detail::popcount(i) & 1) ? -1 : 1; });
 }
 /// Clifford conjugate Ā = (Â)~: grade k gets (−1)^{k(k+1)/2}. Anti-automorphism.
 template <class S, class M>
-constexpr multivector<S, M> clifford_conjugate(const multivector<S, M>& a) noexcept {
+[[nodiscard]] constexpr multivector<S, M> clifford_conjugate(const multivector<S, M>& a) noexcept {
   return detail::signed_copy(a, [](unsigned i) {
     const int k = detail::popcount(i);
     return ((k * (k + 1) / 2) & 1) ? -1 : 1;
@@ -376,7 +376,7 @@ constexpr multivector<S, M> clifford_conjugate(const multivector<S, M>& a) noexc
 /// conjugate (Goldman Part II §2.1).
 /// Precondition: 0 ≤ bit < dimension (asserted; yields `a` unchanged otherwise).
 template <class S, class M>
-constexpr multivector<S, M> flip_basis_vector(const multivector<S, M>& a, int bit) noexcept {
+[[nodiscard]] constexpr multivector<S, M> flip_basis_vector(const multivector<S, M>& a, int bit) noexcept {
   constexpr int dimension = multivector<S, M>::dimension;
   DUALQ_ASSERT(bit >= 0 && bit < dimension, "flip_basis_vector: index out of range");
   if (bit < 0 || bit >= dimension) return a;
@@ -387,7 +387,7 @@ constexpr multivector<S, M> flip_basis_vector(const multivector<S, M>& a, int bi
 // ---- grades ------------------------------------------------------------------------------
 /// ⟨A⟩_k, the grade-k part (k outside 0..n gives 0)                           (Goldman Part II ch. 1)
 template <class S, class M>
-constexpr multivector<S, M> grade(const multivector<S, M>& a, int k) noexcept {
+[[nodiscard]] constexpr multivector<S, M> grade(const multivector<S, M>& a, int k) noexcept {
   multivector<S, M> r;
   for (unsigned i = 0; i < multivector<S, M>::blade_count; ++i)
     if (detail::popcount(i) == k) r.coefficients[i] = a.coefficients[i];
@@ -395,13 +395,13 @@ constexpr multivector<S, M> grade(const multivector<S, M>& a, int k) noexcept {
 }
 /// ⟨A⟩_K, the grade-K part                                                     (Goldman Part II ch. 1)
 template <int K, class S, class M>
-constexpr multivector<S, M> grade(const multivector<S, M>& a) noexcept {
+[[nodiscard]] constexpr multivector<S, M> grade(const multivector<S, M>& a) noexcept {
   static_assert(K >= 0 && K <= M::dimension, "grade<K>: K must lie in 0..dimension");
   return grade(a, K);
 }
 /// Σ_{k even} ⟨A⟩_k
 template <class S, class M>
-constexpr multivector<S, M> even_part(const multivector<S, M>& a) noexcept {
+[[nodiscard]] constexpr multivector<S, M> even_part(const multivector<S, M>& a) noexcept {
   multivector<S, M> r;
   for (unsigned i = 0; i < multivector<S, M>::blade_count; ++i)
     if ((detail::popcount(i) & 1) == 0) r.coefficients[i] = a.coefficients[i];
@@ -409,11 +409,11 @@ constexpr multivector<S, M> even_part(const multivector<S, M>& a) noexcept {
 }
 /// Σ_{k odd} ⟨A⟩_k
 template <class S, class M>
-constexpr multivector<S, M> odd_part(const multivector<S, M>& a) noexcept { return a - even_part(a); }
+[[nodiscard]] constexpr multivector<S, M> odd_part(const multivector<S, M>& a) noexcept { return a - even_part(a); }
 /// The grade k of A when every nonzero coefficient lies in grade k (A is a k-vector), −1
 /// when A is zero or mixes grades. The models use it to tell points, lines and planes apart.
 template <class S, class M>
-constexpr int homogeneous_grade(const multivector<S, M>& a) noexcept {
+[[nodiscard]] constexpr int homogeneous_grade(const multivector<S, M>& a) noexcept {
   int k = -1;
   for (unsigned i = 0; i < multivector<S, M>::blade_count; ++i) {
     if (a.coefficients[i] == S(0)) continue;
@@ -429,7 +429,7 @@ namespace detail {
 /// The complement of every blade b into b̄ = all xor b, with the sign σ(b, b̄) (right) or
 /// σ(b̄, b) (left) that makes e_b ∧ rc(e_b) = e_{all}, resp. lc(e_b) ∧ e_b = e_{all}.
 template <bool Right, class S, class M>
-constexpr multivector<S, M> complement(const multivector<S, M>& a) noexcept {
+[[nodiscard]] constexpr multivector<S, M> complement(const multivector<S, M>& a) noexcept {
   using mv = multivector<S, M>;
   mv r;
   for (unsigned i = 0; i < mv::blade_count; ++i) {
@@ -442,21 +442,21 @@ constexpr multivector<S, M> complement(const multivector<S, M>& a) noexcept {
 /// Right complement: the linear map with e_b ∧ rc(e_b) = e_{all} on basis blades,
 /// rc(e_b) = σ(b, b̄) e_{b̄} with b̄ = all xor b. Metric-free, exact for every Scalar.
 template <class S, class M>
-constexpr multivector<S, M> right_complement(const multivector<S, M>& a) noexcept { return detail::complement<true>(a); }
+[[nodiscard]] constexpr multivector<S, M> right_complement(const multivector<S, M>& a) noexcept { return detail::complement<true>(a); }
 /// Left complement: lc(e_b) ∧ e_b = e_{all}, lc(e_b) = σ(b̄, b) e_{b̄}. Inverse of right_complement.
 template <class S, class M>
-constexpr multivector<S, M> left_complement(const multivector<S, M>& a) noexcept { return detail::complement<false>(a); }
+[[nodiscard]] constexpr multivector<S, M> left_complement(const multivector<S, M>& a) noexcept { return detail::complement<false>(a); }
 
 /// Regressive product A ∨ B = lc(rc(A) ∧ rc(B)) (the join; see operator&).
 template <class S, class M>
-constexpr multivector<S, M> regressive(const multivector<S, M>& a, const multivector<S, M>& b) noexcept {
+[[nodiscard]] constexpr multivector<S, M> regressive(const multivector<S, M>& a, const multivector<S, M>& b) noexcept {
   return left_complement(right_complement(a) ^ right_complement(b));
 }
 /// Regressive product (join) A∨B = lc(rc(A) ∧ rc(B)) with the combinatorial complements
 /// (metric-free, exact for every Scalar). For two points of the plane model it equals
 /// D(D(P) ∧ D(Q)), the line P→Q, with kingdon's sign                           (Goldman Part II §2.4)
 template <class S, class M>
-constexpr multivector<S, M> operator&(const multivector<S, M>& a, const multivector<S, M>& b) noexcept {
+[[nodiscard]] constexpr multivector<S, M> operator&(const multivector<S, M>& a, const multivector<S, M>& b) noexcept {
   return regressive(a, b);
 }
 
@@ -469,7 +469,7 @@ constexpr multivector<S, M> operator&(const multivector<S, M>& a, const multivec
 ///  * Three basis vectors (Cl(3,0)): the Hodge star ⋆A = Ã I, I = e123, which for the
 ///    Euclidean metric is the right complement (Goldman Part II ch. 1).
 template <class S, class M>
-constexpr multivector<S, M> dual(const multivector<S, M>& a) noexcept {
+[[nodiscard]] constexpr multivector<S, M> dual(const multivector<S, M>& a) noexcept {
   static_assert(M::dimension == 4 || M::dimension == 3, "dual: defined for 3 or 4 basis vectors");
   if constexpr (M::dimension == 3) {
     return right_complement(a);
@@ -492,7 +492,7 @@ constexpr multivector<S, M> dual(const multivector<S, M>& a) noexcept {
 /// The inverse of dual: D itself for four basis vectors (an involution); the inverse Hodge
 /// star (left complement) for Cl(3,0).
 template <class S, class M>
-constexpr multivector<S, M> undual(const multivector<S, M>& a) noexcept {
+[[nodiscard]] constexpr multivector<S, M> undual(const multivector<S, M>& a) noexcept {
   if constexpr (M::dimension == 3) return left_complement(a);
   else return dual(a);
 }
@@ -501,27 +501,27 @@ constexpr multivector<S, M> undual(const multivector<S, M>& a) noexcept {
 /// r x r̃: the action of a rotor (or versor, up to the sign tables of Goldman Part II §3) on x.
 /// Composition reads right to left: sandwich(b * a, x) applies a first, then b.
 template <class S, class M>
-constexpr multivector<S, M> sandwich(const multivector<S, M>& r, const multivector<S, M>& x) noexcept {
+[[nodiscard]] constexpr multivector<S, M> sandwich(const multivector<S, M>& r, const multivector<S, M>& x) noexcept {
   return r * x * reverse(r);
 }
 
 // ---- Cl(3,0): vectors, quaternions, cross product (Goldman Part II ch. 1) -------------------------
 namespace euclidean3 {
 /// v ↦ v1e1 + v2e2 + v3e3
-template <class T> constexpr cl3<T> vector(const vec3<T>& v) noexcept {
+template <class T> [[nodiscard]] constexpr cl3<T> vector(const vec3<T>& v) noexcept {
   cl3<T> r;
   r[blade3::e1] = v.x; r[blade3::e2] = v.y; r[blade3::e3] = v.z;
   return r;
 }
 /// The grade-1 coefficients (e1, e2, e3).
-template <class T> constexpr vec3<T> to_vec3(const cl3<T>& a) noexcept { return {a[blade3::e1], a[blade3::e2], a[blade3::e3]}; }
+template <class T> [[nodiscard]] constexpr vec3<T> to_vec3(const cl3<T>& a) noexcept { return {a[blade3::e1], a[blade3::e2], a[blade3::e3]}; }
 /// Hodge star ⋆A = Ã I, I = e123; satisfies A ∧ ⋆B = ⟨A, B⟩ I               (Goldman Part II ch. 1)
-template <class T> constexpr cl3<T> hodge_star(const cl3<T>& a) noexcept { return reverse(a) * cl3<T>::pseudoscalar(); }
+template <class T> [[nodiscard]] constexpr cl3<T> hodge_star(const cl3<T>& a) noexcept { return reverse(a) * cl3<T>::pseudoscalar(); }
 /// u × v = ⋆(u ∧ v) = −I (u ∧ v)                                             (Goldman Part II ch. 1)
-template <class T> constexpr vec3<T> cross(const vec3<T>& u, const vec3<T>& v) noexcept { return to_vec3(hodge_star(vector(u) ^ vector(v))); }
+template <class T> [[nodiscard]] constexpr vec3<T> cross(const vec3<T>& u, const vec3<T>& v) noexcept { return to_vec3(hodge_star(vector(u) ^ vector(v))); }
 /// The quaternion subalgebra: m O + v ↦ m − I v, i.e. i, j, k ↦ −e23, −e31 (= e13), −e12.
 /// An algebra isomorphism onto the even subalgebra; q* ↦ reverse.           (Goldman Part II ch. 1)
-template <class T> constexpr cl3<T> from_quaternion(const quaternion<T>& q) noexcept {
+template <class T> [[nodiscard]] constexpr cl3<T> from_quaternion(const quaternion<T>& q) noexcept {
   cl3<T> r;
   r[blade3::scalar] = q.w;
   r[blade3::e23] = -q.x;
@@ -530,7 +530,7 @@ template <class T> constexpr cl3<T> from_quaternion(const quaternion<T>& q) noex
   return r;
 }
 /// The inverse of from_quaternion on the even subalgebra (odd parts are ignored).
-template <class T> constexpr quaternion<T> to_quaternion(const cl3<T>& a) noexcept {
+template <class T> [[nodiscard]] constexpr quaternion<T> to_quaternion(const cl3<T>& a) noexcept {
   return {a[blade3::scalar], -a[blade3::e23], a[blade3::e13], -a[blade3::e12]};
 }
 }  // namespace euclidean3

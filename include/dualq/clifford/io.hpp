@@ -17,7 +17,7 @@ namespace dualq::clifford {
 /// The name of the basis blade `mask`: "1" for the scalar, otherwise "e" followed by the
 /// indices ascending (first_index + bit), e.g. "e013"; indices above 9 are not expected.
 template <class Metric>
-std::string blade_name(unsigned mask) {
+[[nodiscard]] std::string blade_name(unsigned mask) {
   if (mask == 0u) return "1";
   std::string s = "e";
   for (int i = 0; i < Metric::dimension; ++i)

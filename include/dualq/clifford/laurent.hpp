@@ -85,21 +85,21 @@ class laurent {
 
   /// c ε^k. A k above Hi gives 0 (truncation). Precondition: k ≥ Lo or c = 0 (asserted;
   /// if the handler returns, the result is 0 flagged as lost_terms_below_window()).
-  static constexpr laurent monomial(T c, int k) noexcept {
+  [[nodiscard]] static constexpr laurent monomial(T c, int k) noexcept {
     laurent x;
     x.set_coefficient(k, c);
     return x;
   }
   /// The infinitesimal ε = ε¹ (0 when Hi < 1: ε is then below the precision kept).
-  static constexpr laurent epsilon() noexcept { return monomial(T(1), 1); }
+  [[nodiscard]] static constexpr laurent epsilon() noexcept { return monomial(T(1), 1); }
   /// The infinite 1/ε = ε⁻¹. Needs Lo ≤ −1 (a compile-time check).
-  static constexpr laurent inverse_epsilon() noexcept {
+  [[nodiscard]] static constexpr laurent inverse_epsilon() noexcept {
     static_assert(Lo <= -1, "laurent<T, Lo, Hi>::inverse_epsilon() needs Lo <= -1");
     return monomial(T(1), -1);
   }
 
   /// The coefficient c_k of ε^k; 0 for k outside the window.
-  constexpr T coefficient(int k) const noexcept { return (k < Lo || k > Hi) ? T(0) : c_[k - Lo]; }
+  [[nodiscard]] constexpr T coefficient(int k) const noexcept { return (k < Lo || k > Hi) ? T(0) : c_[k - Lo]; }
   /// Sets c_k. A k above Hi is ignored (truncation). Precondition: k ≥ Lo or c = 0
   /// (asserted; if the handler returns, the value is flagged lost_terms_below_window()).
   constexpr void set_coefficient(int k, T c) noexcept {
@@ -115,11 +115,11 @@ class laurent {
   /// True when a nonzero term below ε^Lo was produced (by a product, a conversion or
   /// set_coefficient) and could not be stored: the value is then not trustworthy, and
   /// try_standard_part() returns empty. Sticky: sums and products propagate it.
-  constexpr bool lost_terms_below_window() const noexcept { return lost_; }
+  [[nodiscard]] constexpr bool lost_terms_below_window() const noexcept { return lost_; }
 
   /// True when no negative power of ε has a coefficient of magnitude > tolerance and no
   /// term was lost below the window: then x = c_0 + (infinitesimal).
-  constexpr bool is_finite(T tolerance = T(0)) const noexcept {
+  [[nodiscard]] constexpr bool is_finite(T tolerance = T(0)) const noexcept {
     if (lost_) return false;
     for (int k = Lo; k < 0; ++k) {
       const T c = c_[k - Lo];
@@ -128,7 +128,7 @@ class laurent {
     return true;
   }
   /// True when all coefficients are exactly zero (and nothing was lost).
-  constexpr bool is_zero() const noexcept {
+  [[nodiscard]] constexpr bool is_zero() const noexcept {
     if (lost_) return false;
     for (int i = 0; i < size; ++i)
       if (c_[i] != T(0)) return false;
@@ -138,31 +138,31 @@ class laurent {
   /// The standard part st(x) = c_0 of a finite x: ε → 0, positive powers (infinitesimals)
   /// are dropped. Or empty when a negative power survives with |c_k| > tolerance (an
   /// infinite quantity, Goldman Part II ch. 3 "ε-bookkeeping") or a term was lost below the window.
-  constexpr std::optional<T> try_standard_part(T tolerance = T(0)) const noexcept {
+  [[nodiscard]] constexpr std::optional<T> try_standard_part(T tolerance = T(0)) const noexcept {
     if (!is_finite(tolerance)) return std::nullopt;
     return c_[-Lo];
   }
   /// The standard part c_0 (see try_standard_part). Precondition: x is finite — no
   /// negative power survives (asserted; if the handler returns, yields c_0 anyway).
-  constexpr T standard_part() const noexcept {
+  [[nodiscard]] constexpr T standard_part() const noexcept {
     DUALQ_ASSERT(is_finite(), "laurent::standard_part: an infinite part (negative power of epsilon) survives");
     return c_[-Lo];
   }
   /// The infinite part Σ_{k<0} c_k ε^k.
-  constexpr laurent infinite_part() const noexcept {
+  [[nodiscard]] constexpr laurent infinite_part() const noexcept {
     laurent x;
     for (int k = Lo; k < 0; ++k) x.c_[k - Lo] = c_[k - Lo];
     x.lost_ = lost_;
     return x;
   }
   /// The infinitesimal part Σ_{k>0} c_k ε^k.
-  constexpr laurent infinitesimal_part() const noexcept {
+  [[nodiscard]] constexpr laurent infinitesimal_part() const noexcept {
     laurent x;
     for (int k = 1; k <= Hi; ++k) x.c_[k - Lo] = c_[k - Lo];
     return x;
   }
   /// The lowest exponent k with c_k ≠ 0 (the order of x); Hi + 1 for x = 0.
-  constexpr int order() const noexcept {
+  [[nodiscard]] constexpr int order() const noexcept {
     for (int k = Lo; k <= Hi; ++k)
       if (c_[k - Lo] != T(0)) return k;
     return Hi + 1;
@@ -190,22 +190,22 @@ class laurent {
   }
   constexpr laurent& operator*=(const laurent& b) noexcept { return *this = *this * b; }
 
-  friend constexpr laurent operator+(laurent a, const laurent& b) noexcept { return a += b; }
-  friend constexpr laurent operator-(laurent a, const laurent& b) noexcept { return a -= b; }
-  friend constexpr laurent operator-(laurent a) noexcept {
+  [[nodiscard]] friend constexpr laurent operator+(laurent a, const laurent& b) noexcept { return a += b; }
+  [[nodiscard]] friend constexpr laurent operator-(laurent a, const laurent& b) noexcept { return a -= b; }
+  [[nodiscard]] friend constexpr laurent operator-(laurent a) noexcept {
     for (int i = 0; i < size; ++i) a.c_[i] = -a.c_[i];
     return a;
   }
-  friend constexpr laurent operator*(T s, laurent a) noexcept { return a *= s; }
-  friend constexpr laurent operator*(laurent a, T s) noexcept { return a *= s; }
+  [[nodiscard]] friend constexpr laurent operator*(T s, laurent a) noexcept { return a *= s; }
+  [[nodiscard]] friend constexpr laurent operator*(laurent a, T s) noexcept { return a *= s; }
   /// Division by a real. Precondition: s ≠ 0.
-  friend constexpr laurent operator/(laurent a, T s) noexcept { return a /= s; }
+  [[nodiscard]] friend constexpr laurent operator/(laurent a, T s) noexcept { return a /= s; }
 
   /// The truncated product Σ_{k ≤ Hi} (Σ_{i+j=k} a_i b_j) ε^k.
   /// Precondition: every sum Σ_{i+j=k} a_i b_j with k < Lo is zero — no infinite term of
   /// higher order than the window (asserted; if the handler returns, those terms are
   /// dropped and the result is flagged lost_terms_below_window()). Checked twin: try_multiply.
-  friend constexpr laurent operator*(const laurent& a, const laurent& b) noexcept {
+  [[nodiscard]] friend constexpr laurent operator*(const laurent& a, const laurent& b) noexcept {
     bool lost = false;
     laurent r = multiply(a, b, lost);
     DUALQ_ASSERT(!lost || a.lost_ || b.lost_,
@@ -214,20 +214,20 @@ class laurent {
   }
 
   /// Exact equality of all coefficients and of the lost flag.
-  friend constexpr bool operator==(const laurent& a, const laurent& b) noexcept {
+  [[nodiscard]] friend constexpr bool operator==(const laurent& a, const laurent& b) noexcept {
     if (a.lost_ != b.lost_) return false;
     for (int i = 0; i < size; ++i)
       if (a.c_[i] != b.c_[i]) return false;
     return true;
   }
-  friend constexpr bool operator!=(const laurent& a, const laurent& b) noexcept { return !(a == b); }
+  [[nodiscard]] friend constexpr bool operator!=(const laurent& a, const laurent& b) noexcept { return !(a == b); }
 
   /// a·b·ε^shift, with the whole product formed before it is shifted and truncated: so a term
   /// that a plain product would truncate above ε^Hi is kept when the shift brings it back into
   /// the window. The point model contracts e0² = 1/ε this way (shift −1), which makes rotors
   /// work in the narrow window [0, 1] (Goldman Part II §3, ε-bookkeeping). Precondition: as for `*`,
   /// no nonzero term below ε^Lo (asserted; if the handler returns, it is dropped and flagged).
-  friend constexpr laurent multiply_shifted(const laurent& a, const laurent& b, int shift) noexcept {
+  [[nodiscard]] friend constexpr laurent multiply_shifted(const laurent& a, const laurent& b, int shift) noexcept {
     bool lost = false;
     laurent r = multiply(a, b, lost, shift);
     DUALQ_ASSERT(!lost || a.lost_ || b.lost_,
@@ -237,7 +237,7 @@ class laurent {
 
   /// The checked product: a·b, or empty when a nonzero term falls below ε^Lo (or an
   /// operand already lost terms).
-  friend constexpr std::optional<laurent> try_multiply(const laurent& a, const laurent& b) noexcept {
+  [[nodiscard]] friend constexpr std::optional<laurent> try_multiply(const laurent& a, const laurent& b) noexcept {
     bool lost = false;
     laurent r = multiply(a, b, lost);
     if (r.lost_) return std::nullopt;
@@ -247,7 +247,7 @@ class laurent {
  private:
   // All 2·size − 1 exponents 2Lo … 2Hi are accumulated before the below-window sums are
   // tested, so that terms which cancel exactly are not reported.
-  static constexpr laurent multiply(const laurent& a, const laurent& b, bool& lost, int shift = 0) noexcept {
+  [[nodiscard]] static constexpr laurent multiply(const laurent& a, const laurent& b, bool& lost, int shift = 0) noexcept {
     T sum[2 * size - 1] = {};
     for (int i = 0; i < size; ++i)
       for (int j = 0; j < size; ++j) sum[i + j] += a.c_[i] * b.c_[j];
@@ -270,23 +270,23 @@ class laurent {
 
 /// The standard part st(x) = c_0 (ε → 0). Precondition: x is finite (asserted).
 template <class T, int Lo, int Hi>
-constexpr T standard_part(const laurent<T, Lo, Hi>& x) noexcept { return x.standard_part(); }
+[[nodiscard]] constexpr T standard_part(const laurent<T, Lo, Hi>& x) noexcept { return x.standard_part(); }
 /// The standard part, or empty when an infinite part survives (|c_k| > tolerance, k < 0).
 template <class T, int Lo, int Hi>
-constexpr std::optional<T> try_standard_part(const laurent<T, Lo, Hi>& x, T tolerance = T(0)) noexcept {
+[[nodiscard]] constexpr std::optional<T> try_standard_part(const laurent<T, Lo, Hi>& x, T tolerance = T(0)) noexcept {
   return x.try_standard_part(tolerance);
 }
 
 /// x in the window [Lo2, Hi2]: terms above Hi2 truncated. Precondition: no nonzero term
 /// below Lo2 (asserted; see the converting constructor).
 template <int Lo2, int Hi2, class T, int Lo, int Hi>
-constexpr laurent<T, Lo2, Hi2> window_cast(const laurent<T, Lo, Hi>& x) noexcept {
+[[nodiscard]] constexpr laurent<T, Lo2, Hi2> window_cast(const laurent<T, Lo, Hi>& x) noexcept {
   return laurent<T, Lo2, Hi2>(x);
 }
 /// x in the window [Lo2, Hi2] (terms above Hi2 truncated), or empty when a nonzero term
 /// lies below Lo2 or x already lost terms.
 template <int Lo2, int Hi2, class T, int Lo, int Hi>
-constexpr std::optional<laurent<T, Lo2, Hi2>> try_window_cast(const laurent<T, Lo, Hi>& x) noexcept {
+[[nodiscard]] constexpr std::optional<laurent<T, Lo2, Hi2>> try_window_cast(const laurent<T, Lo, Hi>& x) noexcept {
   if (x.lost_terms_below_window()) return std::nullopt;
   for (int k = Lo; k < Lo2 && k <= Hi; ++k)
     if (x.coefficient(k) != T(0)) return std::nullopt;
@@ -302,7 +302,7 @@ constexpr std::optional<laurent<T, Lo2, Hi2>> try_window_cast(const laurent<T, L
 /// also when a coefficient of the inverse is not representable (1/a_0 for a_0 = denorm_min).
 /// Example: 1/(1 + d²ε) = 1 − d²ε + d⁴ε² − … (the reflection versor, Goldman Part II ch. 3 §3).
 template <class T, int Lo, int Hi>
-constexpr std::optional<laurent<T, Lo, Hi>> try_inverse(const laurent<T, Lo, Hi>& x) noexcept {
+[[nodiscard]] constexpr std::optional<laurent<T, Lo, Hi>> try_inverse(const laurent<T, Lo, Hi>& x) noexcept {
   if (x.lost_terms_below_window()) return std::nullopt;
   const int v = x.order();
   if (v > 0) return std::nullopt;  // zero (order Hi + 1 > 0) or infinitesimal
@@ -322,7 +322,7 @@ constexpr std::optional<laurent<T, Lo, Hi>> try_inverse(const laurent<T, Lo, Hi>
 /// The truncated inverse 1/x (see try_inverse). Precondition: x ≠ 0 and x is not
 /// infinitesimal (asserted; if the handler returns, yields 0).
 template <class T, int Lo, int Hi>
-constexpr laurent<T, Lo, Hi> inverse(const laurent<T, Lo, Hi>& x) noexcept {
+[[nodiscard]] constexpr laurent<T, Lo, Hi> inverse(const laurent<T, Lo, Hi>& x) noexcept {
   const auto r = try_inverse(x);
   DUALQ_ASSERT(r.has_value(), "inverse(laurent): zero or infinitesimal value has no determined inverse");
   return r ? *r : laurent<T, Lo, Hi>{};

@@ -48,7 +48,7 @@ namespace blade = clifford::blade4;
 ///   O ↦ 1, i, j, k ↦ −e23, −e31, −e12, ε ↦ −e0123, εi, εj, εk ↦ −e01, −e02, −e03.
 /// φ(p̂q̂) = φ(p̂)φ(q̂); q̂* ↦ reverse, q̂̄ ↦ (e0 ↦ −e0), q̂† ↦ both.
 template <class T>
-constexpr multivector<T> from_dual_quaternion(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] constexpr multivector<T> from_dual_quaternion(const dual_quaternion<T>& q) noexcept {
   multivector<T> r;
   r[blade::scalar] = q.real.w;
   r[blade::e23] = -q.real.x;
@@ -63,7 +63,7 @@ constexpr multivector<T> from_dual_quaternion(const dual_quaternion<T>& q) noexc
 
 /// φ⁻¹ on the even part of X (odd coefficients are ignored)               (Goldman Part II §2.1)
 template <class T>
-constexpr dual_quaternion<T> to_dual_quaternion(const multivector<T>& x) noexcept {
+[[nodiscard]] constexpr dual_quaternion<T> to_dual_quaternion(const multivector<T>& x) noexcept {
   return {{x[blade::scalar], -x[blade::e23], x[blade::e13], -x[blade::e12]},
           {-x[blade::e0123], -x[blade::e01], -x[blade::e02], -x[blade::e03]}};
 }
@@ -71,32 +71,32 @@ constexpr dual_quaternion<T> to_dual_quaternion(const multivector<T>& x) noexcep
 /// ψ(X) = φ(X) e123: dual-quaternion points, vectors and planes → odd elements. Equivariant:
 /// φ(q̂) ψ(X) φ(q̂)~ = ψ(q̂ X q̂†)                                            (Goldman Part II §2.2)
 template <class T>
-constexpr multivector<T> odd_from_dual_quaternion(const dual_quaternion<T>& x) noexcept {
+[[nodiscard]] constexpr multivector<T> odd_from_dual_quaternion(const dual_quaternion<T>& x) noexcept {
   return from_dual_quaternion(x) * multivector<T>::blade(blade::e123);
 }
 
 /// ψ⁻¹(X) = φ⁻¹(X e123⁻¹), e123⁻¹ = −e123 (even coefficients of X are ignored) (Goldman Part II §2.2)
 template <class T>
-constexpr dual_quaternion<T> odd_to_dual_quaternion(const multivector<T>& x) noexcept {
+[[nodiscard]] constexpr dual_quaternion<T> odd_to_dual_quaternion(const multivector<T>& x) noexcept {
   return to_dual_quaternion(clifford::odd_part(x) * multivector<T>::blade(blade::e123, T(-1)));
 }
 
 /// λ(L) = −φ(L): dual-quaternion lines v + εm → bivectors. Equivariant:
 /// φ(q̂) λ(L) φ(q̂)~ = λ(q̂ L q̂*)                                             (Goldman Part II §2.3)
 template <class T>
-constexpr multivector<T> line_from_dual_quaternion(const dual_quaternion<T>& l) noexcept {
+[[nodiscard]] constexpr multivector<T> line_from_dual_quaternion(const dual_quaternion<T>& l) noexcept {
   return -from_dual_quaternion(l);
 }
 
 /// λ⁻¹(B) = φ⁻¹(−B)                                                          (Goldman Part II §2.3)
 template <class T>
-constexpr dual_quaternion<T> line_to_dual_quaternion(const multivector<T>& b) noexcept {
+[[nodiscard]] constexpr dual_quaternion<T> line_to_dual_quaternion(const multivector<T>& b) noexcept {
   return to_dual_quaternion(-b);
 }
 
 /// The automorphism e0 ↦ −e0, the image of the dual conjugate q̂̄         (Goldman Part II §2.1)
 template <class T>
-constexpr multivector<T> flip_e0(const multivector<T>& x) noexcept { return clifford::flip_basis_vector(x, 0); }
+[[nodiscard]] constexpr multivector<T> flip_e0(const multivector<T>& x) noexcept { return clifford::flip_basis_vector(x, 0); }
 
 // =========================================================================================
 // Elements (Goldman Part II §2.2–2.3)
@@ -104,7 +104,7 @@ constexpr multivector<T> flip_e0(const multivector<T>& x) noexcept { return clif
 
 /// The plane N·x + d = 0 as the vector N1e1 + N2e2 + N3e3 + d e0          (Goldman Part II §2.2)
 template <class T>
-constexpr multivector<T> plane(const vec3<T>& normal, T offset) noexcept {
+[[nodiscard]] constexpr multivector<T> plane(const vec3<T>& normal, T offset) noexcept {
   multivector<T> r;
   r[blade::e0] = offset;
   r[blade::e1] = normal.x;
@@ -115,7 +115,7 @@ constexpr multivector<T> plane(const vec3<T>& normal, T offset) noexcept {
 
 /// The point p (mass 1): e123 − p1e023 + p2e013 − p3e012                  (Goldman Part II §2.2)
 template <class T>
-constexpr multivector<T> point(const vec3<T>& position) noexcept {
+[[nodiscard]] constexpr multivector<T> point(const vec3<T>& position) noexcept {
   multivector<T> r;
   r[blade::e123] = T(1);
   r[blade::e023] = -position.x;
@@ -127,7 +127,7 @@ constexpr multivector<T> point(const vec3<T>& position) noexcept {
 /// The vector (direction, point at infinity) v: −v1e023 + v2e013 − v3e012, no e123 part
 /// (Goldman Part II §2.2)
 template <class T>
-constexpr multivector<T> vector(const vec3<T>& v) noexcept {
+[[nodiscard]] constexpr multivector<T> vector(const vec3<T>& v) noexcept {
   multivector<T> r = point(v);
   r[blade::e123] = T(0);
   return r;
@@ -136,7 +136,7 @@ constexpr multivector<T> vector(const vec3<T>& v) noexcept {
 /// The line with direction v and moment m (Plücker, m = p × v):
 /// v1e23 + v2e31 + v3e12 + m1e01 + m2e02 + m3e03                           (Goldman Part II §2.3)
 template <class T>
-constexpr multivector<T> line(const vec3<T>& direction, const vec3<T>& moment) noexcept {
+[[nodiscard]] constexpr multivector<T> line(const vec3<T>& direction, const vec3<T>& moment) noexcept {
   multivector<T> r;
   r[blade::e23] = direction.x;
   r[blade::e13] = -direction.y;  // v2 e31 = −v2 e13
@@ -149,40 +149,40 @@ constexpr multivector<T> line(const vec3<T>& direction, const vec3<T>& moment) n
 
 /// The mass-point (p; m) as m e123 − p1e023 + p2e013 − p3e012 (p the weighted position).
 template <class T>
-constexpr multivector<T> embed(const dualq::point<T>& x) noexcept {
+[[nodiscard]] constexpr multivector<T> embed(const dualq::point<T>& x) noexcept {
   multivector<T> r = vector(x.weighted_position);
   r[blade::e123] = x.mass;
   return r;
 }
 /// The vector v (a point at infinity).
-template <class T> constexpr multivector<T> embed(const vec3<T>& v) noexcept { return vector(v); }
+template <class T> [[nodiscard]] constexpr multivector<T> embed(const vec3<T>& v) noexcept { return vector(v); }
 /// The plane (N; d).
-template <class T> constexpr multivector<T> embed(const dualq::plane<T>& a) noexcept { return plane(a.normal, a.offset); }
+template <class T> [[nodiscard]] constexpr multivector<T> embed(const dualq::plane<T>& a) noexcept { return plane(a.normal, a.offset); }
 /// The line (v, m).
-template <class T> constexpr multivector<T> embed(const dualq::line<T>& l) noexcept { return line(l.direction, l.moment); }
+template <class T> [[nodiscard]] constexpr multivector<T> embed(const dualq::line<T>& l) noexcept { return line(l.direction, l.moment); }
 
 /// The builders for dualq's element types (the same names as point_model): the mass-point
 /// (p; m), the plane (N; d), the line (v, m) — equal to embed(x).
-template <class T> constexpr multivector<T> point(const dualq::point<T>& x) noexcept { return plane_model::embed(x); }
-template <class T> constexpr multivector<T> plane(const dualq::plane<T>& a) noexcept { return plane_model::embed(a); }
-template <class T> constexpr multivector<T> line(const dualq::line<T>& l) noexcept { return plane_model::embed(l); }
+template <class T> [[nodiscard]] constexpr multivector<T> point(const dualq::point<T>& x) noexcept { return plane_model::embed(x); }
+template <class T> [[nodiscard]] constexpr multivector<T> plane(const dualq::plane<T>& a) noexcept { return plane_model::embed(a); }
+template <class T> [[nodiscard]] constexpr multivector<T> line(const dualq::line<T>& l) noexcept { return plane_model::embed(l); }
 
 /// The grade-3 part read as a mass-point (p; m): m = X_e123, p = (−X_e023, X_e013, −X_e012).
 template <class T>
-constexpr dualq::point<T> extract_point(const multivector<T>& x) noexcept {
+[[nodiscard]] constexpr dualq::point<T> extract_point(const multivector<T>& x) noexcept {
   return {{-x[blade::e023], x[blade::e013], -x[blade::e012]}, x[blade::e123]};
 }
 /// The grade-3 weighted position (−X_e023, X_e013, −X_e012) (the vector of a direction).
 template <class T>
-constexpr vec3<T> extract_vector(const multivector<T>& x) noexcept { return extract_point(x).weighted_position; }
+[[nodiscard]] constexpr vec3<T> extract_vector(const multivector<T>& x) noexcept { return extract_point(x).weighted_position; }
 /// The grade-1 part read as the plane (N; d) = ((X_e1, X_e2, X_e3); X_e0).
 template <class T>
-constexpr dualq::plane<T> extract_plane(const multivector<T>& x) noexcept {
+[[nodiscard]] constexpr dualq::plane<T> extract_plane(const multivector<T>& x) noexcept {
   return {{x[blade::e1], x[blade::e2], x[blade::e3]}, x[blade::e0]};
 }
 /// The grade-2 part read as the line (v, m) = ((X_e23, X_e31, X_e12), (X_e01, X_e02, X_e03)).
 template <class T>
-constexpr dualq::line<T> extract_line(const multivector<T>& x) noexcept {
+[[nodiscard]] constexpr dualq::line<T> extract_line(const multivector<T>& x) noexcept {
   return {{x[blade::e23], -x[blade::e13], x[blade::e12]}, {x[blade::e01], x[blade::e02], x[blade::e03]}};
 }
 
@@ -193,11 +193,11 @@ constexpr dualq::line<T> extract_line(const multivector<T>& x) noexcept {
 /// The Goldman duality D of Goldman Part II §2.4 (e0↔e123, e1↔e032, e2↔e013, e3↔e021, e01↔e23,
 /// e02↔e31, e03↔e12, 1↔−e0123): points ↔ planes, (v, m) ↔ (m, v) on lines. An involution; the
 /// image of dualq::dual_of (D(q0 + εq1) = q1 + εq0, Goldman §1.3.4) on the elements.
-template <class T> constexpr multivector<T> dual_of(const multivector<T>& x) noexcept { return clifford::dual(x); }
+template <class T> [[nodiscard]] constexpr multivector<T> dual_of(const multivector<T>& x) noexcept { return clifford::dual(x); }
 
 /// The intersection (meet) a ∧ b: two planes give their line, a line and a plane give their
 /// point, three planes a ∧ b ∧ c their point                             (Goldman Part II §2.2–2.3)
-template <class T> constexpr multivector<T> intersect(const multivector<T>& a, const multivector<T>& b) noexcept { return a ^ b; }
+template <class T> [[nodiscard]] constexpr multivector<T> intersect(const multivector<T>& a, const multivector<T>& b) noexcept { return a ^ b; }
 
 /// The join P ∨ Q, the regressive product P & Q: two points give the line P → Q (v = q − p,
 /// m = p × q for unit masses), a point and a line (either order) the plane through them
@@ -206,11 +206,11 @@ template <class T> constexpr multivector<T> intersect(const multivector<T>& a, c
 /// P ∨ Q = D(D(P) ∧ D(Q)) for two points, while D(D(P) ∧ D(L)) = −(P ∨ L): the duality
 /// formula of Goldman Part II §2.4 gives a point and a line the opposite orientation.
 template <class T>
-constexpr multivector<T> join(const multivector<T>& p, const multivector<T>& q) noexcept { return p & q; }
+[[nodiscard]] constexpr multivector<T> join(const multivector<T>& p, const multivector<T>& q) noexcept { return p & q; }
 
 /// a ∧ P = (N·p + d m) e0123 for a plane a and a point P: the e0123 coefficient (Goldman Part II §2.2)
 template <class T>
-constexpr T incidence(const multivector<T>& a, const multivector<T>& p) noexcept { return (a ^ p)[blade::e0123]; }
+[[nodiscard]] constexpr T incidence(const multivector<T>& a, const multivector<T>& p) noexcept { return (a ^ p)[blade::e0123]; }
 
 /// Whether X lies on Y, the relation chosen by the grades: the point X (grade 3) on the plane
 /// Y (grade 1) or on the line Y (grade 2), or the line X in the plane Y. The test of
@@ -218,7 +218,7 @@ constexpr T incidence(const multivector<T>& a, const multivector<T>& p) noexcept
 /// book forms here are a ∧ P = 0, D(P) ∧ D(L) = 0 and L ∧ a = 0 (Goldman Part II §2.2–2.3,
 /// Goldman §1.3.2–1.3.3). False for any other pair of grades (a zero or mixed X or Y).
 template <class T>
-bool on(const multivector<T>& x, const multivector<T>& y, T tol = default_tolerance<T>) noexcept {
+[[nodiscard]] bool on(const multivector<T>& x, const multivector<T>& y, T tol = default_tolerance<T>) noexcept {
   const int gx = clifford::homogeneous_grade(x), gy = clifford::homogeneous_grade(y);
   if (gx == 3 && gy == 1) return dualq::on(extract_point(x), extract_plane(y), tol);
   if (gx == 3 && gy == 2) return dualq::on(extract_point(x), extract_line(y), tol);
@@ -228,17 +228,17 @@ bool on(const multivector<T>& x, const multivector<T>& y, T tol = default_tolera
 
 /// L1 ∧ L2 = (v1·m2 + v2·m1) e0123 (the reciprocal product): the e0123 coefficient (Goldman Part II §2.3)
 template <class T>
-constexpr T reciprocal_product(const multivector<T>& l1, const multivector<T>& l2) noexcept { return (l1 ^ l2)[blade::e0123]; }
+[[nodiscard]] constexpr T reciprocal_product(const multivector<T>& l1, const multivector<T>& l2) noexcept { return (l1 ^ l2)[blade::e0123]; }
 
 /// Whether two lines are coplanar: |L1 ∧ L2| ≤ tol                            (Goldman Part II §2.3)
 template <class T>
-bool lines_coplanar(const multivector<T>& l1, const multivector<T>& l2, T tol = default_tolerance<T>) noexcept {
+[[nodiscard]] bool lines_coplanar(const multivector<T>& l1, const multivector<T>& l2, T tol = default_tolerance<T>) noexcept {
   return std::fabs(reciprocal_product(l1, l2)) <= tol;
 }
 
 /// Whether a bivector B is a line: B ∧ B = 2(v·m) e0123 = 0 (|coefficient| ≤ tol)  (Goldman Part II §2.3)
 template <class T>
-bool is_line(const multivector<T>& b, T tol = default_tolerance<T>) noexcept {
+[[nodiscard]] bool is_line(const multivector<T>& b, T tol = default_tolerance<T>) noexcept {
   return std::fabs((b ^ b)[blade::e0123]) <= tol;
 }
 
@@ -248,7 +248,7 @@ bool is_line(const multivector<T>& b, T tol = default_tolerance<T>) noexcept {
 /// (Goldman Part II §2.3, Goldman §1.3.1–1.3.3). Empty when a mass is 0, the line has v = 0, the
 /// plane N = 0, the distance is not representable, or the grades are no such pair.
 template <class T>
-std::optional<T> try_distance(const multivector<T>& x, const multivector<T>& y) noexcept {
+[[nodiscard]] std::optional<T> try_distance(const multivector<T>& x, const multivector<T>& y) noexcept {
   const int gx = clifford::homogeneous_grade(x), gy = clifford::homogeneous_grade(y);
   if (gx != 3 && gy == 3) return try_distance(y, x);
   if (gx != 3) return std::nullopt;
@@ -260,7 +260,7 @@ std::optional<T> try_distance(const multivector<T>& x, const multivector<T>& y) 
 /// The distance between X and Y (see try_distance). Precondition: as there (asserted; yields
 /// 0 if the handler returns).
 template <class T>
-T distance(const multivector<T>& x, const multivector<T>& y) noexcept {
+[[nodiscard]] T distance(const multivector<T>& x, const multivector<T>& y) noexcept {
   const std::optional<T> r = try_distance(x, y);
   DUALQ_ASSERT(r.has_value(), "plane_model::distance: a mass, line direction or plane normal is 0, or no point among the two");
   return r ? *r : T(0);
@@ -268,7 +268,7 @@ T distance(const multivector<T>& x, const multivector<T>& y) noexcept {
 
 /// a · b = N1 · N2 for planes: the cosine of the dihedral angle for unit normals (Goldman Part II §2.3)
 template <class T>
-constexpr T plane_dot(const multivector<T>& a, const multivector<T>& b) noexcept { return (a | b)[blade::scalar]; }
+[[nodiscard]] constexpr T plane_dot(const multivector<T>& a, const multivector<T>& b) noexcept { return (a | b)[blade::scalar]; }
 
 // =========================================================================================
 // Rotors, motors, reflectors (Goldman Part II §3)
@@ -280,7 +280,7 @@ constexpr T plane_dot(const multivector<T>& a, const multivector<T>& b) noexcept
 /// The translator by t: φ(O + εt/2) = 1 − ½(t1e01 + t2e02 + t3e03) = 1 − e0 t/2. Moves
 /// points by +t                                                               (Goldman Part II §3)
 template <class T>
-constexpr multivector<T> translator(const vec3<T>& t) noexcept {
+[[nodiscard]] constexpr multivector<T> translator(const vec3<T>& t) noexcept {
   return from_dual_quaternion(dual_quaternion<T>::translation(t));
 }
 
@@ -289,7 +289,7 @@ constexpr multivector<T> translator(const vec3<T>& t) noexcept {
 /// = φ(dual_quaternion::rotation(angle, axis)). Precondition: axis ≠ 0 (asserted by
 /// quaternion::rotation; the identity if the handler returns).
 template <class T>
-multivector<T> rotor(T angle, const vec3<T>& axis) noexcept {
+[[nodiscard]] multivector<T> rotor(T angle, const vec3<T>& axis) noexcept {
   return from_dual_quaternion(dual_quaternion<T>::rotation(angle, axis));
 }
 
@@ -299,7 +299,7 @@ multivector<T> rotor(T angle, const vec3<T>& axis) noexcept {
 /// (It is the image of dual_quaternion::rotation(angle, axis), which divides the line by |v|
 /// before scaling, so a subnormal direction cannot overflow sin(θ/2)/|v|.)
 template <class T>
-multivector<T> rotor(T angle, const dualq::line<T>& axis) noexcept {
+[[nodiscard]] multivector<T> rotor(T angle, const dualq::line<T>& axis) noexcept {
   return from_dual_quaternion(dual_quaternion<T>::rotation(angle, axis));
 }
 
@@ -307,7 +307,7 @@ multivector<T> rotor(T angle, const dualq::line<T>& axis) noexcept {
 /// `distance` along its unit direction: φ(cos(θ̂/2) + sin(θ̂/2) L̂), θ̂ = θ + εd  (Goldman Part II §3, 1.4.3)
 /// Precondition: axis.direction ≠ 0 (asserted; the identity if the handler returns).
 template <class T>
-multivector<T> motor(T angle, T distance, const dualq::line<T>& axis) noexcept {
+[[nodiscard]] multivector<T> motor(T angle, T distance, const dualq::line<T>& axis) noexcept {
   return from_dual_quaternion(dual_quaternion<T>::screw(angle, distance, axis));
 }
 
@@ -318,7 +318,7 @@ multivector<T> motor(T angle, T distance, const dualq::line<T>& axis) noexcept {
 /// φ(q̂) ψ(X) φ(q̂)~ = ψ(q̂ X q̂†) and φ(q̂) λ(L) φ(q̂)~ = λ(q̂ L q̂*) (Goldman Part II §2.2–2.3).
 /// Precondition: R unit when X has a line part (asserted by transform of lines).
 template <class T>
-multivector<T> transform(const multivector<T>& motor_r, const multivector<T>& x) noexcept {
+[[nodiscard]] multivector<T> transform(const multivector<T>& motor_r, const multivector<T>& x) noexcept {
   const dual_quaternion<T> q = to_dual_quaternion(motor_r);
   multivector<T> r = plane_model::embed(dualq::transform(q, extract_plane(x))) + plane_model::embed(dualq::transform(q, extract_point(x)));
   if (!(clifford::grade(x, 2) == multivector<T>::zero())) r = r + plane_model::embed(dualq::transform(q, extract_line(x)));
@@ -330,21 +330,21 @@ multivector<T> transform(const multivector<T>& motor_r, const multivector<T>& x)
 /// The reflector of the plane a: a/|N| (a unit plane). Empty when N = 0 (the plane at
 /// infinity is no mirror)                                                      (Goldman Part II §3)
 template <class T>
-std::optional<multivector<T>> try_reflector(const multivector<T>& a) noexcept {
+[[nodiscard]] std::optional<multivector<T>> try_reflector(const multivector<T>& a) noexcept {
   const std::optional<dualq::plane<T>> unit = dualq::try_normalize(extract_plane(a));
   if (!unit) return std::nullopt;
   return plane_model::embed(*unit);
 }
 /// The reflector a/|N| of the plane a. Precondition: N ≠ 0 (asserted; returns a unchanged).
 template <class T>
-multivector<T> reflector(const multivector<T>& a) noexcept {
+[[nodiscard]] multivector<T> reflector(const multivector<T>& a) noexcept {
   const std::optional<multivector<T>> r = try_reflector(a);
   DUALQ_ASSERT(r.has_value(), "plane_model::reflector: plane with zero normal");
   return r ? *r : a;
 }
 /// The reflector of the plane (N; d).
 template <class T>
-multivector<T> reflector(const dualq::plane<T>& a) noexcept { return reflector(plane_model::embed(a)); }
+[[nodiscard]] multivector<T> reflector(const dualq::plane<T>& a) noexcept { return reflector(plane_model::embed(a)); }
 
 /// The mirror image of X in the plane a (normalized here), with the sign table of Goldman Part II §3
 /// that keeps the DQ orientations:
@@ -353,7 +353,7 @@ multivector<T> reflector(const dualq::plane<T>& a) noexcept { return reflector(p
 /// Composition: reflect in a, then in b is the rotor b a (acting by sandwich).
 /// Precondition: N ≠ 0 (asserted; X unchanged if the handler returns).
 template <class T>
-multivector<T> reflect(const multivector<T>& a, const multivector<T>& x) noexcept {
+[[nodiscard]] multivector<T> reflect(const multivector<T>& a, const multivector<T>& x) noexcept {
   const std::optional<multivector<T>> r = try_reflector(a);
   DUALQ_ASSERT(r.has_value(), "plane_model::reflect: plane with zero normal");
   if (!r) return x;
@@ -369,7 +369,7 @@ multivector<T> reflect(const multivector<T>& a, const multivector<T>& x) noexcep
 /// Orthogonal projection of the point P onto the plane a (normalized here): (P + aPa)/2.
 /// Keeps the mass. Precondition: N ≠ 0 (asserted; P unchanged)               (Goldman Part II §3)
 template <class T>
-multivector<T> orthogonal_projection(const multivector<T>& a, const multivector<T>& p) noexcept {
+[[nodiscard]] multivector<T> orthogonal_projection(const multivector<T>& a, const multivector<T>& p) noexcept {
   const std::optional<multivector<T>> r = try_reflector(a);
   DUALQ_ASSERT(r.has_value(), "plane_model::orthogonal_projection: plane with zero normal");
   if (!r) return p;
@@ -384,7 +384,7 @@ namespace detail {
 /// Pseudo(X) for the checked map of dualq::perspective<T> (its unit normal N, height h and foot
 /// F), or empty when the image is not representable.
 template <class T>
-std::optional<multivector<T>> pseudo_image(const dualq::perspective<T>& map, const multivector<T>& x) noexcept {
+[[nodiscard]] std::optional<multivector<T>> pseudo_image(const dualq::perspective<T>& map, const multivector<T>& x) noexcept {
   const multivector<T> to_foot = translator(map.foot()), shear = translator((T(1) / map.height()) * map.screen().normal);
   const multivector<T> y = clifford::reverse(to_foot) * x * to_foot;  // translate by −F
   const multivector<T> z = clifford::dual(clifford::sandwich(shear, clifford::dual(y)));
@@ -404,7 +404,7 @@ std::optional<multivector<T>> pseudo_image(const dualq::perspective<T>& map, con
 /// exactly when perspective<T>::try_pseudo is (h = 0 to working precision: eye on S; N = 0;
 /// a non-finite input; 1/h overflows), and when the image is not representable.
 template <class T>
-std::optional<multivector<T>> try_pseudo_perspective(const vec3<T>& eye, const vec3<T>& through,
+[[nodiscard]] std::optional<multivector<T>> try_pseudo_perspective(const vec3<T>& eye, const vec3<T>& through,
                                                      const vec3<T>& normal, const multivector<T>& x) noexcept {
   const auto map = dualq::perspective<T>::try_pseudo(eye, through, normal);
   if (!map) return std::nullopt;
@@ -413,7 +413,7 @@ std::optional<multivector<T>> try_pseudo_perspective(const vec3<T>& eye, const v
 /// Pseudo-perspective (see try_pseudo_perspective). Precondition: h ≠ 0, N ≠ 0 (asserted;
 /// X unchanged if the handler returns).
 template <class T>
-multivector<T> pseudo_perspective(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal,
+[[nodiscard]] multivector<T> pseudo_perspective(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal,
                                   const multivector<T>& x) noexcept {
   const std::optional<multivector<T>> r = try_pseudo_perspective(eye, through, normal, x);
   DUALQ_ASSERT(r.has_value(), "plane_model::pseudo_perspective: eye on the plane or zero normal");
@@ -426,7 +426,7 @@ multivector<T> pseudo_perspective(const vec3<T>& eye, const vec3<T>& through, co
 /// direction, not divided), and P = E gives 0. Empty exactly when
 /// dualq::perspective<T>::try_projection is (the same rule as try_pseudo_perspective).
 template <class T>
-std::optional<multivector<T>> try_perspective(const vec3<T>& eye, const vec3<T>& through,
+[[nodiscard]] std::optional<multivector<T>> try_perspective(const vec3<T>& eye, const vec3<T>& through,
                                               const vec3<T>& normal, const multivector<T>& p) noexcept {
   const auto map = dualq::perspective<T>::try_projection(eye, through, normal);
   if (!map) return std::nullopt;
@@ -437,7 +437,7 @@ std::optional<multivector<T>> try_perspective(const vec3<T>& eye, const vec3<T>&
 }
 /// Perspective (see try_perspective). Precondition: h ≠ 0, N ≠ 0 (asserted; P unchanged).
 template <class T>
-multivector<T> perspective(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal,
+[[nodiscard]] multivector<T> perspective(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal,
                            const multivector<T>& p) noexcept {
   const std::optional<multivector<T>> r = try_perspective(eye, through, normal, p);
   DUALQ_ASSERT(r.has_value(), "plane_model::perspective: eye on the plane or zero normal");
@@ -461,17 +461,17 @@ struct motor_value {
   vec3<T> ideal = vec3<T>::zero();           ///< coefficients of e01, e02, e03
   T pseudoscalar = T(0);                     ///< coefficient of e0123
 
-  static constexpr motor_value identity() noexcept { return {}; }
+  [[nodiscard]] static constexpr motor_value identity() noexcept { return {}; }
   /// The even part of X.
-  static constexpr motor_value from_multivector(const multivector<T>& x) noexcept {
+  [[nodiscard]] static constexpr motor_value from_multivector(const multivector<T>& x) noexcept {
     return {x[blade::scalar], {x[blade::e23], -x[blade::e13], x[blade::e12]},
             {x[blade::e01], x[blade::e02], x[blade::e03]}, x[blade::e0123]};
   }
   /// φ(q̂) (Goldman Part II §2.1): s = q0.w, b = −vec q0, t = −vec q1, p = −q1.w.
-  static constexpr motor_value from_dual_quaternion(const dual_quaternion<T>& q) noexcept {
+  [[nodiscard]] static constexpr motor_value from_dual_quaternion(const dual_quaternion<T>& q) noexcept {
     return {q.real.w, -q.real.vector(), -q.dual.vector(), -q.dual.w};
   }
-  constexpr multivector<T> to_multivector() const noexcept {
+  [[nodiscard]] constexpr multivector<T> to_multivector() const noexcept {
     multivector<T> r;
     r[blade::scalar] = scalar;
     r[blade::e23] = bivector.x;
@@ -484,7 +484,7 @@ struct motor_value {
     return r;
   }
   /// φ⁻¹ (Goldman Part II §2.1).
-  constexpr dual_quaternion<T> to_dual_quaternion() const noexcept {
+  [[nodiscard]] constexpr dual_quaternion<T> to_dual_quaternion() const noexcept {
     return {quaternion<T>::from_parts(scalar, -bivector), quaternion<T>::from_parts(-pseudoscalar, -ideal)};
   }
 };
@@ -493,7 +493,7 @@ struct motor_value {
 /// closed form of the geometric product on the 8 even coefficients, equal to
 /// φ(φ⁻¹(a) φ⁻¹(b)) (the DQ product, about 48 multiplications; Goldman Part II §2.1).
 template <class T>
-constexpr motor_value<T> operator*(const motor_value<T>& a, const motor_value<T>& b) noexcept {
+[[nodiscard]] constexpr motor_value<T> operator*(const motor_value<T>& a, const motor_value<T>& b) noexcept {
   // With q0 = (s, −B), q1 = (−p, −t):  (a0 + εa1)(b0 + εb1) = a0b0 + ε(a0b1 + a1b0).
   // Real: (sa sb − Ba·Bb) − (sa Bb + sb Ba) + Ba×Bb  (as −B)  ⇒  B' = sa Bb + sb Ba − Ba×Bb.
   const T s = a.scalar * b.scalar - dot(a.bivector, b.bivector);
@@ -508,15 +508,15 @@ constexpr motor_value<T> operator*(const motor_value<T>& a, const motor_value<T>
 }
 
 template <class T>
-constexpr bool operator==(const motor_value<T>& a, const motor_value<T>& b) noexcept {
+[[nodiscard]] constexpr bool operator==(const motor_value<T>& a, const motor_value<T>& b) noexcept {
   return a.scalar == b.scalar && a.bivector == b.bivector && a.ideal == b.ideal && a.pseudoscalar == b.pseudoscalar;
 }
 template <class T>
-constexpr bool operator!=(const motor_value<T>& a, const motor_value<T>& b) noexcept { return !(a == b); }
+[[nodiscard]] constexpr bool operator!=(const motor_value<T>& a, const motor_value<T>& b) noexcept { return !(a == b); }
 
 /// Reverse M̃ of an even element: the bivector parts change sign (φ of q̂*).
 template <class T>
-constexpr motor_value<T> reverse(const motor_value<T>& m) noexcept { return {m.scalar, -m.bivector, -m.ideal, m.pseudoscalar}; }
+[[nodiscard]] constexpr motor_value<T> reverse(const motor_value<T>& m) noexcept { return {m.scalar, -m.bivector, -m.ideal, m.pseudoscalar}; }
 
 /// M X M̃ for a mass-point, a vector, a plane or a line X, in the closed forms of motion.hpp:
 /// dualq::transform(φ⁻¹(M), X) (Goldman §1.4.1, 1.4.4, 1.4.5), since φ is an isomorphism and the
@@ -524,19 +524,19 @@ constexpr motor_value<T> reverse(const motor_value<T>& m) noexcept { return {m.s
 /// for points, vectors and planes (the sandwich is quadratic in M: a non-unit M scales the
 /// mass by |q0|²); M unit for lines (asserted by dualq::transform).
 template <class T>
-constexpr dualq::point<T> transform(const motor_value<T>& motor, const dualq::point<T>& x) noexcept {
+[[nodiscard]] constexpr dualq::point<T> transform(const motor_value<T>& motor, const dualq::point<T>& x) noexcept {
   return dualq::transform(motor.to_dual_quaternion(), x);
 }
 template <class T>
-constexpr vec3<T> transform(const motor_value<T>& motor, const vec3<T>& v) noexcept {
+[[nodiscard]] constexpr vec3<T> transform(const motor_value<T>& motor, const vec3<T>& v) noexcept {
   return dualq::transform(motor.to_dual_quaternion(), v);
 }
 template <class T>
-constexpr dualq::plane<T> transform(const motor_value<T>& motor, const dualq::plane<T>& x) noexcept {
+[[nodiscard]] constexpr dualq::plane<T> transform(const motor_value<T>& motor, const dualq::plane<T>& x) noexcept {
   return dualq::transform(motor.to_dual_quaternion(), x);
 }
 template <class T>
-dualq::line<T> transform(const motor_value<T>& motor, const dualq::line<T>& x) noexcept {
+[[nodiscard]] dualq::line<T> transform(const motor_value<T>& motor, const dualq::line<T>& x) noexcept {
   return dualq::transform(motor.to_dual_quaternion(), x);
 }
 

@@ -51,14 +51,14 @@ namespace dualq::point_model {
 struct metric {
   static constexpr int dimension = 4;
   static constexpr int first_index = 0;
-  static constexpr bool squares_to_zero(int) noexcept { return false; }
+  [[nodiscard]] static constexpr bool squares_to_zero(int) noexcept { return false; }
   template <class S>
-  static constexpr S square(int bit) noexcept { return bit == 0 ? S::inverse_epsilon() : S(1); }
+  [[nodiscard]] static constexpr S square(int bit) noexcept { return bit == 0 ? S::inverse_epsilon() : S(1); }
   /// a b Π_{i ∈ common} e_i²: a contraction over e0 divides by ε, done as an exponent shift
   /// of the whole product (clifford::multiply_shifted), so it is exact in every window —
   /// including the rotor window [0, 1] of the library's ε-bookkeeping (docs/infinitesimal.md), which cannot hold 1/ε.
   template <class S>
-  static constexpr S contracted_product(unsigned common, const S& a, const S& b) noexcept {
+  [[nodiscard]] static constexpr S contracted_product(unsigned common, const S& a, const S& b) noexcept {
     return (common & 1u) != 0u ? multiply_shifted(a, b, -1) : a * b;
   }
 };
@@ -78,14 +78,14 @@ using clifford::standard_part;
 using clifford::try_standard_part;
 
 /// The infinitesimal ε as a coefficient.
-template <class T> constexpr scalar<T> infinitesimal() noexcept { return scalar<T>::epsilon(); }
+template <class T> [[nodiscard]] constexpr scalar<T> infinitesimal() noexcept { return scalar<T>::epsilon(); }
 
 // ---- standard parts (Goldman Part II §3 "ε-bookkeeping") ---------------------------------------------
 /// The standard part of every coefficient (ε → 0: infinitesimal terms dropped), or empty when
 /// an infinite part survives: some ε⁻¹ coefficient with magnitude > tolerance (or a term
 /// lost below the window). E.g. P P = 1/ε + |p|² for a point P is infinite; (P − Q)² is finite.
 template <class T>
-constexpr std::optional<multivector<T>> try_standard_part(const multivector<T>& x, T tolerance = T(0)) noexcept {
+[[nodiscard]] constexpr std::optional<multivector<T>> try_standard_part(const multivector<T>& x, T tolerance = T(0)) noexcept {
   multivector<T> r;
   for (unsigned i = 0; i < multivector<T>::blade_count; ++i) {
     const auto s = x.coefficients[i].try_standard_part(tolerance);
@@ -97,7 +97,7 @@ constexpr std::optional<multivector<T>> try_standard_part(const multivector<T>& 
 /// The standard part of every coefficient (ε → 0). Precondition: no infinite part survives
 /// (asserted; if the handler returns, the infinite parts are dropped as well).
 template <class T>
-constexpr multivector<T> standard_part(const multivector<T>& x) noexcept {
+[[nodiscard]] constexpr multivector<T> standard_part(const multivector<T>& x) noexcept {
   const auto r = try_standard_part(x);
   DUALQ_ASSERT(r.has_value(), "point_model::standard_part: an infinite part (a power of 1/epsilon) survives");
   if (r) return *r;
@@ -107,7 +107,7 @@ constexpr multivector<T> standard_part(const multivector<T>& x) noexcept {
 }
 /// Whether no coefficient has an infinite part (see try_standard_part).
 template <class T>
-constexpr bool is_finite(const multivector<T>& x, T tolerance = T(0)) noexcept {
+[[nodiscard]] constexpr bool is_finite(const multivector<T>& x, T tolerance = T(0)) noexcept {
   for (unsigned i = 0; i < multivector<T>::blade_count; ++i)
     if (!x.coefficients[i].is_finite(tolerance)) return false;
   return true;
@@ -115,15 +115,15 @@ constexpr bool is_finite(const multivector<T>& x, T tolerance = T(0)) noexcept {
 
 namespace detail {
 // The standard part of one coefficient (asserted finite by the caller's contract).
-template <class T> constexpr T st(const scalar<T>& c) noexcept { return c.coefficient(0); }
-template <class T> constexpr T st(const multivector<T>& x, unsigned mask) noexcept { return x[mask].coefficient(0); }
+template <class T> [[nodiscard]] constexpr T st(const scalar<T>& c) noexcept { return c.coefficient(0); }
+template <class T> [[nodiscard]] constexpr T st(const multivector<T>& x, unsigned mask) noexcept { return x[mask].coefficient(0); }
 template <class T> constexpr void set(multivector<T>& x, unsigned mask, T value) noexcept { x[mask] = scalar<T>(value); }
 }  // namespace detail
 
 // ---- geometric elements (Goldman Part II §3 §2) --------------------------------------------------------
 /// The point p: e0 + p = e0 + p1e1 + p2e2 + p3e3 = χ_odd(O + ε p).
 template <class T>
-constexpr multivector<T> point(const vec3<T>& p) noexcept {
+[[nodiscard]] constexpr multivector<T> point(const vec3<T>& p) noexcept {
   multivector<T> r;
   detail::set(r, blade::e0, T(1));
   detail::set(r, blade::e1, p.x);
@@ -134,21 +134,21 @@ constexpr multivector<T> point(const vec3<T>& p) noexcept {
 /// The mass-point (p; m): m e0 + p (p the weighted position), χ_odd(m O + ε p); m = 0 is the
 /// vector p (a point at infinity).
 template <class T>
-constexpr multivector<T> point(const dualq::point<T>& x) noexcept {
+[[nodiscard]] constexpr multivector<T> point(const dualq::point<T>& x) noexcept {
   multivector<T> r = point(x.weighted_position);
   detail::set(r, blade::e0, x.mass);
   return r;
 }
 /// The vector v = v1e1 + v2e2 + v3e3 (no e0 part) = χ_odd(ε v).
 template <class T>
-constexpr multivector<T> vector(const vec3<T>& v) noexcept {
+[[nodiscard]] constexpr multivector<T> vector(const vec3<T>& v) noexcept {
   return point(dualq::point<T>{v, T(0)});
 }
 /// The line with direction v and moment m (Plücker):
 ///   e0∧v + I3 m = v1e01 + v2e02 + v3e03 + m1e23 + m2e31 + m3e12     (Goldman Part II §3 §2)
 /// It is P ∧ Q for the points p, q with v = q − p, m = p × q.
 template <class T>
-constexpr multivector<T> line(const vec3<T>& direction, const vec3<T>& moment) noexcept {
+[[nodiscard]] constexpr multivector<T> line(const vec3<T>& direction, const vec3<T>& moment) noexcept {
   multivector<T> r;
   detail::set(r, blade::e01, direction.x);
   detail::set(r, blade::e02, direction.y);
@@ -160,12 +160,12 @@ constexpr multivector<T> line(const vec3<T>& direction, const vec3<T>& moment) n
 }
 /// The line (v, m) of the library: line(v, m).
 template <class T>
-constexpr multivector<T> line(const dualq::line<T>& l) noexcept { return line(l.direction, l.moment); }
+[[nodiscard]] constexpr multivector<T> line(const dualq::line<T>& l) noexcept { return line(l.direction, l.moment); }
 /// The plane N·x + d = 0:
 ///   pm_plane(N, d) = d e123 − e0123 N = d e123 − N1e023 + N2e013 − N3e012 = χ_odd(N + εd)
 /// (Goldman Part II §3 §2): the plane model's point pattern, roles of points and planes exchanged.
 template <class T>
-constexpr multivector<T> plane(const vec3<T>& normal, T offset) noexcept {
+[[nodiscard]] constexpr multivector<T> plane(const vec3<T>& normal, T offset) noexcept {
   multivector<T> r;
   detail::set(r, blade::e123, offset);
   detail::set(r, blade::e023, -normal.x);
@@ -175,31 +175,31 @@ constexpr multivector<T> plane(const vec3<T>& normal, T offset) noexcept {
 }
 /// The plane (N; d) of the library: plane(N, d).
 template <class T>
-constexpr multivector<T> plane(const dualq::plane<T>& p) noexcept { return plane(p.normal, p.offset); }
+[[nodiscard]] constexpr multivector<T> plane(const dualq::plane<T>& p) noexcept { return plane(p.normal, p.offset); }
 
 /// The library's elements in the point model (the names of the plane model): the mass-point,
 /// vector, plane and line builders above.
-template <class T> constexpr multivector<T> embed(const dualq::point<T>& x) noexcept { return point(x); }
-template <class T> constexpr multivector<T> embed(const vec3<T>& v) noexcept { return vector(v); }
-template <class T> constexpr multivector<T> embed(const dualq::plane<T>& p) noexcept { return plane(p); }
-template <class T> constexpr multivector<T> embed(const dualq::line<T>& l) noexcept { return line(l); }
+template <class T> [[nodiscard]] constexpr multivector<T> embed(const dualq::point<T>& x) noexcept { return point(x); }
+template <class T> [[nodiscard]] constexpr multivector<T> embed(const vec3<T>& v) noexcept { return vector(v); }
+template <class T> [[nodiscard]] constexpr multivector<T> embed(const dualq::plane<T>& p) noexcept { return plane(p); }
+template <class T> [[nodiscard]] constexpr multivector<T> embed(const dualq::line<T>& l) noexcept { return line(l); }
 
 /// The mass-point (p; m) read from the grade-1 standard part: m = e0-coefficient, p = (e1, e2, e3).
 /// Precondition: those coefficients are finite (asserted by standard_part semantics: ε⁻¹
 /// parts are reported).
 template <class T>
-constexpr dualq::point<T> extract_point(const multivector<T>& x) noexcept {
+[[nodiscard]] constexpr dualq::point<T> extract_point(const multivector<T>& x) noexcept {
   DUALQ_ASSERT(x[blade::e0].is_finite() && x[blade::e1].is_finite() && x[blade::e2].is_finite() && x[blade::e3].is_finite(),
                "point_model::extract_point: an infinite part survives");
   return {{detail::st(x, blade::e1), detail::st(x, blade::e2), detail::st(x, blade::e3)}, detail::st(x, blade::e0)};
 }
 /// The vector (e1, e2, e3) of the grade-1 standard part (the e0 part is ignored).
 template <class T>
-constexpr vec3<T> extract_vector(const multivector<T>& x) noexcept { return extract_point(x).weighted_position; }
+[[nodiscard]] constexpr vec3<T> extract_vector(const multivector<T>& x) noexcept { return extract_point(x).weighted_position; }
 /// The line (v, m): v = (e01, e02, e03), m = (e23, e31, e12) of the standard part.
 /// Precondition: finite coefficients (asserted).
 template <class T>
-constexpr dualq::line<T> extract_line(const multivector<T>& x) noexcept {
+[[nodiscard]] constexpr dualq::line<T> extract_line(const multivector<T>& x) noexcept {
   DUALQ_ASSERT(x[blade::e01].is_finite() && x[blade::e02].is_finite() && x[blade::e03].is_finite() &&
                    x[blade::e23].is_finite() && x[blade::e13].is_finite() && x[blade::e12].is_finite(),
                "point_model::extract_line: an infinite part survives");
@@ -209,7 +209,7 @@ constexpr dualq::line<T> extract_line(const multivector<T>& x) noexcept {
 /// The plane (N; d): d = e123, N = (−e023, e013, −e012) of the standard part.
 /// Precondition: finite coefficients (asserted).
 template <class T>
-constexpr dualq::plane<T> extract_plane(const multivector<T>& x) noexcept {
+[[nodiscard]] constexpr dualq::plane<T> extract_plane(const multivector<T>& x) noexcept {
   DUALQ_ASSERT(x[blade::e123].is_finite() && x[blade::e023].is_finite() && x[blade::e013].is_finite() && x[blade::e012].is_finite(),
                "point_model::extract_plane: an infinite part survives");
   return {{-detail::st(x, blade::e023), detail::st(x, blade::e013), -detail::st(x, blade::e012)}, detail::st(x, blade::e123)};
@@ -219,7 +219,7 @@ constexpr dualq::plane<T> extract_plane(const multivector<T>& x) noexcept {
 /// exact (no ε). D(e0 + p) = e123 − e0123 p, the plane p·x + 1 = 0; on lines v ↔ m.
 /// The image of dualq::dual_of on the elements (Goldman §1.3.4).
 template <class T>
-constexpr multivector<T> dual_of(const multivector<T>& x) noexcept { return clifford::dual(x); }
+[[nodiscard]] constexpr multivector<T> dual_of(const multivector<T>& x) noexcept { return clifford::dual(x); }
 
 // ---- the map D to the plane model (Goldman Part II §3 §4–6) ---------------------------------------------
 /// A geometric element of the point model as the same element of the plane model Cl(3,0,1):
@@ -228,7 +228,7 @@ constexpr multivector<T> dual_of(const multivector<T>& x) noexcept { return clif
 /// point), d e123 − e0123 N ↦ N·e + d e0 (the PGA plane), and the line (v, m) ↦ the PGA line
 /// v·(e23, e31, e12) + m·(e01, e02, e03). Precondition: X finite (asserted).
 template <class T>
-constexpr clifford::pga<T> element_to_plane_model(const multivector<T>& x) noexcept {
+[[nodiscard]] constexpr clifford::pga<T> element_to_plane_model(const multivector<T>& x) noexcept {
   const multivector<T> d = standard_part(dual_of(x));
   clifford::pga<T> r;
   for (unsigned i = 0; i < multivector<T>::blade_count; ++i) r.coefficients[i] = d.coefficients[i].coefficient(0);
@@ -236,7 +236,7 @@ constexpr clifford::pga<T> element_to_plane_model(const multivector<T>& x) noexc
 }
 /// The inverse of element_to_plane_model (D is an involution).
 template <class T>
-constexpr multivector<T> element_from_plane_model(const clifford::pga<T>& x) noexcept {
+[[nodiscard]] constexpr multivector<T> element_from_plane_model(const clifford::pga<T>& x) noexcept {
   multivector<T> r;
   for (unsigned i = 0; i < multivector<T>::blade_count; ++i) r.coefficients[i] = scalar<T>(x.coefficients[i]);
   return dual_of(r);
@@ -244,7 +244,7 @@ constexpr multivector<T> element_from_plane_model(const clifford::pga<T>& x) noe
 namespace detail {
 /// element_to_plane_model(X), or empty when X has an infinite (1/ε) part.
 template <class T>
-std::optional<clifford::pga<T>> try_element_to_plane_model(const multivector<T>& x) noexcept {
+[[nodiscard]] std::optional<clifford::pga<T>> try_element_to_plane_model(const multivector<T>& x) noexcept {
   if (!try_standard_part(x)) return std::nullopt;
   return element_to_plane_model(x);
 }
@@ -254,20 +254,20 @@ std::optional<clifford::pga<T>> try_element_to_plane_model(const multivector<T>&
 // ---- joins and meets (Goldman Part II §3 §2) ------------------------------------------------------------
 /// The line through P then Q: P ∧ Q = e0∧v + I3 m, v = q − p, m = p × q (unit masses).
 template <class T>
-constexpr multivector<T> join(const multivector<T>& a, const multivector<T>& b) noexcept { return a ^ b; }
+[[nodiscard]] constexpr multivector<T> join(const multivector<T>& a, const multivector<T>& b) noexcept { return a ^ b; }
 /// The plane through three points, or through a point and two vectors, or through a line and
 /// a point: a ∧ b ∧ c. Sign (Goldman Part II §3 §2): P∧Q∧R = −pm_plane(N, −N·p), N = (q − p)×(r − p),
 /// and P∧u∧w = −pm_plane(u×w, −(u×w)·p); likewise P∧L = −pm_plane(plane through L and P).
 template <class T>
-constexpr multivector<T> join(const multivector<T>& a, const multivector<T>& b, const multivector<T>& c) noexcept { return a ^ b ^ c; }
+[[nodiscard]] constexpr multivector<T> join(const multivector<T>& a, const multivector<T>& b, const multivector<T>& c) noexcept { return a ^ b ^ c; }
 /// The intersection (meet) by the combinatorial duality D (same table as the plane model,
 /// exact, no ε):  intersect(A, B) = D(D(A) ∧ D(B)).
 /// Two planes give their line (N1 × N2, d1N2 − d2N1); a line and a plane give their point.
 template <class T>
-constexpr multivector<T> intersect(const multivector<T>& a, const multivector<T>& b) noexcept { return dual_of(dual_of(a) ^ dual_of(b)); }
+[[nodiscard]] constexpr multivector<T> intersect(const multivector<T>& a, const multivector<T>& b) noexcept { return dual_of(dual_of(a) ^ dual_of(b)); }
 /// Three planes meet in the point D(D(Π1) ∧ D(Π2) ∧ D(Π3)) (dualq::intersect of three planes).
 template <class T>
-constexpr multivector<T> intersect(const multivector<T>& a, const multivector<T>& b, const multivector<T>& c) noexcept {
+[[nodiscard]] constexpr multivector<T> intersect(const multivector<T>& a, const multivector<T>& b, const multivector<T>& c) noexcept {
   return dual_of(dual_of(a) ^ dual_of(b) ^ dual_of(c));
 }
 
@@ -281,22 +281,22 @@ constexpr multivector<T> intersect(const multivector<T>& a, const multivector<T>
 /// Π ∧ P = −P ∧ Π; the value returned is that of P ∧ Π, the same number as the plane model's
 /// incidence(a, P).) Precondition: finite (asserted).
 template <class T>
-constexpr T incidence(const multivector<T>& plane_x, const multivector<T>& point_x) noexcept {
+[[nodiscard]] constexpr T incidence(const multivector<T>& plane_x, const multivector<T>& point_x) noexcept {
   return standard_part((point_x ^ plane_x)[blade::e0123]);
 }
 /// L1 ∧ L2 = (v1·m2 + v2·m1) e0123: the reciprocal product, zero iff the lines are coplanar.
 template <class T>
-constexpr T reciprocal_product(const multivector<T>& l1, const multivector<T>& l2) noexcept {
+[[nodiscard]] constexpr T reciprocal_product(const multivector<T>& l1, const multivector<T>& l2) noexcept {
   return standard_part((l1 ^ l2)[blade::e0123]);
 }
 /// Whether two lines are coplanar: |L1 ∧ L2| ≤ tol (Goldman Part II §3 §2).
 template <class T>
-bool lines_coplanar(const multivector<T>& l1, const multivector<T>& l2, T tol = default_tolerance<T>) noexcept {
+[[nodiscard]] bool lines_coplanar(const multivector<T>& l1, const multivector<T>& l2, T tol = default_tolerance<T>) noexcept {
   return std::fabs(reciprocal_product(l1, l2)) <= tol;
 }
 /// Whether a bivector B is a line: B ∧ B = 2(v·m) e0123 = 0 (|coefficient| ≤ tol).
 template <class T>
-bool is_line(const multivector<T>& b, T tol = default_tolerance<T>) noexcept {
+[[nodiscard]] bool is_line(const multivector<T>& b, T tol = default_tolerance<T>) noexcept {
   return std::fabs(standard_part((b ^ b)[blade::e0123])) <= tol;
 }
 /// The distance between the point X (grade 1) and Y: another point, a line, or a plane
@@ -306,7 +306,7 @@ bool is_line(const multivector<T>& b, T tol = default_tolerance<T>) noexcept {
 /// cancels in P − Q. Empty when a mass is 0, the line has v = 0, the plane N = 0, X or Y has
 /// an infinite (1/ε) part, the distance is not representable, or the grades are no such pair.
 template <class T>
-std::optional<T> try_distance(const multivector<T>& x, const multivector<T>& y) noexcept {
+[[nodiscard]] std::optional<T> try_distance(const multivector<T>& x, const multivector<T>& y) noexcept {
   const auto px = detail::try_element_to_plane_model(x), py = detail::try_element_to_plane_model(y);
   if (!px || !py) return std::nullopt;
   return plane_model::try_distance(*px, *py);
@@ -314,7 +314,7 @@ std::optional<T> try_distance(const multivector<T>& x, const multivector<T>& y) 
 /// The distance between X and Y (see try_distance). Precondition: as there (asserted; yields
 /// 0 if the handler returns).
 template <class T>
-T distance(const multivector<T>& x, const multivector<T>& y) noexcept {
+[[nodiscard]] T distance(const multivector<T>& x, const multivector<T>& y) noexcept {
   const std::optional<T> r = try_distance(x, y);
   DUALQ_ASSERT(r.has_value(), "point_model::distance: a mass, line direction or plane normal is 0, or no point among the two");
   return r ? *r : T(0);
@@ -324,7 +324,7 @@ T distance(const multivector<T>& x, const multivector<T>& y) noexcept {
 /// (Goldman Part II §3 §2). The plane model's on (dualq::on's tolerance) on the elements read
 /// through D. False for other grades, or when X or Y has an infinite (1/ε) part.
 template <class T>
-bool on(const multivector<T>& x, const multivector<T>& y, T tol = default_tolerance<T>) noexcept {
+[[nodiscard]] bool on(const multivector<T>& x, const multivector<T>& y, T tol = default_tolerance<T>) noexcept {
   const auto px = detail::try_element_to_plane_model(x), py = detail::try_element_to_plane_model(y);
   return px && py && plane_model::on(*px, *py, tol);
 }
@@ -335,7 +335,7 @@ bool on(const multivector<T>& x, const multivector<T>& y, T tol = default_tolera
 /// A homomorphism only modulo ε: χ(p̂q̂) − χ(p̂)χ(q̂) has only positive powers of ε; χ(ε)² = ε.
 /// Coefficients are c0 + c1 ε: a rotor of the point model.
 template <class T>
-constexpr multivector<T> from_dual_quaternion(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] constexpr multivector<T> from_dual_quaternion(const dual_quaternion<T>& q) noexcept {
   const scalar<T> e = infinitesimal<T>();
   multivector<T> r;
   detail::set(r, blade::scalar, q.real.w);
@@ -355,7 +355,7 @@ constexpr multivector<T> from_dual_quaternion(const dual_quaternion<T>& q) noexc
 /// coefficient free of ε⁰ and ε⁻¹ terms, every other coefficient free of ε⁻¹ terms (within
 /// `tolerance`).
 template <class T>
-constexpr std::optional<dual_quaternion<T>> try_to_dual_quaternion(const multivector<T>& r, T tolerance = T(0)) noexcept {
+[[nodiscard]] constexpr std::optional<dual_quaternion<T>> try_to_dual_quaternion(const multivector<T>& r, T tolerance = T(0)) noexcept {
   for (unsigned i = 0; i < multivector<T>::blade_count; ++i) {
     const scalar<T>& c = r.coefficients[i];
     if (!c.is_finite(tolerance)) return std::nullopt;
@@ -372,7 +372,7 @@ constexpr std::optional<dual_quaternion<T>> try_to_dual_quaternion(const multive
 /// χ⁻¹ modulo ε (see try_to_dual_quaternion). Precondition: R is a rotor (asserted; if the
 /// handler returns, the same coefficients are read regardless).
 template <class T>
-constexpr dual_quaternion<T> to_dual_quaternion(const multivector<T>& r) noexcept {
+[[nodiscard]] constexpr dual_quaternion<T> to_dual_quaternion(const multivector<T>& r) noexcept {
   const auto q = try_to_dual_quaternion(r);
   DUALQ_ASSERT(q.has_value(), "point_model::to_dual_quaternion: not a rotor (odd part, eps^0 on an e0-blade, or an infinite part)");
   if (q) return *q;
@@ -383,26 +383,26 @@ constexpr dual_quaternion<T> to_dual_quaternion(const multivector<T>& r) noexcep
 /// The translator by t: T = χ(O + εt/2) = 1 + (ε/2) t e0 = 1 − (ε/2)(t1e01 + t2e02 + t3e03)
 /// (Goldman Part II §3 §3). It moves points by +t and fixes vectors (standard part).
 template <class T>
-constexpr multivector<T> translator(const vec3<T>& t) noexcept {
+[[nodiscard]] constexpr multivector<T> translator(const vec3<T>& t) noexcept {
   return from_dual_quaternion(dual_quaternion<T>::translation(t));
 }
 /// The rotor by `angle` about `axis` through O: cos(θ/2) − sin(θ/2) I3 u
 ///   = cos(θ/2) − sin(θ/2)(u1e23 + u2e31 + u3e12),  u = axis/|axis|     (Goldman Part II §3 §3)
 /// Precondition: axis ≠ 0 (asserted by quaternion::rotation).
 template <class T>
-multivector<T> rotor(T angle, const vec3<T>& axis) noexcept {
+[[nodiscard]] multivector<T> rotor(T angle, const vec3<T>& axis) noexcept {
   return from_dual_quaternion(dual_quaternion<T>::rotation(angle, axis));
 }
 /// The rotor by `angle` about the line `axis`: χ(cos(θ/2) + sin(θ/2) L̂) (Goldman §1.4.2, II 3 §3).
 /// Precondition: axis.direction ≠ 0 (asserted).
 template <class T>
-multivector<T> rotor(T angle, const dualq::line<T>& axis) noexcept {
+[[nodiscard]] multivector<T> rotor(T angle, const dualq::line<T>& axis) noexcept {
   return from_dual_quaternion(dual_quaternion<T>::rotation(angle, axis));
 }
 /// The screw motion χ(cos(θ̂/2) + sin(θ̂/2) L̂), θ̂ = angle + ε distance (Goldman §1.4.3).
 /// Precondition: axis.direction ≠ 0 (asserted).
 template <class T>
-multivector<T> motor(T angle, T distance, const dualq::line<T>& axis) noexcept {
+[[nodiscard]] multivector<T> motor(T angle, T distance, const dualq::line<T>& axis) noexcept {
   return from_dual_quaternion(dual_quaternion<T>::screw(angle, distance, axis));
 }
 
@@ -411,7 +411,7 @@ multivector<T> motor(T angle, T distance, const dualq::line<T>& axis) noexcept {
 /// N̂ = N/|N|, d̂ = d/|N| (Goldman Part II §3 §3, metric dual of the plane: pm_plane · I4⁻¹).
 /// V² = 1 + ε d̂², so V⁻¹ = V in the standard part. Empty when N = 0 or not finite.
 template <class T>
-std::optional<multivector<T>> try_reflector(const dualq::plane<T>& p) noexcept {
+[[nodiscard]] std::optional<multivector<T>> try_reflector(const dualq::plane<T>& p) noexcept {
   const std::optional<dualq::plane<T>> unit = dualq::try_normalize(p);
   if (!unit) return std::nullopt;
   multivector<T> r;
@@ -424,18 +424,18 @@ std::optional<multivector<T>> try_reflector(const dualq::plane<T>& p) noexcept {
 /// The reflection versor N̂ + ε d̂ e0 of the plane (see try_reflector). Precondition: N ≠ 0
 /// (asserted; if the handler returns, yields the scalar 1).
 template <class T>
-multivector<T> reflector(const dualq::plane<T>& p) noexcept {
+[[nodiscard]] multivector<T> reflector(const dualq::plane<T>& p) noexcept {
   const auto r = try_reflector(p);
   DUALQ_ASSERT(r.has_value(), "point_model::reflector: plane normal is zero");
   return r ? *r : multivector<T>::scalar(scalar<T>(T(1)));
 }
 /// The reflection versor of N·x + d = 0 (see reflector(plane)).
 template <class T>
-multivector<T> reflector(const vec3<T>& normal, T offset) noexcept { return reflector(dualq::plane<T>{normal, offset}); }
+[[nodiscard]] multivector<T> reflector(const vec3<T>& normal, T offset) noexcept { return reflector(dualq::plane<T>{normal, offset}); }
 /// The reflection versor of the point-model plane Π = d e123 − e0123 N (its metric dual
 /// Π I4⁻¹, normalized). Precondition: N ≠ 0 (asserted; yields 1).
 template <class T>
-multivector<T> reflector(const multivector<T>& plane_x) noexcept { return reflector(extract_plane(plane_x)); }
+[[nodiscard]] multivector<T> reflector(const multivector<T>& plane_x) noexcept { return reflector(extract_plane(plane_x)); }
 
 /// The mirror image of X in the plane of the versor V (Goldman Part II §3 §3 sign table):
 ///   grade 1 (points, vectors): −V X V;  grade 2 (lines): +V X V;  grade 3 (planes): +V X V;
@@ -443,14 +443,14 @@ multivector<T> reflector(const multivector<T>& plane_x) noexcept { return reflec
 /// Returns the standard part (exact by the ε-bookkeeping). Keeps the DQ orientations: mass
 /// kept, line direction and plane normal mirrored. Precondition: X finite (asserted).
 template <class T>
-constexpr multivector<T> reflect(const multivector<T>& v, const multivector<T>& x) noexcept {
+[[nodiscard]] constexpr multivector<T> reflect(const multivector<T>& v, const multivector<T>& x) noexcept {
   const multivector<T> odd_points = clifford::grade(x, 1);
   const multivector<T> rest = x - odd_points;
   return standard_part(v * rest * v - v * odd_points * v);
 }
 /// Orthogonal projection of the point P onto the plane of V: (P − V P V)/2 (standard part).
 template <class T>
-constexpr multivector<T> orthogonal_projection(const multivector<T>& v, const multivector<T>& p) noexcept {
+[[nodiscard]] constexpr multivector<T> orthogonal_projection(const multivector<T>& v, const multivector<T>& p) noexcept {
   return standard_part((p - v * p * v) * scalar<T>(T(0.5)));
 }
 
@@ -458,7 +458,7 @@ constexpr multivector<T> orthogonal_projection(const multivector<T>& v, const mu
 namespace detail {
 /// The dual quaternion of the unit motor R (asserted unit).
 template <class T>
-dual_quaternion<T> unit_motion(const multivector<T>& motor_r) noexcept {
+[[nodiscard]] dual_quaternion<T> unit_motion(const multivector<T>& motor_r) noexcept {
   const dual_quaternion<T> q = to_dual_quaternion(motor_r);
   DUALQ_ASSERT(is_unit(q), "point_model::transform: the motor is not unit");
   return q;
@@ -471,7 +471,7 @@ dual_quaternion<T> unit_motion(const multivector<T>& motor_r) noexcept {
 /// closed form). Precondition: the result is finite (asserted), true for geometric X and
 /// rotors R (Goldman Part II §3 "ε-bookkeeping"). clifford::sandwich(R, X) keeps the ε terms.
 template <class T>
-constexpr multivector<T> sandwich(const multivector<T>& r, const multivector<T>& x) noexcept {
+[[nodiscard]] constexpr multivector<T> sandwich(const multivector<T>& r, const multivector<T>& x) noexcept {
   return standard_part(clifford::sandwich(r, x));
 }
 
@@ -486,7 +486,7 @@ constexpr multivector<T> sandwich(const multivector<T>& r, const multivector<T>&
 /// standard part of X and the dual quaternion of R. Preconditions: R is a unit rotor
 /// (asserted), X is finite.
 template <class T>
-multivector<T> transform(const multivector<T>& motor_r, const multivector<T>& x) noexcept {
+[[nodiscard]] multivector<T> transform(const multivector<T>& motor_r, const multivector<T>& x) noexcept {
   const dual_quaternion<T> q = detail::unit_motion(motor_r);
   return element_from_plane_model(plane_model::transform(plane_model::from_dual_quaternion(q), element_to_plane_model(x)));
 }
@@ -494,19 +494,19 @@ multivector<T> transform(const multivector<T>& motor_r, const multivector<T>& x)
 /// dualq::transform(χ⁻¹(R), X) (motion.hpp's closed forms, Goldman §1.4.1). Precondition: R unit
 /// (asserted).
 template <class T>
-dualq::point<T> transform(const multivector<T>& motor_r, const dualq::point<T>& x) noexcept {
+[[nodiscard]] dualq::point<T> transform(const multivector<T>& motor_r, const dualq::point<T>& x) noexcept {
   return dualq::transform(detail::unit_motion(motor_r), x);
 }
 template <class T>
-vec3<T> transform(const multivector<T>& motor_r, const vec3<T>& v) noexcept {
+[[nodiscard]] vec3<T> transform(const multivector<T>& motor_r, const vec3<T>& v) noexcept {
   return dualq::transform(detail::unit_motion(motor_r), v);
 }
 template <class T>
-dualq::line<T> transform(const multivector<T>& motor_r, const dualq::line<T>& l) noexcept {
+[[nodiscard]] dualq::line<T> transform(const multivector<T>& motor_r, const dualq::line<T>& l) noexcept {
   return dualq::transform(detail::unit_motion(motor_r), l);
 }
 template <class T>
-dualq::plane<T> transform(const multivector<T>& motor_r, const dualq::plane<T>& p) noexcept {
+[[nodiscard]] dualq::plane<T> transform(const multivector<T>& motor_r, const dualq::plane<T>& p) noexcept {
   return dualq::transform(detail::unit_motion(motor_r), p);
 }
 
@@ -514,7 +514,7 @@ dualq::plane<T> transform(const multivector<T>& motor_r, const dualq::plane<T>& 
 namespace detail {
 /// The largest |coefficient| stored in x (NaN if one is NaN).
 template <class T>
-T largest_coefficient(const multivector<T>& x) noexcept {
+[[nodiscard]] T largest_coefficient(const multivector<T>& x) noexcept {
   T largest = T(0);
   for (const auto& c : x.coefficients)
     for (int k = c.lowest; k <= c.highest; ++k) {
@@ -525,7 +525,7 @@ T largest_coefficient(const multivector<T>& x) noexcept {
 }
 /// Whether every stored coefficient of x is a finite number (no NaN, no ±∞).
 template <class T>
-bool all_coefficients_finite(const multivector<T>& x) noexcept {
+[[nodiscard]] bool all_coefficients_finite(const multivector<T>& x) noexcept {
   for (const auto& c : x.coefficients)
     for (int k = c.lowest; k <= c.highest; ++k)
       if (!std::isfinite(c.coefficient(k))) return false;
@@ -534,7 +534,7 @@ bool all_coefficients_finite(const multivector<T>& x) noexcept {
 /// Pseudo(X) for the checked map of dualq::perspective<T> (unit N, height h, foot F), or empty
 /// when X or a step has an infinite (1/ε) part or the image is not representable.
 template <class T>
-std::optional<multivector<T>> pseudo_image(const dualq::perspective<T>& map, const multivector<T>& x) noexcept {
+[[nodiscard]] std::optional<multivector<T>> pseudo_image(const dualq::perspective<T>& map, const multivector<T>& x) noexcept {
   // X with an infinite (1/ε) part is no finite element; its products would leave the window.
   if (!try_standard_part(x)) return std::nullopt;
   // The sandwiches multiply coordinates pairwise: beyond √max/16 a product overflows and the
@@ -563,7 +563,7 @@ std::optional<multivector<T>> pseudo_image(const dualq::perspective<T>& map, con
 /// and when the image is not representable (a coordinate of X, of the foot F or of N/h
 /// beyond √max/16, whose products in the sandwiches would overflow).
 template <class T>
-std::optional<multivector<T>> try_pseudo_perspective(const vec3<T>& eye, const dualq::plane<T>& s, const multivector<T>& x) noexcept {
+[[nodiscard]] std::optional<multivector<T>> try_pseudo_perspective(const vec3<T>& eye, const dualq::plane<T>& s, const multivector<T>& x) noexcept {
   const auto map = dualq::perspective<T>::try_pseudo(eye, s);
   if (!map) return std::nullopt;
   return detail::pseudo_image(*map, x);
@@ -571,7 +571,7 @@ std::optional<multivector<T>> try_pseudo_perspective(const vec3<T>& eye, const d
 /// The pseudo-perspective (see try_pseudo_perspective). Precondition: the eye is not on S and
 /// S has a normal (asserted; if the handler returns, yields X's standard part).
 template <class T>
-multivector<T> pseudo_perspective(const vec3<T>& eye, const dualq::plane<T>& s, const multivector<T>& x) noexcept {
+[[nodiscard]] multivector<T> pseudo_perspective(const vec3<T>& eye, const dualq::plane<T>& s, const multivector<T>& x) noexcept {
   const auto r = try_pseudo_perspective(eye, s, x);
   DUALQ_ASSERT(r.has_value(), "point_model::pseudo_perspective: the eye lies on the perspective plane");
   return r ? *r : standard_part(x);
@@ -581,7 +581,7 @@ multivector<T> pseudo_perspective(const vec3<T>& eye, const dualq::plane<T>& s, 
 /// On points: (hP − bE)/(h − b); a point on the vanishing plane gives mass 0 (a direction),
 /// P = E gives zero. Empty when h = 0 or S has a zero normal.
 template <class T>
-std::optional<multivector<T>> try_perspective(const vec3<T>& eye, const dualq::plane<T>& s, const multivector<T>& x) noexcept {
+[[nodiscard]] std::optional<multivector<T>> try_perspective(const vec3<T>& eye, const dualq::plane<T>& s, const multivector<T>& x) noexcept {
   const auto map = dualq::perspective<T>::try_projection(eye, s);
   if (!map) return std::nullopt;
   const auto y = detail::pseudo_image(*map, x);
@@ -591,7 +591,7 @@ std::optional<multivector<T>> try_perspective(const vec3<T>& eye, const dualq::p
 /// The perspective projection (see try_perspective). Precondition: the eye is not on S
 /// (asserted; if the handler returns, yields X's standard part).
 template <class T>
-multivector<T> perspective(const vec3<T>& eye, const dualq::plane<T>& s, const multivector<T>& x) noexcept {
+[[nodiscard]] multivector<T> perspective(const vec3<T>& eye, const dualq::plane<T>& s, const multivector<T>& x) noexcept {
   const auto r = try_perspective(eye, s, x);
   DUALQ_ASSERT(r.has_value(), "point_model::perspective: the eye lies on the perspective plane");
   return r ? *r : standard_part(x);
@@ -600,19 +600,19 @@ multivector<T> perspective(const vec3<T>& eye, const dualq::plane<T>& s, const m
 /// The same with the plane S given by a point `through` on it and its normal (the signature of
 /// plane_model::try_pseudo_perspective): S = (N; −N·Q).
 template <class T>
-std::optional<multivector<T>> try_pseudo_perspective(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal, const multivector<T>& x) noexcept {
+[[nodiscard]] std::optional<multivector<T>> try_pseudo_perspective(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal, const multivector<T>& x) noexcept {
   return try_pseudo_perspective(eye, dualq::detail::perspective_screen_through(through, normal), x);
 }
 template <class T>
-multivector<T> pseudo_perspective(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal, const multivector<T>& x) noexcept {
+[[nodiscard]] multivector<T> pseudo_perspective(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal, const multivector<T>& x) noexcept {
   return pseudo_perspective(eye, dualq::detail::perspective_screen_through(through, normal), x);
 }
 template <class T>
-std::optional<multivector<T>> try_perspective(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal, const multivector<T>& x) noexcept {
+[[nodiscard]] std::optional<multivector<T>> try_perspective(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal, const multivector<T>& x) noexcept {
   return try_perspective(eye, dualq::detail::perspective_screen_through(through, normal), x);
 }
 template <class T>
-multivector<T> perspective(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal, const multivector<T>& x) noexcept {
+[[nodiscard]] multivector<T> perspective(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal, const multivector<T>& x) noexcept {
   return perspective(eye, dualq::detail::perspective_screen_through(through, normal), x);
 }
 
@@ -622,13 +622,13 @@ multivector<T> perspective(const vec3<T>& eye, const vec3<T>& through, const vec
 /// φ: O ↦ 1, i, j, k ↦ −e23, −e31, −e12, ε ↦ −e0123 (Goldman Part II §2.1). It is R with the ε of its
 /// e0-blades removed. Precondition: R is a rotor (asserted).
 template <class T>
-constexpr clifford::pga<T> motor_to_plane_model(const multivector<T>& r) noexcept {
+[[nodiscard]] constexpr clifford::pga<T> motor_to_plane_model(const multivector<T>& r) noexcept {
   return plane_model::from_dual_quaternion(to_dual_quaternion(r));
 }
 /// A plane-model rotor (even multivector) as the point-model rotor χ(φ⁻¹(M)); odd parts of M
 /// are ignored.
 template <class T>
-constexpr multivector<T> motor_from_plane_model(const clifford::pga<T>& m) noexcept {
+[[nodiscard]] constexpr multivector<T> motor_from_plane_model(const clifford::pga<T>& m) noexcept {
   return from_dual_quaternion(plane_model::to_dual_quaternion(m));
 }
 
