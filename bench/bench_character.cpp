@@ -90,7 +90,10 @@ const skin_case* skin_inputs(const char* path) {
 template <class Skin>
 void run_skin(benchmark::State& state, const char* path, Skin skin, bool dqs) {
   const skin_case* c = skin_inputs(path);
-  if (!c->a) { state.SkipWithError("asset failed to load (assimp-testmodels installed?)"); return; }
+  if (!c->a) {
+    state.SkipWithError("asset failed to load (assimp-testmodels installed?)");
+    return;
+  }
   std::vector<vec3f> out;
   skin(*c, out);
   // float skinning of positions of size `size`: a few dozen roundings.
@@ -117,16 +120,20 @@ void skin_prescaled(const skin_case& c, std::vector<vec3f>& scaled, character::s
 
 void register_skinning(const std::string& family, const char* path) {
   add<float>(family, "glm_lbs", [path](benchmark::State& state) {
-    run_skin(state, path, [](const skin_case& c, std::vector<vec3f>& out) { character::skin_lbs_glm(c.in, c.mat, out); }, false);
+    run_skin(
+        state, path, [](const skin_case& c, std::vector<vec3f>& out) { character::skin_lbs_glm(c.in, c.mat, out); }, false);
   });
   add<float>(family, "dualq_lbs", [path](benchmark::State& state) {
-    run_skin(state, path, [](const skin_case& c, std::vector<vec3f>& out) { character::skin_lbs(c.in, c.lbs, out); }, false);
+    run_skin(
+        state, path, [](const skin_case& c, std::vector<vec3f>& out) { character::skin_lbs(c.in, c.lbs, out); }, false);
   });
   add<float>(family, "dualq_dqs", [path](benchmark::State& state) {
-    run_skin(state, path, [](const skin_case& c, std::vector<vec3f>& out) { character::skin_dqs(c.in, c.dq, out); }, true);
+    run_skin(
+        state, path, [](const skin_case& c, std::vector<vec3f>& out) { character::skin_dqs(c.in, c.dq, out); }, true);
   });
   add<float>(family, "dualq_dqs_blend", [path](benchmark::State& state) {
-    run_skin(state, path, [](const skin_case& c, std::vector<vec3f>& out) { character::skin_dqs_by_blend(c.in, c.entries, out); }, true);
+    run_skin(
+        state, path, [](const skin_case& c, std::vector<vec3f>& out) { character::skin_dqs_by_blend(c.in, c.entries, out); }, true);
   });
   if (std::string(path) != "FBX/animation_with_skeleton.fbx") return;
   add<float>(family, "dualq_dqs_prescaled", [path](benchmark::State& state) {
@@ -137,10 +144,14 @@ void register_skinning(const std::string& family, const char* path) {
       for (std::size_t i = 0; i < 9; ++i)
         common = common && std::fabs(c->dq.scales[k].data[i] - c->dq.scales[0].data[i]) <=
                                float(character::uniform_tolerance) * std::fabs(c->dq.scales[0](0, 0));
-    if (!common) { state.SkipWithError("the palette has no common pre-scale"); return; }
+    if (!common) {
+      state.SkipWithError("the palette has no common pre-scale");
+      return;
+    }
     character::skin_input work = c->in;
     std::vector<vec3f> scaled(c->in.positions.size());
-    run_skin(state, path, [&](const skin_case& cc, std::vector<vec3f>& out) { skin_prescaled(cc, scaled, work, out); }, true);
+    run_skin(
+        state, path, [&](const skin_case& cc, std::vector<vec3f>& out) { skin_prescaled(cc, scaled, work, out); }, true);
   });
 }
 
@@ -154,11 +165,11 @@ template <class T>
 struct bvh_case {
   std::shared_ptr<asset> a;
   character::dq_rig<T> rig;
-  std::vector<double> times;                      // every key time (every frame of the clip)
-  std::vector<dual_quaternion<T>> dq_locals;      // [frame][joint]
+  std::vector<double> times;                  // every key time (every frame of the clip)
+  std::vector<dual_quaternion<T>> dq_locals;  // [frame][joint]
   std::vector<glm_mat4<T>> mat_locals;
   std::size_t joints = 0;
-  bool rigid = true;                              // no scale anywhere (checked)
+  bool rigid = true;  // no scale anywhere (checked)
 };
 
 template <class T>
@@ -187,7 +198,10 @@ const bvh_case<T>& bvh() {
 template <class T>
 void hierarchy_glm(benchmark::State& state) {
   const auto& b = bvh<T>();
-  if (!b.a || !b.rigid) { state.SkipWithError("BVH/01_01.bvh failed to load or carries scale"); return; }
+  if (!b.a || !b.rigid) {
+    state.SkipWithError("BVH/01_01.bvh failed to load or carries scale");
+    return;
+  }
   std::vector<glm_mat4<T>> world(b.mat_locals.size());
   const auto run = [&] {
     for (std::size_t f = 0; f < b.times.size(); ++f) {
@@ -221,7 +235,10 @@ void hierarchy_glm(benchmark::State& state) {
 template <class T>
 void hierarchy_dualq(benchmark::State& state) {
   const auto& b = bvh<T>();
-  if (!b.a || !b.rigid) { state.SkipWithError("BVH/01_01.bvh failed to load or carries scale"); return; }
+  if (!b.a || !b.rigid) {
+    state.SkipWithError("BVH/01_01.bvh failed to load or carries scale");
+    return;
+  }
   std::vector<dual_quaternion<T>> world(b.dq_locals.size());
   const auto run = [&] {
     for (std::size_t f = 0; f < b.times.size(); ++f) {
@@ -255,14 +272,20 @@ void hierarchy_dualq(benchmark::State& state) {
 template <class T>
 void animate_glm(benchmark::State& state) {
   const auto& b = bvh<T>();
-  if (!b.a || !b.rigid) { state.SkipWithError("BVH/01_01.bvh failed to load or carries scale"); return; }
+  if (!b.a || !b.rigid) {
+    state.SkipWithError("BVH/01_01.bvh failed to load or carries scale");
+    return;
+  }
   std::vector<glm_mat4<T>> local(b.joints), world(b.joints * b.times.size());
   const auto run = [&] {
     for (std::size_t f = 0; f < b.times.size(); ++f) {
       const double t = b.times[f] + 0.5;
       for (std::size_t j = 0; j < b.joints; ++j) {
         const int k = b.rig.tracks[j];
-        if (k < 0) { local[j] = glm_matrix_of(b.rig.rest[j].motion); continue; }
+        if (k < 0) {
+          local[j] = glm_matrix_of(b.rig.rest[j].motion);
+          continue;
+        }
         const auto& tr = b.rig.keys[std::size_t(k)];
         const auto [i, fr] = character::locate(tr.times, t);
         const std::size_t i1 = fr == 0.0 ? i : i + 1;
@@ -300,21 +323,27 @@ void animate_glm(benchmark::State& state) {
 template <class T>
 void animate_dualq(benchmark::State& state, character::sampling mode) {
   const auto& b = bvh<T>();
-  if (!b.a || !b.rigid) { state.SkipWithError("BVH/01_01.bvh failed to load or carries scale"); return; }
+  if (!b.a || !b.rigid) {
+    state.SkipWithError("BVH/01_01.bvh failed to load or carries scale");
+    return;
+  }
   std::vector<dual_quaternion<T>> local(b.joints), world(b.joints * b.times.size());
   const auto run = [&] {
     for (std::size_t f = 0; f < b.times.size(); ++f) {
       const double t = b.times[f] + 0.5;
       for (std::size_t j = 0; j < b.joints; ++j) {
         const int k = b.rig.tracks[j];
-        if (k < 0) { local[j] = b.rig.rest[j].motion; continue; }
+        if (k < 0) {
+          local[j] = b.rig.rest[j].motion;
+          continue;
+        }
         const auto& tr = b.rig.keys[std::size_t(k)];
         const auto [i, fr] = character::locate(tr.times, t);
         const T x = T(fr);
         if (fr == 0.0) local[j] = tr.motions[i];
         else if (mode == character::sampling::screw) local[j] = sclerp(tr.motions[i], tr.motions[i + 1], x);
         else local[j] = dual_quaternion<T>::from_rotation_translation(slerp(tr.rotations[i], tr.rotations[i + 1], x),
-                                                                       (T(1) - x) * tr.translations[i] + x * tr.translations[i + 1]);
+                                                                      (T(1) - x) * tr.translations[i] + x * tr.translations[i + 1]);
       }
       const std::size_t o = f * b.joints;
       for (std::size_t j = 0; j < b.joints; ++j) {

@@ -49,7 +49,10 @@ template <class T>
 void compose_glm_mat4(benchmark::State& state) {
   const auto& in = inputs<T>();
   std::vector<glm_mat4<T>> a, b, out(products);
-  for (std::size_t i = 0; i < products; ++i) { a.push_back(glm_matrix_of(in.a[i])); b.push_back(glm_matrix_of(in.b[i])); }
+  for (std::size_t i = 0; i < products; ++i) {
+    a.push_back(glm_matrix_of(in.a[i]));
+    b.push_back(glm_matrix_of(in.b[i]));
+  }
   for (std::size_t i = 0; i < products; ++i) out[i] = a[i] * b[i];
   std::vector<rigid12<T>> got;
   for (const auto& m : out) got.push_back(to_rigid12(m));
@@ -65,7 +68,10 @@ template <class T>
 void compose_glm_dualquat(benchmark::State& state) {
   const auto& in = inputs<T>();
   std::vector<glm_dualquat<T>> a, b, out(products);
-  for (std::size_t i = 0; i < products; ++i) { a.push_back(to_glm(in.a[i])); b.push_back(to_glm(in.b[i])); }
+  for (std::size_t i = 0; i < products; ++i) {
+    a.push_back(to_glm(in.a[i]));
+    b.push_back(to_glm(in.b[i]));
+  }
   for (std::size_t i = 0; i < products; ++i) out[i] = a[i] * b[i];
   std::vector<rigid12<T>> got;
   for (const auto& q : out) got.push_back(to_rigid12(q));

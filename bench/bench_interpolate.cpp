@@ -48,13 +48,13 @@ struct sclerp_inputs {
     for (std::size_t i = 0; i < count; ++i) t.push_back(rng.unit_interval());
     half_turn.assign(count, false);
     const vec3<T> axis = rng.unit_vector();
-    b[0] = a[0];                                                     // identical ends
-    b[1] = -a[1];                                                    // the same motion, other sign
-    a[2] = dual_quaternion<T>::translation(rng.vector(T(5)));        // pure translations
+    b[0] = a[0];                                               // identical ends
+    b[1] = -a[1];                                              // the same motion, other sign
+    a[2] = dual_quaternion<T>::translation(rng.vector(T(5)));  // pure translations
     b[2] = dual_quaternion<T>::translation(rng.vector(T(5)));
-    b[3] = dual_quaternion<T>::rotation(test::pi<T>, axis) * a[3];   // relative half turn
+    b[3] = dual_quaternion<T>::rotation(test::pi<T>, axis) * a[3];  // relative half turn
     half_turn[3] = true;
-    b[4] = dual_quaternion<T>::rotation(T(1e-6), axis) * a[4];       // tiny relative turn
+    b[4] = dual_quaternion<T>::rotation(T(1e-6), axis) * a[4];        // tiny relative turn
     b[5] = dual_quaternion<T>::translation(rng.vector(T(1))) * a[5];  // relative translation
     t[6] = T(0);
     t[7] = T(1);
@@ -125,7 +125,10 @@ void sclerp_glm_matrix_route(benchmark::State& state) {
   const auto& in = sclerp_in<T>();
   std::vector<glm_mat4<T>> a, b, out(count);
   std::vector<T> t = in.t;
-  for (std::size_t i = 0; i < count; ++i) { a.push_back(glm_matrix_of(in.a[i])); b.push_back(glm_matrix_of(in.b[i])); }
+  for (std::size_t i = 0; i < count; ++i) {
+    a.push_back(glm_matrix_of(in.a[i]));
+    b.push_back(glm_matrix_of(in.b[i]));
+  }
   for (std::size_t i = 0; i < count; ++i) out[i] = matrix_route(a[i], b[i], t[i]);
   std::vector<rigid12<T>> got;
   for (const auto& m : out) got.push_back(to_rigid12(m));
@@ -159,7 +162,9 @@ void sclerp_dualq_batch(benchmark::State& state) {
   constexpr std::size_t lanes = batch_t::lanes;
   const auto& in = sclerp_in<T>();
   std::vector<batch_t> a(count / lanes), b(count / lanes), out(count / lanes);
-  struct lane_parameters { T t[lanes]; };
+  struct lane_parameters {
+    T t[lanes];
+  };
   std::vector<lane_parameters> t(count / lanes);
   for (std::size_t k = 0; k < a.size(); ++k) {
     a[k] = batch_t::load(&in.a[k * lanes]);
@@ -193,7 +198,11 @@ struct blend_inputs {
       std::array<dual_quaternion<T>, N> m{};
       std::array<T, N> w{};
       T sum = 0;
-      for (std::size_t k = 0; k < N; ++k) { m[k] = pool[i * N + k]; w[k] = T(0.1) + rng.unit_interval(); sum += w[k]; }
+      for (std::size_t k = 0; k < N; ++k) {
+        m[k] = pool[i * N + k];
+        w[k] = T(0.1) + rng.unit_interval();
+        sum += w[k];
+      }
       for (auto& x : w) x /= sum;
       motions.push_back(m);
       weights.push_back(w);
@@ -212,7 +221,8 @@ template <class T, std::size_t N>
 glm_dualquat<T> glm_dlb(const std::array<glm_dualquat<T>, N>& q, const std::array<T, N>& w) {
   // Sign-aligned to the dominant influence (largest weight, the first of equal ones), as dualq.
   std::size_t d = 0;
-  for (std::size_t k = 1; k < N; ++k) if (std::fabs(w[k]) > std::fabs(w[d])) d = k;
+  for (std::size_t k = 1; k < N; ++k)
+    if (std::fabs(w[k]) > std::fabs(w[d])) d = k;
   glm_dualquat<T> sum = q[d] * w[d];
   for (std::size_t k = 0; k < N; ++k)
     if (k != d) sum = sum + q[k] * (glm::dot(q[k].real, q[d].real) < T(0) ? -w[k] : w[k]);

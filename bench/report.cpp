@@ -39,8 +39,10 @@ std::vector<std::string> split_csv(const std::string& line) {
   for (std::size_t i = 0; i < line.size(); ++i) {
     const char c = line[i];
     if (c == '"') {
-      if (quoted && i + 1 < line.size() && line[i + 1] == '"') { fields.back() += '"'; ++i; }
-      else quoted = !quoted;
+      if (quoted && i + 1 < line.size() && line[i + 1] == '"') {
+        fields.back() += '"';
+        ++i;
+      } else quoted = !quoted;
     } else if (c == ',' && !quoted) {
       fields.emplace_back();
     } else {
@@ -82,11 +84,17 @@ struct results {
 
 bool read_csv(const std::string& path, results& out) {
   std::ifstream in(path);
-  if (!in) { std::cerr << "bench_report: cannot read " << path << "\n"; return false; }
+  if (!in) {
+    std::cerr << "bench_report: cannot read " << path << "\n";
+    return false;
+  }
   std::string line;
   std::vector<std::string> header;
   while (std::getline(in, line)) {
-    if (line.rfind("name,", 0) == 0) { header = split_csv(line); continue; }
+    if (line.rfind("name,", 0) == 0) {
+      header = split_csv(line);
+      continue;
+    }
     if (header.empty() || line.empty()) continue;
     const auto fields = split_csv(line);
     auto column = [&](const std::string& key) -> std::string {
@@ -97,11 +105,18 @@ bool read_csv(const std::string& path, results& out) {
     std::string name = column("name");
     std::string kind;
     for (const char* suffix : {"_median", "_mean", "_stddev", "_cv"})
-      if (ends_with(name, suffix)) { kind = suffix; name.resize(name.size() - kind.size()); break; }
+      if (ends_with(name, suffix)) {
+        kind = suffix;
+        name.resize(name.size() - kind.size());
+        break;
+      }
     const auto parts = split_name(name);
     if (parts.size() != 3) continue;
     row& r = out.get(parts[0], parts[1], parts[2]);
-    if (column("error_occurred") == "true") { r.error = column("error_message"); continue; }
+    if (column("error_occurred") == "true") {
+      r.error = column("error_message");
+      continue;
+    }
     if (kind == "_median" || kind.empty()) {
       const double rate = std::atof(column("items_per_second").c_str());
       if (rate > 0) r.ns_per_item = 1e9 / rate;
@@ -248,7 +263,10 @@ std::string tables(results& res, bool& any_error) {
           if (!ratios.empty()) ratios += ", ";
           ratios += format("%.2f", r.ns_per_item / b.ns_per_item) + " × " + b.variant;
         }
-    if (!r.error.empty()) { ratios = "**FAILED: " + r.error + "**"; any_error = true; }
+    if (!r.error.empty()) {
+      ratios = "**FAILED: " + r.error + "**";
+      any_error = true;
+    }
     out << "| " << r.family << " | " << r.type << " | " << r.variant << " | " << format("%.3f", r.ns_per_item)
         << " | " << format("%.1f%%", 100 * r.cv) << " | " << ratios << " |\n";
   }
@@ -343,7 +361,10 @@ std::string svg_chart(const std::vector<target_result>& results) {
 
 bool write_file(const std::string& path, const std::string& text) {
   std::ofstream out(path);
-  if (!out) { std::cerr << "bench_report: cannot write " << path << "\n"; return false; }
+  if (!out) {
+    std::cerr << "bench_report: cannot write " << path << "\n";
+    return false;
+  }
   out << text;
   return bool(out);
 }
@@ -355,7 +376,10 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&](std::string& into) {
-      if (i + 1 >= argc) { std::cerr << "bench_report: " << arg << " needs a value\n"; std::exit(1); }
+      if (i + 1 >= argc) {
+        std::cerr << "bench_report: " << arg << " needs a value\n";
+        std::exit(1);
+      }
       into = argv[++i];
     };
     if (arg == "--md") value(opt.md);
@@ -364,8 +388,11 @@ int main(int argc, char** argv) {
     else if (arg == "--compiler") value(opt.compiler);
     else if (arg == "--flags") value(opt.flags);
     else if (arg == "--command") value(opt.command);
-    else if (arg == "--repetitions") { std::string n; value(n); opt.repetitions = std::atoi(n.c_str()); }
-    else opt.inputs.push_back(arg);
+    else if (arg == "--repetitions") {
+      std::string n;
+      value(n);
+      opt.repetitions = std::atoi(n.c_str());
+    } else opt.inputs.push_back(arg);
   }
   if (opt.inputs.empty()) {
     std::cerr << "usage: bench_report [--md FILE] [--svg FILE] [--machine TEXT] [--compiler TEXT] [--flags TEXT] "
@@ -379,7 +406,9 @@ int main(int argc, char** argv) {
   const std::string all = tables(res, any_error);
   const auto evaluated = evaluate(res);
   const std::string goals = target_table(evaluated);
-  std::cout << "Targets:\n\n" << goals << "\nAll cases:\n\n" << all;
+  std::cout << "Targets:\n\n"
+            << goals << "\nAll cases:\n\n"
+            << all;
 
   if (!opt.svg.empty() && !write_file(opt.svg, svg_chart(evaluated))) return 1;
   if (!opt.md.empty()) {
@@ -398,8 +427,10 @@ int main(int argc, char** argv) {
        << "- Google Benchmark 1.7.1; repetitions: " << (opt.repetitions > 0 ? std::to_string(opt.repetitions) : "?") << "\n";
     if (!opt.command.empty()) md << "- Produced by: `" << opt.command << "`\n";
     md << "\n![dualq ÷ baseline ratios](images/benchmark-ratios.svg)\n\n"
-       << "## Targets\n\n" << goals << "\n"
-       << "## Where a target is missed, and why\n\n" << misses(evaluated) << "\n"
+       << "## Targets\n\n"
+       << goals << "\n"
+       << "## Where a target is missed, and why\n\n"
+       << misses(evaluated) << "\n"
        << "## The families\n\n"
        << "- `compose_1024`: 1024 independent products `out[i] = a[i] * b[i]` of random rigid motions. "
           "`glm_mat4`, `glm_dualquat`: GLM's types; `dualq_scalar`: `dual_quaternion * dual_quaternion` on an "
@@ -431,7 +462,8 @@ int main(int argc, char** argv) {
           "`dualq_dqs_scalar`: its scalar kernel; `dualq_lbs_simd`: `skin(lbs_job)` (3x4 matrix palette); "
           "`glm_mat4_lbs`: Σ wᵢ Mᵢ on glm::mat4, then M · vec4; `glm_dualquat_dlb`: Σ wᵢ qᵢ (signs aligned to the "
           "dominant influence), glm::normalize, q · v.\n\n"
-       << "## All cases\n\n" << all;
+       << "## All cases\n\n"
+       << all;
     if (!write_file(opt.md, md.str())) return 1;
   }
   if (any_error) std::cerr << "bench_report: some cases FAILED their correctness check (see the table)\n";

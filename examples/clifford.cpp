@@ -73,7 +73,7 @@ int main() {
   // The motion: a screw of 1.1 rad and slide 0.7 about the line through (0.5, −1, 0) along (1, 2, 2).
   const dualq::line<double> axis = dualq::line<double>::from_point_direction({0.5, -1, 0}, {1, 2, 2});
   const double angle = 1.1, slide = 0.7;
-  const dq q = dq::screw(angle, slide, axis);                          // Goldman §1.4.3
+  const dq q = dq::screw(angle, slide, axis);                                             // Goldman §1.4.3
   const plane_model::multivector<double> motor = plane_model::motor(angle, slide, axis);  // φ(q̂)
   const point_model::multivector<double> rotor = point_model::motor(angle, slide, axis);  // χ(q̂)
 

@@ -331,7 +331,8 @@ int main(int argc, char** argv) {
       {{GL_VERTEX_SHADER, with_header(vertex_shader)}, {GL_FRAGMENT_SHADER, with_header(fragment_shader)}}, log);
   const GLuint text = headless_gl::build_program(
       {{GL_VERTEX_SHADER, std::string("#version 450 core\n") + text_vertex_shader},
-       {GL_FRAGMENT_SHADER, std::string("#version 450 core\n") + text_fragment_shader}}, log);
+       {GL_FRAGMENT_SHADER, std::string("#version 450 core\n") + text_fragment_shader}},
+      log);
   if (shade == 0 || text == 0) {
     std::fprintf(stderr, "gpu_skinning: shader build failed:\n%s\n", log.c_str());
     return 1;

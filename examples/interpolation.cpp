@@ -101,8 +101,7 @@ int main() {
     if (!(std::fabs(unit_real) <= tol && std::fabs(unit_dual) <= tol && dualq::is_rigid(dualq::to_mat4(q), 1e-12)))
       sclerp_ok = false;
     // The helix: the origin turns by tθ about the axis and slides t d along it.
-    const vec expected = axis_point + dualq::rotate(dualq::quaternion<double>::rotation(t * screw_angle, axis_direction),
-                                                    origin_offset) +
+    const vec expected = axis_point + dualq::rotate(dualq::quaternion<double>::rotation(t * screw_angle, axis_direction), origin_offset) +
                          (t * screw_slide) * axis_direction;
     const vec origin = dualq::affine(dualq::transform(q, dualq::point<double>::at(vec::zero())));
     helix_error = std::max(helix_error, dualq::max_abs(origin - expected));
@@ -196,8 +195,8 @@ int main() {
 
   // ---- self-check -------------------------------------------------------------------------------
   const bool ok = saved && sclerp_ok &&
-                  helix_error < 1e-12 &&       // ~20 roundings on coordinates of size ≤ 3
-                  !lerp_rigid_halfway &&       // the naive lerp is not a rigid motion
+                  helix_error < 1e-12 &&  // ~20 roundings on coordinates of size ≤ 3
+                  !lerp_rigid_halfway &&  // the naive lerp is not a rigid motion
                   lerp_worst_orthogonality > 0.1;
   std::printf("self-check (ScLERP unit, rigid and on the helix; naive lerp not rigid): %s\n", ok ? "passed" : "FAILED");
   return ok ? 0 : 1;

@@ -69,8 +69,8 @@ int main() {
   const vec eye{0, -2, 3};
   const vec view_direction = dualq::normalize(vec{0, 8, 0.6} - eye);  // towards (0, 8, 0.6)
   const double screen_distance = 1.5;
-  const vec through = eye + screen_distance * view_direction;          // Q, a point of S
-  const vec normal = -view_direction;                                   // N points to the eye: h > 0
+  const vec through = eye + screen_distance * view_direction;  // Q, a point of S
+  const vec normal = -view_direction;                          // N points to the eye: h > 0
   const dualq::plane<double> screen = dualq::plane<double>::from_point_normal(through, normal);
   const auto persp = dualq::perspective<double>::projection(eye, screen);
   const auto pseudo = dualq::perspective<double>::pseudo(eye, screen);
@@ -184,7 +184,7 @@ int main() {
     p.line(side(through + 1.6 * up), side(through - 4.2 * up), {"#000000", 1.5});
     p.text(side(through - 4.3 * up), "S", 12, "middle");
     p.dot(side(eye), 4, "#000000");
-    p.text(side(eye) , "  E", 12, "start");
+    p.text(side(eye), "  E", 12, "start");
     for (const segment& s : scene) {
       if (s.colour < 0) continue;
       p.line(side(s.a), side(s.b), {palette[s.colour], 1.6});

@@ -124,9 +124,10 @@ int main() {
               poe.real.w, poe.real.x, poe.real.y, poe.real.z, poe.dual.w, poe.dual.x, poe.dual.y, poe.dual.z);
   const dualq::screw_parameters<double> s = dualq::to_screw(poe);  // Chasles (Goldman §1.4.3)
   const vec a = s.axis_point();
-  std::printf("the same pose as one screw: turn %.4f rad about the line through (%.4f, %.4f, %.4f) along "
-              "(%.4f, %.4f, %.4f), slide %.4f\n\n",
-              s.angle, a.x, a.y, a.z, s.axis.direction.x, s.axis.direction.y, s.axis.direction.z, s.distance);
+  std::printf(
+      "the same pose as one screw: turn %.4f rad about the line through (%.4f, %.4f, %.4f) along "
+      "(%.4f, %.4f, %.4f), slide %.4f\n\n",
+      s.angle, a.x, a.y, a.z, s.axis.direction.x, s.axis.direction.y, s.axis.direction.z, s.distance);
 
   // ---- many configurations: agreement and timing ----------------------------------------------
   std::mt19937 random(20240601);
@@ -144,9 +145,10 @@ int main() {
     worst_links = std::max(worst_links, max_difference(dualq::to_mat4(link_chain(c)), reference));
     worst_unit = std::max({worst_unit, std::fabs(dualq::dot(q.real, q.real) - 1), std::fabs(dualq::dot(q.real, q.dual))});
   }
-  std::printf("over %d random configurations: max |PoE - GLM| = %.1e, max |link chain - GLM| = %.1e, "
-              "max unit defect = %.1e\n",
-              count, worst_poe, worst_links, worst_unit);
+  std::printf(
+      "over %d random configurations: max |PoE - GLM| = %.1e, max |link chain - GLM| = %.1e, "
+      "max unit defect = %.1e\n",
+      count, worst_poe, worst_links, worst_unit);
 
   using clock = std::chrono::steady_clock;
   auto time_ns = [&](auto&& chain) {

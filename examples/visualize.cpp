@@ -33,8 +33,7 @@ using dq = dualq::dual_quaternion<double>;
 constexpr double pi = 3.14159265358979323846;
 
 /// An asymmetric letter F in plane coordinates (stem along the first basis vector).
-const std::vector<svg::xy> letter_f = {{0, 0},       {0.9, 0},     {0.9, 0.5},  {0.75, 0.5}, {0.75, 0.15},
-                                       {0.55, 0.15}, {0.55, 0.35}, {0.4, 0.35}, {0.4, 0.15}, {0, 0.15}};
+const std::vector<svg::xy> letter_f = {{0, 0}, {0.9, 0}, {0.9, 0.5}, {0.75, 0.5}, {0.75, 0.15}, {0.55, 0.15}, {0.55, 0.35}, {0.4, 0.35}, {0.4, 0.15}, {0, 0.15}};
 
 /// The 8-vector a·first + b·second of a plane.
 dq in_plane(const dualq::plane8<double>& plane, svg::xy c) { return c.x * plane.first + c.y * plane.second; }
@@ -54,7 +53,7 @@ int main() {
   const vec u = dualq::normalize(vec{1, 1, 1});
   const dq rotation = dq::rotation(theta, u);
   const dualq::rotation_frame<double> frame = dualq::rotation_frame_of(rotation);
-  const vec t = 0.9 * u + 0.7 * frame.v;  // a translation with parts along and across the axis
+  const vec t = 0.9 * u + 0.7 * frame.v;       // a translation with parts along and across the axis
   const dq q = dq::translation(t) * rotation;  // q̂ = T_t R: rotate, then translate (Goldman §1.4.1)
 
   const dualq::dual_quaternion_picture<double> picture = dualq::visualize(q);

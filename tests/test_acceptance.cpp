@@ -761,7 +761,7 @@ TEMPLATE_TEST_CASE("1.9 to_mat4, from_mat4 and try_from_mat4 (empty when not rig
   REQUIRE(back.has_value());
   CHECK(near_up_to_sign(*back, ev::conv_to_mat4, tol));
   CHECK(dualq::from_mat4(m) == *back);  // the asserting form: the same value
-  CHECK(back->real.w >= T(0));  // Shepperd: scalar part ≥ 0
+  CHECK(back->real.w >= T(0));          // Shepperd: scalar part ≥ 0
   // 180-degree rotation round trip
   dualq::mat4<T> half{};
   for (int r = 0; r < 4; ++r)
@@ -817,7 +817,9 @@ TEMPLATE_TEST_CASE("II.1 Cl(3,0): u^v^w = det e123, *(u^v) = u x v, uv = u.v + u
   const T tol = tolerance<T>(64 * 8);  // a few roundings of values ≤ 8
   const auto vec = [](const double* a) {
     MV v;
-    v[1u] = T(a[0]); v[2u] = T(a[1]); v[4u] = T(a[2]);  // e1, e2, e3 are bits 0, 1, 2
+    v[1u] = T(a[0]);
+    v[2u] = T(a[1]);
+    v[4u] = T(a[2]);  // e1, e2, e3 are bits 0, 1, 2
     return v;
   };
   const MV u = vec(ev::cl3_vectors), v = vec(ev::cl3_vectors + 3), w = vec(ev::cl3_vectors + 6);
@@ -849,7 +851,10 @@ TEMPLATE_TEST_CASE("II.1 Cl(3,0): u^v^w = det e123, *(u^v) = u x v, uv = u.v + u
   // quaternion subalgebra m − I v: the map is multiplicative
   const auto quat = [](const double* q) {
     MV x;
-    x[0u] = T(q[0]); x[6u] = -T(q[1]); x[5u] = T(q[2]); x[3u] = -T(q[3]);  // i, j, k ↦ −e23, −e31 (= e13), −e12
+    x[0u] = T(q[0]);
+    x[6u] = -T(q[1]);
+    x[5u] = T(q[2]);
+    x[3u] = -T(q[3]);  // i, j, k ↦ −e23, −e31 (= e13), −e12
     return x;
   };
   CHECK(same_mv(quat(ev::quat_p) * quat(ev::quat_q), quat(ev::quat_pq), tol));
@@ -934,7 +939,7 @@ TEMPLATE_TEST_CASE("II.2 plane model reflections: -aXa planes, -aXa lines, +aXa 
   using T = TestType;
   namespace pm = dualq::plane_model;
   using MV = pm::multivector<T>;
-  const T tol = tolerance<T>(64 * 8);  // a few roundings of values ≤ 4
+  const T tol = tolerance<T>(64 * 8);                                       // a few roundings of values ≤ 4
   const MV a = pm::plane(V3<T>(ev::geo_planes + 4), T(ev::geo_planes[7]));  // unit normal
   CHECK(near_mv(pm::reflect(a, pm::plane(V3<T>(ev::geo_planes), T(ev::geo_planes[3]))), ev::pga_reflect_plane, tol));
   CHECK(near_mv(pm::reflect(a, pm::line(V3<T>(ev::geo_line12), V3<T>(ev::geo_line12 + 3))), ev::pga_reflect_line, tol));
@@ -974,12 +979,13 @@ TEMPLATE_TEST_CASE("II.3 point model: point e0 + p, plane d e123 - e0123 N, line
   CHECK(near_laurent(tr, 0, ev::pm_translator, T(0)));
   CHECK(near_laurent(tr, 1, ev::pm_translator + 16, T(0)));
   for (unsigned i = 0; i < 16; ++i) CHECK(tr[i].coefficient(-1) == T(0));  // a rotor has no 1/ε part
-  const MV v = ptm::reflector(PL<T>(ev::geo_planes + 4));  // N + ε d e0
+  const MV v = ptm::reflector(PL<T>(ev::geo_planes + 4));                  // N + ε d e0
   CHECK(near_laurent(v, 0, ev::pm_reflector, T(0)));
   CHECK(near_laurent(v, 1, ev::pm_reflector + 16, T(0)));
   CHECK(near_laurent(dualq::clifford::dual(x), 0, ev::pm_dual_point, T(0)));  // finding: no point_model::dual (plane_model::dual exists)
   CHECK(near_laurent(ptm::intersect(ptm::plane(V3<T>(ev::geo_planes), T(ev::geo_planes[3])),
-                               ptm::plane(V3<T>(ev::geo_planes + 4), T(ev::geo_planes[7]))), 0, ev::pm_meet_planes, tol));
+                                    ptm::plane(V3<T>(ev::geo_planes + 4), T(ev::geo_planes[7]))),
+                     0, ev::pm_meet_planes, tol));
 }
 
 TEMPLATE_TEST_CASE("II.3 point model: motors and reflections (-VXV points, +VXV lines and planes), standard part", "[acceptance][II.3]", float, double) {
@@ -1048,7 +1054,7 @@ TEMPLATE_TEST_CASE("edge: to_screw and pow of a screw with angle 1e-5 (stable d 
   CHECK(near(sp.angle, ev::edge_small_screw[8], tolerance<T>(64)));
   CHECK(near(sp.distance, ev::edge_small_screw[9], tolerance<T>(64 * 4)));
   CHECK(near(sp.axis.direction, ev::edge_small_screw + 10, tol));
-  CHECK(near(sp.axis.moment, ev::edge_small_screw + 13, T(1e-9)));  // moment from a 1/sin(θ/2) = 2e5 division of O(ε) residues
+  CHECK(near(sp.axis.moment, ev::edge_small_screw + 13, T(1e-9)));   // moment from a 1/sin(θ/2) = 2e5 division of O(ε) residues
   CHECK(near(dualq::pow(s, T(0.5)), ev::edge_small_pow, T(1e-10)));  // same conditioning
   CHECK(probe.failures() == 0);
 }
@@ -1303,10 +1309,10 @@ TEMPLATE_TEST_CASE("error-policy cases assert in the fast path and return finite
   };
   CHECK(finite(expect_one([] { return dualq::inverse(dualq::quaternion<T>{T(0), T(0), T(0), T(0)}); })));  // 1.2.1 |q| = 0
   CHECK(finite(expect_one([] { return dualq::acos(D{T(1.5), T(1)}); })));                                  // |a| ≥ 1
-  CHECK(finite(expect_one([] { return dualq::pow(D{T(-2), T(1)}, T(0.5)); })));                           // a ≤ 0, r not integer
-  CHECK(finite(expect_one([&] { return dualq::log(pure_dual); })));                                         // q0 = 0
+  CHECK(finite(expect_one([] { return dualq::pow(D{T(-2), T(1)}, T(0.5)); })));                            // a ≤ 0, r not integer
+  CHECK(finite(expect_one([&] { return dualq::log(pure_dual); })));                                        // q0 = 0
   CHECK(finite(expect_one([&] { return dualq::pow(pure_dual, T(0.5)); })));
-  CHECK(finite(expect_one([&] { return dualq::log(minus_translation); })));                                 // q0 = −O
+  CHECK(finite(expect_one([&] { return dualq::log(minus_translation); })));  // q0 = −O
   CHECK(finite(expect_one([&] { return dualq::pow(minus_translation, T(0.5)); })));
   CHECK(finite(expect_one([&] { return dualq::distance(dualq::point<T>{dualq::vec3<T>{T(1), T(2), T(3)}}, at_infinity); })));  // v = 0
   CHECK(finite(expect_one([&] { return dualq::dual_angle(at_infinity, LN<T>(ev::geo_line12)); })));

@@ -137,7 +137,7 @@ TEMPLATE_TEST_CASE("batch: normalize of a lane with zero real part asserts and y
   std::vector<dual_quaternion<T>> lanes(batch_lanes<T>);
   for (auto& q : lanes) q = rng.rigid_motion(T(5));
   lanes[2] = {quaternion<T>::zero(), {T(1), T(2), T(3), T(4)}};  // q0 = 0: no normalization
-  lanes[7].real.x = std::numeric_limits<T>::quiet_NaN();          // non-finite
+  lanes[7].real.x = std::numeric_limits<T>::quiet_NaN();         // non-finite
   test::assertion_probe probe;
   const auto n = normalize(batch<T>::load(lanes.data()));
   CHECK(probe.failures() == test::assertion_probe::expected(1));
@@ -330,7 +330,7 @@ TEMPLATE_TEST_CASE("batch: pow equals the scalar pow lane by lane", "[batch][int
       q[i] = rng.rigid_motion(T(5));
       t[i] = rng.uniform(T(-2), T(2));
     }
-    q[0] = dual_quaternion<T>::translation(rng.vector(T(5)));                  // pure translation
+    q[0] = dual_quaternion<T>::translation(rng.vector(T(5)));                // pure translation
     q[1] = dual_quaternion<T>::rotation(T(1e-6), rng.unit_vector()) * q[0];  // tiny turn
     q[2] = -q[2];                                                            // scal q0 < 0
     t[3] = T(0);

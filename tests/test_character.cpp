@@ -53,7 +53,10 @@ void bracket(const Key* keys, unsigned count, double t, unsigned& k, double& f) 
   k = 0;
   f = 0;
   if (count < 2 || t <= keys[0].mTime) return;
-  if (t >= keys[count - 1].mTime) { k = count - 1; return; }
+  if (t >= keys[count - 1].mTime) {
+    k = count - 1;
+    return;
+  }
   while (!(t < keys[k + 1].mTime)) ++k;
   f = (t - keys[k].mTime) / (keys[k + 1].mTime - keys[k].mTime);
 }
@@ -94,7 +97,10 @@ amat to_double(const aiMatrix4x4& m) {
 void assimp_world(const aiScene* scene, const aiAnimation* anim, double t, std::map<std::string, amat>& out) {
   std::map<std::string, const aiNodeAnim*> channels;
   for (unsigned c = 0; c < anim->mNumChannels; ++c) channels[anim->mChannels[c]->mNodeName.C_Str()] = anim->mChannels[c];
-  struct frame { const aiNode* node; amat parent; };
+  struct frame {
+    const aiNode* node;
+    amat parent;
+  };
   std::vector<frame> stack{{scene->mRootNode, amat()}};
   while (!stack.empty()) {
     const frame f = stack.back();
@@ -111,7 +117,10 @@ void assimp_world(const aiScene* scene, const aiAnimation* anim, double t, std::
 void assimp_world_float(const aiScene* scene, const aiAnimation* anim, double t, std::map<std::string, aiMatrix4x4>& out) {
   std::map<std::string, const aiNodeAnim*> channels;
   for (unsigned c = 0; c < anim->mNumChannels; ++c) channels[anim->mChannels[c]->mNodeName.C_Str()] = anim->mChannels[c];
-  struct frame { const aiNode* node; aiMatrix4x4 parent; };
+  struct frame {
+    const aiNode* node;
+    aiMatrix4x4 parent;
+  };
   std::vector<frame> stack{{scene->mRootNode, aiMatrix4x4()}};
   while (!stack.empty()) {
     const frame f = stack.back();
@@ -163,7 +172,8 @@ std::shared_ptr<asset> load(const char* file, unsigned animation) {
   auto found = cache.find({file, animation});
   if (found == cache.end())
     found = cache.emplace(std::make_pair(std::string(file), animation),
-                          character::load_asset(std::string(character::models_directory) + file, animation)).first;
+                          character::load_asset(std::string(character::models_directory) + file, animation))
+                .first;
   INFO(found->second.error);
   REQUIRE(found->second.value != nullptr);
   return found->second.value;
@@ -184,7 +194,10 @@ std::vector<std::pair<const char*, unsigned>> clips() {
 std::vector<double> common_key_times(const asset& a) {
   std::vector<double> times;
   for (const auto& c : a.channels)
-    if (c.rotations.size() > 1) { for (const auto& k : c.rotations) times.push_back(k.time); break; }
+    if (c.rotations.size() > 1) {
+      for (const auto& k : c.rotations) times.push_back(k.time);
+      break;
+    }
   if (times.empty()) times.push_back(0);
   std::vector<double> out;
   for (const double t : times) {
@@ -192,7 +205,8 @@ std::vector<double> common_key_times(const asset& a) {
     for (const auto& c : a.channels) {
       const auto has = [t](const auto& keys) {
         if (keys.size() == 1) return true;
-        for (const auto& k : keys) if (k.time == t) return true;
+        for (const auto& k : keys)
+          if (k.time == t) return true;
         return false;
       };
       everywhere = everywhere && has(c.positions) && has(c.rotations) && has(c.scalings);
@@ -465,8 +479,8 @@ TEST_CASE("character: non-uniform scale is flagged and the scale path is the mat
     CHECK(rig.offsets_decomposed);
     const std::string name = file;
     if (name == "FBX/animation_with_skeleton.fbx") {
-      CHECK(flagged == 3);    // the Cube (mesh), Light and Camera nodes: non-uniform scale
-      CHECK(scaled == 17);    // Armature, its 14 bones and 2 end nodes: uniform scale 100
+      CHECK(flagged == 3);  // the Cube (mesh), Light and Camera nodes: non-uniform scale
+      CHECK(scaled == 17);  // Armature, its 14 bones and 2 end nodes: uniform scale 100
       CHECK(std::fabs(rig.offset_scales[0].x / rig.offset_scales[0].y - 1.21366) < 1e-4);
     } else {
       CHECK(flagged == 0);
@@ -587,7 +601,8 @@ TEST_CASE("character: the scale path is skinning.hpp's scaled palette", "[charac
       const double s_size = std::fmax(std::fabs(pal[k].prescale.x), std::fmax(pal[k].prescale.y, pal[k].prescale.z));
       for (std::size_t r = 0; r < 3; ++r)
         for (std::size_t c = 0; c < 3; ++c) {
-          const double expected = r != c ? 0.0 : (r == 0 ? pal[k].prescale.x : r == 1 ? pal[k].prescale.y : pal[k].prescale.z);
+          const double expected = r != c ? 0.0 : (r == 0 ? pal[k].prescale.x : r == 1 ? pal[k].prescale.y
+                                                                                      : pal[k].prescale.z);
           worst_scale = std::fmax(worst_scale, std::fabs(scale[k](r, c) - expected) / s_size);
         }
     }

@@ -32,7 +32,9 @@ struct test_metric {
   static constexpr int first_index = 0;
   static constexpr bool squares_to_zero(int) noexcept { return false; }
   template <class S> static constexpr S square(int bit) noexcept {
-    return bit == 0 ? S(-1) : bit == 1 ? S(2) : bit == 2 ? S(0.5) : S(3);
+    return bit == 0 ? S(-1) : bit == 1 ? S(2)
+                          : bit == 2   ? S(0.5)
+                                       : S(3);
   }
 };
 
@@ -40,8 +42,8 @@ struct test_metric {
 // value e0² is a run-time value: the shape of the point model's laurent coefficients.
 struct boxed {
   double v;
-  boxed(int x) : v(x) {}         // NOLINT: implicit from int, as laurent allows
-  boxed(double x) : v(x) {}      // NOLINT
+  boxed(int x) : v(x) {}     // NOLINT: implicit from int, as laurent allows
+  boxed(double x) : v(x) {}  // NOLINT
   ~boxed() {}
   boxed(const boxed&) = default;
   boxed& operator=(const boxed&) = default;
@@ -65,15 +67,20 @@ struct runtime_metric {
 template <class T>
 std::pair<unsigned, T> blade_product_first_principles(unsigned a, unsigned b, const T (&g)[4], int n) {
   std::vector<int> v;
-  for (int i = 0; i < n; ++i) if ((a >> i) & 1u) v.push_back(i);
-  for (int i = 0; i < n; ++i) if ((b >> i) & 1u) v.push_back(i);
+  for (int i = 0; i < n; ++i)
+    if ((a >> i) & 1u) v.push_back(i);
+  for (int i = 0; i < n; ++i)
+    if ((b >> i) & 1u) v.push_back(i);
   T coefficient = T(1);
   bool changed = true;
   while (changed) {
     changed = false;
     for (std::size_t k = 0; k + 1 < v.size(); ++k) {
-      if (v[k] > v[k + 1]) { std::swap(v[k], v[k + 1]); coefficient = -coefficient; changed = true; }
-      else if (v[k] == v[k + 1]) {
+      if (v[k] > v[k + 1]) {
+        std::swap(v[k], v[k + 1]);
+        coefficient = -coefficient;
+        changed = true;
+      } else if (v[k] == v[k + 1]) {
         coefficient = coefficient * g[v[k]];
         v.erase(v.begin() + static_cast<std::ptrdiff_t>(k), v.begin() + static_cast<std::ptrdiff_t>(k) + 2);
         changed = true;
@@ -231,7 +238,7 @@ TEST_CASE("a non-literal class Scalar and a run-time metric work", "[clifford][a
   runtime_e0_square = 7.0;
   const mv e0 = mv::basis_vector(0), e1 = mv::basis_vector(1);
   CHECK((e0 * e0)[0].v == 7.0);
-  CHECK((e0 * e1 * e0)[blade4::e1].v == -7.0);  // e0 e1 e0 = −e1 e0² 
+  CHECK((e0 * e1 * e0)[blade4::e1].v == -7.0);  // e0 e1 e0 = −e1 e0²
   runtime_e0_square = -2.5;
   CHECK((e0 * e0)[0].v == -2.5);
   CHECK(dual(e0) == mv::blade(blade4::e123));
@@ -308,9 +315,11 @@ TEMPLATE_TEST_CASE("duality table of Goldman Part II §2.4", "[clifford][algebra
   using namespace blade4;
   using mv = pga<T>;
   // (source, image, sign): e0↔e123, e1↔e032, e2↔e013, e3↔e021, e01↔e23, e02↔e31, e03↔e12, 1↔−e0123
-  struct entry { unsigned from, to; int sign; };
-  const entry table[] = {{e0, e123, 1}, {e1, e023, -1}, {e2, e013, 1}, {e3, e012, -1},
-                         {e01, e23, 1}, {e02, e13, -1}, {e03, e12, 1}, {scalar, e0123, -1}};
+  struct entry {
+    unsigned from, to;
+    int sign;
+  };
+  const entry table[] = {{e0, e123, 1}, {e1, e023, -1}, {e2, e013, 1}, {e3, e012, -1}, {e01, e23, 1}, {e02, e13, -1}, {e03, e12, 1}, {scalar, e0123, -1}};
   for (const entry& t : table) {
     CHECK(dual(mv::blade(t.from)) == mv::blade(t.to, T(t.sign)));
     CHECK(dual(mv::blade(t.to)) == mv::blade(t.from, T(t.sign)));
@@ -356,7 +365,8 @@ TEMPLATE_TEST_CASE("Cl(3,0): quaternion subalgebra, Hodge star, cross product", 
     const auto A = random_mv<T, euclidean3_metric>(rng), B = random_mv<T, euclidean3_metric>(rng);
     for (int k = 0; k <= 3; ++k) {
       T inner_ab = 0;
-      for (unsigned b = 0; b < 8; ++b) if (cl3<T>::grade_of(b) == k) inner_ab += A[b] * B[b];
+      for (unsigned b = 0; b < 8; ++b)
+        if (cl3<T>::grade_of(b) == k) inner_ab += A[b] * B[b];
       CHECK(close_mv(grade(A, k) ^ hodge_star(grade(B, k)), inner_ab * I, tol));
     }
     CHECK(close_mv(undual(dual(A)), A, T(0)));

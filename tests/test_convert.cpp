@@ -132,7 +132,9 @@ TEMPLATE_TEST_CASE("try_from_mat4 and to_mat4 round trip up to sign, 180 degree 
         const T component = k == 0 ? axis.x : (k == 1 ? axis.y : axis.z);
         m(k, k) = component == T(1) ? T(1) : T(-1);
       }
-      m(0, 3) = t.x; m(1, 3) = t.y; m(2, 3) = t.z;
+      m(0, 3) = t.x;
+      m(1, 3) = t.y;
+      m(2, 3) = t.z;
       const auto back = try_from_mat4(m);
       REQUIRE(back.has_value());
       const auto expected = dual_quaternion<T>::from_rotation_translation(quaternion<T>::pure(axis), t);

@@ -152,12 +152,12 @@ TEMPLATE_TEST_CASE("dual_number domains: try_ twins empty outside, fast paths as
   using T = TestType;
   const dual_number<T> zero{0, 1}, negative{-1, 1}, one{1, 1}, minus_one{-1, 0};
   CHECK_FALSE(try_inverse(zero).has_value());
-  CHECK_FALSE(try_sqrt(zero).has_value());      // √ is not differentiable at 0
+  CHECK_FALSE(try_sqrt(zero).has_value());  // √ is not differentiable at 0
   CHECK_FALSE(try_sqrt(negative).has_value());
   CHECK(try_sqrt(dual_number<T>{std::numeric_limits<T>::denorm_min(), 0}).has_value());
   CHECK_FALSE(try_log(zero).has_value());
   CHECK_FALSE(try_log(negative).has_value());
-  CHECK_FALSE(try_acos(one).has_value());       // |a| = 1: derivative infinite
+  CHECK_FALSE(try_acos(one).has_value());  // |a| = 1: derivative infinite
   CHECK_FALSE(try_acos(minus_one).has_value());
   CHECK(try_acos(dual_number<T>{T(1) - epsilon<T>, 1}).has_value());
   CHECK_FALSE(try_atan2(dual_number<T>{0, 1}, dual_number<T>{0, 2}).has_value());

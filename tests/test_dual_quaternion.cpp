@@ -184,8 +184,8 @@ TEMPLATE_TEST_CASE("renormalization (Goldman §1.5.2)", "[dual_quaternion][norma
   }
   // A unit dual quaternion drifted by rounding noise comes back to unit.
   dual_quaternion<T> drifted = rng.rigid_motion();
-  drifted.real *= T(1.001);                  // |q0|² = 1.002001
-  drifted.dual += T(1e-3) * drifted.real;    // q0·q1 ≈ 1e-3
+  drifted.real *= T(1.001);                // |q0|² = 1.002001
+  drifted.dual += T(1e-3) * drifted.real;  // q0·q1 ≈ 1e-3
   CHECK_FALSE(is_unit(drifted, T(1e-4)));
   CHECK(is_unit(normalize(drifted), 16 * epsilon<T>));
 }

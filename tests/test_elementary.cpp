@@ -105,8 +105,14 @@ T atan2_component(dualq::test::random_source<T>& rng) {
 template <class T>
 void atan2_input(dualq::test::random_source<T>& rng, std::mt19937_64& bits, int i, T& y, T& x) {
   switch (i % 4) {
-    case 0: y = rng.uniform(T(-1), T(1)); x = rng.uniform(T(-1), T(1)); return;
-    case 1: y = atan2_component(rng); x = atan2_component(rng); return;
+    case 0:
+      y = rng.uniform(T(-1), T(1));
+      x = rng.uniform(T(-1), T(1));
+      return;
+    case 1:
+      y = atan2_component(rng);
+      x = atan2_component(rng);
+      return;
     case 2: {  // |y/x| around tan(π/8) (the reduction switch) and 1 (the octant swap)
       x = atan2_component(rng);
       const T ratio = rng.unit_interval() < T(0.5) ? T(0.41421356237309504880L) : T(1);
@@ -114,7 +120,10 @@ void atan2_input(dualq::test::random_source<T>& rng, std::mt19937_64& bits, int 
       if (rng.unit_interval() < T(0.5)) y = -y;
       return;
     }
-    default: y = from_bits<T>(bits()); x = from_bits<T>(bits()); return;  // any bit pattern
+    default:
+      y = from_bits<T>(bits());
+      x = from_bits<T>(bits());
+      return;  // any bit pattern
   }
 }
 
@@ -195,7 +204,7 @@ double max_atan2_error(int count) {
 template <class T>
 void first_quadrant_input(dualq::test::random_source<T>& rng, int i, T& y, T& x) {
   constexpr int low = std::numeric_limits<T>::min_exponent + std::numeric_limits<T>::digits;  // 2^digits · min
-  constexpr int high = std::numeric_limits<T>::max_exponent - 3;                             // ≤ max/4
+  constexpr int high = std::numeric_limits<T>::max_exponent - 3;                              // ≤ max/4
   switch (i % 4) {
     case 0: {
       const T phi = rng.uniform(T(0), dualq::test::pi<T> / T(2));
@@ -203,7 +212,10 @@ void first_quadrant_input(dualq::test::random_source<T>& rng, int i, T& y, T& x)
       y = std::sin(phi);
       return;
     }
-    case 1: y = rng.unit_interval(); x = T(0.5) + T(0.5) * rng.unit_interval(); break;
+    case 1:
+      y = rng.unit_interval();
+      x = T(0.5) + T(0.5) * rng.unit_interval();
+      break;
     case 2: {
       x = std::ldexp(T(1) + rng.unit_interval(), static_cast<int>(rng.uniform(T(low), T(high))));
       y = std::ldexp(T(1) + rng.unit_interval(), static_cast<int>(rng.uniform(T(-150), T(0)))) * x;
@@ -240,9 +252,7 @@ double max_first_quadrant_error(int count, int& differing) {
   // largest admissible max(x, y), a subnormal beside 1.
   const T small = std::ldexp(T(1), std::numeric_limits<T>::min_exponent + std::numeric_limits<T>::digits);
   const T large = std::numeric_limits<T>::max() / T(4);
-  const T edges[][2] = {{T(0), T(1)}, {T(1), T(0)}, {-T(0), T(1)}, {T(1), -T(0)}, {T(1), T(1)}, {T(0), small},
-                        {small, T(0)}, {small, small}, {large, large}, {large, T(1)}, {T(1), large},
-                        {std::numeric_limits<T>::denorm_min(), T(1)}, {T(1), std::numeric_limits<T>::denorm_min()}};
+  const T edges[][2] = {{T(0), T(1)}, {T(1), T(0)}, {-T(0), T(1)}, {T(1), -T(0)}, {T(1), T(1)}, {T(0), small}, {small, T(0)}, {small, small}, {large, large}, {large, T(1)}, {T(1), large}, {std::numeric_limits<T>::denorm_min(), T(1)}, {T(1), std::numeric_limits<T>::denorm_min()}};
   for (const auto& e : edges) {
     const T got = kernel_atan2_first_quadrant(e[0], e[1]);
     INFO("atan2_first_quadrant(" << e[0] << ", " << e[1] << ") = " << got);
@@ -356,7 +366,7 @@ TEMPLATE_TEST_CASE("first-quadrant atan2 ulp", "[elementary]", float, double) {
   int differing = 0;
   const double worst = max_first_quadrant_error<TestType>(samples, differing);
   INFO("first-quadrant atan2 " << type_name<TestType> << ": max error " << worst << " ulp over " << samples
-       << " inputs, " << differing << " differ from kernel_atan2");
+                               << " inputs, " << differing << " differ from kernel_atan2");
   CHECK(worst <= bounds<TestType>::atan2);
   CHECK(differing == 0);
 }

@@ -194,7 +194,7 @@ TEMPLATE_TEST_CASE("exp is NaN-free for large finite arguments", "[extremes][exp
   const T expected_w = std::exp(big_alpha / T(2)) * (std::exp(big_alpha / T(2)) * std::cos(angle));
   CHECK(std::isfinite(reduced.w));
   CHECK(close(reduced.w, expected_w, T(64) * epsilon<T> * std::fabs(expected_w)));  // eᵅ to a few ε (argument reduction)
-  CHECK(reduced.x == std::numeric_limits<T>::infinity());  // eᵅ sin x: beyond the range
+  CHECK(reduced.x == std::numeric_limits<T>::infinity());                           // eᵅ sin x: beyond the range
 }
 
 TEMPLATE_TEST_CASE("try_pow is empty where the power overflows", "[extremes][exp]", float, double) {

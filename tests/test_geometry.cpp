@@ -27,7 +27,9 @@ using namespace dualq::test;
 
 // ---- long double reference arithmetic (independent of the library) -------------------------
 using ld = long double;
-struct wide_vec { ld x, y, z; };
+struct wide_vec {
+  ld x, y, z;
+};
 wide_vec operator+(wide_vec a, wide_vec b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 wide_vec operator-(wide_vec a, wide_vec b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 wide_vec operator*(ld s, wide_vec a) { return {s * a.x, s * a.y, s * a.z}; }
@@ -42,7 +44,8 @@ ld golden_distance(wide_vec a, wide_vec u, wide_vec x, ld lo, ld hi) {
   const ld g = (std::sqrt(ld(5)) - 1) / 2;
   ld c = hi - g * (hi - lo), d = lo + g * (hi - lo);
   for (int i = 0; i < 200; ++i) {
-    if (f(c) < f(d)) hi = d; else lo = c;
+    if (f(c) < f(d)) hi = d;
+    else lo = c;
     c = hi - g * (hi - lo);
     d = lo + g * (hi - lo);
   }
@@ -74,7 +77,9 @@ wide_vec solve3(wide_vec r0, wide_vec r1, wide_vec r2, wide_vec rhs) {
 /// The closest points c1 ∈ L1 = p1 + s v1 and c2 ∈ L2 = p2 + t v2, by the 2x2 normal equations
 ///   [v1·v1  −v1·v2] [s]   [(p2 − p1)·v1]
 ///   [v1·v2  −v2·v2] [t] = [(p2 − p1)·v2]
-struct closest_pair { wide_vec c1, c2; };
+struct closest_pair {
+  wide_vec c1, c2;
+};
 closest_pair closest_points(wide_vec p1, wide_vec v1, wide_vec p2, wide_vec v2) {
   const ld a = wdot(v1, v1), b = wdot(v1, v2), c = wdot(v2, v2);
   const wide_vec w = p2 - p1;
@@ -101,9 +106,15 @@ struct rigid {
   /// (p; w) ↦ (R p + w t; w)
   point<T> operator()(const point<T>& x) const { return {rotate(x.weighted_position) + x.mass * t, x.mass}; }
   /// (N; d) ↦ (R N; d − (R N)·t)
-  plane<T> operator()(const plane<T>& p) const { const vec3<T> n = rotate(p.normal); return {n, p.offset - dot(n, t)}; }
+  plane<T> operator()(const plane<T>& p) const {
+    const vec3<T> n = rotate(p.normal);
+    return {n, p.offset - dot(n, t)};
+  }
   /// (v, m) ↦ (R v, R m + t × R v)
-  line<T> operator()(const line<T>& l) const { const vec3<T> v = rotate(l.direction); return {v, rotate(l.moment) + cross(t, v)}; }
+  line<T> operator()(const line<T>& l) const {
+    const vec3<T> v = rotate(l.direction);
+    return {v, rotate(l.moment) + cross(t, v)};
+  }
 };
 
 template <class T> bool finite(const vec3<T>& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
@@ -194,11 +205,11 @@ TEMPLATE_TEST_CASE("dot products: P.Pi = (N.p + d m) eps, Pi1.Pi2 = N1.N2", "[ge
     const plane<T> b{rng.vector(T(2)), rng.uniform(T(-5), T(5))};
     const dual_number<T> incidence = dot(embed(x), embed(a));
     const ld expected = wdot(wide(a.normal), wide(p)) + ld(a.offset) * m;
-    CHECK(incidence.real == T(0));  // exactly: the real parts are orthogonal (O ⟂ pure N)
+    CHECK(incidence.real == T(0));                                  // exactly: the real parts are orthogonal (O ⟂ pure N)
     CHECK(close(incidence.dual, T(expected), 8 * eps<T> * T(40)));  // terms of size ≤ |N||p| + |d||m| ≤ 40
     const dual_number<T> planes = dot(embed(a), embed(b));
     CHECK(close(planes.real, T(wdot(wide(a.normal), wide(b.normal))), 8 * eps<T> * T(12)));  // |N1||N2| ≤ 12
-    CHECK(planes.dual == T(0));  // the offsets pair with zero components
+    CHECK(planes.dual == T(0));                                                              // the offsets pair with zero components
     // Unit normals: the real dot is the cosine of the dihedral angle.
     const vec3<T> u1 = rng.unit_vector(), u2 = rng.unit_vector();
     const T cosine = dot(embed(plane<T>{u1, a.offset}), embed(plane<T>{u2, b.offset})).real;
@@ -220,7 +231,7 @@ TEMPLATE_TEST_CASE("incidence and signed distance of points and planes", "[geome
     // The plane through `foot` with normal scale·n, built here: (scale n; −scale n·foot).
     const plane<T> p{scale * n, -scale * dot(n, foot)};
     const T s = rng.uniform(T(-4), T(4));
-    const vec3<T> x = foot + s * n;  // at signed distance s (by construction)
+    const vec3<T> x = foot + s * n;     // at signed distance s (by construction)
     const T tol = 32 * eps<T> * T(12);  // roundings of coordinates ≤ |foot| + |s| ≤ 12
     CHECK(close(distance(point<T>::at(x), p), s, tol));
     CHECK(close(distance(p, point<T>::at(x)), s, tol));
@@ -332,7 +343,7 @@ TEMPLATE_TEST_CASE("plane through a line and a point", "[geometry][plane][join]"
     // A point at infinity u: the plane through L parallel to u.
     const vec3<T> u = rng.unit_vector();
     const plane<T> parallel = join(l, point<T>::at_infinity(u));
-    CHECK(std::fabs(dot(parallel.normal, u)) <= 16 * eps<T> * T(10));  // N = v × u: N·u vanishes to the roundings of |v| ≤ 10
+    CHECK(std::fabs(dot(parallel.normal, u)) <= 16 * eps<T> * T(10));                                  // N = v × u: N·u vanishes to the roundings of |v| ≤ 10
     CHECK(std::fabs(wdot(wide(parallel.normal), wide(a)) + parallel.offset) <= 64 * eps<T> * T(100));  // plane holds a: terms |N||a| ≲ 10·9
     // Degenerate: the point on the line gives N ≈ 0, d ≈ 0; try_join is empty.
     const vec3<T> y = a + rng.uniform(T(-2), T(2)) * (b - a);
@@ -369,10 +380,10 @@ TEMPLATE_TEST_CASE("line through two points, point on line, point-line distance"
     const line<T> l = join(point<T>::at(p), point<T>::at(q));
     // Plücker: v = q − p, m = p × q, and m = y × v for both points (long double).
     CHECK(l == line<T>::through(p, q));
-    const ld size = T(50);  // |p||q|, |p||v| ≤ 75 · 10 / 1.5
+    const ld size = T(50);                                                                        // |p||q|, |p||v| ≤ 75 · 10 / 1.5
     CHECK(wnorm(wcross(wide(p), wide(l.direction)) - wide(l.moment)) <= 16 * eps<T> * size * 2);  // m = p × v: roundings of terms |p||v|, |p||q| ≤ 150
     CHECK(wnorm(wcross(wide(q), wide(l.direction)) - wide(l.moment)) <= 16 * eps<T> * size * 2);  // as for p
-    CHECK(std::fabs(dot(l.direction, l.moment)) <= 16 * eps<T> * size * 10);  // v·m = 0
+    CHECK(std::fabs(dot(l.direction, l.moment)) <= 16 * eps<T> * size * 10);                      // v·m = 0
     // on(): points of the line, and points off it by more than the tolerance.
     const T s = rng.uniform(T(-2), T(2));
     const vec3<T> y = p + s * (q - p);
@@ -497,7 +508,7 @@ TEMPLATE_TEST_CASE("dual angle theta + eps d: sign convention against the 2x2 cl
     const line<T> u1 = normalize(l1), u2 = normalize(l2);
     const dual_number<T> cosine = dot(embed(u1), embed(u2));
     CHECK(close(cosine, cos(dual_number<T>{T(theta_true), T(d_true)}), T(64 * eps<T> * T(20) / sine)));  // ε part: −d sin θ, with d's conditioning 1/sin θ
-    CHECK(close(reciprocal_product(u1, u2), T(-d_true * std::sin(theta_true)), 64 * eps<T> * T(20)));  // recip of the unit lines: products of size ≤ 20
+    CHECK(close(reciprocal_product(u1, u2), T(-d_true * std::sin(theta_true)), 64 * eps<T> * T(20)));    // recip of the unit lines: products of size ≤ 20
     // (L̂1 L̂2 − L̂2 L̂1)/2 = sin(θ̂) N̂, N̂ the unit common perpendicular through the foot on L1.
     // Only on well-conditioned pairs: the feet solve a system of condition 1/sin²θ.
     if (sine > ld(0.2)) {
@@ -529,8 +540,8 @@ TEMPLATE_TEST_CASE("parallel lines: no dual angle, distance from a point of L2 t
     for (const T k : {T(1), T(2), T(-1)}) {
       const line<T> l2 = line<T>::from_point_direction(p + offset + rng.uniform(T(-3), T(3)) * v, k * v);
       CHECK_FALSE(try_dual_angle(l1, l2).has_value());
-      CHECK(close(distance(l1, l2), gap, 64 * eps<T> * T(20)));  // coordinates ≤ 20 rounded a few times
-      CHECK(close(distance(l2, l1), gap, 64 * eps<T> * T(20)));  // as for distance(l1, l2)
+      CHECK(close(distance(l1, l2), gap, 64 * eps<T> * T(20)));             // coordinates ≤ 20 rounded a few times
+      CHECK(close(distance(l2, l1), gap, 64 * eps<T> * T(20)));             // as for distance(l1, l2)
       CHECK(std::fabs(reciprocal_product(l1, l2)) <= 64 * eps<T> * T(40));  // coplanar
     }
     // Rounded parallel direction (3v): within the default tolerance, still parallel.
@@ -583,7 +594,7 @@ TEMPLATE_TEST_CASE("distances and dual angles are invariant under rigid motions"
     const T sine = length(cross(l1.direction, l2.direction));
     if (sine > T(1e-2)) {
       const dual_number<T> before = dual_angle(l1, l2), after = dual_angle(motion(l1), motion(l2));
-      CHECK(close(after.real, before.real, T(16) * eps<T> / sine));  // θ: atan2 of rotated vectors, conditioned by 1/sin θ
+      CHECK(close(after.real, before.real, T(16) * eps<T> / sine));     // θ: atan2 of rotated vectors, conditioned by 1/sin θ
       CHECK(close(after.dual, before.dual, T(2) * tol * T(2) / sine));  // moments of size 18 over |v1 × v2|
       CHECK(close(distance(motion(l1), motion(l2)), distance(l1, l2), T(2) * tol * T(2) / sine));
     }
@@ -650,8 +661,8 @@ TEMPLATE_TEST_CASE("line of two planes = vector part of Pi1 conj(Pi2), it lies o
     CHECK(close(wide(foot.weighted_position).x, x0.x, 64 * eps<T> * T(40) / wnorm(v)));  // x0 = v × m/|v|²: moments of size ≤ 40, divided by |v|
     CHECK(close(wide(foot.weighted_position).y, x0.y, 64 * eps<T> * T(40) / wnorm(v)));  // as for x
     CHECK(close(wide(foot.weighted_position).z, x0.z, 64 * eps<T> * T(40) / wnorm(v)));  // as for x
-    CHECK(on(l, a, T(64 * eps<T> * T(40) / wnorm(v))));  // the same bound as a distance
-    CHECK(on(l, b, T(64 * eps<T> * T(40) / wnorm(v))));  // the same bound as a distance
+    CHECK(on(l, a, T(64 * eps<T> * T(40) / wnorm(v))));                                  // the same bound as a distance
+    CHECK(on(l, b, T(64 * eps<T> * T(40) / wnorm(v))));                                  // the same bound as a distance
   }
   // Parallel planes: a line at infinity (v = 0, m ∥ N); coincident planes: all zero.
   const plane<T> p{{T(1), T(2), T(2)}, T(3)};
@@ -682,7 +693,7 @@ TEMPLATE_TEST_CASE("line-plane meet (N.v) O + eps (N x m - d v)", "[geometry][in
     const ld size = wnorm(wide(v)) * (wnorm(wide(p)) + std::fabs(ld(pl.offset)) + wnorm(reference));
     CHECK(wnorm(wide(x.weighted_position) - ld(x.mass) * reference) <= 32 * eps<T> * size);  // homogeneous: roundings of N × m, d v and (N·v) x_ref
     // It lies on the plane and on the line (plain vec3 arithmetic, homogeneous).
-    CHECK(std::fabs(wdot(wide(pl.normal), wide(x.weighted_position)) + pl.offset * ld(x.mass)) <= 32 * eps<T> * size);  // as above
+    CHECK(std::fabs(wdot(wide(pl.normal), wide(x.weighted_position)) + pl.offset * ld(x.mass)) <= 32 * eps<T> * size);              // as above
     CHECK(wnorm(wcross(wide(x.weighted_position), wide(l.direction)) - ld(x.mass) * wide(l.moment)) <= 64 * eps<T> * size * T(4));  // as above, times |v| ≤ 4
   }
   // Line ∥ plane (exact): mass 0, the direction of the line; line in the plane: all zero.
@@ -775,11 +786,11 @@ TEMPLATE_TEST_CASE("duality swaps points and planes, (v, m) <-> (m, v), preserve
     // Incidence predicates: y on Π ⟺ D(Π) on D(y); y on L ⟺ D(L) in D(y).
     const vec3<T> n = rng.unit_vector();
     const plane<T> through = plane<T>::from_point_normal(q, n);
-    CHECK(on(point<T>::at(q), through, 64 * eps<T> * T(10)));  // plane built through q: roundings of |n||q| ≤ 10
+    CHECK(on(point<T>::at(q), through, 64 * eps<T> * T(10)));                    // plane built through q: roundings of |n||q| ≤ 10
     CHECK(on(dual_of(through), dual_of(point<T>::at(q)), 64 * eps<T> * T(10)));  // the same residual, dualized
     CHECK_FALSE(on(dual_of(plane<T>{n, through.offset + T(1)}), dual_of(point<T>::at(q)), T(0.01)));
     const vec3<T> y = affine(closest_point_to_origin(l)) + rng.uniform(T(-3), T(3)) * l.direction;
-    CHECK(on(point<T>::at(y), l, 64 * eps<T> * T(10)));  // y on l: roundings of |y||v| ≤ 10
+    CHECK(on(point<T>::at(y), l, 64 * eps<T> * T(10)));                    // y on l: roundings of |y||v| ≤ 10
     CHECK(on(dual_of(l), dual_of(point<T>::at(y)), 64 * eps<T> * T(10)));  // the same residual, dualized
     const vec3<T> away = y + T(0.5) * cross(l.direction, rng.unit_vector());
     // The meet of D(L) and D(y) is exactly the point-line residual (y × v − m; y·m): zero iff
@@ -821,8 +832,8 @@ TEMPLATE_TEST_CASE("join of two points = D(line of the planes D P1, D P2)", "[ge
     const dual_quaternion<T> pa = dual_of(embed(a)), pb = dual_of(embed(b));
     const dual_quaternion<T> meet = T(0.5) * (pa * dual_conjugate(pb) - pb * dual_conjugate(pa));
     CHECK(close(extract_line(dual_of(meet)), l, 8 * eps<T> * T(80)));  // products of size ≤ 25·3
-    CHECK(close(meet.real.w, T(0), 8 * eps<T> * T(80)));  // scalar parts cancel: products ≤ 80
-    CHECK(close(meet.dual.w, T(0), 8 * eps<T> * T(80)));  // as for the real part
+    CHECK(close(meet.real.w, T(0), 8 * eps<T> * T(80)));               // scalar parts cancel: products ≤ 80
+    CHECK(close(meet.dual.w, T(0), 8 * eps<T> * T(80)));               // as for the real part
     // Unit masses: Plücker line p → q.
     const vec3<T> p = rng.vector(T(5)), q = rng.vector(T(5));
     CHECK(join(point<T>::at(p), point<T>::at(q)) == line<T>{q - p, cross(p, q)});

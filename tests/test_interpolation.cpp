@@ -190,7 +190,10 @@ TEMPLATE_TEST_CASE("exp equals its power series Σ ξᵏ/k! (Goldman §1.6.2)", 
   for (int i = 0; i < dualq::test::random_cases; ++i) {
     // |a| up to ~2, |b| up to ~3.5; every fourth case with scalar parts (the central factor).
     dual_quaternion<T> xi = pure(rng.vector(T(1.2)), rng.vector(2));
-    if (i % 4 == 3) { xi.real.w = rng.uniform(T(-0.5), T(0.5)); xi.dual.w = rng.uniform(-1, 1); }
+    if (i % 4 == 3) {
+      xi.real.w = rng.uniform(T(-0.5), T(0.5));
+      xi.dual.w = rng.uniform(-1, 1);
+    }
     // 40 terms: the remainder |ξ|⁴⁰/40! · 40 is below 1e-30. Series in double.
     const dual_quaternion<T> series = from_double<T>(exp_series(to_double(xi), 40));
     const T tol = T(64) * epsilon<T> * T(8);  // a dozen roundings of values ≤ 8 (e^{|ξ|})
@@ -486,10 +489,10 @@ TEMPLATE_TEST_CASE("try_blend is empty exactly when the weighted sum has zero re
   CHECK(try_blend({a, b}, {T(0.5), T(0.5)}).has_value());
   CHECK(try_blend({a}, {T(1)}).has_value());
   CHECK(close(*try_blend({a}, {T(3)}), a, T(4) * epsilon<T>));
-  CHECK_FALSE(try_blend<T>(nullptr, nullptr, 0).has_value());                       // nothing to blend
-  CHECK_FALSE(try_blend({a, b}, {T(0), T(0)}).has_value());                          // all weights zero
-  CHECK_FALSE(try_blend({a, -a}, {T(1), T(-1)}).has_value());                        // aligned, cancelling weights
-  CHECK_FALSE(try_blend({a, b}, {T(1)}).has_value());                                // list lengths differ
+  CHECK_FALSE(try_blend<T>(nullptr, nullptr, 0).has_value());  // nothing to blend
+  CHECK_FALSE(try_blend({a, b}, {T(0), T(0)}).has_value());    // all weights zero
+  CHECK_FALSE(try_blend({a, -a}, {T(1), T(-1)}).has_value());  // aligned, cancelling weights
+  CHECK_FALSE(try_blend({a, b}, {T(1)}).has_value());          // list lengths differ
   CHECK_FALSE(try_blend(std::array<dual_quaternion<T>, 2>{a, b}, std::array<T, 2>{T(0), T(0)}).has_value());
   dualq::test::assertion_probe probe;
   CHECK(blend({a, b}, {T(0), T(0)}) == dual_quaternion<T>::identity());

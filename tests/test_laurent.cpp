@@ -277,8 +277,8 @@ TEMPLATE_TEST_CASE("laurent: truncated inverse", "[laurent]", float, double) {
   const auto inv = try_inverse(L(T(1)) + d * d * L::epsilon());
   REQUIRE(inv.has_value());
   CHECK(inv->coefficient(0) == T(1));
-  CHECK(dualq::test::close(inv->coefficient(1), -d * d, 4 * epsilon<T>));           // one rounding
-  CHECK(dualq::test::close(inv->coefficient(2), d * d * d * d, 16 * epsilon<T>));    // ~3 roundings of 5
+  CHECK(dualq::test::close(inv->coefficient(1), -d * d, 4 * epsilon<T>));          // one rounding
+  CHECK(dualq::test::close(inv->coefficient(2), d * d * d * d, 16 * epsilon<T>));  // ~3 roundings of 5
   // x · x⁻¹ = 1 exactly in the window, for x of order 0 and of order −1 (infinite).
   const T tol = 1024 * epsilon<T>;  // recurrences of ≤ 5 terms with a0 ∈ [0.5, 2]
   for (int n = 0; n < random_cases; ++n) {

@@ -520,7 +520,7 @@ TEMPLATE_TEST_CASE("a mirror plane with a zero normal has no reflection", "[moti
   using T = TestType;
   const plane<T> no_normal{vec3<T>::zero(), T(1)};  // the plane at infinity
   const plane<T> not_finite{{std::numeric_limits<T>::infinity(), T(0), T(0)}, T(0)};
-  const plane<T> good{{T(0), T(0), T(2)}, T(-2)};   // z = 1, normal not unit
+  const plane<T> good{{T(0), T(0), T(2)}, T(-2)};  // z = 1, normal not unit
   const point<T> p = point<T>::at({T(1), T(2), T(3)});
   const vec3<T> v{T(1), T(2), T(3)};
   const plane<T> pl{{T(1), T(0), T(0)}, T(4)};
@@ -669,7 +669,7 @@ TEMPLATE_TEST_CASE("the 8x8 matrices reproduce the dual quaternion products", "[
     CHECK(close(right_matrix(q) * x, x * q, tol));
     CHECK(close(left_matrix(q.real) * x.real, q.real * x.real, tol));
     CHECK(close(right_matrix(q.real) * x.real, x.real * q.real, tol));
-    CHECK(close(isometry8(q) * x, q * x * combined_conjugate(q), T(8) * tol));       // two products
+    CHECK(close(isometry8(q) * x, q * x * combined_conjugate(q), T(8) * tol));  // two products
     CHECK(close(line_isometry8(q) * x, q * x * quaternion_conjugate(q), T(8) * tol));
     // On embedded elements the matrices are transform().
     const dual_quaternion<T> motion = rng.rigid_motion();

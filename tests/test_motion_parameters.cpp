@@ -186,9 +186,9 @@ TEMPLATE_TEST_CASE("to_twist is (theta u, theta m + d u) of the canonical screw"
     // log: ~20 roundings of values ≲ 3π·3.
     const T tol = T(256) * epsilon<T> * T(10);
     CHECK(close_twist(to_twist(q), expected, tol));
-    CHECK(close_twist(to_twist(-q), expected, tol));   // a function of the motion
+    CHECK(close_twist(to_twist(-q), expected, tol));  // a function of the motion
     CHECK(close(from_twist(expected), q, tol));
-    CHECK(close(from_twist(to_twist(-q)), q, tol));     // = canonical_sign(−q̂) = q̂ here
+    CHECK(close(from_twist(to_twist(-q)), q, tol));  // = canonical_sign(−q̂) = q̂ here
     // The factor 2 with log.
     const dual_quaternion<T> l = log(q);
     CHECK(close_twist(to_twist(q), twist<T>{T(2) * l.real.vector(), T(2) * l.dual.vector()}, tol));
@@ -252,8 +252,7 @@ TEMPLATE_TEST_CASE("motion parameters match pytransform3d", "[motion_parameters]
   CHECK(close(from_twist(stheta), dq, tol));
   const screw_parameters<T> sp = to_screw(dq);
   CHECK(close(sp.angle, T(2), tol));  // pytransform3d's theta
-  CHECK(close_twist(screw_axis(sp), twist<T>{{T(0.33333333333333337), T(0.6666666666666667), T(0.6666666666666667)},
-                                              {T(-0.8999999999999999), T(-0.2999999999999997), T(1.1999999999999997)}}, tol));
+  CHECK(close_twist(screw_axis(sp), twist<T>{{T(0.33333333333333337), T(0.6666666666666667), T(0.6666666666666667)}, {T(-0.8999999999999999), T(-0.2999999999999997), T(1.1999999999999997)}}, tol));
   CHECK(close(*try_pitch(sp), T(0.3000000000000001), tol));
   CHECK(close(sp.axis_point(), vec3<T>{T(0.9999999999999998), T(-1), T(0.5000000000000001)}, tol));  // pytransform3d's q
   // Beyond π: pytransform3d reports θ = 3.5 − 2π about +z, i.e. ours 2π − 3.5 about −z.
@@ -275,10 +274,8 @@ TEMPLATE_TEST_CASE("motion parameters match pytransform3d", "[motion_parameters]
   CHECK(close(rotation_axis(canonical_sign(qn)), vec3<T>{T(-0.545544725589981), T(0.3273268353539886), T(-0.7715167498104596)}, tol));
   CHECK(close(rotation_angle(canonical_sign(qn)), T(2.318558961454817), tol));
   // dq_conj is combined_conjugate, dq_q_conj is quaternion_conjugate.
-  CHECK(close(combined_conjugate(dq), dq_from<T>({0.5403023058681397, -0.2804903282692988, -0.5609806565385976, -0.5609806565385976,
-                                                  0.2524412954423689, -0.7874407542210823, -0.31267503123032026, 0.9495314459815243}), tol));
-  CHECK(close(quaternion_conjugate(dq), dq_from<T>({0.5403023058681397, -0.2804903282692988, -0.5609806565385976, -0.5609806565385976,
-                                                    -0.2524412954423689, 0.7874407542210823, 0.31267503123032026, -0.9495314459815243}), tol));
+  CHECK(close(combined_conjugate(dq), dq_from<T>({0.5403023058681397, -0.2804903282692988, -0.5609806565385976, -0.5609806565385976, 0.2524412954423689, -0.7874407542210823, -0.31267503123032026, 0.9495314459815243}), tol));
+  CHECK(close(quaternion_conjugate(dq), dq_from<T>({0.5403023058681397, -0.2804903282692988, -0.5609806565385976, -0.5609806565385976, -0.2524412954423689, 0.7874407542210823, 0.31267503123032026, -0.9495314459815243}), tol));
 }
 
 // Values from DQ Robotics (Python, 26.4.0a7), printed by tests/acceptance/motion_parameters_reference.py, on the dq of the
@@ -309,8 +306,7 @@ TEMPLATE_TEST_CASE("motion parameters match DQ Robotics", "[motion_parameters]",
   CHECK(close(T(0.5) * translation_part(through_origin), vec3<T>{0, 0, T(0.3)}, tol));
   // Ad(x, l) = x l x* = transform on lines.
   const line<T> l{{0, T(0.6), T(0.8)}, {1, T(-0.8), T(0.6)}};
-  CHECK(close(transform(x, l), line<T>{{T(5.6181867272475761e-01), T(3.8899061588086592e-01), T(7.3010004775675563e-01)},
-                                        {T(-1.3316256778348317e+00), T(1.5634016694221300e+00), T(1.9173206885793892e-01)}}, tol));
+  CHECK(close(transform(x, l), line<T>{{T(5.6181867272475761e-01), T(3.8899061588086592e-01), T(7.3010004775675563e-01)}, {T(-1.3316256778348317e+00), T(1.5634016694221300e+00), T(1.9173206885793892e-01)}}, tol));
   // Adsharp(x, π) = x♯ π x* with DQ Robotics' plane n + ε d (n·p = d): transform on
   // dualq's plane (n; −d), and the offset negated back.
   const plane<T> moved = transform(x, plane<T>{{0, 0, 1}, T(-2)});
@@ -319,15 +315,15 @@ TEMPLATE_TEST_CASE("motion parameters match DQ Robotics", "[motion_parameters]",
   const dual_quaternion<T> l_dq{{0, 0, T(0.6), T(0.8)}, {0, 1, T(-0.8), T(0.6)}};
   CHECK(close(x * l_dq * quaternion_conjugate(x),
               dual_quaternion<T>{{0, T(5.6181867272475761e-01), T(3.8899061588086592e-01), T(7.3010004775675563e-01)},
-                                 {0, T(-1.3316256778348317e+00), T(1.5634016694221300e+00), T(1.9173206885793892e-01)}}, tol));
+                                 {0, T(-1.3316256778348317e+00), T(1.5634016694221300e+00), T(1.9173206885793892e-01)}},
+              tol));
   const dual_quaternion<T> plane_dq{{0, 0, 0, 1}, {2, 0, 0, 0}};
   const dual_quaternion<T> adsharp{{0, T(9.2089758156093071e-01), T(3.2629945174572506e-01), T(2.1325175747380984e-01)},
                                    {T(2.6012240085521112), 0, 0, 0}};
   CHECK(close(dual_conjugate(x) * plane_dq * quaternion_conjugate(x), adsharp, tol));
   CHECK(close(dual_conjugate(x * dual_conjugate(plane_dq) * combined_conjugate(x)), adsharp, tol));
   // sharp = dual_conjugate.
-  CHECK(close(dual_conjugate(x), dq_from<T>({0.5403023058681398, 0.28049032826929887, 0.5609806565385977, 0.5609806565385977,
-                                              0.25244129544236893, 0.7874407542210825, 0.3126750312303203, -0.9495314459815245}), tol));
+  CHECK(close(dual_conjugate(x), dq_from<T>({0.5403023058681398, 0.28049032826929887, 0.5609806565385977, 0.5609806565385977, 0.25244129544236893, 0.7874407542210825, 0.3126750312303203, -0.9495314459815245}), tol));
   const auto x2 = dq_from<T>({-0.17824605564949209, 0, 0, 0.9839859468739369,
                               -0.8609877035146948, 0.9839859468739369, 0, -0.15596529869330558});
   CHECK(close(rotation_angle(x2), T(3.5), tol));

@@ -156,7 +156,7 @@ TEMPLATE_TEST_CASE("pseudo-perspective equals M_pseudo/h and has the properties 
     const gmat4<T> expected = (T(1) / s.height) * classical_matrix(s.g(s.eye), s.g(s.through), s.g(s.unit_normal), s.g(s.foot()));
     const T size = std::fmax(T(1), max_entry(expected));
     CHECK(close(pseudo.to_mat4(), from_glm(expected), 16 * epsilon<T> * size));  // as for M_persp
-    CHECK(close(pseudo.foot(), s.foot(), 16 * epsilon<T> * T(6)));                // E − hN, values ≤ 6
+    CHECK(close(pseudo.foot(), s.foot(), 16 * epsilon<T> * T(6)));               // E − hN, values ≤ 6
 
     // nonsingular, and exactly det 1 (translations and the shear D∘T∘D all have det 1)
     CHECK(close(determinant(pseudo.to_mat4()), T(1), 16 * epsilon<T> * size * size * size));  // cancelling triple products of entries ≤ size
@@ -166,7 +166,7 @@ TEMPLATE_TEST_CASE("pseudo-perspective equals M_pseudo/h and has the properties 
     const vec3<T> r = rng.vector(T(3));
     const vec3<T> on_screen = s.through + (r - dot(r, s.unit_normal) * s.unit_normal);
     const point<T> fixed = pseudo.apply(point<T>::at(on_screen));
-    CHECK(close(fixed.mass, T(1), 32 * epsilon<T> * size));                      // 1 − b/h with b ≈ 0
+    CHECK(close(fixed.mass, T(1), 32 * epsilon<T> * size));  // 1 − b/h with b ≈ 0
     CHECK(close(fixed.weighted_position, on_screen, 32 * epsilon<T> * size * T(6)));
 
     // sends E to infinity in the direction N (mass 0, image hN/h·h = E − F = hN)
@@ -182,12 +182,15 @@ TEMPLATE_TEST_CASE("pseudo-perspective equals M_pseudo/h and has the properties 
     for (int k = 1; k <= 7; ++k) {
       const vec3<T> p = s.eye + (T(k) / T(2)) * w;
       const T b = dot(p - s.through, s.unit_normal);
-      if (std::fabs(s.height - b) < T(0.25)) { first = true; continue; }  // near the vanishing plane
+      if (std::fabs(s.height - b) < T(0.25)) {
+        first = true;
+        continue;
+      }  // near the vanishing plane
       const point<T> y = pseudo.apply(point<T>::at(p));
       const T depth = dot(y.weighted_position / y.mass - s.through, s.unit_normal);
       const T expected_depth = s.height * b / (s.height - b);
       CHECK(close(depth, expected_depth, 256 * epsilon<T> * std::fmax(T(1), std::fabs(expected_depth)) * size));  // a quotient by mass ≥ 1/(4|h|)
-      if (!first && (b - s.height) * (previous_b - s.height) > T(0))  // same side of the vanishing plane
+      if (!first && (b - s.height) * (previous_b - s.height) > T(0))                                              // same side of the vanishing plane
         CHECK((depth - previous_depth) * (b - previous_b) > T(0));
       previous_depth = depth;
       previous_b = b;
@@ -296,7 +299,10 @@ TEMPLATE_TEST_CASE("quaternion form: q x q rotates the O-N plane by theta, ortho
     gmat4<T> g(T(0));
     for (int c = 0; c < 3; ++c)
       for (int r = 0; r < 3; ++r) g[c][r] = block[c][r];
-    for (int r = 0; r < 3; ++r) { g[3][r] = std::sin(theta) * gn[r]; g[r][3] = -std::sin(theta) * gn[r]; }
+    for (int r = 0; r < 3; ++r) {
+      g[3][r] = std::sin(theta) * gn[r];
+      g[r][3] = -std::sin(theta) * gn[r];
+    }
     g[3][3] = std::cos(theta);
     const mat4<T> rotation = quaternion_perspective<T>::rotation_matrix(theta, n);
     CHECK(close(rotation, from_glm(g), 8 * epsilon<T>));  // a handful of roundings of O(1) values
@@ -317,7 +323,7 @@ TEMPLATE_TEST_CASE("quaternion form: canonical theorem and general position equa
     const vec3<T> n = rng.unit_vector();
     const quaternion_perspective<T> canonical = quaternion_perspective<T>::canonical(theta, n);
     const vec3<T> e_theta = (std::cos(theta) / std::sin(theta)) * n;
-    CHECK(close(canonical.eye(), e_theta, 8 * epsilon<T> * T(4)));           // cot θ ≤ 3.5
+    CHECK(close(canonical.eye(), e_theta, 8 * epsilon<T> * T(4)));  // cot θ ≤ 3.5
     CHECK(close(canonical.canonical_eye(), e_theta, 8 * epsilon<T> * T(4)));
     CHECK(close(canonical.height(), T(1) / std::sin(theta), 8 * epsilon<T> * T(4)));  // csc θ
     CHECK(close(canonical.screen().offset, std::tan(theta / T(2)), 16 * epsilon<T> * T(8)));
@@ -359,10 +365,17 @@ namespace {
 template <class T>
 gmat4<T> engine_affine(T l, T r, T b, T t, T n, T f, bool zero_to_one) {
   gmat4<T> a(T(1));
-  a[0][0] = T(2) / (r - l); a[3][0] = -(r + l) / (r - l);
-  a[1][1] = T(2) / (t - b); a[3][1] = -(t + b) / (t - b);
-  if (zero_to_one) { a[2][2] = -f / (n * (f - n)); a[3][2] = -f / (f - n); }
-  else { a[2][2] = T(-2) * f / (n * (f - n)); a[3][2] = (n - T(3) * f) / (f - n); }
+  a[0][0] = T(2) / (r - l);
+  a[3][0] = -(r + l) / (r - l);
+  a[1][1] = T(2) / (t - b);
+  a[3][1] = -(t + b) / (t - b);
+  if (zero_to_one) {
+    a[2][2] = -f / (n * (f - n));
+    a[3][2] = -f / (f - n);
+  } else {
+    a[2][2] = T(-2) * f / (n * (f - n));
+    a[3][2] = (n - T(3) * f) / (f - n);
+  }
   return a;
 }
 }  // namespace
@@ -438,7 +451,7 @@ TEMPLATE_TEST_CASE("perspective: eye on the screen (h = 0) is rejected, the fast
   // exact zeros and invalid planes
   CHECK_FALSE(perspective<T>::try_projection(vec3<T>::zero(), plane<T>{{0, 0, 1}, 0}).has_value());
   CHECK_FALSE(perspective<T>::try_projection(vec3<T>{1, 2, 3}, vec3<T>{5, 6, 3}, vec3<T>{0, 0, 7}).has_value());
-  CHECK_FALSE(perspective<T>::try_projection(vec3<T>{1, 2, 3}, plane<T>{{0, 0, 0}, 1}).has_value());   // plane at infinity
+  CHECK_FALSE(perspective<T>::try_projection(vec3<T>{1, 2, 3}, plane<T>{{0, 0, 0}, 1}).has_value());  // plane at infinity
   CHECK_FALSE(perspective<T>::try_pseudo(vec3<T>{1, 2, 3}, plane<T>{{0, 0, 0}, 0}).has_value());
   CHECK_FALSE(perspective<T>::try_projection(vec3<T>{std::numeric_limits<T>::infinity(), 0, 0}, plane<T>{{0, 0, 1}, 0}).has_value());
   CHECK_FALSE(perspective<T>::try_projection(vec3<T>{0, 0, 1}, plane<T>{{0, 0, std::numeric_limits<T>::quiet_NaN()}, 0}).has_value());
@@ -475,7 +488,7 @@ TEMPLATE_TEST_CASE("perspective: a point on the vanishing plane maps to a direct
     const vec3<T> p = s.eye + along;
     const std::optional<point<T>> vanishing = persp.try_apply(point<T>::at(p));
     REQUIRE(vanishing.has_value());
-    CHECK(std::fabs(vanishing->mass) <= 32 * epsilon<T> * size * T(6));   // 1 − b/h with b = h up to rounding
+    CHECK(std::fabs(vanishing->mass) <= 32 * epsilon<T> * size * T(6));                // 1 − b/h with b = h up to rounding
     CHECK(close(vanishing->weighted_position, along, 32 * epsilon<T> * size * T(6)));  // P − E
     CHECK(std::fabs(pseudo.apply(point<T>::at(p)).mass) <= 32 * epsilon<T> * size * T(6));
 
@@ -523,7 +536,7 @@ TEST_CASE("perspective: an eye 1e-12 from the screen is accepted in double and e
     const vec3<double> t = rng.vector(3.0);
     const vec3<double> p = through + (t - dot(t, n) * n) + rng.uniform(1.0, 2.0) * n;  // b ∈ [1, 2]
     const point<double> img = persp->apply(point<double>::at(p));
-    REQUIRE(std::fabs(img.mass) > 0.1);                           // (h − b)/h ≈ −b/h: huge, fine
+    REQUIRE(std::fabs(img.mass) > 0.1);  // (h − b)/h ≈ −b/h: huge, fine
     const vec3<double> affine = img.weighted_position / img.mass;
     // the image is on S and on the ray E→P (E almost on S: the image is E, up to O(h))
     CHECK(std::fabs(dot(affine - through, n)) <= 8 * epsilon<double> * 8);  // a dot product of values ≤ 8

@@ -90,7 +90,8 @@ TEMPLATE_TEST_CASE("typed elements have the klein basis names", "[pga]", float, 
   CHECK(close_el(tp::translator<T>(T(6), 0, 0, 3), tp::translator<T>(vec3<T>{0, 0, 6}), T(0)));
   static_assert(std::is_trivially_copyable<tp::motor<T>>::value, "motor is trivially copyable");
   static_assert(std::is_trivially_copyable<tp::plane<T>>::value && std::is_trivially_copyable<tp::line<T>>::value &&
-                std::is_trivially_copyable<tp::point<T>>::value, "elements are trivially copyable");
+                    std::is_trivially_copyable<tp::point<T>>::value,
+                "elements are trivially copyable");
 }
 
 TEMPLATE_TEST_CASE("typed products follow the grades and equal the engine", "[pga]", float, double) {
@@ -104,11 +105,13 @@ TEMPLATE_TEST_CASE("typed products follow the grades and equal the engine", "[pg
   static_assert(std::is_same<decltype(P() ^ X()), T>::value && std::is_same<decltype(L() ^ L()), T>::value, "grade 4 is a number");
   static_assert(std::is_same<decltype(X() & X()), L>::value && std::is_same<decltype(X() & L()), P>::value, "joins");
   static_assert(std::is_same<decltype(P() | L()), P>::value && std::is_same<decltype(X() | P()), L>::value &&
-                std::is_same<decltype(L() | X()), P>::value && std::is_same<decltype(P() | P()), T>::value, "inner products");
+                    std::is_same<decltype(L() | X()), P>::value && std::is_same<decltype(P() | P()), T>::value,
+                "inner products");
   static_assert(std::is_same<decltype(P() * P()), M>::value && std::is_same<decltype(L() * L()), M>::value &&
-                std::is_same<decltype(X() * X()), M>::value && std::is_same<decltype(M() * M()), M>::value &&
-                std::is_same<decltype(P() * X()), M>::value && std::is_same<decltype(X() * P()), M>::value &&
-                std::is_same<decltype(tp::rotor<T>() * tp::translator<T>()), M>::value, "even products are motors");
+                    std::is_same<decltype(X() * X()), M>::value && std::is_same<decltype(M() * M()), M>::value &&
+                    std::is_same<decltype(P() * X()), M>::value && std::is_same<decltype(X() * P()), M>::value &&
+                    std::is_same<decltype(tp::rotor<T>() * tp::translator<T>()), M>::value,
+                "even products are motors");
   static_assert(std::is_same<decltype(!P()), X>::value && std::is_same<decltype(!X()), P>::value && std::is_same<decltype(~M()), M>::value, "involutions");
   random_source<T> rng(1702);
   const T tol = tol_products<T>;
@@ -228,8 +231,7 @@ TEMPLATE_TEST_CASE("typed inverse and division", "[pga]", float, double) {
     CHECK(close_mv(tp::inverse(l).to_multivector() * l.to_multivector(), one, tol));
     CHECK(close_mv(m.to_multivector() * tp::inverse(m).to_multivector(), one, tol));
     // The closed forms: a/|N|², −P/w².
-    CHECK(close_el(tp::inverse(a), tp::plane<T>(dualq::plane<T>{a.value.normal / length_squared(a.value.normal),
-                                                                 a.value.offset / length_squared(a.value.normal)}), tol));
+    CHECK(close_el(tp::inverse(a), tp::plane<T>(dualq::plane<T>{a.value.normal / length_squared(a.value.normal), a.value.offset / length_squared(a.value.normal)}), tol));
     CHECK(close_el(tp::inverse(p), T(-1) / (p.w() * p.w()) * p, tol));
     // The DQ side: φ(q̂⁻¹).
     CHECK(close(tp::inverse(m).to_dual_quaternion(), inverse(m.to_dual_quaternion()), tol));
@@ -388,9 +390,9 @@ TEMPLATE_TEST_CASE("typed projections against direct geometry", "[pga]", float, 
     const vec3<T> n = a.value.normal;
     if (length(n) < T(0.25)) continue;
     const T w = p.w();
-    const vec3<T> x = p.value.weighted_position / w;                 // the point
+    const vec3<T> x = p.value.weighted_position / w;  // the point
     const vec3<T> v = l.value.direction, u = v / length(v);
-    const vec3<T> on_l = cross(v, l.value.moment) / dot(v, v);      // the point of L nearest O
+    const vec3<T> on_l = cross(v, l.value.moment) / dot(v, v);  // the point of L nearest O
     // Point onto plane: the foot x − (N·x + d) N/|N|², with P's weight.
     const vec3<T> foot_plane = x - ((dot(n, x) + a.d()) / dot(n, n)) * n;
     CHECK(close_el(tp::project(p, a), tp::point<T>(dualq::point<T>{w * foot_plane, w}), tol));

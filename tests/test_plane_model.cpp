@@ -31,7 +31,6 @@ using dualq::test::scaled;
 namespace {
 
 
-
 template <class T>
 mv<T> random_mv(random_source<T>& rng, T range = T(1)) {
   mv<T> r;
@@ -165,8 +164,8 @@ TEMPLATE_TEST_CASE("meets and joins agree with coordinate geometry", "[plane_mod
     const T det = dot(a.normal, cross(b.normal, c.normal));
     if (length(dir) < T(0.3) || std::fabs(det) < T(0.3)) continue;  // well-conditioned intersections only
     ++checked;
-    const T tol = scaled(64 * epsilon<T>, T(10));     // a few products of values ≤ 5
-    const T geo_tol = scaled(4096 * epsilon<T>, T(10)); // Cramer's rule on det ≥ 0.3 amplifies ≤ ~30×
+    const T tol = scaled(64 * epsilon<T>, T(10));        // a few products of values ≤ 5
+    const T geo_tol = scaled(4096 * epsilon<T>, T(10));  // Cramer's rule on det ≥ 0.3 amplifies ≤ ~30×
     // a ∧ b: the line (N1×N2, d1N2 − d2N1) through the common point x0 (Cramer)
     const line<T> ab = pm::extract_line(pm::embed(a) ^ pm::embed(b));
     const vec3<T> x0 = cramer(a.normal, b.normal, dir, vec3<T>{-a.offset, -b.offset, T(0)});

@@ -274,8 +274,8 @@ TEMPLATE_TEST_CASE("point model: P P = 1/ε + |p|² is infinite, (P − Q)² is 
   using T = TestType;
   const vec3<T> p{1, 2, 3}, q{-1, 0.5, 2};
   const mv<T> pp = pm::point(p) * pm::point(p);
-  CHECK(pp[b4::scalar].coefficient(-1) == T(1));   // 1/ε
-  CHECK(pp[b4::scalar].coefficient(0) == T(14));   // |p|², not truncated away
+  CHECK(pp[b4::scalar].coefficient(-1) == T(1));  // 1/ε
+  CHECK(pp[b4::scalar].coefficient(0) == T(14));  // |p|², not truncated away
   CHECK(!pm::try_standard_part(pp).has_value());
   CHECK(!pm::is_finite(pp));
   {
@@ -382,7 +382,7 @@ TEMPLATE_TEST_CASE("point model: fast paths equal the generic ε computation", "
   {
     assertion_probe probe;
     static_cast<void>(pm::transform(pm::from_dual_quaternion(T(2) * dual_quaternion<T>::identity()), point<T>::at({1, 2, 3})));  // dropped: only the assertion is watched
-    CHECK(probe.failures() == assertion_probe::expected(1));  // non-unit motor
+    CHECK(probe.failures() == assertion_probe::expected(1));                                                                     // non-unit motor
   }
 }
 
@@ -440,7 +440,7 @@ TEMPLATE_TEST_CASE("point model: pseudo-perspective and perspective (N09)", "[po
     const T h = dot(eye, nrm) + s.offset;
     if (std::fabs(h) < T(0.2)) continue;  // well-conditioned eyes only (the references divide by h)
     const vec3<T> p = rng.vector(T(3));
-    const T b = dot(p, nrm) + s.offset;  // (P − Q)·N
+    const T b = dot(p, nrm) + s.offset;       // (P − Q)·N
     if (std::fabs(h - b) < T(0.2)) continue;  // away from the vanishing plane
     const vec3<T> foot = eye - h * nrm;
     // closed forms of Goldman §1.7.4 / 1.7.3, written directly
@@ -542,7 +542,7 @@ TEMPLATE_TEST_CASE("point model: ε-bookkeeping is exact (N10)", "[point_model]"
     p0[i] = clifford::window_cast<-1, 0>(origin[i]);
   }
   const too_narrow moved0 = sandwich(tr0, p0);
-  CHECK(moved0[b4::e1].coefficient(0) == T(0));  // the origin did not move: translation lost
+  CHECK(moved0[b4::e1].coefficient(0) == T(0));                                              // the origin did not move: translation lost
   CHECK(pm::extract_point(pm::standard_part(sandwich(tr, origin))).weighted_position == t);  // the [−1, 1] window keeps it
 }
 
@@ -605,14 +605,24 @@ TEMPLATE_TEST_CASE("point model: maps to and from the plane model", "[point_mode
     const line<T> l = rng.any_line();
     // the standard PGA point, plane and line (Goldman Part II §2.2, 2.3), written out
     pga point_pga;
-    point_pga[b4::e123] = T(1); point_pga[b4::e023] = -p.x; point_pga[b4::e013] = p.y; point_pga[b4::e012] = -p.z;
+    point_pga[b4::e123] = T(1);
+    point_pga[b4::e023] = -p.x;
+    point_pga[b4::e013] = p.y;
+    point_pga[b4::e012] = -p.z;
     CHECK(pm::element_to_plane_model(pm::point(p)) == point_pga);
     pga plane_pga;
-    plane_pga[b4::e0] = pl.offset; plane_pga[b4::e1] = pl.normal.x; plane_pga[b4::e2] = pl.normal.y; plane_pga[b4::e3] = pl.normal.z;
+    plane_pga[b4::e0] = pl.offset;
+    plane_pga[b4::e1] = pl.normal.x;
+    plane_pga[b4::e2] = pl.normal.y;
+    plane_pga[b4::e3] = pl.normal.z;
     CHECK(pm::element_to_plane_model(pm::plane(pl)) == plane_pga);
     pga line_pga;
-    line_pga[b4::e23] = l.direction.x; line_pga[b4::e13] = -l.direction.y; line_pga[b4::e12] = l.direction.z;
-    line_pga[b4::e01] = l.moment.x; line_pga[b4::e02] = l.moment.y; line_pga[b4::e03] = l.moment.z;
+    line_pga[b4::e23] = l.direction.x;
+    line_pga[b4::e13] = -l.direction.y;
+    line_pga[b4::e12] = l.direction.z;
+    line_pga[b4::e01] = l.moment.x;
+    line_pga[b4::e02] = l.moment.y;
+    line_pga[b4::e03] = l.moment.z;
     CHECK(pm::element_to_plane_model(pm::line(l)) == line_pga);
     CHECK(pm::element_from_plane_model(point_pga) == pm::point(p));
     // and the plane model's own builders (plane_model.hpp)
@@ -697,14 +707,12 @@ TEMPLATE_TEST_CASE("point model: fixed values from the Python reference", "[poin
   };
   const dual_quaternion<T> q = dual_quaternion<T>::from_rotation_translation(
       quaternion<T>::rotation(T(0.9), vec3<T>{1, -2, 0.5}), vec3<T>{0.4, -1.2, 2.0});
-  CHECK(close(q, dual_quaternion<T>{{T(0.9004471), T(0.18983452), T(-0.37966904), T(0.09491726)},
-                                     {T(-0.36068559), T(0.50280811), T(-0.36941719), T(0.93841401)}}, T(1e-7)));  // printed to 8 digits
+  CHECK(close(q, dual_quaternion<T>{{T(0.9004471), T(0.18983452), T(-0.37966904), T(0.09491726)}, {T(-0.36068559), T(0.50280811), T(-0.36941719), T(0.93841401)}}, T(1e-7)));  // printed to 8 digits
   const mv<T> r = pm::from_dual_quaternion(q);
   const mv<T> p = pm::point(vec3<T>{1, 2, -0.5}), qq = pm::point(vec3<T>{-0.3, 0.7, 1.1}), rr = pm::point(vec3<T>{2, -1, 0.25});
   const mv<T> l = p ^ qq, pl = p ^ qq ^ rr;
   check_blades(pm::sandwich(r, p), {{b4::e0, 1.0}, {b4::e1, 0.787368520057266}, {b4::e2, 0.853574724136104}, {b4::e3, 2.939561856429883}});
-  check_blades(pm::sandwich(r, l), {{b4::e01, -1.528510268538475}, {b4::e02, -1.880016739263284}, {b4::e12, -0.175568266869689},
-                                 {b4::e03, -0.263046419976186}, {b4::e13, 4.286036012154086}, {b4::e23, 5.301895720821872}});
+  check_blades(pm::sandwich(r, l), {{b4::e01, -1.528510268538475}, {b4::e02, -1.880016739263284}, {b4::e12, -0.175568266869689}, {b4::e03, -0.263046419976186}, {b4::e13, 4.286036012154086}, {b4::e23, 5.301895720821872}});
   check_blades(pm::sandwich(r, pl), {{b4::e012, 6.773959283195741}, {b4::e013, -0.292952382099411}, {b4::e023, -1.526074877399049}, {b4::e123, 18.96094575691257}});
   check_blades(pl, {{b4::e012, 5.2}, {b4::e013, -2.575}, {b4::e023, 3.825}, {b4::e123, 6.375}});
   const mv<T> v = pm::reflector(vec3<T>{0.3, 0.4, -1.0}, T(0.6) * length(vec3<T>{0.3, 0.4, -1.0}));  // reference: unit N, d = 0.6

@@ -43,7 +43,10 @@ TEMPLATE_TEST_CASE("to_screw reproduces the motion as a GLM screw matrix (Goldma
     const vec3<T> v = rng.vector(5);
     dual_quaternion<T> q = dual_quaternion<T>::from_rotation_translation(r, v);
     // Half of the cases use the other representative −q̂ (θ ∈ (π, 2π), reversed axis).
-    if (i % 2 == 1) { q = -q; ++reversed; }
+    if (i % 2 == 1) {
+      q = -q;
+      ++reversed;
+    }
     const screw_parameters<T> s = to_screw(q);
     REQUIRE(all_finite(s));
     CHECK(s.angle >= T(0));
@@ -285,7 +288,7 @@ TEMPLATE_TEST_CASE("a tiny rotation about a far axis keeps its huge but exact mo
   const line<T> axis = line<T>::from_point_direction(far_point, vec3<T>::unit_z());
   const dual_quaternion<T> q = dual_quaternion<T>::screw(T(1e-3), T(0.25), axis);
   const screw_parameters<T> s = to_screw(q);
-  CHECK(close(s.angle, T(1e-3), T(1e-3) * T(16) * epsilon<T>));  // relative rounding
+  CHECK(close(s.angle, T(1e-3), T(1e-3) * T(16) * epsilon<T>));           // relative rounding
   CHECK(close(s.axis_point(), far_point, T(1000) * T(64) * epsilon<T>));  // relative rounding of |a| = 1e3
   CHECK(close(s.distance, T(0.25), T(64) * epsilon<T>));
 }

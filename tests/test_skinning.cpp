@@ -263,7 +263,10 @@ TEMPLATE_TEST_CASE("skinning: in place, interleaved, uint8 indices, unorm weight
   std::vector<T> unorm_weights(m.weights.size());
   for (std::size_t v = 0; v < m.vertices; ++v) {
     vertex& x = buffer[v];
-    for (int c = 0; c < 3; ++c) { x.position[c] = m.positions[3 * v + c]; x.normal[c] = m.normals[3 * v + c]; }
+    for (int c = 0; c < 3; ++c) {
+      x.position[c] = m.positions[3 * v + c];
+      x.normal[c] = m.normals[3 * v + c];
+    }
     for (int c = 0; c < 4; ++c) x.tangent[c] = m.tangents[4 * v + c];
     x.pad = T(99);
     for (std::size_t i = 0; i < 4; ++i) {
@@ -572,11 +575,31 @@ TEMPLATE_TEST_CASE("skinning: every bad input is named and nothing is written", 
     CHECK(m.out_positions == before);
     CHECK(m.out_normals == std::vector<T>(m.normals.size(), T(-7)));
   };
-  { mesh<T> m(50, 4, 1); m.indices[4 * 20 + 2] = 64; expect(m, skinning_error::joint_out_of_range, 20, 64); }
-  { mesh<T> m(50, 4, 1); m.weights[4 * 31 + 1] = nan; expect(m, skinning_error::invalid_weight, 31, 0); }
-  { mesh<T> m(50, 4, 1); m.weights[4 * 32 + 3] = inf; expect(m, skinning_error::invalid_weight, 32, 0); }
-  { mesh<T> m(50, 4, 1); m.weights[4 * 33] = T(-0.5); expect(m, skinning_error::invalid_weight, 33, 0); }
-  { mesh<T> m(50, 4, 1); for (int i = 0; i < 4; ++i) m.weights[4 * 9 + i] = T(0); expect(m, skinning_error::zero_weights, 9, 0); }
+  {
+    mesh<T> m(50, 4, 1);
+    m.indices[4 * 20 + 2] = 64;
+    expect(m, skinning_error::joint_out_of_range, 20, 64);
+  }
+  {
+    mesh<T> m(50, 4, 1);
+    m.weights[4 * 31 + 1] = nan;
+    expect(m, skinning_error::invalid_weight, 31, 0);
+  }
+  {
+    mesh<T> m(50, 4, 1);
+    m.weights[4 * 32 + 3] = inf;
+    expect(m, skinning_error::invalid_weight, 32, 0);
+  }
+  {
+    mesh<T> m(50, 4, 1);
+    m.weights[4 * 33] = T(-0.5);
+    expect(m, skinning_error::invalid_weight, 33, 0);
+  }
+  {
+    mesh<T> m(50, 4, 1);
+    for (int i = 0; i < 4; ++i) m.weights[4 * 9 + i] = T(0);
+    expect(m, skinning_error::zero_weights, 9, 0);
+  }
   {
     mesh<T> m(50, 4, 1);
     for (int i = 0; i < 4; ++i) m.weights[4 * 9 + i] = std::numeric_limits<T>::denorm_min();  // 1/Σw overflows
@@ -587,11 +610,31 @@ TEMPLATE_TEST_CASE("skinning: every bad input is named and nothing is written", 
     m.weights[2 * 10] = m.weights[2 * 10 + 1] = std::numeric_limits<T>::max();  // the sum overflows
     expect(m, skinning_error::invalid_weight, 10, 0);
   }
-  { mesh<T> m(50, 4, 1); m.positions[3 * 40 + 1] = nan; expect(m, skinning_error::not_finite, 40, 0); }
-  { mesh<T> m(50, 4, 1); m.normals[3 * 41] = inf; expect(m, skinning_error::not_finite, 41, 0); }
-  { mesh<T> m(50, 4, 1); m.tangents[4 * 42 + 3] = nan; expect(m, skinning_error::not_finite, 42, 0); }
-  { mesh<T> m(50, 4, 1); m.palette[17] = T(3) * m.palette[17]; expect(m, skinning_error::invalid_palette, 0, 17); }
-  { mesh<T> m(50, 4, 1); m.palette[18].dual.z = inf; expect(m, skinning_error::invalid_palette, 0, 18); }
+  {
+    mesh<T> m(50, 4, 1);
+    m.positions[3 * 40 + 1] = nan;
+    expect(m, skinning_error::not_finite, 40, 0);
+  }
+  {
+    mesh<T> m(50, 4, 1);
+    m.normals[3 * 41] = inf;
+    expect(m, skinning_error::not_finite, 41, 0);
+  }
+  {
+    mesh<T> m(50, 4, 1);
+    m.tangents[4 * 42 + 3] = nan;
+    expect(m, skinning_error::not_finite, 42, 0);
+  }
+  {
+    mesh<T> m(50, 4, 1);
+    m.palette[17] = T(3) * m.palette[17];
+    expect(m, skinning_error::invalid_palette, 0, 17);
+  }
+  {
+    mesh<T> m(50, 4, 1);
+    m.palette[18].dual.z = inf;
+    expect(m, skinning_error::invalid_palette, 0, 18);
+  }
   {
     // Antipodal influences q and −q are the same motion: the sign rule aligns them.
     mesh<T> m(50, 2, 1);
@@ -603,7 +646,12 @@ TEMPLATE_TEST_CASE("skinning: every bad input is named and nothing is written", 
     CHECK(close(m.skinned_position(5), moved.weighted_position, position_tolerance<T>));
   }
   // The first offending vertex wins.
-  { mesh<T> m(50, 4, 1); m.positions[3 * 12] = nan; m.indices[4 * 11] = 999; expect(m, skinning_error::joint_out_of_range, 11, 999); }
+  {
+    mesh<T> m(50, 4, 1);
+    m.positions[3 * 12] = nan;
+    m.indices[4 * 11] = 999;
+    expect(m, skinning_error::joint_out_of_range, 11, 999);
+  }
 }
 
 TEMPLATE_TEST_CASE("skinning: invalid layouts are refused", "[skinning]", float, double) {
@@ -622,21 +670,48 @@ TEMPLATE_TEST_CASE("skinning: invalid layouts are refused", "[skinning]", float,
   const dqs_job<T> good = m.dqs();
   REQUIRE(good.validate());
   dqs_job<T> j = good;
-  j.influence_count = 0; refused(j);
-  j = good; j.influence_count = 9; refused(j);
-  j = good; j.palette = nullptr; refused(j);
-  j = good; j.palette_size = 0; refused(j);
-  j = good; j.in_positions.size_bytes -= 1; refused(j);
-  j = good; j.out_positions.stride_bytes = 2 * sizeof(T); refused(j);  // shorter than an element
-  j = good; j.out_positions.stride_bytes += 1; refused(j);               // misaligned
-  j = good; j.out_normals = {}; refused(j);                              // normals in without out
-  j = good; j.in_tangents = {}; refused(j);
-  j = good; j.joint_weights.size_bytes = 0; refused(j);
-  j = good; j.vertex_count = 11; refused(j);
+  j.influence_count = 0;
+  refused(j);
+  j = good;
+  j.influence_count = 9;
+  refused(j);
+  j = good;
+  j.palette = nullptr;
+  refused(j);
+  j = good;
+  j.palette_size = 0;
+  refused(j);
+  j = good;
+  j.in_positions.size_bytes -= 1;
+  refused(j);
+  j = good;
+  j.out_positions.stride_bytes = 2 * sizeof(T);
+  refused(j);  // shorter than an element
+  j = good;
+  j.out_positions.stride_bytes += 1;
+  refused(j);  // misaligned
+  j = good;
+  j.out_normals = {};
+  refused(j);  // normals in without out
+  j = good;
+  j.in_tangents = {};
+  refused(j);
+  j = good;
+  j.joint_weights.size_bytes = 0;
+  refused(j);
+  j = good;
+  j.vertex_count = 11;
+  refused(j);
   // No normals and no tangents, and zero vertices, are valid.
-  j = good; j.in_normals = {}; j.out_normals = {}; j.in_tangents = {}; j.out_tangents = {};
+  j = good;
+  j.in_normals = {};
+  j.out_normals = {};
+  j.in_tangents = {};
+  j.out_tangents = {};
   CHECK(try_skin(j));
-  j = good; j.vertex_count = 0; CHECK(try_skin(j));
+  j = good;
+  j.vertex_count = 0;
+  CHECK(try_skin(j));
   // LBS takes no palette_scale.
   const auto matrices = matrix_palette(m.palette);
   auto lbs = m.job(matrices.data());

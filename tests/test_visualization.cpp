@@ -114,7 +114,10 @@ TEMPLATE_TEST_CASE("the four planes of 8-D are mutually orthogonal and turned by
     const std::array<plane8<T>, 4> planes = invariant_planes(f);
     // the eight basis vectors are orthonormal in R⁸
     dual_quaternion<T> basis[8];
-    for (std::size_t k = 0; k < 4; ++k) { basis[2 * k] = planes[k].first; basis[2 * k + 1] = planes[k].second; }
+    for (std::size_t k = 0; k < 4; ++k) {
+      basis[2 * k] = planes[k].first;
+      basis[2 * k + 1] = planes[k].second;
+    }
     const T tol = 16 * epsilon<T>;  // products of unit-frame components
     for (std::size_t a = 0; a < 8; ++a)
       for (std::size_t b = 0; b < 8; ++b) CHECK(close(euclidean8(basis[a], basis[b]), a == b ? T(1) : T(0), tol));
@@ -204,7 +207,7 @@ TEMPLATE_TEST_CASE("translations are shears of 8-D: M - I nonzero with square ze
     for (const mat8<T>& m : {left, sandwich}) {
       const mat8<T> nilpotent = m - mat8<T>::identity();
       CHECK_FALSE(close(nilpotent, mat8<T>::zero(), T(0.25) * max_abs(t)));  // entries of size |t|/2
-      CHECK(close(nilpotent * nilpotent, mat8<T>::zero(), T(0)));  // exactly: the blocks never meet
+      CHECK(close(nilpotent * nilpotent, mat8<T>::zero(), T(0)));            // exactly: the blocks never meet
     }
     // on mass-points m O + ε p ↦ m O + ε (p + m t), as glm::translate on (p; m)
     const vec3<T> p = rng.vector(T(5));
@@ -226,7 +229,7 @@ TEMPLATE_TEST_CASE("visualization: non-unit inputs assert and are pictured as no
   dualq::test::assertion_probe probe;
   const rotation_frame<T> f = rotation_frame_of(quaternion<T>{2, 0, 0, 2});
   CHECK(probe.failures() == dualq::test::assertion_probe::expected(1));
-  CHECK(f.angle == Approx(dualq::test::pi<T> / 2));                      // frame of (1, 0, 0, 1)/√2
+  CHECK(f.angle == Approx(dualq::test::pi<T> / 2));  // frame of (1, 0, 0, 1)/√2
   CHECK(close(f.axis, vec3<T>::unit_z(), 4 * epsilon<T>));
   const rotation_frame<T> zero = rotation_frame_of(quaternion<T>::zero());
   CHECK(probe.failures() == dualq::test::assertion_probe::expected(2));
@@ -242,5 +245,5 @@ TEMPLATE_TEST_CASE("visualization: non-unit inputs assert and are pictured as no
   CHECK(shift.frame.angle == T(0));
   CHECK(close(shift.translation, vec3<T>{1, 2, 3}, T(0)));
   CHECK(shift.coordinates[2][0] == T(0));
-  CHECK(shift.coordinates[2][1] == T(1.5));   // (t/2)·u with u = e_z
+  CHECK(shift.coordinates[2][1] == T(1.5));  // (t/2)·u with u = e_z
 }

@@ -47,7 +47,8 @@
 
 namespace character {
 
-enum class sampling { screw, slerp_lerp };
+enum class sampling { screw,
+                      slerp_lerp };
 
 /// x ↦ motion(scale · x): a rigid motion after a uniform scale. `similarity` is false when the
 /// joint (or an ancestor) has a non-uniform scale, a shear or a mirror: then `motion` is unused.
@@ -164,13 +165,13 @@ track<T> make_track(const channel& c) {
 template <class T>
 struct dq_rig {
   std::vector<int> parents;
-  std::vector<int> tracks;                 // per joint: index into `keys`, or -1
+  std::vector<int> tracks;  // per joint: index into `keys`, or -1
   std::vector<track<T>> keys;
-  std::vector<pose<T>> rest;               // per joint: local pose when it has no track
-  std::vector<int> skin_joints;            // per palette entry: its joint
+  std::vector<pose<T>> rest;                              // per joint: local pose when it has no track
+  std::vector<int> skin_joints;                           // per palette entry: its joint
   std::vector<dualq::dual_quaternion<T>> offset_motions;  // rigid part of offset_k
   std::vector<dualq::vec3<T>> offset_scales;              // diag(S) of offset_k (applied first)
-  bool offsets_decomposed = true;          // every offset is T R diag(S) (no shear, no mirror)
+  bool offsets_decomposed = true;                         // every offset is T R diag(S) (no shear, no mirror)
 };
 
 template <class T>
@@ -212,7 +213,10 @@ template <class T>
 void sample(const dq_rig<T>& rig, double t, sampling mode, std::vector<pose<T>>& local) {
   local.resize(rig.parents.size());
   for (std::size_t j = 0; j < rig.parents.size(); ++j) {
-    if (rig.tracks[j] < 0) { local[j] = rig.rest[j]; continue; }
+    if (rig.tracks[j] < 0) {
+      local[j] = rig.rest[j];
+      continue;
+    }
     const track<T>& tr = rig.keys[static_cast<std::size_t>(rig.tracks[j])];
     const auto [k, f] = locate(tr.times, t);
     pose<T>& out = local[j];
@@ -312,7 +316,10 @@ inline matrix_rig make_matrix_rig(const asset& a) {
 inline void sample(const matrix_rig& rig, double t, std::vector<glm::mat4>& local) {
   local.resize(rig.parents.size());
   for (std::size_t j = 0; j < rig.parents.size(); ++j) {
-    if (rig.tracks[j] < 0) { local[j] = rig.rest[j]; continue; }
+    if (rig.tracks[j] < 0) {
+      local[j] = rig.rest[j];
+      continue;
+    }
     const track<float>& tr = rig.keys[static_cast<std::size_t>(rig.tracks[j])];
     const auto [k, f] = locate(tr.times, t);
     const std::size_t k1 = f == 0.0 ? k : k + 1;
@@ -442,7 +449,10 @@ inline void skin_lbs_glm(const skin_input& in, const std::vector<glm::mat4>& pal
     float sum = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const float w = in.weights[v][i];
-      if (w > 0) { m += w * pal[in.joints[v][i]]; sum += w; }
+      if (w > 0) {
+        m += w * pal[in.joints[v][i]];
+        sum += w;
+      }
     }
     const dualq::vec3f& p = in.positions[v];
     const glm::vec4 moved = m * glm::vec4(p.x, p.y, p.z, 1.0f);

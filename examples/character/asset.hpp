@@ -62,8 +62,8 @@ struct joint {
 };
 
 struct skin_joint {
-  int joint;             // index into asset::joints
-  dualq::mat4d offset;   // aiBone::mOffsetMatrix: inverse bind pose
+  int joint;            // index into asset::joints
+  dualq::mat4d offset;  // aiBone::mOffsetMatrix: inverse bind pose
   std::string name;
 };
 
@@ -209,8 +209,8 @@ inline load_result load_asset(const std::string& path, unsigned animation = 0) {
 
 /// The assets of the real-character example and its tests: Debian's assimp-testmodels.
 struct asset_file {
-  const char* path;       // under models_directory
-  unsigned animation;     // the animation shown by the example
+  const char* path;    // under models_directory
+  unsigned animation;  // the animation shown by the example
 };
 inline const std::array<asset_file, 6>& listed_assets() {
   static const std::array<asset_file, 6> list = {{

@@ -95,7 +95,10 @@ struct pipelines {
       float sum = 0;
       for (std::size_t i = 0; i < max_influences; ++i) {
         const float w = input.weights[v][i];
-        if (w > 0) { scale += w * s.palette[input.joints[v][i]].prescale; sum += w; }
+        if (w > 0) {
+          scale += w * s.palette[input.joints[v][i]].prescale;
+          sum += w;
+        }
       }
       const vec3f& p = input.positions[v];
       s.rest[v] = {p.x * scale.x / sum, p.y * scale.y / sum, p.z * scale.z / sum};
@@ -146,7 +149,10 @@ std::vector<std::size_t> limb_vertices(const asset& a, const region& r) {
   std::vector<std::size_t> out;
   for (std::size_t v = 0; v < a.mesh.positions.size(); ++v)
     for (std::size_t s = 0; s < max_influences; ++s)
-      if (a.mesh.weights[v][s] >= 0.1f && (a.mesh.joints[v][s] == r.i || a.mesh.joints[v][s] == r.k)) { out.push_back(v); break; }
+      if (a.mesh.weights[v][s] >= 0.1f && (a.mesh.joints[v][s] == r.i || a.mesh.joints[v][s] == r.k)) {
+        out.push_back(v);
+        break;
+      }
   return out;
 }
 
@@ -184,12 +190,17 @@ camera make_camera(const vec3f& lo, const vec3f& hi) {
 void fit(camera& c, const std::vector<vec3f>& points, float x, float y, float w, float h, float fill) {
   float r0 = 1e30f, r1 = -1e30f, u0 = 1e30f, u1 = -1e30f;
   for (const vec3f& p : points) {
-    r0 = std::min(r0, dualq::dot(c.right, p)); r1 = std::max(r1, dualq::dot(c.right, p));
-    u0 = std::min(u0, dualq::dot(c.up, p)); u1 = std::max(u1, dualq::dot(c.up, p));
+    r0 = std::min(r0, dualq::dot(c.right, p));
+    r1 = std::max(r1, dualq::dot(c.right, p));
+    u0 = std::min(u0, dualq::dot(c.up, p));
+    u1 = std::max(u1, dualq::dot(c.up, p));
   }
   c.pixels_per_unit = fill * std::min(w / std::max(r1 - r0, 1e-6f), h / std::max(u1 - u0, 1e-6f));
   c.centre = 0.5f * (r0 + r1) * c.right + 0.5f * (u0 + u1) * c.up;
-  c.viewport_x = x; c.viewport_y = y; c.viewport_w = w; c.viewport_h = h;
+  c.viewport_x = x;
+  c.viewport_y = y;
+  c.viewport_w = w;
+  c.viewport_h = h;
 }
 
 std::string file_stem(const std::string& path) {
@@ -256,15 +267,24 @@ bool draw_filmstrip(const pipelines& p, const std::vector<double>& times, const 
 /// more than 10% at 150° and beyond.
 bool twist_study(const std::string& image_directory) {
   const auto loaded = load_asset(std::string(models_directory) + "X/BCN_Epileptic.X", 0);
-  if (!loaded.value) { std::printf("FAILED to load: %s\n", loaded.error.c_str()); return false; }
+  if (!loaded.value) {
+    std::printf("FAILED to load: %s\n", loaded.error.c_str());
+    return false;
+  }
   const asset& a = *loaded.value;
   const pipelines p{a};
   int forearm = -1, upper = -1, forearm_joint = -1;
   for (std::size_t k = 0; k < a.skin.size(); ++k) {
-    if (a.skin[k].name == "B_ForeArm_Left") { forearm = int(k); forearm_joint = a.skin[k].joint; }
+    if (a.skin[k].name == "B_ForeArm_Left") {
+      forearm = int(k);
+      forearm_joint = a.skin[k].joint;
+    }
     if (a.skin[k].name == "B_UpperArm_Left") upper = int(k);
   }
-  if (forearm < 0 || upper < 0) { std::printf("FAILED: no left arm in BCN_Epileptic\n"); return false; }
+  if (forearm < 0 || upper < 0) {
+    std::printf("FAILED: no left arm in BCN_Epileptic\n");
+    return false;
+  }
   region elbow{std::min(upper, forearm), std::max(upper, forearm), {}, 0, 0};
   for (const region& r : blend_regions(a))
     if (r.i == elbow.i && r.k == elbow.k) elbow.triangles = r.triangles;
@@ -307,7 +327,10 @@ bool twist_study(const std::string& image_directory) {
     for (const std::size_t v : limb_vertices(a, elbow)) arm.push_back(s.dqs[v]);
     vec3f lo{1e30f, 1e30f, 1e30f}, hi{-1e30f, -1e30f, -1e30f};
     for (const vec3f& q : s.dqs)
-      for (std::size_t k = 0; k < 3; ++k) { lo[k] = std::min(lo[k], q[k]); hi[k] = std::max(hi[k], q[k]); }
+      for (std::size_t k = 0; k < 3; ++k) {
+        lo[k] = std::min(lo[k], q[k]);
+        hi[k] = std::max(hi[k], q[k]);
+      }
     camera cam = make_camera(lo, hi);
     fit(cam, arm, float(label + c * cell_w), float(header), float(cell_w), float(cell_h), 0.95f);
     img.clip(label + c * cell_w, header, cell_w, cell_h);
@@ -331,7 +354,10 @@ bool twist_study(const std::string& image_directory) {
   if (!image_directory.empty()) {
     const std::string path = image_directory + "/character-twist.png";
     if (img.write_png(path)) std::printf("  wrote %s\n", path.c_str());
-    else { std::printf("  FAILED to write %s\n", path.c_str()); ok = false; }
+    else {
+      std::printf("  FAILED to write %s\n", path.c_str());
+      ok = false;
+    }
   }
   return ok;
 }
@@ -399,7 +425,10 @@ outcome run(const asset_file& f, const std::string& image_directory, double fps)
     }
     for (auto& r : regions) {
       const float angle = angle_between(s.palette[std::size_t(r.i)].motion.real, s.palette[std::size_t(r.k)].motion.real);
-      if (angle > r.angle) { r.angle = angle; r.time = t; }
+      if (angle > r.angle) {
+        r.angle = angle;
+        r.time = t;
+      }
     }
   }
   const double size = dualq::length(hi - lo);

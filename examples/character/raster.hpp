@@ -30,8 +30,10 @@ class canvas {
   int width() const { return width_ / scale_; }
   /// Restricts triangle() to a rectangle (output pixels).
   void clip(int x, int y, int w, int h) {
-    clip_x0_ = x * scale_; clip_y0_ = y * scale_;
-    clip_x1_ = std::min(width_, (x + w) * scale_) - 1; clip_y1_ = std::min(height_, (y + h) * scale_) - 1;
+    clip_x0_ = x * scale_;
+    clip_y0_ = y * scale_;
+    clip_x1_ = std::min(width_, (x + w) * scale_) - 1;
+    clip_y1_ = std::min(height_, (y + h) * scale_) - 1;
   }
   int height() const { return height_ / scale_; }
 
@@ -55,7 +57,10 @@ class canvas {
         if (w0 < 0 || w1 < 0 || w2 < 0) continue;
         const float z = w0 * a.z + w1 * b.z + w2 * c.z;
         const auto i = static_cast<std::size_t>(y * width_ + x);
-        if (z < depth_[i]) { depth_[i] = z; color_[i] = color; }
+        if (z < depth_[i]) {
+          depth_[i] = z;
+          color_[i] = color;
+        }
       }
   }
 
@@ -97,7 +102,10 @@ class canvas {
  private:
   static const std::array<std::uint8_t, 7>& glyph(char c) {
     static const std::array<std::uint8_t, 7> blank{};
-    struct entry { char c; std::array<std::uint8_t, 7> rows; };
+    struct entry {
+      char c;
+      std::array<std::uint8_t, 7> rows;
+    };
     static const entry font[] = {
         // clang-format off
         {'A', {0x0E, 0x11, 0x11, 0x1F, 0x11, 0x11, 0x11}}, {'B', {0x1E, 0x11, 0x11, 0x1E, 0x11, 0x11, 0x1E}},

@@ -81,7 +81,11 @@ struct vec3_batch {
   /// Lanes 0..N−1 from `in[0..N)`.
   [[nodiscard]] static constexpr vec3_batch load(const vec3<T>* in) noexcept {
     vec3_batch b{};
-    for (std::size_t i = 0; i < N; ++i) { b.x[i] = in[i].x; b.y[i] = in[i].y; b.z[i] = in[i].z; }
+    for (std::size_t i = 0; i < N; ++i) {
+      b.x[i] = in[i].x;
+      b.y[i] = in[i].y;
+      b.z[i] = in[i].z;
+    }
     return b;
   }
   /// Writes lanes 0..N−1 to `out[0..N)`.
@@ -91,7 +95,11 @@ struct vec3_batch {
   /// Lane i as a vec3. Precondition: i < N.
   [[nodiscard]] constexpr vec3<T> lane(std::size_t i) const noexcept { return {x[i], y[i], z[i]}; }
   /// Sets lane i. Precondition: i < N.
-  constexpr void set_lane(std::size_t i, const vec3<T>& v) noexcept { x[i] = v.x; y[i] = v.y; z[i] = v.z; }
+  constexpr void set_lane(std::size_t i, const vec3<T>& v) noexcept {
+    x[i] = v.x;
+    y[i] = v.y;
+    z[i] = v.z;
+  }
 };
 
 /// N dual quaternions q0 + ε q1 in structure-of-arrays form: `real` holds the N real parts
@@ -130,8 +138,14 @@ struct batch {
   }
   /// Sets lane i to q. Precondition: i < N.
   constexpr void set_lane(std::size_t i, const dual_quaternion<T>& q) noexcept {
-    real.w[i] = q.real.w; real.x[i] = q.real.x; real.y[i] = q.real.y; real.z[i] = q.real.z;
-    dual.w[i] = q.dual.w; dual.x[i] = q.dual.x; dual.y[i] = q.dual.y; dual.z[i] = q.dual.z;
+    real.w[i] = q.real.w;
+    real.x[i] = q.real.x;
+    real.y[i] = q.real.y;
+    real.z[i] = q.real.z;
+    dual.w[i] = q.dual.w;
+    dual.x[i] = q.dual.x;
+    dual.y[i] = q.dual.y;
+    dual.z[i] = q.dual.z;
   }
 };
 
@@ -157,7 +171,7 @@ constexpr void hamilton(const V& aw, const V& ax, const V& ay, const V& az, cons
 /// p q = p0 q0 + ε (p0 q1 + p1 q0)  (Goldman §1.1)
 template <class V>
 [[nodiscard]] constexpr dual_quaternion_values<V> product(const dual_quaternion_values<V>& p,
-                                            const dual_quaternion_values<V>& q) noexcept {
+                                                          const dual_quaternion_values<V>& q) noexcept {
   dual_quaternion_values<V> r{};
   hamilton(p.real_w, p.real_x, p.real_y, p.real_z, q.real_w, q.real_x, q.real_y, q.real_z,
            r.real_w, r.real_x, r.real_y, r.real_z);
@@ -177,8 +191,14 @@ template <class T, std::size_t N>
 }
 template <class T, std::size_t N>
 constexpr void set_lane_values(batch<T, N>& b, std::size_t i, const dual_quaternion_values<T>& v) noexcept {
-  b.real.w[i] = v.real_w; b.real.x[i] = v.real_x; b.real.y[i] = v.real_y; b.real.z[i] = v.real_z;
-  b.dual.w[i] = v.dual_w; b.dual.x[i] = v.dual_x; b.dual.y[i] = v.dual_y; b.dual.z[i] = v.dual_z;
+  b.real.w[i] = v.real_w;
+  b.real.x[i] = v.real_x;
+  b.real.y[i] = v.real_y;
+  b.real.z[i] = v.real_z;
+  b.dual.w[i] = v.dual_w;
+  b.dual.x[i] = v.dual_x;
+  b.dual.y[i] = v.dual_y;
+  b.dual.z[i] = v.dual_z;
 }
 
 // ---- compile-time selection of the vector path -----------------------------------------
@@ -230,10 +250,14 @@ template <class V, class T, std::size_t N>
 }
 template <class V, class T, std::size_t N>
 inline void store_values(batch<T, N>& b, std::size_t first, const dual_quaternion_values<V>& v) noexcept {
-  store_vector(b.real.w + first, v.real_w); store_vector(b.real.x + first, v.real_x);
-  store_vector(b.real.y + first, v.real_y); store_vector(b.real.z + first, v.real_z);
-  store_vector(b.dual.w + first, v.dual_w); store_vector(b.dual.x + first, v.dual_x);
-  store_vector(b.dual.y + first, v.dual_y); store_vector(b.dual.z + first, v.dual_z);
+  store_vector(b.real.w + first, v.real_w);
+  store_vector(b.real.x + first, v.real_x);
+  store_vector(b.real.y + first, v.real_y);
+  store_vector(b.real.z + first, v.real_z);
+  store_vector(b.dual.w + first, v.dual_w);
+  store_vector(b.dual.x + first, v.dual_x);
+  store_vector(b.dual.y + first, v.dual_y);
+  store_vector(b.dual.z + first, v.dual_z);
 }
 
 /// Lane-wise square root of a chunk, correctly rounded like std::sqrt. On x86 it is one
@@ -246,19 +270,58 @@ template <class V, class T>
   constexpr bool single = std::is_same<T, float>::value;
 #if defined(__AVX512F__)
   if constexpr (sizeof(V) == 64) {
-    if constexpr (single) { __m512 x; std::memcpy(&x, &v, 64); x = _mm512_mask_sqrt_ps(x, 0xFFFF, x);  /* = _mm512_sqrt_ps; avoids GCC 12 bug 105593 */ V r; std::memcpy(&r, &x, 64); return r; }
-    else { __m512d x; std::memcpy(&x, &v, 64); x = _mm512_mask_sqrt_pd(x, 0xFF, x); V r; std::memcpy(&r, &x, 64); return r; }
+    if constexpr (single) {
+      __m512 x;
+      std::memcpy(&x, &v, 64);
+      x = _mm512_mask_sqrt_ps(x, 0xFFFF, x); /* = _mm512_sqrt_ps; avoids GCC 12 bug 105593 */
+      V r;
+      std::memcpy(&r, &x, 64);
+      return r;
+    } else {
+      __m512d x;
+      std::memcpy(&x, &v, 64);
+      x = _mm512_mask_sqrt_pd(x, 0xFF, x);
+      V r;
+      std::memcpy(&r, &x, 64);
+      return r;
+    }
   }
 #endif
 #if defined(__AVX__)
   if constexpr (sizeof(V) == 32) {
-    if constexpr (single) { __m256 x; std::memcpy(&x, &v, 32); x = _mm256_sqrt_ps(x); V r; std::memcpy(&r, &x, 32); return r; }
-    else { __m256d x; std::memcpy(&x, &v, 32); x = _mm256_sqrt_pd(x); V r; std::memcpy(&r, &x, 32); return r; }
+    if constexpr (single) {
+      __m256 x;
+      std::memcpy(&x, &v, 32);
+      x = _mm256_sqrt_ps(x);
+      V r;
+      std::memcpy(&r, &x, 32);
+      return r;
+    } else {
+      __m256d x;
+      std::memcpy(&x, &v, 32);
+      x = _mm256_sqrt_pd(x);
+      V r;
+      std::memcpy(&r, &x, 32);
+      return r;
+    }
   }
 #endif
   if constexpr (sizeof(V) == 16) {
-    if constexpr (single) { __m128 x; std::memcpy(&x, &v, 16); x = _mm_sqrt_ps(x); V r; std::memcpy(&r, &x, 16); return r; }
-    else { __m128d x; std::memcpy(&x, &v, 16); x = _mm_sqrt_pd(x); V r; std::memcpy(&r, &x, 16); return r; }
+    if constexpr (single) {
+      __m128 x;
+      std::memcpy(&x, &v, 16);
+      x = _mm_sqrt_ps(x);
+      V r;
+      std::memcpy(&r, &x, 16);
+      return r;
+    } else {
+      __m128d x;
+      std::memcpy(&x, &v, 16);
+      x = _mm_sqrt_pd(x);
+      V r;
+      std::memcpy(&r, &x, 16);
+      return r;
+    }
   }
 #endif
   constexpr std::size_t lanes = sizeof(V) / sizeof(T);
@@ -274,7 +337,7 @@ template <class V, class T>
 ///   n̂ = q0/|q0| + ε (q1 − (d/|q0|²) q0)/|q0|.
 template <class V>
 [[nodiscard]] inline dual_quaternion_values<V> renormalized(const dual_quaternion_values<V>& q, const V& inverse_n,
-                                              const V& d) noexcept {
+                                                            const V& d) noexcept {
   const V projection = d * (inverse_n * inverse_n);  // (q0·q1)/|q0|²
   return {inverse_n * q.real_w, inverse_n * q.real_x, inverse_n * q.real_y, inverse_n * q.real_z,
           inverse_n * (q.dual_w - projection * q.real_w), inverse_n * (q.dual_x - projection * q.real_x),
@@ -410,7 +473,7 @@ void transform_points(const dual_quaternion<T>& q, const vec3<T>* in, vec3<T>* o
 namespace detail {
 template <class V, class M>
 [[nodiscard]] inline dual_quaternion_values<V> select_values(const M& m, const dual_quaternion_values<V>& a,
-                                               const dual_quaternion_values<V>& b) noexcept {
+                                                             const dual_quaternion_values<V>& b) noexcept {
   return {select(m, a.real_w, b.real_w), select(m, a.real_x, b.real_x), select(m, a.real_y, b.real_y),
           select(m, a.real_z, b.real_z), select(m, a.dual_w, b.dual_w), select(m, a.dual_x, b.dual_x),
           select(m, a.dual_y, b.dual_y), select(m, a.dual_z, b.dual_z)};
@@ -435,7 +498,7 @@ template <class V, class T, power_range Range = power_range::any>
 /// passed 8 registers through memory each way (a fifth of the time of a double batch).
 template <class V, class T>
 [[nodiscard]] DUALQ_FLATTEN dual_quaternion_values<V> chunk_sclerp(const dual_quaternion_values<V>& a, const dual_quaternion_values<V>& b_in,
-                                              const V& t) noexcept {
+                                                                   const V& t) noexcept {
   const V a0_b0 = a.real_w * b_in.real_w + a.real_x * b_in.real_x + a.real_y * b_in.real_y + a.real_z * b_in.real_z;
   const dual_quaternion_values<V> b = scaled_values(select(a0_b0 < T(0), V{} - T(1), V{} + T(1)), b_in);
   const auto from_a = t <= T(0.5);
@@ -483,8 +546,7 @@ template <class T, std::size_t N>
     if (checked) {
       using V = typename chunk::type;
       for (std::size_t first = 0; first < N; first += chunk::lanes)
-        detail::store_values(r, first, detail::chunk_sclerp<V, T>(detail::load_values<V>(a, first), detail::load_values<V>(b, first),
-                                                                   detail::load_vector<V>(t + first)));
+        detail::store_values(r, first, detail::chunk_sclerp<V, T>(detail::load_values<V>(a, first), detail::load_values<V>(b, first), detail::load_vector<V>(t + first)));
       return r;
     }
   }

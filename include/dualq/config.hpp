@@ -205,8 +205,8 @@ constexpr T default_tolerance = std::is_same<T, float>::value ? T(3.5e-4) : T(1.
 #ifdef NDEBUG
 #define DUALQ_ASSERT(condition, message) static_cast<void>(0)
 #else
-#define DUALQ_ASSERT(condition, message)                                                \
-  ((condition) ? static_cast<void>(0)                                                   \
+#define DUALQ_ASSERT(condition, message) \
+  ((condition) ? static_cast<void>(0)    \
                : ::dualq::detail::assertion_failed(#condition, message, __FILE__, __LINE__))
 #endif
 #endif

@@ -19,10 +19,22 @@ struct dual_number {
   static_assert(std::is_floating_point<T>::value, "dualq::dual_number<T> needs a floating-point T");
   T real, dual;
 
-  constexpr dual_number& operator+=(const dual_number& b) noexcept { real += b.real; dual += b.dual; return *this; }
-  constexpr dual_number& operator-=(const dual_number& b) noexcept { real -= b.real; dual -= b.dual; return *this; }
+  constexpr dual_number& operator+=(const dual_number& b) noexcept {
+    real += b.real;
+    dual += b.dual;
+    return *this;
+  }
+  constexpr dual_number& operator-=(const dual_number& b) noexcept {
+    real -= b.real;
+    dual -= b.dual;
+    return *this;
+  }
   /// (a + bε)(x + yε) = ax + (ay + bx)ε
-  constexpr dual_number& operator*=(const dual_number& b) noexcept { dual = real * b.dual + dual * b.real; real *= b.real; return *this; }
+  constexpr dual_number& operator*=(const dual_number& b) noexcept {
+    dual = real * b.dual + dual * b.real;
+    real *= b.real;
+    return *this;
+  }
 };
 
 using dual_numberf = dual_number<float>;
@@ -115,7 +127,10 @@ template <class T>
   return {std::tan(x.real), x.dual / (c * c)};
 }
 /// exp(a + bε) = eᵃ + b eᵃ ε
-template <class T> [[nodiscard]] dual_number<T> exp(const dual_number<T>& x) noexcept { const T e = std::exp(x.real); return {e, x.dual * e}; }
+template <class T> [[nodiscard]] dual_number<T> exp(const dual_number<T>& x) noexcept {
+  const T e = std::exp(x.real);
+  return {e, x.dual * e};
+}
 /// log(a + bε) = log a + (b/a) ε, empty unless a > 0.
 template <class T>
 [[nodiscard]] std::optional<dual_number<T>> try_log(const dual_number<T>& x) noexcept {

@@ -67,15 +67,27 @@ struct dual_quaternion {
   /// (Goldman §1.2.1 with a zero scalar part): (t/2) R = −h·v O + w h + h × v, 12 products.
   /// Precondition: `rotation_part` is unit.
   [[nodiscard]] static constexpr dual_quaternion from_rotation_translation(const quaternion<T>& rotation_part,
-                                                            const vec3<T>& t) noexcept {
+                                                                           const vec3<T>& t) noexcept {
     const vec3<T> h = T(0.5) * t;
     const vec3<T> v = rotation_part.vector();
     return {rotation_part, quaternion<T>::from_parts(-dot(h, v), rotation_part.w * h + cross(h, v))};
   }
 
-  constexpr dual_quaternion& operator+=(const dual_quaternion& b) noexcept { real += b.real; dual += b.dual; return *this; }
-  constexpr dual_quaternion& operator-=(const dual_quaternion& b) noexcept { real -= b.real; dual -= b.dual; return *this; }
-  constexpr dual_quaternion& operator*=(T s) noexcept { real *= s; dual *= s; return *this; }
+  constexpr dual_quaternion& operator+=(const dual_quaternion& b) noexcept {
+    real += b.real;
+    dual += b.dual;
+    return *this;
+  }
+  constexpr dual_quaternion& operator-=(const dual_quaternion& b) noexcept {
+    real -= b.real;
+    dual -= b.dual;
+    return *this;
+  }
+  constexpr dual_quaternion& operator*=(T s) noexcept {
+    real *= s;
+    dual *= s;
+    return *this;
+  }
 };
 
 using dual_quaternionf = dual_quaternion<float>;

@@ -252,7 +252,9 @@ template <class V>
     const unsigned quadrant = static_cast<unsigned>(k & 3);
     const T sin_r = (quadrant & 1u) != 0 ? sc.cos : sc.sin, cos_r = (quadrant & 1u) != 0 ? sc.sin : sc.cos;
     // x = ±0 returns x itself: the reduction may turn −0 into +0.
-    return {x == T(0) ? x : (quadrant & 2u) != 0 ? -sin_r : sin_r, ((quadrant + 1u) & 2u) != 0 ? -cos_r : cos_r};
+    return {x == T(0) ? x : (quadrant & 2u) != 0 ? -sin_r
+                                                 : sin_r,
+            ((quadrant + 1u) & 2u) != 0 ? -cos_r : cos_r};
   }
 }
 

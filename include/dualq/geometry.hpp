@@ -191,7 +191,7 @@ template <class T>
 /// cancel in them (the sine of the angle at the points, for equal masses).        (Goldman §1.3.2)
 template <class T>
 [[nodiscard]] std::optional<plane<T>> try_join(const point<T>& a, const point<T>& b, const point<T>& c,
-                                 detail::non_deduced_t<T> tolerance = default_tolerance<T>) noexcept {
+                                               detail::non_deduced_t<T> tolerance = default_tolerance<T>) noexcept {
   const plane<T> result = detail::plane_through_points(a, b, c);
   const vec3<T>& p = a.weighted_position;
   const vec3<T>& q = b.weighted_position;
@@ -229,7 +229,7 @@ template <class T> [[nodiscard]] constexpr plane<T> join(const point<T>& x, cons
 /// line: N and d vanish within `tolerance` times the size of their terms.         (Goldman §1.3.2)
 template <class T>
 [[nodiscard]] std::optional<plane<T>> try_join(const line<T>& l, const point<T>& x,
-                                 detail::non_deduced_t<T> tolerance = default_tolerance<T>) noexcept {
+                                               detail::non_deduced_t<T> tolerance = default_tolerance<T>) noexcept {
   const plane<T> result = detail::plane_through_line_point(l, x);
   const T p = length(x.weighted_position);
   const T m = length(l.moment);
@@ -241,7 +241,7 @@ template <class T>
 /// The same as try_join(l, x), arguments in the other order.
 template <class T>
 [[nodiscard]] std::optional<plane<T>> try_join(const point<T>& x, const line<T>& l,
-                                 detail::non_deduced_t<T> tolerance = default_tolerance<T>) noexcept {
+                                               detail::non_deduced_t<T> tolerance = default_tolerance<T>) noexcept {
   return try_join(l, x, tolerance);
 }
 
@@ -263,7 +263,7 @@ template <class T>
 /// within `tolerance` times the size of their terms.                             (Goldman §1.3.3)
 template <class T>
 [[nodiscard]] std::optional<line<T>> try_join(const point<T>& a, const point<T>& b,
-                                detail::non_deduced_t<T> tolerance = default_tolerance<T>) noexcept {
+                                              detail::non_deduced_t<T> tolerance = default_tolerance<T>) noexcept {
   const line<T> result = detail::line_through_points(a, b);
   const T p = length(a.weighted_position);
   const T q = length(b.weighted_position);
@@ -381,7 +381,7 @@ template <class T>
 /// nothing: θ = atan2(|v̂1 × v̂2|, v̂1·v̂2), d = −(v̂1·m̂2 + v̂2·m̂1)/|v̂1 × v̂2|.
 template <class T>
 [[nodiscard]] std::optional<dual_number<T>> try_dual_angle(const line<T>& a, const line<T>& b,
-                                             detail::non_deduced_t<T> tolerance = default_tolerance<T>) noexcept {
+                                                           detail::non_deduced_t<T> tolerance = default_tolerance<T>) noexcept {
   const auto ua = try_normalize(a), ub = try_normalize(b);
   if (!ua || !ub) return std::nullopt;
   const T sine = length(cross(ua->direction, ub->direction));

@@ -110,7 +110,7 @@ template <class T>
     // multiplied by (u·b) u, of size ≤ |b|, so it stays at the rounding level.
     const T sin_x = sc.sin;
     const auto unit = try_normalize(a);  // rescaled: unit even where |a| overflows
-    const vec3<T> u = unit ? *unit : a;   // (a NaN input stays NaN, no assertion)
+    const vec3<T> u = unit ? *unit : a;  // (a NaN input stays NaN, no assertion)
     const T ub = dot(u, b);
     pure_exp = {quaternion<T>::from_parts(cos_x, sin_x * u),
                 quaternion<T>::from_parts(-sin_x * ub, (sin_x / x) * b + ((cos_x - sin_x / x) * ub) * u)};
@@ -163,7 +163,7 @@ template <class T>
   auto result = detail::log_of_unit(*normalized);
   if (!result) return std::nullopt;
   result->real.w += T(0.5) * std::log(n2) + T(shift) * detail::ln2<T>;  // log|q0|
-  result->dual.w += dot(scaled.real, scaled.dual) / n2;        // (q0·q1)/|q0|²
+  result->dual.w += dot(scaled.real, scaled.dual) / n2;                 // (q0·q1)/|q0|²
   for (const T x : {result->real.x, result->real.y, result->real.z, result->real.w,
                     result->dual.x, result->dual.y, result->dual.z, result->dual.w})
     if (!std::isfinite(x)) return std::nullopt;
@@ -189,7 +189,7 @@ template <class T>
 /// is not representable (|q0|ᵗ beyond the range of T, or t not finite).
 template <class T>
 [[nodiscard]] std::optional<dual_quaternion<T>> try_pow(const dual_quaternion<T>& q,
-                                          detail::non_deduced_t<T> t) noexcept {
+                                                        detail::non_deduced_t<T> t) noexcept {
   return detail::power_by_log(q, t);  // exp(t log q̂), checked as in quaternion.hpp
 }
 
@@ -223,7 +223,8 @@ namespace detail {
 /// φ ∈ [0, π/2] and tφ ∈ [0, π/4]; there the first-quadrant atan2 and the sin/cos polynomials
 /// without the reduction give the same values (elementary.hpp) without the special-value,
 /// rescaling and quadrant work, which was half of the time of a scalar ScLERP.
-enum class power_range { any, interpolation };
+enum class power_range { any,
+                         interpolation };
 template <power_range Range = power_range::any, class V>
 [[nodiscard]] DUALQ_ALWAYS_INLINE dual_quaternion_values<V> power_of_unit(const dual_quaternion_values<V>& q, const V& r, const V& t) noexcept {
   using T = scalar_of<V>;
@@ -276,7 +277,7 @@ template <class T>
   const T t_near = from_a ? t : T(1) - t;  // exact (Sterbenz) for t in [1/2, 1]
   const dual_quaternion<T> relative = quaternion_conjugate(base) * other;
   if (t_near >= T(0)) return base * pow_of_unit_near<power_range::interpolation>(relative, t_near);  // t in [0, 1]
-  return base * pow_of_unit_near(relative, t_near);  // extrapolation, or t NaN
+  return base * pow_of_unit_near(relative, t_near);                                                  // extrapolation, or t NaN
 }
 
 }  // namespace detail
@@ -295,7 +296,7 @@ template <class T>
 /// interpolated, and a is returned when a real part is zero).
 template <class T>
 [[nodiscard]] dual_quaternion<T> sclerp(const dual_quaternion<T>& a, const dual_quaternion<T>& b,
-                          detail::non_deduced_t<T> t) noexcept {
+                                        detail::non_deduced_t<T> t) noexcept {
   const bool unit = is_unit(a) && is_unit(b);
   DUALQ_ASSERT(unit, "sclerp: the end points are not unit dual quaternions");
   if (unit) return detail::sclerp_of_unit(a, b, t);
@@ -336,7 +337,7 @@ template <class T>
 /// all weights 0, or opposite rotations that cancel).
 template <class T>
 [[nodiscard]] std::optional<dual_quaternion<T>> try_blend(const dual_quaternion<T>* dqs, const T* weights,
-                                            std::size_t count) noexcept {
+                                                          std::size_t count) noexcept {
   const std::size_t dominant = detail::dominant_influence(weights, count);
   if (dominant == count) return std::nullopt;
   const quaternion<T> reference = dqs[dominant].real;
@@ -403,7 +404,7 @@ template <class T>
 /// (asserted; if the handler returns, the shorter length is used).
 template <class T>
 [[nodiscard]] dual_quaternion<T> blend(std::initializer_list<dual_quaternion<T>> dqs,
-                         std::initializer_list<detail::non_deduced_t<T>> weights) noexcept {
+                                       std::initializer_list<detail::non_deduced_t<T>> weights) noexcept {
   DUALQ_ASSERT(dqs.size() == weights.size(), "blend: as many weights as dual quaternions are needed");
   const std::size_t count = dqs.size() < weights.size() ? dqs.size() : weights.size();
   return blend(dqs.begin(), weights.begin(), count);

@@ -124,7 +124,11 @@ template <class T, std::size_t N>
     }
     if (a(pivot, c) == T(0)) return T(0);
     if (pivot != c) {
-      for (std::size_t j = 0; j < N; ++j) { const T tmp = a(c, j); a(c, j) = a(pivot, j); a(pivot, j) = tmp; }
+      for (std::size_t j = 0; j < N; ++j) {
+        const T tmp = a(c, j);
+        a(c, j) = a(pivot, j);
+        a(pivot, j) = tmp;
+      }
       det = -det;
     }
     det *= a(c, c);

@@ -335,7 +335,7 @@ template <class T, class Element,
 /// Empty when either plane has a zero (or non-finite) normal.
 template <class T>
 [[nodiscard]] std::optional<dual_quaternion<T>> try_reflection_composition(const plane<T>& first,
-                                                             const plane<T>& second) noexcept {
+                                                                           const plane<T>& second) noexcept {
   const auto u1 = try_normalize(first);
   const auto u2 = try_normalize(second);
   if (!u1 || !u2) return std::nullopt;

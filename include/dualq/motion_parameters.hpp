@@ -124,7 +124,7 @@ template <class T>
 /// compare unequal — normalize first.
 template <class T>
 [[nodiscard]] bool same_motion(const dual_quaternion<T>& a, const dual_quaternion<T>& b,
-                 T tolerance = default_tolerance<T>) noexcept {
+                               T tolerance = default_tolerance<T>) noexcept {
   const T ca[8] = {a.real.w, a.real.x, a.real.y, a.real.z, a.dual.w, a.dual.x, a.dual.y, a.dual.z};
   const T cb[8] = {b.real.w, b.real.x, b.real.y, b.real.z, b.dual.w, b.dual.x, b.dual.y, b.dual.z};
   T size = T(1), difference = T(0), sum = T(0);

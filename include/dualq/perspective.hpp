@@ -52,7 +52,7 @@ namespace detail {
 /// construction.
 template <class T>
 [[nodiscard]] constexpr dual_quaternion<T> perspective_point_sandwich(const dual_quaternion<T>& q,
-                                                        const dual_quaternion<T>& x) noexcept {
+                                                                      const dual_quaternion<T>& x) noexcept {
   return q * x * combined_conjugate(q);
 }
 
@@ -60,7 +60,7 @@ template <class T>
 /// m O + ε p ↦ (m − t·p) O + ε p (Goldman §1.7.2).
 template <class T>
 [[nodiscard]] constexpr dual_quaternion<T> perspective_dual_translation(const vec3<T>& t,
-                                                          const dual_quaternion<T>& x) noexcept {
+                                                                        const dual_quaternion<T>& x) noexcept {
   return dual_of(perspective_point_sandwich(dual_quaternion<T>::translation(t), dual_of(x)));
 }
 
@@ -68,7 +68,7 @@ template <class T>
 ///   proj_S(X) = (X − S X* S)/2  (Goldman §1.4.6, 1.7.3). Mass is kept.
 template <class T>
 [[nodiscard]] constexpr dual_quaternion<T> perspective_orthogonal_projection(const dual_quaternion<T>& s,
-                                                               const dual_quaternion<T>& x) noexcept {
+                                                                             const dual_quaternion<T>& x) noexcept {
   return T(0.5) * (x - s * quaternion_conjugate(x) * s);
 }
 
@@ -108,7 +108,8 @@ class perspective {
  public:
   /// Which map: the singular perspective projection onto S, or the nonsingular
   /// pseudo-perspective that keeps depth.
-  enum class kind : unsigned char { projection, pseudo };
+  enum class kind : unsigned char { projection,
+                                    pseudo };
 
   // ---- construction -----------------------------------------------------------------------
 
@@ -119,12 +120,12 @@ class perspective {
   /// an eye 1e-12 from a plane near the unit cube is accepted in double (and the projection
   /// is accurate there), rejected in float.
   [[nodiscard]] static std::optional<perspective> try_projection(const vec3<T>& eye, const plane<T>& screen,
-                                                   T min_height = T(0)) noexcept {
+                                                                 T min_height = T(0)) noexcept {
     return make(kind::projection, eye, screen, min_height);
   }
   /// As try_projection, the screen given by a point `through` on it and a normal `normal`.
   [[nodiscard]] static std::optional<perspective> try_projection(const vec3<T>& eye, const vec3<T>& through,
-                                                   const vec3<T>& normal, T min_height = T(0)) noexcept {
+                                                                 const vec3<T>& normal, T min_height = T(0)) noexcept {
     return make(kind::projection, eye, screen_through(through, normal), min_height);
   }
   /// The perspective projection from `eye` onto `screen` (Goldman §1.7.3).
@@ -143,12 +144,12 @@ class perspective {
   /// The pseudo-perspective from `eye` onto `screen` (Goldman §1.7.4), or empty exactly when
   /// try_projection is.
   [[nodiscard]] static std::optional<perspective> try_pseudo(const vec3<T>& eye, const plane<T>& screen,
-                                               T min_height = T(0)) noexcept {
+                                                             T min_height = T(0)) noexcept {
     return make(kind::pseudo, eye, screen, min_height);
   }
   /// As try_pseudo, the screen given by a point on it and a normal.
   [[nodiscard]] static std::optional<perspective> try_pseudo(const vec3<T>& eye, const vec3<T>& through,
-                                               const vec3<T>& normal, T min_height = T(0)) noexcept {
+                                                             const vec3<T>& normal, T min_height = T(0)) noexcept {
     return make(kind::pseudo, eye, screen_through(through, normal), min_height);
   }
   /// The pseudo-perspective Pseudo = T_F ∘ D ∘ T_{N/h} ∘ D ∘ T_{−F} (Goldman §1.7.4).
@@ -302,7 +303,7 @@ class perspective {
   T offset_;        // d = −N·Q
   T height_;        // h = N·E + d
   T inverse_height_;
-  vec3<T> foot_;    // F = E − h N
+  vec3<T> foot_;  // F = E − h N
 };
 
 using perspectivef = perspective<float>;
@@ -368,7 +369,7 @@ class quaternion_perspective {
   /// (Goldman §1.7.1), with the rotation angle θ ∈ (0, π) (default π/2: E ↦ O, S ↦ N·x = −1).
   /// Empty when perspective<T>::try_projection(eye, screen) is, or θ ∉ (0, π).
   [[nodiscard]] static std::optional<quaternion_perspective> try_general(const vec3<T>& eye, const plane<T>& screen,
-                                                           T angle = detail::pi<T> / T(2)) noexcept {
+                                                                         T angle = detail::pi<T> / T(2)) noexcept {
     const auto dq_form = perspective<T>::try_projection(eye, screen);
     if (!dq_form || !(angle > T(0)) || !(angle < detail::pi<T>) || std::sin(angle) <= T(0))
       return std::nullopt;
@@ -379,7 +380,7 @@ class quaternion_perspective {
   /// try_general; precondition as try_general (asserted; falls back to the canonical θ = π/2,
   /// N = e_z placement).
   [[nodiscard]] static quaternion_perspective general(const vec3<T>& eye, const plane<T>& screen,
-                                        T angle = detail::pi<T> / T(2)) noexcept {
+                                                      T angle = detail::pi<T> / T(2)) noexcept {
     auto made = try_general(eye, screen, angle);
     DUALQ_ASSERT(made.has_value(), "quaternion_perspective::general: eye on the screen, zero normal, or angle not in (0, pi)");
     return made ? *made : *try_canonical(detail::pi<T> / T(2), vec3<T>::unit_z());
@@ -440,7 +441,7 @@ class quaternion_perspective {
   T angle_;
   vec3<T> normal_;  // unit, eye on the positive side
   vec3<T> eye_;
-  T height_;        // > 0
+  T height_;  // > 0
 };
 
 }  // namespace dualq

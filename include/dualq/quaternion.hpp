@@ -47,9 +47,27 @@ struct quaternion {
     return {std::cos(angle / T(2)), s * u->x, s * u->y, s * u->z};
   }
 
-  constexpr quaternion& operator+=(const quaternion& b) noexcept { w += b.w; x += b.x; y += b.y; z += b.z; return *this; }
-  constexpr quaternion& operator-=(const quaternion& b) noexcept { w -= b.w; x -= b.x; y -= b.y; z -= b.z; return *this; }
-  constexpr quaternion& operator*=(T s) noexcept { w *= s; x *= s; y *= s; z *= s; return *this; }
+  constexpr quaternion& operator+=(const quaternion& b) noexcept {
+    w += b.w;
+    x += b.x;
+    y += b.y;
+    z += b.z;
+    return *this;
+  }
+  constexpr quaternion& operator-=(const quaternion& b) noexcept {
+    w -= b.w;
+    x -= b.x;
+    y -= b.y;
+    z -= b.z;
+    return *this;
+  }
+  constexpr quaternion& operator*=(T s) noexcept {
+    w *= s;
+    x *= s;
+    y *= s;
+    z *= s;
+    return *this;
+  }
 };
 
 using quaternionf = quaternion<float>;
@@ -172,7 +190,7 @@ template <class T>
     return {e.times(std::cos(angle)), e.times(sinc * q.x), e.times(sinc * q.y), e.times(sinc * q.z)};
   }
   const auto unit = try_normalize(q.vector());  // rescaled: unit even where |v| overflows
-  const vec3<T> u = unit ? *unit : q.vector();   // (a NaN input stays NaN, no assertion)
+  const vec3<T> u = unit ? *unit : q.vector();  // (a NaN input stays NaN, no assertion)
   const T s = std::sin(angle);
   return {e.times(std::cos(angle)), e.times(s * u.x), e.times(s * u.y), e.times(s * u.z)};
 }

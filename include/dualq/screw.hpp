@@ -32,9 +32,9 @@ namespace dualq {
 /// angle ∈ [0, 2π). Aggregate, trivially copyable.
 template <class T>
 struct screw_parameters {
-  T angle;        ///< θ, radians
-  T distance;     ///< d, the translation along axis.direction
-  line<T> axis;   ///< L̂ = u + ε m, Plücker coordinates (unit u from to_screw)
+  T angle;       ///< θ, radians
+  T distance;    ///< d, the translation along axis.direction
+  line<T> axis;  ///< L̂ = u + ε m, Plücker coordinates (unit u from to_screw)
 
   /// The dual angle θ̂ = θ + ε d of the screw (Goldman §1.4.3).
   [[nodiscard]] constexpr dual_number<T> dual_angle() const noexcept { return {angle, distance}; }
@@ -115,7 +115,7 @@ template <class T>
 /// q0 = 0, where no motion is represented).
 template <class T>
 [[nodiscard]] std::optional<screw_parameters<T>> try_to_screw(const dual_quaternion<T>& q,
-                                                T tolerance = default_tolerance<T>) noexcept {
+                                                              T tolerance = default_tolerance<T>) noexcept {
   if (!is_unit(q, tolerance)) return std::nullopt;
   return detail::screw_of_unit(q);
 }

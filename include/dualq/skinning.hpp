@@ -161,7 +161,7 @@ enum class skinning_error : unsigned char {
   /// (which try_skin checks first) |b.real| ≥ max wᵢ/Σwᵢ ≥ 1/8 and this cannot happen:
   /// antipodal pairs q, −q are aligned, not cancelled. It answers palettes that fail is_unit.
   antipodal,
-  not_finite,          ///< an input position, normal or tangent is NaN or infinite
+  not_finite,  ///< an input position, normal or tangent is NaN or infinite
 };
 /// The answer of try_skin: true when every vertex was written; otherwise nothing was written,
 /// `vertex` is the first offending vertex (0 for invalid_job) and `joint` the offending joint
@@ -211,7 +211,7 @@ struct skinning_job {
   strided_span<const Weight> joint_weights;
   strided_span<const scalar> in_positions;
   strided_span<scalar> out_positions;
-  strided_span<const scalar> in_normals;   ///< optional: with out_normals, or both absent
+  strided_span<const scalar> in_normals;  ///< optional: with out_normals, or both absent
   strided_span<scalar> out_normals;
   strided_span<const scalar> in_tangents;  ///< optional (4 components): with out_tangents
   strided_span<scalar> out_tangents;
@@ -261,7 +261,11 @@ template <class T, class Weight>
 
 template <class T> [[nodiscard]] bool finite3(const T* v) noexcept { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
 template <class T> [[nodiscard]] constexpr vec3<T> load3(const T* v) noexcept { return {v[0], v[1], v[2]}; }
-template <class T> constexpr void store3(T* out, const vec3<T>& v) noexcept { out[0] = v.x; out[1] = v.y; out[2] = v.z; }
+template <class T> constexpr void store3(T* out, const vec3<T>& v) noexcept {
+  out[0] = v.x;
+  out[1] = v.y;
+  out[2] = v.z;
+}
 
 /// The cofactor matrix cof(A) = det(A) A⁻ᵀ, columns (a1×a2, a2×a0, a0×a1) of the columns aᵢ.
 template <class T>
@@ -269,7 +273,11 @@ template <class T>
   const vec3<T> a0{a(0, 0), a(1, 0), a(2, 0)}, a1{a(0, 1), a(1, 1), a(2, 1)}, a2{a(0, 2), a(1, 2), a(2, 2)};
   const vec3<T> c[3] = {cross(a1, a2), cross(a2, a0), cross(a0, a1)};
   mat3<T> m{};
-  for (std::size_t j = 0; j < 3; ++j) { m(0, j) = c[j].x; m(1, j) = c[j].y; m(2, j) = c[j].z; }
+  for (std::size_t j = 0; j < 3; ++j) {
+    m(0, j) = c[j].x;
+    m(1, j) = c[j].y;
+    m(2, j) = c[j].z;
+  }
   return m;
 }
 
@@ -454,7 +462,10 @@ std::size_t skin_scalar(const Job& job, std::size_t first, std::size_t last) noe
     vertex_influences<T> in = gather_influences(job, v);
     bool ok = true;
     for (std::size_t i = 0; i < in.count; ++i)
-      if (in.joint[i] >= job.palette_size) { ok = false; break; }
+      if (in.joint[i] >= job.palette_size) {
+        ok = false;
+        break;
+      }
     typename blend_of<P>::type blend{};
     if (ok) ok = blend_vertex(job.palette, in, blend);
     if (!ok) {
@@ -467,7 +478,10 @@ std::size_t skin_scalar(const Job& job, std::size_t first, std::size_t last) noe
     T tw = T(0);
     const bool normals = job.in_normals.data != nullptr, tangents = job.in_tangents.data != nullptr;
     if (normals) n = load3(job.in_normals.at(v));
-    if (tangents) { t = load3(job.in_tangents.at(v)); tw = job.in_tangents.at(v)[3]; }
+    if (tangents) {
+      t = load3(job.in_tangents.at(v));
+      tw = job.in_tangents.at(v)[3];
+    }
     if (job.palette_scale != nullptr) {
       // Kavan's two-phase skinning: the blended scale/shear first, then the rigid blend.
       mat3<T> s = mat3<T>::zero();
@@ -777,8 +791,12 @@ namespace simd {
 
 #if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512DQ__)
 constexpr std::size_t lanes = 16;
-struct vf { __m512 v; };
-struct vmask { __mmask16 m; };
+struct vf {
+  __m512 v;
+};
+struct vmask {
+  __mmask16 m;
+};
 [[nodiscard]] inline vf splat(float x) noexcept { return {_mm512_set1_ps(x)}; }
 [[nodiscard]] inline vf load(const float* p) noexcept { return {_mm512_loadu_ps(p)}; }
 inline void store(float* p, vf a) noexcept { _mm512_storeu_ps(p, a.v); }
@@ -848,7 +866,9 @@ inline void store_packed3(float* p, vf x, vf y, vf z) noexcept {
 }
 #elif defined(__AVX2__)
 constexpr std::size_t lanes = 8;
-struct vf { __m256 v; };
+struct vf {
+  __m256 v;
+};
 [[nodiscard]] inline vf splat(float x) noexcept { return {_mm256_set1_ps(x)}; }
 [[nodiscard]] inline vf load(const float* p) noexcept { return {_mm256_load_ps(p)}; }
 [[nodiscard]] inline vf operator+(vf a, vf b) noexcept { return {_mm256_add_ps(a.v, b.v)}; }
@@ -895,10 +915,14 @@ inline void to_rows(vf a, vf b, vf c, vf d, __m128* rows) noexcept {
   const __m256 r1 = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));
   const __m256 r2 = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0));
   const __m256 r3 = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2));
-  rows[0] = _mm256_castps256_ps128(r0); rows[4] = _mm256_extractf128_ps(r0, 1);
-  rows[1] = _mm256_castps256_ps128(r1); rows[5] = _mm256_extractf128_ps(r1, 1);
-  rows[2] = _mm256_castps256_ps128(r2); rows[6] = _mm256_extractf128_ps(r2, 1);
-  rows[3] = _mm256_castps256_ps128(r3); rows[7] = _mm256_extractf128_ps(r3, 1);
+  rows[0] = _mm256_castps256_ps128(r0);
+  rows[4] = _mm256_extractf128_ps(r0, 1);
+  rows[1] = _mm256_castps256_ps128(r1);
+  rows[5] = _mm256_extractf128_ps(r1, 1);
+  rows[2] = _mm256_castps256_ps128(r2);
+  rows[6] = _mm256_extractf128_ps(r2, 1);
+  rows[3] = _mm256_castps256_ps128(r3);
+  rows[7] = _mm256_extractf128_ps(r3, 1);
 }
 /// 8 packed xyz triples (96 bytes from p) as x, y, z vectors of lanes, and back.
 inline void load_packed3(const float* p, vf& x, vf& y, vf& z) noexcept {
@@ -923,7 +947,9 @@ inline void store_packed3(float* p, vf x, vf y, vf z) noexcept {
 }
 #else
 constexpr std::size_t lanes = 4;
-struct vf { __m128 v; };
+struct vf {
+  __m128 v;
+};
 [[nodiscard]] inline vf splat(float x) noexcept { return {_mm_set1_ps(x)}; }
 [[nodiscard]] inline vf load(const float* p) noexcept { return {_mm_load_ps(p)}; }
 [[nodiscard]] inline vf operator+(vf a, vf b) noexcept { return {_mm_add_ps(a.v, b.v)}; }
@@ -951,12 +977,18 @@ inline void load_soa4(const float* const* p, std::size_t offset, vf* out) noexce
   __m128 r0 = _mm_loadu_ps(p[0] + offset), r1 = _mm_loadu_ps(p[1] + offset);
   __m128 r2 = _mm_loadu_ps(p[2] + offset), r3 = _mm_loadu_ps(p[3] + offset);
   _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
-  out[0].v = r0; out[1].v = r1; out[2].v = r2; out[3].v = r3;
+  out[0].v = r0;
+  out[1].v = r1;
+  out[2].v = r2;
+  out[3].v = r3;
 }
 inline void to_rows(vf a, vf b, vf c, vf d, __m128* rows) noexcept {
   __m128 r0 = a.v, r1 = b.v, r2 = c.v, r3 = d.v;
   _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
-  rows[0] = r0; rows[1] = r1; rows[2] = r2; rows[3] = r3;
+  rows[0] = r0;
+  rows[1] = r1;
+  rows[2] = r2;
+  rows[3] = r3;
 }
 /// 4 packed xyz triples (48 bytes from p) as x, y, z vectors of lanes, and back.
 inline void load_packed3(const float* p, vf& x, vf& y, vf& z) noexcept {
@@ -989,7 +1021,9 @@ inline void store3(float* p, __m128 v) noexcept {
 #endif
 }
 
-struct vec3v { vf x, y, z; };
+struct vec3v {
+  vf x, y, z;
+};
 [[nodiscard]] inline vec3v cross(const vec3v& a, const vec3v& b) noexcept {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
@@ -1015,7 +1049,7 @@ DUALQ_SKINNING_INLINE void lane_pointers(const strided_span<E>& s, std::size_t f
 /// copies in `scratch`.
 template <class E>
 DUALQ_SKINNING_INLINE void readable_pointers(const strided_span<E>& s, std::size_t first, std::size_t n, std::size_t count,
-                       float (*scratch)[4], const float** p) noexcept {
+                                             float (*scratch)[4], const float** p) noexcept {
   lane_pointers(s, first, n, p);
   const std::size_t last = first + n - 1;
   if (last + 1 < count && last * s.stride_bytes + 16 <= s.size_bytes) return;
@@ -1036,7 +1070,7 @@ struct group {
   std::size_t first, n;
   alignas(64) float weight[8][lanes];
   alignas(64) float weight_sum[lanes];
-  alignas(64) std::int32_t dominant[lanes];  // the dominant slot (largest weight, first on ties)
+  alignas(64) std::int32_t dominant[lanes];    // the dominant slot (largest weight, first on ties)
   alignas(16) std::uint32_t offset[lanes][8];  // bytes from the palette start, slot by slot
   unsigned bad = 0;                            // lanes with a nonzero weight on an outside joint
 
@@ -1234,7 +1268,10 @@ std::size_t skin_dqs(const Job& job, std::size_t first, std::size_t last) noexce
         },
         [&](const vec3v& x) { return rotate(w, u, k2, x); });
     for (std::size_t l = 0; l < n; ++l)
-      if ((bad & (1U << l)) != 0U) { copy_vertex(job, v + l); ++bad_count; }
+      if ((bad & (1U << l)) != 0U) {
+        copy_vertex(job, v + l);
+        ++bad_count;
+      }
   }
   return bad_count;
 }
@@ -1311,7 +1348,10 @@ std::size_t skin_lbs(const Job& job, std::size_t first, std::size_t last) noexce
         },
         linear);
     for (std::size_t l = 0; l < n; ++l)
-      if ((bad & (1U << l)) != 0U) { copy_vertex(job, v + l); ++bad_count; }
+      if ((bad & (1U << l)) != 0U) {
+        copy_vertex(job, v + l);
+        ++bad_count;
+      }
   }
   return bad_count;
 }

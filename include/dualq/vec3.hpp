@@ -30,9 +30,24 @@ struct vec3 {
     return i == 0 ? x : (i == 1 ? y : z);
   }
 
-  constexpr vec3& operator+=(const vec3& b) noexcept { x += b.x; y += b.y; z += b.z; return *this; }
-  constexpr vec3& operator-=(const vec3& b) noexcept { x -= b.x; y -= b.y; z -= b.z; return *this; }
-  constexpr vec3& operator*=(T s) noexcept { x *= s; y *= s; z *= s; return *this; }
+  constexpr vec3& operator+=(const vec3& b) noexcept {
+    x += b.x;
+    y += b.y;
+    z += b.z;
+    return *this;
+  }
+  constexpr vec3& operator-=(const vec3& b) noexcept {
+    x -= b.x;
+    y -= b.y;
+    z -= b.z;
+    return *this;
+  }
+  constexpr vec3& operator*=(T s) noexcept {
+    x *= s;
+    y *= s;
+    z *= s;
+    return *this;
+  }
 };
 
 using vec3f = vec3<float>;

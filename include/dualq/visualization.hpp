@@ -41,8 +41,8 @@ template <class T>
 struct rotation_frame {
   vec3<T> axis;  ///< u
   vec3<T> v;
-  vec3<T> w;     ///< u × v
-  T angle;       ///< θ ∈ [0, 2π]
+  vec3<T> w;  ///< u × v
+  T angle;    ///< θ ∈ [0, 2π]
 };
 
 /// A 2-plane through 0 of R⁸ (the dual quaternions) with orthonormal basis (first, second).

@@ -12,7 +12,10 @@
 
 namespace {
 
-int& assertions() { static int count = 0; return count; }
+int& assertions() {
+  static int count = 0;
+  return count;
+}
 void count_assertion(const char*, const char*, const char*, int) { ++assertions(); }
 
 template <class T, std::size_t N>

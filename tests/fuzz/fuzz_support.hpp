@@ -155,8 +155,8 @@ template <class T> bool finite(const dual_quaternion<T>& q) { return finite(q.re
 /// The promise of every checked twin: an engaged result is finite (never NaN or ±∞). With
 /// -UNDEBUG a DUALQ_ASSERT inside the twin aborts before this, so "never asserts" is checked
 /// by every call.
-#define FUZZ_CHECK_ENGAGED_FINITE(result, what)                                          \
-  do {                                                                                 \
+#define FUZZ_CHECK_ENGAGED_FINITE(result, what)                                                   \
+  do {                                                                                            \
     if (result) FUZZ_CHECK(::dualq::fuzz::finite(*(result)), "%s: engaged but not finite", what); \
   } while (false)
 

@@ -22,8 +22,10 @@ int main(int argc, char** argv) {
   const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
   const std::size_t embedded = sizeof(dualq::glsl_source) - 1;
   if (text.size() != embedded || std::memcmp(text.data(), dualq::glsl_source, embedded) != 0) {
-    std::fprintf(stderr, "dualq/glsl.hpp (%zu bytes) differs from %s (%zu bytes): "
-                         "cmake --build <dir> --target dualq_glsl_hpp\n", embedded, argv[1], text.size());
+    std::fprintf(stderr,
+                 "dualq/glsl.hpp (%zu bytes) differs from %s (%zu bytes): "
+                 "cmake --build <dir> --target dualq_glsl_hpp\n",
+                 embedded, argv[1], text.size());
     return 1;
   }
   for (std::size_t i = 0; i < text.size(); ++i)

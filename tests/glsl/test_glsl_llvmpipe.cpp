@@ -69,7 +69,10 @@ struct slots {
   std::vector<float> data;
   void add(float a, float b = 0, float c = 0, float d = 0) { data.insert(data.end(), {a, b, c, d}); }
   void add(const quat& q) { add(q.w, q.x, q.y, q.z); }
-  void add(const dq& q) { add(q.real); add(q.dual); }
+  void add(const dq& q) {
+    add(q.real);
+    add(q.dual);
+  }
   void add(const vec& v, float w = 0) { add(v.x, v.y, v.z, w); }
 };
 
@@ -97,7 +100,8 @@ std::vector<float> run(const std::string& body, int in_stride, int out_stride, c
       "void main() {\n"
       "  uint i = gl_GlobalInvocationID.x;\n"
       "  if (i >= cases) return;\n"
-      "  uint ib = i * " + std::to_string(in_stride) + "u, ob = i * " + std::to_string(out_stride) + "u;\n" +
+      "  uint ib = i * " +
+      std::to_string(in_stride) + "u, ob = i * " + std::to_string(out_stride) + "u;\n" +
       body + "\n}\n";
   std::string log;
   const GLuint program = headless_gl::build_program({{GL_COMPUTE_SHADER, source}}, log);
@@ -133,9 +137,15 @@ struct results {
   std::vector<float> data;
   int stride;
   const float* at(std::size_t i, int k) const { return &data[(i * static_cast<std::size_t>(stride) + static_cast<std::size_t>(k)) * 4]; }
-  quat q(std::size_t i, int k) const { const float* p = at(i, k); return {p[0], p[1], p[2], p[3]}; }
+  quat q(std::size_t i, int k) const {
+    const float* p = at(i, k);
+    return {p[0], p[1], p[2], p[3]};
+  }
   dq d(std::size_t i, int k) const { return {q(i, k), q(i, k + 1)}; }
-  vec v(std::size_t i, int k) const { const float* p = at(i, k); return {p[0], p[1], p[2]}; }
+  vec v(std::size_t i, int k) const {
+    const float* p = at(i, k);
+    return {p[0], p[1], p[2]};
+  }
   float w(std::size_t i, int k) const { return at(i, k)[3]; }
 };
 
@@ -161,11 +171,15 @@ class checker {
     }
   }
   void operator()(const quat& gpu, const quat& cpu, float scale, std::size_t i, const char* part) {
-    (*this)(gpu.w, cpu.w, scale, i, part); (*this)(gpu.x, cpu.x, scale, i, part);
-    (*this)(gpu.y, cpu.y, scale, i, part); (*this)(gpu.z, cpu.z, scale, i, part);
+    (*this)(gpu.w, cpu.w, scale, i, part);
+    (*this)(gpu.x, cpu.x, scale, i, part);
+    (*this)(gpu.y, cpu.y, scale, i, part);
+    (*this)(gpu.z, cpu.z, scale, i, part);
   }
   void operator()(const vec& gpu, const vec& cpu, float scale, std::size_t i, const char* part) {
-    (*this)(gpu.x, cpu.x, scale, i, part); (*this)(gpu.y, cpu.y, scale, i, part); (*this)(gpu.z, cpu.z, scale, i, part);
+    (*this)(gpu.x, cpu.x, scale, i, part);
+    (*this)(gpu.y, cpu.y, scale, i, part);
+    (*this)(gpu.z, cpu.z, scale, i, part);
   }
   /// Exact equality (negations, halvings, copies).
   void exact(const dq& gpu, const dq& cpu, std::size_t i, const char* part) {
@@ -220,9 +234,10 @@ TEST_CASE("glsl: llvmpipe sin cos atan accuracy", "[glsl]") {
     worst[2] = std::fmax(worst[2], std::fabs(g[2] - phi) / (eps * phi));
     builtin_atan = std::fmax(builtin_atan, std::fabs(g[3] - phi) / (eps * phi));
   }
-  std::printf("glsl llvmpipe worst error: sin %.2f eps, cos %.2f eps (absolute, budget %g); dualq_detail_angle %.2f eps "
-              "(relative, budget %g); built-in atan %.1f eps\n",
-              worst[0], worst[1], double(sin_cos_error / eps), worst[2], double(atan_error / eps), builtin_atan);
+  std::printf(
+      "glsl llvmpipe worst error: sin %.2f eps, cos %.2f eps (absolute, budget %g); dualq_detail_angle %.2f eps "
+      "(relative, budget %g); built-in atan %.1f eps\n",
+      worst[0], worst[1], double(sin_cos_error / eps), worst[2], double(atan_error / eps), builtin_atan);
   CHECK(worst[0] <= double(sin_cos_error / eps));
   CHECK(worst[1] <= double(sin_cos_error / eps));
   CHECK(worst[2] <= double(atan_error / eps));
@@ -244,11 +259,15 @@ TEST_CASE("glsl: product and conjugates", "[glsl]") {
   cases.push_back({dq::identity(), a});
   cases.push_back({a, dq::translation({1e3f, -2e3f, 5e2f})});
   slots in;
-  for (const auto& c : cases) { in.add(c.first); in.add(c.second); }
+  for (const auto& c : cases) {
+    in.add(c.first);
+    in.add(c.second);
+  }
   const results out{run("dualq_dual_quaternion a = IN_DQ(0), b = IN_DQ(2);\n"
                         "OUT_DQ(0, dualq_mul(a, b)); OUT_DQ(2, dualq_quaternion_conjugate(a));\n"
                         "OUT_DQ(4, dualq_dual_conjugate(a)); OUT_DQ(6, dualq_combined_conjugate(a));",
-                        4, 8, in), 8};
+                        4, 8, in),
+                    8};
   // Each component of p0 q0 is a signed dot product of p0 with a permutation of q0: at most 4
   // products and 3 sums, with sum of |terms| <= |p0||q0| (Cauchy-Schwarz); p0 q1 + p1 q0 has 8
   // terms with S = |p0||q1| + |p1||q0|. n = 8 roundings per side: k = 16.
@@ -268,7 +287,13 @@ TEST_CASE("glsl: product and conjugates", "[glsl]") {
 
 TEST_CASE("glsl: constructors", "[glsl]") {
   test::random_source<float> random(1302);
-  struct input { float angle, distance; vec axis; line<float> l; vec t; quat r; };
+  struct input {
+    float angle, distance;
+    vec axis;
+    line<float> l;
+    vec t;
+    quat r;
+  };
   std::vector<input> cases;
   for (int i = 0; i < random_count; ++i) {
     input c{};
@@ -291,7 +316,11 @@ TEST_CASE("glsl: constructors", "[glsl]") {
   slots in;
   for (const input& c : cases) {
     in.add(c.angle, c.distance);
-    in.add(c.axis); in.add(c.l.direction); in.add(c.l.moment); in.add(c.t); in.add(c.r);
+    in.add(c.axis);
+    in.add(c.l.direction);
+    in.add(c.l.moment);
+    in.add(c.t);
+    in.add(c.r);
   }
   const results out{run("float angle = IN(0).x, distance = IN(0).y;\n"
                         "dualq_line l = dualq_line(IN(2).xyz, IN(3).xyz);\n"
@@ -300,7 +329,8 @@ TEST_CASE("glsl: constructors", "[glsl]") {
                         "OUT_DQ(4, dualq_rotation(angle, l));\n"
                         "OUT_DQ(6, dualq_screw(angle, distance, l));\n"
                         "OUT_DQ(8, dualq_from_rotation_translation(IN(5), IN(4).xyz));",
-                        6, 10, in), 10};
+                        6, 10, in),
+                    10};
   // Rotations and screws: cos(theta/2), sin(theta/2) (llvmpipe within sin_cos_error = 2 eps,
   // std::sin/cos in float within 1 eps), one division (2.5 ulp) and a product or two per
   // component: about 6 eps per side, k = 12; S = 1 for the real part and |m|/|v| + |d|/2 + 1
@@ -323,7 +353,8 @@ TEST_CASE("glsl: constructors", "[glsl]") {
   }
   // A zero axis gives the identity (C++ asserts first).
   const results zero{run("OUT_DQ(0, dualq_rotation(1.0, vec3(0.0))); OUT_DQ(2, dualq_screw(1.0, 2.0, dualq_line(vec3(0.0), vec3(1.0))));",
-                         1, 4, [] { slots s; s.add(0); return s; }()), 4};
+                         1, 4, [] { slots s; s.add(0); return s; }()),
+                     4};
   CHECK(zero.d(0, 0) == dq::identity());
   CHECK(zero.d(0, 2) == dq::identity());
 }
@@ -349,7 +380,8 @@ TEST_CASE("glsl: normalize", "[glsl]") {
                         "bool ok = dualq_try_normalize(IN_DQ(0), n);\n"
                         "OUT_DQ(0, n); OUT(2) = vec4(ok ? 1.0 : 0.0);\n"
                         "OUT_DQ(3, dualq_normalize(IN_DQ(0)));",
-                        2, 5, in), 5};
+                        2, 5, in),
+                    5};
   // n0 = q0/|q0|: |q0|^2 (4 products, 3 sums), sqrt (3 ulp), 1/x (2.5 ulp), a product: ~10 eps
   // per side, k = 24 with S = 1. n1 = (q1 - (q0.q1/|q0|^2) q0)/|q0|: sum of |terms| <= 2|q1|,
   // ~12 roundings per side: k = 24 with S = 2|q1|/|q0|.
@@ -372,7 +404,14 @@ TEST_CASE("glsl: normalize", "[glsl]") {
 
 TEST_CASE("glsl: transform points vectors planes lines", "[glsl]") {
   test::random_source<float> random(1304);
-  struct input { dq q; point<float> p; vec v; plane<float> pl; line<float> l; bool unit; };
+  struct input {
+    dq q;
+    point<float> p;
+    vec v;
+    plane<float> pl;
+    line<float> l;
+    bool unit;
+  };
   std::vector<input> cases;
   for (int i = 0; i < random_count; ++i) {
     input c{};
@@ -396,8 +435,12 @@ TEST_CASE("glsl: transform points vectors planes lines", "[glsl]") {
   }
   slots in;
   for (const input& c : cases) {
-    in.add(c.q); in.add(c.p.weighted_position, c.p.mass); in.add(c.v); in.add(c.pl.normal, c.pl.offset);
-    in.add(c.l.direction); in.add(c.l.moment);
+    in.add(c.q);
+    in.add(c.p.weighted_position, c.p.mass);
+    in.add(c.v);
+    in.add(c.pl.normal, c.pl.offset);
+    in.add(c.l.direction);
+    in.add(c.l.moment);
   }
   const results out{run("dualq_dual_quaternion q = IN_DQ(0);\n"
                         "dualq_point p = dualq_transform(q, dualq_point(IN(2).xyz, IN(2).w));\n"
@@ -405,7 +448,8 @@ TEST_CASE("glsl: transform points vectors planes lines", "[glsl]") {
                         "dualq_line l = dualq_transform(q, dualq_line(IN(5).xyz, IN(6).xyz));\n"
                         "OUT(0) = vec4(p.weighted_position, p.mass); OUT(1) = vec4(dualq_transform(q, IN(3).xyz), 0.0);\n"
                         "OUT(2) = vec4(pl.normal, pl.offset); OUT(3) = vec4(l.direction, 0.0); OUT(4) = vec4(l.moment, 0.0);",
-                        7, 5, in), 5};
+                        7, 5, in),
+                    5};
   // q v q* = |q0|^2 v + 2 w x (w x v + s v): sum of |terms| <= 4 |q0|^2 |v| (|w|, |s| <= |q0|),
   // about 10 roundings; + m t with t = 2 vec(q1 q0*) (|t| <= 2 |q0||q1|): n <= 16 per side,
   // k = 32. The mass |q0|^2 m: 5 roundings, k = 10.
@@ -440,7 +484,8 @@ TEST_CASE("glsl: to_mat4 and translation_part", "[glsl]") {
   const results out{run("mat4 m = dualq_to_mat4(IN_DQ(0));\n"
                         "OUT(0) = m[0]; OUT(1) = m[1]; OUT(2) = m[2]; OUT(3) = m[3];\n"
                         "OUT(4) = vec4(dualq_translation_part(IN_DQ(0)), 0.0);",
-                        2, 5, in), 5};
+                        2, 5, in),
+                    5};
   // R entries 1 - 2(y^2 + z^2) or 2(xy - wz): S <= 1 + 2|q0|^2 = 3, 4 roundings per side (k = 8);
   // t = 2 vec(q1 q0*): 4 products and 3 sums, S = 2|q0||q1|, k = 16.
   checker rotation("to_mat4 rotation block", 8), translation("to_mat4 / translation_part t", 16);
@@ -537,7 +582,8 @@ TEST_CASE("glsl: blend", "[glsl]") {
     REQUIRE(cpu.has_value());
     const auto& w = cases[i].second;
     const std::size_t pivot = std::size_t(std::max_element(w.begin(), w.end(),
-        [](float x, float y) { return std::fabs(x) < std::fabs(y); }) - w.begin());  // first largest |w|
+                                                           [](float x, float y) { return std::fabs(x) < std::fabs(y); }) -
+                                          w.begin());  // first largest |w|
     const blend_scale s = scales_of(cases[i].first, cases[i].second, pivot);
     blended(out.d(i, 0).real, cpu->real, s.amplification, i, "real");
     blended(out.d(i, 0).dual, cpu->dual, s.dual_sum + s.amplification * s.dual_ratio, i, "dual");
@@ -546,7 +592,10 @@ TEST_CASE("glsl: blend", "[glsl]") {
 
 TEST_CASE("glsl: sclerp", "[glsl]") {
   test::random_source<float> random(1307);
-  struct input { dq a, b; float t; };
+  struct input {
+    dq a, b;
+    float t;
+  };
   std::vector<input> cases;
   for (int i = 0; i < random_count; ++i) {
     const dq a = random.rigid_motion(10), b = random.rigid_motion(10);
@@ -556,15 +605,19 @@ TEST_CASE("glsl: sclerp", "[glsl]") {
   const dq a = random.rigid_motion(10);
   const dq half_turn = dq::rotation(pi, vec{0, 0, 1});
   for (const float t : {0.0f, 0.25f, 0.5f, 0.75f, 1.0f}) {
-    cases.push_back({a, a, t});                                                 // identical ends
-    cases.push_back({a, -a, t});                                                // antipodal ends
+    cases.push_back({a, a, t});                                                      // identical ends
+    cases.push_back({a, -a, t});                                                     // antipodal ends
     cases.push_back({dq::translation({1, 2, 3}), dq::translation({-4, 5, 60}), t});  // pure translations
-    cases.push_back({a, a * half_turn, t});                                     // relative rotation by pi
-    for (const float angle : {1e-3f, 1e-5f, 1e-7f})                             // small relative rotations
+    cases.push_back({a, a * half_turn, t});                                          // relative rotation by pi
+    for (const float angle : {1e-3f, 1e-5f, 1e-7f})                                  // small relative rotations
       cases.push_back({a, a * dq::rotation(angle, line<float>{{1, 2, 2}, {2, -1, 0}}), t});
   }
   slots in;
-  for (const input& c : cases) { in.add(c.a); in.add(c.b); in.add(c.t); }
+  for (const input& c : cases) {
+    in.add(c.a);
+    in.add(c.b);
+    in.add(c.t);
+  }
   const results out{run("OUT_DQ(0, dualq_sclerp(IN_DQ(0), IN_DQ(2), IN(4).x));", 5, 2, in), 2};
   // a* b and a (.)^t: two products (8 roundings each); the power: the angle (4 eps relative),
   // sin and cos of t phi (2 eps absolute on llvmpipe, 1 in C++), phi/r, sinc and two
@@ -624,8 +677,10 @@ std::vector<float> skin_on_gpu(const skinned_mesh& m) {
       j[i] = m.joints[v * m.influences + i];
       w[i] = m.weights[v * m.influences + i];
     }
-    in.add(j[0], j[1], j[2], j[3]); in.add(j[4], j[5], j[6], j[7]);
-    in.add(w[0], w[1], w[2], w[3]); in.add(w[4], w[5], w[6], w[7]);
+    in.add(j[0], j[1], j[2], j[3]);
+    in.add(j[4], j[5], j[6], j[7]);
+    in.add(w[0], w[1], w[2], w[3]);
+    in.add(w[4], w[5], w[6], w[7]);
     in.add(float(m.influences));
     in.add(m.positions[3 * v], m.positions[3 * v + 1], m.positions[3 * v + 2]);
     in.add(m.normals[3 * v], m.normals[3 * v + 1], m.normals[3 * v + 2]);
@@ -639,7 +694,8 @@ std::vector<float> skin_on_gpu(const skinned_mesh& m) {
                         "OUT(0) = vec4(dualq_skin_point(c, IN(5).xyz), 0.0);\n"
                         "OUT(1) = vec4(dualq_rotate(c.real, IN(6).xyz), 0.0);\n"
                         "OUT(2) = vec4(dualq_rotate(c.real, IN(7).xyz), IN(7).w);",
-                        8, 3, in, m.palette), 3};
+                        8, 3, in, m.palette),
+                    3};
   std::vector<float> result(n * 10);
   for (std::size_t v = 0; v < n; ++v)
     for (int k = 0; k < 4; ++k) {
@@ -762,7 +818,8 @@ TEST_CASE("glsl: skinning bad vertices keep their rest pose", "[glsl]") {
                             "bool ok = dualq_try_skinning_blend(q, w, count, c);\n"
                             "OUT_DQ(0, c); OUT(2) = vec4(ok ? 1.0 : 0.0);\n"
                             "OUT(3) = vec4(dualq_skin_point(dualq_skinning_blend(q, w, count), vec3(1.0, -1.0, 0.5)), 0.0);",
-                        19, 4, in), 4};
+                        19, 4, in),
+                    4};
   for (std::size_t i = 0; i < 3; ++i) {
     INFO("bad vertex " << i);
     CHECK(out.w(i, 2) == 0.0f);

@@ -19,7 +19,7 @@
 namespace dualq::compile_time {
 
 template <class T>
-constexpr bool is_value_type = std::is_trivially_copyable<T>::value && std::is_standard_layout<T>::value;
+constexpr bool is_value_type = std::is_trivially_copyable<T>::value&& std::is_standard_layout<T>::value;
 
 template <class T>
 constexpr bool all_value_types() {
@@ -70,7 +70,8 @@ constexpr bool core_operations_are_constexpr() {
   static_assert(extract_point(embed(point<T>::at({T(1), T(2), T(3)}))) == point<T>::at({T(1), T(2), T(3)}), "embed/extract");
   static_assert(dual_of(dual_of(a)) == a, "D is an involution");
   static_assert(join(point<T>::at({T(0), T(0), T(0)}), point<T>::at({T(1), T(0), T(0)})) ==
-                    line<T>{{T(1), T(0), T(0)}, {T(0), T(0), T(0)}}, "join of two points");
+                    line<T>{{T(1), T(0), T(0)}, {T(0), T(0), T(0)}},
+                "join of two points");
   // Matrices.
   static_assert(determinant(mat4<T>::identity()) == T(1), "det I = 1");
   static_assert(mat4<T>::identity() * mat4<T>::identity() == mat4<T>::identity(), "I I = I");

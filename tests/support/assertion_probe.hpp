@@ -30,7 +30,10 @@ class assertion_probe {
   }
 
  private:
-  static int& counter() { static int c = 0; return c; }
+  static int& counter() {
+    static int c = 0;
+    return c;
+  }
   static void count(const char*, const char*, const char*, int) { ++counter(); }
   assertion_handler previous_;
 };

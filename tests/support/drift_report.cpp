@@ -29,8 +29,9 @@ const char* period_name(int period) {
 void print_table(const char* type, double eps, const std::array<drift::series, 4>& dq,
                  const std::array<drift::series, 4>& matrices) {
   std::printf("\n#### %s (ε = %.3g)\n\n", type, eps);
-  std::printf("| renormalize | max \\| \\|q0\\| − 1 \\| | bound (5k+3)ε | max \\|q0·q1\\|/(1+\\|q1\\|) | bound (16k+4)ε | "
-              "line \\|v·m\\|/\\|v\\|² | DQ point error | to_mat3 \\|RᵀR−I\\| | GLM \\|RᵀR−I\\| | GLM point error |\n");
+  std::printf(
+      "| renormalize | max \\| \\|q0\\| − 1 \\| | bound (5k+3)ε | max \\|q0·q1\\|/(1+\\|q1\\|) | bound (16k+4)ε | "
+      "line \\|v·m\\|/\\|v\\|² | DQ point error | to_mat3 \\|RᵀR−I\\| | GLM \\|RᵀR−I\\| | GLM point error |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   for (std::size_t i = 0; i < dq.size(); ++i) {
     const drift::errors& e = dq[i].final;
@@ -69,7 +70,11 @@ void polyline(std::string& svg, const panel& p, const drift::series& s, double e
   svg += "<polyline fill='none' stroke='";
   svg += color;
   svg += "' stroke-width='1.8'";
-  if (dash[0] != '\0') { svg += " stroke-dasharray='"; svg += dash; svg += "'"; }
+  if (dash[0] != '\0') {
+    svg += " stroke-dasharray='";
+    svg += dash;
+    svg += "'";
+  }
   svg += " points='";
   char buf[64];
   for (const drift::sample& sample : s.samples) {
@@ -166,8 +171,10 @@ int main(int argc, char** argv) {
   const long steps = argc > 1 ? std::atol(argv[1]) : 1000000L;
   const char* svg_path = argc > 2 ? argv[2] : "docs/images/drift.svg";
   const drift::result r = drift::run(steps, true);
-  std::printf("Drift after %ld random small motions (running maxima over the chain; point error of the probe "
-              "point (1, −2, 0.5), final |t| = %.3g)\n", steps, r.dq_double[1].final.translation_size);
+  std::printf(
+      "Drift after %ld random small motions (running maxima over the chain; point error of the probe "
+      "point (1, −2, 0.5), final |t| = %.3g)\n",
+      steps, r.dq_double[1].final.translation_size);
   print_table("float", static_cast<double>(dualq::epsilon<float>), r.dq_float, r.glm_float);
   print_table("double", static_cast<double>(dualq::epsilon<double>), r.dq_double, r.glm_double);
   std::FILE* f = std::fopen(svg_path, "w");

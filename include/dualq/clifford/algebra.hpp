@@ -58,14 +58,20 @@ namespace dualq::clifford {
 namespace detail {
 [[nodiscard]] constexpr int popcount(unsigned x) noexcept {
   int n = 0;
-  while (x != 0u) { n += static_cast<int>(x & 1u); x >>= 1u; }
+  while (x != 0u) {
+    n += static_cast<int>(x & 1u);
+    x >>= 1u;
+  }
   return n;
 }
 /// σ(a, b): the sign of reordering e_a e_b into ascending order, (−1)^{#{i ∈ a, j ∈ b, i > j}}.
 [[nodiscard]] constexpr int reorder_sign(unsigned a, unsigned b) noexcept {
   int swaps = 0;
   a >>= 1u;
-  while (a != 0u) { swaps += popcount(a & b); a >>= 1u; }
+  while (a != 0u) {
+    swaps += popcount(a & b);
+    a >>= 1u;
+  }
   return (swaps & 1) != 0 ? -1 : 1;
 }
 /// Whether Metric supplies contracted_product<S>(common, a, b) (see multivector::product).
@@ -112,7 +118,10 @@ template <int N>
   std::array<unsigned, (1u << N)> order{};
   for (unsigned m = 0; m < (1u << N); ++m) {  // insertion sort
     unsigned k = m;
-    while (k > 0 && detail::canonical_less(m, order[k - 1])) { order[k] = order[k - 1]; --k; }
+    while (k > 0 && detail::canonical_less(m, order[k - 1])) {
+      order[k] = order[k - 1];
+      --k;
+    }
     order[k] = m;
   }
   return order;
@@ -510,7 +519,9 @@ namespace euclidean3 {
 /// v ↦ v1e1 + v2e2 + v3e3
 template <class T> [[nodiscard]] constexpr cl3<T> vector(const vec3<T>& v) noexcept {
   cl3<T> r;
-  r[blade3::e1] = v.x; r[blade3::e2] = v.y; r[blade3::e3] = v.z;
+  r[blade3::e1] = v.x;
+  r[blade3::e2] = v.y;
+  r[blade3::e3] = v.z;
   return r;
 }
 /// The grade-1 coefficients (e1, e2, e3).
@@ -525,7 +536,7 @@ template <class T> [[nodiscard]] constexpr cl3<T> from_quaternion(const quaterni
   cl3<T> r;
   r[blade3::scalar] = q.w;
   r[blade3::e23] = -q.x;
-  r[blade3::e13] = q.y;   // −e31 = +e13
+  r[blade3::e13] = q.y;  // −e31 = +e13
   r[blade3::e12] = -q.z;
   return r;
 }

@@ -405,7 +405,7 @@ template <class T>
 /// a non-finite input; 1/h overflows), and when the image is not representable.
 template <class T>
 [[nodiscard]] std::optional<multivector<T>> try_pseudo_perspective(const vec3<T>& eye, const vec3<T>& through,
-                                                     const vec3<T>& normal, const multivector<T>& x) noexcept {
+                                                                   const vec3<T>& normal, const multivector<T>& x) noexcept {
   const auto map = dualq::perspective<T>::try_pseudo(eye, through, normal);
   if (!map) return std::nullopt;
   return detail::pseudo_image(*map, x);
@@ -414,7 +414,7 @@ template <class T>
 /// X unchanged if the handler returns).
 template <class T>
 [[nodiscard]] multivector<T> pseudo_perspective(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal,
-                                  const multivector<T>& x) noexcept {
+                                                const multivector<T>& x) noexcept {
   const std::optional<multivector<T>> r = try_pseudo_perspective(eye, through, normal, x);
   DUALQ_ASSERT(r.has_value(), "plane_model::pseudo_perspective: eye on the plane or zero normal");
   return r ? *r : x;
@@ -427,7 +427,7 @@ template <class T>
 /// dualq::perspective<T>::try_projection is (the same rule as try_pseudo_perspective).
 template <class T>
 [[nodiscard]] std::optional<multivector<T>> try_perspective(const vec3<T>& eye, const vec3<T>& through,
-                                              const vec3<T>& normal, const multivector<T>& p) noexcept {
+                                                            const vec3<T>& normal, const multivector<T>& p) noexcept {
   const auto map = dualq::perspective<T>::try_projection(eye, through, normal);
   if (!map) return std::nullopt;
   const std::optional<multivector<T>> y = detail::pseudo_image(*map, p);
@@ -438,7 +438,7 @@ template <class T>
 /// Perspective (see try_perspective). Precondition: h ≠ 0, N ≠ 0 (asserted; P unchanged).
 template <class T>
 [[nodiscard]] multivector<T> perspective(const vec3<T>& eye, const vec3<T>& through, const vec3<T>& normal,
-                           const multivector<T>& p) noexcept {
+                                         const multivector<T>& p) noexcept {
   const std::optional<multivector<T>> r = try_perspective(eye, through, normal, p);
   DUALQ_ASSERT(r.has_value(), "plane_model::perspective: eye on the plane or zero normal");
   return r ? *r : p;
@@ -456,16 +456,15 @@ template <class T>
 /// a motor when it is φ of a unit dual quaternion (s, b, t, p need not be normalized).
 template <class T>
 struct motor_value {
-  T scalar = T(1);                           ///< coefficient of 1
-  vec3<T> bivector = vec3<T>::zero();        ///< coefficients of e23, e31, e12
-  vec3<T> ideal = vec3<T>::zero();           ///< coefficients of e01, e02, e03
-  T pseudoscalar = T(0);                     ///< coefficient of e0123
+  T scalar = T(1);                     ///< coefficient of 1
+  vec3<T> bivector = vec3<T>::zero();  ///< coefficients of e23, e31, e12
+  vec3<T> ideal = vec3<T>::zero();     ///< coefficients of e01, e02, e03
+  T pseudoscalar = T(0);               ///< coefficient of e0123
 
   [[nodiscard]] static constexpr motor_value identity() noexcept { return {}; }
   /// The even part of X.
   [[nodiscard]] static constexpr motor_value from_multivector(const multivector<T>& x) noexcept {
-    return {x[blade::scalar], {x[blade::e23], -x[blade::e13], x[blade::e12]},
-            {x[blade::e01], x[blade::e02], x[blade::e03]}, x[blade::e0123]};
+    return {x[blade::scalar], {x[blade::e23], -x[blade::e13], x[blade::e12]}, {x[blade::e01], x[blade::e02], x[blade::e03]}, x[blade::e0123]};
   }
   /// φ(q̂) (Goldman Part II §2.1): s = q0.w, b = −vec q0, t = −vec q1, p = −q1.w.
   [[nodiscard]] static constexpr motor_value from_dual_quaternion(const dual_quaternion<T>& q) noexcept {
