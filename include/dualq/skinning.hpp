@@ -142,7 +142,7 @@ enum class palette_error : unsigned char {
 };
 /// The answer of try_build_palette / try_build_scaled_palette: true when every joint was
 /// written; otherwise nothing was written and `joint` is the first offending joint.
-struct palette_result {
+struct [[nodiscard]] palette_result {
   palette_error error = palette_error::none;
   std::size_t joint = 0;
   constexpr explicit operator bool() const noexcept { return error == palette_error::none; }
@@ -166,7 +166,7 @@ enum class skinning_error : unsigned char {
 /// The answer of try_skin: true when every vertex was written; otherwise nothing was written,
 /// `vertex` is the first offending vertex (0 for invalid_job) and `joint` the offending joint
 /// (invalid_palette, joint_out_of_range; 0 otherwise).
-struct skinning_result {
+struct [[nodiscard]] skinning_result {
   skinning_error error = skinning_error::none;
   std::size_t vertex = 0;
   std::size_t joint = 0;
@@ -715,7 +715,7 @@ namespace detail {
 /// which converges quadratically to R. False when det A ≤ 0, A is not finite, or the iteration
 /// does not settle within 64 steps (condition number beyond about 1e7 float / 1e15 double).
 template <class T>
-bool polar_decomposition(const mat3<T>& a, mat3<T>& rotation, mat3<T>& stretch) noexcept {
+[[nodiscard]] bool polar_decomposition(const mat3<T>& a, mat3<T>& rotation, mat3<T>& stretch) noexcept {
   if (!is_finite(a)) return false;
   mat3<T> x = a;
   for (int step = 0; step < 64; ++step) {
