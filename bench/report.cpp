@@ -161,7 +161,9 @@ const std::vector<target>& targets() {
        "product costs about 5 dependent FP latencies against 4 for a mat4 column. Summing in pairs "
        "was measured: 3 % faster with g++ and 3x slower with clang 14 (its SLP vectorizer), so the "
        "product keeps the left-to-right sums. GLM's double mat4 is well scheduled by GCC (its float "
-       "mat4 is not, which is why float meets the target). The batch does not help a single chain."},
+       "mat4 is not, which is why float meets the target). dualq's double chain has stayed at 7.2 ns "
+       "per product across builds while GLM's moved between 7.1 and 8.5 ns (code placement), so the "
+       "ratio moves between 0.84 and 1.01. The batch does not help a single chain."},
       {"apply_4096", "dualq_batch", "glm_affine3x4", 1.0, "points in cache vs GLM affine 3x4",
        "transform_points converts the motion once to the same 3x4 form: 9 mul + 9 add per point on both "
        "sides, so the ratio sits at ~1 and a miss is the cost of the stride-3 shuffles or noise."},
