@@ -260,6 +260,19 @@ inline void store_values(batch<T, N>& b, std::size_t first, const dual_quaternio
   store_vector(b.dual.z + first, v.dual_z);
 }
 
+/// Runs one intrinsic `f` on a chunk through the register type `Register` of the same size
+/// (memcpy in and out: no aliasing assumptions; compilers emit no copies).
+template <class Register, class V, class F>
+[[nodiscard]] DUALQ_ALWAYS_INLINE V through_register(const V& v, F f) noexcept {
+  static_assert(sizeof(Register) == sizeof(V), "through_register: the register must be as wide as the chunk");
+  Register x;
+  std::memcpy(&x, &v, sizeof x);
+  x = f(x);
+  V r;
+  std::memcpy(&r, &x, sizeof r);
+  return r;
+}
+
 /// Lane-wise square root of a chunk, correctly rounded like std::sqrt. On x86 it is one
 /// SQRTPS/SQRTPD instruction (std::sqrt itself is not vectorized by GCC or Clang unless
 /// -fno-math-errno: it must be able to set errno); elsewhere it is std::sqrt lane by lane.
@@ -269,60 +282,16 @@ template <class V, class T>
 #if defined(DUALQ_BATCH_VECTOR_BYTES) && (defined(__x86_64__) || defined(__i386__)) && defined(__SSE2__)
   constexpr bool single = std::is_same<T, float>::value;
 #if defined(__AVX512F__)
-  if constexpr (sizeof(V) == 64) {
-    if constexpr (single) {
-      __m512 x;
-      std::memcpy(&x, &v, 64);
-      x = _mm512_mask_sqrt_ps(x, 0xFFFF, x); /* = _mm512_sqrt_ps; avoids GCC 12 bug 105593 */
-      V r;
-      std::memcpy(&r, &x, 64);
-      return r;
-    } else {
-      __m512d x;
-      std::memcpy(&x, &v, 64);
-      x = _mm512_mask_sqrt_pd(x, 0xFF, x);
-      V r;
-      std::memcpy(&r, &x, 64);
-      return r;
-    }
-  }
+  // _mm512_mask_sqrt_* with a full mask = _mm512_sqrt_*; avoids GCC 12 bug 105593
+  if constexpr (sizeof(V) == 64 && single) return through_register<__m512>(v, [](__m512 x) { return _mm512_mask_sqrt_ps(x, 0xFFFF, x); });
+  if constexpr (sizeof(V) == 64 && !single) return through_register<__m512d>(v, [](__m512d x) { return _mm512_mask_sqrt_pd(x, 0xFF, x); });
 #endif
 #if defined(__AVX__)
-  if constexpr (sizeof(V) == 32) {
-    if constexpr (single) {
-      __m256 x;
-      std::memcpy(&x, &v, 32);
-      x = _mm256_sqrt_ps(x);
-      V r;
-      std::memcpy(&r, &x, 32);
-      return r;
-    } else {
-      __m256d x;
-      std::memcpy(&x, &v, 32);
-      x = _mm256_sqrt_pd(x);
-      V r;
-      std::memcpy(&r, &x, 32);
-      return r;
-    }
-  }
+  if constexpr (sizeof(V) == 32 && single) return through_register<__m256>(v, [](__m256 x) { return _mm256_sqrt_ps(x); });
+  if constexpr (sizeof(V) == 32 && !single) return through_register<__m256d>(v, [](__m256d x) { return _mm256_sqrt_pd(x); });
 #endif
-  if constexpr (sizeof(V) == 16) {
-    if constexpr (single) {
-      __m128 x;
-      std::memcpy(&x, &v, 16);
-      x = _mm_sqrt_ps(x);
-      V r;
-      std::memcpy(&r, &x, 16);
-      return r;
-    } else {
-      __m128d x;
-      std::memcpy(&x, &v, 16);
-      x = _mm_sqrt_pd(x);
-      V r;
-      std::memcpy(&r, &x, 16);
-      return r;
-    }
-  }
+  if constexpr (sizeof(V) == 16 && single) return through_register<__m128>(v, [](__m128 x) { return _mm_sqrt_ps(x); });
+  if constexpr (sizeof(V) == 16 && !single) return through_register<__m128d>(v, [](__m128d x) { return _mm_sqrt_pd(x); });
 #endif
   constexpr std::size_t lanes = sizeof(V) / sizeof(T);
   T values[lanes];
