@@ -162,15 +162,7 @@ template <class T>
 [[nodiscard]] square_matrix<T, 6> to_line_mat6(const dual_quaternion<T>& q) noexcept {
   DUALQ_ASSERT(is_unit(q), "to_line_mat6: the dual quaternion is not unit; normalize it first");
   const mat3<T> r = to_mat3(q.real);
-  const mat3<T> tr = cross_matrix(translation_part(q)) * r;
-  square_matrix<T, 6> m = square_matrix<T, 6>::zero();
-  for (std::size_t i = 0; i < 3; ++i)
-    for (std::size_t j = 0; j < 3; ++j) {
-      m(i, j) = r(i, j);
-      m(i + 3, j) = tr(i, j);
-      m(i + 3, j + 3) = r(i, j);
-    }
-  return m;
+  return detail::lower_block_matrix(r, cross_matrix(translation_part(q)) * r, r);
 }
 
 // ---- matrices applied to element coordinates --------------------------------------------

@@ -160,4 +160,22 @@ template <class T>
   return m;
 }
 
+namespace detail {
+/// The 2N x 2N block matrix [[a, 0], [c, d]] of N x N blocks: the shape of every matrix of a
+/// dual map (L8, R8 and their products in motion.hpp; the 6x6 line matrix in convert.hpp).
+template <class T, std::size_t N>
+[[nodiscard]] constexpr square_matrix<T, 2 * N> lower_block_matrix(const square_matrix<T, N>& a,
+                                                                   const square_matrix<T, N>& c,
+                                                                   const square_matrix<T, N>& d) noexcept {
+  square_matrix<T, 2 * N> r = square_matrix<T, 2 * N>::zero();
+  for (std::size_t i = 0; i < N; ++i)
+    for (std::size_t j = 0; j < N; ++j) {
+      r(i, j) = a(i, j);
+      r(i + N, j) = c(i, j);
+      r(i + N, j + N) = d(i, j);
+    }
+  return r;
+}
+}  // namespace detail
+
 }  // namespace dualq

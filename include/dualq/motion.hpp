@@ -387,18 +387,6 @@ template <class T>
 }
 
 namespace detail {
-/// The 8x8 block matrix [[a, 0], [c, d]] of 4x4 blocks.
-template <class T>
-[[nodiscard]] constexpr mat8<T> lower_block_matrix(const mat4<T>& a, const mat4<T>& c, const mat4<T>& d) noexcept {
-  mat8<T> r = mat8<T>::zero();
-  for (std::size_t i = 0; i < 4; ++i)
-    for (std::size_t j = 0; j < 4; ++j) {
-      r(i, j) = a(i, j);
-      r(i + 4, j) = c(i, j);
-      r(i + 4, j + 4) = d(i, j);
-    }
-  return r;
-}
 /// L8(q̂) R8(p̂) from its 4x4 blocks: [[L0 P0, 0], [L1 P0 + L0 P1, L0 P0]].
 template <class T>
 [[nodiscard]] constexpr mat8<T> left_right_product(const dual_quaternion<T>& q, const dual_quaternion<T>& p) noexcept {
