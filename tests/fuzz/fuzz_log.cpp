@@ -72,7 +72,11 @@ void check(dualq::fuzz::byte_reader& in) {
   const T u = in.value<T>(-1, 0);
   const dual_quaternion<T> s = sclerp(q, b, u < T(0) ? -u : u);
   FUZZ_CHECK(fuzz::finite(s), "sclerp not finite");
-  FUZZ_CHECK(unit_defect(s) <= T(64) * eps, "sclerp not unit: %g", static_cast<double>(unit_defect(s)));
+  // The bound scales with the inputs' translations, as in fuzz_interpolation: the dual part of
+  // the result is a sum of terms of size |a1| and |b1| that can cancel to a much smaller |s1|,
+  // so its rounding error is absolute, ∝ ε (|a1| + |b1|) (e.g. |a1| ≈ 7500, |s1| ≈ 9 in float).
+  FUZZ_CHECK(unit_defect(s) <= T(64) * eps * (T(1) + max_abs(q.dual) + max_abs(b.dual)), "sclerp not unit: %g",
+             static_cast<double>(unit_defect(s)));
   FUZZ_CHECK(sclerp(q, b, T(0)) == q, "sclerp(a, b, 0) != a");
 }
 
