@@ -351,7 +351,7 @@ template <class T>
 template <class T>
 [[nodiscard]] std::optional<quaternion<T>> try_from_mat3(const mat3<T>& m, T tolerance = default_tolerance<T>) noexcept {
   if (!is_rotation(m, tolerance)) return std::nullopt;
-  return normalize(from_mat3(m));
+  return from_mat3(m);  // unit to rounding for every finite m (see from_mat3)
 }
 
 }  // namespace dualq

@@ -755,7 +755,7 @@ palette_result try_build_scaled_palette(const mat4<T>* world, const mat4<T>* inv
     mat3<T> r{}, s{};
     if (!detail::polar_decomposition(linear_block(m), r, s)) return palette_error::singular;
     if (write) {
-      palette[j] = dual_quaternion<T>::from_rotation_translation(normalize(from_mat3(r)), translation_column(m));
+      palette[j] = dual_quaternion<T>::from_rotation_translation(from_mat3(r), translation_column(m));
       scale[j] = s;
     }
     return palette_error::none;
