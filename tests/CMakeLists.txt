@@ -50,6 +50,16 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCH
   target_compile_definitions(test_skinning_scalar PRIVATE DUALQ_SKINNING_SCALAR)
 endif()
 
+# convert.hpp's is_rigid takes its vector path for double only with AVX (float: always, with
+# GCC and Clang): test_convert_avx2 runs the same tests on it. On a CPU without AVX2 it fails.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_executable(test_convert_avx2 test_convert.cpp $<TARGET_OBJECTS:dualq_catch_main>)
+  target_include_directories(test_convert_avx2 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_convert_avx2 PRIVATE dualq::dualq dualq_warnings Catch2::Catch2 glm::glm)
+  target_compile_options(test_convert_avx2 PRIVATE -mavx2 -mfma)
+  catch_discover_tests(test_convert_avx2 TEST_PREFIX "test_convert_avx2:" EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT 300)
+endif()
+
 # The headers compile and run with exceptions disabled (README "Errors": nothing throws).
 add_executable(no_exceptions support/no_exceptions.cpp)
 target_compile_options(no_exceptions PRIVATE -fno-exceptions -fno-rtti)

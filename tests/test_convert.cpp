@@ -232,6 +232,65 @@ TEMPLATE_TEST_CASE("matrices that are not rigid motions are rejected", "[convert
   }
 }
 
+TEMPLATE_TEST_CASE("is_rigid judges each condition and every entry, and its two paths agree", "[convert][degenerate]", float, double) {
+  using T = TestType;
+  random_source<T> rng(151);
+  const T tol = default_tolerance<T>;
+  const T nan = std::numeric_limits<T>::quiet_NaN(), inf = std::numeric_limits<T>::infinity();
+  // is_rigid runs detail::is_rigid_vector where DUALQ_CONVERT_VECTOR is defined (GCC, Clang;
+  // double with AVX only), else detail::is_rigid_portable: each case checks the expected
+  // answer, known by construction, against both.
+  const auto expect = [&](const mat4<T>& m, bool rigid, T tolerance) {
+    CHECK(is_rigid(m, tolerance) == rigid);
+    CHECK(detail::is_rigid_portable(m, tolerance) == rigid);
+  };
+  for (int i = 0; i < 200; ++i) {
+    const auto [q, g] = random_rigid(rng, i % 5 == 0 ? test::pi<T> : rng.angle());
+    const mat4<T> m = from_glm(g);
+    expect(m, true, tol);
+    // Each bottom-row entry just inside and just outside the tolerance (0.9 and 1.1 of it).
+    for (std::size_t c = 0; c < 4; ++c) {
+      const T ideal = c == 3 ? T(1) : T(0);
+      const T sign = rng.uniform(T(-1), T(1)) < T(0) ? T(-1) : T(1);
+      mat4<T> inside = m, outside = m;
+      inside(3, c) = ideal + sign * T(0.9) * tol;
+      outside(3, c) = ideal + sign * T(1.1) * tol;
+      expect(inside, true, tol);
+      expect(outside, false, tol);
+    }
+    // Each entry of R moved by 2 tol: |c0|², |c1|², c0·c1 or c0 × c1 − c2 moves by about
+    // 2 tol times an entry of R, at least one of them ≥ 1/√3 — beyond tol when the moved
+    // entry's partners are not small, so only the scalar and vector answers are compared.
+    for (std::size_t k = 0; k < 12; ++k) {
+      mat4<T> moved = m;
+      moved.data[k] += T(2) * tol;
+      CHECK(is_rigid(moved, tol) == detail::is_rigid_portable(moved, tol));
+    }
+    // NaN and ±∞ in each of the 16 entries; not even an infinite tolerance accepts a NaN.
+    for (std::size_t k = 0; k < 16; ++k)
+      for (const T bad : {nan, inf, -inf}) {
+        mat4<T> broken = m;
+        broken.data[k] = bad;
+        expect(broken, false, tol);
+        if (bad != bad) expect(broken, false, inf);
+      }
+    // A reflection (c2 → −c2), a uniform scaling, and a large but finite translation.
+    mat4<T> reflected = m, scaled = m, far = m;
+    for (std::size_t r = 0; r < 3; ++r) {
+      reflected(r, 2) = -reflected(r, 2);
+      for (std::size_t c = 0; c < 3; ++c) scaled(r, c) *= T(1) + T(4) * tol;
+      far(r, 3) = std::numeric_limits<T>::max() / T(2 + static_cast<int>(r));
+    }
+    expect(reflected, false, tol);
+    expect(scaled, false, tol);
+    expect(far, true, tol);
+    expect(m, false, T(-1));  // a negative tolerance accepts nothing
+    expect(m, false, nan);
+  }
+  expect(mat4<T>::zero(), false, tol);
+  expect(mat4<T>::identity(), true, T(0));  // exactly rigid: a zero tolerance accepts it
+}
+
 TEMPLATE_TEST_CASE("the plane matrix is M^-T and the line matrix is the 6x6 Pluecker matrix", "[convert][glm]", float, double) {
   using T = TestType;
   random_source<T> rng(113);
@@ -298,12 +357,15 @@ TEMPLATE_TEST_CASE("agreement with GLM's dualquat conversions (mat3x4_cast is tr
   }
 }
 
-TEMPLATE_TEST_CASE("from_rigid_mat4 is from_mat4 without the check", "[convert]", float, double) {
+TEMPLATE_TEST_CASE("from_rigid_mat4 is from_mat4 to rounding without the check", "[convert]", float, double) {
   using T = TestType;
   random_source<T> rng(131);
-  // Shepperd + the translation product (components ≤ 4.4), as the round-trip test above. The
-  // checked and unchecked paths evaluate the same formula, so they agree exactly.
+  // Shepperd + the translation product (components ≤ 4.4), as the round-trip test above.
   const T tol = T(64) * epsilon<T> * T(8);
+  // The two paths pick the same row Kₖ of 4 q qᵀ and differ only in its normalization,
+  // 1/|Kₖ| (from_mat4) or 1/(2 √Kₖₖ) (from_rigid_mat4): for a GLM-built matrix, orthonormal
+  // to a few roundings, by a few ε relative, times the dual part's size (≤ 4.4).
+  const T same_row = T(16) * epsilon<T> * T(5);
   for (int i = 0; i < random_cases; ++i) {
     const T angle = i % 3 == 0 ? test::pi<T> : rng.angle();  // half turns included
     const auto [q, m] = random_rigid(rng, angle);
@@ -311,14 +373,59 @@ TEMPLATE_TEST_CASE("from_rigid_mat4 is from_mat4 without the check", "[convert]"
     const dual_quaternion<T> fast = from_rigid_mat4(ours);
     const auto checked = try_from_mat4(ours);
     REQUIRE(checked.has_value());
-    CHECK(fast == *checked);
-    CHECK(fast == from_mat4(ours));
+    CHECK(close(fast, *checked, same_row));
+    CHECK(close(fast, from_mat4(ours), same_row));
     CHECK(close_up_to_sign(fast, q, tol));
     CHECK(fast.real.w >= T(0));
     CHECK(is_unit(fast, T(16) * epsilon<T>));
-    // Against GLM's own (unchecked) matrix → dual quaternion conversion.
+    // Against GLM's own (unchecked) matrix → dual quaternion conversion, which normalizes the
+    // same way (one square root of the diagonal entry).
     const glm_mat3x4<T> rows(glm::transpose(glm::mat<4, 3, T, glm::defaultp>(m)));
     CHECK(close_up_to_sign(fast, from_glm(glm::dualquat_cast(rows)), tol));
+  }
+  SECTION("each of Shepperd's four rows, and exact half turns") {
+    // Rotations whose largest component is w, x, y or z (so that tr > 0, or the largest
+    // diagonal entry is m00, m11 or m22), and the exact half turns about the axes, whose
+    // rows of 4 q qᵀ are exact: both normalizations give q exactly or to a rounding.
+    const T half = T(0.5);
+    const quaternion<T> dominant[4] = {{T(0.9), T(0.3), T(-0.2), T(0.1)}, {T(0.1), T(-0.9), T(0.3), T(0.2)},
+                                       {T(-0.2), T(0.1), T(0.9), T(-0.3)}, {T(0.3), T(0.2), T(-0.1), T(-0.9)}};
+    for (const quaternion<T>& d : dominant) {
+      const quaternion<T> r = normalize(d);
+      const vec3<T> t = rng.vector(T(5));
+      const auto expected = dual_quaternion<T>::from_rotation_translation(r, t);
+      const mat4<T> matrix = from_glm(glm_rigid(to_glm(r), t));
+      CHECK(close_up_to_sign(from_rigid_mat4(matrix), expected, tol));
+      CHECK(close(from_rigid_mat4(matrix), from_mat4(matrix), same_row));
+      CHECK(from_rigid_mat4(matrix).real.w >= T(0));
+    }
+    const quaternion<T> half_turns[4] = {quaternion<T>::pure(vec3<T>::unit_x()), quaternion<T>::pure(vec3<T>::unit_y()),
+                                         quaternion<T>::pure(vec3<T>::unit_z()), {T(0), half, half, T(0.7071067811865476)}};
+    for (const quaternion<T>& h : half_turns) {
+      const quaternion<T> r = normalize(h);
+      const mat4<T> matrix = to_mat4(dual_quaternion<T>::from_rotation_translation(r, {T(1), T(-2), T(3)}));
+      const dual_quaternion<T> fast = from_rigid_mat4(matrix);
+      CHECK(close_up_to_sign(fast.real, r, T(4) * epsilon<T>));
+      CHECK(fast.real.w == T(0));
+      CHECK(close(to_mat4(fast), matrix, T(8) * epsilon<T> * T(4)));
+    }
+  }
+  SECTION("unit to the orthonormality of R: at the tolerance edge from_mat4 stays unit to rounding") {
+    // Stretch the first column by 1 + s (|c0|² − 1 ≈ 2s): from_rigid_mat4's |q0| is off by
+    // O(s) (its normalization assumes |Kₖ| = 2 √Kₖₖ), from_mat4's stays 1 to rounding.
+    const T tolerance = default_tolerance<T>;
+    const T s = tolerance / T(4);
+    for (int i = 0; i < 100; ++i) {
+      const auto [q, m] = random_rigid(rng, rng.angle());
+      mat4<T> stretched = from_glm(m);
+      for (std::size_t r = 0; r < 3; ++r) stretched(r, 0) *= T(1) + s;
+      REQUIRE(is_rigid(stretched));
+      const dual_quaternion<T> fast = from_rigid_mat4(stretched);
+      const dual_quaternion<T> checked = from_mat4(stretched);
+      CHECK(is_unit(checked, T(16) * epsilon<T>));
+      CHECK(std::fabs(norm(fast.real) - T(1)) <= T(2) * s);  // O(s): |Kₖ|/(2 √Kₖₖ) − 1 ≤ s
+      CHECK(close_up_to_sign(fast.real, q.real, T(4) * s));
+    }
   }
   SECTION("a non-rigid matrix is a precondition failure in debug builds") {
     assertion_probe probe;

@@ -16,7 +16,10 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstring>
+#include <limits>
 #include <optional>
+#include <type_traits>
 
 #include "config.hpp"
 #include "dual_quaternion.hpp"
@@ -24,6 +27,17 @@
 #include "matrix.hpp"
 #include "quaternion.hpp"
 #include "vec3.hpp"
+
+// is_rigid's vector path (detail::is_rigid_vector): GCC ≥ 12 and Clang generic vectors with
+// __builtin_shufflevector; -DDUALQ_CONVERT_PORTABLE forces the scalar detail::is_rigid_portable.
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__has_builtin) && !defined(DUALQ_CONVERT_PORTABLE)
+#if __has_builtin(__builtin_shufflevector)
+#define DUALQ_CONVERT_VECTOR 1
+#endif
+#endif
+#if defined(DUALQ_CONVERT_VECTOR) && (defined(__x86_64__) || defined(__i386__)) && defined(__SSE__)
+#include <immintrin.h>  // only for the movemask of detail::all_lanes
+#endif
 
 namespace dualq {
 
@@ -60,19 +74,12 @@ template <class T>
 template <class T>
 [[nodiscard]] constexpr vec3<T> translation_column(const mat4<T>& m) noexcept { return {m(0, 3), m(1, 3), m(2, 3)}; }
 
-/// True when m is a rigid motion [[R, t], [0, 1]] within `tolerance` (absolute, entrywise),
-/// R = [c0 c1 c2] by columns:
-///   the bottom row is (0, 0, 0, 1),
-///   c0, c1 are orthonormal: | |c0|² − 1 |, | |c1|² − 1 |, |c0·c1| ≤ tolerance,
-///   c2 = c0 × c1 entrywise within tolerance (then c2 is unit and orthogonal to c0, c1 to first
-///   order, and det R = c2·(c0 × c1) ≈ +1: R is a rotation),
-///   every entry is finite.
-/// Scalings, shears, reflections (c0 × c1 = −c2), projective rows and NaN or infinite entries
-/// fail. About 40 flops and one predictable branch: the deviations go into one maximum, and
-/// into one sum that is NaN as soon as an entry is not finite (t − t is 0 for a finite t).
+namespace detail {
+/// is_rigid in plain scalar code (every compiler, and the reference of the vector path
+/// below): the deviations go into one maximum, and into one sum that is NaN as soon as an
+/// entry is not finite (t − t is 0 for a finite t). About 40 flops.
 template <class T>
-[[nodiscard]] DUALQ_ALWAYS_INLINE bool is_rigid(const mat4<T>& m, T tolerance = default_tolerance<T>) noexcept {
-  using detail::larger;
+[[nodiscard]] DUALQ_ALWAYS_INLINE bool is_rigid_portable(const mat4<T>& m, T tolerance) noexcept {
   const vec3<T> c0{m(0, 0), m(1, 0), m(2, 0)}, c1{m(0, 1), m(1, 1), m(2, 1)}, c2{m(0, 2), m(1, 2), m(2, 2)};
   const vec3<T> t = translation_column(m);
   const T g00 = dot(c0, c0) - T(1), g11 = dot(c1, c1) - T(1), g01 = dot(c0, c1);
@@ -84,6 +91,107 @@ template <class T>
   const T sum = ((g00 + g11) + (g01 + corner)) + ((e.x + e.y) + e.z) + ((m(3, 0) + m(3, 1)) + m(3, 2)) +
                 ((t.x - t.x) + (t.y - t.y) + (t.z - t.z));
   return largest <= tolerance && sum == sum;
+}
+
+#ifdef DUALQ_CONVERT_VECTOR
+/// True when every lane of the comparison mask `ok` (4 lanes of −1 or 0) is −1: one
+/// MOVMSKPS/MOVMSKPD on x86, else the mask's bytes as two 64-bit words.
+template <class Mask>
+[[nodiscard]] DUALQ_ALWAYS_INLINE bool all_lanes(const Mask& ok) noexcept {
+#if defined(__SSE__) && (defined(__x86_64__) || defined(__i386__))
+  if constexpr (sizeof ok == 16) {
+    __m128 bits;
+    std::memcpy(&bits, &ok, sizeof bits);
+    return _mm_movemask_ps(bits) == 0xF;
+  }
+#endif
+#if defined(__AVX__)
+  if constexpr (sizeof ok == 32) {
+    __m256d bits;
+    std::memcpy(&bits, &ok, sizeof bits);
+    return _mm256_movemask_pd(bits) == 0xF;
+  }
+#endif
+  unsigned long long word[sizeof ok / 8];
+  std::memcpy(word, &ok, sizeof word);
+  unsigned long long all = ~0ull;
+  for (unsigned long long w : word) all &= w;
+  return all == ~0ull;
+}
+/// The same check on the four columns as vectors of 4 lanes (GCC ≥ 12 and Clang generic
+/// vectors: one SSE register per float column, one AVX register per double column; about
+/// 45 instructions instead of 75). Lane i of a column is row i, so lane-wise products of
+/// columns are the terms of their dot products and a 4x4 transpose turns the terms of
+///   c0·c0, c1·c1, c0·c1, Σ(tᵢ − tᵢ)
+/// into one vector of sums g. The cross product is lane-wise on rotated columns,
+///   e = c0.yzx c1.zxy − c0.zxy c1.yzx − c2,
+/// whose lane 3 (m30 m31 − m30 m31 − m32) is finite unless m30, m31 or m32 is not. Each
+/// vector is compared with a vector of bounds (±∞ where a lane only has to be no NaN: a
+/// NaN fails every comparison), so the answers are those of is_rigid_portable (up to the
+/// rounding of the deviations, whose sums are associated alike):
+///   |g| ≤ (tol, tol, tol, tol)         g00, g11, g01; lane 3 NaN iff t is not finite
+///   |e| ≤ (tol, tol, tol, ∞)           c0 × c1 − c2; lane 3 NaN iff m30, m31, m32 not finite
+///   lane 3 of max(|c0|, |c1|, |c2|, |c3 − (0,0,0,1)|) ≤ tol   the bottom row (lanes 0-2 ≤ ∞)
+/// A NaN or ±∞ in R makes g or e NaN or infinite. In the last maximum larger() returns its
+/// second operand when either is NaN, and |m33 − 1| is the second operand at both levels, so
+/// a NaN m33 reaches the comparison.
+template <class T>
+[[nodiscard]] DUALQ_ALWAYS_INLINE bool is_rigid_vector(const mat4<T>& m, T tolerance) noexcept {
+  typedef T V __attribute__((vector_size(4 * sizeof(T))));
+  V c0, c1, c2, c3;
+  std::memcpy(&c0, m.data + 0, sizeof c0);
+  std::memcpy(&c1, m.data + 4, sizeof c1);
+  std::memcpy(&c2, m.data + 8, sizeof c2);
+  std::memcpy(&c3, m.data + 12, sizeof c3);
+  // Dot-product terms, transposed: lane j of r_i is term i of dot product j.
+  const V xx = c0 * c0, yy = c1 * c1, xy = c0 * c1, tt = c3 - c3;
+  const V lo0 = __builtin_shufflevector(xx, yy, 0, 4, 1, 5), lo1 = __builtin_shufflevector(xy, tt, 0, 4, 1, 5);
+  const V hi0 = __builtin_shufflevector(xx, yy, 2, 6, 3, 7), hi1 = __builtin_shufflevector(xy, tt, 2, 6, 3, 7);
+  const V r0 = __builtin_shufflevector(lo0, lo1, 0, 1, 4, 5), r1 = __builtin_shufflevector(lo0, lo1, 2, 3, 6, 7);
+  const V r2 = __builtin_shufflevector(hi0, hi1, 0, 1, 4, 5);
+  const V g = ((r0 + r1) + r2) - V{T(1), T(1), T(0), T(0)};
+  const V e = __builtin_shufflevector(c0, c0, 1, 2, 0, 3) * __builtin_shufflevector(c1, c1, 2, 0, 1, 3) -
+              __builtin_shufflevector(c0, c0, 2, 0, 1, 3) * __builtin_shufflevector(c1, c1, 1, 2, 0, 3) - c2;
+  const V corner = c3 - V{T(0), T(0), T(0), T(1)};
+  V ag, ae, a0, a1, a2, a3;
+  for (int i = 0; i < 4; ++i) {
+    ag[i] = std::fabs(g[i]);
+    ae[i] = std::fabs(e[i]);
+    a0[i] = std::fabs(c0[i]);
+    a1[i] = std::fabs(c1[i]);
+    a2[i] = std::fabs(c2[i]);
+    a3[i] = std::fabs(corner[i]);
+  }
+  // larger() lane by lane (b when either is NaN), |m33 − 1| the second operand at both levels.
+  const V a01 = a0 > a1 ? a0 : a1, a23 = a2 > a3 ? a2 : a3;
+  const V bottom = a01 > a23 ? a01 : a23;
+  constexpr T inf = std::numeric_limits<T>::infinity();
+  const auto ok = (ag <= tolerance) & (ae <= V{tolerance, tolerance, tolerance, inf}) & (bottom <= V{inf, inf, inf, tolerance});
+  return all_lanes(ok);
+}
+#endif
+}  // namespace detail
+
+/// True when m is a rigid motion [[R, t], [0, 1]] within `tolerance` (absolute, entrywise),
+/// R = [c0 c1 c2] by columns:
+///   the bottom row is (0, 0, 0, 1),
+///   c0, c1 are orthonormal: | |c0|² − 1 |, | |c1|² − 1 |, |c0·c1| ≤ tolerance,
+///   c2 = c0 × c1 entrywise within tolerance (then c2 is unit and orthogonal to c0, c1 to first
+///   order, and det R = c2·(c0 × c1) ≈ +1: R is a rotation),
+///   every entry is finite.
+/// Scalings, shears, reflections (c0 × c1 = −c2), projective rows and NaN or infinite entries
+/// fail. About 40 flops, no branch: with GCC and Clang on float and double, the columns
+/// as 4-lane vectors (detail::is_rigid_vector, about 45 instructions), elsewhere, or with
+/// -DDUALQ_CONVERT_PORTABLE, scalar code (detail::is_rigid_portable, about 75).
+template <class T>
+[[nodiscard]] DUALQ_ALWAYS_INLINE bool is_rigid(const mat4<T>& m, T tolerance = default_tolerance<T>) noexcept {
+#ifdef DUALQ_CONVERT_VECTOR
+  if constexpr (std::is_same<T, float>::value) return detail::is_rigid_vector(m, tolerance);
+#ifdef __AVX__
+  if constexpr (std::is_same<T, double>::value) return detail::is_rigid_vector(m, tolerance);
+#endif
+#endif
+  return detail::is_rigid_portable(m, tolerance);
 }
 
 namespace detail {
@@ -135,7 +243,7 @@ template <class T>
   DUALQ_ASSERT(rigid, "from_rigid_mat4: the matrix is not a rigid motion (use try_from_mat4)");
   if (!rigid) return dual_quaternion<T>::identity();
 #endif
-  return detail::shepperd_motion(m);
+  return dual_quaternion<T>::from_rotation_translation(detail::from_rotation_mat3(linear_block(m)), translation_column(m));
 }
 
 /// The 4x4 matrix of the unit q̂ acting on planes (N; d) (Goldman §1.4.1, 1.9.2):

@@ -292,30 +292,60 @@ template <class T>
   return m;
 }
 
-/// The unit quaternion of a rotation matrix by Shepperd's method (Goldman §1.2.1). The rows of
-/// the symmetric matrix K = 4 q qᵀ are linear in the entries of m:
+namespace detail {
+/// Shepperd's choice (Goldman §1.2.1): a row Kₖ of the symmetric matrix K = 4 q qᵀ, whose
+/// rows are linear in the entries of m:
 ///   K₀ = (1 + tr, m21 − m12, m02 − m20, m10 − m01) = 4w q,
-///   K₁ = (m21 − m12, 1 + m00 − m11 − m22, m01 + m10, m02 + m20) = 4x q,  K₂ = 4y q,  K₃ = 4z q.
-/// The row is K₀ when tr > 0 (then 4w² > 1), else the row of the largest diagonal entry of m
-/// (then its Kₖₖ = 4qₖ² ≥ 1), so q = ± Kₖ/|Kₖ| never divides by a small number: one square
-/// root, one division, and the representative with scalar part ≥ 0. Unit to rounding for every
-/// finite m; exact for 180° rotations.
-/// Precondition: m is a rotation matrix (use try_from_mat3 to check).
+///   K₁ = (m21 − m12, 1 + m00 − m11 − m22, m01 + m10, m02 + m20) = 4x q,  K₂ = 4y q,  K₃ = 4z q,
+/// and its diagonal entry Kₖₖ = 4qₖ². The row is K₀ when tr > 0 (then Kₖₖ = 4w² > 1), else the
+/// row of the largest diagonal entry of m (then Kₖₖ ≥ 1), so neither normalization below
+/// divides by a small number.
 template <class T>
-[[nodiscard]] DUALQ_ALWAYS_INLINE quaternion<T> from_mat3(const mat3<T>& m) noexcept {
+struct shepperd_row {
+  quaternion<T> row;
+  T diagonal;
+};
+template <class T>
+[[nodiscard]] DUALQ_ALWAYS_INLINE shepperd_row<T> shepperd_select(const mat3<T>& m) noexcept {
   const T m00 = m(0, 0), m11 = m(1, 1), m22 = m(2, 2);
   const T trace = m00 + m11 + m22;
   const T wx = m(2, 1) - m(1, 2), wy = m(0, 2) - m(2, 0), wz = m(1, 0) - m(0, 1);  // 4w·(x, y, z)
   const T xy = m(0, 1) + m(1, 0), xz = m(0, 2) + m(2, 0), yz = m(1, 2) + m(2, 1);  // 4xy, 4xz, 4yz
   // Branches, as in GLM: for the repeated data of a skeleton they are predicted, and the
   // selects of a branch-free variant cost more than the mispredictions (bench_convert).
-  quaternion<T> row{};
-  if (trace > T(0)) row = {T(1) + trace, wx, wy, wz};
-  else if (m00 >= m11 && m00 >= m22) row = {wx, T(1) + m00 - m11 - m22, xy, xz};
-  else if (m11 >= m22) row = {wy, xy, T(1) - m00 + m11 - m22, yz};
-  else row = {wz, xz, yz, T(1) - m00 - m11 + m22};
+  if (trace > T(0)) return {{T(1) + trace, wx, wy, wz}, T(1) + trace};
+  if (m00 >= m11 && m00 >= m22) {
+    const T d = T(1) + m00 - m11 - m22;
+    return {{wx, d, xy, xz}, d};
+  }
+  if (m11 >= m22) {
+    const T d = T(1) - m00 + m11 - m22;
+    return {{wy, xy, d, yz}, d};
+  }
+  const T d = T(1) - m00 - m11 + m22;
+  return {{wz, xz, yz, d}, d};
+}
+/// The unit quaternion of a matrix known to be a rotation, q = ± Kₖ / (2 √Kₖₖ) (|Kₖ| = 4|qₖ|
+/// = 2 √Kₖₖ for a rotation; GLM's quat_cast): one square root of the diagonal entry, no dot
+/// product, scalar part ≥ 0. Unit to the orthonormality of m (not to rounding as from_mat3):
+/// the unchecked fast path of from_rigid_mat4.
+template <class T>
+[[nodiscard]] DUALQ_ALWAYS_INLINE quaternion<T> from_rotation_mat3(const mat3<T>& m) noexcept {
+  const shepperd_row<T> k = shepperd_select(m);
+  return (std::copysign(T(0.5), k.row.w) / std::sqrt(k.diagonal)) * k.row;
+}
+}  // namespace detail
+
+/// The unit quaternion of a rotation matrix by Shepperd's method (Goldman §1.2.1): the row Kₖ
+/// of K = 4 q qᵀ chosen by detail::shepperd_select, normalized, q = ± Kₖ/|Kₖ|: one square
+/// root, one division, and the representative with scalar part ≥ 0. Unit to rounding for every
+/// finite m; exact for 180° rotations.
+/// Precondition: m is a rotation matrix (use try_from_mat3 to check).
+template <class T>
+[[nodiscard]] DUALQ_ALWAYS_INLINE quaternion<T> from_mat3(const mat3<T>& m) noexcept {
+  const quaternion<T> row = detail::shepperd_select(m).row;
   // ±1/|Kₖ| with the sign of the scalar part (w = −0 becomes +0 too): a bit operation.
-  return std::copysign(T(1) / std::sqrt(dot(row, row)), row.w) * row;
+  return (std::copysign(T(1), row.w) / std::sqrt(dot(row, row))) * row;
 }
 
 namespace detail {
