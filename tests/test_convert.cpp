@@ -291,6 +291,24 @@ TEMPLATE_TEST_CASE("is_rigid judges each condition and every entry, and its two 
   expect(mat4<T>::identity(), true, T(0));  // exactly rigid: a zero tolerance accepts it
 }
 
+TEMPLATE_TEST_CASE("the conversions' motion from a scaled Shepperd row is from_rotation_translation", "[convert]", float, double) {
+  using T = TestType;
+  random_source<T> rng(157);
+  // detail::motion_from_row evaluates q0 = scale · row and (t/2) q0 on 4-lane vectors where
+  // DUALQ_CONVERT_VECTOR is defined, else through from_rotation_translation: against the
+  // scalar formula on random rows, scales and translations (|t| ≤ 5√3, |q0| ≤ 2, so products
+  // ≤ 18), a few roundings apart.
+  const T tol = T(8) * epsilon<T> * T(18);
+  for (int i = 0; i < random_cases; ++i) {
+    const quaternion<T> row{rng.uniform(T(-4), T(4)), rng.uniform(T(-4), T(4)), rng.uniform(T(-4), T(4)), rng.uniform(T(-4), T(4))};
+    const T scale = rng.uniform(T(0.05), T(0.25)) * (i % 2 == 0 ? T(1) : T(-1));
+    const vec3<T> t = rng.vector(T(5));
+    const mat4<T> m = from_glm(glm_rigid(to_glm(rng.unit_quaternion()), t));
+    const dual_quaternion<T> expected = dual_quaternion<T>::from_rotation_translation(scale * row, t);
+    CHECK(close(detail::motion_from_row(row, scale, m), expected, tol));
+  }
+}
+
 TEMPLATE_TEST_CASE("the plane matrix is M^-T and the line matrix is the 6x6 Pluecker matrix", "[convert][glm]", float, double) {
   using T = TestType;
   random_source<T> rng(113);

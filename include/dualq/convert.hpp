@@ -195,11 +195,47 @@ template <class T>
 }
 
 namespace detail {
-/// q0 = Shepperd(R), q1 = ½ t q0 for m = [[R, t], [0, 1]] (Goldman §1.9.2), no check. q0 is
-/// unit to rounding for every finite R (from_mat3 normalizes the row of 4 q qᵀ it picks).
+/// q0 = scale · row, q1 = ½ t q0 for m = [[R, t], [0, 1]]: from_rotation_translation(q0, t)
+/// (Goldman §1.4.1, 1.9.2). With DUALQ_CONVERT_VECTOR (float; double with AVX) the
+/// product (t/2) q0 of the pure quaternion t/2 = (0, h) is evaluated on 4-lane vectors,
+///   (t/2) q0 = σ ⊙ (h.xxyz ⊙ q0.xwww + h.yyzx ⊙ q0.yzxy) − h.zzxy ⊙ q0.zyzx,  σ = (−1, 1, 1, 1)
+/// (lane 0 is −h·v, lanes 1-3 are w h + h × v), equal to the scalar formula up to rounding.
+template <class T>
+[[nodiscard]] DUALQ_ALWAYS_INLINE dual_quaternion<T> motion_from_row(const quaternion<T>& row, T scale, const mat4<T>& m) noexcept {
+#ifdef DUALQ_CONVERT_VECTOR
+#ifdef __AVX__
+  constexpr bool vector = std::is_same<T, float>::value || std::is_same<T, double>::value;
+#else
+  constexpr bool vector = std::is_same<T, float>::value;
+#endif
+  if constexpr (vector) {
+    typedef T V __attribute__((vector_size(4 * sizeof(T))));
+    const V q = V{row.w, row.x, row.y, row.z} * scale;
+    V c3;
+    std::memcpy(&c3, m.data + 12, sizeof c3);
+    const V h = c3 * T(0.5);  // (h, m33 / 2): lane 3 is never used
+    const V sum = __builtin_shufflevector(h, h, 0, 0, 1, 2) * __builtin_shufflevector(q, q, 1, 0, 0, 0) +
+                  __builtin_shufflevector(h, h, 1, 1, 2, 0) * __builtin_shufflevector(q, q, 2, 3, 1, 2);
+    const V dual = sum * V{T(-1), T(1), T(1), T(1)} -
+                   __builtin_shufflevector(h, h, 2, 2, 0, 1) * __builtin_shufflevector(q, q, 3, 2, 3, 1);
+    // One 8-lane value (real, dual): a caller's select (from_mat4's identity) stays in registers.
+    typedef T W __attribute__((vector_size(8 * sizeof(T))));
+    const W both = __builtin_shufflevector(q, dual, 0, 1, 2, 3, 4, 5, 6, 7);
+    dual_quaternion<T> r;
+    static_assert(sizeof r == sizeof both, "motion_from_row: dual_quaternion is 8 packed scalars");
+    std::memcpy(&r, &both, sizeof r);
+    return r;
+  }
+#endif
+  return dual_quaternion<T>::from_rotation_translation(scale * row, translation_column(m));
+}
+
+/// q0 = Shepperd(R), q1 = ½ t q0 for m = [[R, t], [0, 1]] (Goldman §1.9.2), no check: q0 =
+/// from_mat3(R), unit to rounding for every finite R (Shepperd's row is normalized).
 template <class T>
 [[nodiscard]] DUALQ_ALWAYS_INLINE dual_quaternion<T> shepperd_motion(const mat4<T>& m) noexcept {
-  return dual_quaternion<T>::from_rotation_translation(from_mat3(linear_block(m)), translation_column(m));
+  const shepperd_row<T> k = shepperd_select(linear_block(m));
+  return motion_from_row(k.row, unit_scale(k), m);
 }
 }  // namespace detail
 
@@ -226,6 +262,9 @@ template <class T>
 [[nodiscard]] DUALQ_ALWAYS_INLINE dual_quaternion<T> from_mat4(const mat4<T>& m, T tolerance = default_tolerance<T>) noexcept {
   const bool rigid = is_rigid(m, tolerance);
   DUALQ_ASSERT(rigid, "from_mat4: the matrix is not a rigid motion (use try_from_mat4)");
+  // Shepperd's method gives the identity exactly for the identity matrix: converting the
+  // selected matrix keeps the result out of a select of two dual quaternions (which GCC
+  // makes through memory).
   return rigid ? detail::shepperd_motion(m) : dual_quaternion<T>::identity();
 }
 
@@ -243,7 +282,8 @@ template <class T>
   DUALQ_ASSERT(rigid, "from_rigid_mat4: the matrix is not a rigid motion (use try_from_mat4)");
   if (!rigid) return dual_quaternion<T>::identity();
 #endif
-  return dual_quaternion<T>::from_rotation_translation(detail::from_rotation_mat3(linear_block(m)), translation_column(m));
+  const detail::shepperd_row<T> k = detail::shepperd_select(linear_block(m));
+  return detail::motion_from_row(k.row, detail::rotation_scale(k), m);
 }
 
 /// The 4x4 matrix of the unit q̂ acting on planes (N; d) (Goldman §1.4.1, 1.9.2):

@@ -330,9 +330,19 @@ template <class T>
 /// product, scalar part ≥ 0. Unit to the orthonormality of m (not to rounding as from_mat3):
 /// the unchecked fast path of from_rigid_mat4.
 template <class T>
+[[nodiscard]] DUALQ_ALWAYS_INLINE T rotation_scale(const shepperd_row<T>& k) noexcept {
+  // The sign of the scalar part goes into the numerator, off the square root's chain.
+  return std::copysign(T(0.5), k.row.w) / std::sqrt(k.diagonal);
+}
+/// ±1/|Kₖ| with the sign of the scalar part (w = −0 becomes +0 too): from_mat3's scale.
+template <class T>
+[[nodiscard]] DUALQ_ALWAYS_INLINE T unit_scale(const shepperd_row<T>& k) noexcept {
+  return std::copysign(T(1), k.row.w) / std::sqrt(dot(k.row, k.row));
+}
+template <class T>
 [[nodiscard]] DUALQ_ALWAYS_INLINE quaternion<T> from_rotation_mat3(const mat3<T>& m) noexcept {
   const shepperd_row<T> k = shepperd_select(m);
-  return (std::copysign(T(0.5), k.row.w) / std::sqrt(k.diagonal)) * k.row;
+  return rotation_scale(k) * k.row;
 }
 }  // namespace detail
 
@@ -343,9 +353,8 @@ template <class T>
 /// Precondition: m is a rotation matrix (use try_from_mat3 to check).
 template <class T>
 [[nodiscard]] DUALQ_ALWAYS_INLINE quaternion<T> from_mat3(const mat3<T>& m) noexcept {
-  const quaternion<T> row = detail::shepperd_select(m).row;
-  // ±1/|Kₖ| with the sign of the scalar part (w = −0 becomes +0 too): a bit operation.
-  return (std::copysign(T(1), row.w) / std::sqrt(dot(row, row))) * row;
+  const detail::shepperd_row<T> k = detail::shepperd_select(m);
+  return detail::unit_scale(k) * k.row;
 }
 
 namespace detail {
