@@ -7,10 +7,11 @@
 //     glm_dualquat_cast      GLM's own matrix → dualquat (glm::dualquat_cast of the 3x4 rows),
 //                            no rigidity check
 //     dualq_from_mat4        from_mat4(m), the asserting form (checks rigidity first in every
-//                            build: |RᵀR − I|, det R, bottom row, finiteness), then Shepperd's method
+//                            build: |c0|² − 1, |c1|² − 1, c0·c1, c0 × c1 − c2, bottom row,
+//                            finiteness), then Shepperd's method, the row normalized by 1/|Kₖ|
 //     dualq_try_from_mat4    try_from_mat4(m) → std::optional: the same check and formula
-//     dualq_from_rigid_mat4  from_rigid_mat4(m): the same without the check (matrices known
-//                            to be rigid), like glm_dualquat_cast
+//     dualq_from_rigid_mat4  from_rigid_mat4(m): no check (matrices known to be rigid), the
+//                            row normalized by 1/(2 √Kₖₖ), like glm_dualquat_cast
 #include <dualq/convert.hpp>
 
 #include "support.hpp"

@@ -5,7 +5,8 @@
 //   from_mat4(m, tol)      q0 = Shepperd(R) (scalar ≥ 0),  q1 = ½ t q0;  precondition: m rigid
 //                          (asserted; the identity if the handler returns)
 //   try_from_mat4(m, tol)  the same as std::optional, empty if m is not rigid (or not finite)
-//   from_rigid_mat4(m)     the same formula without the check, for matrices known to be rigid
+//   from_rigid_mat4(m)     the same row of Shepperd's method without the check, normalized by
+//                          2 √Kₖₖ (GLM's way): for matrices known to be rigid
 //   to_plane_mat4(q)       M^{−T} = [[R, 0], [−tᵀ R, 1]]          acts on (N; d)
 //   to_line_mat6(q)        [[R, 0], [[t]× R, R]]                   acts on (v; m)
 //
@@ -178,11 +179,13 @@ template <class T>
 ///   c0, c1 are orthonormal: | |c0|² − 1 |, | |c1|² − 1 |, |c0·c1| ≤ tolerance,
 ///   c2 = c0 × c1 entrywise within tolerance (then c2 is unit and orthogonal to c0, c1 to first
 ///   order, and det R = c2·(c0 × c1) ≈ +1: R is a rotation),
-///   every entry is finite.
+///   every entry is finite (a NaN fails at every tolerance, ±∞ at every finite one).
 /// Scalings, shears, reflections (c0 × c1 = −c2), projective rows and NaN or infinite entries
-/// fail. About 40 flops, no branch: with GCC and Clang on float and double, the columns
-/// as 4-lane vectors (detail::is_rigid_vector, about 45 instructions), elsewhere, or with
-/// -DDUALQ_CONVERT_PORTABLE, scalar code (detail::is_rigid_portable, about 75).
+/// fail. About 40 flops and no branch. With GCC ≥ 12 and Clang, for float (and for double
+/// with AVX) they run on the columns as 4-lane vectors (detail::is_rigid_vector, about 45
+/// instructions); elsewhere, or with -DDUALQ_CONVERT_PORTABLE, as scalar code
+/// (detail::is_rigid_portable, about 75 instructions). Both give the same answers up to the
+/// rounding of the deviations (tests/test_convert.cpp compares them).
 template <class T>
 [[nodiscard]] DUALQ_ALWAYS_INLINE bool is_rigid(const mat4<T>& m, T tolerance = default_tolerance<T>) noexcept {
 #ifdef DUALQ_CONVERT_VECTOR
@@ -218,7 +221,8 @@ template <class T>
                   __builtin_shufflevector(h, h, 1, 1, 2, 0) * __builtin_shufflevector(q, q, 2, 3, 1, 2);
     const V dual = sum * V{T(-1), T(1), T(1), T(1)} -
                    __builtin_shufflevector(h, h, 2, 2, 0, 1) * __builtin_shufflevector(q, q, 3, 2, 3, 1);
-    // One 8-lane value (real, dual): a caller's select (from_mat4's identity) stays in registers.
+    // One 8-lane value (real, dual): as two halves, GCC merged from_mat4's select of the
+    // identity through memory (two 16-byte stores reloaded as one 32-byte load).
     typedef T W __attribute__((vector_size(8 * sizeof(T))));
     const W both = __builtin_shufflevector(q, dual, 0, 1, 2, 3, 4, 5, 6, 7);
     dual_quaternion<T> r;
@@ -244,7 +248,8 @@ template <class T>
 /// or empty when m is not rigid within `tolerance` (is_rigid: scalings, shears, reflections,
 /// projective rows, and every matrix with a NaN or infinite entry). Never engaged with a
 /// non-finite value. Round trips with to_mat4 are exact up to rounding and the sign of q̂,
-/// 180° rotations included. The check costs about 50 flops and one predictable branch.
+/// 180° rotations included. The check (is_rigid) costs about 45 vector instructions and one
+/// predictable branch.
 template <class T>
 [[nodiscard]] DUALQ_ALWAYS_INLINE std::optional<dual_quaternion<T>> try_from_mat4(const mat4<T>& m, T tolerance = default_tolerance<T>) noexcept {
   if (!is_rigid(m, tolerance)) return std::nullopt;
@@ -262,16 +267,18 @@ template <class T>
 [[nodiscard]] DUALQ_ALWAYS_INLINE dual_quaternion<T> from_mat4(const mat4<T>& m, T tolerance = default_tolerance<T>) noexcept {
   const bool rigid = is_rigid(m, tolerance);
   DUALQ_ASSERT(rigid, "from_mat4: the matrix is not a rigid motion (use try_from_mat4)");
-  // Shepperd's method gives the identity exactly for the identity matrix: converting the
-  // selected matrix keeps the result out of a select of two dual quaternions (which GCC
-  // makes through memory).
   return rigid ? detail::shepperd_motion(m) : dual_quaternion<T>::identity();
 }
 
 /// The unchecked fast path: the unit dual quaternion of a matrix the caller KNOWS is rigid,
-/// without the rigidity check of from_mat4 (the same formula, q0 = Shepperd(R), q1 = ½ t q0,
-/// Goldman §1.9.2): as cheap as GLM's unchecked dualquat_cast. For matrices of unknown origin
-/// use try_from_mat4.
+/// without the rigidity check of from_mat4 (Goldman §1.9.2): the same row Kₖ of 4 q qᵀ as
+/// from_mat4 (detail::shepperd_select), normalized as GLM's dualquat_cast does, by the square
+/// root of its diagonal entry alone (|Kₖ| = 4|qₖ| = 2 √Kₖₖ for a rotation):
+///   q0 = ± Kₖ / (2 √Kₖₖ) (scalar part ≥ 0),  q1 = ½ t q0.
+/// So q0 is unit to the orthonormality of R (|q0| − 1 = O(|RᵀR − I|)), not to rounding as
+/// from_mat4's; on a rigid m the two agree to that order (to rounding for a matrix orthonormal
+/// to rounding, such as to_mat4's). Cheaper than GLM's dualquat_cast (docs/benchmarks.md).
+/// For matrices of unknown origin use try_from_mat4.
 /// Precondition: m is rigid within the default tolerance (checked only in debug builds, by
 /// DUALQ_ASSERT; the identity is returned if the handler returns). In release builds a
 /// non-rigid m gives a meaningless, possibly NaN, result.
