@@ -406,8 +406,7 @@ TEMPLATE_TEST_CASE("from_rigid_mat4 is from_mat4 to rounding without the check",
     // diagonal entry is m00, m11 or m22), and the exact half turns about the axes, whose
     // rows of 4 q qᵀ are exact: both normalizations give q exactly or to a rounding.
     const T half = T(0.5);
-    const quaternion<T> dominant[4] = {{T(0.9), T(0.3), T(-0.2), T(0.1)}, {T(0.1), T(-0.9), T(0.3), T(0.2)},
-                                       {T(-0.2), T(0.1), T(0.9), T(-0.3)}, {T(0.3), T(0.2), T(-0.1), T(-0.9)}};
+    const quaternion<T> dominant[4] = {{T(0.9), T(0.3), T(-0.2), T(0.1)}, {T(0.1), T(-0.9), T(0.3), T(0.2)}, {T(-0.2), T(0.1), T(0.9), T(-0.3)}, {T(0.3), T(0.2), T(-0.1), T(-0.9)}};
     for (const quaternion<T>& d : dominant) {
       const quaternion<T> r = normalize(d);
       const vec3<T> t = rng.vector(T(5));
@@ -417,8 +416,7 @@ TEMPLATE_TEST_CASE("from_rigid_mat4 is from_mat4 to rounding without the check",
       CHECK(close(from_rigid_mat4(matrix), from_mat4(matrix), same_row));
       CHECK(from_rigid_mat4(matrix).real.w >= T(0));
     }
-    const quaternion<T> half_turns[4] = {quaternion<T>::pure(vec3<T>::unit_x()), quaternion<T>::pure(vec3<T>::unit_y()),
-                                         quaternion<T>::pure(vec3<T>::unit_z()), {T(0), half, half, T(0.7071067811865476)}};
+    const quaternion<T> half_turns[4] = {quaternion<T>::pure(vec3<T>::unit_x()), quaternion<T>::pure(vec3<T>::unit_y()), quaternion<T>::pure(vec3<T>::unit_z()), {T(0), half, half, T(0.7071067811865476)}};
     for (const quaternion<T>& h : half_turns) {
       const quaternion<T> r = normalize(h);
       const mat4<T> matrix = to_mat4(dual_quaternion<T>::from_rotation_translation(r, {T(1), T(-2), T(3)}));
