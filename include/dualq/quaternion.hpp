@@ -325,24 +325,20 @@ template <class T>
   const T d = T(1) - m00 - m11 + m22;
   return {{wz, xz, yz, d}, d};
 }
-/// The unit quaternion of a matrix known to be a rotation, q = ± Kₖ / (2 √Kₖₖ) (|Kₖ| = 4|qₖ|
-/// = 2 √Kₖₖ for a rotation; GLM's quat_cast): one square root of the diagonal entry, no dot
-/// product, scalar part ≥ 0. Unit to the orthonormality of m (not to rounding as from_mat3):
-/// the unchecked fast path of from_rigid_mat4.
+/// The scale of row Kₖ for a matrix known to be a rotation, ±1/(2 √Kₖₖ) (|Kₖ| = 4|qₖ| =
+/// 2 √Kₖₖ for a rotation; GLM's quat_cast): one square root of the diagonal entry, no dot
+/// product, the sign making the scalar part ≥ 0. The quaternion ± Kₖ/(2 √Kₖₖ) is unit to the
+/// orthonormality of m, not to rounding as from_mat3's: from_rigid_mat4's fast path.
 template <class T>
 [[nodiscard]] DUALQ_ALWAYS_INLINE T rotation_scale(const shepperd_row<T>& k) noexcept {
   // The sign of the scalar part goes into the numerator, off the square root's chain.
   return std::copysign(T(0.5), k.row.w) / std::sqrt(k.diagonal);
 }
-/// ±1/|Kₖ| with the sign of the scalar part (w = −0 becomes +0 too): from_mat3's scale.
+/// ±1/|Kₖ| with the sign of the scalar part (w = −0 becomes +0 too): from_mat3's scale, unit
+/// to rounding for every finite m.
 template <class T>
 [[nodiscard]] DUALQ_ALWAYS_INLINE T unit_scale(const shepperd_row<T>& k) noexcept {
   return std::copysign(T(1), k.row.w) / std::sqrt(dot(k.row, k.row));
-}
-template <class T>
-[[nodiscard]] DUALQ_ALWAYS_INLINE quaternion<T> from_rotation_mat3(const mat3<T>& m) noexcept {
-  const shepperd_row<T> k = shepperd_select(m);
-  return rotation_scale(k) * k.row;
 }
 }  // namespace detail
 
