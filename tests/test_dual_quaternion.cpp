@@ -3,6 +3,11 @@
 // renormalization, and the basic motions against GLM 4x4 matrices.
 #include <catch2/catch.hpp>
 
+#include <array>
+#include <cmath>
+#include <limits>
+#include <utility>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <dualq/dual_quaternion.hpp>
@@ -54,6 +59,58 @@ TEMPLATE_TEST_CASE("dual quaternion product: associative, not commutative, dual 
     CHECK(close(T(2) * p, p + p, tol));
   }
   CHECK(non_commuting > dualq::test::random_cases * 9 / 10);
+}
+
+// operator* runs in vector registers for float (SSE2/NEON) and double (AVX) and as scalar code
+// otherwise (and under -DDUALQ_PRODUCT_SCALAR); this file is built in all three configurations
+// (tests/CMakeLists.txt). Each is checked against (1.1) evaluated in long double.
+TEMPLATE_TEST_CASE("dual quaternion product against (1.1) in long double, and its edge cases", "[dual_quaternion][product]", float, double) {
+  using T = TestType;
+  using L = long double;
+  const auto reference = [](const dual_quaternion<T>& p, const dual_quaternion<T>& q) {
+    const auto widen = [](const quaternion<T>& a) { return quaternion<L>{a.w, a.x, a.y, a.z}; };
+    const dual_quaternion<L> r{widen(p.real) * widen(q.real), widen(p.real) * widen(q.dual) + widen(p.dual) * widen(q.real)};
+    return r;
+  };
+  const auto components = [](const auto& q) {
+    return std::array<decltype(q.real.w), 8>{q.real.w, q.real.x, q.real.y, q.real.z, q.dual.w, q.dual.x, q.dual.y, q.dual.z};
+  };
+  dualq::test::random_source<T> rng(309);
+  // Each component is a sum of at most 8 products of entries ≤ 4 in magnitude: rounding the
+  // products and the sums in any order is off by at most 8 ulp of the largest partial sum
+  // (≤ 8·16), so 8·8·16·ε bounds every ordering; the long double reference is exact to far less.
+  const T tol = 8 * 8 * 16 * epsilon<T>;
+  for (int i = 0; i < dualq::test::random_cases; ++i) {
+    const dual_quaternion<T> p = rng.any_dual_quaternion(4), q = rng.any_dual_quaternion(4);
+    const auto got = components(p * q);
+    const auto want = components(reference(p, q));
+    for (std::size_t k = 0; k < 8; ++k) CHECK(std::fabs(static_cast<L>(got[k]) - want[k]) <= tol);
+  }
+  // Exact cases: the identity on either side, and T_a T_b = T_(a+b) for small integers.
+  const dual_quaternion<T> q = rng.any_dual_quaternion(4);
+  CHECK(dual_quaternion<T>::identity() * q == q);
+  CHECK(q * dual_quaternion<T>::identity() == q);
+  CHECK(dual_quaternion<T>::translation({2, 4, 6}) * dual_quaternion<T>::translation({-1, 2, 8}) == dual_quaternion<T>::translation({1, 6, 14}));
+  // NaN and ±∞ reach exactly the components that (1.1) says they reach: every product term is
+  // formed in every configuration, only the order of the sums differs.
+  const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
+  for (int slot = 0; slot < 8; ++slot) {
+    for (const T bad : {nan, inf, -inf}) {
+      dual_quaternion<T> p = rng.any_dual_quaternion(4);
+      std::array<T*, 8> entries{&p.real.w, &p.real.x, &p.real.y, &p.real.z, &p.dual.w, &p.dual.x, &p.dual.y, &p.dual.z};
+      *entries[static_cast<std::size_t>(slot)] = bad;
+      const dual_quaternion<T> other = rng.any_dual_quaternion(4);
+      for (const auto& [left, right] : {std::pair{p, other}, std::pair{other, p}}) {
+        const auto got = components(left * right);
+        const auto want = components(reference(left, right));
+        for (std::size_t k = 0; k < 8; ++k) {
+          CHECK(std::isnan(got[k]) == std::isnan(want[k]));
+          CHECK(std::isinf(got[k]) == std::isinf(want[k]));
+          if (std::isinf(want[k])) CHECK(std::signbit(got[k]) == std::signbit(want[k]));
+        }
+      }
+    }
+  }
 }
 
 TEMPLATE_TEST_CASE("the three conjugates (Goldman §1.2.2)", "[dual_quaternion][conjugate]", float, double) {

@@ -8,7 +8,9 @@
 #pragma once
 
 #include <cmath>
+#include <cstring>
 #include <optional>
+#include <type_traits>
 
 #include "dual_number.hpp"
 #include "elements.hpp"
@@ -109,9 +111,104 @@ template <class T>
 template <class T>
 [[nodiscard]] constexpr dual_quaternion<T> operator*(const dual_quaternion<T>& q, const dual_number<T>& d) noexcept { return d * q; }
 
+namespace detail {
+// The product in vector registers: a dual quaternion is two 4-lane vectors (w, x, y, z), one
+// SSE register per quaternion for float, one AVX register for double. With GCC ≥ 12 or Clang
+// (vector extensions and __builtin_shufflevector); float needs SSE2 or NEON, double AVX (its
+// 32-byte vectors are not in the SSE2 ABI). DUALQ_PRODUCT_SCALAR forces the scalar product.
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__has_builtin) && !defined(DUALQ_PRODUCT_SCALAR)
+#if __has_builtin(__builtin_shufflevector) && __has_builtin(__builtin_is_constant_evaluated)
+#if defined(__SSE2__) || defined(__ARM_NEON)
+#define DUALQ_PRODUCT_VECTOR_FLOAT 1
+#endif
+#if defined(__AVX__)
+#define DUALQ_PRODUCT_VECTOR_DOUBLE 1
+#endif
+#endif
+#endif
+
+template <class T>
+constexpr bool vector_product =
+#ifdef DUALQ_PRODUCT_VECTOR_FLOAT
+    std::is_same<T, float>::value ||
+#endif
+#ifdef DUALQ_PRODUCT_VECTOR_DOUBLE
+    std::is_same<T, double>::value ||
+#endif
+    false;
+
+#if defined(DUALQ_PRODUCT_VECTOR_FLOAT) || defined(DUALQ_PRODUCT_VECTOR_DOUBLE)
+template <class T>
+struct quaternion_vector {
+  typedef T type __attribute__((vector_size(4 * sizeof(T))));
+};
+template <class T>
+using quaternion_lanes = typename quaternion_vector<T>::type;
+
+// Whole-register copies (memcpy, not lane by lane: a dual quaternion carried through a loop
+// then stays in two registers instead of eight scalars).
+template <class T>
+DUALQ_ALWAYS_INLINE quaternion_lanes<T> to_lanes(const quaternion<T>& q) noexcept {
+  static_assert(sizeof(quaternion<T>) == sizeof(quaternion_lanes<T>), "quaternion<T> is four packed T");
+  quaternion_lanes<T> v;
+  std::memcpy(&v, &q, sizeof v);
+  return v;
+}
+template <class T>
+DUALQ_ALWAYS_INLINE quaternion<T> from_lanes(const quaternion_lanes<T>& v) noexcept {
+  quaternion<T> q;
+  std::memcpy(&q, &v, sizeof q);
+  return q;
+}
+
+/// The Hamilton product a b of Goldman §1.2.1 sorted by the components of a:
+///   a b = a.w (bw, bx, by, bz) + a.x (−bx, bw, −bz, by) + a.y (−by, bz, bw, −bx) + a.z (−bz, −by, bx, bw).
+/// left_factor holds the four broadcast components of a with those signs, right_factor the
+/// three lane permutations of b (in-lane swaps and a half swap: cheap shuffles).
+template <class T>
+struct left_factor {
+  quaternion_lanes<T> w, x, y, z;
+  DUALQ_ALWAYS_INLINE explicit left_factor(const quaternion_lanes<T>& a) noexcept
+      : w(__builtin_shufflevector(a, a, 0, 0, 0, 0)),
+        x(__builtin_shufflevector(a, a, 1, 1, 1, 1) * quaternion_lanes<T>{-1, 1, -1, 1}),
+        y(__builtin_shufflevector(a, a, 2, 2, 2, 2) * quaternion_lanes<T>{-1, 1, 1, -1}),
+        z(__builtin_shufflevector(a, a, 3, 3, 3, 3) * quaternion_lanes<T>{-1, -1, 1, 1}) {}
+};
+template <class T>
+struct right_factor {
+  quaternion_lanes<T> w, x, y, z;
+  DUALQ_ALWAYS_INLINE explicit right_factor(const quaternion_lanes<T>& b) noexcept
+      : w(b), x(__builtin_shufflevector(b, b, 1, 0, 3, 2)), y(__builtin_shufflevector(b, b, 2, 3, 0, 1)),
+        z(__builtin_shufflevector(b, b, 3, 2, 1, 0)) {}
+};
+
+/// p q by (1.1) on the vector registers. The real part is summed left to right; the dual part
+/// p0 q1 + p1 q0 in pairs (p0.k q1 + p1.k q0 for each component k of a, then a pairwise sum), so
+/// that neither q1 (a chain q ← f q) nor p1 (a chain p ← p f) waits for more than 4 dependent
+/// multiply-adds: measured in bench/bench_compose (chain_16) for both compilers.
+template <class T>
+DUALQ_ALWAYS_INLINE dual_quaternion<T> vector_product_of(const dual_quaternion<T>& p, const dual_quaternion<T>& q) noexcept {
+  const left_factor<T> a0(to_lanes(p.real)), a1(to_lanes(p.dual));
+  const right_factor<T> b0(to_lanes(q.real)), b1(to_lanes(q.dual));
+  const quaternion_lanes<T> real = a0.w * b0.w + a0.x * b0.x + a0.y * b0.y + a0.z * b0.z;
+  const quaternion_lanes<T> dual =
+      ((a0.w * b1.w + a1.w * b0.w) + (a0.x * b1.x + a1.x * b0.x)) + ((a0.y * b1.y + a1.y * b0.y) + (a0.z * b1.z + a1.z * b0.z));
+  return {from_lanes<T>(real), from_lanes<T>(dual)};
+}
+#endif
+}  // namespace detail
+
 /// (1.1): (p0 + ε p1)(q0 + ε q1) = p0 q0 + ε (p0 q1 + p1 q0). Applies q first, then p.
+/// For float (SSE2/NEON) and double (AVX) outside constant evaluation, the same sums run in
+/// vector registers (detail::vector_product_of; equal to the scalar form up to rounding, the
+/// order of the additions differs).
 template <class T>
 [[nodiscard]] constexpr dual_quaternion<T> operator*(const dual_quaternion<T>& p, const dual_quaternion<T>& q) noexcept {
+#if defined(DUALQ_PRODUCT_VECTOR_FLOAT) || defined(DUALQ_PRODUCT_VECTOR_DOUBLE)
+  if constexpr (detail::vector_product<T>) {
+    if (!__builtin_is_constant_evaluated()) return detail::vector_product_of(p, q);
+  }
+#endif
   return {p.real * q.real, p.real * q.dual + p.dual * q.real};
 }
 template <class T> constexpr dual_quaternion<T>& operator*=(dual_quaternion<T>& a, const dual_quaternion<T>& b) noexcept { return a = a * b; }
