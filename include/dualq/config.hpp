@@ -22,6 +22,32 @@
 #include <limits>
 #include <optional>
 #include <type_traits>
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__SSE2__) && (defined(__x86_64__) || defined(__i386__))
+#include <immintrin.h>  // detail::sqrt_of_normal
+#endif
+
+/// Marks the out-of-line slow path of a checked function (rescaling, rare inputs): kept out of
+/// the caller's fast path so that it does not cost registers or code size there.
+#if defined(__GNUC__) || defined(__clang__)
+#define DUALQ_SLOW_PATH [[gnu::cold, gnu::noinline]]
+#else
+#define DUALQ_SLOW_PATH
+#endif
+
+/// Inlines a small hot function whose size estimate (a few branches, a square root with its
+/// errno path) would keep GCC from inlining it into loops (measured in bench/bench_convert).
+#if defined(__GNUC__) || defined(__clang__)
+#define DUALQ_ALWAYS_INLINE [[gnu::always_inline]] inline
+#else
+#define DUALQ_ALWAYS_INLINE inline
+#endif
+/// Inlines every call inside a hot function that is too big to be inlined itself (ScLERP: the
+/// two dual quaternion products stayed calls, measured in bench/bench_interpolate).
+#if defined(__GNUC__) || defined(__clang__)
+#define DUALQ_FLATTEN [[gnu::flatten]] inline
+#else
+#define DUALQ_FLATTEN inline
+#endif
 
 namespace dualq {
 
@@ -90,6 +116,20 @@ template <class T>
   constexpr T limit = comfortable_square_limit<T>();
   return x >= T(1) / limit && x <= limit;
 }
+/// √x for an x the caller has checked to be a positive normal number: the SQRTSS/SQRTSD
+/// instruction alone on x86 (std::sqrt keeps a compare and a branch to the libm call that
+/// would set errno for x < 0), std::sqrt elsewhere. Correctly rounded either way.
+template <class T>
+[[nodiscard]] inline T sqrt_of_normal(T x) noexcept {
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__SSE2__) && (defined(__x86_64__) || defined(__i386__))
+  if constexpr (std::is_same<T, float>::value) return _mm_cvtss_f32(_mm_sqrt_ss(_mm_set_ss(x)));
+  if constexpr (std::is_same<T, double>::value) {
+    const __m128d v = _mm_set_sd(x);
+    return _mm_cvtsd_f64(_mm_sqrt_sd(v, v));
+  }
+#endif
+  return std::sqrt(x);
+}
 /// The power of two 2^k with 2^k ≤ max|c| < 2^(k+1) (k from frexp; it never overflows, even
 /// for max|c| near the largest finite value), or 0 when every c is 0, or the non-finite value
 /// when one is ∞/NaN. Dividing by it is exact, and leaves components of size < 2.
@@ -109,7 +149,7 @@ template <class T, std::size_t N>
 /// √(Σ cᵢ²) without overflow or underflow of the squares (like std::hypot): rescales by
 /// an exact power of two. Used by every norm when the fast Σ cᵢ² is not a normal number.
 template <class T, std::size_t N>
-[[nodiscard]] T scaled_norm(const T (&components)[N]) noexcept {
+[[nodiscard]] DUALQ_SLOW_PATH T scaled_norm(const T (&components)[N]) noexcept {
   const T scale = power_of_two_scale(components);
   if (scale == T(0) || !(scale <= std::numeric_limits<T>::max())) return scale < T(0) ? -scale : scale;
   T sum = T(0);
@@ -177,29 +217,6 @@ template <class T>
 constexpr T default_tolerance = std::is_same<T, float>::value ? T(3.5e-4) : T(1.5e-8);
 
 }  // namespace dualq
-
-/// Marks the out-of-line slow path of a checked function (rescaling, rare inputs): kept out of
-/// the caller's fast path so that it does not cost registers or code size there.
-#if defined(__GNUC__) || defined(__clang__)
-#define DUALQ_SLOW_PATH [[gnu::cold, gnu::noinline]]
-#else
-#define DUALQ_SLOW_PATH
-#endif
-
-/// Inlines a small hot function whose size estimate (a few branches, a square root with its
-/// errno path) would keep GCC from inlining it into loops (measured in bench/bench_convert).
-#if defined(__GNUC__) || defined(__clang__)
-#define DUALQ_ALWAYS_INLINE [[gnu::always_inline]] inline
-#else
-#define DUALQ_ALWAYS_INLINE inline
-#endif
-/// Inlines every call inside a hot function that is too big to be inlined itself (ScLERP: the
-/// two dual quaternion products stayed calls, measured in bench/bench_interpolate).
-#if defined(__GNUC__) || defined(__clang__)
-#define DUALQ_FLATTEN [[gnu::flatten]] inline
-#else
-#define DUALQ_FLATTEN inline
-#endif
 
 #ifndef DUALQ_ASSERT
 #ifdef NDEBUG

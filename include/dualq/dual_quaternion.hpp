@@ -294,8 +294,33 @@ template <class T>
 /// orthogonalize the dual part against q0, then scale both parts by 1/|q0|.
 template <class T>
 [[nodiscard]] DUALQ_ALWAYS_INLINE dual_quaternion<T> renormalized(const dual_quaternion<T>& q, T n2) noexcept {
-  const T inverse_n = T(1) / std::sqrt(n2);
-  const quaternion<T> dual = q.dual - (dot(q.real, q.dual) / n2) * q.real;
+#if defined(DUALQ_PRODUCT_VECTOR_FLOAT) || defined(DUALQ_PRODUCT_VECTOR_DOUBLE)
+  if constexpr (vector_product<T>) {
+    // The two quotients 1/|q0| and (q0·q1)/|q0|² by one two-lane division (each lane correctly
+    // rounded, the same values as two scalar divisions, half the divider time: the loop is
+    // bound by the divider), then the same three lines on whole registers.
+    typedef T pair __attribute__((vector_size(2 * sizeof(T))));
+    const pair quotients = pair{T(1), dot(q.real, q.dual)} / pair{sqrt_of_normal(n2), n2};  // n2 comfortable
+    const T inverse_n = quotients[0], k = quotients[1];
+    const quaternion_lanes<T> real = to_lanes(q.real), dual = to_lanes(q.dual);
+    const quaternion_lanes<T> unit_real = inverse_n * real, unit_dual = inverse_n * (dual - k * real);
+#if defined(__AVX__)
+    if constexpr (std::is_same<T, float>::value) {
+      // One 8-lane register: the caller copies the result as one 32-byte value, which two
+      // 16-byte stores could not forward to.
+      typedef float eight_lanes __attribute__((vector_size(32)));
+      const eight_lanes both = __builtin_shufflevector(unit_real, unit_dual, 0, 1, 2, 3, 4, 5, 6, 7);
+      dual_quaternion<T> result;
+      std::memcpy(&result, &both, sizeof result);
+      return result;
+    }
+#endif
+    return {from_lanes<T>(unit_real), from_lanes<T>(unit_dual)};
+  }
+#endif
+  const T inverse_n = T(1) / sqrt_of_normal(n2);  // n2 is comfortable (both callers check it)
+  const T k = dot(q.real, q.dual) / n2;
+  const quaternion<T> dual = q.dual - k * q.real;
   return {inverse_n * q.real, inverse_n * dual};
 }
 /// q̂/|q̂| from the rescaled parts: n̂ = n0′ + ε 2^(k−j) n1′ with n0′ + ε n1′ the
@@ -366,25 +391,32 @@ template <class T>
   return result ? *result : dual_quaternion<T>::zero();
 }
 
+namespace detail {
+/// is_unit's second condition for a huge (or non-finite) q1: compare q0·(q1/s) with tol·|q1/s|
+/// for the exact power of two s ≤ max|q1ᵢ|, so that neither the dot product nor |q1| overflows.
+template <class T>
+[[nodiscard]] DUALQ_SLOW_PATH bool is_orthogonal_to_huge_dual(const dual_quaternion<T>& q, T tolerance) noexcept {
+  const T components[4] = {q.dual.w, q.dual.x, q.dual.y, q.dual.z};
+  const T scale = detail::power_of_two_scale(components);
+  if (!detail::is_usable_scale(scale)) return false;
+  const quaternion<T> unit_sized = q.dual / scale;
+  return std::fabs(dot(q.real, unit_sized)) <= tolerance * norm(unit_sized);
+}
+}  // namespace detail
 /// q̂ q̂* = 1 within `tolerance`: | |q0|² − 1 | ≤ 2 tol and |q0·q1| ≤ tol · max(1, |q1|).
 /// The second condition scales with the dual part: a motion with translation t has
 /// |q1| = |t|/2, and rounding leaves q0·q1 ≈ ε |q1|, so an absolute bound would reject
 /// correctly rounded motions with large translations. It compares squares only where they
 /// cannot overflow (|q1|² ≤ 2^(e/2)); beyond, q1 is divided by an exact power of two first.
 template <class T>
-[[nodiscard]] bool is_unit(const dual_quaternion<T>& q, T tolerance = default_tolerance<T>) noexcept {
+[[nodiscard]] DUALQ_ALWAYS_INLINE bool is_unit(const dual_quaternion<T>& q, T tolerance = default_tolerance<T>) noexcept {
   if (!(std::fabs(dot(q.real, q.real) - T(1)) <= T(2) * tolerance)) return false;
   const T orthogonality = dot(q.real, q.dual);
   const T dual_size_squared = dot(q.dual, q.dual);
+  // Here |q1|² is finite (a NaN fails the comparison): max(1, |q1|²) by one MAXSS/MAXSD.
   if (dual_size_squared <= detail::comfortable_square_limit<T>())
-    return orthogonality * orthogonality <= tolerance * tolerance * std::fmax(T(1), dual_size_squared);
-  // A huge (or non-finite) q1: compare q0·(q1/s) with tol·|q1/s| for the exact power of two s
-  // ≤ max|q1ᵢ|, so that neither the dot product nor |q1| overflows.
-  const T components[4] = {q.dual.w, q.dual.x, q.dual.y, q.dual.z};
-  const T scale = detail::power_of_two_scale(components);
-  if (!detail::is_usable_scale(scale)) return false;
-  const quaternion<T> unit_sized = q.dual / scale;
-  return std::fabs(dot(q.real, unit_sized)) <= tolerance * norm(unit_sized);
+    return orthogonality * orthogonality <= tolerance * tolerance * detail::larger(dual_size_squared, T(1));
+  return detail::is_orthogonal_to_huge_dual(q, tolerance);
 }
 
 // ---- renormalization (Goldman §1.5.2) ----------------------------------------------------------

@@ -77,7 +77,7 @@ template <class T> [[nodiscard]] constexpr T length_squared(const vec3<T>& a) no
 /// |a| = √(a · a), without overflow or underflow of the squares: when a·a is not a normal
 /// number the components are rescaled by a power of two first (like std::hypot).
 template <class T>
-[[nodiscard]] T length(const vec3<T>& a) noexcept {
+[[nodiscard]] DUALQ_ALWAYS_INLINE T length(const vec3<T>& a) noexcept {
   const T n2 = dot(a, a);
   if (detail::is_normal_square(n2)) return std::sqrt(n2);
   const T components[3] = {a.x, a.y, a.z};
