@@ -50,20 +50,22 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCH
   target_compile_definitions(test_skinning_scalar PRIVATE DUALQ_SKINNING_SCALAR)
 endif()
 
-# dual_quaternion.hpp's operator* runs in vector registers for float with SSE2 and for double
-# with AVX: test_dual_quaternion (default flags) covers the float vector and the double scalar
-# product; test_dual_quaternion_avx2 both vector products; test_dual_quaternion_scalar
-# (-DDUALQ_PRODUCT_SCALAR) both scalar ones.
+# dual_quaternion.hpp's product and renormalization, and interpolation.hpp's blend, run in vector
+# registers for float with SSE2 and for double with AVX: test_dual_quaternion and
+# test_interpolation (default flags) cover the float vector and the double scalar code; their
+# _avx2 builds both vector paths; their _scalar builds (-DDUALQ_PRODUCT_SCALAR) both scalar ones.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  foreach(variant IN ITEMS avx2 scalar)
-    set(name test_dual_quaternion_${variant})
-    add_executable(${name} test_dual_quaternion.cpp $<TARGET_OBJECTS:dualq_catch_main>)
-    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_link_libraries(${name} PRIVATE dualq::dualq dualq_warnings Catch2::Catch2 glm::glm)
-    catch_discover_tests(${name} TEST_PREFIX "${name}:" EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT 300)
+  foreach(file IN ITEMS dual_quaternion interpolation)
+    foreach(variant IN ITEMS avx2 scalar)
+      set(name test_${file}_${variant})
+      add_executable(${name} test_${file}.cpp $<TARGET_OBJECTS:dualq_catch_main>)
+      target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+      target_link_libraries(${name} PRIVATE dualq::dualq dualq_warnings Catch2::Catch2 glm::glm)
+      catch_discover_tests(${name} TEST_PREFIX "${name}:" EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT 300)
+    endforeach()
+    target_compile_options(test_${file}_avx2 PRIVATE -mavx2 -mfma)
+    target_compile_definitions(test_${file}_scalar PRIVATE DUALQ_PRODUCT_SCALAR)
   endforeach()
-  target_compile_options(test_dual_quaternion_avx2 PRIVATE -mavx2 -mfma)
-  target_compile_definitions(test_dual_quaternion_scalar PRIVATE DUALQ_PRODUCT_SCALAR)
 endif()
 
 # The headers compile and run with exceptions disabled (README "Errors": nothing throws).

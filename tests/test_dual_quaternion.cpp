@@ -61,9 +61,9 @@ TEMPLATE_TEST_CASE("dual quaternion product: associative, not commutative, dual 
   CHECK(non_commuting > dualq::test::random_cases * 9 / 10);
 }
 
-// operator* runs in vector registers for float (SSE2/NEON) and double (AVX) and as scalar code
-// otherwise (and under -DDUALQ_PRODUCT_SCALAR); this file is built in all three configurations
-// (tests/CMakeLists.txt). Each is checked against (1.1) evaluated in long double.
+// operator* and the renormalization run in vector registers for float (SSE2/NEON) and double
+// (AVX) and as scalar code otherwise (and under -DDUALQ_PRODUCT_SCALAR); this file is built in
+// all three configurations (tests/CMakeLists.txt). Each is checked against (1.1) evaluated in long double.
 TEMPLATE_TEST_CASE("dual quaternion product against (1.1) in long double, and its edge cases", "[dual_quaternion][product]", float, double) {
   using T = TestType;
   using L = long double;

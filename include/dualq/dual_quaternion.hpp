@@ -115,7 +115,8 @@ namespace detail {
 // The product in vector registers: a dual quaternion is two 4-lane vectors (w, x, y, z), one
 // SSE register per quaternion for float, one AVX register for double. With GCC ≥ 12 or Clang
 // (vector extensions and __builtin_shufflevector); float needs SSE2 or NEON, double AVX (its
-// 32-byte vectors are not in the SSE2 ABI). DUALQ_PRODUCT_SCALAR forces the scalar product.
+// 32-byte vectors are not in the SSE2 ABI). The same registers serve renormalized (below) and
+// blend (interpolation.hpp). -DDUALQ_PRODUCT_SCALAR forces the scalar code for all three.
 #if (defined(__GNUC__) || defined(__clang__)) && defined(__has_builtin) && !defined(DUALQ_PRODUCT_SCALAR)
 #if __has_builtin(__builtin_shufflevector) && __has_builtin(__builtin_is_constant_evaluated)
 #if defined(__SSE2__) || defined(__ARM_NEON)
@@ -429,7 +430,7 @@ template <class T>
 /// other finite q̂ with q0 ≠ 0 is renormalized on exactly rescaled parts
 /// (detail::rescaled_normalize), so the result is exact to rounding wherever it exists.
 template <class T>
-[[nodiscard]] std::optional<dual_quaternion<T>> try_normalize(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] DUALQ_ALWAYS_INLINE std::optional<dual_quaternion<T>> try_normalize(const dual_quaternion<T>& q) noexcept {
   const T n2 = dot(q.real, q.real);
   if (detail::has_comfortable_parts(q, n2, dot(q.dual, q.dual))) return detail::renormalized(q, n2);
   return detail::rescaled_normalize(q);

@@ -341,6 +341,27 @@ template <class T>
   const std::size_t dominant = detail::dominant_influence(weights, count);
   if (dominant == count) return std::nullopt;
   const quaternion<T> reference = dqs[dominant].real;
+#if defined(DUALQ_PRODUCT_VECTOR_FLOAT) || defined(DUALQ_PRODUCT_VECTOR_DOUBLE)
+  if constexpr (detail::vector_product<T>) {
+    // The same sums on whole registers (dual_quaternion.hpp's vector layout): each input is two
+    // vector loads, its sign test one vector product and two pairwise folds, its terms two
+    // multiply-adds, instead of eight scalar loads repacked into registers.
+    using lanes = detail::quaternion_lanes<T>;
+    const lanes reference_lanes = detail::to_lanes(reference);
+    lanes real{}, dual{};
+    for (std::size_t i = 0; i < count; ++i) {
+      if (weights[i] == T(0)) continue;
+      const lanes r = detail::to_lanes(dqs[i].real), d = detail::to_lanes(dqs[i].dual);
+      const lanes products = r * reference_lanes;
+      const lanes halves = products + __builtin_shufflevector(products, products, 2, 3, 0, 1);
+      const T alignment = halves[0] + halves[1];  // q0 · reference
+      const T w = alignment < T(0) ? -weights[i] : weights[i];
+      real += w * r;
+      dual += w * d;
+    }
+    return try_normalize(dual_quaternion<T>{detail::from_lanes<T>(real), detail::from_lanes<T>(dual)});
+  }
+#endif
   dual_quaternion<T> sum = dual_quaternion<T>::zero();
   for (std::size_t i = 0; i < count; ++i) {
     if (weights[i] == T(0)) continue;
