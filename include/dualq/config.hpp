@@ -48,6 +48,13 @@
 #else
 #define DUALQ_FLATTEN inline
 #endif
+/// Both: inlined into its caller, with every call inside inlined too (scalar ScLERP: inlined
+/// into an interpolation loop, independent calls overlap; measured in bench/bench_interpolate).
+#if defined(__GNUC__) || defined(__clang__)
+#define DUALQ_ALWAYS_INLINE_FLATTEN [[gnu::always_inline, gnu::flatten]] inline
+#else
+#define DUALQ_ALWAYS_INLINE_FLATTEN inline
+#endif
 
 namespace dualq {
 

@@ -260,10 +260,11 @@ template <power_range Range = power_range::any, class T>
 /// two choices as branches, which random data would mispredict, but a copysign factor and a
 /// load by index measured 15 % slower on bench/bench_interpolate (whose 256 inputs repeat, so
 /// the predictor learns them), so the plain selections stay. The branch on t outside [0, 1]
-/// (extrapolation) is constant in an interpolation loop. Flattened: the products and kernels
-/// are inlined into it (they stayed calls, a quarter of the time).
+/// (extrapolation) is constant in an interpolation loop. Flattened (the products and kernels
+/// are inlined into it: they stayed calls, a quarter of the time) and inlined into sclerp, which
+/// is inlined into its caller: its failed-precondition path is out of line.
 template <class T>
-[[nodiscard]] DUALQ_FLATTEN dual_quaternion<T> sclerp_of_unit(const dual_quaternion<T>& a, const dual_quaternion<T>& b_in, T t) noexcept {
+[[nodiscard]] DUALQ_ALWAYS_INLINE_FLATTEN dual_quaternion<T> sclerp_of_unit(const dual_quaternion<T>& a, const dual_quaternion<T>& b_in, T t) noexcept {
   // Shortest path: scal(real(a* b)) = a0 · b0; b becomes −b when it is negative (exactly).
   const dual_quaternion<T> b = (dot(a.real, b_in.real) < T(0) ? T(-1) : T(1)) * b_in;
   // a (a* b)ᵗ = b (b* a)^{1−t}: evaluate from the nearer end, so that t = 0 gives a and t = 1
@@ -278,6 +279,16 @@ template <class T>
   const dual_quaternion<T> relative = quaternion_conjugate(base) * other;
   if (t_near >= T(0)) return base * pow_of_unit_near<power_range::interpolation>(relative, t_near);  // t in [0, 1]
   return base * pow_of_unit_near(relative, t_near);                                                  // extrapolation, or t NaN
+}
+
+/// sclerp's answer when the handler of its failed precondition returns: the renormalizations
+/// of a and b interpolated, or a when a real part is zero. Out of line: sclerp stays small.
+template <class T>
+[[nodiscard]] DUALQ_SLOW_PATH dual_quaternion<T> sclerp_of_renormalized(const dual_quaternion<T>& a, const dual_quaternion<T>& b, T t) noexcept {
+  const auto na = try_normalize(a);
+  const auto nb = try_normalize(b);
+  if (!na || !nb) return a;
+  return sclerp_of_unit(*na, *nb, t);
 }
 
 }  // namespace detail
@@ -295,15 +306,12 @@ template <class T>
 /// Precondition: a, b unit (asserted; if the handler returns, their renormalizations are
 /// interpolated, and a is returned when a real part is zero).
 template <class T>
-[[nodiscard]] dual_quaternion<T> sclerp(const dual_quaternion<T>& a, const dual_quaternion<T>& b,
-                                        detail::non_deduced_t<T> t) noexcept {
+[[nodiscard]] DUALQ_ALWAYS_INLINE dual_quaternion<T> sclerp(const dual_quaternion<T>& a, const dual_quaternion<T>& b,
+                                                            detail::non_deduced_t<T> t) noexcept {
   const bool unit = is_unit(a) && is_unit(b);
   DUALQ_ASSERT(unit, "sclerp: the end points are not unit dual quaternions");
   if (unit) return detail::sclerp_of_unit(a, b, t);
-  const auto na = try_normalize(a);
-  const auto nb = try_normalize(b);
-  if (!na || !nb) return a;
-  return detail::sclerp_of_unit(*na, *nb, t);
+  return detail::sclerp_of_renormalized(a, b, t);
 }
 
 // ---- dual quaternion linear blending (Goldman §1.6.3, DLB) -------------------------------------
