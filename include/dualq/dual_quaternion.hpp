@@ -8,7 +8,9 @@
 #pragma once
 
 #include <cmath>
+#include <cstring>
 #include <optional>
+#include <type_traits>
 
 #include "dual_number.hpp"
 #include "elements.hpp"
@@ -109,9 +111,105 @@ template <class T>
 template <class T>
 [[nodiscard]] constexpr dual_quaternion<T> operator*(const dual_quaternion<T>& q, const dual_number<T>& d) noexcept { return d * q; }
 
+namespace detail {
+// The product in vector registers: a dual quaternion is two 4-lane vectors (w, x, y, z), one
+// SSE register per quaternion for float, one AVX register for double. With GCC ≥ 12 or Clang
+// (vector extensions and __builtin_shufflevector); float needs SSE2 or NEON, double AVX (its
+// 32-byte vectors are not in the SSE2 ABI). The same registers serve renormalized (below) and
+// blend (interpolation.hpp). -DDUALQ_PRODUCT_SCALAR forces the scalar code for all three.
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__has_builtin) && !defined(DUALQ_PRODUCT_SCALAR)
+#if __has_builtin(__builtin_shufflevector) && __has_builtin(__builtin_is_constant_evaluated)
+#if defined(__SSE2__) || defined(__ARM_NEON)
+#define DUALQ_PRODUCT_VECTOR_FLOAT 1
+#endif
+#if defined(__AVX__)
+#define DUALQ_PRODUCT_VECTOR_DOUBLE 1
+#endif
+#endif
+#endif
+
+template <class T>
+constexpr bool vector_product =
+#ifdef DUALQ_PRODUCT_VECTOR_FLOAT
+    std::is_same<T, float>::value ||
+#endif
+#ifdef DUALQ_PRODUCT_VECTOR_DOUBLE
+    std::is_same<T, double>::value ||
+#endif
+    false;
+
+#if defined(DUALQ_PRODUCT_VECTOR_FLOAT) || defined(DUALQ_PRODUCT_VECTOR_DOUBLE)
+template <class T>
+struct quaternion_vector {
+  typedef T type __attribute__((vector_size(4 * sizeof(T))));
+};
+template <class T>
+using quaternion_lanes = typename quaternion_vector<T>::type;
+
+// Whole-register copies (memcpy, not lane by lane: a dual quaternion carried through a loop
+// then stays in two registers instead of eight scalars).
+template <class T>
+DUALQ_ALWAYS_INLINE quaternion_lanes<T> to_lanes(const quaternion<T>& q) noexcept {
+  static_assert(sizeof(quaternion<T>) == sizeof(quaternion_lanes<T>), "quaternion<T> is four packed T");
+  quaternion_lanes<T> v;
+  std::memcpy(&v, &q, sizeof v);
+  return v;
+}
+template <class T>
+DUALQ_ALWAYS_INLINE quaternion<T> from_lanes(const quaternion_lanes<T>& v) noexcept {
+  quaternion<T> q;
+  std::memcpy(&q, &v, sizeof q);
+  return q;
+}
+
+/// The Hamilton product a b of Goldman §1.2.1 sorted by the components of a:
+///   a b = a.w (bw, bx, by, bz) + a.x (−bx, bw, −bz, by) + a.y (−by, bz, bw, −bx) + a.z (−bz, −by, bx, bw).
+/// left_factor holds the four broadcast components of a with those signs, right_factor the
+/// three lane permutations of b (in-lane swaps and a half swap: cheap shuffles).
+template <class T>
+struct left_factor {
+  quaternion_lanes<T> w, x, y, z;
+  DUALQ_ALWAYS_INLINE explicit left_factor(const quaternion_lanes<T>& a) noexcept
+      : w(__builtin_shufflevector(a, a, 0, 0, 0, 0)),
+        x(__builtin_shufflevector(a, a, 1, 1, 1, 1) * quaternion_lanes<T>{-1, 1, -1, 1}),
+        y(__builtin_shufflevector(a, a, 2, 2, 2, 2) * quaternion_lanes<T>{-1, 1, 1, -1}),
+        z(__builtin_shufflevector(a, a, 3, 3, 3, 3) * quaternion_lanes<T>{-1, -1, 1, 1}) {}
+};
+template <class T>
+struct right_factor {
+  quaternion_lanes<T> w, x, y, z;
+  DUALQ_ALWAYS_INLINE explicit right_factor(const quaternion_lanes<T>& b) noexcept
+      : w(b), x(__builtin_shufflevector(b, b, 1, 0, 3, 2)), y(__builtin_shufflevector(b, b, 2, 3, 0, 1)),
+        z(__builtin_shufflevector(b, b, 3, 2, 1, 0)) {}
+};
+
+/// p q by (1.1) on the vector registers. The real part is summed left to right; the dual part
+/// p0 q1 + p1 q0 in pairs (p0.k q1 + p1.k q0 for each component k of a, then a pairwise sum), so
+/// that neither q1 (a chain q ← f q) nor p1 (a chain p ← p f) waits for more than 4 dependent
+/// multiply-adds: measured in bench/bench_compose (chain_16) for both compilers.
+template <class T>
+DUALQ_ALWAYS_INLINE dual_quaternion<T> vector_product_of(const dual_quaternion<T>& p, const dual_quaternion<T>& q) noexcept {
+  const left_factor<T> a0(to_lanes(p.real)), a1(to_lanes(p.dual));
+  const right_factor<T> b0(to_lanes(q.real)), b1(to_lanes(q.dual));
+  const quaternion_lanes<T> real = a0.w * b0.w + a0.x * b0.x + a0.y * b0.y + a0.z * b0.z;
+  const quaternion_lanes<T> dual =
+      ((a0.w * b1.w + a1.w * b0.w) + (a0.x * b1.x + a1.x * b0.x)) + ((a0.y * b1.y + a1.y * b0.y) + (a0.z * b1.z + a1.z * b0.z));
+  return {from_lanes<T>(real), from_lanes<T>(dual)};
+}
+#endif
+}  // namespace detail
+
 /// (1.1): (p0 + ε p1)(q0 + ε q1) = p0 q0 + ε (p0 q1 + p1 q0). Applies q first, then p.
+/// For float (SSE2/NEON) and double (AVX) outside constant evaluation, the same sums run in
+/// vector registers (detail::vector_product_of; equal to the scalar form up to rounding, the
+/// order of the additions differs).
 template <class T>
 [[nodiscard]] constexpr dual_quaternion<T> operator*(const dual_quaternion<T>& p, const dual_quaternion<T>& q) noexcept {
+#if defined(DUALQ_PRODUCT_VECTOR_FLOAT) || defined(DUALQ_PRODUCT_VECTOR_DOUBLE)
+  if constexpr (detail::vector_product<T>) {
+    if (!__builtin_is_constant_evaluated()) return detail::vector_product_of(p, q);
+  }
+#endif
   return {p.real * q.real, p.real * q.dual + p.dual * q.real};
 }
 template <class T> constexpr dual_quaternion<T>& operator*=(dual_quaternion<T>& a, const dual_quaternion<T>& b) noexcept { return a = a * b; }
@@ -197,8 +295,33 @@ template <class T>
 /// orthogonalize the dual part against q0, then scale both parts by 1/|q0|.
 template <class T>
 [[nodiscard]] DUALQ_ALWAYS_INLINE dual_quaternion<T> renormalized(const dual_quaternion<T>& q, T n2) noexcept {
-  const T inverse_n = T(1) / std::sqrt(n2);
-  const quaternion<T> dual = q.dual - (dot(q.real, q.dual) / n2) * q.real;
+#if defined(DUALQ_PRODUCT_VECTOR_FLOAT) || defined(DUALQ_PRODUCT_VECTOR_DOUBLE)
+  if constexpr (vector_product<T>) {
+    // The two quotients 1/|q0| and (q0·q1)/|q0|² by one two-lane division (each lane correctly
+    // rounded, the same values as two scalar divisions, half the divider time: the loop is
+    // bound by the divider), then the same three lines on whole registers.
+    typedef T pair __attribute__((vector_size(2 * sizeof(T))));
+    const pair quotients = pair{T(1), dot(q.real, q.dual)} / pair{sqrt_of_normal(n2), n2};  // n2 comfortable
+    const T inverse_n = quotients[0], k = quotients[1];
+    const quaternion_lanes<T> real = to_lanes(q.real), dual = to_lanes(q.dual);
+    const quaternion_lanes<T> unit_real = inverse_n * real, unit_dual = inverse_n * (dual - k * real);
+#if defined(__AVX__)
+    if constexpr (std::is_same<T, float>::value) {
+      // One 8-lane register: the caller copies the result as one 32-byte value, which two
+      // 16-byte stores could not forward to.
+      typedef float eight_lanes __attribute__((vector_size(32)));
+      const eight_lanes both = __builtin_shufflevector(unit_real, unit_dual, 0, 1, 2, 3, 4, 5, 6, 7);
+      dual_quaternion<T> result;
+      std::memcpy(&result, &both, sizeof result);
+      return result;
+    }
+#endif
+    return {from_lanes<T>(unit_real), from_lanes<T>(unit_dual)};
+  }
+#endif
+  const T inverse_n = T(1) / sqrt_of_normal(n2);  // n2 is comfortable (both callers check it)
+  const T k = dot(q.real, q.dual) / n2;
+  const quaternion<T> dual = q.dual - k * q.real;
   return {inverse_n * q.real, inverse_n * dual};
 }
 /// q̂/|q̂| from the rescaled parts: n̂ = n0′ + ε 2^(k−j) n1′ with n0′ + ε n1′ the
@@ -269,25 +392,32 @@ template <class T>
   return result ? *result : dual_quaternion<T>::zero();
 }
 
+namespace detail {
+/// is_unit's second condition for a huge (or non-finite) q1: compare q0·(q1/s) with tol·|q1/s|
+/// for the exact power of two s ≤ max|q1ᵢ|, so that neither the dot product nor |q1| overflows.
+template <class T>
+[[nodiscard]] DUALQ_SLOW_PATH bool is_orthogonal_to_huge_dual(const dual_quaternion<T>& q, T tolerance) noexcept {
+  const T components[4] = {q.dual.w, q.dual.x, q.dual.y, q.dual.z};
+  const T scale = detail::power_of_two_scale(components);
+  if (!detail::is_usable_scale(scale)) return false;
+  const quaternion<T> unit_sized = q.dual / scale;
+  return std::fabs(dot(q.real, unit_sized)) <= tolerance * norm(unit_sized);
+}
+}  // namespace detail
 /// q̂ q̂* = 1 within `tolerance`: | |q0|² − 1 | ≤ 2 tol and |q0·q1| ≤ tol · max(1, |q1|).
 /// The second condition scales with the dual part: a motion with translation t has
 /// |q1| = |t|/2, and rounding leaves q0·q1 ≈ ε |q1|, so an absolute bound would reject
 /// correctly rounded motions with large translations. It compares squares only where they
 /// cannot overflow (|q1|² ≤ 2^(e/2)); beyond, q1 is divided by an exact power of two first.
 template <class T>
-[[nodiscard]] bool is_unit(const dual_quaternion<T>& q, T tolerance = default_tolerance<T>) noexcept {
+[[nodiscard]] DUALQ_ALWAYS_INLINE bool is_unit(const dual_quaternion<T>& q, T tolerance = default_tolerance<T>) noexcept {
   if (!(std::fabs(dot(q.real, q.real) - T(1)) <= T(2) * tolerance)) return false;
   const T orthogonality = dot(q.real, q.dual);
   const T dual_size_squared = dot(q.dual, q.dual);
+  // Here |q1|² is finite (a NaN fails the comparison): max(1, |q1|²) by one MAXSS/MAXSD.
   if (dual_size_squared <= detail::comfortable_square_limit<T>())
-    return orthogonality * orthogonality <= tolerance * tolerance * std::fmax(T(1), dual_size_squared);
-  // A huge (or non-finite) q1: compare q0·(q1/s) with tol·|q1/s| for the exact power of two s
-  // ≤ max|q1ᵢ|, so that neither the dot product nor |q1| overflows.
-  const T components[4] = {q.dual.w, q.dual.x, q.dual.y, q.dual.z};
-  const T scale = detail::power_of_two_scale(components);
-  if (!detail::is_usable_scale(scale)) return false;
-  const quaternion<T> unit_sized = q.dual / scale;
-  return std::fabs(dot(q.real, unit_sized)) <= tolerance * norm(unit_sized);
+    return orthogonality * orthogonality <= tolerance * tolerance * detail::larger(dual_size_squared, T(1));
+  return detail::is_orthogonal_to_huge_dual(q, tolerance);
 }
 
 // ---- renormalization (Goldman §1.5.2) ----------------------------------------------------------
@@ -300,7 +430,7 @@ template <class T>
 /// other finite q̂ with q0 ≠ 0 is renormalized on exactly rescaled parts
 /// (detail::rescaled_normalize), so the result is exact to rounding wherever it exists.
 template <class T>
-[[nodiscard]] std::optional<dual_quaternion<T>> try_normalize(const dual_quaternion<T>& q) noexcept {
+[[nodiscard]] DUALQ_ALWAYS_INLINE std::optional<dual_quaternion<T>> try_normalize(const dual_quaternion<T>& q) noexcept {
   const T n2 = dot(q.real, q.real);
   if (detail::has_comfortable_parts(q, n2, dot(q.dual, q.dual))) return detail::renormalized(q, n2);
   return detail::rescaled_normalize(q);
