@@ -22,9 +22,6 @@
 #include <limits>
 #include <optional>
 #include <type_traits>
-#if (defined(__GNUC__) || defined(__clang__)) && defined(__SSE2__) && (defined(__x86_64__) || defined(__i386__))
-#include <immintrin.h>  // detail::sqrt_of_normal
-#endif
 
 /// Marks the out-of-line slow path of a checked function (rescaling, rare inputs): kept out of
 /// the caller's fast path so that it does not cost registers or code size there.
@@ -122,20 +119,6 @@ template <class T>
 [[nodiscard]] constexpr bool is_comfortable_square(T x) noexcept {
   constexpr T limit = comfortable_square_limit<T>();
   return x >= T(1) / limit && x <= limit;
-}
-/// √x for an x the caller has checked to be a positive normal number: the SQRTSS/SQRTSD
-/// instruction alone on x86 (std::sqrt keeps a compare and a branch to the libm call that
-/// would set errno for x < 0), std::sqrt elsewhere. Correctly rounded either way.
-template <class T>
-[[nodiscard]] inline T sqrt_of_normal(T x) noexcept {
-#if (defined(__GNUC__) || defined(__clang__)) && defined(__SSE2__) && (defined(__x86_64__) || defined(__i386__))
-  if constexpr (std::is_same<T, float>::value) return _mm_cvtss_f32(_mm_sqrt_ss(_mm_set_ss(x)));
-  if constexpr (std::is_same<T, double>::value) {
-    const __m128d v = _mm_set_sd(x);
-    return _mm_cvtsd_f64(_mm_sqrt_sd(v, v));
-  }
-#endif
-  return std::sqrt(x);
 }
 /// The power of two 2^k with 2^k ≤ max|c| < 2^(k+1) (k from frexp; it never overflows, even
 /// for max|c| near the largest finite value), or 0 when every c is 0, or the non-finite value

@@ -36,9 +36,6 @@
 #define DUALQ_CONVERT_VECTOR 1
 #endif
 #endif
-#if defined(DUALQ_CONVERT_VECTOR) && (defined(__x86_64__) || defined(__i386__)) && defined(__SSE__)
-#include <immintrin.h>  // only for the movemask of detail::all_lanes
-#endif
 
 namespace dualq {
 
@@ -95,24 +92,10 @@ template <class T>
 }
 
 #ifdef DUALQ_CONVERT_VECTOR
-/// True when every lane of the comparison mask `ok` (4 lanes of −1 or 0) is −1: one
-/// MOVMSKPS/MOVMSKPD on x86, else the mask's bytes as two 64-bit words.
+/// True when every lane of the comparison mask `ok` (4 lanes of −1 or 0) is −1: the mask's
+/// bytes as 64-bit words (no intrinsic: convert.hpp keeps <immintrin.h> out of dualq.hpp).
 template <class Mask>
 [[nodiscard]] DUALQ_ALWAYS_INLINE bool all_lanes(const Mask& ok) noexcept {
-#if defined(__SSE__) && (defined(__x86_64__) || defined(__i386__))
-  if constexpr (sizeof ok == 16) {
-    __m128 bits;
-    std::memcpy(&bits, &ok, sizeof bits);
-    return _mm_movemask_ps(bits) == 0xF;
-  }
-#endif
-#if defined(__AVX__)
-  if constexpr (sizeof ok == 32) {
-    __m256d bits;
-    std::memcpy(&bits, &ok, sizeof bits);
-    return _mm256_movemask_pd(bits) == 0xF;
-  }
-#endif
   unsigned long long word[sizeof ok / 8];
   std::memcpy(word, &ok, sizeof word);
   unsigned long long all = ~0ull;

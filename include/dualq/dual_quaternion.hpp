@@ -301,7 +301,7 @@ template <class T>
     // rounded, the same values as two scalar divisions, half the divider time: the loop is
     // bound by the divider), then the same three lines on whole registers.
     typedef T pair __attribute__((vector_size(2 * sizeof(T))));
-    const pair quotients = pair{T(1), dot(q.real, q.dual)} / pair{sqrt_of_normal(n2), n2};  // n2 comfortable
+    const pair quotients = pair{T(1), dot(q.real, q.dual)} / pair{std::sqrt(n2), n2};  // n2 comfortable
     const T inverse_n = quotients[0], k = quotients[1];
     const quaternion_lanes<T> real = to_lanes(q.real), dual = to_lanes(q.dual);
     const quaternion_lanes<T> unit_real = inverse_n * real, unit_dual = inverse_n * (dual - k * real);
@@ -319,7 +319,7 @@ template <class T>
     return {from_lanes<T>(unit_real), from_lanes<T>(unit_dual)};
   }
 #endif
-  const T inverse_n = T(1) / sqrt_of_normal(n2);  // n2 is comfortable (both callers check it)
+  const T inverse_n = T(1) / std::sqrt(n2);  // n2 is comfortable (both callers check it)
   const T k = dot(q.real, q.dual) / n2;
   const quaternion<T> dual = q.dual - k * q.real;
   return {inverse_n * q.real, inverse_n * dual};
