@@ -156,14 +156,15 @@ const std::vector<target>& targets() {
        "GLM's product is the same 88 flops on 4-wide quaternions with shuffles; the batch needs none. A miss "
        "points at the register width (AVX2: 8 floats / 4 doubles per instruction) or at load/store ports."},
       {"chain_16", "dualq_scalar", "glm_mat4", 0.7, "dependent 16-chain vs GLM mat4 chain",
-       "A chain is latency-bound, not flop-bound: each Hamilton component is a 4-term sum (a multiply "
-       "and three dependent multiply-adds) and the dual part p0 q1 + p1 q0 adds one more add, so a "
-       "product costs about 5 dependent FP latencies against 4 for a mat4 column. Summing in pairs "
-       "was measured: 3 % faster with g++ and 3x slower with clang 14 (its SLP vectorizer), so the "
-       "product keeps the left-to-right sums. GLM's double mat4 is well scheduled by GCC (its float "
-       "mat4 is not, which is why float meets the target). dualq's double chain has stayed at 7.2 ns "
-       "per product across builds while GLM's moved between 7.1 and 8.5 ns (code placement), so the "
-       "ratio moves between 0.84 and 1.01. The batch does not help a single chain."},
+       "A chain is latency-bound: each product waits for the previous one. operator* runs on vector "
+       "registers (float: SSE, double: AVX; docs/dual_quaternion.md): the left factor's four "
+       "components broadcast with their signs, three lane permutations of the right factor, four "
+       "multiply-adds for the real part and the dual part p0 q1 + p1 q0 summed in pairs, so "
+       "neither a chain q <- f q nor p <- p f waits for more than four multiply-adds per product. "
+       "The scalar product (two 4-term sums plus an add, about 5 dependent latencies and 56 "
+       "scalar operations) stayed at ~1.0 here. A miss means the vector product is not compiled "
+       "in (double needs AVX: -march=native) or GLM's code placement moved (its double mat4 chain "
+       "has varied between 7.1 and 8.5 ns per product)."},
       {"apply_4096", "dualq_batch", "glm_affine3x4", 1.0, "points in cache vs GLM affine 3x4",
        "transform_points converts the motion once to the same 3x4 form: 9 mul + 9 add per point on both "
        "sides, so the ratio sits at ~1 and a miss is the cost of the stride-3 shuffles or noise."},
@@ -171,20 +172,17 @@ const std::vector<target>& targets() {
        "At 24 MiB (float) of traffic per pass the loop is memory-bound; a miss beyond 10 % means the "
        "arithmetic no longer hides under the memory traffic."},
       {"sclerp_256", "dualq_sclerp", "glm_matrix_route", 0.5, "ScLERP vs the matrix route",
-       "The scalar ScLERP is now at ~1.05 (float) / ~1.03 (double) with g++ (was 1.8 / 1.6): for t in "
-       "[0, 1] it takes the first-quadrant atan2 and the unreduced sin/cos (the sign rule makes "
-       "phi <= pi/2, the nearer end t phi <= pi/4; same values, none of the special-value and "
-       "reduction work), and sclerp_of_unit is flattened (its two dual quaternion products were "
-       "calls). What is left is arithmetic, not overhead: two dual quaternion products (~80 "
-       "scalar FMA-type operations), a square root, two divisions, the atan and sin/cos "
-       "polynomials and two is_unit checks, ~200 scalar operations per call, i.e. ~100 cycles "
-       "on two FMA ports even with perfect overlap, against ~130 cycles for GLM's route; 0.5 "
-       "needs several interpolations per instruction, which is the batch (next row). Measured "
-       "and not kept: branch-free sign rule and nearer end (copysign, loads by index: 15 % "
-       "slower, the 256 repeating inputs are learned by the predictor), bit-mask selects in the "
-       "scalar kernels (35 % slower: GPR/vector moves), one fused reciprocal for atan2 and 1/r "
-       "(slower: the division then waits for both operands). clang 14 (SSE2 preset): 1.21 / 1.16, was 1.68 / 9.2 (double "
-       "comfortable_square_limit ran 512 doublings in every is_unit)."},
+       "What is left is one dependent chain per call, not overhead: the sign test, the relative "
+       "motion (a vector product), |vec q0| (a square root), the first-quadrant atan2 (a division "
+       "and a polynomial), sin/cos (polynomials), the closed-form power and the final product: "
+       "about 150 cycles of latency and ~250 instructions, so the out-of-order window overlaps "
+       "fewer than two calls; 0.5 needs several interpolations per instruction, which is the "
+       "batch (next row, 0.1-0.2). This session: the two products run on vector registers, sclerp "
+       "and sclerp_of_unit are inlined into the caller (the failed-precondition path is out of "
+       "line) and is_unit no longer calls fmaxf: float 0.85 -> ~0.8, double 1.03 -> ~0.7. Measured "
+       "before and not kept: branch-free sign rule and nearer end (15 % slower: the 256 repeating "
+       "inputs are learned by the predictor), bit-mask selects in the scalar kernels (35 % "
+       "slower), one fused reciprocal for atan2 and 1/r (slower)."},
       {"sclerp_256", "dualq_batch", "glm_matrix_route", 0.2, "batch ScLERP vs the matrix route",
        "Double is at the target (0.196-0.204 in three runs, was 0.27; float 0.105, was 0.16): per 8 "
        "lanes the batch runs one vector square root and two vector divisions, which share the "
@@ -192,39 +190,43 @@ const std::vector<target>& targets() {
        "polynomials (12-term atan, 6-term sin/cos). Flattening chunk_sclerp (its products "
        "passed 8 registers through memory) and the interpolation-range kernels gave the gain."},
       {"blend2_256", "dualq_blend", "glm_dualquat", 1.0, "2-motion blend vs GLM dualquat DLB",
-       "blend(range) runs the generic count loop: the dominant-influence search (a conditional "
-       "move), the zero-weight skip and the sign rule per input, then try_normalize, which restores "
-       "both unit conditions behind its range check (one sqrt, two divisions); GLM's DLB restores "
-       "|q0| = 1 only and checks nothing. Each blend is one dependent chain (weights, dominant "
-       "index, reference load, sums, norm) that independent calls overlap only partly. Measured "
-       "and not kept: inlining the count loop and choosing the reference by selects instead of an "
-       "index (double within noise, float 2-5 % slower; g++ turns the selects into branches)."},
+       "Each blend is one dependent chain: the dominant-influence search (selects, so that random "
+       "weight orders cost no mispredictions), the reference loaded by that index, the sign tests, "
+       "the sums, then the renormalization of both unit conditions (three dot products, the range "
+       "check that keeps every finite input exact, a square root, one two-lane division) where "
+       "GLM's DLB chooses the reference by a branch (learned on the benchmark's repeating data) "
+       "and restores |q0| = 1 only. The sums and sign tests now run on vector registers (float "
+       "1.95 -> ~1.5, double 1.33 -> ~1.3). Measured and not kept: inlining the whole blend into "
+       "the loop (within noise), the dot products for the renormalization on the registers of the "
+       "sums (within noise), choosing the reference by selects instead of an index (float 2-5 % "
+       "slower)."},
       {"blend4_256", "dualq_blend", "glm_dualquat", 1.0, "4-motion blend vs GLM dualquat DLB",
        "As for 2 motions; with 4 inputs the fixed costs (the dominant search, the checked "
-       "renormalization) are shared by more work, so the ratio is closer to 1."},
+       "renormalization) are shared by more work: float is at ~1.0, double ~1.15."},
       {"from_mat4_1024", "dualq_from_mat4", "glm_dualquat_cast", 2.0, "checked from_mat4 vs GLM dualquat_cast",
-       "from_mat4 (the asserting form; try_from_mat4 costs the same) checks rigidity in every "
-       "build: |c0|² − 1, |c1|² − 1, c0·c1, c0 × c1 − c2, the bottom row and t − t, about 40 flops "
-       "judged by one maximum, one sum and one branch, then converts by the same Shepperd row as "
-       "from_rigid_mat4. The check is scalar code (compilers do not vectorize it) of about the "
-       "size of the conversion itself; GLM's dualquat_cast checks nothing."},
+       "from_mat4 (the asserting form; try_from_mat4 costs the same) checks rigidity in every build "
+       "(is_rigid: |c0|^2 - 1, |c1|^2 - 1, c0.c1, c0 x c1 - c2, the bottom row, every entry "
+       "finite) on the four columns as 4-lane vectors (about 45 instructions instead of 75), then "
+       "converts by Shepperd's row on vectors and writes one packed value. A miss means the "
+       "vector check is not compiled in (double needs AVX) or -DDUALQ_CONVERT_PORTABLE is set."},
       {"from_mat4_1024", "dualq_from_rigid_mat4", "glm_dualquat_cast", 1.0, "unchecked from_rigid_mat4 vs GLM dualquat_cast",
-       "The same case branches, one square root and one division as GLM's dualquat_cast, and the "
-       "product t q0 / 2 written out (12 products, as GLM); in addition the chosen row of 4 q qᵀ is "
-       "normalized (a 4-term dot product on the dependency chain before the square root) and the "
-       "representative with scalar part >= 0 is taken (a copysign multiply), so the result is unit "
-       "to rounding. A branch-free row select measured 40-80 % slower: the repeated benchmark data "
-       "lets the predictor learn GLM's and dualq's branches."},
+       "The unchecked path takes Shepperd's row as GLM does, scaled by 1/(2 sqrt(K_kk)) (one square "
+       "root of the diagonal entry, no dot product: unit to the orthonormality of R, which the "
+       "caller vouches for), with the representative of scalar part >= 0, on 4-lane vectors. A "
+       "branch-free row select measured 40-80 % slower (the repeated data teaches the predictor "
+       "both libraries' branches)."},
       {"normalize_1024", "dualq_scalar", "glm_normalize", 1.0, "normalize (both conditions) vs glm::normalize",
-       "dualq restores |q0| = 1 and q0·q1 = 0 (one sqrt, two divisions, ~30 flops) behind the range "
-       "check that keeps every finite input exact (|q0|², |q1|²: four more FMAs and three compares); "
-       "GLM restores only the first and checks nothing (one sqrt, 8 divisions in one vector "
-       "instruction, about 25 instructions a loop against about 55). The loop is throughput-bound "
-       "on instruction count, not on the divider: one division instead of two was measured (1/|q0| "
-       "= |q0| (1/|q0|²): float unchanged within 3 %, and not correctly rounded, which breaks exact "
-       "results such as -huge ↦ -1 of tests/test_edge_cases.cpp; (q0/|q0|)·(q1/|q0|) for the "
-       "projection: 40 % slower in float, a longer dependency chain), and so was a single "
-       "non-short-circuit range check (no change)."},
+       "dualq restores |q0| = 1 and q0.q1 = 0 behind the range check that keeps every finite input "
+       "exact (|q0|^2, q0.q1, |q1|^2: twelve multiply-adds and four compares), then one square "
+       "root and one two-lane division (1/|q0| and (q0.q1)/|q0|^2, each correctly rounded) and "
+       "the result on whole registers; GLM restores only the first and checks nothing (one dot "
+       "product, one square root, one 8-lane division). The loop was bound by the divider (a "
+       "square root and two scalar divisions per item: now one of each, float 1.31 -> ~1.2, "
+       "double 0.58 -> ~0.5) and is now bound by instruction count. Measured and not kept: the "
+       "three dot products on vector registers (two transposing shuffles and adds: 10 % slower "
+       "in float), the whole renormalization on vector registers returning std::optional (a "
+       "32-byte copy of two 16-byte stores stalls store forwarding), 1/|q0| = |q0| (1/|q0|^2) "
+       "(not correctly rounded: breaks the exact -huge -> -1 of tests/test_edge_cases.cpp)."},
       {"normalize_1024", "dualq_batch", "glm_normalize", 1.0, "batch normalize (both conditions) vs glm::normalize",
        "The batch computes the square roots with one vector instruction per register of lanes."},
       {"skin_10k", "dualq_dqs_simd", "dualq_lbs_simd", 1.0, "DQS SIMD vs dualq SIMD LBS, 10k vertices in cache",
