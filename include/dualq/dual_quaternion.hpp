@@ -128,15 +128,20 @@ namespace detail {
 #endif
 #endif
 
-template <class T>
-constexpr bool vector_product =
 #ifdef DUALQ_PRODUCT_VECTOR_FLOAT
-    std::is_same<T, float>::value ||
+constexpr bool vector_product_float = true;
+#else
+constexpr bool vector_product_float = false;
 #endif
 #ifdef DUALQ_PRODUCT_VECTOR_DOUBLE
-    std::is_same<T, double>::value ||
+constexpr bool vector_product_double = true;
+#else
+constexpr bool vector_product_double = false;
 #endif
-    false;
+/// Whether T's product (and renormalization, blend) runs on vector registers.
+template <class T>
+constexpr bool vector_product = (vector_product_float && std::is_same<T, float>::value) ||
+                                (vector_product_double && std::is_same<T, double>::value);
 
 #if defined(DUALQ_PRODUCT_VECTOR_FLOAT) || defined(DUALQ_PRODUCT_VECTOR_DOUBLE)
 template <class T>

@@ -61,12 +61,20 @@ void check_batch(dualq::fuzz::byte_reader& in) {
   }
   FUZZ_CHECK((assertions() > 0) == any_empty, "normalize(batch) asserted %d times, lanes without a result: %d", assertions(),
              any_empty ? 1 : 0);
-  // The product of unit lanes (c) with the normalized lanes, against the scalar product.
+  // The product of unit lanes (c) with the normalized lanes, against the scalar product. Both
+  // sum the same eight products t_k per dual component, in different orders (the scalar
+  // product in vector registers pairs them, docs/dual_quaternion.md): each order is within
+  // γ₈ Σ|t_k| ≤ 4 ε Σ|t_k| of the exact sum, and Σ|t_k| ≤ |c0||n1| + |c1||n0| ≤ 2 size (|c0| =
+  // |n0| = 1, |x|₂ ≤ 2 max|xᵢ|), so they agree to 16 ε size. That holds while Σ|t_k| is finite;
+  // beyond, a partial sum may overflow in one order and not in the other (inf against a finite
+  // value), so those lanes are not compared.
   const batch<T, N> p = c * n;
   for (std::size_t i = 0; i < N; ++i) {
     const dual_quaternion<T> expected = c.lane(i) * n.lane(i);
     const T size = T(1) + max_abs(c.lane(i).dual) + max_abs(n.lane(i).dual);
-    if (finite(expected)) FUZZ_CHECK(max_difference(p.lane(i), expected) <= T(16) * eps * size, "product lane %zu differs", i);
+    const bool sums_representable = size <= std::numeric_limits<T>::max() / T(2);
+    if (finite(expected) && sums_representable)
+      FUZZ_CHECK(max_difference(p.lane(i), expected) <= T(16) * eps * size, "product lane %zu differs", i);
   }
 }
 
