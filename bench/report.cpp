@@ -202,7 +202,8 @@ const std::vector<target>& targets() {
        "slower)."},
       {"blend4_256", "dualq_blend", "glm_dualquat", 1.0, "4-motion blend vs GLM dualquat DLB",
        "As for 2 motions; with 4 inputs the fixed costs (the dominant search, the checked "
-       "renormalization) are shared by more work: float is at ~1.0, double ~1.15."},
+       "renormalization) are shared by more work: float 0.99-1.06, double 0.89-1.62 across four runs on this shared "
+       "machine (the DLB loops are the noisiest rows)."},
       {"from_mat4_1024", "dualq_from_mat4", "glm_dualquat_cast", 2.0, "checked from_mat4 vs GLM dualquat_cast",
        "from_mat4 (the asserting form; try_from_mat4 costs the same) checks rigidity in every build "
        "(is_rigid: |c0|^2 - 1, |c1|^2 - 1, c0.c1, c0 x c1 - c2, the bottom row, every entry "
