@@ -115,7 +115,7 @@ namespace detail {
 // The product in vector registers: a dual quaternion is two 4-lane vectors (w, x, y, z), one
 // SSE register per quaternion for float, one AVX register for double. With GCC ≥ 12 or Clang
 // (vector extensions and __builtin_shufflevector); float needs SSE2 or NEON, double AVX (its
-// 32-byte vectors are not in the SSE2 ABI). The same registers serve renormalized (below) and
+// 32-byte vectors are not in the SSE2 ABI). The same registers serve renormalize_if_comfortable (below) and
 // blend (interpolation.hpp). -DDUALQ_PRODUCT_SCALAR forces the scalar code for all three.
 #if (defined(__GNUC__) || defined(__clang__)) && defined(__has_builtin) && !defined(DUALQ_PRODUCT_SCALAR)
 #if __has_builtin(__builtin_shufflevector) && __has_builtin(__builtin_is_constant_evaluated)
@@ -296,38 +296,114 @@ template <class T>
   const int j = std::ilogb(real_scale), k = dual_scale > T(0) ? std::ilogb(dual_scale) : 0;
   return {scaled_by_power_of_two(q.real, -j), scaled_by_power_of_two(q.dual, -k), j, k, true};
 }
-/// The renormalization kernel n̂ = q0/|q0| + ε (q1 − (q0·q1)/|q0|² q0)/|q0| given n2 = |q0|²:
-/// orthogonalize the dual part against q0, then scale both parts by 1/|q0|.
-template <class T>
-[[nodiscard]] DUALQ_ALWAYS_INLINE dual_quaternion<T> renormalized(const dual_quaternion<T>& q, T n2) noexcept {
 #if defined(DUALQ_PRODUCT_VECTOR_FLOAT) || defined(DUALQ_PRODUCT_VECTOR_DOUBLE)
-  if constexpr (vector_product<T>) {
-    // The two quotients 1/|q0| and (q0·q1)/|q0|² by one two-lane division (each lane correctly
-    // rounded, the same values as two scalar divisions, half the divider time: the loop is
-    // bound by the divider), then the same three lines on whole registers.
-    typedef T pair __attribute__((vector_size(2 * sizeof(T))));
-    const pair quotients = pair{T(1), dot(q.real, q.dual)} / pair{std::sqrt(n2), n2};  // n2 comfortable
-    const T inverse_n = quotients[0], k = quotients[1];
-    const quaternion_lanes<T> real = to_lanes(q.real), dual = to_lanes(q.dual);
-    const quaternion_lanes<T> unit_real = inverse_n * real, unit_dual = inverse_n * (dual - k * real);
-#if defined(__AVX__)
-    if constexpr (std::is_same<T, float>::value) {
-      // One 8-lane register: the caller copies the result as one 32-byte value, which two
-      // 16-byte stores could not forward to.
-      typedef float eight_lanes __attribute__((vector_size(32)));
-      const eight_lanes both = __builtin_shufflevector(unit_real, unit_dual, 0, 1, 2, 3, 4, 5, 6, 7);
-      dual_quaternion<T> result;
-      std::memcpy(&result, &both, sizeof result);
-      return result;
-    }
-#endif
-    return {from_lanes<T>(unit_real), from_lanes<T>(unit_dual)};
+/// v₀ + v₁ + v₂ + v₃ in every lane of a 4-lane vector, and of each half of an 8-lane one (two
+/// swaps within 128-bit halves, or a half swap, and two adds; no scalar extraction).
+template <class V>
+[[nodiscard]] DUALQ_ALWAYS_INLINE V lane_sums(V v) noexcept {
+  if constexpr (sizeof(V) / sizeof(v[0]) == 8) {
+    v += __builtin_shufflevector(v, v, 1, 0, 3, 2, 5, 4, 7, 6);
+    return v + __builtin_shufflevector(v, v, 2, 3, 0, 1, 6, 7, 4, 5);
+  } else {
+    v += __builtin_shufflevector(v, v, 1, 0, 3, 2);
+    return v + __builtin_shufflevector(v, v, 2, 3, 0, 1);
   }
+}
 #endif
-  const T inverse_n = T(1) / std::sqrt(n2);  // n2 is comfortable (both callers check it)
-  const T k = dot(q.real, q.dual) / n2;
-  const quaternion<T> dual = q.dual - k * q.real;
-  return {inverse_n * q.real, inverse_n * dual};
+/// The fast path of the renormalization (Goldman §1.5.2). When |q0|² and |q1|² pass the range
+/// check of has_comfortable_parts, writes
+///   n̂ = r q0 + ε r (q1 − k q0),  r = 1/|q0| = 1/√(|q0|²),  k = (q0·q1)/|q0|²,
+/// (the dual part orthogonalized against q0, both parts scaled by 1/|q0|) and returns true;
+/// otherwise returns false and leaves `unit` as it was. r and k are each one correctly rounded
+/// quotient. Both parts are multiplied by the same rounded r, so the translation 2 q1 q0* keeps
+/// its length to rounding: dividing the two parts by different rounded values (q0/|q0| and
+/// (|q0|² q1 − (q0·q1) q0)/(|q0|² |q0|)) was measured to drift a chain renormalized at every
+/// step ten times faster (tests/test_drift.cpp). In the comfortable range no intermediate
+/// over- or underflows.
+template <class T>
+[[nodiscard]] bool renormalize_if_comfortable(const dual_quaternion<T>& q, dual_quaternion<T>& unit) noexcept;
+#if defined(DUALQ_PRODUCT_VECTOR_FLOAT) || defined(DUALQ_PRODUCT_VECTOR_DOUBLE)
+/// renormalize_if_comfortable of q0 + ε q1 given as whole registers (its vector path; blend
+/// passes its sums without storing them as a dual_quaternion first, which compilers copy
+/// through memory). The three sums of squares and products by in-register lane sums, the range
+/// check on them, one square root, and the eight quotients by whole-register divisions (two
+/// of 4 lanes, or one of 8 for float with AVX): the divider does what it does for a plain
+/// q̂/|q0|, and no lane is extracted, repacked or broadcast by hand.
+template <class T>
+[[nodiscard]] DUALQ_ALWAYS_INLINE bool renormalize_lanes_if_comfortable(const quaternion_lanes<T>& real, const quaternion_lanes<T>& dual,
+                                                                        dual_quaternion<T>& unit) noexcept {
+  using lanes = quaternion_lanes<T>;
+  lanes n2, d2;      // |q0|², |q1|² in every lane
+  bool comfortable;  // both is_comfortable_square, by one pair of vector compares
+  constexpr T limit = comfortable_square_limit<T>();
+#if defined(__AVX__)
+  typedef T eight_lanes __attribute__((vector_size(8 * sizeof(T))));
+  if constexpr (std::is_same<T, float>::value) {
+    // q0 and q1 squared in one 8-lane register, summed per half. Joined from the two
+    // registers, not copied from memory: a q̂ just computed (blend's sum) sits in two 16-byte
+    // halves, and one 32-byte load of two 16-byte stores stalls store forwarding.
+    const eight_lanes both = __builtin_shufflevector(real, dual, 0, 1, 2, 3, 4, 5, 6, 7);
+    const eight_lanes squares = lane_sums(both * both);
+    n2 = __builtin_shufflevector(squares, squares, 0, 1, 2, 3);
+    d2 = __builtin_shufflevector(squares, squares, 4, 5, 6, 7);
+    const auto in_range = (squares >= T(1) / limit) & (squares <= limit);
+    comfortable = in_range[0] & in_range[4];
+  } else
+#endif
+  {
+    // |q0|² and |q1|² summed side by side: pairs = (r0+r1, d0+d1, r2+r3, d2+d3) of the
+    // squares (in-lane interleaves), then both = (|q0|², |q1|², |q0|², |q1|²).
+    const lanes real_squares = real * real, dual_squares = dual * dual;
+    const lanes pairs = __builtin_shufflevector(real_squares, dual_squares, 0, 4, 2, 6) +
+                        __builtin_shufflevector(real_squares, dual_squares, 1, 5, 3, 7);
+    const lanes both = pairs + __builtin_shufflevector(pairs, pairs, 2, 3, 0, 1);
+    n2 = __builtin_shufflevector(both, both, 0, 0, 0, 0);
+    d2 = __builtin_shufflevector(both, both, 1, 1, 1, 1);
+    const auto in_range = (both >= T(1) / limit) & (both <= limit);
+    comfortable = in_range[0] & in_range[1];
+  }
+  // Otherwise the exact q1 = 0 of has_comfortable_parts (pure rotations), or the slow path.
+  if (!comfortable && !has_comfortable_parts(dual_quaternion<T>{from_lanes<T>(real), from_lanes<T>(dual)}, n2[0], d2[0]))
+    return false;
+  // r = 1/|q0| and k = (q0·q1)/|q0|² by one division (each lane correctly rounded: the values
+  // of two scalar divisions, for half the divider time), then n̂ on whole registers.
+  const T root = std::sqrt(n2[0]);  // n2 comfortable: positive and normal
+  const lanes dots = lane_sums(real * dual);
+  lanes inverse, k;  // r and k in every lane
+#if defined(__AVX__)
+  if constexpr (std::is_same<T, float>::value) {
+    const lanes ones = {T(1), T(1), T(1), T(1)}, roots = {root, root, root, root};
+    const eight_lanes quotients = __builtin_shufflevector(ones, dots, 0, 1, 2, 3, 4, 5, 6, 7) /
+                                  __builtin_shufflevector(roots, n2, 0, 1, 2, 3, 4, 5, 6, 7);
+    inverse = __builtin_shufflevector(quotients, quotients, 0, 1, 2, 3);
+    k = __builtin_shufflevector(quotients, quotients, 4, 5, 6, 7);
+    // One 8-lane value, copied out whole (the caller's 32-byte copy of two 16-byte stores
+    // would not be forwarded).
+    const eight_lanes result = __builtin_shufflevector(inverse * real, inverse * (dual - k * real), 0, 1, 2, 3, 4, 5, 6, 7);
+    std::memcpy(&unit, &result, sizeof unit);
+    return true;
+  } else
+#endif
+  {
+    typedef T pair __attribute__((vector_size(2 * sizeof(T))));
+    const pair quotients = pair{T(1), dots[0]} / pair{root, n2[0]};
+    inverse = __builtin_shufflevector(quotients, quotients, 0, 0, 0, 0);
+    k = __builtin_shufflevector(quotients, quotients, 1, 1, 1, 1);
+  }
+  unit = {from_lanes<T>(inverse * real), from_lanes<T>(inverse * (dual - k * real))};
+  return true;
+}
+#endif
+template <class T>
+[[nodiscard]] DUALQ_ALWAYS_INLINE bool renormalize_if_comfortable(const dual_quaternion<T>& q, dual_quaternion<T>& unit) noexcept {
+#if defined(DUALQ_PRODUCT_VECTOR_FLOAT) || defined(DUALQ_PRODUCT_VECTOR_DOUBLE)
+  if constexpr (vector_product<T>) return renormalize_lanes_if_comfortable(to_lanes(q.real), to_lanes(q.dual), unit);
+#endif
+  const T n2 = dot(q.real, q.real);
+  if (!has_comfortable_parts(q, n2, dot(q.dual, q.dual))) return false;
+  const T inverse = T(1) / std::sqrt(n2), k = dot(q.real, q.dual) / n2;
+  unit = {inverse * q.real, inverse * (q.dual - k * q.real)};
+  return true;
 }
 /// q̂/|q̂| from the rescaled parts: n̂ = n0′ + ε 2^(k−j) n1′ with n0′ + ε n1′ the
 /// renormalization of q0′ + ε q1′. Empty when q0 = 0, q̂ is not finite, or the dual part is
@@ -335,8 +411,8 @@ template <class T>
 template <class T>
 [[nodiscard]] DUALQ_SLOW_PATH std::optional<dual_quaternion<T>> rescaled_normalize(const dual_quaternion<T>& q) noexcept {
   const rescaled_parts<T> r = rescale(q);
-  if (!r.valid) return std::nullopt;
-  const dual_quaternion<T> unit_sized = renormalized(dual_quaternion<T>{r.real, r.dual}, dot(r.real, r.real));
+  dual_quaternion<T> unit_sized;  // max|q0′ᵢ|, max|q1′ᵢ| in [1, 2) (or q1′ = 0): comfortable
+  if (!r.valid || !renormalize_if_comfortable(dual_quaternion<T>{r.real, r.dual}, unit_sized)) return std::nullopt;
   const dual_quaternion<T> result{unit_sized.real, scaled_by_power_of_two(unit_sized.dual, r.dual_exponent - r.real_exponent)};
   if (!is_finite(result)) return std::nullopt;
   return result;
@@ -436,17 +512,27 @@ template <class T>
 /// (detail::rescaled_normalize), so the result is exact to rounding wherever it exists.
 template <class T>
 [[nodiscard]] DUALQ_ALWAYS_INLINE std::optional<dual_quaternion<T>> try_normalize(const dual_quaternion<T>& q) noexcept {
-  const T n2 = dot(q.real, q.real);
-  if (detail::has_comfortable_parts(q, n2, dot(q.dual, q.dual))) return detail::renormalized(q, n2);
+  dual_quaternion<T> unit;
+  if (detail::renormalize_if_comfortable(q, unit)) return unit;
   return detail::rescaled_normalize(q);
 }
-/// The renormalized q̂/|q̂| (see try_normalize). Precondition: q0 ≠ 0, q̂ finite (asserted;
-/// yields the identity if the handler returns).
+namespace detail {
+/// normalize() outside the comfortable range: rescaled, asserted, the identity when empty.
 template <class T>
-[[nodiscard]] dual_quaternion<T> normalize(const dual_quaternion<T>& q) noexcept {
-  const auto result = try_normalize(q);
+[[nodiscard]] DUALQ_SLOW_PATH dual_quaternion<T> rescaled_normalize_or_identity(const dual_quaternion<T>& q) noexcept {
+  const auto result = rescaled_normalize(q);
   DUALQ_ASSERT(result.has_value(), "normalize(dual_quaternion): real part is zero");
   return result ? *result : dual_quaternion<T>::identity();
+}
+}  // namespace detail
+/// The renormalized q̂/|q̂| (see try_normalize). Precondition: q0 ≠ 0, q̂ finite (asserted;
+/// yields the identity if the handler returns). Its fast path returns the value directly
+/// rather than through try_normalize's std::optional, which compilers copy through memory.
+template <class T>
+[[nodiscard]] DUALQ_ALWAYS_INLINE dual_quaternion<T> normalize(const dual_quaternion<T>& q) noexcept {
+  dual_quaternion<T> unit;
+  if (detail::renormalize_if_comfortable(q, unit)) return unit;
+  return detail::rescaled_normalize_or_identity(q);
 }
 
 // ---- the parts of a rigid motion (Goldman §1.4.1) ----------------------------------------------

@@ -334,6 +334,61 @@ template <class T>
 }
 }  // namespace detail
 
+namespace detail {
+#if defined(DUALQ_PRODUCT_VECTOR_FLOAT) || defined(DUALQ_PRODUCT_VECTOR_DOUBLE)
+/// aligned_sum (below) on whole registers (dual_quaternion.hpp's vector layout): each input is
+/// two vector loads, its sign test one vector product and two pairwise folds, its terms two
+/// multiply-adds, instead of eight scalar loads repacked into registers.
+template <class T>
+[[nodiscard]] DUALQ_ALWAYS_INLINE bool aligned_sum_lanes(const dual_quaternion<T>* dqs, const T* weights, std::size_t count,
+                                                         quaternion_lanes<T>& real, quaternion_lanes<T>& dual) noexcept {
+  using lanes = quaternion_lanes<T>;
+  const std::size_t dominant = dominant_influence(weights, count);
+  if (dominant == count) return false;
+  const lanes reference = to_lanes(dqs[dominant].real);
+  real = lanes{};
+  dual = lanes{};
+  for (std::size_t i = 0; i < count; ++i) {
+    if (weights[i] == T(0)) continue;
+    const lanes r = to_lanes(dqs[i].real), d = to_lanes(dqs[i].dual);
+    const lanes products = r * reference;
+    const lanes halves = products + __builtin_shufflevector(products, products, 2, 3, 0, 1);
+    const T alignment = halves[0] + halves[1];  // q0 · reference
+    const T w = alignment < T(0) ? -weights[i] : weights[i];
+    real += w * r;
+    dual += w * d;
+  }
+  return true;
+}
+#endif
+/// DLB's sum Σ wᵢ q̂ᵢ with each q̂ᵢ replaced by −q̂ᵢ when q̂ᵢ.q0 · q̂ₖ.q0 < 0 (q̂ₖ the dominant
+/// influence), skipping weights of 0; false (and `sum` untouched) when every weight is 0.
+template <class T>
+[[nodiscard]] DUALQ_ALWAYS_INLINE bool aligned_sum(const dual_quaternion<T>* dqs, const T* weights, std::size_t count,
+                                                   dual_quaternion<T>& sum) noexcept {
+#if defined(DUALQ_PRODUCT_VECTOR_FLOAT) || defined(DUALQ_PRODUCT_VECTOR_DOUBLE)
+  if constexpr (vector_product<T>) {
+    quaternion_lanes<T> real, dual;
+    if (!aligned_sum_lanes(dqs, weights, count, real, dual)) return false;
+    sum = {from_lanes<T>(real), from_lanes<T>(dual)};
+    return true;
+  }
+#endif
+  const std::size_t dominant = dominant_influence(weights, count);
+  if (dominant == count) return false;
+  const quaternion<T> reference = dqs[dominant].real;
+  sum = dual_quaternion<T>::zero();
+  for (std::size_t i = 0; i < count; ++i) {
+    if (weights[i] == T(0)) continue;
+    const dual_quaternion<T>& q = dqs[i];
+    const T w = dot(q.real, reference) < T(0) ? -weights[i] : weights[i];
+    sum.real += w * q.real;
+    sum.dual += w * q.dual;
+  }
+  return true;
+}
+}  // namespace detail
+
 /// Dual quaternion linear blending (Kavan et al.; Goldman, §1.6.3, §1.5.2) of `count` unit
 /// dual quaternions with real weights:
 ///   blend = normalize(Σ wᵢ q̂ᵢ),  each q̂ᵢ replaced by −q̂ᵢ when q̂ᵢ.q0 · q̂ₖ.q0 < 0,
@@ -346,48 +401,41 @@ template <class T>
 template <class T>
 [[nodiscard]] std::optional<dual_quaternion<T>> try_blend(const dual_quaternion<T>* dqs, const T* weights,
                                                           std::size_t count) noexcept {
-  const std::size_t dominant = detail::dominant_influence(weights, count);
-  if (dominant == count) return std::nullopt;
-  const quaternion<T> reference = dqs[dominant].real;
-#if defined(DUALQ_PRODUCT_VECTOR_FLOAT) || defined(DUALQ_PRODUCT_VECTOR_DOUBLE)
-  if constexpr (detail::vector_product<T>) {
-    // The same sums on whole registers (dual_quaternion.hpp's vector layout): each input is two
-    // vector loads, its sign test one vector product and two pairwise folds, its terms two
-    // multiply-adds, instead of eight scalar loads repacked into registers.
-    using lanes = detail::quaternion_lanes<T>;
-    const lanes reference_lanes = detail::to_lanes(reference);
-    lanes real{}, dual{};
-    for (std::size_t i = 0; i < count; ++i) {
-      if (weights[i] == T(0)) continue;
-      const lanes r = detail::to_lanes(dqs[i].real), d = detail::to_lanes(dqs[i].dual);
-      const lanes products = r * reference_lanes;
-      const lanes halves = products + __builtin_shufflevector(products, products, 2, 3, 0, 1);
-      const T alignment = halves[0] + halves[1];  // q0 · reference
-      const T w = alignment < T(0) ? -weights[i] : weights[i];
-      real += w * r;
-      dual += w * d;
-    }
-    return try_normalize(dual_quaternion<T>{detail::from_lanes<T>(real), detail::from_lanes<T>(dual)});
-  }
-#endif
-  dual_quaternion<T> sum = dual_quaternion<T>::zero();
-  for (std::size_t i = 0; i < count; ++i) {
-    if (weights[i] == T(0)) continue;
-    const dual_quaternion<T>& q = dqs[i];
-    const T w = dot(q.real, reference) < T(0) ? -weights[i] : weights[i];
-    sum.real += w * q.real;
-    sum.dual += w * q.dual;
-  }
+  dual_quaternion<T> sum;
+  if (!detail::aligned_sum(dqs, weights, count, sum)) return std::nullopt;
   return try_normalize(sum);
 }
 
-/// DLB (see try_blend). Precondition: the real part of the aligned weighted sum is not zero
-/// (asserted; yields the identity if the handler returns).
+namespace detail {
+/// blend() when the sum is empty or outside the comfortable range: try_blend, asserted, the
+/// identity when empty.
 template <class T>
-[[nodiscard]] dual_quaternion<T> blend(const dual_quaternion<T>* dqs, const T* weights, std::size_t count) noexcept {
+[[nodiscard]] DUALQ_SLOW_PATH dual_quaternion<T> blend_out_of_range(const dual_quaternion<T>* dqs, const T* weights,
+                                                                    std::size_t count) noexcept {
   const auto result = try_blend(dqs, weights, count);
   DUALQ_ASSERT(result.has_value(), "blend: the weighted sum has a zero real part");
   return result ? *result : dual_quaternion<T>::identity();
+}
+}  // namespace detail
+
+/// DLB (see try_blend). Precondition: the real part of the aligned weighted sum is not zero
+/// (asserted; yields the identity if the handler returns). Its fast path renormalizes the sum
+/// directly, not through try_blend's std::optional.
+template <class T>
+[[nodiscard]] DUALQ_ALWAYS_INLINE dual_quaternion<T> blend(const dual_quaternion<T>* dqs, const T* weights,
+                                                           std::size_t count) noexcept {
+  dual_quaternion<T> unit;
+#if defined(DUALQ_PRODUCT_VECTOR_FLOAT) || defined(DUALQ_PRODUCT_VECTOR_DOUBLE)
+  if constexpr (detail::vector_product<T>) {
+    detail::quaternion_lanes<T> real, dual;
+    if (detail::aligned_sum_lanes(dqs, weights, count, real, dual) && detail::renormalize_lanes_if_comfortable(real, dual, unit))
+      return unit;
+    return detail::blend_out_of_range(dqs, weights, count);
+  }
+#endif
+  dual_quaternion<T> sum;
+  if (detail::aligned_sum(dqs, weights, count, sum) && detail::renormalize_if_comfortable(sum, unit)) return unit;
+  return detail::blend_out_of_range(dqs, weights, count);
 }
 
 namespace detail {
@@ -412,7 +460,7 @@ template <class DualQuaternions, class Weights,
 /// equal sizes (asserted; if the handler returns, the shorter size is used).
 template <class DualQuaternions, class Weights,
           class T = typename detail::dual_quaternion_scalar<detail::contiguous_element_t<DualQuaternions>>::type>
-[[nodiscard]] dual_quaternion<T> blend(const DualQuaternions& dqs, const Weights& weights) noexcept {
+[[nodiscard]] DUALQ_ALWAYS_INLINE dual_quaternion<T> blend(const DualQuaternions& dqs, const Weights& weights) noexcept {
   static_assert(std::is_same<detail::contiguous_element_t<Weights>, T>::value,
                 "blend: the weights must have the scalar type of the dual quaternions");
   DUALQ_ASSERT(std::size(dqs) == std::size(weights), "blend: as many weights as dual quaternions are needed");
@@ -432,8 +480,8 @@ template <class T>
 /// DLB of listed motions and weights (see blend). Precondition: the lists have equal length
 /// (asserted; if the handler returns, the shorter length is used).
 template <class T>
-[[nodiscard]] dual_quaternion<T> blend(std::initializer_list<dual_quaternion<T>> dqs,
-                                       std::initializer_list<detail::non_deduced_t<T>> weights) noexcept {
+[[nodiscard]] DUALQ_ALWAYS_INLINE dual_quaternion<T> blend(std::initializer_list<dual_quaternion<T>> dqs,
+                                                           std::initializer_list<detail::non_deduced_t<T>> weights) noexcept {
   DUALQ_ASSERT(dqs.size() == weights.size(), "blend: as many weights as dual quaternions are needed");
   const std::size_t count = dqs.size() < weights.size() ? dqs.size() : weights.size();
   return blend(dqs.begin(), weights.begin(), count);
