@@ -329,6 +329,13 @@ template <class T>
 /// check on them, one square root, and the eight quotients by whole-register divisions (two
 /// of 4 lanes, or one of 8 for float with AVX): the divider does what it does for a plain
 /// q̂/|q0|, and no lane is extracted, repacked or broadcast by hand.
+/// has_comfortable_parts for a dual part in a register, out of line: the kernel below calls
+/// it only when its vector check fails, and its dual part stays in a register rather than
+/// being stored for a call that almost never happens.
+template <class T>
+[[nodiscard]] DUALQ_SLOW_PATH bool has_comfortable_lanes(T n2, T d2, quaternion_lanes<T> dual) noexcept {
+  return has_comfortable_parts(dual_quaternion<T>{quaternion<T>::zero(), from_lanes<T>(dual)}, n2, d2);
+}
 template <class T>
 [[nodiscard]] DUALQ_ALWAYS_INLINE bool renormalize_lanes_if_comfortable(const quaternion_lanes<T>& real, const quaternion_lanes<T>& dual,
                                                                         dual_quaternion<T>& unit) noexcept {
@@ -363,8 +370,7 @@ template <class T>
     comfortable = in_range[0] & in_range[1];
   }
   // Otherwise the exact q1 = 0 of has_comfortable_parts (pure rotations), or the slow path.
-  if (!comfortable && !has_comfortable_parts(dual_quaternion<T>{from_lanes<T>(real), from_lanes<T>(dual)}, n2[0], d2[0]))
-    return false;
+  if (!comfortable && !has_comfortable_lanes(n2[0], d2[0], dual)) return false;
   // r = 1/|q0| and k = (q0·q1)/|q0|² by one division (each lane correctly rounded: the values
   // of two scalar divisions, for half the divider time), then n̂ on whole registers.
   const T root = std::sqrt(n2[0]);  // n2 comfortable: positive and normal
