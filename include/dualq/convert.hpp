@@ -129,11 +129,24 @@ template <class T>
   std::memcpy(&c3, m.data + 12, sizeof c3);
   // Dot-product terms, transposed: lane j of r_i is term i of dot product j.
   const V xx = c0 * c0, yy = c1 * c1, xy = c0 * c1, tt = c3 - c3;
-  const V lo0 = __builtin_shufflevector(xx, yy, 0, 4, 1, 5), lo1 = __builtin_shufflevector(xy, tt, 0, 4, 1, 5);
-  const V hi0 = __builtin_shufflevector(xx, yy, 2, 6, 3, 7), hi1 = __builtin_shufflevector(xy, tt, 2, 6, 3, 7);
-  const V r0 = __builtin_shufflevector(lo0, lo1, 0, 1, 4, 5), r1 = __builtin_shufflevector(lo0, lo1, 2, 3, 6, 7);
-  const V r2 = __builtin_shufflevector(hi0, hi1, 0, 1, 4, 5);
-  const V g = ((r0 + r1) + r2) - V{T(1), T(1), T(0), T(0)};
+  V sums;  // (t0 + t1) + t2 of each: lane j of sums is dot product j
+  if constexpr (sizeof(T) == 8) {
+    // double (AVX): shuffles within 128-bit halves and two half swaps. Lane 3 (the bottom
+    // row) is replaced by 0 first, so that (t0 + t1) + (t2 + 0) is exactly (t0 + t1) + t2.
+    const V zero{};
+    const V xx3 = __builtin_shufflevector(xx, zero, 0, 1, 2, 4), yy3 = __builtin_shufflevector(yy, zero, 0, 1, 2, 4);
+    const V xy3 = __builtin_shufflevector(xy, zero, 0, 1, 2, 4), tt3 = __builtin_shufflevector(tt, zero, 0, 1, 2, 4);
+    const V u0 = __builtin_shufflevector(xx3, yy3, 0, 4, 2, 6) + __builtin_shufflevector(xx3, yy3, 1, 5, 3, 7);
+    const V u1 = __builtin_shufflevector(xy3, tt3, 0, 4, 2, 6) + __builtin_shufflevector(xy3, tt3, 1, 5, 3, 7);
+    sums = __builtin_shufflevector(u0, u1, 0, 1, 4, 5) + __builtin_shufflevector(u0, u1, 2, 3, 6, 7);
+  } else {
+    const V lo0 = __builtin_shufflevector(xx, yy, 0, 4, 1, 5), lo1 = __builtin_shufflevector(xy, tt, 0, 4, 1, 5);
+    const V hi0 = __builtin_shufflevector(xx, yy, 2, 6, 3, 7), hi1 = __builtin_shufflevector(xy, tt, 2, 6, 3, 7);
+    const V r0 = __builtin_shufflevector(lo0, lo1, 0, 1, 4, 5), r1 = __builtin_shufflevector(lo0, lo1, 2, 3, 6, 7);
+    const V r2 = __builtin_shufflevector(hi0, hi1, 0, 1, 4, 5);
+    sums = (r0 + r1) + r2;
+  }
+  const V g = sums - V{T(1), T(1), T(0), T(0)};
   const V e = __builtin_shufflevector(c0, c0, 1, 2, 0, 3) * __builtin_shufflevector(c1, c1, 2, 0, 1, 3) -
               __builtin_shufflevector(c0, c0, 2, 0, 1, 3) * __builtin_shufflevector(c1, c1, 1, 2, 0, 3) - c2;
   const V corner = c3 - V{T(0), T(0), T(0), T(1)};
@@ -204,13 +217,20 @@ template <class T>
                   __builtin_shufflevector(h, h, 1, 1, 2, 0) * __builtin_shufflevector(q, q, 2, 3, 1, 2);
     const V dual = sum * V{T(-1), T(1), T(1), T(1)} -
                    __builtin_shufflevector(h, h, 2, 2, 0, 1) * __builtin_shufflevector(q, q, 3, 2, 3, 1);
-    // One 8-lane value (real, dual): as two halves, GCC merged from_mat4's select of the
-    // identity through memory (two 16-byte stores reloaded as one 32-byte load).
-    typedef T W __attribute__((vector_size(8 * sizeof(T))));
-    const W both = __builtin_shufflevector(q, dual, 0, 1, 2, 3, 4, 5, 6, 7);
     dual_quaternion<T> r;
-    static_assert(sizeof r == sizeof both, "motion_from_row: dual_quaternion is 8 packed scalars");
-    std::memcpy(&r, &both, sizeof r);
+    if constexpr (sizeof(T) == 8) {
+      // double: one 8-lane value (real, dual); as two halves GCC merged from_mat4's two
+      // results through four 16-byte copies (measured slower).
+      typedef T W __attribute__((vector_size(8 * sizeof(T))));
+      const W both = __builtin_shufflevector(q, dual, 0, 1, 2, 3, 4, 5, 6, 7);
+      static_assert(sizeof r == sizeof both, "motion_from_row: dual_quaternion is 8 packed scalars");
+      std::memcpy(&r, &both, sizeof r);
+    } else {
+      // float: the two halves (one 8-lane value is stored and reloaded through integer
+      // registers at from_mat4's merge: measured slower).
+      std::memcpy(&r.real, &q, sizeof q);
+      std::memcpy(&r.dual, &dual, sizeof dual);
+    }
     return r;
   }
 #endif
@@ -246,11 +266,19 @@ template <class T>
 /// are off), a non-rigid m gives the identity, never a meaningless or NaN result. For matrices
 /// of unknown origin use try_from_mat4; for matrices known to be rigid, from_rigid_mat4 skips
 /// the check.
+namespace detail {
+/// from_mat4 of a matrix that failed is_rigid: asserted, the identity (out of line, so that the
+/// fast path returns its value directly instead of selecting between two through memory).
+template <class T>
+[[nodiscard]] DUALQ_SLOW_PATH dual_quaternion<T> identity_for_non_rigid() noexcept {
+  DUALQ_ASSERT(false, "from_mat4: the matrix is not a rigid motion (use try_from_mat4)");
+  return dual_quaternion<T>::identity();
+}
+}  // namespace detail
 template <class T>
 [[nodiscard]] DUALQ_ALWAYS_INLINE dual_quaternion<T> from_mat4(const mat4<T>& m, T tolerance = default_tolerance<T>) noexcept {
-  const bool rigid = is_rigid(m, tolerance);
-  DUALQ_ASSERT(rigid, "from_mat4: the matrix is not a rigid motion (use try_from_mat4)");
-  return rigid ? detail::shepperd_motion(m) : dual_quaternion<T>::identity();
+  if (is_rigid(m, tolerance)) return detail::shepperd_motion(m);
+  return detail::identity_for_non_rigid<T>();
 }
 
 /// The unchecked fast path: the unit dual quaternion of a matrix the caller KNOWS is rigid,
