@@ -172,44 +172,51 @@ const std::vector<target>& targets() {
        "At 24 MiB (float) of traffic per pass the loop is memory-bound; a miss beyond 10 % means the "
        "arithmetic no longer hides under the memory traffic."},
       {"sclerp_256", "dualq_sclerp", "glm_matrix_route", 0.5, "ScLERP vs the matrix route",
-       "What is left is one dependent chain per call, not overhead: the sign test, the relative "
-       "motion (a vector product), |vec q0| (a square root), the first-quadrant atan2 (a division "
-       "and a polynomial), sin/cos (polynomials), the closed-form power and the final product: "
-       "about 150 cycles of latency and ~250 instructions, so the out-of-order window overlaps "
-       "fewer than two calls; 0.5 needs several interpolations per instruction, which is the "
-       "batch (next row, 0.1-0.2). This session: the two products run on vector registers, sclerp "
-       "and sclerp_of_unit are inlined into the caller (the failed-precondition path is out of "
-       "line) and is_unit no longer calls fmaxf: float 0.85 -> ~0.8, double 1.03 -> ~0.7. Measured "
-       "before and not kept: branch-free sign rule and nearer end (15 % slower: the 256 repeating "
-       "inputs are learned by the predictor), bit-mask selects in the scalar kernels (35 % "
-       "slower), one fused reciprocal for atan2 and 1/r (slower)."},
+       "What is left is one dependent chain per call, not overhead: the two is_unit checks of the "
+       "precondition, the sign test, the relative motion (a vector product), |vec q0| (a square "
+       "root), the first-quadrant atan2 (a division and a polynomial), sin/cos (polynomials), the "
+       "closed-form power and the final product: about 150 cycles of latency and ~250 "
+       "instructions, so the out-of-order window overlaps fewer than two calls; 0.5 needs several "
+       "interpolations per instruction, which is the batch (next row). On the Xeon of the last "
+       "report float ~0.8, double ~0.7; on this AMD Zen 3 0.86-0.93. Measured: the two is_unit "
+       "checks are 15 % of the time (0.90 -> 0.76 without them; kept, since sclerp checks its "
+       "precondition in every build). Measured before and not kept: branch-free sign rule and "
+       "nearer end (15 % slower: the 256 repeating inputs are learned by the predictor), bit-mask "
+       "selects in the scalar kernels (35 % slower), one fused reciprocal for atan2 and 1/r."},
       {"sclerp_256", "dualq_batch", "glm_matrix_route", 0.2, "batch ScLERP vs the matrix route",
-       "Double is at the target (0.196-0.204 in three runs, was 0.27; float 0.105, was 0.16): per 8 "
-       "lanes the batch runs one vector square root and two vector divisions, which share the "
-       "divider and take a quarter of the samples; the rest is the two products and the "
-       "polynomials (12-term atan, 6-term sin/cos). Flattening chunk_sclerp (its products "
-       "passed 8 registers through memory) and the interpolation-range kernels gave the gain."},
+       "Per 8 lanes the batch runs one vector square root and two vector divisions, which share "
+       "the divider, then the two products and the polynomials (12-term atan, 6-term sin/cos). "
+       "Double met the target on the Xeon of the last report (0.196-0.204) and misses on this AMD "
+       "Zen 3 (0.28-0.30), where the double vector divider and square root are slower relative to "
+       "GLM's scalar libm calls; float is at 0.17-0.19 on both."},
       {"blend2_256", "dualq_blend", "glm_dualquat", 1.0, "2-motion blend vs GLM dualquat DLB",
        "Each blend is one dependent chain: the dominant-influence search (selects, so that random "
-       "weight orders cost no mispredictions), the reference loaded by that index, the sign tests, "
-       "the sums, then the renormalization of both unit conditions (three dot products, the range "
-       "check that keeps every finite input exact, a square root, one two-lane division) where "
-       "GLM's DLB chooses the reference by a branch (learned on the benchmark's repeating data) "
-       "and restores |q0| = 1 only. The sums and sign tests now run on vector registers (float "
-       "1.95 -> ~1.5, double 1.33 -> ~1.3). Measured and not kept: inlining the whole blend into "
-       "the loop (within noise), the dot products for the renormalization on the registers of the "
-       "sums (within noise), choosing the reference by selects instead of an index (float 2-5 % "
-       "slower)."},
+       "weight orders cost no mispredictions), the reference loaded by that index, the sign tests "
+       "and sums on vector registers, then the renormalization of both unit conditions (three "
+       "sums, the range check that keeps every finite input exact, a square root, one division "
+       "of two or eight lanes) where GLM's DLB chooses the reference by a branch (learned on the "
+       "benchmark's repeating data) and restores |q0| = 1 only. Since the last report: blend returns the "
+       "renormalized sum directly (it unwrapped try_blend's std::optional, which GCC copied "
+       "through memory), hands the sums to the renormalization in registers (a dual_quaternion "
+       "between them was stored and reloaded by halves: store-forwarding stalls), and the "
+       "renormalization builds its 8-lane float register from the two halves instead of loading "
+       "it: on this AMD Zen 3 float 1.61 -> 1.0-1.1, double 2.40 -> 1.0-1.3 (the double rows vary "
+       "most between runs)."},
       {"blend4_256", "dualq_blend", "glm_dualquat", 1.0, "4-motion blend vs GLM dualquat DLB",
        "As for 2 motions; with 4 inputs the fixed costs (the dominant search, the checked "
-       "renormalization) are shared by more work: float 0.99-1.06, double 0.89-1.62 across four runs on this shared "
-       "machine (the DLB loops are the noisiest rows)."},
+       "renormalization) are shared by more work: on this AMD Zen 3 float 1.28 -> 0.9-1.06, "
+       "double 1.77 -> 0.93-1.12 across runs."},
       {"from_mat4_1024", "dualq_from_mat4", "glm_dualquat_cast", 2.0, "checked from_mat4 vs GLM dualquat_cast",
        "from_mat4 (the asserting form; try_from_mat4 costs the same) checks rigidity in every build "
        "(is_rigid: |c0|^2 - 1, |c1|^2 - 1, c0.c1, c0 x c1 - c2, the bottom row, every entry "
-       "finite) on the four columns as 4-lane vectors (about 45 instructions instead of 75), then "
-       "converts by Shepperd's row on vectors and writes one packed value. A miss means the "
-       "vector check is not compiled in (double needs AVX) or -DDUALQ_CONVERT_PORTABLE is set."},
+       "finite) on the four columns as 4-lane vectors, then converts by Shepperd's row on "
+       "vectors. Without the check the same loop is 1.02 (float) and 1.12 (double) x GLM: the "
+       "check is the difference, 6 ns in float and 12 ns in double on this AMD Zen 3, where "
+       "double's lane permutations across the two 128-bit halves are the slow part. Since the "
+       "last report: the non-rigid identity is returned out of line (a select of two results went "
+       "through memory) and the converted motion is stored as two halves for float and as one "
+       "8-lane value for double (each measured faster): float 2.66 -> 1.8, double 3.0 -> 2.6 "
+       "(2.6-3.1 across runs: cv up to 12 %)."},
       {"from_mat4_1024", "dualq_from_rigid_mat4", "glm_dualquat_cast", 1.0, "unchecked from_rigid_mat4 vs GLM dualquat_cast",
        "The unchecked path takes Shepperd's row as GLM does, scaled by 1/(2 sqrt(K_kk)) (one square "
        "root of the diagonal entry, no dot product: unit to the orthonormality of R, which the "
@@ -218,16 +225,17 @@ const std::vector<target>& targets() {
        "both libraries' branches)."},
       {"normalize_1024", "dualq_scalar", "glm_normalize", 1.0, "normalize (both conditions) vs glm::normalize",
        "dualq restores |q0| = 1 and q0.q1 = 0 behind the range check that keeps every finite input "
-       "exact (|q0|^2, q0.q1, |q1|^2: twelve multiply-adds and four compares), then one square "
-       "root and one two-lane division (1/|q0| and (q0.q1)/|q0|^2, each correctly rounded) and "
-       "the result on whole registers; GLM restores only the first and checks nothing (one dot "
-       "product, one square root, one 8-lane division). The loop was bound by the divider (a "
-       "square root and two scalar divisions per item: now one of each, float 1.31 -> ~1.2, "
-       "double 0.58 -> ~0.5) and is now bound by instruction count. Measured and not kept: the "
-       "three dot products on vector registers (two transposing shuffles and adds: 10 % slower "
-       "in float), the whole renormalization on vector registers returning std::optional (a "
-       "32-byte copy of two 16-byte stores stalls store forwarding), 1/|q0| = |q0| (1/|q0|^2) "
-       "(not correctly rounded: breaks the exact -huge -> -1 of tests/test_edge_cases.cpp)."},
+       "exact: |q0|^2, |q1|^2 and q0.q1 summed by lane permutations on the registers, one pair "
+       "of vector compares, one square root and one division of two (double) or eight (float) "
+       "lanes for 1/|q0| and (q0.q1)/|q0|^2, each correctly rounded, then both parts scaled by "
+       "the same 1/|q0|; GLM restores only the first and checks nothing (one dot product, one "
+       "square root, one 8-lane division). Since the last report: normalize returns its value directly "
+       "(it unwrapped try_normalize's std::optional, which GCC copied through memory with a "
+       "store-forwarding stall: on this AMD Zen 3 float 2.05 -> 1.6, double 2.52 -> 1.05-1.15). "
+       "Without the divisions the float loop alone is as slow as GLM's whole loop: the rest is "
+       "instruction count. Measured and not kept: dividing the two parts by |q0| and by "
+       "|q0|^2 |q0| (float 1.3: different rounded divisors for the two parts made a chain "
+       "renormalized at every step drift ten times faster, tests/test_drift.cpp)."},
       {"normalize_1024", "dualq_batch", "glm_normalize", 1.0, "batch normalize (both conditions) vs glm::normalize",
        "The batch computes the square roots with one vector instruction per register of lanes."},
       {"skin_10k", "dualq_dqs_simd", "dualq_lbs_simd", 1.0, "DQS SIMD vs dualq SIMD LBS, 10k vertices in cache",
