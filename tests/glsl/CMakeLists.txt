@@ -71,8 +71,9 @@ target_link_libraries(test_glsl_llvmpipe PRIVATE dualq::dualq dualq_warnings Cat
 # Beside the other tests/test_* binaries, so that scripts/check-test-counts and the whole-binary
 # runs of scripts/run-tests include it.
 set_target_properties(test_glsl_llvmpipe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
-# The test selects llvmpipe itself (LIBGL_ALWAYS_SOFTWARE). Under the sanitize preset
-# LeakSanitizer stays on: compute dispatches leave no leak in llvmpipe.
+# The test selects llvmpipe itself (LIBGL_ALWAYS_SOFTWARE). Under the sanitize preset its leak
+# checking is off (__asan_default_options in the source: llvmpipe leaks from an unloaded module
+# on some machines); address and undefined-behaviour checks stay on.
 catch_discover_tests(test_glsl_llvmpipe TEST_PREFIX "test_glsl_llvmpipe:" EXTRA_ARGS --warn NoTests
                      PROPERTIES TIMEOUT 300)
 
