@@ -72,10 +72,12 @@ target_link_libraries(test_glsl_llvmpipe PRIVATE dualq::dualq dualq_warnings Cat
 # runs of scripts/run-tests include it.
 set_target_properties(test_glsl_llvmpipe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 # The test selects llvmpipe itself (LIBGL_ALWAYS_SOFTWARE). Under the sanitize preset its leak
-# checking is off (__asan_default_options in the source: llvmpipe leaks from an unloaded module
-# on some machines); address and undefined-behaviour checks stay on.
+# checking is off: llvmpipe leaks from its unloaded DRI driver on some machines (see the
+# source). The CTest runs override the preset's ASAN_OPTIONS here; a run of the binary without
+# ASAN_OPTIONS (scripts/run-tests' whole-binary run) takes __asan_default_options from the
+# source. Address and undefined-behaviour checks stay on.
 catch_discover_tests(test_glsl_llvmpipe TEST_PREFIX "test_glsl_llvmpipe:" EXTRA_ARGS --warn NoTests
-                     PROPERTIES TIMEOUT 300)
+                     PROPERTIES TIMEOUT 300 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 
 # ---- installed with the headers --------------------------------------------------------------
 # cmake --install (the package_install test) puts the .glsl file beside the headers, unchanged.

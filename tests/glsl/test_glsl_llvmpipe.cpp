@@ -43,8 +43,10 @@
 // machines Mesa 22.3's llvmpipe leaks a small allocation while creating the context (seen on
 // AMD Zen 3: "Direct leak of 128 byte(s)" from realloc, even for the context test alone), from
 // inside the DRI driver that eglTerminate has unloaded before LeakSanitizer reports, so no
-// suppression can name it. Address and undefined-behaviour checks stay on. This default applies
-// to the CTest runs and to the whole-binary run alike; ASAN_OPTIONS still overrides it.
+// suppression can name it. Address and undefined-behaviour checks stay on. This default serves
+// runs without ASAN_OPTIONS (scripts/run-tests runs the binary whole); the CTest tests set
+// ASAN_OPTIONS=detect_leaks=0 themselves (tests/glsl/CMakeLists.txt), since the sanitize preset's
+// ASAN_OPTIONS would override it.
 extern "C" __attribute__((used, visibility("default"))) const char* __asan_default_options() {
   return "detect_leaks=0";
 }
