@@ -168,10 +168,15 @@ void run(dualq::fuzz::byte_reader& in, const std::vector<Palette>& palette, std:
       const T* on = job.out_normals.at(v);
       const T* sn = scalar_job.out_normals.at(v);
       const T len = T(1) + std::fabs(n[0]) + std::fabs(n[1]) + std::fabs(n[2]);
-      for (int c = 0; c < 3; ++c)
+      for (int c = 0; c < 3; ++c) {
+        // As for positions: finite unless the normal itself is near overflow (an LBS normal of
+        // components ~3.4e38 is M n, whose sums overflow in both kernels).
+        FUZZ_CHECK(std::isfinite(on[c]) || !(len < std::numeric_limits<T>::max() / T(1e4)), "non-finite normal at vertex %zu", v);
+        if (!std::isfinite(on[c])) continue;
         FUZZ_CHECK(std::fabs(on[c] - sn[c]) <= ulps * len * T(4), "normal %zu.%d differs: %g vs %g (input %g %g %g, %s, k=%zu)", v, c,
                    static_cast<double>(on[c]), static_cast<double>(sn[c]), static_cast<double>(n[0]), static_cast<double>(n[1]),
                    static_cast<double>(n[2]), std::is_same<Palette, dual_quaternion<T>>::value ? "DQS" : "LBS", k);
+      }
     }
     if (tangents) {
       const T* t = job.in_tangents.at(v);
