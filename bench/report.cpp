@@ -1,8 +1,11 @@
 // bench/report.cpp — turns Google Benchmark CSV output into the dualq ÷ GLM ratio report.
 //
 //   bench_report [--md FILE] [--svg FILE] [--machine TEXT] [--compiler TEXT] [--flags TEXT]
-//                [--command TEXT] [--repetitions N] results.csv...
+//                [--command TEXT] [--repetitions N] [cases.list...] results.csv...
 //
+// A .list file (a binary's --benchmark_list_tests output, given before the CSVs) fixes the order
+// of the cases in the tables to their registration order; the CSV of a run with random
+// interleaving lists them in the order they happened to finish.
 // Reads the CSV that the bench_* binaries print with --benchmark_format=csv (with
 // repetitions and --benchmark_report_aggregates_only=true), keeps the *_median rows, and
 // converts items_per_second into ns per item (an item is one product, point, blend, ...).
@@ -89,6 +92,13 @@ bool read_csv(const std::string& path, results& out) {
     return false;
   }
   std::string line;
+  if (ends_with(path, ".list")) {  // --benchmark_list_tests: the cases in registration order
+    while (std::getline(in, line)) {
+      const auto parts = split_name(line);
+      if (parts.size() == 3) out.get(parts[0], parts[1], parts[2]);
+    }
+    return true;
+  }
   std::vector<std::string> header;
   while (std::getline(in, line)) {
     if (line.rfind("name,", 0) == 0) {
@@ -167,10 +177,12 @@ const std::vector<target>& targets() {
        "has varied between 7.1 and 8.5 ns per product)."},
       {"apply_4096", "dualq_batch", "glm_affine3x4", 1.0, "points in cache vs GLM affine 3x4",
        "transform_points converts the motion once to the same 3x4 form: 9 mul + 9 add per point on both "
-       "sides, so the ratio sits at ~1 and a miss is the cost of the stride-3 shuffles or noise."},
+       "sides, so the ratio sits at ~1 and a miss is the cost of the stride-3 shuffles or noise (float 0.87 "
+       "on the Xeon of the last report, 1.00-1.10 across runs on this AMD Zen 3; the code is unchanged)."},
       {"apply_1M", "dualq_batch", "copy_bound", 1.1, "1 M points vs the streaming bound (copy loop)",
        "At 24 MiB (float) of traffic per pass the loop is memory-bound; a miss beyond 10 % means the "
-       "arithmetic no longer hides under the memory traffic."},
+       "arithmetic no longer hides under the memory traffic (float 0.99 on the Xeon of the last report, "
+       "1.00-1.21 across runs on this AMD Zen 3; the code is unchanged)."},
       {"sclerp_256", "dualq_sclerp", "glm_matrix_route", 0.5, "ScLERP vs the matrix route",
        "What is left is one dependent chain per call, not overhead: the two is_unit checks of the "
        "precondition, the sign test, the relative motion (a vector product), |vec q0| (a square "
@@ -178,7 +190,7 @@ const std::vector<target>& targets() {
        "closed-form power and the final product: about 150 cycles of latency and ~250 "
        "instructions, so the out-of-order window overlaps fewer than two calls; 0.5 needs several "
        "interpolations per instruction, which is the batch (next row). On the Xeon of the last "
-       "report float ~0.8, double ~0.7; on this AMD Zen 3 0.86-0.93. Measured: the two is_unit "
+       "report float ~0.8, double ~0.7; on this AMD Zen 3 0.86-1.02 across runs. Measured: the two is_unit "
        "checks are 15 % of the time (0.90 -> 0.76 without them; kept, since sclerp checks its "
        "precondition in every build). Measured before and not kept: branch-free sign rule and "
        "nearer end (15 % slower: the 256 repeating inputs are learned by the predictor), bit-mask "
@@ -187,7 +199,7 @@ const std::vector<target>& targets() {
        "Per 8 lanes the batch runs one vector square root and two vector divisions, which share "
        "the divider, then the two products and the polynomials (12-term atan, 6-term sin/cos). "
        "Double met the target on the Xeon of the last report (0.196-0.204) and misses on this AMD "
-       "Zen 3 (0.28-0.30), where the double vector divider and square root are slower relative to "
+       "Zen 3 (0.28-0.32), where the double vector divider and square root are slower relative to "
        "GLM's scalar libm calls; float is at 0.17-0.19 on both."},
       {"blend2_256", "dualq_blend", "glm_dualquat", 1.0, "2-motion blend vs GLM dualquat DLB",
        "Each blend is one dependent chain: the dominant-influence search (selects, so that random "
@@ -200,12 +212,12 @@ const std::vector<target>& targets() {
        "through memory), hands the sums to the renormalization in registers (a dual_quaternion "
        "between them was stored and reloaded by halves: store-forwarding stalls), and the "
        "renormalization builds its 8-lane float register from the two halves instead of loading "
-       "it: on this AMD Zen 3 float 1.61 -> 1.0-1.1, double 2.40 -> 1.0-1.3 (the double rows vary "
-       "most between runs)."},
+       "it: on this AMD Zen 3 float 1.61 -> 1.0-1.2, double 2.40 -> 0.74-1.3 across runs (the double "
+       "rows vary most)."},
       {"blend4_256", "dualq_blend", "glm_dualquat", 1.0, "4-motion blend vs GLM dualquat DLB",
        "As for 2 motions; with 4 inputs the fixed costs (the dominant search, the checked "
-       "renormalization) are shared by more work: on this AMD Zen 3 float 1.28 -> 0.9-1.06, "
-       "double 1.77 -> 0.93-1.12 across runs."},
+       "renormalization) are shared by more work: on this AMD Zen 3 float 1.28 -> 0.9-1.13, "
+       "double 1.77 -> 0.73-1.15 across runs."},
       {"from_mat4_1024", "dualq_from_mat4", "glm_dualquat_cast", 2.0, "checked from_mat4 vs GLM dualquat_cast",
        "from_mat4 (the asserting form; try_from_mat4 costs the same) checks rigidity in every build "
        "(is_rigid: |c0|^2 - 1, |c1|^2 - 1, c0.c1, c0 x c1 - c2, the bottom row, every entry "
@@ -216,7 +228,7 @@ const std::vector<target>& targets() {
        "last report: the non-rigid identity is returned out of line (a select of two results went "
        "through memory) and the converted motion is stored as two halves for float and as one "
        "8-lane value for double (each measured faster): float 2.66 -> 1.8, double 3.0 -> 2.6 "
-       "(2.6-3.1 across runs: cv up to 12 %)."},
+       "(2.55-3.1 across runs: cv up to 12 %)."},
       {"from_mat4_1024", "dualq_from_rigid_mat4", "glm_dualquat_cast", 1.0, "unchecked from_rigid_mat4 vs GLM dualquat_cast",
        "The unchecked path takes Shepperd's row as GLM does, scaled by 1/(2 sqrt(K_kk)) (one square "
        "root of the diagonal entry, no dot product: unit to the orthonormality of R, which the "
@@ -231,7 +243,7 @@ const std::vector<target>& targets() {
        "the same 1/|q0|; GLM restores only the first and checks nothing (one dot product, one "
        "square root, one 8-lane division). Since the last report: normalize returns its value directly "
        "(it unwrapped try_normalize's std::optional, which GCC copied through memory with a "
-       "store-forwarding stall: on this AMD Zen 3 float 2.05 -> 1.6, double 2.52 -> 1.05-1.15). "
+       "store-forwarding stall: on this AMD Zen 3 float 2.05 -> 1.6-1.9, double 2.52 -> 1.05-1.15 across runs). "
        "Without the divisions the float loop alone is as slow as GLM's whole loop: the rest is "
        "instruction count. Measured and not kept: dividing the two parts by |q0| and by "
        "|q0|^2 |q0| (float 1.3: different rounded divisors for the two parts made a chain "
@@ -244,7 +256,10 @@ const std::vector<target>& targets() {
        "vertex without transposes, and DQS normalizes and rotates (about 60 more operations per 8 vertices). "
        "The two land within about 10% of each other: with AVX2 (8 lanes) DQS is ~5% slower, with AVX-512 (16 "
        "lanes: the per-slot transposes are per group, LBS's blend per vertex) ~5-10% faster; a miss is noise on "
-       "the shared machine or a build without AVX-512."},
+       "the shared machine or a build without AVX-512. On this AMD Zen 3 (AVX2) 0.97-1.12 across runs "
+       "(the code is unchanged since the Xeon of the last report, 0.92-0.93 with AVX-512). Measured and not "
+       "kept: with AVX2, the signs from the transposed real parts only, each lane's sum of whole 8-float "
+       "entries (as LBS blends its rows) and one transpose of the sums (1.12: slower)."},
       {"skin_1M", "dualq_dqs_simd", "dualq_lbs_simd", 1.0, "DQS SIMD vs dualq SIMD LBS, 1M vertices streamed",
        "As for skin_10k; streaming adds the same memory traffic to both (DQS reads 32-byte palette entries, LBS "
        "48-byte ones, both from cache)."},
@@ -409,7 +424,7 @@ int main(int argc, char** argv) {
   }
   if (opt.inputs.empty()) {
     std::cerr << "usage: bench_report [--md FILE] [--svg FILE] [--machine TEXT] [--compiler TEXT] [--flags TEXT] "
-                 "[--command TEXT] [--repetitions N] results.csv...\n";
+                 "[--command TEXT] [--repetitions N] [cases.list...] results.csv...\n";
     return 1;
   }
   results res;
@@ -437,7 +452,9 @@ int main(int argc, char** argv) {
        << "- Compiler: " << (opt.compiler.empty() ? "not recorded" : opt.compiler) << "\n"
        << "- Flags: `" << (opt.flags.empty() ? "not recorded" : opt.flags) << "`\n"
        << "- GLM: Debian libglm-dev 0.9.9.8, default configuration (no GLM_FORCE_INTRINSICS)\n"
-       << "- Google Benchmark 1.7.1; repetitions: " << (opt.repetitions > 0 ? std::to_string(opt.repetitions) : "?") << "\n";
+       << "- Google Benchmark 1.7.1; repetitions: " << (opt.repetitions > 0 ? std::to_string(opt.repetitions) : "?")
+       << ", interleaved in random order across each binary's cases (a case and its baseline are measured over the same "
+          "stretch of time)\n";
     if (!opt.command.empty()) md << "- Produced by: `" << opt.command << "`\n";
     md << "\n![dualq ÷ baseline ratios](images/benchmark-ratios.svg)\n\n"
        << "## Targets\n\n"
