@@ -223,12 +223,15 @@ const std::vector<target>& targets() {
        "(is_rigid: |c0|^2 - 1, |c1|^2 - 1, c0.c1, c0 x c1 - c2, the bottom row, every entry "
        "finite) on the four columns as 4-lane vectors, then converts by Shepperd's row on "
        "vectors. Without the check the same loop is 1.02 (float) and 1.12 (double) x GLM: the "
-       "check is the difference, 6 ns in float and 12 ns in double on this AMD Zen 3, where "
-       "double's lane permutations across the two 128-bit halves are the slow part. Since the "
-       "last report: the non-rigid identity is returned out of line (a select of two results went "
-       "through memory) and the converted motion is stored as two halves for float and as one "
-       "8-lane value for double (each measured faster): float 2.66 -> 1.8, double 3.0 -> 2.6 "
-       "(2.55-3.1 across runs: cv up to 12 %)."},
+       "check is the difference, about 6 ns in float and 9 ns in double on this AMD Zen 3 "
+       "(about 55 vector instructions, more than the conversion itself). Since the "
+       "last report: a failed check chooses the identity matrix as the input, out of line, instead "
+       "of choosing between two converted results (GCC merged those through the stack: the "
+       "checked double loop was 2.55-3.1, and 2.1 with the same check and conversion assigned "
+       "in each branch), and the converted motion is stored as two halves for float and as one "
+       "8-lane value for double (each measured faster): float 2.66 -> 1.8, double 3.0 -> 2.1. "
+       "Measured and not kept: clearing lane 3 by a bitwise and, and the mask by movmskpd "
+       "(within 2 %); is_rigid in scalar code for double (2.9: slower)."},
       {"from_mat4_1024", "dualq_from_rigid_mat4", "glm_dualquat_cast", 1.0, "unchecked from_rigid_mat4 vs GLM dualquat_cast",
        "The unchecked path takes Shepperd's row as GLM does, scaled by 1/(2 sqrt(K_kk)) (one square "
        "root of the diagonal entry, no dot product: unit to the orthonormality of R, which the "

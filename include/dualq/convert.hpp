@@ -267,18 +267,19 @@ template <class T>
 /// of unknown origin use try_from_mat4; for matrices known to be rigid, from_rigid_mat4 skips
 /// the check.
 namespace detail {
-/// from_mat4 of a matrix that failed is_rigid: asserted, the identity (out of line, so that the
-/// fast path returns its value directly instead of selecting between two through memory).
+/// from_mat4 of a matrix that failed is_rigid: asserted, then the identity matrix, which the
+/// conversion turns into the identity exactly (out of line, and a choice of input rather than
+/// of result: choosing between two converted results went through memory, measured slower).
 template <class T>
-[[nodiscard]] DUALQ_SLOW_PATH dual_quaternion<T> identity_for_non_rigid() noexcept {
+[[nodiscard]] DUALQ_SLOW_PATH const mat4<T>& identity_for_non_rigid() noexcept {
   DUALQ_ASSERT(false, "from_mat4: the matrix is not a rigid motion (use try_from_mat4)");
-  return dual_quaternion<T>::identity();
+  static const mat4<T> identity = mat4<T>::identity();
+  return identity;
 }
 }  // namespace detail
 template <class T>
 [[nodiscard]] DUALQ_ALWAYS_INLINE dual_quaternion<T> from_mat4(const mat4<T>& m, T tolerance = default_tolerance<T>) noexcept {
-  if (is_rigid(m, tolerance)) return detail::shepperd_motion(m);
-  return detail::identity_for_non_rigid<T>();
+  return detail::shepperd_motion(is_rigid(m, tolerance) ? m : detail::identity_for_non_rigid<T>());
 }
 
 /// The unchecked fast path: the unit dual quaternion of a matrix the caller KNOWS is rigid,
