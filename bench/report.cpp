@@ -190,7 +190,7 @@ const std::vector<target>& targets() {
        "closed-form power and the final product: about 150 cycles of latency and ~250 "
        "instructions, so the out-of-order window overlaps fewer than two calls; 0.5 needs several "
        "interpolations per instruction, which is the batch (next row). On the Xeon of the last "
-       "report float ~0.8, double ~0.7; on this AMD Zen 3 0.86-1.02 across runs. Measured: the two is_unit "
+       "report float ~0.8, double ~0.7; on this AMD Zen 3 0.85-1.02 across runs. Measured: the two is_unit "
        "checks are 15 % of the time (0.90 -> 0.76 without them; kept, since sclerp checks its "
        "precondition in every build). Measured before and not kept: branch-free sign rule and "
        "nearer end (15 % slower: the 256 repeating inputs are learned by the predictor), bit-mask "
@@ -212,7 +212,7 @@ const std::vector<target>& targets() {
        "through memory), hands the sums to the renormalization in registers (a dual_quaternion "
        "between them was stored and reloaded by halves: store-forwarding stalls), and the "
        "renormalization builds its 8-lane float register from the two halves instead of loading "
-       "it: on this AMD Zen 3 float 1.61 -> 1.0-1.2, double 2.40 -> 0.74-1.3 across runs (the double "
+       "it: on this AMD Zen 3 float 1.61 -> 1.0-1.24, double 2.40 -> 0.74-1.3 across runs (the double "
        "rows vary most)."},
       {"blend4_256", "dualq_blend", "glm_dualquat", 1.0, "4-motion blend vs GLM dualquat DLB",
        "As for 2 motions; with 4 inputs the fixed costs (the dominant search, the checked "
@@ -259,7 +259,7 @@ const std::vector<target>& targets() {
        "vertex without transposes, and DQS normalizes and rotates (about 60 more operations per 8 vertices). "
        "The two land within about 10% of each other: with AVX2 (8 lanes) DQS is ~5% slower, with AVX-512 (16 "
        "lanes: the per-slot transposes are per group, LBS's blend per vertex) ~5-10% faster; a miss is noise on "
-       "the shared machine or a build without AVX-512. On this AMD Zen 3 (AVX2) 0.97-1.12 across runs "
+       "the shared machine or a build without AVX-512. On this AMD Zen 3 (AVX2) 0.94-1.12 across runs "
        "(the code is unchanged since the Xeon of the last report, 0.92-0.93 with AVX-512). Measured and not "
        "kept: with AVX2, the signs from the transposed real parts only, each lane's sum of whole 8-float "
        "entries (as LBS blends its rows) and one transpose of the sums (1.12: slower)."},
