@@ -259,13 +259,6 @@ template <class T>
   return detail::shepperd_motion(m);
 }
 
-/// The unit dual quaternion of the rigid motion m = [[R, t], [0, 1]] (Goldman §1.9.2), the same
-/// as *try_from_mat4(m, tolerance).
-/// Precondition: m is rigid within `tolerance` (see is_rigid). Checked in every build (the check
-/// is the cheap is_rigid) and reported by DUALQ_ASSERT; if the handler returns (or assertions
-/// are off), a non-rigid m gives the identity, never a meaningless or NaN result. For matrices
-/// of unknown origin use try_from_mat4; for matrices known to be rigid, from_rigid_mat4 skips
-/// the check.
 namespace detail {
 /// from_mat4 of a matrix that failed is_rigid: asserted, then the identity matrix, which the
 /// conversion turns into the identity exactly (out of line, and a choice of input rather than
@@ -277,6 +270,13 @@ template <class T>
   return identity;
 }
 }  // namespace detail
+/// The unit dual quaternion of the rigid motion m = [[R, t], [0, 1]] (Goldman §1.9.2), the same
+/// as *try_from_mat4(m, tolerance).
+/// Precondition: m is rigid within `tolerance` (see is_rigid). Checked in every build (the check
+/// is the cheap is_rigid) and reported by DUALQ_ASSERT; if the handler returns (or assertions
+/// are off), a non-rigid m gives the identity, never a meaningless or NaN result. For matrices
+/// of unknown origin use try_from_mat4; for matrices known to be rigid, from_rigid_mat4 skips
+/// the check.
 template <class T>
 [[nodiscard]] DUALQ_ALWAYS_INLINE dual_quaternion<T> from_mat4(const mat4<T>& m, T tolerance = default_tolerance<T>) noexcept {
   return detail::shepperd_motion(is_rigid(m, tolerance) ? m : detail::identity_for_non_rigid<T>());

@@ -323,12 +323,6 @@ template <class V>
 template <class T>
 [[nodiscard]] bool renormalize_if_comfortable(const dual_quaternion<T>& q, dual_quaternion<T>& unit) noexcept;
 #if defined(DUALQ_PRODUCT_VECTOR_FLOAT) || defined(DUALQ_PRODUCT_VECTOR_DOUBLE)
-/// renormalize_if_comfortable of q0 + ε q1 given as whole registers (its vector path; blend
-/// passes its sums without storing them as a dual_quaternion first, which compilers copy
-/// through memory). The three sums of squares and products by in-register lane sums, the range
-/// check on them, one square root, and the eight quotients by whole-register divisions (two
-/// of 4 lanes, or one of 8 for float with AVX): the divider does what it does for a plain
-/// q̂/|q0|, and no lane is extracted, repacked or broadcast by hand.
 /// has_comfortable_parts for a dual part in a register, out of line: the kernel below calls
 /// it only when its vector check fails, and its dual part stays in a register rather than
 /// being stored for a call that almost never happens.
@@ -336,6 +330,11 @@ template <class T>
 [[nodiscard]] DUALQ_SLOW_PATH bool has_comfortable_lanes(T n2, T d2, quaternion_lanes<T> dual) noexcept {
   return has_comfortable_parts(dual_quaternion<T>{quaternion<T>::zero(), from_lanes<T>(dual)}, n2, d2);
 }
+/// renormalize_if_comfortable of q0 + ε q1 given as whole registers (its vector path; blend
+/// passes its sums without storing them as a dual_quaternion first, which compilers copy
+/// through memory): |q0|², |q1|² and q0·q1 by in-register lane sums, the range check on them
+/// by one pair of vector compares, one square root, and r and k by one division of two lanes
+/// (or of eight for float with AVX), then n̂ on whole registers.
 template <class T>
 [[nodiscard]] DUALQ_ALWAYS_INLINE bool renormalize_lanes_if_comfortable(const quaternion_lanes<T>& real, const quaternion_lanes<T>& dual,
                                                                         dual_quaternion<T>& unit) noexcept {

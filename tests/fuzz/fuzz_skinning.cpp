@@ -149,6 +149,10 @@ void run(dualq::fuzz::byte_reader& in, const std::vector<Palette>& palette, std:
   if (tangents) scalar_job.out_tangents.data = reinterpret_cast<T*>(s_t.data());
   FUZZ_CHECK(detail::skin_scalar(scalar_job, 0, vertices) == 0, "the scalar kernel found a bad vertex after try_skin");
   const T ulps = T(detail::simd_ulp_bound) * epsilon<T>;
+  // Finite inputs give finite outputs unless the input itself is near overflow (size: 1 + its
+  // components' magnitudes; an LBS normal of components ~3.4e38 is M n, whose sums overflow in
+  // both kernels).
+  const auto near_overflow = [](T size) { return !(size < std::numeric_limits<T>::max() / T(1e4)); };
   for (std::size_t v = 0; v < vertices; ++v) {
     for (std::size_t i = 0; i < k; ++i) FUZZ_CHECK(static_cast<std::size_t>(indices[v * k + i]) < palette.size(), "accepted an outside joint");
     const T* p = job.in_positions.at(v);
@@ -156,8 +160,7 @@ void run(dualq::fuzz::byte_reader& in, const std::vector<Palette>& palette, std:
     const T* s = scalar_job.out_positions.at(v);
     const T size = T(1) + std::fabs(p[0]) + std::fabs(p[1]) + std::fabs(p[2]);
     for (int c = 0; c < 3; ++c) {
-      // Finite inputs give finite outputs unless the position itself is near overflow.
-      FUZZ_CHECK(std::isfinite(o[c]) || !(size < std::numeric_limits<T>::max() / T(1e4)), "non-finite position at vertex %zu", v);
+      FUZZ_CHECK(std::isfinite(o[c]) || near_overflow(size), "non-finite position at vertex %zu", v);
       if (!std::isfinite(o[c])) continue;
       // The palette's translations are ≤ 10 per component and LBS matrices are rigid here.
       FUZZ_CHECK(std::fabs(o[c] - s[c]) <= ulps * (size + T(30)), "position %zu.%d differs from the scalar kernel by %g", v, c,
@@ -169,9 +172,7 @@ void run(dualq::fuzz::byte_reader& in, const std::vector<Palette>& palette, std:
       const T* sn = scalar_job.out_normals.at(v);
       const T len = T(1) + std::fabs(n[0]) + std::fabs(n[1]) + std::fabs(n[2]);
       for (int c = 0; c < 3; ++c) {
-        // As for positions: finite unless the normal itself is near overflow (an LBS normal of
-        // components ~3.4e38 is M n, whose sums overflow in both kernels).
-        FUZZ_CHECK(std::isfinite(on[c]) || !(len < std::numeric_limits<T>::max() / T(1e4)), "non-finite normal at vertex %zu", v);
+        FUZZ_CHECK(std::isfinite(on[c]) || near_overflow(len), "non-finite normal at vertex %zu", v);
         if (!std::isfinite(on[c])) continue;
         FUZZ_CHECK(std::fabs(on[c] - sn[c]) <= ulps * len * T(4), "normal %zu.%d differs: %g vs %g (input %g %g %g, %s, k=%zu)", v, c,
                    static_cast<double>(on[c]), static_cast<double>(sn[c]), static_cast<double>(n[0]), static_cast<double>(n[1]),
