@@ -47,10 +47,14 @@ void check(dualq::fuzz::byte_reader& in) {
       const T input_ratio = dual_over_real;
       FUZZ_CHECK(n0 <= T(8) * eps && orthogonality <= T(32) * eps * (T(1) + input_ratio), "not unit: %g, %g",
                  static_cast<double>(n0), static_cast<double>(orthogonality));
-      const dual_quaternion<T> again = normalize(*n);
-      const T scale = T(1) + norm(n->dual);
-      // Idempotent to the level of n̂'s own unit defect (above).
-      FUZZ_CHECK(max_difference(again, *n) <= T(64) * eps * (scale + input_ratio), "not idempotent");
+      // Idempotent to the level of n̂'s own unit defect (above). Where the result has headroom:
+      // n̂'s dual part is about |q1|/|q0|, and with |n0| = 1 − O(ε) renormalizing it again may
+      // overflow when it is within a few ulps of the largest value (a raw input found that).
+      if (result_representable) {
+        const auto again = try_normalize(*n);
+        const T scale = T(1) + norm(n->dual);
+        FUZZ_CHECK(again.has_value() && max_difference(*again, *n) <= T(64) * eps * (scale + input_ratio), "not idempotent");
+      }
       // Same action on a point, projectively: compare affine images relative to their size.
       const point<T> x = point<T>::at({T(0.5), T(-1), T(2)});
       const point<T> a = transform(q, x);

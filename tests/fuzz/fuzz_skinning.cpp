@@ -151,7 +151,8 @@ void run(dualq::fuzz::byte_reader& in, const std::vector<Palette>& palette, std:
   const T ulps = T(detail::simd_ulp_bound) * epsilon<T>;
   // Finite inputs give finite outputs unless the input itself is near overflow (size: 1 + its
   // components' magnitudes; an LBS normal of components ~3.4e38 is M n, whose sums overflow in
-  // both kernels).
+  // both kernels). Near overflow either kernel may overflow alone (their sums are ordered
+  // differently: a position of 3.4e38 gave a finite SIMD result and a NaN scalar one).
   const auto near_overflow = [](T size) { return !(size < std::numeric_limits<T>::max() / T(1e4)); };
   for (std::size_t v = 0; v < vertices; ++v) {
     for (std::size_t i = 0; i < k; ++i) FUZZ_CHECK(static_cast<std::size_t>(indices[v * k + i]) < palette.size(), "accepted an outside joint");
@@ -161,7 +162,8 @@ void run(dualq::fuzz::byte_reader& in, const std::vector<Palette>& palette, std:
     const T size = T(1) + std::fabs(p[0]) + std::fabs(p[1]) + std::fabs(p[2]);
     for (int c = 0; c < 3; ++c) {
       FUZZ_CHECK(std::isfinite(o[c]) || near_overflow(size), "non-finite position at vertex %zu", v);
-      if (!std::isfinite(o[c])) continue;
+      FUZZ_CHECK(std::isfinite(s[c]) || near_overflow(size), "non-finite scalar-kernel position at vertex %zu", v);
+      if (!std::isfinite(o[c]) || !std::isfinite(s[c])) continue;  // near overflow: each kernel on its own
       // The palette's translations are ≤ 10 per component and LBS matrices are rigid here.
       FUZZ_CHECK(std::fabs(o[c] - s[c]) <= ulps * (size + T(30)), "position %zu.%d differs from the scalar kernel by %g", v, c,
                  static_cast<double>(std::fabs(o[c] - s[c])));
@@ -173,7 +175,8 @@ void run(dualq::fuzz::byte_reader& in, const std::vector<Palette>& palette, std:
       const T len = T(1) + std::fabs(n[0]) + std::fabs(n[1]) + std::fabs(n[2]);
       for (int c = 0; c < 3; ++c) {
         FUZZ_CHECK(std::isfinite(on[c]) || near_overflow(len), "non-finite normal at vertex %zu", v);
-        if (!std::isfinite(on[c])) continue;
+        FUZZ_CHECK(std::isfinite(sn[c]) || near_overflow(len), "non-finite scalar-kernel normal at vertex %zu", v);
+        if (!std::isfinite(on[c]) || !std::isfinite(sn[c])) continue;
         FUZZ_CHECK(std::fabs(on[c] - sn[c]) <= ulps * len * T(4), "normal %zu.%d differs: %g vs %g (input %g %g %g, %s, k=%zu)", v, c,
                    static_cast<double>(on[c]), static_cast<double>(sn[c]), static_cast<double>(n[0]), static_cast<double>(n[1]),
                    static_cast<double>(n[2]), std::is_same<Palette, dual_quaternion<T>>::value ? "DQS" : "LBS", k);
