@@ -451,10 +451,6 @@ template <class V>
 [[nodiscard]] inline dual_quaternion_values<V> conjugate_values(const dual_quaternion_values<V>& q) noexcept {
   return {q.real_w, -q.real_x, -q.real_y, -q.real_z, q.dual_w, -q.dual_x, -q.dual_y, -q.dual_z};
 }
-template <class V>
-[[nodiscard]] inline dual_quaternion_values<V> scaled_values(const V& s, const dual_quaternion_values<V>& q) noexcept {
-  return {s * q.real_w, s * q.real_x, s * q.real_y, s * q.real_z, s * q.dual_w, s * q.dual_x, s * q.dual_y, s * q.dual_z};
-}
 /// q̂ᵗ of a chunk of unit lanes (detail::power_of_unit in the given range), with r = |vec q0|
 /// by the vector root.
 template <class V, class T, power_range Range = power_range::any>
@@ -462,22 +458,65 @@ template <class V, class T, power_range Range = power_range::any>
   const V r2 = q.real_x * q.real_x + q.real_y * q.real_y + q.real_z * q.real_z;
   return power_of_unit<Range>(q, sqrt_vector<V, T>(r2), t);
 }
-/// ScLERP of a chunk of unit lanes: the scalar sclerp_of_unit lane-wise, its two choices (the
-/// sign of b, the nearer end) as selections. Flattened: the two products stayed calls that
-/// passed 8 registers through memory each way (a fifth of the time of a double batch).
+/// The first stage of the ScLERP of a chunk of unit lanes, the scalar sclerp_of_unit lane-wise
+/// up to the relative motion: the base (the nearer end, a or ±b), the relative motion from it
+/// after the sign rule, t from the base, and r = |vec q0| of the relative motion (a vector root).
+template <class V>
+struct sclerp_chunk_stage {
+  dual_quaternion_values<V> base, relative;
+  V t_near, r;
+};
+template <class V, class M>
+[[nodiscard]] inline V flip_signs(const V& v, const M& sign_bits) noexcept {
+  return bit_cast_value<V>(bit_cast_value<M>(v) ^ sign_bits);
+}
+template <class V, class M>
+[[nodiscard]] inline dual_quaternion_values<V> flip_signs(const dual_quaternion_values<V>& q, const M& scalar_bits, const M& vector_bits) noexcept {
+  return {flip_signs(q.real_w, scalar_bits), flip_signs(q.real_x, vector_bits), flip_signs(q.real_y, vector_bits),
+          flip_signs(q.real_z, vector_bits), flip_signs(q.dual_w, scalar_bits), flip_signs(q.dual_x, vector_bits),
+          flip_signs(q.dual_y, vector_bits), flip_signs(q.dual_z, vector_bits)};
+}
+/// The relative motion starts at once from a* b (its scalar part is a0·b0, the sign rule's
+/// test): the sign rule negates it and the nearer end b conjugates it, (b* a) = (a* b)*, both
+/// exact sign flips, so neither waits on a choice; |vec q0| does not depend on them at all.
 template <class V, class T>
-[[nodiscard]] DUALQ_FLATTEN dual_quaternion_values<V> chunk_sclerp(const dual_quaternion_values<V>& a, const dual_quaternion_values<V>& b_in,
-                                                                   const V& t) noexcept {
-  const V a0_b0 = a.real_w * b_in.real_w + a.real_x * b_in.real_x + a.real_y * b_in.real_y + a.real_z * b_in.real_z;
-  const dual_quaternion_values<V> b = scaled_values(select(a0_b0 < T(0), V{} - T(1), V{} + T(1)), b_in);
+[[nodiscard]] DUALQ_FLATTEN sclerp_chunk_stage<V> chunk_sclerp_setup(const dual_quaternion_values<V>& a, const dual_quaternion_values<V>& b,
+                                                                     const V& t) noexcept {
+  using M = typename lanes_of<V>::mask;
+  const dual_quaternion_values<V> a_b = product(conjugate_values(a), b);
+  const M sign_bits = bit_cast_value<M>(-V{});       // −0: the sign bit alone
+  const M negate = (a_b.real_w < T(0)) & sign_bits;  // shortest path: −b when a0·b0 < 0
   const auto from_a = t <= T(0.5);
-  const dual_quaternion_values<V> base = select_values(from_a, a, b), other = select_values(from_a, b, a);
-  const dual_quaternion_values<V> relative = product(conjugate_values(base), other);
-  const V t_near = select(from_a, t, T(1) - t);
-  // Every t of the chunk in [0, 1] (the usual case, one branch per chunk): the interpolation
-  // range of the power, as in the scalar sclerp_of_unit.
-  if (!any_lane(~(t_near >= T(0)))) return product(base, chunk_power<V, T, power_range::interpolation>(relative, t_near));
-  return product(base, chunk_power<V, T>(relative, t_near));
+  const M conjugate = ~from_a & sign_bits;  // from b: (±b)* a = (a* (±b))*
+  const V r2 = a_b.real_x * a_b.real_x + a_b.real_y * a_b.real_y + a_b.real_z * a_b.real_z;
+  return {select_values(from_a, a, flip_signs(b, negate, negate)), flip_signs(a_b, negate, negate ^ conjugate),
+          select(from_a, t, T(1) - t), sqrt_vector<V, T>(r2)};
+}
+/// The ScLERP of the Chunks chunks of a batch (the kernels of the scalar sclerp_of_unit), in
+/// three stages, each run for every chunk before the next: the setup (chunk_sclerp_setup),
+/// the angle and its sin/cos (power_sin_cos), then the power and the product with the base.
+/// Each stage of one chunk is a dependency chain; running it for the next chunk beside it
+/// lets the processor overlap the two chains, which one chunk after another did not (its
+/// instructions outnumber the reorder window).
+template <class V, class T, std::size_t N>
+DUALQ_FLATTEN void staged_sclerp(batch<T, N>& r, const batch<T, N>& a, const batch<T, N>& b, const T (&t)[N]) noexcept {
+  constexpr std::size_t lanes = sizeof(V) / sizeof(T), chunks = N / lanes;
+  sclerp_chunk_stage<V> stage[chunks];
+  bool interpolation = true;
+  for (std::size_t c = 0; c < chunks; ++c) {
+    stage[c] = chunk_sclerp_setup<V, T>(load_values<V>(a, c * lanes), load_values<V>(b, c * lanes), load_vector<V>(t + c * lanes));
+    interpolation = interpolation && !any_lane(~(stage[c].t_near >= T(0)));
+  }
+  sin_cos_values<V> sc[chunks];
+  // Every t in [0, 1] (the usual case, one branch per batch): the interpolation range of the
+  // power, as in the scalar sclerp_of_unit.
+  if (interpolation) {
+    for (std::size_t c = 0; c < chunks; ++c) sc[c] = power_sin_cos<power_range::interpolation>(stage[c].relative.real_w, stage[c].r, stage[c].t_near);
+  } else {
+    for (std::size_t c = 0; c < chunks; ++c) sc[c] = power_sin_cos(stage[c].relative.real_w, stage[c].r, stage[c].t_near);
+  }
+  for (std::size_t c = 0; c < chunks; ++c)
+    store_values(r, c * lanes, product(stage[c].base, power_from_sin_cos(stage[c].relative, stage[c].r, stage[c].t_near, sc[c])));
 }
 /// Whether every lane of q is unit (is_unit); checked in debug builds only.
 template <class T, std::size_t N>
@@ -513,9 +552,7 @@ template <class T, std::size_t N>
 #endif
   if constexpr (chunk::available) {
     if (checked) {
-      using V = typename chunk::type;
-      for (std::size_t first = 0; first < N; first += chunk::lanes)
-        detail::store_values(r, first, detail::chunk_sclerp<V, T>(detail::load_values<V>(a, first), detail::load_values<V>(b, first), detail::load_vector<V>(t + first)));
+      detail::staged_sclerp<typename chunk::type>(r, a, b, t);
       return r;
     }
   }

@@ -118,19 +118,43 @@ template <class M>
   }
 }
 
+/// The powers u, u², u⁴, … of Estrin's scheme.
+template <class V, std::size_t Count>
+struct estrin_powers {
+  V of[Count];
+};
+/// c[First] + … + c[First+Count−1] u^(Count−1) by Estrin's scheme: the range splits at the
+/// largest power of two P < Count into low + u^P high, recursively, so that every level is
+/// written out for a constant N (a loop over the levels was left rolled by g++ 12 for the
+/// 12 double coefficients, with a branch per level).
+template <std::size_t First, std::size_t Count, class V, class T, std::size_t N, std::size_t Levels>
+[[nodiscard]] constexpr V estrin_part(const estrin_powers<V, Levels>& powers, const T (&c)[N]) noexcept {
+  if constexpr (Count == 1) {
+    return V{} + c[First];
+  } else {
+    constexpr std::size_t level = [] {
+      std::size_t l = 0;
+      while ((std::size_t{2} << l) < Count) ++l;
+      return l;
+    }();  // P = 2^level < Count ≤ 2P
+    constexpr std::size_t split = std::size_t{1} << level;
+    return estrin_part<First, split>(powers, c) + estrin_part<First + split, Count - split>(powers, c) * powers.of[level];
+  }
+}
 /// c[0] + c[1] u + … + c[N−1] u^(N−1) by Estrin's scheme: pairs c[2i] + c[2i+1] u, then pairs
 /// of those with u², u⁴, …: about log2(N) multiply-adds deep instead of N − 1, which is what
-/// bounds a single interpolation (a dependency chain). Fully unrolled for a constant N.
+/// bounds a single interpolation (a dependency chain).
 template <class V, class T, std::size_t N>
 [[nodiscard]] constexpr V estrin(const V& u, const T (&c)[N]) noexcept {
-  V terms[N] = {};
-  for (std::size_t i = 0; i < N; ++i) terms[i] = V{} + c[i];
-  V power = u;
-  for (std::size_t n = N; n > 1; n = (n + 1) / 2) {
-    for (std::size_t i = 0; 2 * i < n; ++i) terms[i] = 2 * i + 1 < n ? terms[2 * i] + terms[2 * i + 1] * power : terms[2 * i];
-    power = power * power;
-  }
-  return terms[0];
+  constexpr std::size_t levels = [] {
+    std::size_t l = 1;
+    while ((std::size_t{1} << l) < N) ++l;
+    return l;
+  }();  // u^(2^(levels−1)) is the highest power used
+  estrin_powers<V, levels> powers{};
+  powers.of[0] = u;
+  for (std::size_t l = 1; l < levels; ++l) powers.of[l] = powers.of[l - 1] * powers.of[l - 1];
+  return estrin_part<0, N>(powers, c);
 }
 /// c[0] + u (c[1] + u (… + u c[N−1])), Horner's scheme.
 template <class V, class T, std::size_t N>

@@ -225,15 +225,21 @@ namespace detail {
 /// rescaling and quadrant work, which was half of the time of a scalar ScLERP.
 enum class power_range { any,
                          interpolation };
+/// The first half of power_of_unit: sin tφ and cos tφ, φ = atan2(r, s), by dualq's kernels
+/// (elementary.hpp) in the given range. Apart from the second half (power_from_sin_cos) so that
+/// a batch can run this, the longest stretch of the dependency chain, for several chunks side
+/// by side.
 template <power_range Range = power_range::any, class V>
-[[nodiscard]] DUALQ_ALWAYS_INLINE dual_quaternion_values<V> power_of_unit(const dual_quaternion_values<V>& q, const V& r, const V& t) noexcept {
+[[nodiscard]] DUALQ_ALWAYS_INLINE sin_cos_values<V> power_sin_cos(const V& s, const V& r, const V& t) noexcept {
+  if constexpr (Range == power_range::interpolation) return detail::sincos_in_octant(t * detail::atan2_first_quadrant(r, s));
+  else return detail::sincos(t * detail::atan2(r, s));
+}
+/// The second half of power_of_unit: q̂ᵗ from sc = power_sin_cos(s, r, t).
+template <class V>
+[[nodiscard]] DUALQ_ALWAYS_INLINE dual_quaternion_values<V> power_from_sin_cos(const dual_quaternion_values<V>& q, const V& r, const V& t,
+                                                                               const sin_cos_values<V>& sc) noexcept {
   using T = scalar_of<V>;
   const V s = q.real_w, s1 = q.dual_w;
-  // sin tφ and cos tφ, φ = atan2(r, s), by dualq's kernels (elementary.hpp).
-  const sin_cos_values<V> sc = [&] {
-    if constexpr (Range == power_range::interpolation) return detail::sincos_in_octant(t * detail::atan2_first_quadrant(r, s));
-    else return detail::sincos(t * detail::atan2(r, s));
-  }();
   constexpr T smallest_axis = T(1) / comfortable_square_limit<T>();  // 2^(−e/2)
   const auto has_axis = r > smallest_axis;
   const V inverse_r = select(has_axis, T(1) / r, V{});  // beside the kernels, off their chain
@@ -248,6 +254,10 @@ template <power_range Range = power_range::any, class V>
           sin_x_over_r * (q.dual_x - u_w1 * ux) + moment_scale * ux,
           sin_x_over_r * (q.dual_y - u_w1 * uy) + moment_scale * uy,
           sin_x_over_r * (q.dual_z - u_w1 * uz) + moment_scale * uz};
+}
+template <power_range Range = power_range::any, class V>
+[[nodiscard]] DUALQ_ALWAYS_INLINE dual_quaternion_values<V> power_of_unit(const dual_quaternion_values<V>& q, const V& r, const V& t) noexcept {
+  return power_from_sin_cos(q, r, t, power_sin_cos<Range>(q.real_w, r, t));
 }
 /// power_of_unit of one dual_quaternion (r = |vec q0|, rescaled: see length).
 template <power_range Range = power_range::any, class T>
