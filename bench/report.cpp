@@ -189,18 +189,24 @@ const std::vector<target>& targets() {
        "root), the first-quadrant atan2 (a division and a polynomial), sin/cos (polynomials), the "
        "closed-form power and the final product: about 150 cycles of latency and ~250 "
        "instructions, so the out-of-order window overlaps fewer than two calls; 0.5 needs several "
-       "interpolations per instruction, which is the batch (next row). On the Xeon of the last "
+       "interpolations per instruction, which is the batch (next row, whose staging across chunks "
+       "a caller's loop of scalar calls cannot do). On the Xeon of the last "
        "report float ~0.8, double ~0.7; on this AMD Zen 3 0.85-1.02 across runs. Measured: the two is_unit "
        "checks are 15 % of the time (0.90 -> 0.76 without them; kept, since sclerp checks its "
        "precondition in every build). Measured before and not kept: branch-free sign rule and "
        "nearer end (15 % slower: the 256 repeating inputs are learned by the predictor), bit-mask "
-       "selects in the scalar kernels (35 % slower), one fused reciprocal for atan2 and 1/r."},
+       "selects in the scalar kernels (35 % slower), one fused reciprocal for atan2 and 1/r, "
+       "and the batch's relative motion from a* b with the sign rule and the nearer end applied "
+       "after the product (5 % slower in the scalar code, whose choices are predicted branches)."},
       {"sclerp_256", "dualq_batch", "glm_matrix_route", 0.2, "batch ScLERP vs the matrix route",
-       "Per 8 lanes the batch runs one vector square root and two vector divisions, which share "
-       "the divider, then the two products and the polynomials (12-term atan, 6-term sin/cos). "
-       "Double met the target on the Xeon of the last report (0.196-0.204) and misses on this AMD "
-       "Zen 3 (0.28-0.32), where the double vector divider and square root are slower relative to "
-       "GLM's scalar libm calls; float is at 0.17-0.19 on both."},
+       "Per chunk of lanes (one register) the batch runs one dependency chain as long as a scalar "
+       "call's: the relative motion a* b, a vector square root, the first-quadrant atan2 (a "
+       "vector division, a 12-term polynomial for double), sin/cos and the final product. The "
+       "batch runs it in three stages, each for every chunk of the batch before the next, so "
+       "that the processor overlaps two chunks' chains (one whole chunk after another outnumbered "
+       "its reorder window), and the sign rule and the nearer end are exact sign flips of a* b "
+       "rather than selections ahead of the product: on this AMD Zen 3 double 0.28 -> 0.17, "
+       "float 0.18 -> 0.10 (the Xeon of an earlier report had double at 0.196-0.204 before it)."},
       {"blend2_256", "dualq_blend", "glm_dualquat", 1.0, "2-motion blend vs GLM dualquat DLB",
        "Each blend is one dependent chain: the dominant-influence search (selects, so that random "
        "weight orders cost no mispredictions), the reference loaded by that index, the sign tests "
@@ -230,8 +236,9 @@ const std::vector<target>& targets() {
        "checked double loop was 2.55-3.1, and 2.1 with the same check and conversion assigned "
        "in each branch), and the converted motion is stored as two halves for float and as one "
        "8-lane value for double (each measured faster): float 2.66 -> 1.8, double 3.0 -> 2.1. "
-       "Measured and not kept: clearing lane 3 by a bitwise and, and the mask by movmskpd "
-       "(within 2 %); is_rigid in scalar code for double (2.9: slower)."},
+       "Lane 3 of the double dot-product terms is now cleared by one bitwise and (g++ 12 made "
+       "three instructions of the shuffle with a zero vector; 2-3 %, near the noise). Measured and "
+       "not kept: the mask by movmskpd (within 2 %); is_rigid in scalar code for double (2.9: slower)."},
       {"from_mat4_1024", "dualq_from_rigid_mat4", "glm_dualquat_cast", 1.0, "unchecked from_rigid_mat4 vs GLM dualquat_cast",
        "The unchecked path takes Shepperd's row as GLM does, scaled by 1/(2 sqrt(K_kk)) (one square "
        "root of the diagonal entry, no dot product: unit to the orthonormality of R, which the "

@@ -132,10 +132,18 @@ template <class T>
   V sums;  // (t0 + t1) + t2 of each: lane j of sums is dot product j
   if constexpr (sizeof(T) == 8) {
     // double (AVX): shuffles within 128-bit halves and two half swaps. Lane 3 (the bottom
-    // row) is replaced by 0 first, so that (t0 + t1) + (t2 + 0) is exactly (t0 + t1) + t2.
-    const V zero{};
-    const V xx3 = __builtin_shufflevector(xx, zero, 0, 1, 2, 4), yy3 = __builtin_shufflevector(yy, zero, 0, 1, 2, 4);
-    const V xy3 = __builtin_shufflevector(xy, zero, 0, 1, 2, 4), tt3 = __builtin_shufflevector(tt, zero, 0, 1, 2, 4);
+    // row) is replaced by +0 first, so that (t0 + t1) + (t2 + 0) is exactly (t0 + t1) + t2:
+    // by a bitwise and (one instruction; a shuffle with a zero vector became three in g++ 12).
+    typedef long long L __attribute__((vector_size(32)));
+    const auto first_three = [](const V& v) {
+      L bits;
+      std::memcpy(&bits, &v, sizeof bits);
+      bits &= L{-1, -1, -1, 0};
+      V r;
+      std::memcpy(&r, &bits, sizeof r);
+      return r;
+    };
+    const V xx3 = first_three(xx), yy3 = first_three(yy), xy3 = first_three(xy), tt3 = first_three(tt);
     const V u0 = __builtin_shufflevector(xx3, yy3, 0, 4, 2, 6) + __builtin_shufflevector(xx3, yy3, 1, 5, 3, 7);
     const V u1 = __builtin_shufflevector(xy3, tt3, 0, 4, 2, 6) + __builtin_shufflevector(xy3, tt3, 1, 5, 3, 7);
     sums = __builtin_shufflevector(u0, u1, 0, 1, 4, 5) + __builtin_shufflevector(u0, u1, 2, 3, 6, 7);
