@@ -310,6 +310,20 @@ template <class V>
   }
 }
 #endif
+#if defined(DUALQ_PRODUCT_VECTOR_FLOAT) || defined(DUALQ_PRODUCT_VECTOR_DOUBLE)
+/// √x in every lane of x = (n, n, n, n) with n positive and normal (the comfortable |q0|²),
+/// correctly rounded like std::sqrt: for float on x86 one SQRTPS by the target builtin of GCC
+/// and Clang that <immintrin.h> wraps (dualq.hpp does not include it), without std::sqrt's
+/// check of the argument for errno and already in every lane; otherwise std::sqrt of lane 0.
+template <class T>
+[[nodiscard]] DUALQ_ALWAYS_INLINE quaternion_lanes<T> lane_roots(const quaternion_lanes<T>& x) noexcept {
+#if defined(__SSE__) && (defined(__x86_64__) || defined(__i386__))
+  if constexpr (std::is_same<T, float>::value) return __builtin_ia32_sqrtps(x);
+#endif
+  const T root = std::sqrt(x[0]);
+  return quaternion_lanes<T>{root, root, root, root};
+}
+#endif
 /// The fast path of the renormalization (Goldman §1.5.2). When |q0|² and |q1|² pass the range
 /// check of has_comfortable_parts, writes
 ///   n̂ = r q0 + ε r (q1 − k q0),  r = 1/|q0| = 1/√(|q0|²),  k = (q0·q1)/|q0|²,
@@ -353,7 +367,11 @@ template <class T>
     n2 = __builtin_shufflevector(squares, squares, 0, 1, 2, 3);
     d2 = __builtin_shufflevector(squares, squares, 4, 5, 6, 7);
     const auto in_range = (squares >= T(1) / limit) & (squares <= limit);
-    comfortable = in_range[0] & in_range[4];
+    // Lanes 0 and 4 by one VMOVMSKPS (the target builtin <immintrin.h> wraps), not two
+    // extractions.
+    eight_lanes mask;
+    std::memcpy(&mask, &in_range, sizeof mask);
+    comfortable = (__builtin_ia32_movmskps256(mask) & 0x11) == 0x11;
   } else
 #endif
   {
@@ -366,18 +384,26 @@ template <class T>
     n2 = __builtin_shufflevector(both, both, 0, 0, 0, 0);
     d2 = __builtin_shufflevector(both, both, 1, 1, 1, 1);
     const auto in_range = (both >= T(1) / limit) & (both <= limit);
+#if defined(__SSE__) && (defined(__x86_64__) || defined(__i386__))
+    // Lanes 0 and 1 by one MOVMSKPS / VMOVMSKPD (the target builtins <immintrin.h> wraps).
+    lanes mask;
+    std::memcpy(&mask, &in_range, sizeof mask);
+    if constexpr (std::is_same<T, float>::value) comfortable = (__builtin_ia32_movmskps(mask) & 0x3) == 0x3;
+    else comfortable = (__builtin_ia32_movmskpd256(mask) & 0x3) == 0x3;
+#else
     comfortable = in_range[0] & in_range[1];
+#endif
   }
   // Otherwise the exact q1 = 0 of has_comfortable_parts (pure rotations), or the slow path.
   if (!comfortable && !has_comfortable_lanes(n2[0], d2[0], dual)) return false;
   // r = 1/|q0| and k = (q0·q1)/|q0|² by one division (each lane correctly rounded: the values
   // of two scalar divisions, for half the divider time), then n̂ on whole registers.
-  const T root = std::sqrt(n2[0]);  // n2 comfortable: positive and normal
+  // n2 comfortable: positive and normal, so no root needs errno (see lane_roots).
   const lanes dots = lane_sums(real * dual);
   lanes inverse, k;  // r and k in every lane
 #if defined(__AVX__)
   if constexpr (std::is_same<T, float>::value) {
-    const lanes ones = {T(1), T(1), T(1), T(1)}, roots = {root, root, root, root};
+    const lanes ones = {T(1), T(1), T(1), T(1)}, roots = lane_roots<T>(n2);
     const eight_lanes quotients = __builtin_shufflevector(ones, dots, 0, 1, 2, 3, 4, 5, 6, 7) /
                                   __builtin_shufflevector(roots, n2, 0, 1, 2, 3, 4, 5, 6, 7);
     inverse = __builtin_shufflevector(quotients, quotients, 0, 1, 2, 3);
@@ -391,7 +417,15 @@ template <class T>
 #endif
   {
     typedef T pair __attribute__((vector_size(2 * sizeof(T))));
-    const pair quotients = pair{T(1), dots[0]} / pair{root, n2[0]};
+    pair divisors;  // (|q0|, |q0|²)
+#if defined(__SSE2__) && (defined(__x86_64__) || defined(__i386__))
+    // For double one SQRTSD of (n2, n2): (√n2, n2), the upper lane passed through.
+    if constexpr (std::is_same<T, double>::value) divisors = __builtin_ia32_sqrtsd(__builtin_shufflevector(n2, n2, 0, 1));
+    else divisors = pair{lane_roots<T>(n2)[0], n2[0]};
+#else
+    divisors = pair{lane_roots<T>(n2)[0], n2[0]};
+#endif
+    const pair quotients = pair{T(1), dots[0]} / divisors;
     inverse = __builtin_shufflevector(quotients, quotients, 0, 0, 0, 0);
     k = __builtin_shufflevector(quotients, quotients, 1, 1, 1, 1);
   }
