@@ -98,6 +98,26 @@ template <class T>
 [[nodiscard]] constexpr bool is_normal_square(T x) noexcept {
   return x >= std::numeric_limits<T>::min() && x <= std::numeric_limits<T>::max();
 }
+/// √x, correctly rounded like std::sqrt, for an x the caller knows is ≥ 0 (or NaN): with GCC
+/// and Clang on x86 one SQRTSS/SQRTSD by their target builtin (which <immintrin.h> wraps; no
+/// header needed), without std::sqrt's test of the argument for errno (a compare, a branch and
+/// a library call on the side); std::sqrt elsewhere. A negative x gives NaN either way.
+template <class T>
+[[nodiscard]] inline T root(T x) noexcept {
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__SSE2__) && (defined(__x86_64__) || defined(__i386__))
+  if constexpr (std::is_same<T, float>::value) {
+    typedef float four __attribute__((vector_size(16)));
+    return __builtin_ia32_sqrtss(four{x, 0.0f, 0.0f, 0.0f})[0];
+  } else if constexpr (std::is_same<T, double>::value) {
+    typedef double two __attribute__((vector_size(16)));
+    return __builtin_ia32_sqrtsd(two{x, 0.0})[0];
+  } else {
+    return std::sqrt(x);
+  }
+#else
+  return std::sqrt(x);
+#endif
+}
 /// 2^(e/2) for the largest binary exponent e of T (2^64 in float, 2^512 in double): sums of
 /// squares up to it have square roots whose products and quotients stay far inside the range.
 /// (A constant: clang 14 does not fold the doubling loop where the call is not itself a

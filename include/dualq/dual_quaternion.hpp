@@ -314,14 +314,14 @@ template <class V>
 /// √x in every lane of x = (n, n, n, n) with n positive and normal (the comfortable |q0|²),
 /// correctly rounded like std::sqrt: for float on x86 one SQRTPS by the target builtin of GCC
 /// and Clang that <immintrin.h> wraps (dualq.hpp does not include it), without std::sqrt's
-/// check of the argument for errno and already in every lane; otherwise std::sqrt of lane 0.
+/// check of the argument for errno and already in every lane; otherwise root (config.hpp) of lane 0.
 template <class T>
 [[nodiscard]] DUALQ_ALWAYS_INLINE quaternion_lanes<T> lane_roots(const quaternion_lanes<T>& x) noexcept {
 #if defined(__SSE__) && (defined(__x86_64__) || defined(__i386__))
   if constexpr (std::is_same<T, float>::value) return __builtin_ia32_sqrtps(x);
 #endif
-  const T root = std::sqrt(x[0]);
-  return quaternion_lanes<T>{root, root, root, root};
+  const T r = root(x[0]);
+  return quaternion_lanes<T>{r, r, r, r};
 }
 #endif
 /// The fast path of the renormalization (Goldman §1.5.2). When |q0|² and |q1|² pass the range
@@ -440,7 +440,7 @@ template <class T>
 #endif
   const T n2 = dot(q.real, q.real);
   if (!has_comfortable_parts(q, n2, dot(q.dual, q.dual))) return false;
-  const T inverse = T(1) / std::sqrt(n2), k = dot(q.real, q.dual) / n2;
+  const T inverse = T(1) / root(n2), k = dot(q.real, q.dual) / n2;
   unit = {inverse * q.real, inverse * (q.dual - k * q.real)};
   return true;
 }

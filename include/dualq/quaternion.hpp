@@ -332,13 +332,13 @@ template <class T>
 template <class T>
 [[nodiscard]] DUALQ_ALWAYS_INLINE T rotation_scale(const shepperd_row<T>& k) noexcept {
   // The sign of the scalar part goes into the numerator, off the square root's chain.
-  return std::copysign(T(0.5), k.row.w) / std::sqrt(k.diagonal);
+  return std::copysign(T(0.5), k.row.w) / root(k.diagonal);
 }
 /// ±1/|Kₖ| with the sign of the scalar part (w = −0 becomes +0 too): from_mat3's scale, unit
 /// to rounding for every finite m.
 template <class T>
 [[nodiscard]] DUALQ_ALWAYS_INLINE T unit_scale(const shepperd_row<T>& k) noexcept {
-  return std::copysign(T(1), k.row.w) / std::sqrt(dot(k.row, k.row));
+  return std::copysign(T(1), k.row.w) / root(dot(k.row, k.row));
 }
 }  // namespace detail
 

@@ -79,7 +79,7 @@ template <class T> [[nodiscard]] constexpr T length_squared(const vec3<T>& a) no
 template <class T>
 [[nodiscard]] DUALQ_ALWAYS_INLINE T length(const vec3<T>& a) noexcept {
   const T n2 = dot(a, a);
-  if (detail::is_normal_square(n2)) return std::sqrt(n2);
+  if (detail::is_normal_square(n2)) return detail::root(n2);
   const T components[3] = {a.x, a.y, a.z};
   return detail::scaled_norm(components);
 }
@@ -89,7 +89,7 @@ template <class T>
 template <class T>
 [[nodiscard]] std::optional<vec3<T>> try_normalize(const vec3<T>& a) noexcept {
   const T n2 = dot(a, a);
-  if (detail::is_normal_square(n2)) return a / std::sqrt(n2);
+  if (detail::is_normal_square(n2)) return a / detail::root(n2);
   const T components[3] = {a.x, a.y, a.z};
   return detail::rescaled_unit(a, components);
 }
