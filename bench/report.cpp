@@ -177,12 +177,15 @@ const std::vector<target>& targets() {
        "has varied between 7.1 and 8.5 ns per product)."},
       {"apply_4096", "dualq_batch", "glm_affine3x4", 1.0, "points in cache vs GLM affine 3x4",
        "transform_points converts the motion once to the same 3x4 form: 9 mul + 9 add per point on both "
-       "sides, so the ratio sits at ~1 and a miss is the cost of the stride-3 shuffles or noise (float 0.87 "
-       "on the Xeon of the last report, 1.00-1.10 across runs on this AMD Zen 3; the code is unchanged)."},
+       "sides; the difference is the stride-3 layout. Since the last report float moves 8 packed points "
+       "per step in AVX registers, regrouped by shuffles inside 128-bit blocks (two SHUFPS per coordinate "
+       "each way), where GCC's vectorization of the plain loop (GLM's too) spent more on its shuffles: "
+       "on this AMD Zen 3 1.00-1.10 -> about 0.82 (float 0.87 on the Xeon of an earlier report); double "
+       "keeps the plain loop."},
       {"apply_1M", "dualq_batch", "copy_bound", 1.1, "1 M points vs the streaming bound (copy loop)",
        "At 24 MiB (float) of traffic per pass the loop is memory-bound; a miss beyond 10 % means the "
-       "arithmetic no longer hides under the memory traffic (float 0.99 on the Xeon of the last report, "
-       "1.00-1.21 across runs on this AMD Zen 3; the code is unchanged)."},
+       "arithmetic no longer hides under the memory traffic (float 0.99 on the Xeon of an earlier report, "
+       "1.00-1.21 across runs on this AMD Zen 3 before the 8-point step of apply_4096, about 1.04 with it)."},
       {"sclerp_256", "dualq_sclerp", "glm_matrix_route", 0.5, "ScLERP vs the matrix route",
        "What is left is one dependent chain per call, not overhead: the two is_unit checks of the "
        "precondition, the sign test, the relative motion (a vector product), |vec q0| (a square "
@@ -208,8 +211,9 @@ const std::vector<target>& targets() {
        "rather than selections ahead of the product: on this AMD Zen 3 double 0.28 -> 0.17, "
        "float 0.18 -> 0.10 (the Xeon of an earlier report had double at 0.196-0.204 before it)."},
       {"blend2_256", "dualq_blend", "glm_dualquat", 1.0, "2-motion blend vs GLM dualquat DLB",
-       "Each blend is one dependent chain: the dominant-influence search (selects, so that random "
-       "weight orders cost no mispredictions), the reference loaded by that index, the sign tests "
+       "Each blend is one dependent chain: the dominant-influence search (written as selects; g++ 12 "
+       "branches on its comparison, as GLM's DLB does, and the benchmark's repeating data teaches "
+       "the predictor both), the reference loaded by that index, the sign tests "
        "and sums on vector registers, then the renormalization of both unit conditions (three "
        "sums, the range check that keeps every finite input exact, a square root, one division "
        "of two or eight lanes) where GLM's DLB chooses the reference by a branch (learned on the "
@@ -219,7 +223,11 @@ const std::vector<target>& targets() {
        "between them was stored and reloaded by halves: store-forwarding stalls), and the "
        "renormalization builds its 8-lane float register from the two halves instead of loading "
        "it: on this AMD Zen 3 float 1.61 -> 1.0-1.24, double 2.40 -> 0.74-1.3 across runs (the double "
-       "rows vary most)."},
+       "rows vary most). Since the previous report: the renormalization's square root without "
+       "std::sqrt's errno test (SQRTPS / SQRTSD) and its range check by one MOVMSKPS (float "
+       "about 1.17 -> 1.04 in paired runs). Measured and not kept: the dominant index chosen by an "
+       "integer mask, which cannot become a branch (1.04 -> 1.26: the load of the reference then "
+       "waits for the comparison)."},
       {"blend4_256", "dualq_blend", "glm_dualquat", 1.0, "4-motion blend vs GLM dualquat DLB",
        "As for 2 motions; with 4 inputs the fixed costs (the dominant search, the checked "
        "renormalization) are shared by more work: on this AMD Zen 3 float 1.28 -> 0.9-1.13, "
@@ -254,6 +262,10 @@ const std::vector<target>& targets() {
        "square root, one 8-lane division). Since the last report: normalize returns its value directly "
        "(it unwrapped try_normalize's std::optional, which GCC copied through memory with a "
        "store-forwarding stall: on this AMD Zen 3 float 2.05 -> 1.6-1.9, double 2.52 -> 1.05-1.15 across runs). "
+       "Since the previous report: the square root without std::sqrt's errno test (one SQRTPS "
+       "in every lane for float, one SQRTSD giving the divisor pair (|q0|, |q0|^2) for double) and "
+       "the range check's two lanes by one MOVMSKPS/VMOVMSKPD: in paired runs float ~1.62 -> ~1.45, "
+       "double ~1.12 -> ~1.04. "
        "Without the divisions the float loop alone is as slow as GLM's whole loop: the rest is "
        "instruction count. Measured and not kept: dividing the two parts by |q0| and by "
        "|q0|^2 |q0| (float 1.3: different rounded divisors for the two parts made a chain "

@@ -60,6 +60,17 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCH
   catch_discover_tests(test_convert_avx2 TEST_PREFIX "test_convert_avx2:" EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT 300)
 endif()
 
+# batch.hpp processes its lanes in chunks one register wide: 16 bytes with the default flags
+# (which test_batch covers), 32 with AVX, and transform_points moves 4 or 8 float points per
+# step accordingly. test_batch_avx2 runs the same tests on the AVX chunks and the 8-point step.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_executable(test_batch_avx2 test_batch.cpp $<TARGET_OBJECTS:dualq_catch_main>)
+  target_include_directories(test_batch_avx2 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_batch_avx2 PRIVATE dualq::dualq dualq_warnings Catch2::Catch2 glm::glm)
+  target_compile_options(test_batch_avx2 PRIVATE -mavx2 -mfma)
+  catch_discover_tests(test_batch_avx2 TEST_PREFIX "test_batch_avx2:" EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT 300)
+endif()
+
 # dual_quaternion.hpp's product and renormalization, and interpolation.hpp's blend, run in vector
 # registers for float with SSE2 and for double with AVX: test_dual_quaternion and
 # test_interpolation (default flags) cover the float vector and the double scalar code; their

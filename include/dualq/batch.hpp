@@ -426,15 +426,76 @@ template <class T, std::size_t N>
   return r;
 }
 
+namespace detail {
+#ifdef DUALQ_BATCH_VECTOR_BYTES
+/// SHUFPS on every 128-bit block of a and b: (a[I], a[J], b[K], b[L]) in each block.
+template <int I, int J, int K, int L, class V>
+[[nodiscard]] DUALQ_ALWAYS_INLINE V block_shuffle(const V& a, const V& b) noexcept {
+  if constexpr (sizeof(V) == 16) return __builtin_shufflevector(a, b, I, J, 4 + K, 4 + L);
+  else return __builtin_shufflevector(a, b, I, J, 8 + K, 8 + L, 4 + I, 4 + J, 12 + K, 12 + L);
+}
+/// affine_motion::apply on the `lanes of V` packed xyz points at in (4 per 128-bit block:
+/// the blocks a = [x0 y0 z0 x1], b = [y1 z1 x2 y2], c = [z2 x3 y3 z3] become x, y, z of the
+/// points by two SHUFPS each, and back), stored at out (which may equal in). The same
+/// expression as apply, lane-wise: the same roundings and contractions, hence the same bits.
+template <class V>
+DUALQ_ALWAYS_INLINE void apply_to_packed_points(const affine_motion<float>& m, const vec3<float>* in, vec3<float>* out) noexcept {
+  static_assert(sizeof(vec3<float>) == 3 * sizeof(float), "vec3<float> is three packed floats");
+  typedef float block __attribute__((vector_size(16)));
+  constexpr std::size_t blocks = sizeof(V) / sizeof(block);
+  block parts[3 * blocks];
+  std::memcpy(parts, in, sizeof parts);
+  V a, b, c;
+  if constexpr (blocks == 1) {
+    a = parts[0], b = parts[1], c = parts[2];
+  } else {
+    a = __builtin_shufflevector(parts[0], parts[3], 0, 1, 2, 3, 4, 5, 6, 7);
+    b = __builtin_shufflevector(parts[1], parts[4], 0, 1, 2, 3, 4, 5, 6, 7);
+    c = __builtin_shufflevector(parts[2], parts[5], 0, 1, 2, 3, 4, 5, 6, 7);
+  }
+  const V x = block_shuffle<0, 2, 0, 2>(block_shuffle<0, 0, 3, 3>(a, a), block_shuffle<2, 2, 1, 1>(b, c));
+  const V y = block_shuffle<0, 2, 0, 2>(block_shuffle<1, 1, 0, 0>(a, b), block_shuffle<3, 3, 2, 2>(b, c));
+  const V z = block_shuffle<0, 2, 0, 2>(block_shuffle<2, 2, 1, 1>(a, b), block_shuffle<0, 0, 3, 3>(c, c));
+  const auto& r = m.rotation;
+  const V mx = (r[0][0] * x + r[0][1] * y + r[0][2] * z) + m.translation.x;
+  const V my = (r[1][0] * x + r[1][1] * y + r[1][2] * z) + m.translation.y;
+  const V mz = (r[2][0] * x + r[2][1] * y + r[2][2] * z) + m.translation.z;
+  a = block_shuffle<0, 2, 0, 2>(block_shuffle<0, 0, 0, 0>(mx, my), block_shuffle<0, 0, 1, 1>(mz, mx));
+  b = block_shuffle<0, 2, 0, 2>(block_shuffle<1, 1, 1, 1>(my, mz), block_shuffle<2, 2, 2, 2>(mx, my));
+  c = block_shuffle<0, 2, 0, 2>(block_shuffle<2, 2, 3, 3>(mz, mx), block_shuffle<3, 3, 3, 3>(my, mz));
+  if constexpr (blocks == 1) {
+    parts[0] = a, parts[1] = b, parts[2] = c;
+  } else {
+    parts[0] = __builtin_shufflevector(a, a, 0, 1, 2, 3), parts[3] = __builtin_shufflevector(a, a, 4, 5, 6, 7);
+    parts[1] = __builtin_shufflevector(b, b, 0, 1, 2, 3), parts[4] = __builtin_shufflevector(b, b, 4, 5, 6, 7);
+    parts[2] = __builtin_shufflevector(c, c, 0, 1, 2, 3), parts[5] = __builtin_shufflevector(c, c, 4, 5, 6, 7);
+  }
+  std::memcpy(out, parts, sizeof parts);
+}
+#endif
+}  // namespace detail
+
 /// Moves `count` points by one unit dual quaternion: out[i] = R in[i] + t (Goldman §1.4.1),
 /// converting q once to its affine_motion (motion.hpp, the kernel of the range transform of
-/// points too) and running a branch-free loop that the compiler vectorizes across points.
-/// `out` may equal `in` (in-place); other overlaps are not allowed. Precondition: q unit.
+/// points too) and applying it to every point: for float with GCC and Clang 4 or 8 packed
+/// points at a time in vector registers (detail::apply_to_packed_points: the stride-3 layout
+/// regrouped by shuffles within 128-bit blocks, which the compilers' own vectorization of the
+/// loop does not find), the rest, and double, by a plain loop the compiler vectorizes. Every
+/// point gets the bits of affine_motion::apply. `out` may equal `in` (in-place); other
+/// overlaps are not allowed. Precondition: q unit.
 template <class T>
 void transform_points(const dual_quaternion<T>& q, const vec3<T>* in, vec3<T>* out,
                       std::size_t count) noexcept {
   const affine_motion<T> a = affine_motion<T>::from(q);
-  for (std::size_t i = 0; i < count; ++i) out[i] = a.apply(in[i]);
+  std::size_t i = 0;
+#ifdef DUALQ_BATCH_VECTOR_BYTES
+  if constexpr (std::is_same<T, float>::value) {
+    typedef float V __attribute__((vector_size(DUALQ_BATCH_VECTOR_BYTES < 32 ? 16 : 32)));
+    constexpr std::size_t lanes = sizeof(V) / sizeof(float);
+    for (; i + lanes <= count; i += lanes) detail::apply_to_packed_points<V>(a, in + i, out + i);
+  }
+#endif
+  for (; i < count; ++i) out[i] = a.apply(in[i]);
 }
 
 // ---- ScLERP and powers (Goldman §1.6.2, 1.6.3) -------------------------------------------------

@@ -336,7 +336,10 @@ template <class T>
   T largest = T(0);
   for (std::size_t i = 0; i < count; ++i) {
     const T magnitude = std::fabs(weights[i]);
-    const bool larger = magnitude > largest;  // selects, not a branch: random weights would mispredict it
+    // Selects; g++ 12 still branches on the comparison (the predictor learns repeating
+    // weights). An index chosen by an integer mask, which cannot branch, measured slower in
+    // blend: the load of the reference then waits for the comparison.
+    const bool larger = magnitude > largest;
     largest = larger ? magnitude : largest;
     dominant = larger ? i : dominant;
   }
