@@ -180,8 +180,9 @@ const std::vector<target>& targets() {
        "sides; the difference is the stride-3 layout. Since the last report float moves 8 packed points "
        "per step in AVX registers, regrouped by shuffles inside 128-bit blocks (two SHUFPS per coordinate "
        "each way), where GCC's vectorization of the plain loop (GLM's too) spent more on its shuffles: "
-       "on this AMD Zen 3 1.00-1.10 -> about 0.82 (float 0.87 on the Xeon of an earlier report); double "
-       "keeps the plain loop."},
+       "on this AMD Zen 3 1.00-1.10 -> 0.82-0.87 (float 0.87 on the Xeon of an earlier report). Double "
+       "keeps the plain loop, vectorized by GCC as GLM's is, and sits at 1.00-1.01: the two loops are "
+       "the same work, and a miss there is noise."},
       {"apply_1M", "dualq_batch", "copy_bound", 1.1, "1 M points vs the streaming bound (copy loop)",
        "At 24 MiB (float) of traffic per pass the loop is memory-bound; a miss beyond 10 % means the "
        "arithmetic no longer hides under the memory traffic (float 0.99 on the Xeon of an earlier report, "
