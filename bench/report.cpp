@@ -182,7 +182,9 @@ const std::vector<target>& targets() {
        "each way), where GCC's vectorization of the plain loop (GLM's too) spent more on its shuffles: "
        "on this AMD Zen 3 1.00-1.10 -> 0.82-0.87 (float 0.87 on the Xeon of an earlier report). Double "
        "keeps the plain loop, vectorized by GCC as GLM's is, and sits at 1.00-1.01: the two loops are "
-       "the same work, and a miss there is noise."},
+       "the same work, and a miss there is noise. Measured and not kept: a 4-double packed step "
+       "(three registers regrouped by two-input lane-crossing shuffles), 1.03 -> 1.25 in paired "
+       "runs: g++ 12 lowers those shuffles to long sequences."},
       {"apply_1M", "dualq_batch", "copy_bound", 1.1, "1 M points vs the streaming bound (copy loop)",
        "At 24 MiB (float) of traffic per pass the loop is memory-bound; a miss beyond 10 % means the "
        "arithmetic no longer hides under the memory traffic (float 0.99 on the Xeon of an earlier report, "
