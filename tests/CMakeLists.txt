@@ -50,25 +50,21 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCH
   target_compile_definitions(test_skinning_scalar PRIVATE DUALQ_SKINNING_SCALAR)
 endif()
 
-# convert.hpp's is_rigid takes its vector path for double only with AVX (float: always, with
-# GCC and Clang): test_convert_avx2 runs the same tests on it. On a CPU without AVX2 it fails.
+# Headers whose vector paths depend on AVX get an _avx2 build of their tests (on a CPU without
+# AVX2 these fail):
+# - convert.hpp's is_rigid takes its vector path for double only with AVX (float: always, with
+#   GCC and Clang);
+# - batch.hpp processes its lanes in chunks one register wide, 16 bytes with the default flags
+#   and 32 with AVX, and transform_points moves 4 or 8 float points per step accordingly.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  add_executable(test_convert_avx2 test_convert.cpp $<TARGET_OBJECTS:dualq_catch_main>)
-  target_include_directories(test_convert_avx2 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(test_convert_avx2 PRIVATE dualq::dualq dualq_warnings Catch2::Catch2 glm::glm)
-  target_compile_options(test_convert_avx2 PRIVATE -mavx2 -mfma)
-  catch_discover_tests(test_convert_avx2 TEST_PREFIX "test_convert_avx2:" EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT 300)
-endif()
-
-# batch.hpp processes its lanes in chunks one register wide: 16 bytes with the default flags
-# (which test_batch covers), 32 with AVX, and transform_points moves 4 or 8 float points per
-# step accordingly. test_batch_avx2 runs the same tests on the AVX chunks and the 8-point step.
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  add_executable(test_batch_avx2 test_batch.cpp $<TARGET_OBJECTS:dualq_catch_main>)
-  target_include_directories(test_batch_avx2 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(test_batch_avx2 PRIVATE dualq::dualq dualq_warnings Catch2::Catch2 glm::glm)
-  target_compile_options(test_batch_avx2 PRIVATE -mavx2 -mfma)
-  catch_discover_tests(test_batch_avx2 TEST_PREFIX "test_batch_avx2:" EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT 300)
+  foreach(file IN ITEMS convert batch)
+    set(name test_${file}_avx2)
+    add_executable(${name} test_${file}.cpp $<TARGET_OBJECTS:dualq_catch_main>)
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(${name} PRIVATE dualq::dualq dualq_warnings Catch2::Catch2 glm::glm)
+    target_compile_options(${name} PRIVATE -mavx2 -mfma)
+    catch_discover_tests(${name} TEST_PREFIX "${name}:" EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT 300)
+  endforeach()
 endif()
 
 # dual_quaternion.hpp's product and renormalization, and interpolation.hpp's blend, run in vector
