@@ -436,8 +436,8 @@ template <int I, int J, int K, int L, class V>
 }
 /// affine_motion::apply on the `lanes of V` packed xyz points at in (4 per 128-bit block:
 /// the blocks a = [x0 y0 z0 x1], b = [y1 z1 x2 y2], c = [z2 x3 y3 z3] become x, y, z of the
-/// points by two SHUFPS each, and back), stored at out (which may equal in). The same
-/// expression as apply, lane-wise: the same roundings and contractions, hence the same bits.
+/// points by two SHUFPS each, and back), stored at out (which may equal in). apply's own
+/// expression (affine_motion::rotated_row) lane-wise: the same roundings, hence the same bits.
 template <class V>
 DUALQ_ALWAYS_INLINE void apply_to_packed_points(const affine_motion<float>& m, const vec3<float>* in, vec3<float>* out) noexcept {
   static_assert(sizeof(vec3<float>) == 3 * sizeof(float), "vec3<float> is three packed floats");
@@ -456,10 +456,9 @@ DUALQ_ALWAYS_INLINE void apply_to_packed_points(const affine_motion<float>& m, c
   const V x = block_shuffle<0, 2, 0, 2>(block_shuffle<0, 0, 3, 3>(a, a), block_shuffle<2, 2, 1, 1>(b, c));
   const V y = block_shuffle<0, 2, 0, 2>(block_shuffle<1, 1, 0, 0>(a, b), block_shuffle<3, 3, 2, 2>(b, c));
   const V z = block_shuffle<0, 2, 0, 2>(block_shuffle<2, 2, 1, 1>(a, b), block_shuffle<0, 0, 3, 3>(c, c));
-  const auto& r = m.rotation;
-  const V mx = (r[0][0] * x + r[0][1] * y + r[0][2] * z) + m.translation.x;
-  const V my = (r[1][0] * x + r[1][1] * y + r[1][2] * z) + m.translation.y;
-  const V mz = (r[2][0] * x + r[2][1] * y + r[2][2] * z) + m.translation.z;
+  const V mx = m.rotated_row(0, x, y, z) + m.translation.x;
+  const V my = m.rotated_row(1, x, y, z) + m.translation.y;
+  const V mz = m.rotated_row(2, x, y, z) + m.translation.z;
   a = block_shuffle<0, 2, 0, 2>(block_shuffle<0, 0, 0, 0>(mx, my), block_shuffle<0, 0, 1, 1>(mz, mx));
   b = block_shuffle<0, 2, 0, 2>(block_shuffle<1, 1, 1, 1>(my, mz), block_shuffle<2, 2, 2, 2>(mx, my));
   c = block_shuffle<0, 2, 0, 2>(block_shuffle<2, 2, 3, 3>(mz, mx), block_shuffle<3, 3, 3, 3>(my, mz));
@@ -519,14 +518,8 @@ template <class V, class T, power_range Range = power_range::any>
   const V r2 = q.real_x * q.real_x + q.real_y * q.real_y + q.real_z * q.real_z;
   return power_of_unit<Range>(q, sqrt_vector<V, T>(r2), t);
 }
-/// The first stage of the ScLERP of a chunk of unit lanes, the scalar sclerp_of_unit lane-wise
-/// up to the relative motion: the base (the nearer end, a or ±b), the relative motion from it
-/// after the sign rule, t from the base, and r = |vec q0| of the relative motion (a vector root).
-template <class V>
-struct sclerp_chunk_stage {
-  dual_quaternion_values<V> base, relative;
-  V t_near, r;
-};
+/// v with the sign bits in `sign_bits` flipped (exact negation where set), lane by lane; for a
+/// dual quaternion, separate bits for the scalar parts and for the vector parts.
 template <class V, class M>
 [[nodiscard]] inline V flip_signs(const V& v, const M& sign_bits) noexcept {
   return bit_cast_value<V>(bit_cast_value<M>(v) ^ sign_bits);
@@ -537,9 +530,18 @@ template <class V, class M>
           flip_signs(q.real_z, vector_bits), flip_signs(q.dual_w, scalar_bits), flip_signs(q.dual_x, vector_bits),
           flip_signs(q.dual_y, vector_bits), flip_signs(q.dual_z, vector_bits)};
 }
-/// The relative motion starts at once from a* b (its scalar part is a0·b0, the sign rule's
-/// test): the sign rule negates it and the nearer end b conjugates it, (b* a) = (a* b)*, both
-/// exact sign flips, so neither waits on a choice; |vec q0| does not depend on them at all.
+/// The first stage of the ScLERP of a chunk of unit lanes, the scalar sclerp_of_unit lane-wise
+/// up to the relative motion: the base (the nearer end, a or ±b), the relative motion from it
+/// after the sign rule, t from the base, and r = |vec q0| of the relative motion (a vector root).
+template <class V>
+struct sclerp_chunk_stage {
+  dual_quaternion_values<V> base, relative;
+  V t_near, r;
+};
+/// The first stage itself. The relative motion starts at once from a* b (its scalar part is
+/// a0·b0, the sign rule's test): the sign rule negates it and the nearer end b conjugates it,
+/// (b* a) = (a* b)*, both exact sign flips, so neither waits on a choice; |vec q0| does not
+/// depend on them at all.
 template <class V, class T>
 [[nodiscard]] DUALQ_FLATTEN sclerp_chunk_stage<V> chunk_sclerp_setup(const dual_quaternion_values<V>& a, const dual_quaternion_values<V>& b,
                                                                      const V& t) noexcept {

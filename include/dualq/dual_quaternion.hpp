@@ -421,10 +421,9 @@ template <class T>
 #if defined(__SSE2__) && (defined(__x86_64__) || defined(__i386__))
     // For double one SQRTSD of (n2, n2): (√n2, n2), the upper lane passed through.
     if constexpr (std::is_same<T, double>::value) divisors = __builtin_ia32_sqrtsd(__builtin_shufflevector(n2, n2, 0, 1));
-    else divisors = pair{lane_roots<T>(n2)[0], n2[0]};
-#else
-    divisors = pair{lane_roots<T>(n2)[0], n2[0]};
+    else
 #endif
+      divisors = pair{lane_roots<T>(n2)[0], n2[0]};
     const pair quotients = pair{T(1), dots[0]} / divisors;
     inverse = __builtin_shufflevector(quotients, quotients, 0, 0, 0, 0);
     k = __builtin_shufflevector(quotients, quotients, 1, 1, 1, 1);

@@ -118,6 +118,12 @@ template <class M>
   }
 }
 
+/// The smallest l with 2^l ≥ n.
+[[nodiscard]] constexpr std::size_t ceil_log2(std::size_t n) noexcept {
+  std::size_t l = 0;
+  while ((std::size_t{1} << l) < n) ++l;
+  return l;
+}
 /// The powers u, u², u⁴, … of Estrin's scheme.
 template <class V, std::size_t Count>
 struct estrin_powers {
@@ -132,11 +138,7 @@ template <std::size_t First, std::size_t Count, class V, class T, std::size_t N,
   if constexpr (Count == 1) {
     return V{} + c[First];
   } else {
-    constexpr std::size_t level = [] {
-      std::size_t l = 0;
-      while ((std::size_t{2} << l) < Count) ++l;
-      return l;
-    }();  // P = 2^level < Count ≤ 2P
+    constexpr std::size_t level = ceil_log2(Count) - 1;  // P = 2^level < Count ≤ 2P
     constexpr std::size_t split = std::size_t{1} << level;
     return estrin_part<First, split>(powers, c) + estrin_part<First + split, Count - split>(powers, c) * powers.of[level];
   }
@@ -146,11 +148,7 @@ template <std::size_t First, std::size_t Count, class V, class T, std::size_t N,
 /// bounds a single interpolation (a dependency chain).
 template <class V, class T, std::size_t N>
 [[nodiscard]] constexpr V estrin(const V& u, const T (&c)[N]) noexcept {
-  constexpr std::size_t levels = [] {
-    std::size_t l = 1;
-    while ((std::size_t{1} << l) < N) ++l;
-    return l;
-  }();  // u^(2^(levels−1)) is the highest power used
+  constexpr std::size_t levels = N > 2 ? ceil_log2(N) : 1;  // u^(2^(levels−1)) is the highest power used
   estrin_powers<V, levels> powers{};
   powers.of[0] = u;
   for (std::size_t l = 1; l < levels; ++l) powers.of[l] = powers.of[l - 1] * powers.of[l - 1];

@@ -170,11 +170,16 @@ struct affine_motion {
     a.translation = translation_part(q);
     return a;
   }
+  /// Row `row` of S v for v = (x, y, z), where V is T or a vector of T holding one coordinate
+  /// per lane (transform_points' packed points, batch.hpp): the one expression behind rotate
+  /// and apply, so every form gets the same bits.
+  template <class V>
+  [[nodiscard]] constexpr V rotated_row(std::size_t row, const V& x, const V& y, const V& z) const noexcept {
+    return rotation[row][0] * x + rotation[row][1] * y + rotation[row][2] * z;
+  }
   /// S v: the vector v moved (translations do not move vectors).
   [[nodiscard]] constexpr vec3<T> rotate(const vec3<T>& v) const noexcept {
-    return {rotation[0][0] * v.x + rotation[0][1] * v.y + rotation[0][2] * v.z,
-            rotation[1][0] * v.x + rotation[1][1] * v.y + rotation[1][2] * v.z,
-            rotation[2][0] * v.x + rotation[2][1] * v.y + rotation[2][2] * v.z};
+    return {rotated_row(0, v.x, v.y, v.z), rotated_row(1, v.x, v.y, v.z), rotated_row(2, v.x, v.y, v.z)};
   }
   /// S p + t: the position p moved (R p + t for a unit q̂).
   [[nodiscard]] constexpr vec3<T> apply(const vec3<T>& p) const noexcept { return rotate(p) + translation; }
