@@ -502,6 +502,36 @@ TEMPLATE_TEST_CASE("try_blend is empty exactly when the weighted sum has zero re
   CHECK(probe.failures() == dualq::test::assertion_probe::expected(2));
 }
 
+TEMPLATE_TEST_CASE("blend ignores zero-weight inputs wherever they sit, finite or not", "[interpolation][blend][error]", float, double) {
+  using T = TestType;
+  // blend's fast path adds the zero-weight terms without testing their weights (each is an
+  // exact ±0 for a finite input); a non-finite one fails the renormalization's range check and
+  // sends blend to try_blend's path, which skips it. Either way the result is, bit for bit, the
+  // blend of the other inputs alone (same dominant input, same order of the nonzero terms).
+  dualq::test::random_source<T> rng(1611);
+  constexpr T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
+  const dual_quaternion<T> extras[] = {
+      rng.rigid_motion(5),
+      {{nan, T(1), T(0), T(0)}, {T(0), nan, T(0), T(0)}},
+      {{T(1), T(0), T(0), T(0)}, {inf, T(0), T(0), T(0)}},
+      {{-inf, T(0), T(0), T(0)}, quaternion<T>::zero()},
+  };
+  for (int i = 0; i < 200; ++i) {
+    const dual_quaternion<T> a = rng.rigid_motion(5), b = rng.rigid_motion(5);
+    const T wa = T(0.1) + rng.unit_interval(), wb = T(0.1) + rng.unit_interval();
+    const dual_quaternion<T> expected = blend({a, b}, {wa, wb});
+    const dual_quaternion<T>& x = extras[i % 4];
+    const dual_quaternion<T>& y = extras[(i / 4) % 4];
+    CAPTURE(i);
+    CHECK(blend({x, a, b}, {T(0), wa, wb}) == expected);
+    CHECK(blend({a, x, b}, {wa, T(0), wb}) == expected);
+    CHECK(blend({a, b, x}, {wa, wb, T(0)}) == expected);
+    CHECK(blend(std::array<dual_quaternion<T>, 4>{x, a, y, b}, std::array<T, 4>{T(0), wa, T(0), wb}) == expected);
+    CHECK(blend(std::array<dual_quaternion<T>, 4>{a, y, b, x}, std::array<T, 4>{wa, T(0), wb, T(0)}) == expected);
+    CHECK(*try_blend({a, y, x, b}, {wa, T(0), T(0), wb}) == expected);
+  }
+}
+
 TEMPLATE_TEST_CASE("quaternion slerp (from quaternion.hpp, via interpolation.hpp) agrees with glm::slerp", "[interpolation][slerp]", float, double) {
   using T = TestType;
   dualq::test::random_source<T> rng(1610);

@@ -345,29 +345,42 @@ template <class T>
   }
   return dominant;
 }
+/// The index of the slot-th input other than the dominant one (slot < count − 1): the others
+/// in their order, by arithmetic rather than a test of i against the dominant index (a branch
+/// the predictor cannot learn on varied weights).
+[[nodiscard]] constexpr std::size_t other_influence(std::size_t slot, std::size_t dominant) noexcept {
+  return slot + static_cast<std::size_t>(slot >= dominant);
+}
 }  // namespace detail
 
 namespace detail {
 #if defined(DUALQ_PRODUCT_VECTOR_FLOAT) || defined(DUALQ_PRODUCT_VECTOR_DOUBLE)
 /// aligned_sum (below) on whole registers (dual_quaternion.hpp's vector layout): each input is
 /// two vector loads, its sign test one vector product and two pairwise folds, its terms two
-/// multiply-adds, instead of eight scalar loads repacked into registers.
-template <class T>
+/// multiply-adds, instead of eight scalar loads repacked into registers. With
+/// SkipZeroWeights false (blend's fast path) a weight of 0 is not tested for: it adds 0·q̂ᵢ,
+/// exactly zero for a finite q̂ᵢ, and a non-finite q̂ᵢ makes the sum fail the renormalization's
+/// range check, after which blend recomputes it by try_blend, which skips the input.
+template <class T, bool SkipZeroWeights = true>
 [[nodiscard]] DUALQ_ALWAYS_INLINE bool aligned_sum_lanes(const dual_quaternion<T>* dqs, const T* weights, std::size_t count,
                                                          quaternion_lanes<T>& real, quaternion_lanes<T>& dual) noexcept {
   using lanes = quaternion_lanes<T>;
   const std::size_t dominant = dominant_influence(weights, count);
   if (dominant == count) return false;
   const lanes reference = to_lanes(dqs[dominant].real);
-  real = lanes{};
-  dual = lanes{};
-  for (std::size_t i = 0; i < count; ++i) {
-    if (weights[i] == T(0)) continue;
+  real = weights[dominant] * reference;
+  dual = weights[dominant] * to_lanes(dqs[dominant].dual);
+  for (std::size_t slot = 0; slot + 1 < count; ++slot) {
+    const std::size_t i = other_influence(slot, dominant);
+    if (SkipZeroWeights && weights[i] == T(0)) continue;
     const lanes r = to_lanes(dqs[i].real), d = to_lanes(dqs[i].dual);
     const lanes products = r * reference;
     const lanes halves = products + __builtin_shufflevector(products, products, 2, 3, 0, 1);
-    const T alignment = halves[0] + halves[1];  // q0 · reference
-    const T w = alignment < T(0) ? -weights[i] : weights[i];
+    const lanes alignment = halves + __builtin_shufflevector(halves, halves, 1, 0, 3, 2);  // q0 · reference
+    // The weight, negated where the alignment is negative, in every lane: a vector compare
+    // and blend on the register (no scalar extraction and select).
+    const lanes weight = {weights[i], weights[i], weights[i], weights[i]};
+    const lanes w = alignment < T(0) ? -weight : weight;
     real += w * r;
     dual += w * d;
   }
@@ -376,6 +389,8 @@ template <class T>
 #endif
 /// DLB's sum Σ wᵢ q̂ᵢ with each q̂ᵢ replaced by −q̂ᵢ when q̂ᵢ.q0 · q̂ₖ.q0 < 0 (q̂ₖ the dominant
 /// influence), skipping weights of 0; false (and `sum` untouched) when every weight is 0.
+/// The sum starts from the dominant term, whose own alignment |q̂ₖ.q0|² is never negative and
+/// is not computed, and adds the others in their order.
 template <class T>
 [[nodiscard]] DUALQ_ALWAYS_INLINE bool aligned_sum(const dual_quaternion<T>* dqs, const T* weights, std::size_t count,
                                                    dual_quaternion<T>& sum) noexcept {
@@ -390,8 +405,9 @@ template <class T>
   const std::size_t dominant = dominant_influence(weights, count);
   if (dominant == count) return false;
   const quaternion<T> reference = dqs[dominant].real;
-  sum = dual_quaternion<T>::zero();
-  for (std::size_t i = 0; i < count; ++i) {
+  sum = weights[dominant] * dqs[dominant];
+  for (std::size_t slot = 0; slot + 1 < count; ++slot) {
+    const std::size_t i = other_influence(slot, dominant);
     if (weights[i] == T(0)) continue;
     const dual_quaternion<T>& q = dqs[i];
     const T w = dot(q.real, reference) < T(0) ? -weights[i] : weights[i];
@@ -441,7 +457,7 @@ template <class T>
 #if defined(DUALQ_PRODUCT_VECTOR_FLOAT) || defined(DUALQ_PRODUCT_VECTOR_DOUBLE)
   if constexpr (detail::vector_product<T>) {
     detail::quaternion_lanes<T> real, dual;
-    if (detail::aligned_sum_lanes(dqs, weights, count, real, dual) && detail::renormalize_lanes_if_comfortable(real, dual, unit))
+    if (detail::aligned_sum_lanes<T, false>(dqs, weights, count, real, dual) && detail::renormalize_lanes_if_comfortable(real, dual, unit))
       return unit;
     return detail::blend_out_of_range(dqs, weights, count);
   }
