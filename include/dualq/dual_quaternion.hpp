@@ -348,7 +348,7 @@ template <class T>
 /// passes its sums without storing them as a dual_quaternion first, which compilers copy
 /// through memory): |q0|², |q1|² and q0·q1 by in-register lane sums, the range check on them
 /// by one pair of vector compares, one square root, and r and k by one division of two lanes
-/// (or of eight for float with AVX), then n̂ on whole registers.
+/// (by two of four lanes for float with AVX), then n̂ on whole registers.
 template <class T>
 [[nodiscard]] DUALQ_ALWAYS_INLINE bool renormalize_lanes_if_comfortable(const quaternion_lanes<T>& real, const quaternion_lanes<T>& dual,
                                                                         dual_quaternion<T>& unit) noexcept {
@@ -396,18 +396,18 @@ template <class T>
   }
   // Otherwise the exact q1 = 0 of has_comfortable_parts (pure rotations), or the slow path.
   if (!comfortable && !has_comfortable_lanes(n2[0], d2[0], dual)) return false;
-  // r = 1/|q0| and k = (q0·q1)/|q0|² by one division (each lane correctly rounded: the values
-  // of two scalar divisions, for half the divider time), then n̂ on whole registers.
+  // r = 1/|q0| and k = (q0·q1)/|q0|², each correctly rounded, then n̂ on whole registers.
   // n2 comfortable: positive and normal, so no root needs errno (see lane_roots).
   const lanes dots = lane_sums(real * dual);
   lanes inverse, k;  // r and k in every lane
 #if defined(__AVX__)
   if constexpr (std::is_same<T, float>::value) {
-    const lanes ones = {T(1), T(1), T(1), T(1)}, roots = lane_roots<T>(n2);
-    const eight_lanes quotients = __builtin_shufflevector(ones, dots, 0, 1, 2, 3, 4, 5, 6, 7) /
-                                  __builtin_shufflevector(roots, n2, 0, 1, 2, 3, 4, 5, 6, 7);
-    inverse = __builtin_shufflevector(quotients, quotients, 0, 1, 2, 3);
-    k = __builtin_shufflevector(quotients, quotients, 4, 5, 6, 7);
+    // Two 4-lane divisions: k waits only for |q0|², and r's chain (sum, root, division) has
+    // no join or split of an 8-lane quotient (one 8-lane division of the joined numerators and
+    // divisors, measured slower: the chain is the limit, not the divider).
+    const lanes ones = {T(1), T(1), T(1), T(1)};
+    inverse = ones / lane_roots<T>(n2);
+    k = dots / n2;
     // One 8-lane value, copied out whole (the caller's 32-byte copy of two 16-byte stores
     // would not be forwarded).
     const eight_lanes result = __builtin_shufflevector(inverse * real, inverse * (dual - k * real), 0, 1, 2, 3, 4, 5, 6, 7);
@@ -416,6 +416,8 @@ template <class T>
   } else
 #endif
   {
+    // One division of two lanes (the values of two scalar divisions, for half the divider
+    // time; two scalar divisions measured slower for double, whose loop the divider limits).
     typedef T pair __attribute__((vector_size(2 * sizeof(T))));
     pair divisors;  // (|q0|, |q0|²)
 #if defined(__SSE2__) && (defined(__x86_64__) || defined(__i386__))
