@@ -216,25 +216,26 @@ const std::vector<target>& targets() {
       {"blend2_256", "dualq_blend", "glm_dualquat", 1.0, "2-motion blend vs GLM dualquat DLB",
        "Each blend is one dependent chain: the dominant-influence search (written as selects; g++ 12 "
        "branches on its comparison, as GLM's DLB does, and the benchmark's repeating data teaches "
-       "the predictor both), the reference loaded by that index, the sign tests "
-       "and sums on vector registers, then the renormalization of both unit conditions (three "
-       "sums, the range check that keeps every finite input exact, a square root, one division "
-       "of two or eight lanes) where GLM's DLB chooses the reference by a branch (learned on the "
-       "benchmark's repeating data) and restores |q0| = 1 only. Since the last report: blend returns the "
-       "renormalized sum directly (it unwrapped try_blend's std::optional, which GCC copied "
-       "through memory), hands the sums to the renormalization in registers (a dual_quaternion "
-       "between them was stored and reloaded by halves: store-forwarding stalls), and the "
-       "renormalization builds its 8-lane float register from the two halves instead of loading "
-       "it: on this AMD Zen 3 float 1.61 -> 1.0-1.24, double 2.40 -> 0.74-1.3 across runs (the double "
-       "rows vary most). Since the previous report: the renormalization's square root without "
-       "std::sqrt's errno test (SQRTPS / SQRTSD) and its range check by one MOVMSKPS (float "
-       "about 1.17 -> 1.04 in paired runs). Measured and not kept: the dominant index chosen by an "
-       "integer mask, which cannot become a branch (1.04 -> 1.26: the load of the reference then "
-       "waits for the comparison)."},
+       "the predictor both), the reference loaded by that index, the sign tests and sums on vector "
+       "registers, then the renormalization of both unit conditions (three sums, the range check "
+       "that keeps every finite input exact, a square root, the divisions for 1/|q0| and "
+       "(q0.q1)/|q0|^2) where GLM's DLB restores |q0| = 1 only. Since the last report: the sum "
+       "starts from the dominant term, whose alignment (its own |q0|^2) is no longer computed, the "
+       "other inputs indexed around it by arithmetic; the sign tests stay on the register (a vector "
+       "compare and blend instead of a scalar extraction and select); the fast path no longer tests "
+       "for zero weights (a zero-weight input adds an exact zero when finite, and a non-finite one "
+       "fails the range check and goes to try_blend's path, which skips it); and the float "
+       "renormalization divides by two 4-lane divisions, so that k waits only for |q0|^2 (the joined "
+       "8-lane quotient lengthened the chain that limits the loop). In paired runs on this AMD Zen 3: "
+       "float 0.95-1.04 -> 0.84-0.86, double 1.12-1.21 -> 0.91-0.92. Earlier: the renormalized sum returned directly (not through try_blend's "
+       "std::optional, which GCC copied through memory), the sums handed over in registers, the "
+       "square root without std::sqrt's errno test and the range check by one MOVMSKPS. Measured "
+       "and not kept: the dominant index chosen by an integer mask, which cannot become a branch "
+       "(1.04 -> 1.26: the load of the reference then waits for the comparison)."},
       {"blend4_256", "dualq_blend", "glm_dualquat", 1.0, "4-motion blend vs GLM dualquat DLB",
        "As for 2 motions; with 4 inputs the fixed costs (the dominant search, the checked "
-       "renormalization) are shared by more work: on this AMD Zen 3 float 1.28 -> 0.9-1.13, "
-       "double 1.77 -> 0.73-1.15 across runs."},
+       "renormalization) are shared by more work, and the zero-weight tests the fast path dropped "
+       "were three per blend. In paired runs on this AMD Zen 3: float 0.97-0.98 -> 0.79-0.82, double 1.07-1.09 -> 0.89-0.91."},
       {"from_mat4_1024", "dualq_from_mat4", "glm_dualquat_cast", 2.0, "checked from_mat4 vs GLM dualquat_cast",
        "from_mat4 (the asserting form; try_from_mat4 costs the same) checks rigidity in every build "
        "(is_rigid: |c0|^2 - 1, |c1|^2 - 1, c0.c1, c0 x c1 - c2, the bottom row, every entry "
@@ -262,17 +263,21 @@ const std::vector<target>& targets() {
        "of vector compares, one square root and one division of two (double) or eight (float) "
        "lanes for 1/|q0| and (q0.q1)/|q0|^2, each correctly rounded, then both parts scaled by "
        "the same 1/|q0|; GLM restores only the first and checks nothing (one dot product, one "
-       "square root, one 8-lane division). Since the last report: normalize returns its value directly "
-       "(it unwrapped try_normalize's std::optional, which GCC copied through memory with a "
-       "store-forwarding stall: on this AMD Zen 3 float 2.05 -> 1.6-1.9, double 2.52 -> 1.05-1.15 across runs). "
-       "Since the previous report: the square root without std::sqrt's errno test (one SQRTPS "
-       "in every lane for float, one SQRTSD giving the divisor pair (|q0|, |q0|^2) for double) and "
-       "the range check's two lanes by one MOVMSKPS/VMOVMSKPD: in paired runs float ~1.62 -> ~1.45, "
-       "double ~1.12 -> ~1.04. "
-       "Without the divisions the float loop alone is as slow as GLM's whole loop: the rest is "
-       "instruction count. Measured and not kept: dividing the two parts by |q0| and by "
+       "square root, one 8-lane division). A loop of renormalizations is limited by each one's "
+       "chain (the sums, the square root, a division, the products), which the reorder window "
+       "overlaps for only a few iterations; dualq's chain is as long as GLM's plus the "
+       "orthogonalization's product, and its loop has 40 instructions to GLM's 28. Since the last "
+       "report the float path divides by two 4-lane divisions (1/|q0| after the square root, "
+       "(q0.q1)/|q0|^2 already after the sum) instead of one 8-lane division of joined operands, "
+       "whose join and split lengthened the chain: float 1.40-1.42 -> 1.33 in paired runs. Earlier: "
+       "normalize returned directly instead of through try_normalize's std::optional (GCC copied "
+       "it through memory: float 2.05 -> 1.6-1.9, double 2.52 -> 1.05-1.15), the square root without "
+       "std::sqrt's errno test and the range check by one MOVMSKPS/VMOVMSKPD (float ~1.62 -> ~1.45, "
+       "double ~1.12 -> ~1.04). Measured and not kept: dividing the two parts by |q0| and by "
        "|q0|^2 |q0| (float 1.3: different rounded divisors for the two parts made a chain "
-       "renormalized at every step drift ten times faster, tests/test_drift.cpp)."},
+       "renormalized at every step drift ten times faster, tests/test_drift.cpp); two scalar "
+       "divisions for double (1.05 -> 1.14: the double loop is limited by the divider); q-hat "
+       "loaded as one 32-byte value for float (two instructions fewer, no faster)."},
       {"normalize_1024", "dualq_batch", "glm_normalize", 1.0, "batch normalize (both conditions) vs glm::normalize",
        "The batch computes the square roots with one vector instruction per register of lanes."},
       {"skin_10k", "dualq_dqs_simd", "dualq_lbs_simd", 1.0, "DQS SIMD vs dualq SIMD LBS, 10k vertices in cache",
@@ -284,7 +289,10 @@ const std::vector<target>& targets() {
        "the shared machine or a build without AVX-512. On this AMD Zen 3 (AVX2) 0.94-1.12 across runs "
        "(the code is unchanged since the Xeon of the last report, 0.92-0.93 with AVX-512). Measured and not "
        "kept: with AVX2, the signs from the transposed real parts only, each lane's sum of whole 8-float "
-       "entries (as LBS blends its rows) and one transpose of the sums (1.12: slower)."},
+       "entries (as LBS blends its rows) and one transpose of the sums (1.12: slower); two groups in "
+       "flight (the next group's weights, offsets and dominant real parts prepared before the current "
+       "group is blended, so that the reorder window overlaps that chain of dependent loads): 1.04 -> "
+       "0.99-1.04 in paired runs, within the noise, not kept."},
       {"skin_1M", "dualq_dqs_simd", "dualq_lbs_simd", 1.0, "DQS SIMD vs dualq SIMD LBS, 1M vertices streamed",
        "As for skin_10k; streaming adds the same memory traffic to both (DQS reads 32-byte palette entries, LBS "
        "48-byte ones, both from cache)."},
