@@ -52,6 +52,14 @@
 #else
 #define DUALQ_ALWAYS_INLINE_FLATTEN inline
 #endif
+/// Unrolls the loop that follows up to 8 times (blend's loop over its other inputs: g++ -O2
+/// kept it rolled, measured in bench/bench_interpolate). GCC ≥ 8 and Clang only: other
+/// compilers warn about a pragma they do not know.
+#if defined(__clang__) || (defined(__GNUC__) && __GNUC__ >= 8)
+#define DUALQ_UNROLL_SMALL_LOOP _Pragma("GCC unroll 8")
+#else
+#define DUALQ_UNROLL_SMALL_LOOP
+#endif
 
 namespace dualq {
 

@@ -372,7 +372,7 @@ template <class T, bool SkipZeroWeights = true>
   dual = weights[dominant] * to_lanes(dqs[dominant].dual);
   // Unrolled for the usual 2 to 8 inputs of a fixed-size array (g++ -O2 otherwise keeps the
   // loop over the other inputs, measured 10 % slower for 4 motions).
-#pragma GCC unroll 8
+  DUALQ_UNROLL_SMALL_LOOP
   for (std::size_t slot = 0; slot + 1 < count; ++slot) {
     const std::size_t i = other_influence(slot, dominant);
     if (SkipZeroWeights && weights[i] == T(0)) continue;
@@ -416,7 +416,7 @@ template <class T>
   if (dominant == count) return false;
   const quaternion<T> reference = dqs[dominant].real;
   sum = weights[dominant] * dqs[dominant];
-#pragma GCC unroll 8
+  DUALQ_UNROLL_SMALL_LOOP
   for (std::size_t slot = 0; slot + 1 < count; ++slot) {
     const std::size_t i = other_influence(slot, dominant);
     if (weights[i] == T(0)) continue;
